@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(shadelab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SHADELAB_WERROR "Treat warnings as errors" OFF)
+option(SHADELAB_BUILD_TESTS "Build the test suite" ON)
+option(SHADELAB_SANITIZE "Sanitizers to build with, e.g. address,undefined or thread" "")
+
+set(SHADELAB_WARNINGS -Wall -Wextra -Wshadow -Wdouble-promotion)
+# No fused multiply-add contraction: the scalar reference and the SIMD paths must round alike.
+add_compile_options(-ffp-contract=off)
+if(SHADELAB_WERROR)
+  list(APPEND SHADELAB_WARNINGS -Werror)
+endif()
+if(SHADELAB_SANITIZE)
+  add_compile_options(-fsanitize=${SHADELAB_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SHADELAB_SANITIZE})
+endif()
+
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+
+# Each layer lists its own sources (src/shadelab/<layer>/sources.cmake), so the tree shows the
+# pipeline and a change to one layer touches one list.
+set(SHADELAB_SOURCES "")
+foreach(layer core mesh scene shading raster render image)
+  include(src/shadelab/${layer}/sources.cmake)
+endforeach()
+
+add_library(shadelab_lib STATIC ${SHADELAB_SOURCES})
+target_include_directories(shadelab_lib PUBLIC src)
+target_compile_options(shadelab_lib PRIVATE ${SHADELAB_WARNINGS})
+target_link_libraries(shadelab_lib PUBLIC PNG::PNG Threads::Threads PkgConfig::TOMLPP)
+
+add_executable(shadelab apps/cli/main.cpp apps/cli/render_options.cpp)
+target_compile_options(shadelab PRIVATE ${SHADELAB_WARNINGS})
+target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}")
+target_include_directories(shadelab PRIVATE apps)
+target_link_libraries(shadelab PRIVATE shadelab_lib)
+
+if(SHADELAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

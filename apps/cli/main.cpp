@@ -1,0 +1,172 @@
+// The `shadelab` command: argument dispatch, timing and error reporting only; all the work is
+// in the library. Exit codes: 0 success, 1 internal error, 2 usage error, 3 unreadable or
+// invalid input, 4 output could not be written, 5 a request over a stated limit.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "cli/render_options.h"
+#include "shadelab/core/error.h"
+#include "shadelab/image/png_io.h"
+#include "shadelab/mesh/mesh_loader.h"
+#include "shadelab/render/renderer.h"
+
+namespace shadelab {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: shadelab render [MESH] [--scene FILE.toml] [options] -o OUT.png\n"
+    "       shadelab bench  [MESH] [--scene FILE.toml] [options] [--frames N]\n"
+    "       shadelab --help | --version\n"
+    "Run 'shadelab render --help' for every option.\n";
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+int exitCodeFor(ErrorKind kind) {
+    switch (kind) {
+        case ErrorKind::Usage:
+            return 2;
+        case ErrorKind::Input:
+            return 3;
+        case ErrorKind::Output:
+            return 4;
+        case ErrorKind::Limit:
+            return 5;
+    }
+    return 1;
+}
+
+// Refuses an output path that names one of the inputs: rendering over the mesh or scene file
+// would destroy the user's data.
+void refuseOverwritingInputs(const RenderCommand& command) {
+    namespace fs = std::filesystem;
+    std::vector<std::string> inputs;
+    if (!command.scenePath.empty()) inputs.push_back(command.scenePath);
+    for (const SceneObject& object : command.scene.objects)
+        if (!isPrimitiveSpec(object.mesh)) inputs.push_back(object.mesh);
+    std::error_code ec;
+    if (!fs::exists(command.outputPath, ec)) return;
+    for (const std::string& input : inputs)
+        if (fs::equivalent(command.outputPath, input, ec))
+            throw Error(ErrorKind::Usage, command.outputPath +
+                                              ": refusing to write the image over an input file");
+}
+
+void printStats(const RenderStats& s, double loadMs, double renderMs, double writeMs) {
+    std::fprintf(stderr,
+                 "triangles: %llu in, %llu culled, %llu clipped, %llu outside, %llu skipped "
+                 "(non-finite)\n"
+                 "pixels shaded: %llu\n"
+                 "time: load %.1f ms, render %.1f ms, encode+write %.1f ms\n",
+                 static_cast<unsigned long long>(s.trianglesIn),
+                 static_cast<unsigned long long>(s.trianglesCulled),
+                 static_cast<unsigned long long>(s.trianglesClipped),
+                 static_cast<unsigned long long>(s.trianglesOutside),
+                 static_cast<unsigned long long>(s.trianglesSkipped),
+                 static_cast<unsigned long long>(s.pixelsShaded), loadMs, renderMs, writeMs);
+}
+
+int runRender(const std::vector<std::string>& args) {
+    RenderCommand command = parseRenderArgs(args, false);
+    if (command.help) {
+        std::cout << renderHelpText();
+        return 0;
+    }
+    refuseOverwritingInputs(command);
+    auto start = Clock::now();
+    std::vector<TriangleMesh> meshes = loadSceneMeshes(command.scene);
+    double loadMs = millisecondsSince(start);
+    start = Clock::now();
+    RenderStats stats;
+    Image image = render(command.scene, meshes, &stats);
+    double renderMs = millisecondsSince(start);
+    start = Clock::now();
+    writePng(image, command.outputPath);
+    double writeMs = millisecondsSince(start);
+    if (command.stats) printStats(stats, loadMs, renderMs, writeMs);
+    return 0;
+}
+
+// Renders the scene N times after one warm-up frame and prints one JSON line.
+int runBench(const std::vector<std::string>& args) {
+    RenderCommand command = parseRenderArgs(args, true);
+    if (command.help) {
+        std::cout << renderHelpText();
+        return 0;
+    }
+    std::vector<TriangleMesh> meshes = loadSceneMeshes(command.scene);
+    RenderStats stats;
+    render(command.scene, meshes, &stats);
+    std::vector<double> frameMs;
+    for (int i = 0; i < command.benchFrames; ++i) {
+        auto start = Clock::now();
+        render(command.scene, meshes, nullptr);
+        frameMs.push_back(millisecondsSince(start));
+    }
+    std::vector<double> sorted = frameMs;
+    std::sort(sorted.begin(), sorted.end());
+    std::size_t n = sorted.size();
+    double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+    std::printf(
+        "{\"frames\": %zu, \"median_ms\": %.3f, \"min_ms\": %.3f, \"max_ms\": %.3f, "
+        "\"triangles\": %llu, \"width\": %d, \"height\": %d, \"shading\": \"%s\"}\n",
+        n, median, sorted.front(), sorted.back(),
+        static_cast<unsigned long long>(stats.trianglesIn), command.scene.options.width,
+        command.scene.options.height,
+        command.scene.options.shading == ShadingMode::Flat      ? "flat"
+        : command.scene.options.shading == ShadingMode::Gouraud ? "gouraud"
+                                                                : "phong");
+    if (command.stats) printStats(stats, 0, median, 0);
+    return 0;
+}
+
+int run(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty()) {
+        std::cerr << kUsage;
+        return 2;
+    }
+    std::string sub = args.front();
+    args.erase(args.begin());
+    if (sub == "--help" || sub == "-h" || sub == "help") {
+        std::cout << kUsage;
+        return 0;
+    }
+    if (sub == "--version") {
+        std::cout << "shadelab " << SHADELAB_VERSION << "\n";
+        return 0;
+    }
+    if (sub == "render") return runRender(args);
+    if (sub == "bench") return runBench(args);
+    throw Error(ErrorKind::Usage, "unknown command '" + sub + "' (expected render or bench)");
+}
+
+}  // namespace
+}  // namespace shadelab
+
+int main(int argc, char** argv) {
+    using namespace shadelab;
+    try {
+        return run(argc, argv);
+    } catch (const Error& e) {
+        std::cerr << "shadelab: error: " << e.what() << "\n";
+        if (e.kind() == ErrorKind::Usage) std::cerr << "Run 'shadelab render --help' for usage.\n";
+        return exitCodeFor(e.kind());
+    } catch (const std::bad_alloc&) {
+        std::cerr << "shadelab: error: out of memory\n";
+        return 5;
+    } catch (const std::exception& e) {
+        std::cerr << "shadelab: internal error: " << e.what() << "\n";
+        return 1;
+    }
+}

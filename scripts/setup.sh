@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# One command from a fresh Debian 12 machine to a rendered demo image:
+# installs the Debian packages Shadelab needs, builds it (release preset) and renders demo.png.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+# Build tools and libraries, then the data the tests read: Mesa's llvmpipe for the reference
+# renderer, the Stanford bunny (glmark2-data), and the broken mesh files of two test suites.
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libpng-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev
+  libegl-dev libgl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0
+  glmark2-data assimp-testmodels openscad-testing-data
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "Installing: ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake --preset release >/dev/null
+cmake --build --preset release
+
+if [ "${1:-}" != "--no-demo" ]; then
+  ./build/release/shadelab render -o demo.png
+  echo "Rendered the demo scene to $(pwd)/demo.png"
+fi

@@ -1,0 +1,22 @@
+// Turning linear colour values into 8-bit output.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace shadelab {
+
+// The sRGB transfer function (IEC 61966-2-1), for a linear value in [0, 1].
+inline float linearToSrgb(float v) {
+    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+}
+
+// Clamp to [0, 1], then round to the nearest of 256 levels. NaN maps to 0.
+inline std::uint8_t quantize(float v) {
+    if (!(v > 0.0f)) return 0;
+    v = std::min(v, 1.0f);
+    return static_cast<std::uint8_t>(std::floor(v * 255.0f + 0.5f));
+}
+
+}  // namespace shadelab

@@ -1,0 +1,6 @@
+list(APPEND SHADELAB_SOURCES
+  src/shadelab/core/error.cpp
+  src/shadelab/core/parallel.cpp
+  src/shadelab/core/text_parse.cpp
+  src/shadelab/core/vec_math.cpp
+)

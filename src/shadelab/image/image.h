@@ -1,0 +1,21 @@
+// Image: 8-bit RGB pixels, row 0 at the top, rows tightly packed.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace shadelab {
+
+struct Image {
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> pixels;  // width * height * 3 bytes, R G B
+
+    Image() = default;
+    Image(int w, int h) : width(w), height(h), pixels(static_cast<std::size_t>(w) * h * 3, 0) {}
+    std::uint8_t* at(int x, int y) { return &pixels[(static_cast<std::size_t>(y) * width + x) * 3]; }
+    const std::uint8_t* at(int x, int y) const {
+        return &pixels[(static_cast<std::size_t>(y) * width + x) * 3];
+    }
+};
+
+}  // namespace shadelab

@@ -1,0 +1,4 @@
+list(APPEND SHADELAB_SOURCES
+  src/shadelab/image/image_compare.cpp
+  src/shadelab/image/png_io.cpp
+)

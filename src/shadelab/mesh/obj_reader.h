@@ -1,0 +1,19 @@
+// Wavefront OBJ reader: v, vn and f statements; everything else (vt, g, o, s, usemtl, mtllib,
+// l, p, ...) is ignored.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "shadelab/mesh/triangle_mesh.h"
+
+namespace shadelab {
+
+// Parses OBJ text. Faces may be v, v/vt, v//vn or v/vt/vn, with 1-based or negative (relative)
+// indices; polygons are split as a fan from their first corner. Triangles index positions by
+// the v index alone, so the file's shared vertices stay shared. Normals (vn) are kept only when
+// every face gives one for every corner. path is used in error messages only; every error is
+// Error(ErrorKind::Input) "path:line: message".
+TriangleMesh readObj(std::string_view text, const std::string& path);
+
+}  // namespace shadelab

@@ -1,0 +1,279 @@
+// Located errors, number parsing and the text scanner shared by the mesh readers.
+#include "shadelab/mesh/reader_support.h"
+
+#include <sys/mman.h>
+
+#include <bit>
+#include <charconv>
+#include <cstdlib>
+#include <cstring>
+#include <system_error>
+
+#include "shadelab/core/error.h"
+
+namespace shadelab::detail {
+
+std::string quoteToken(std::string_view token) {
+    constexpr std::size_t kMaxShown = 40;
+    std::string out = "'";
+    for (std::size_t i = 0; i < token.size() && i < kMaxShown; ++i) {
+        auto c = static_cast<unsigned char>(token[i]);
+        if (c >= 0x20 && c < 0x7f) {
+            out += static_cast<char>(c);
+        } else {
+            constexpr char kHex[] = "0123456789abcdef";
+            out += "\\x";
+            out += kHex[c >> 4];
+            out += kHex[c & 15];
+        }
+    }
+    if (token.size() > kMaxShown) out += "...";
+    out += "'";
+    return out;
+}
+
+std::string countOf(std::int64_t count, const char* singular, const char* plural) {
+    return std::to_string(count) + " " + (count == 1 ? singular : plural);
+}
+
+void throwAtLine(const std::string& path, long line, const std::string& message) {
+    throwInputError(locate(path, line, message));
+}
+
+void throwAtByte(const std::string& path, std::size_t offset, const std::string& message) {
+    throwInputError(locate(path, 0, "byte " + std::to_string(offset) + ": " + message));
+}
+
+void prefaultBuffer(const void* data, std::size_t bytes) {
+#ifdef MADV_HUGEPAGE
+    constexpr std::uintptr_t kPage = 4096;
+    constexpr std::uintptr_t kHugePage = std::uintptr_t(2) << 20;
+    auto begin = reinterpret_cast<std::uintptr_t>(data);
+    if (bytes >= 2 * kHugePage) {
+        std::uintptr_t first = (begin + kHugePage - 1) & ~(kHugePage - 1);
+        std::uintptr_t last = (begin + bytes) & ~(kHugePage - 1);
+        // Only whole huge pages inside the buffer: the advice must not touch neighbouring memory.
+        if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+    }
+#ifdef MADV_POPULATE_WRITE
+    if (bytes >= 16 * kPage) {
+        // Fault the pages in with one call rather than one trap per page (Linux 5.14+; an
+        // older kernel returns EINVAL and the pages fault in as they are written).
+        std::uintptr_t first = (begin + kPage - 1) & ~(kPage - 1);
+        std::uintptr_t last = (begin + bytes) & ~(kPage - 1);
+        if (last > first) {
+            ::madvise(reinterpret_cast<void*>(first), last - first, MADV_POPULATE_WRITE);
+        }
+    }
+#endif
+#else
+    (void)data;
+    (void)bytes;
+#endif
+}
+
+namespace {
+
+inline bool isBlank(char c) { return c != '\n' && isTokenDelimiter(c); }
+
+// from_chars rejects the leading '+' that strtod (and so most writers' readers) accept.
+const char* skipPlus(const char* first, const char* last) {
+    if (first != last && *first == '+' && last - first > 1 && first[1] != '-' && first[1] != '+') {
+        return first + 1;
+    }
+    return first;
+}
+
+inline bool isDigit(char c) { return static_cast<unsigned char>(c - '0') < 10; }
+
+// Exactly representable powers of ten for the fast path below.
+constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                   1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                   1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// The decimal numbers mesh files are made of ("0.296502", "-1.5e-3"), converted at a fraction of
+// the cost of from_chars. Clinger's fast path: with at most 53 bits of digits and a power of ten
+// up to 1e22, both exact in double, one multiplication or division gives the correctly rounded
+// double. Rounding that to float is then correct too, unless the double sits exactly halfway
+// between two floats (the true value may be on either side): that case, and anything else
+// unusual (inf, nan, many digits, large exponents), returns nullptr for the general path.
+const char* scanFloatFast(const char* p, const char* last, float& value) {
+    bool negative = p != last && *p == '-';
+    if (negative) ++p;
+    std::uint64_t mantissa = 0;
+    int significantDigits = 0, exponent = 0;
+    bool anyDigit = false;
+    for (; p != last && isDigit(*p); ++p) {
+        anyDigit = true;
+        if (mantissa == 0 && *p == '0') continue;
+        if (++significantDigits > 19) return nullptr;
+        mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p - '0');
+    }
+    if (p != last && *p == '.') {
+        for (++p; p != last && isDigit(*p); ++p) {
+            anyDigit = true;
+            --exponent;
+            if (mantissa == 0 && *p == '0') continue;
+            if (++significantDigits > 19) return nullptr;
+            mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p - '0');
+        }
+    }
+    if (!anyDigit) return nullptr;
+    if (p != last && (*p == 'e' || *p == 'E')) {
+        const char* q = p + 1;
+        bool negativeExponent = q != last && *q == '-';
+        if (q != last && (*q == '-' || *q == '+')) ++q;
+        // "1e" or "1e+" end the number before the 'e', as from_chars does.
+        if (q != last && isDigit(*q)) {
+            int written = 0;
+            for (; q != last && isDigit(*q); ++q) {
+                if (written > 1000) return nullptr;
+                written = written * 10 + (*q - '0');
+            }
+            exponent += negativeExponent ? -written : written;
+            p = q;
+        }
+    }
+    if (mantissa == 0) {
+        value = negative ? -0.0f : 0.0f;
+        return p;
+    }
+    if (mantissa > (std::uint64_t(1) << 53) || exponent < -22 || exponent > 22) return nullptr;
+    double exact = static_cast<double>(mantissa);
+    exact = exponent < 0 ? exact / kPowersOfTen[-exponent] : exact * kPowersOfTen[exponent];
+    // The result lies within [1e-22, 1e38], where floats are normal: a float keeps 24 of the
+    // double's 53 significant bits, and a halfway double has exactly the top dropped bit set.
+    std::uint64_t bits = std::bit_cast<std::uint64_t>(exact);
+    constexpr std::uint64_t kDroppedMask = (std::uint64_t(1) << 29) - 1;
+    if ((bits & kDroppedMask) == (std::uint64_t(1) << 28)) return nullptr;
+    float rounded = static_cast<float>(exact);
+    value = negative ? -rounded : rounded;
+    return p;
+}
+
+}  // namespace
+
+const char* scanFloat(const char* first, const char* last, float& value) {
+    first = skipPlus(first, last);
+    if (const char* end = scanFloatFast(first, last, value)) return end;
+    auto [ptr, ec] = std::from_chars(first, last, value);
+    if (ptr == first) return nullptr;
+    if (ec == std::errc()) return ptr;
+    if (ec != std::errc::result_out_of_range) return nullptr;
+    // Out of float range (1e-50, 1e40) but well formed: let strtof round it to zero, a denormal
+    // or infinity. The copy makes the buffer NUL-terminated; this path is rare.
+    std::string copy(first, ptr);
+    value = std::strtof(copy.c_str(), nullptr);
+    return ptr;
+}
+
+const char* scanInteger(const char* first, const char* last, std::int64_t& value) {
+    first = skipPlus(first, last);
+    // Up to 18 digits cannot overflow int64; longer numbers take the checked general path.
+    const char* p = first;
+    bool negative = p != last && *p == '-';
+    if (negative) ++p;
+    const char* digits = p;
+    std::int64_t magnitude = 0;
+    for (; p != last && isDigit(*p) && p - digits < 18; ++p)
+        magnitude = magnitude * 10 + (*p - '0');
+    if (p != digits && (p == last || !isDigit(*p))) {
+        value = negative ? -magnitude : magnitude;
+        return p;
+    }
+    auto [ptr, ec] = std::from_chars(first, last, value);
+    return ec == std::errc() ? ptr : nullptr;
+}
+
+bool parseFloat(std::string_view token, float& value) {
+    const char* last = token.data() + token.size();
+    return scanFloat(token.data(), last, value) == last && !token.empty();
+}
+
+bool parseInteger(std::string_view token, std::int64_t& value) {
+    const char* last = token.data() + token.size();
+    return scanInteger(token.data(), last, value) == last && !token.empty();
+}
+
+TextScanner::TextScanner(std::string_view text, char commentChar, bool backslashContinuation)
+    : begin_(text.data()),
+      p_(text.data()),
+      end_(text.data() + text.size()),
+      comment_(commentChar),
+      continuation_(backslashContinuation) {}
+
+void TextScanner::skipBlanks() {
+    while (p_ != end_) {
+        char c = *p_;
+        if (isBlank(c)) {
+            ++p_;
+        } else if (c == '\\' && continuation_) {
+            const char* q = p_ + 1;
+            while (q != end_ && *q == '\r') ++q;
+            if (q == end_ || *q != '\n') return;
+            p_ = q + 1;
+            ++line_;
+        } else {
+            return;
+        }
+    }
+}
+
+std::string_view TextScanner::nextToken() {
+    skipBlanks();
+    if (p_ == end_ || *p_ == '\n' || (comment_ != '\0' && *p_ == comment_)) return {};
+    const char* start = p_;
+    while (p_ != end_ && !isTokenDelimiter(*p_)) ++p_;
+    return {start, static_cast<std::size_t>(p_ - start)};
+}
+
+std::string_view TextScanner::nextTokenOnAnyLine() {
+    for (;;) {
+        std::string_view token = nextToken();
+        if (!token.empty() || p_ == end_) return token;
+        skipLine();
+    }
+}
+
+bool TextScanner::nextFloat(float& value) {
+    skipBlanks();
+    if (p_ == end_ || *p_ == '\n') return false;
+    const char* end = scanFloat(p_, end_, value);
+    if (end == nullptr || (end != end_ && !isTokenDelimiter(*end))) return false;
+    p_ = end;
+    return true;
+}
+
+bool TextScanner::atLineEnd() {
+    skipBlanks();
+    return p_ == end_ || *p_ == '\n' || (comment_ != '\0' && *p_ == comment_);
+}
+
+void TextScanner::skipLine() {
+    // Continuations are honoured between tokens only: a comment ending in a backslash (a
+    // Windows path, say) must not swallow the statement on the next line.
+    if (p_ == end_) return;  // memchr must not see the null pointer of an empty view
+    if (*p_ == '\n') {
+        // Usually the statement was read up to its end: no need for a search.
+        ++p_;
+        ++line_;
+        return;
+    }
+    const void* newline = std::memchr(p_, '\n', static_cast<std::size_t>(end_ - p_));
+    if (newline == nullptr) {
+        p_ = end_;
+        return;
+    }
+    p_ = static_cast<const char*>(newline) + 1;
+    ++line_;
+}
+
+bool TextScanner::skipEmptyLines() {
+    while (p_ != end_) {
+        if (!atLineEnd()) return true;
+        skipLine();
+    }
+    return false;
+}
+
+}  // namespace shadelab::detail

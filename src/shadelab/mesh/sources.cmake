@@ -1,0 +1,11 @@
+list(APPEND SHADELAB_SOURCES
+  src/shadelab/mesh/mesh_loader.cpp
+  src/shadelab/mesh/normals.cpp
+  src/shadelab/mesh/obj_reader.cpp
+  src/shadelab/mesh/off_reader.cpp
+  src/shadelab/mesh/ply_reader.cpp
+  src/shadelab/mesh/primitives.cpp
+  src/shadelab/mesh/reader_support.cpp
+  src/shadelab/mesh/stl_reader.cpp
+  src/shadelab/mesh/triangle_mesh.cpp
+)

@@ -1,0 +1,48 @@
+// TriangleMesh: the indexed triangle mesh every reader produces and every renderer consumes.
+// It keeps the shared-vertex topology of the file: a position referenced by the same index from
+// several faces is one vertex, whatever texture or normal indices the faces also carry.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "shadelab/core/vec_math.h"
+
+namespace shadelab {
+
+using Triangle = std::array<std::uint32_t, 3>;
+
+struct TriangleMesh {
+    // Object-space positions, indexed by triangles. Triangles are counter-clockwise seen from
+    // the side their normal points to (the OBJ / PLY / OFF / STL convention).
+    std::vector<Vec3> positions;
+    std::vector<Triangle> triangles;
+
+    // Normals stored in the file, if any: normalTriangles[t][k] indexes normals for corner k of
+    // triangle t. Either both are empty or normalTriangles.size() == triangles.size().
+    std::vector<Vec3> normals;
+    std::vector<Triangle> normalTriangles;
+
+    bool hasFileNormals() const { return !normalTriangles.empty(); }
+};
+
+// Axis-aligned bounds of the positions that triangles reference (finite ones only).
+struct Bounds {
+    Vec3 min{0, 0, 0}, max{0, 0, 0};
+    bool empty = true;
+    Vec3 center() const { return (min + max) * 0.5f; }
+    // Radius of the bounding sphere around center().
+    float radius() const { return length(max - min) * 0.5f; }
+};
+
+Bounds computeBounds(const TriangleMesh& mesh);
+
+// Unnormalised face normal (B-A) x (C-A): length is twice the triangle's area.
+inline Vec3 faceNormalScaled(const TriangleMesh& mesh, const Triangle& t) {
+    Vec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+    return cross(b - a, c - a);
+}
+
+}  // namespace shadelab

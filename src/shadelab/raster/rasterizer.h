@@ -1,0 +1,100 @@
+// The reference rasterizer: exact integer edge functions, pixel centres at +0.5, the top-left
+// fill rule and a depth test. Deliberately simple (one pixel at a time); it is the yardstick that
+// faster rasterizers are tested against. It knows nothing of lighting: it hands each visible
+// pixel's interpolation weights to a caller-supplied shading function.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "shadelab/raster/triangle_setup.h"
+
+namespace shadelab {
+
+struct DepthBuffer {
+    int width = 0, height = 0;
+    std::vector<float> depth;  // window depth in [0, 1], row 0 at the top
+
+    DepthBuffer(int w, int h)
+        : width(w), height(h), depth(static_cast<std::size_t>(w) * h, 1.0f) {}
+};
+
+enum class WeightMode {
+    Perspective,  // weights of attributes linear in eye space (divided by w, renormalised)
+    Screen,       // weights linear in screen space: the artifact the lecture notes describe
+};
+
+namespace detail {
+
+// Top-left rule: a pixel centre exactly on an edge belongs to the triangle only if the edge is a
+// top or a left edge, so a pixel on an edge shared by two triangles is drawn exactly once. With
+// y down and a positive area, an edge a->b is a left edge when it goes up (dy < 0) and a top edge
+// when it is horizontal and goes right (dy == 0, dx > 0).
+inline std::int64_t fillRuleBias(std::int64_t dx, std::int64_t dy) {
+    return (dy < 0 || (dy == 0 && dx > 0)) ? 0 : -1;
+}
+
+}  // namespace detail
+
+// Rasterizes t within clipRect. For each pixel whose centre is covered and whose depth is less
+// than the stored one, stores the depth and calls shade(x, y, weights), with weights[i] the
+// interpolation weight of input vertex i (they sum to 1). Returns the number of pixels shaded.
+template <class ShadeFn>
+std::uint64_t rasterizeTriangle(const TriangleSetup& t, const PixelRect& clipRect,
+                                DepthBuffer& depthBuffer, WeightMode mode, ShadeFn&& shade) {
+    int x0 = std::max(t.bounds.x0, clipRect.x0), x1 = std::min(t.bounds.x1, clipRect.x1);
+    int y0 = std::max(t.bounds.y0, clipRect.y0), y1 = std::min(t.bounds.y1, clipRect.y1);
+    if (x0 >= x1 || y0 >= y1) return 0;
+
+    // Edge k is the one opposite vertex k, from vertex k+1 to vertex k+2; its edge function is
+    // the doubled area of the triangle (a, b, p), so at vertex k it equals t.doubleArea.
+    std::int64_t rowStart[3], stepX[3], stepY[3], bias[3];
+    const std::int64_t half = kSubpixelScale / 2;
+    std::int64_t px = std::int64_t{x0} * kSubpixelScale + half;
+    std::int64_t py = std::int64_t{y0} * kSubpixelScale + half;
+    for (int k = 0; k < 3; ++k) {
+        int a = (k + 1) % 3, b = (k + 2) % 3;
+        std::int64_t dx = t.x[b] - t.x[a], dy = t.y[b] - t.y[a];
+        rowStart[k] = dx * (py - t.y[a]) - dy * (px - t.x[a]);
+        stepX[k] = -dy * kSubpixelScale;
+        stepY[k] = dx * kSubpixelScale;
+        bias[k] = detail::fillRuleBias(dx, dy);
+    }
+
+    // Weights in float with a fixed order of operations (and no FMA contraction, see the
+    // build flags), so that a SIMD rasterizer can reproduce them bit for bit: the integer edge
+    // values convert to float exactly as they would from 32-bit lanes.
+    const float invArea = 1.0f / static_cast<float>(t.doubleArea);
+    std::uint64_t shaded = 0;
+    for (int y = y0; y < y1; ++y) {
+        std::int64_t e[3] = {rowStart[0], rowStart[1], rowStart[2]};
+        for (int x = x0; x < x1; ++x) {
+            if (e[0] + bias[0] >= 0 && e[1] + bias[1] >= 0 && e[2] + bias[2] >= 0) {
+                float b[3] = {static_cast<float>(e[0]) * invArea, static_cast<float>(e[1]) * invArea,
+                              static_cast<float>(e[2]) * invArea};
+                // Depth is affine in screen space (z/w), whatever the attribute weights.
+                float z = b[0] * t.z[0] + b[1] * t.z[1] + b[2] * t.z[2];
+                float& stored =
+                    depthBuffer.depth[static_cast<std::size_t>(y) * depthBuffer.width + x];
+                if (z < stored) {
+                    stored = z;
+                    if (mode == WeightMode::Perspective) {
+                        // Attributes are affine in eye space: weight by 1/w and renormalise.
+                        for (int k = 0; k < 3; ++k) b[k] *= t.invW[k];
+                        float invSum = 1.0f / (b[0] + b[1] + b[2]);
+                        for (float& v : b) v *= invSum;
+                    }
+                    float weights[3];
+                    for (int k = 0; k < 3; ++k) weights[t.source[k]] = b[k];
+                    shade(x, y, weights);
+                    ++shaded;
+                }
+            }
+            for (int k = 0; k < 3; ++k) e[k] += stepX[k];
+        }
+        for (int k = 0; k < 3; ++k) rowStart[k] += stepY[k];
+    }
+    return shaded;
+}
+
+}  // namespace shadelab

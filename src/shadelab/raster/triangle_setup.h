@@ -1,0 +1,38 @@
+// Triangle setup for the reference rasterizer: snapping to fixed point, orientation (which gives
+// facing), and the pixel bounding box.
+#pragma once
+
+#include <cstdint>
+
+namespace shadelab {
+
+// Sub-pixel precision of vertex positions: 1/256 of a pixel.
+constexpr int kSubpixelBits = 8;
+constexpr std::int64_t kSubpixelScale = 1 << kSubpixelBits;
+
+// A projected vertex: x, y in pixels with y pointing down (row 0 at the top), depth z in
+// [0, 1], and 1/w of the clip-space position (for perspective-correct interpolation).
+struct RasterVertex {
+    float x = 0, y = 0, z = 0, invW = 1;
+};
+
+// Half-open pixel rectangle [x0, x1) x [y0, y1).
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+struct TriangleSetup {
+    // Fixed-point vertices, reordered so that the doubled signed area is positive.
+    std::int64_t x[3], y[3];
+    std::int64_t doubleArea;
+    float z[3], invW[3];
+    int source[3];      // input vertex index of each setup vertex
+    bool frontFacing;   // the input vertices run counter-clockwise as the viewer sees them
+    PixelRect bounds;   // pixels whose centres may be covered, clipped to the viewport
+};
+
+// Returns false (nothing to draw) for a triangle with zero area after snapping or one whose
+// bounding box misses the viewport.
+bool setupTriangle(const RasterVertex in[3], const PixelRect& viewport, TriangleSetup& out);
+
+}  // namespace shadelab

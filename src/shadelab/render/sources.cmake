@@ -1,0 +1,3 @@
+list(APPEND SHADELAB_SOURCES
+  src/shadelab/render/renderer.cpp
+)

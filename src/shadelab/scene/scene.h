@@ -1,0 +1,67 @@
+// Scene: what is rendered (objects, lights, camera) and how (shading method, options, output).
+// Filled from defaults, then a TOML scene file, then command-line flags (flags win).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "shadelab/core/vec_math.h"
+#include "shadelab/mesh/normals.h"
+#include "shadelab/scene/camera.h"
+#include "shadelab/scene/light.h"
+#include "shadelab/scene/material.h"
+
+namespace shadelab {
+
+enum class ShadingMode { Flat, Gouraud, Phong };
+enum class Interpolation { Perspective, Screen };
+enum class SpecularModel { Phong, Blinn };  // R.V or N.H
+enum class CullMode { None, Back, Front };
+
+// Which terms of the illumination model reach the image (for showing one term alone).
+struct TermMask {
+    bool emission = true;
+    bool ambient = true;
+    bool diffuse = true;
+    bool specular = true;
+};
+
+struct SceneObject {
+    std::string mesh;            // file path or primitive spec, see mesh_loader.h
+    Mat4 worldFromObject;        // model transform
+    Material material;
+};
+
+struct RenderOptions {
+    int width = 800, height = 600;
+    ShadingMode shading = ShadingMode::Phong;
+    Interpolation interpolation = Interpolation::Perspective;
+    NormalMethod normals = NormalMethod::Auto;
+    float creaseDeg = 180.0f;  // split vertices across edges sharper than this; 180 = never
+    SpecularModel specular = SpecularModel::Phong;
+    bool twoSided = true;
+    CullMode cull = CullMode::None;
+    Vec3 background{0, 0, 0};
+    int ssaa = 1;            // ssaa x ssaa samples per pixel, box filtered
+    bool srgb = false;       // encode output as sRGB instead of writing linear values
+    int threads = 0;         // 0 = all cores
+    TermMask terms;
+};
+
+struct Scene {
+    std::vector<SceneObject> objects;
+    Vec3 ambient{1, 1, 1};  // I_a
+    std::vector<Light> lights;
+    std::optional<Camera> camera;  // unset: framed on the objects' bounds at render time
+    float fovYDeg = 45.0f;         // used when framing automatically
+    RenderOptions options;
+    std::string output;            // output path from the scene file, if any
+};
+
+// Largest image the renderer accepts: per side, and in samples (pixels times ssaa squared; each
+// sample costs 16 bytes of colour and depth while rendering).
+constexpr int kMaxImageSide = 16384;
+constexpr long long kMaxImageSamples = 8192LL * 8192LL;  // 16 bytes each: about 1 GiB
+
+}  // namespace shadelab

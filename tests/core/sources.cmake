@@ -1,0 +1,3 @@
+list(APPEND SHADELAB_TEST_SOURCES
+  core/text_parse_test.cpp
+)

@@ -1,0 +1,145 @@
+// Face and vertex normals on meshes whose normals are known.
+#include "shadelab/mesh/normals.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace shadelab {
+namespace {
+
+// The cube [-1,1]^3 with 8 shared corners and 12 counter-clockwise (outward) triangles.
+TriangleMesh cube() {
+    TriangleMesh m;
+    for (int i = 0; i < 8; ++i)
+        m.positions.push_back({(i & 1) ? 1.0f : -1.0f, (i & 2) ? 1.0f : -1.0f,
+                               (i & 4) ? 1.0f : -1.0f});
+    // Each face as a quad a b c d, counter-clockwise seen from outside.
+    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                             {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    for (const auto& q : quads) {
+        m.triangles.push_back({std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2])});
+        m.triangles.push_back({std::uint32_t(q[0]), std::uint32_t(q[2]), std::uint32_t(q[3])});
+    }
+    return m;
+}
+
+void expectVec(Vec3 a, Vec3 b, float tol = 1e-5f) {
+    EXPECT_NEAR(a.x, b.x, tol);
+    EXPECT_NEAR(a.y, b.y, tol);
+    EXPECT_NEAR(a.z, b.z, tol);
+}
+
+TEST(Normals, FaceNormalIsBMinusACrossCMinusANormalised) {
+    TriangleMesh m;
+    m.positions = {{0, 0, 0}, {2, 0, 0}, {0, 3, 0}};
+    m.triangles = {{0, 1, 2}};
+    expectVec(computeFaceNormals(m)[0], {0, 0, 1});
+    m.triangles = {{0, 2, 1}};  // clockwise: the normal flips
+    expectVec(computeFaceNormals(m)[0], {0, 0, -1});
+}
+
+TEST(Normals, CubeFaceNormalsPointOutward) {
+    TriangleMesh m = cube();
+    std::vector<Vec3> faces = computeFaceNormals(m);
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+        Vec3 centroid = (m.positions[m.triangles[f][0]] + m.positions[m.triangles[f][1]] +
+                         m.positions[m.triangles[f][2]]) / 3.0f;
+        EXPECT_GT(dot(faces[f], centroid), 0.5f) << "face " << f;
+    }
+}
+
+TEST(Normals, CubeCornerNormalsPointAlongTheDiagonalWithAngleWeighting) {
+    // Every corner has three right angles, one from each face: angle weighting is symmetric.
+    TriangleMesh m = cube();
+    std::vector<Vec3> n = computeVertexNormals(m, NormalMethod::Angle);
+    for (std::size_t v = 0; v < m.positions.size(); ++v)
+        expectVec(n[v], m.positions[v] / std::sqrt(3.0f));
+}
+
+TEST(Normals, MeanWeightingCountsTrianglesNotFaces) {
+    // A cube corner touched by two triangles of one face and one of another is pulled toward
+    // the face with more triangles: the lecture's plain average of incident triangle normals.
+    TriangleMesh m = cube();
+    std::vector<Vec3> n = computeVertexNormals(m, NormalMethod::Mean);
+    // Corner 0 (-1,-1,-1): faces -Z {0,2,3},{0,3,1}; -Y {0,1,5},{0,5,4}; -X {0,4,6},{0,6,2}:
+    // two triangles of each face, so the mean is still the diagonal.
+    expectVec(n[0], Vec3{-1, -1, -1} / std::sqrt(3.0f));
+    // Corner 3 (1,1,-1): -Z {0,2,3} and {0,3,1}; +Y {2,7,3}; +X {1,3,7}: 2 : 1 : 1.
+    expectVec(n[3], normalizeOrZero(Vec3{1, 1, -2}));
+}
+
+TEST(Normals, AreaWeightingFavoursLargerFaces) {
+    // Two faces meeting at vertex 0: a large one in the XY plane and a small one in XZ.
+    TriangleMesh m;
+    m.positions = {{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {0, 0, -1}};
+    m.triangles = {{0, 1, 2}, {0, 3, 1}};
+    Vec3 area = computeVertexNormals(m, NormalMethod::Area)[0];
+    Vec3 mean = computeVertexNormals(m, NormalMethod::Mean)[0];
+    expectVec(mean, normalizeOrZero(Vec3{0, -1, 1}));
+    // Areas 8 and 2: normal proportional to (0, -2, 8).
+    expectVec(area, normalizeOrZero(Vec3{0, -2, 8}));
+}
+
+TEST(Normals, DegenerateFacesNeverProduceNaN) {
+    TriangleMesh m;
+    m.positions = {{0, 0, 0}, {0, 0, 0}, {1, 1, 1}, {2, 2, 2}};
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};  // repeated point; collinear points
+    for (NormalMethod method : {NormalMethod::Mean, NormalMethod::Area, NormalMethod::Angle}) {
+        for (Vec3 n : computeVertexNormals(m, method)) {
+            EXPECT_TRUE(isFinite(n));
+            EXPECT_EQ(n, Vec3{});
+        }
+        ShadingMesh s = buildShadingMesh(m, method, 30.0f);
+        for (Vec3 n : s.normals) EXPECT_TRUE(isFinite(n));
+    }
+}
+
+TEST(Normals, CreaseAngleSplitsTheCubeIntoFlatFaces) {
+    ShadingMesh s = buildShadingMesh(cube(), NormalMethod::Mean, 45.0f);
+    EXPECT_EQ(s.positions.size(), 24u);  // 8 corners x 3 faces
+    for (std::size_t f = 0; f < s.triangles.size(); ++f)
+        for (std::uint32_t v : s.triangles[f]) expectVec(s.normals[v], s.faceNormals[f]);
+}
+
+TEST(Normals, NoCreaseKeepsTheFilesSharedVertices) {
+    ShadingMesh s = buildShadingMesh(cube(), NormalMethod::Mean, 180.0f);
+    EXPECT_EQ(s.positions.size(), 8u);
+    EXPECT_EQ(s.triangles, cube().triangles);
+}
+
+TEST(Normals, CreaseKeepsSmoothRegionsShared) {
+    // A gently folded strip (10 degrees) stays one smooth surface under a 30 degree crease.
+    TriangleMesh m;
+    float z = std::tan(radians(10.0f));
+    m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {2, 0, z}, {2, 1, z}};
+    m.triangles = {{0, 1, 2}, {0, 2, 3}, {1, 4, 5}, {1, 5, 2}};
+    ShadingMesh s = buildShadingMesh(m, NormalMethod::Mean, 30.0f);
+    EXPECT_EQ(s.positions.size(), 6u);
+}
+
+TEST(Normals, FileNormalsAreUsedUnlessAMethodIsAsked) {
+    TriangleMesh m;
+    m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    m.triangles = {{0, 1, 2}};
+    m.normals = {{1, 0, 0}, {0, 2, 0}};  // deliberately not the face normal; one not unit
+    m.normalTriangles = {{0, 1, 0}};
+    ShadingMesh fromFile = buildShadingMesh(m, NormalMethod::Auto, 180.0f);
+    expectVec(fromFile.normals[fromFile.triangles[0][0]], {1, 0, 0});
+    expectVec(fromFile.normals[fromFile.triangles[0][1]], {0, 1, 0});
+    ShadingMesh computed = buildShadingMesh(m, NormalMethod::Mean, 180.0f);
+    for (Vec3 n : computed.normals) expectVec(n, {0, 0, 1});
+}
+
+TEST(Normals, ZeroLengthFileNormalsFallBackToComputedOnes) {
+    TriangleMesh m;
+    m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    m.triangles = {{0, 1, 2}};
+    m.normals = {{0, 0, 0}};
+    m.normalTriangles = {{0, 0, 0}};
+    ShadingMesh s = buildShadingMesh(m, NormalMethod::Auto, 180.0f);
+    for (Vec3 n : s.normals) expectVec(n, {0, 0, 1});
+}
+
+}  // namespace
+}  // namespace shadelab

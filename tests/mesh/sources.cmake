@@ -1,0 +1,9 @@
+list(APPEND SHADELAB_TEST_SOURCES
+  mesh/normals_test.cpp
+  mesh/bad_input_test.cpp
+  mesh/obj_reader_test.cpp
+  mesh/off_reader_test.cpp
+  mesh/ply_reader_test.cpp
+  mesh/primitives_test.cpp
+  mesh/stl_reader_test.cpp
+)

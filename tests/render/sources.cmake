@@ -1,0 +1,4 @@
+list(APPEND SHADELAB_TEST_SOURCES
+  render/golden_test.cpp
+  render/renderer_test.cpp
+)

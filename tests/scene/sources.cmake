@@ -1,0 +1,3 @@
+list(APPEND SHADELAB_TEST_SOURCES
+  scene/scene_file_test.cpp
+)
