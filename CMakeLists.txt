@@ -14,6 +14,10 @@ option(SHADELAB_BUILD_TESTS "Build the test suite" ON)
 option(SHADELAB_SANITIZE "Sanitizers to build with, e.g. address,undefined or thread" "")
 
 set(SHADELAB_WARNINGS -Wall -Wextra -Wshadow -Wdouble-promotion)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # g++ 12 warns falsely about std::string concatenation at -O2 (GCC bug 105329).
+  list(APPEND SHADELAB_WARNINGS -Wno-restrict)
+endif()
 # No fused multiply-add contraction: the scalar reference and the SIMD paths must round alike.
 add_compile_options(-ffp-contract=off)
 if(SHADELAB_WERROR)

@@ -58,8 +58,8 @@ void refuseOverwritingInputs(const RenderCommand& command) {
     if (!fs::exists(command.outputPath, ec)) return;
     for (const std::string& input : inputs)
         if (fs::equivalent(command.outputPath, input, ec))
-            throw Error(ErrorKind::Usage, command.outputPath +
-                                              ": refusing to write the image over an input file");
+            throw Error(ErrorKind::Usage,
+                        command.outputPath + ": refusing to write the image over an input file");
 }
 
 void printStats(const RenderStats& s, double loadMs, double renderMs, double writeMs) {

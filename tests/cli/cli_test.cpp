@@ -31,8 +31,8 @@ class Cli : public ::testing::Test {
 protected:
     void SetUp() override {
         dir_ = fs::path(::testing::TempDir()) /
-               ("shadelab_cli_" + std::string(
-                    ::testing::UnitTest::GetInstance()->current_test_info()->name()));
+               ("shadelab_cli_" +
+                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         fs::remove_all(dir_);
         fs::create_directories(dir_);
     }
@@ -148,8 +148,7 @@ TEST_F(Cli, OutputOverAnInputIsRefused) {
 }
 
 TEST_F(Cli, DegenerateCameraIsAUsageError) {
-    RunResult r =
-        run("render cube --eye 0,0,5 --target 0,0,5 -o '" + path("a.png") + "'");
+    RunResult r = run("render cube --eye 0,0,5 --target 0,0,5 -o '" + path("a.png") + "'");
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("eye and target"), std::string::npos) << r.err;
 }
@@ -157,11 +156,33 @@ TEST_F(Cli, DegenerateCameraIsAUsageError) {
 TEST_F(Cli, HelpDocumentsEveryOption) {
     RunResult r = run("render --help");
     EXPECT_EQ(r.exitCode, 0);
-    for (const char* option :
-         {"--size", "--shading", "--interpolation", "--normals", "--crease", "--eye", "--target",
-          "--up", "--fov", "--near", "--far", "--ambient", "--light", "--ka", "--kd", "--ks",
-          "--shininess", "--color", "--specular-color", "--specular", "--two-sided", "--cull",
-          "--background", "--ssaa", "--srgb", "--threads", "--scene"})
+    for (const char* option : {"--size",
+                               "--shading",
+                               "--interpolation",
+                               "--normals",
+                               "--crease",
+                               "--eye",
+                               "--target",
+                               "--up",
+                               "--fov",
+                               "--near",
+                               "--far",
+                               "--ambient",
+                               "--light",
+                               "--ka",
+                               "--kd",
+                               "--ks",
+                               "--shininess",
+                               "--color",
+                               "--specular-color",
+                               "--specular",
+                               "--two-sided",
+                               "--cull",
+                               "--background",
+                               "--ssaa",
+                               "--srgb",
+                               "--threads",
+                               "--scene"})
         EXPECT_NE(r.out.find(option), std::string::npos) << option;
 }
 

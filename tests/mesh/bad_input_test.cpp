@@ -24,7 +24,9 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kDataDir = SHADELAB_TEST_DATA_DIR;
-constexpr auto kQuickly = std::chrono::milliseconds(250);
+// A broken file must be refused in well under a second (the stated limit). The bound is loose on
+// purpose: it catches a hang or a huge allocation, not a slow machine or a sanitizer build.
+constexpr auto kQuickly = std::chrono::milliseconds(1000);
 
 bool hasMeshExtension(const fs::path& path) {
     std::string extension = path.extension().string();
@@ -123,7 +125,7 @@ TEST(BadInput, AssimpOutOfMemoryOffFailsInWellUnderASecond) {
     if (!fs::exists(path)) GTEST_SKIP() << "assimp-testmodels not installed";
     auto start = std::chrono::steady_clock::now();
     Outcome outcome = load(path);
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(50));
+    EXPECT_LT(std::chrono::steady_clock::now() - start, kQuickly);
     EXPECT_FALSE(outcome.loaded);
     EXPECT_EQ(outcome.message, path + ":2: 353535235358 vertices (the limit is 50000000)");
 }

@@ -12,8 +12,8 @@ namespace {
 TriangleMesh cube() {
     TriangleMesh m;
     for (int i = 0; i < 8; ++i)
-        m.positions.push_back({(i & 1) ? 1.0f : -1.0f, (i & 2) ? 1.0f : -1.0f,
-                               (i & 4) ? 1.0f : -1.0f});
+        m.positions.push_back(
+            {(i & 1) ? 1.0f : -1.0f, (i & 2) ? 1.0f : -1.0f, (i & 4) ? 1.0f : -1.0f});
     // Each face as a quad a b c d, counter-clockwise seen from outside.
     const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                              {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
@@ -44,7 +44,8 @@ TEST(Normals, CubeFaceNormalsPointOutward) {
     std::vector<Vec3> faces = computeFaceNormals(m);
     for (std::size_t f = 0; f < faces.size(); ++f) {
         Vec3 centroid = (m.positions[m.triangles[f][0]] + m.positions[m.triangles[f][1]] +
-                         m.positions[m.triangles[f][2]]) / 3.0f;
+                         m.positions[m.triangles[f][2]]) /
+                        3.0f;
         EXPECT_GT(dot(faces[f], centroid), 0.5f) << "face " << f;
     }
 }

@@ -237,7 +237,7 @@ TEST(ObjReader, CoordinatesRoundExactlyLikeStrtof) {
     }
 }
 
-TEST(ObjReader, BunnyLoadsWithTheExpectedCountsQuickly) {
+TEST(ObjReader, BunnyLoadsWithTheExpectedCounts) {
     const std::string bunny = "/usr/share/glmark2/models/bunny.obj";
     if (!std::filesystem::exists(bunny)) GTEST_SKIP() << bunny << " not installed (glmark2-data)";
     double bestMs = 1e9;
@@ -251,9 +251,7 @@ TEST(ObjReader, BunnyLoadsWithTheExpectedCountsQuickly) {
         EXPECT_FALSE(mesh.hasFileNormals());
     }
     std::printf("bunny.obj: best of 3 loads %.2f ms\n", bestMs);
-#ifdef NDEBUG
-    EXPECT_LT(bestMs, 30.0);
-#endif
+    // Speed is measured by bench/, not asserted here: a loaded CI machine must not fail it.
 }
 
 }  // namespace

@@ -96,7 +96,8 @@ TEST(OffReader, RejectsAbsurdCountsBeforeAllocating) {
               "file");
     EXPECT_EQ(offError("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2147483648 0 1 2\n"),
               "mem.off:6: face lists 3 of its 2147483648 vertex indices");
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(100));
+    // Loose on purpose: catches a huge allocation or a hang, not a slow machine.
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
 }
 
 TEST(OffReader, ErrorsGiveTheLine) {

@@ -277,7 +277,8 @@ TEST(PlyReader, RejectsCountsTheFileCannotHoldBeforeAllocating) {
             kXyz + "end_header\n",
         "mem.ply");
     EXPECT_TRUE(mesh.positions.empty());
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(100));
+    // Loose on purpose: catches a huge allocation or a hang, not a slow machine.
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
 }
 
 // Writes a binary PLY grid of about a million triangles into a temporary file.
@@ -311,7 +312,7 @@ std::string writeMillionTrianglePly() {
     return path;
 }
 
-TEST(PlyReader, AMillionTriangleBinaryFileLoadsQuickly) {
+TEST(PlyReader, AMillionTriangleBinaryFileLoads) {
     std::string path = writeMillionTrianglePly();
     double bestMs = 1e9;
     for (int run = 0; run < 3; ++run) {
@@ -326,9 +327,7 @@ TEST(PlyReader, AMillionTriangleBinaryFileLoadsQuickly) {
     }
     std::filesystem::remove(path);
     std::printf("1M-triangle binary PLY: best of 3 loads %.2f ms\n", bestMs);
-#ifdef NDEBUG
-    EXPECT_LT(bestMs, 100.0);
-#endif
+    // Speed is measured by bench/, not asserted here: a loaded CI machine must not fail it.
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 // Shadelab against Mesa: each scene is rendered by Shadelab's render() and by the OpenGL
 // reference (gl_reference.h), and the two images must agree to PSNR >= 40 dB with fewer than
-// 0.2% of pixels off by more than 8/255 in any channel. The few pixels allowed to differ are
-// those whose centre lies within rounding of a triangle edge or a spot cone, where two
-// rasterizers' fill rules and float evaluation orders may fall on different sides.
+// 0.2% of pixels off by more than 8/255 and 0.5% by more than 2/255 in any channel. The few
+// pixels allowed to differ are those whose centre lies within rounding of a triangle edge or a
+// spot cone, where two rasterizers' fill rules and float evaluation orders may fall on different
+// sides. SHADELAB_REFERENCE_IMAGES=DIR writes every comparison there as a PNG.
 #include "reference/gl_reference.h"
 
 #include <gtest/gtest.h>

@@ -31,8 +31,8 @@ void expectMatchesGolden(const Image& image, const std::string& name) {
     if (d.psnrDb < 45.0 || d.fractionOverThreshold > 0.001) {
         std::string actualPath = ::testing::TempDir() + name + ".actual.png";
         writePng(image, actualPath);
-        ADD_FAILURE() << name << ": PSNR " << d.psnrDb << " dB, "
-                      << d.fractionOverThreshold * 100 << "% of pixels off by more than 8; "
+        ADD_FAILURE() << name << ": PSNR " << d.psnrDb << " dB, " << d.fractionOverThreshold * 100
+                      << "% of pixels off by more than 8; "
                       << "the render is in " << actualPath;
     }
 }

@@ -192,7 +192,8 @@ TEST(Renderer, FlatShadingGivesEachTriangleOneColour) {
     std::vector<std::uint32_t> smooth;
     for (std::size_t i = 0; i < image.pixels.size(); i += 3) {
         std::uint32_t c = image.pixels[i] << 16 | image.pixels[i + 1] << 8 | image.pixels[i + 2];
-        if (c != 0 && std::find(smooth.begin(), smooth.end(), c) == smooth.end()) smooth.push_back(c);
+        if (c != 0 && std::find(smooth.begin(), smooth.end(), c) == smooth.end())
+            smooth.push_back(c);
     }
     EXPECT_GT(smooth.size(), 100u);
 }

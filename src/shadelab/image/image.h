@@ -12,7 +12,9 @@ struct Image {
 
     Image() = default;
     Image(int w, int h) : width(w), height(h), pixels(static_cast<std::size_t>(w) * h * 3, 0) {}
-    std::uint8_t* at(int x, int y) { return &pixels[(static_cast<std::size_t>(y) * width + x) * 3]; }
+    std::uint8_t* at(int x, int y) {
+        return &pixels[(static_cast<std::size_t>(y) * width + x) * 3];
+    }
     const std::uint8_t* at(int x, int y) const {
         return &pixels[(static_cast<std::size_t>(y) * width + x) * 3];
     }

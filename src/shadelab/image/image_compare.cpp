@@ -25,8 +25,8 @@ ImageDifference compareImages(const Image& a, const Image& b, int threshold) {
         d.maxChannelDifference = std::max(d.maxChannelDifference, worst);
     }
     double mse = squared / double(a.pixels.size());
-    d.psnrDb = mse == 0 ? std::numeric_limits<double>::infinity()
-                        : 10.0 * std::log10(255.0 * 255.0 / mse);
+    d.psnrDb =
+        mse == 0 ? std::numeric_limits<double>::infinity() : 10.0 * std::log10(255.0 * 255.0 / mse);
     d.fractionOverThreshold = double(over) / double(pixelCount);
     return d;
 }

@@ -7,7 +7,7 @@ namespace shadelab {
 
 struct ImageDifference {
     bool sameSize = false;
-    double psnrDb = 0;              // peak signal-to-noise ratio over all channels; inf if equal
+    double psnrDb = 0;                 // peak signal-to-noise ratio over all channels; inf if equal
     double fractionOverThreshold = 0;  // pixels with any channel off by more than the threshold
     int maxChannelDifference = 0;
 };

@@ -55,8 +55,8 @@ std::string extensionOf(const std::string& path) {
 }
 
 // Memory for a file's bytes: an anonymous mapping, not zero-filled byte by byte as a std::string
-// would be, and faulted in cheaply (see prefaultBuffer). On our (virtual) machines this made
-// reading the bunny three times, and a 19 MB PLY seven times, faster.
+// would be, and faulted in cheaply. On our (virtual) machines this made reading the bunny about
+// three times, and a 19 MB PLY seven times, faster.
 class FileBuffer {
 public:
     explicit FileBuffer(std::size_t capacity) { allocate(capacity); }
@@ -78,10 +78,13 @@ public:
 
 private:
     void allocate(std::size_t capacity) {
-        void* p =
-            ::mmap(nullptr, capacity, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        // A small buffer is faulted in by the kernel in one go; a large one gets huge pages
+        // (which MAP_POPULATE would pre-empt with small ones).
+        constexpr std::size_t kLarge = std::size_t(4) << 20;
+        int flags = MAP_PRIVATE | MAP_ANONYMOUS | (capacity < kLarge ? MAP_POPULATE : 0);
+        void* p = ::mmap(nullptr, capacity, PROT_READ | PROT_WRITE, flags, -1, 0);
         if (p == MAP_FAILED) throw std::bad_alloc();
-        detail::prefaultBuffer(p, capacity);
+        detail::adviseHugePages(p, capacity);
         data_ = static_cast<char*>(p);
         capacity_ = capacity;
     }

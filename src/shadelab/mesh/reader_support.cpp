@@ -44,9 +44,8 @@ void throwAtByte(const std::string& path, std::size_t offset, const std::string&
     throwInputError(locate(path, 0, "byte " + std::to_string(offset) + ": " + message));
 }
 
-void prefaultBuffer(const void* data, std::size_t bytes) {
+void adviseHugePages(const void* data, std::size_t bytes) {
 #ifdef MADV_HUGEPAGE
-    constexpr std::uintptr_t kPage = 4096;
     constexpr std::uintptr_t kHugePage = std::uintptr_t(2) << 20;
     auto begin = reinterpret_cast<std::uintptr_t>(data);
     if (bytes >= 2 * kHugePage) {
@@ -55,17 +54,6 @@ void prefaultBuffer(const void* data, std::size_t bytes) {
         // Only whole huge pages inside the buffer: the advice must not touch neighbouring memory.
         if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
     }
-#ifdef MADV_POPULATE_WRITE
-    if (bytes >= 16 * kPage) {
-        // Fault the pages in with one call rather than one trap per page (Linux 5.14+; an
-        // older kernel returns EINVAL and the pages fault in as they are written).
-        std::uintptr_t first = (begin + kPage - 1) & ~(kPage - 1);
-        std::uintptr_t last = (begin + bytes) & ~(kPage - 1);
-        if (last > first) {
-            ::madvise(reinterpret_cast<void*>(first), last - first, MADV_POPULATE_WRITE);
-        }
-    }
-#endif
 #else
     (void)data;
     (void)bytes;

@@ -39,18 +39,17 @@ inline bool isTokenDelimiter(char c) {
     return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
 }
 
-// Prepares a buffer about to be written: backs it with 2 MiB pages where it is large, and faults
-// its pages in with one call instead of one trap per page (hints, ignored where unsupported;
-// the contents are unaffected). Page faults dominate the time to load a big mesh on virtual
-// machines, where each 4 KiB fault was measured at 6-11 us: a million-triangle PLY faults in
-// 37 MB, which took twice as long as parsing it.
-void prefaultBuffer(const void* data, std::size_t bytes);
+// Asks the kernel to back a large buffer with 2 MiB pages (a hint; a no-op for small buffers and
+// where unsupported; the contents are unaffected). Page faults dominate the time to load a big
+// mesh on virtual machines, where each 4 KiB fault was measured at 6-11 us: a million-triangle
+// PLY faults in 37 MB, which took twice as long as parsing it.
+void adviseHugePages(const void* data, std::size_t bytes);
 
-// v.reserve(count), then prefaultBuffer on the new storage.
+// v.reserve(count), then adviseHugePages on the new storage.
 template <typename T>
 void reserveLarge(std::vector<T>& v, std::size_t count) {
     v.reserve(count);
-    prefaultBuffer(v.data(), v.capacity() * sizeof(T));
+    adviseHugePages(v.data(), v.capacity() * sizeof(T));
 }
 
 // Walks a text token by token, one line at a time, counting lines for error messages. Blanks

@@ -71,8 +71,8 @@ ClipResult clipTriangle(const ClipVertex in[3], int varyingCount, const ClipPlan
                 const ClipVertex& from = aInside ? a : b;
                 const ClipVertex& to = aInside ? b : a;
                 float dFrom = aInside ? da : db, dTo = aInside ? db : da;
-                dst[n++] = lerpVertex(from, to, dFrom / (dFrom - dTo), varyingCount,
-                                      screenSpaceVaryings);
+                dst[n++] =
+                    lerpVertex(from, to, dFrom / (dFrom - dTo), varyingCount, screenSpaceVaryings);
             }
         }
         count = n;

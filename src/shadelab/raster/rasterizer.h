@@ -15,8 +15,7 @@ struct DepthBuffer {
     int width = 0, height = 0;
     std::vector<float> depth;  // window depth in [0, 1], row 0 at the top
 
-    DepthBuffer(int w, int h)
-        : width(w), height(h), depth(static_cast<std::size_t>(w) * h, 1.0f) {}
+    DepthBuffer(int w, int h) : width(w), height(h), depth(static_cast<std::size_t>(w) * h, 1.0f) {}
 };
 
 enum class WeightMode {
@@ -70,7 +69,8 @@ std::uint64_t rasterizeTriangle(const TriangleSetup& t, const PixelRect& clipRec
         std::int64_t e[3] = {rowStart[0], rowStart[1], rowStart[2]};
         for (int x = x0; x < x1; ++x) {
             if (e[0] + bias[0] >= 0 && e[1] + bias[1] >= 0 && e[2] + bias[2] >= 0) {
-                float b[3] = {static_cast<float>(e[0]) * invArea, static_cast<float>(e[1]) * invArea,
+                float b[3] = {static_cast<float>(e[0]) * invArea,
+                              static_cast<float>(e[1]) * invArea,
                               static_cast<float>(e[2]) * invArea};
                 // Depth is affine in screen space (z/w), whatever the attribute weights.
                 float z = b[0] * t.z[0] + b[1] * t.z[1] + b[2] * t.z[2];

@@ -26,9 +26,9 @@ struct TriangleSetup {
     std::int64_t x[3], y[3];
     std::int64_t doubleArea;
     float z[3], invW[3];
-    int source[3];      // input vertex index of each setup vertex
-    bool frontFacing;   // the input vertices run counter-clockwise as the viewer sees them
-    PixelRect bounds;   // pixels whose centres may be covered, clipped to the viewport
+    int source[3];     // input vertex index of each setup vertex
+    bool frontFacing;  // the input vertices run counter-clockwise as the viewer sees them
+    PixelRect bounds;  // pixels whose centres may be covered, clipped to the viewport
 };
 
 // Returns false (nothing to draw) for a triangle with zero area after snapping or one whose

@@ -55,8 +55,8 @@ struct FrameTarget {
 RasterVertex project(const Vec4& clip, int width, int height) {
     float invW = 1.0f / clip.w;
     return {(clip.x * invW + 1.0f) * 0.5f * static_cast<float>(width),
-            (1.0f - clip.y * invW) * 0.5f * static_cast<float>(height),
-            clip.z * invW * 0.5f + 0.5f, invW};
+            (1.0f - clip.y * invW) * 0.5f * static_cast<float>(height), clip.z * invW * 0.5f + 0.5f,
+            invW};
 }
 
 bool isFinite(const Vec4& v) {
@@ -88,7 +88,7 @@ void drawMesh(const ShadingMesh& mesh, const Mat4& viewFromObject, const Mat4& c
             Vec3 n = normalizeOrZero(transformDirection(normalFromObject, mesh.normals[i]));
             positionsView[i] = p;
             positionsClip[i] = clipFromView * Vec4(p, 1.0f);
-            shader.vertex(p, n, &varyings[i * K]);
+            shader.vertex(p, n, varyings.data() + i * K);
         }
     });
 
@@ -138,8 +138,8 @@ void drawMesh(const ShadingMesh& mesh, const Mat4& viewFromObject, const Mat4& c
                     // Clipping keeps orientation, so every piece of the polygon shares it.
                     Vec3 a = positionsView[tri[0]], b = positionsView[tri[1]],
                          c = positionsView[tri[2]];
-                    Vec3 faceNormal = normalizeOrZero(
-                        transformDirection(normalFromObject, mesh.faceNormals[f]));
+                    Vec3 faceNormal =
+                        normalizeOrZero(transformDirection(normalFromObject, mesh.faceNormals[f]));
                     faceColour = shader.face((a + b + c) / 3.0f, faceNormal, d.backFace);
                     haveFaceColour = true;
                 }
@@ -187,8 +187,7 @@ void drawMesh(const ShadingMesh& mesh, const Mat4& viewFromObject, const Mat4& c
                             float interpolated[K > 0 ? K : 1];
                             for (int v = 0; v < K; ++v)
                                 interpolated[v] = w[0] * d.varyings[0][v] +
-                                                  w[1] * d.varyings[1][v] +
-                                                  w[2] * d.varyings[2][v];
+                                                  w[1] * d.varyings[1][v] + w[2] * d.varyings[2][v];
                             target.colour[static_cast<std::size_t>(y) * target.width + x] =
                                 shader.pixel(interpolated, d.faceColour, d.backFace);
                         });
@@ -220,9 +219,9 @@ void checkLimits(const RenderOptions& o) {
         throw Error(ErrorKind::Limit, "ssaa " + std::to_string(o.ssaa) + " is outside 1..16");
     long long samples = 1LL * o.width * o.height * o.ssaa * o.ssaa;
     if (samples > kMaxImageSamples)
-        throw Error(ErrorKind::Limit,
-                    "image size times ssaa squared is " + std::to_string(samples) +
-                        " samples, over the limit of " + std::to_string(kMaxImageSamples));
+        throw Error(ErrorKind::Limit, "image size times ssaa squared is " +
+                                          std::to_string(samples) + " samples, over the limit of " +
+                                          std::to_string(kMaxImageSamples));
 }
 
 }  // namespace
@@ -247,7 +246,8 @@ Camera resolveCamera(const Scene& scene, const std::vector<TriangleMesh>& meshes
         for (std::size_t i = 0; i < scene.objects.size() && i < meshes.size(); ++i)
             for (const Triangle& t : meshes[i].triangles)
                 for (std::uint32_t v : t) {
-                    Vec3 w = transformPoint(scene.objects[i].worldFromObject, meshes[i].positions[v]);
+                    Vec3 w =
+                        transformPoint(scene.objects[i].worldFromObject, meshes[i].positions[v]);
                     if (isFinite(w)) visit(w);
                 }
     };
@@ -258,7 +258,8 @@ Camera resolveCamera(const Scene& scene, const std::vector<TriangleMesh>& meshes
     });
     Vec3 center = world.empty ? Vec3{} : world.center();
     float radiusSquared = 0;
-    forEachWorldVertex([&](Vec3 w) { radiusSquared = std::max(radiusSquared, dot(w - center, w - center)); });
+    forEachWorldVertex(
+        [&](Vec3 w) { radiusSquared = std::max(radiusSquared, dot(w - center, w - center)); });
     float aspect =
         static_cast<float>(scene.options.width) / static_cast<float>(scene.options.height);
     return frameSphere(center, std::sqrt(radiusSquared), scene.fovYDeg, aspect);
@@ -276,15 +277,17 @@ Image render(const Scene& scene, const std::vector<TriangleMesh>& meshes, Render
                        options.interpolation == Interpolation::Screen ? WeightMode::Screen
                                                                       : WeightMode::Perspective);
     const Mat4 viewFromWorld = camera.viewFromWorld();
-    const Mat4 clipFromView = camera.clipFromView(static_cast<float>(options.width) /
-                                                  static_cast<float>(options.height));
+    const Mat4 clipFromView =
+        camera.clipFromView(static_cast<float>(options.width) / static_cast<float>(options.height));
 
     LightingSetup lighting;
     lighting.ambient = scene.ambient;
     lighting.specularModel = options.specular;
     lighting.terms = options.terms;
-    if (scene.lights.empty()) lighting.lights.push_back(toEyeSpace(defaultLight(camera), viewFromWorld));
-    for (const Light& light : scene.lights) lighting.lights.push_back(toEyeSpace(light, viewFromWorld));
+    if (scene.lights.empty())
+        lighting.lights.push_back(toEyeSpace(defaultLight(camera), viewFromWorld));
+    for (const Light& light : scene.lights)
+        lighting.lights.push_back(toEyeSpace(light, viewFromWorld));
 
     const bool screen = options.interpolation == Interpolation::Screen;
     for (std::size_t i = 0; i < scene.objects.size() && i < meshes.size(); ++i) {

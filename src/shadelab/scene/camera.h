@@ -15,7 +15,9 @@ struct Camera {
     float farPlane = 100.0f;
 
     Mat4 viewFromWorld() const { return lookAt(eye, target, up); }
-    Mat4 clipFromView(float aspect) const { return perspective(fovYDeg, aspect, nearPlane, farPlane); }
+    Mat4 clipFromView(float aspect) const {
+        return perspective(fovYDeg, aspect, nearPlane, farPlane);
+    }
 };
 
 // A camera that frames the world-space sphere (center, radius): it looks at the centre from the

@@ -28,8 +28,8 @@ struct TermMask {
 };
 
 struct SceneObject {
-    std::string mesh;            // file path or primitive spec, see mesh_loader.h
-    Mat4 worldFromObject;        // model transform
+    std::string mesh;      // file path or primitive spec, see mesh_loader.h
+    Mat4 worldFromObject;  // model transform
     Material material;
 };
 
@@ -43,9 +43,9 @@ struct RenderOptions {
     bool twoSided = true;
     CullMode cull = CullMode::None;
     Vec3 background{0, 0, 0};
-    int ssaa = 1;            // ssaa x ssaa samples per pixel, box filtered
-    bool srgb = false;       // encode output as sRGB instead of writing linear values
-    int threads = 0;         // 0 = all cores
+    int ssaa = 1;       // ssaa x ssaa samples per pixel, box filtered
+    bool srgb = false;  // encode output as sRGB instead of writing linear values
+    int threads = 0;    // 0 = all cores
     TermMask terms;
 };
 
@@ -56,7 +56,7 @@ struct Scene {
     std::optional<Camera> camera;  // unset: framed on the objects' bounds at render time
     float fovYDeg = 45.0f;         // used when framing automatically
     RenderOptions options;
-    std::string output;            // output path from the scene file, if any
+    std::string output;  // output path from the scene file, if any
 };
 
 // Largest image the renderer accepts: per side, and in samples (pixels times ssaa squared; each

@@ -67,9 +67,9 @@ inline Vec3 evaluateIllumination(const LightingSetup& setup, const Material& m, 
                 // OpenGL's spot: full cone test on the angle, then a power falloff.
                 float cosAngle = dot(-toLight, light.spotDirectionView);
                 if (cosAngle < light.cosSpotCutoff) continue;
-                fatt *= light.spotExponent == 0.0f ? 1.0f
-                                                   : std::pow(std::max(cosAngle, 0.0f),
-                                                              light.spotExponent);
+                fatt *= light.spotExponent == 0.0f
+                            ? 1.0f
+                            : std::pow(std::max(cosAngle, 0.0f), light.spotExponent);
             }
         }
         float nDotL = dot(normalView, toLight);

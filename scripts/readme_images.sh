@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Renders the pictures in the README with the built CLI (run scripts/setup.sh first).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=${SHADELAB:-./build/release/shadelab}
+out=docs/images
+mkdir -p "$out"
+light='position=3,4,5 diffuse=1,0.95,0.9 specular=1,1,1'
+fill='position=-5,1,2 diffuse=0.15,0.25,0.6 specular=0.15,0.25,0.6 attenuation=1,0.02,0.01'
+
+$bin render --size 800x600 -o "$out/demo.png"
+for shading in flat gouraud phong; do
+  $bin render sphere:10:20 --size 320x240 --shading "$shading" --color 0.9,0.5,0.3 \
+    --light "$light" --light "$fill" --shininess 40 -o "$out/sphere_$shading.png"
+done
+bunny=/usr/share/glmark2/models/bunny.obj
+if [ -f "$bunny" ]; then
+  $bin render "$bunny" --size 640x480 --ssaa 2 --color 0.8,0.8,0.75 --light "$light" \
+    --light "$fill" --ks 0.3 --shininess 24 --srgb -o "$out/bunny.png"
+fi
+for mode in screen perspective; do
+  $bin render --scene examples/receding_floor.toml --interpolation "$mode" -o "$out/floor_$mode.png"
+done
+echo "wrote $out"
