@@ -5,24 +5,12 @@
 
 #include <cmath>
 
+#include "support/test_meshes.h"
+
 namespace shadelab {
 namespace {
 
-// The cube [-1,1]^3 with 8 shared corners and 12 counter-clockwise (outward) triangles.
-TriangleMesh cube() {
-    TriangleMesh m;
-    for (int i = 0; i < 8; ++i)
-        m.positions.push_back(
-            {(i & 1) ? 1.0f : -1.0f, (i & 2) ? 1.0f : -1.0f, (i & 4) ? 1.0f : -1.0f});
-    // Each face as a quad a b c d, counter-clockwise seen from outside.
-    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                             {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    for (const auto& q : quads) {
-        m.triangles.push_back({std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2])});
-        m.triangles.push_back({std::uint32_t(q[0]), std::uint32_t(q[2]), std::uint32_t(q[3])});
-    }
-    return m;
-}
+using testing::cube;
 
 void expectVec(Vec3 a, Vec3 b, float tol = 1e-5f) {
     EXPECT_NEAR(a.x, b.x, tol);

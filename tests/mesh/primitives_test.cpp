@@ -9,7 +9,7 @@
 #include <string>
 #include <utility>
 
-#include "render/test_meshes.h"
+#include "support/test_meshes.h"
 #include "shadelab/core/error.h"
 #include "shadelab/mesh/mesh_loader.h"
 

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "render/test_meshes.h"
+#include "support/test_meshes.h"
 #include "shadelab/image/image_compare.h"
 #include "shadelab/image/png_io.h"
 #include "shadelab/render/renderer.h"

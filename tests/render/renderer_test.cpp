@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "render/test_meshes.h"
 #include "shadelab/core/error.h"
+#include "support/test_meshes.h"
 
 namespace shadelab {
 namespace {
@@ -178,24 +178,19 @@ TEST(Renderer, FlatShadingGivesEachTriangleOneColour) {
     s.lights = {l};
     s.options.shading = ShadingMode::Flat;
     Image image = render(s, {uvSphere(4, 6)});
-    // Count distinct non-background colours: at most one per triangle (6 * 2 * 3 = 36... the
-    // sphere has 6 + 6 + 2 * 6 * 2 = 36 triangles), far fewer than Phong's smooth gradient.
-    std::vector<std::uint32_t> colours;
-    for (std::size_t i = 0; i < image.pixels.size(); i += 3) {
-        std::uint32_t c = image.pixels[i] << 16 | image.pixels[i + 1] << 8 | image.pixels[i + 2];
-        if (c != 0 && std::find(colours.begin(), colours.end(), c) == colours.end())
-            colours.push_back(c);
-    }
-    EXPECT_LE(colours.size(), 36u);
+    auto distinctColours = [](const Image& img) {
+        std::vector<std::uint32_t> colours;
+        for (std::size_t i = 0; i < img.pixels.size(); i += 3) {
+            std::uint32_t c = img.pixels[i] << 16 | img.pixels[i + 1] << 8 | img.pixels[i + 2];
+            if (c != 0 && std::find(colours.begin(), colours.end(), c) == colours.end())
+                colours.push_back(c);
+        }
+        return colours.size();
+    };
+    // At most one colour per triangle (the 4 x 6 sphere has 36), against Phong's gradients.
+    EXPECT_LE(distinctColours(image), 36u);
     s.options.shading = ShadingMode::Phong;
-    image = render(s, {uvSphere(4, 6)});
-    std::vector<std::uint32_t> smooth;
-    for (std::size_t i = 0; i < image.pixels.size(); i += 3) {
-        std::uint32_t c = image.pixels[i] << 16 | image.pixels[i + 1] << 8 | image.pixels[i + 2];
-        if (c != 0 && std::find(smooth.begin(), smooth.end(), c) == smooth.end())
-            smooth.push_back(c);
-    }
-    EXPECT_GT(smooth.size(), 100u);
+    EXPECT_GT(distinctColours(render(s, {uvSphere(4, 6)})), 100u);
 }
 
 TEST(Renderer, TwoSidedLightingLightsBackFacesWithTheFlippedNormal) {
