@@ -30,7 +30,7 @@ struct OptionSpec {
     std::string_view hint;  // what the value looks like, for "missing value" messages
 };
 
-constexpr std::array<OptionSpec, 34> kOptions{{
+constexpr std::array<OptionSpec, 35> kOptions{{
     {"--scene", ValueKind::Required, "FILE.toml"},
     {"--output", ValueKind::Required, "FILE.png"},
     {"--size", ValueKind::Required, "WxH"},
@@ -56,6 +56,7 @@ constexpr std::array<OptionSpec, 34> kOptions{{
     {"--specular", ValueKind::Required, "phong|blinn"},
     {"--two-sided", ValueKind::Required, "on|off"},
     {"--cull", ValueKind::Required, "none|back|front"},
+    {"--rasterizer", ValueKind::Required, "tiled|reference"},
     {"--background", ValueKind::Required, "R,G,B"},
     {"--ssaa", ValueKind::Required, "N"},
     {"--srgb", ValueKind::Switch, ""},
@@ -97,6 +98,7 @@ struct Flags {
     std::optional<NormalMethod> normals;
     std::optional<SpecularModel> specular;
     std::optional<CullMode> cull;
+    std::optional<RasterizerKind> rasterizer;
     std::optional<bool> twoSided, srgb;
     std::optional<TermMask> terms;
     std::optional<float> crease, fov, nearPlane, farPlane;
@@ -114,7 +116,7 @@ float floatValue(std::string_view option, std::string_view text,
                  const NumberRule& rule = NumberRule{}) {
     std::optional<float> value = parseFloat(text);
     if (!value) usageError(option, "expected a number, got " + quoted(text));
-    std::string violation = ruleViolation(*value, rule);
+    std::string violation = ruleViolation(static_cast<double>(*value), rule);
     if (!violation.empty()) usageError(option, violation + ", got " + quoted(text));
     return *value;
 }
@@ -335,6 +337,8 @@ void applyOption(Flags& flags, std::string_view name, const std::string& value) 
         flags.twoSided = onOffValue(name, value);
     } else if (name == "--cull") {
         flags.cull = nameValue(name, value, kCullModeNames);
+    } else if (name == "--rasterizer") {
+        flags.rasterizer = nameValue(name, value, kRasterizerNames);
     } else if (name == "--background") {
         flags.background = colourValue(name, value);
     } else if (name == "--ssaa") {
@@ -461,6 +465,7 @@ void applyFlags(const Flags& flags, Scene& scene) {
     if (flags.specular) options.specular = *flags.specular;
     if (flags.twoSided) options.twoSided = *flags.twoSided;
     if (flags.cull) options.cull = *flags.cull;
+    if (flags.rasterizer) options.rasterizer = *flags.rasterizer;
     if (flags.background) options.background = *flags.background;
     if (flags.srgb) options.srgb = *flags.srgb;
     if (flags.terms) options.terms = *flags.terms;
@@ -555,6 +560,9 @@ Shading
   --specular phong|blinn                 (R.V)^n or (N.H)^n              [phong]
   --two-sided on|off                     light back faces by the flipped normal  [on]
   --cull none|back|front                 face culling                     [none]
+  --rasterizer tiled|reference           the fast tiled rasterizer, or the simple
+                                         reference it is tested against (same image)
+                                                                          [tiled]
   --terms LIST                           show only these terms, any of
                                          ambient,diffuse,specular,emission
                                                                           [all]

@@ -33,14 +33,19 @@ ClipPlanes makeClipPlanes(float guardBandX, float guardBandY) {
     }};
 }
 
+unsigned outcode(const Vec4& v, const ClipPlanes& planes) {
+    unsigned mask = 0;
+    for (int p = 0; p < kClipPlaneCount; ++p)
+        if (planeDistance(planes.planes[p], v) < 0.0f) mask |= 1u << p;
+    return mask;
+}
+
 ClipResult clipTriangle(const ClipVertex in[3], int varyingCount, const ClipPlanes& planes,
                         bool screenSpaceVaryings, ClipVertex out[kMaxClippedVertices]) {
     // Trivial accept and reject first: nearly every triangle is one or the other.
     unsigned outsideAll = (1u << kClipPlaneCount) - 1, outsideAny = 0;
     for (int v = 0; v < 3; ++v) {
-        unsigned mask = 0;
-        for (int p = 0; p < kClipPlaneCount; ++p)
-            if (planeDistance(planes.planes[p], in[v].position) < 0.0f) mask |= 1u << p;
+        unsigned mask = outcode(in[v].position, planes);
         outsideAll &= mask;
         outsideAny |= mask;
     }

@@ -26,6 +26,10 @@ struct ClipPlanes {
 // Near (z >= -w), far (z <= w), and x, y within guardBand * w (guardBand in NDC units).
 ClipPlanes makeClipPlanes(float guardBandX, float guardBandY);
 
+// Bit p is set when v is outside plane p. A triangle whose three outcodes are zero needs no
+// clipping; one whose outcodes share a bit is wholly outside.
+unsigned outcode(const Vec4& v, const ClipPlanes& planes);
+
 // Varyings at a new vertex are interpolated linearly in clip space, which is what a
 // perspective-correct rasterizer needs. With screenSpaceVaryings they are instead interpolated
 // linearly along the projected edge, matching a rasterizer that interpolates in screen space.

@@ -35,6 +35,43 @@ inline std::int64_t fillRuleBias(std::int64_t dx, std::int64_t dy) {
 
 }  // namespace detail
 
+// Edge values of t at the centre of pixel (x, y): exact, the same integers the incremental
+// walk of rasterizeTriangle reaches.
+inline void edgeValuesAt(const TriangleSetup& t, int x, int y, std::int64_t e[3]) {
+    const std::int64_t half = kSubpixelScale / 2;
+    std::int64_t px = std::int64_t{x} * kSubpixelScale + half;
+    std::int64_t py = std::int64_t{y} * kSubpixelScale + half;
+    for (int k = 0; k < 3; ++k) {
+        int a = (k + 1) % 3, b = (k + 2) % 3;
+        e[k] = (t.x[b] - t.x[a]) * (py - t.y[a]) - (t.y[b] - t.y[a]) * (px - t.x[a]);
+    }
+}
+
+// Screen-space barycentrics from edge values. Float with a fixed order of operations (and no
+// FMA contraction, see the build flags), so that every rasterizer reproduces them bit for bit.
+inline void screenBarycentrics(const TriangleSetup& t, const std::int64_t e[3], float b[3]) {
+    const float invArea = 1.0f / static_cast<float>(t.doubleArea);
+    for (int k = 0; k < 3; ++k) b[k] = static_cast<float>(e[k]) * invArea;
+}
+
+// Depth is affine in screen space (z/w), whatever the attribute weights.
+inline float depthAt(const TriangleSetup& t, const float b[3]) {
+    return b[0] * t.z[0] + b[1] * t.z[1] + b[2] * t.z[2];
+}
+
+// Interpolation weights of the input vertices (t.source order) from screen barycentrics.
+inline void interpolationWeights(const TriangleSetup& t, const float screen[3], WeightMode mode,
+                                 float weights[3]) {
+    float b[3] = {screen[0], screen[1], screen[2]};
+    if (mode == WeightMode::Perspective) {
+        // Attributes are affine in eye space: weight by 1/w and renormalise.
+        for (int k = 0; k < 3; ++k) b[k] *= t.invW[k];
+        float invSum = 1.0f / (b[0] + b[1] + b[2]);
+        for (float& v : b) v *= invSum;
+    }
+    for (int k = 0; k < 3; ++k) weights[t.source[k]] = b[k];
+}
+
 // Rasterizes t within clipRect. For each pixel whose centre is covered and whose depth is less
 // than the stored one, stores the depth and calls shade(x, y, weights), with weights[i] the
 // interpolation weight of input vertex i (they sum to 1). Returns the number of pixels shaded.
@@ -48,44 +85,29 @@ std::uint64_t rasterizeTriangle(const TriangleSetup& t, const PixelRect& clipRec
     // Edge k is the one opposite vertex k, from vertex k+1 to vertex k+2; its edge function is
     // the doubled area of the triangle (a, b, p), so at vertex k it equals t.doubleArea.
     std::int64_t rowStart[3], stepX[3], stepY[3], bias[3];
-    const std::int64_t half = kSubpixelScale / 2;
-    std::int64_t px = std::int64_t{x0} * kSubpixelScale + half;
-    std::int64_t py = std::int64_t{y0} * kSubpixelScale + half;
+    edgeValuesAt(t, x0, y0, rowStart);
     for (int k = 0; k < 3; ++k) {
         int a = (k + 1) % 3, b = (k + 2) % 3;
         std::int64_t dx = t.x[b] - t.x[a], dy = t.y[b] - t.y[a];
-        rowStart[k] = dx * (py - t.y[a]) - dy * (px - t.x[a]);
         stepX[k] = -dy * kSubpixelScale;
         stepY[k] = dx * kSubpixelScale;
         bias[k] = detail::fillRuleBias(dx, dy);
     }
 
-    // Weights in float with a fixed order of operations (and no FMA contraction, see the
-    // build flags), so that a SIMD rasterizer can reproduce them bit for bit: the integer edge
-    // values convert to float exactly as they would from 32-bit lanes.
-    const float invArea = 1.0f / static_cast<float>(t.doubleArea);
     std::uint64_t shaded = 0;
     for (int y = y0; y < y1; ++y) {
         std::int64_t e[3] = {rowStart[0], rowStart[1], rowStart[2]};
         for (int x = x0; x < x1; ++x) {
             if (e[0] + bias[0] >= 0 && e[1] + bias[1] >= 0 && e[2] + bias[2] >= 0) {
-                float b[3] = {static_cast<float>(e[0]) * invArea,
-                              static_cast<float>(e[1]) * invArea,
-                              static_cast<float>(e[2]) * invArea};
-                // Depth is affine in screen space (z/w), whatever the attribute weights.
-                float z = b[0] * t.z[0] + b[1] * t.z[1] + b[2] * t.z[2];
+                float b[3];
+                screenBarycentrics(t, e, b);
+                float z = depthAt(t, b);
                 float& stored =
                     depthBuffer.depth[static_cast<std::size_t>(y) * depthBuffer.width + x];
                 if (z < stored) {
                     stored = z;
-                    if (mode == WeightMode::Perspective) {
-                        // Attributes are affine in eye space: weight by 1/w and renormalise.
-                        for (int k = 0; k < 3; ++k) b[k] *= t.invW[k];
-                        float invSum = 1.0f / (b[0] + b[1] + b[2]);
-                        for (float& v : b) v *= invSum;
-                    }
                     float weights[3];
-                    for (int k = 0; k < 3; ++k) weights[t.source[k]] = b[k];
+                    interpolationWeights(t, b, mode, weights);
                     shade(x, y, weights);
                     ++shaded;
                 }

@@ -19,12 +19,15 @@ std::int64_t floorDiv(std::int64_t a, std::int64_t b) {
 
 }  // namespace
 
+FixedVertex snapVertex(const RasterVertex& v) { return {snap(v.x), snap(v.y), v.z, v.invW}; }
+
 bool setupTriangle(const RasterVertex in[3], const PixelRect& viewport, TriangleSetup& out) {
-    std::int64_t x[3], y[3];
-    for (int i = 0; i < 3; ++i) {
-        x[i] = snap(in[i].x);
-        y[i] = snap(in[i].y);
-    }
+    FixedVertex fixed[3] = {snapVertex(in[0]), snapVertex(in[1]), snapVertex(in[2])};
+    return setupTriangle(fixed, viewport, out);
+}
+
+bool setupTriangle(const FixedVertex in[3], const PixelRect& viewport, TriangleSetup& out) {
+    std::int64_t x[3] = {in[0].x, in[1].x, in[2].x}, y[3] = {in[0].y, in[1].y, in[2].y};
     // Doubled signed area (B-A) x (C-A) in y-down pixel coordinates: negative when the vertices
     // run counter-clockwise as the viewer sees them (y up), that is for a front face.
     std::int64_t area = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);

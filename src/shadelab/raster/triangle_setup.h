@@ -31,8 +31,17 @@ struct TriangleSetup {
     PixelRect bounds;  // pixels whose centres may be covered, clipped to the viewport
 };
 
+// A projected vertex snapped to the fixed-point grid.
+struct FixedVertex {
+    std::int64_t x = 0, y = 0;
+    float z = 0, invW = 1;
+};
+
+FixedVertex snapVertex(const RasterVertex& v);
+
 // Returns false (nothing to draw) for a triangle with zero area after snapping or one whose
 // bounding box misses the viewport.
+bool setupTriangle(const FixedVertex in[3], const PixelRect& viewport, TriangleSetup& out);
 bool setupTriangle(const RasterVertex in[3], const PixelRect& viewport, TriangleSetup& out);
 
 }  // namespace shadelab

@@ -17,7 +17,9 @@ struct RenderStats {
     std::uint64_t trianglesClipped = 0;  // triangles that crossed a clip plane and were cut
     std::uint64_t trianglesSkipped = 0;  // with non-finite coordinates, skipped
     std::uint64_t trianglesOutside = 0;  // wholly outside the view volume
-    std::uint64_t pixelsShaded = 0;      // samples that passed the depth test and were shaded
+    std::uint64_t pixelsCovered = 0;     // samples that passed the depth test
+    std::uint64_t pixelsShaded = 0;      // samples shaded (the tiled pipeline shades each
+                                         // visible sample once; the reference each covered one)
 };
 
 // Loads the mesh of every object (a mesh named twice is read once). Throws Error(Input).

@@ -18,6 +18,9 @@ enum class ShadingMode { Flat, Gouraud, Phong };
 enum class Interpolation { Perspective, Screen };
 enum class SpecularModel { Phong, Blinn };  // R.V or N.H
 enum class CullMode { None, Back, Front };
+// Which rasterizer draws: the fast tiled one, or the simple reference it is tested against.
+// Both give the same image.
+enum class RasterizerKind { Tiled, Reference };
 
 // Which terms of the illumination model reach the image (for showing one term alone).
 struct TermMask {
@@ -47,6 +50,7 @@ struct RenderOptions {
     bool srgb = false;  // encode output as sRGB instead of writing linear values
     int threads = 0;    // 0 = all cores
     TermMask terms;
+    RasterizerKind rasterizer = RasterizerKind::Tiled;
 };
 
 struct Scene {

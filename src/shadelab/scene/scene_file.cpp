@@ -35,9 +35,9 @@ constexpr std::array<std::string_view, 6> kTopLevelKeys{"ambient", "output", "re
                                                         "camera",  "light",  "object"};
 constexpr std::array<std::string_view, 7> kOutputKeys{"file", "size", "width",     "height",
                                                       "ssaa", "srgb", "background"};
-constexpr std::array<std::string_view, 9> kRenderKeys{"shading", "interpolation", "normals",
-                                                      "crease",  "specular",      "two_sided",
-                                                      "cull",    "terms",         "threads"};
+constexpr std::array<std::string_view, 10> kRenderKeys{
+    "shading", "interpolation", "normals", "crease",  "specular",
+    "two_sided", "cull",        "terms",   "threads", "rasterizer"};
 constexpr std::array<std::string_view, 6> kCameraKeys{"eye", "target", "up", "fov", "near", "far"};
 constexpr std::array<std::string_view, 6> kObjectKeys{"mesh",  "translate", "rotate",
                                                       "scale", "matrix",    "material"};
@@ -240,7 +240,7 @@ private:
                                     " must be a finite number within the float range, "
                                     "got " +
                                     valueText(node));
-        std::string violation = ruleViolation(value, rule);
+        std::string violation = ruleViolation(static_cast<double>(value), rule);
         if (!violation.empty())
             fail(node.source(), field.name() + " " + violation + ", got " + valueText(node));
         return value;
@@ -363,6 +363,8 @@ private:
             options.twoSided = readBool(*node, {"two_sided", kName});
         if (const toml::node* node = table.get("cull"))
             options.cull = readName(*node, {"cull", kName}, kCullModeNames);
+        if (const toml::node* node = table.get("rasterizer"))
+            options.rasterizer = readName(*node, {"rasterizer", kName}, kRasterizerNames);
         if (const toml::node* node = table.get("terms")) options.terms = readTerms(*node);
         if (const toml::node* node = table.get("threads"))
             options.threads = readInt(*node, {"threads", kName}, kThreadsRule);
@@ -729,10 +731,18 @@ Scene loadSceneFile(const std::string& path) {
     if (!in)
         throw Error(ErrorKind::Input,
                     path + ": cannot read the scene file: " + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
+    // Read with the limit in force, as the size above is unknown for a pipe or a device
+    // (`--scene /dev/zero` would otherwise read until memory runs out).
+    std::string text;
+    char chunk[1 << 16];
+    while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+        text.append(chunk, static_cast<std::size_t>(in.gcount()));
+        if (text.size() > kMaxSceneFileBytes)
+            throw Error(ErrorKind::Limit, path + ": the scene file is over the limit of " +
+                                              std::to_string(kMaxSceneFileBytes) + " bytes");
+    }
     if (in.bad()) throw Error(ErrorKind::Input, path + ": cannot read the scene file");
-    return parseSceneToml(text.str(), path);
+    return parseSceneToml(text, path);
 }
 
 std::string sceneToToml(const Scene& scene) {
@@ -757,6 +767,7 @@ std::string sceneToToml(const Scene& scene) {
     out << "specular = " << tomlString(nameOf(kSpecularModelNames, options.specular)) << "\n";
     out << "two_sided = " << (options.twoSided ? "true" : "false") << "\n";
     out << "cull = " << tomlString(nameOf(kCullModeNames, options.cull)) << "\n";
+    out << "rasterizer = " << tomlString(nameOf(kRasterizerNames, options.rasterizer)) << "\n";
     out << "terms = [";
     std::vector<std::string_view> terms = enabledTerms(options.terms);
     for (std::size_t i = 0; i < terms.size(); ++i) out << (i ? ", " : "") << tomlString(terms[i]);

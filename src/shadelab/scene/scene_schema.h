@@ -44,6 +44,10 @@ inline constexpr std::array<NamedValue<CullMode>, 3> kCullModeNames{{
     {"back", CullMode::Back},
     {"front", CullMode::Front},
 }};
+inline constexpr std::array<NamedValue<RasterizerKind>, 2> kRasterizerNames{{
+    {"tiled", RasterizerKind::Tiled},
+    {"reference", RasterizerKind::Reference},
+}};
 inline constexpr std::array<NamedValue<LightKind>, 3> kLightKindNames{{
     {"point", LightKind::Point},
     {"directional", LightKind::Directional},

@@ -21,6 +21,7 @@ struct ShaderInputs {
 // Flat: the model is evaluated once per triangle, with its face normal, at its centroid.
 struct FlatShader : ShaderInputs {
     static constexpr int kVaryingCount = 0;
+    static constexpr bool kUsesFaceColour = true;
     void vertex(Vec3, Vec3, float*) const {}
     Vec3 face(Vec3 centroidView, Vec3 faceNormalView, bool backFace) const {
         return shade(centroidView, backFace && twoSided ? -faceNormalView : faceNormalView);
@@ -33,6 +34,7 @@ struct FlatShader : ShaderInputs {
 // faces that show their back to the viewer.
 struct GouraudShader : ShaderInputs {
     static constexpr int kVaryingCount = 6;  // front colour, back colour
+    static constexpr bool kUsesFaceColour = false;
     void vertex(Vec3 positionView, Vec3 normalView, float* v) const {
         Vec3 front = shade(positionView, normalView);
         Vec3 back = twoSided ? shade(positionView, -normalView) : front;
@@ -49,6 +51,7 @@ struct GouraudShader : ShaderInputs {
 // model evaluated at every pixel.
 struct PhongShader : ShaderInputs {
     static constexpr int kVaryingCount = 6;  // position, normal (eye space)
+    static constexpr bool kUsesFaceColour = false;
     void vertex(Vec3 positionView, Vec3 normalView, float* v) const {
         v[0] = positionView.x, v[1] = positionView.y, v[2] = positionView.z;
         v[3] = normalView.x, v[4] = normalView.y, v[5] = normalView.z;

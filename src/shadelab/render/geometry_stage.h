@@ -1,0 +1,194 @@
+// The geometry stages that every rasterizer shares: the vertex stage (object -> eye -> clip
+// space, the shader's vertex stage, outcodes and, for vertices inside the clip volume, their
+// snapped screen position) and triangle set-up (finiteness, clipping, projection, orientation,
+// culling, the flat shader's face colour). Both pipelines run exactly this code, so whatever
+// they rasterize starts from bit-identical triangles.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "shadelab/core/parallel.h"
+#include "shadelab/mesh/normals.h"
+#include "shadelab/raster/clipper.h"
+#include "shadelab/raster/triangle_setup.h"
+#include "shadelab/scene/scene.h"
+
+namespace shadelab::detail {
+
+// Extra pixels on each side of the viewport inside which no geometric clipping happens.
+constexpr float kGuardBandPixels = 8192.0f;
+
+inline ClipPlanes guardBandPlanes(int width, int height) {
+    return makeClipPlanes(1.0f + 2.0f * kGuardBandPixels / static_cast<float>(width),
+                          1.0f + 2.0f * kGuardBandPixels / static_cast<float>(height));
+}
+
+inline RasterVertex project(const Vec4& clip, int width, int height) {
+    float invW = 1.0f / clip.w;
+    return {(clip.x * invW + 1.0f) * 0.5f * static_cast<float>(width),
+            (1.0f - clip.y * invW) * 0.5f * static_cast<float>(height), clip.z * invW * 0.5f + 0.5f,
+            invW};
+}
+
+inline bool isFiniteVec4(const Vec4& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
+}
+
+// Outcode of a vertex that is not finite: such a vertex makes its triangles skipped.
+constexpr std::uint8_t kNonFiniteOutcode = 0x80;
+
+struct VertexStageOutput {
+    int varyingCount = 0;
+    std::vector<Vec3> positionsView;
+    std::vector<Vec4> positionsClip;
+    std::vector<float> varyings;         // varyingCount per vertex
+    std::vector<std::uint8_t> outcodes;  // clip outcode, or kNonFiniteOutcode
+    std::vector<FixedVertex> screen;     // valid where the outcode is 0
+};
+
+template <class Shader>
+VertexStageOutput runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject,
+                                 const Mat4& clipFromView, const Shader& shader,
+                                 const ClipPlanes& planes, int width, int height, int threads) {
+    constexpr int K = Shader::kVaryingCount;
+    const std::size_t n = mesh.positions.size();
+    const Mat4 normalFromObject = normalMatrix(viewFromObject);
+    VertexStageOutput out;
+    out.varyingCount = K;
+    out.positionsView.resize(n);
+    out.positionsClip.resize(n);
+    out.varyings.resize(n * K);
+    out.outcodes.resize(n);
+    out.screen.resize(n);
+    constexpr std::size_t kRange = 4096;
+    parallelFor(static_cast<int>((n + kRange - 1) / kRange), threads, [&](int task) {
+        std::size_t end = std::min(n, (task + 1) * kRange);
+        for (std::size_t i = task * kRange; i < end; ++i) {
+            Vec3 p = transformPoint(viewFromObject, mesh.positions[i]);
+            Vec3 normal = normalizeOrZero(transformDirection(normalFromObject, mesh.normals[i]));
+            Vec4 clip = clipFromView * Vec4(p, 1.0f);
+            out.positionsView[i] = p;
+            out.positionsClip[i] = clip;
+            shader.vertex(p, normal, out.varyings.data() + i * K);
+            if (!isFiniteVec4(clip)) {
+                out.outcodes[i] = kNonFiniteOutcode;
+                continue;
+            }
+            out.outcodes[i] = static_cast<std::uint8_t>(outcode(clip, planes));
+            if (out.outcodes[i] == 0) out.screen[i] = snapVertex(project(clip, width, height));
+        }
+    });
+    return out;
+}
+
+// Per-range counters, summed in range order after a parallel pass.
+struct SetupCounters {
+    std::uint64_t culled = 0, clipped = 0, skipped = 0, outside = 0;
+};
+
+// One triangle ready for a rasterizer. When fan is null its vertices are mesh vertices
+// vertexIds[0..2] (varyings in the vertex stage output); otherwise they are fan[0..2], pieces of
+// a clipped polygon carrying their own varyings.
+struct SetTriangle {
+    const TriangleSetup* setup;
+    bool backFace;
+    Vec3 faceColour;
+    const std::uint32_t* vertexIds;
+    const ClipVertex* const* fan;
+};
+
+struct FrontEndParams {
+    CullMode cull = CullMode::None;
+    bool screenSpaceVaryings = false;
+    int width = 0, height = 0;
+    ClipPlanes planes;
+};
+
+// Sets up triangles [begin, end) in order, calling emit(const SetTriangle&) for each piece
+// that survives clipping and culling.
+template <class Shader, class Emit>
+void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const Shader& shader,
+                    const Mat4& normalFromObject, const FrontEndParams& params, std::size_t begin,
+                    std::size_t end, SetupCounters& counters, Emit&& emit) {
+    constexpr int K = Shader::kVaryingCount;
+    const PixelRect viewport{0, 0, params.width, params.height};
+    auto isCulled = [&](bool backFace) {
+        return (params.cull == CullMode::Back && backFace) ||
+               (params.cull == CullMode::Front && !backFace);
+    };
+    auto faceColourOf = [&](std::size_t f, bool backFace) {
+        if constexpr (!Shader::kUsesFaceColour) return Vec3{};
+        const Triangle& tri = mesh.triangles[f];
+        Vec3 a = vs.positionsView[tri[0]], b = vs.positionsView[tri[1]],
+             c = vs.positionsView[tri[2]];
+        Vec3 faceNormal =
+            normalizeOrZero(transformDirection(normalFromObject, mesh.faceNormals[f]));
+        return shader.face((a + b + c) / 3.0f, faceNormal, backFace);
+    };
+
+    for (std::size_t f = begin; f < end; ++f) {
+        const Triangle& tri = mesh.triangles[f];
+        unsigned codes[3] = {vs.outcodes[tri[0]], vs.outcodes[tri[1]], vs.outcodes[tri[2]]};
+        if ((codes[0] | codes[1] | codes[2]) & kNonFiniteOutcode) {
+            ++counters.skipped;
+            continue;
+        }
+        if (codes[0] & codes[1] & codes[2]) {
+            ++counters.outside;
+            continue;
+        }
+        TriangleSetup setup;
+        if ((codes[0] | codes[1] | codes[2]) == 0) {
+            // Wholly inside: the common case, straight from the vertex stage.
+            FixedVertex fixed[3] = {vs.screen[tri[0]], vs.screen[tri[1]], vs.screen[tri[2]]};
+            if (!setupTriangle(fixed, viewport, setup)) continue;
+            bool backFace = !setup.frontFacing;
+            if (isCulled(backFace)) {
+                ++counters.culled;
+                continue;
+            }
+            emit(SetTriangle{&setup, backFace, faceColourOf(f, backFace), tri.data(), nullptr});
+            continue;
+        }
+
+        ClipVertex in[3];
+        for (int k = 0; k < 3; ++k) {
+            in[k].position = vs.positionsClip[tri[k]];
+            for (int v = 0; v < K; ++v) in[k].varyings[v] = vs.varyings[tri[k] * K + v];
+        }
+        ClipVertex polygon[kMaxClippedVertices];
+        ClipResult clip = clipTriangle(in, K, params.planes, params.screenSpaceVaryings, polygon);
+        ++counters.clipped;
+        if (clip.vertexCount == 0) {
+            ++counters.outside;
+            continue;
+        }
+        bool drewAny = false, culledAny = false, haveFaceColour = false;
+        Vec3 faceColour{};
+        for (int i = 1; i + 1 < clip.vertexCount; ++i) {
+            const ClipVertex* fan[3] = {&polygon[0], &polygon[i], &polygon[i + 1]};
+            RasterVertex rv[3];
+            for (int k = 0; k < 3; ++k)
+                rv[k] = project(fan[k]->position, params.width, params.height);
+            if (!setupTriangle(rv, viewport, setup)) continue;
+            bool backFace = !setup.frontFacing;
+            if (isCulled(backFace)) {
+                culledAny = true;
+                continue;
+            }
+            if (!haveFaceColour) {
+                // Clipping keeps orientation, so every piece of the polygon shares it.
+                faceColour = faceColourOf(f, backFace);
+                haveFaceColour = true;
+            }
+            emit(SetTriangle{&setup, backFace, faceColour, nullptr, fan});
+            drewAny = true;
+        }
+        if (!drewAny && culledAny) ++counters.culled;
+    }
+}
+
+}  // namespace shadelab::detail

@@ -1,0 +1,166 @@
+// The tiled pipeline: the fast path, pixel for pixel equal to the reference pipeline.
+//
+//   front end  triangle ranges set up in parallel (geometry_stage.h), each range binning its
+//              triangles into 64x64 tiles with compact per-tile index lists;
+//   back end   tiles in parallel, each owned by one thread: every triangle of the tile in
+//              submission order (range by range) goes through coverage and the depth test,
+//              recording which triangle owns each pixel (a visibility buffer); then each
+//              visible pixel is shaded once, by its owner.
+//
+// The output equals the reference's because each pixel sees the same triangles in the same
+// order with the same depth arithmetic, and is shaded by the same last depth-passing triangle
+// with the same weights; it cannot depend on the thread count because a tile is one task.
+#pragma once
+
+#include <array>
+
+#include "shadelab/render/frame_target.h"
+
+namespace shadelab::detail {
+
+constexpr int kTileSize = 64;
+
+// A set-up triangle as the back end needs it. Varyings stay where they are: in the vertex stage
+// output for whole triangles, or in the range's own store for pieces of clipped ones.
+struct TileTriangle {
+    TriangleSetup setup;
+    std::uint32_t varyingOffset[3];  // in floats, per input vertex (source order)
+    bool clippedVaryings;
+    bool backFace;
+    Vec3 faceColour;
+};
+
+// One range of triangles after the front end, with its tile bins in compressed rows: the
+// triangles of tile t are order[binStart[t] .. binStart[t + 1]).
+struct BinnedRange {
+    std::vector<TileTriangle> triangles;
+    std::vector<float> clippedVaryings;
+    std::vector<std::uint32_t> binStart;
+    std::vector<std::uint32_t> order;
+    SetupCounters counters;
+};
+
+struct TileGrid {
+    int columns, rows;
+    TileGrid(int width, int height)
+        : columns((width + kTileSize - 1) / kTileSize),
+          rows((height + kTileSize - 1) / kTileSize) {}
+    int count() const { return columns * rows; }
+};
+
+inline void binRange(BinnedRange& range, const TileGrid& grid) {
+    // Counting sort by tile keeps each tile's triangles in submission order.
+    std::vector<std::uint32_t>& start = range.binStart;
+    start.assign(grid.count() + 1, 0);
+    auto forEachTile = [&](const TileTriangle& t, auto&& visit) {
+        const PixelRect& b = t.setup.bounds;
+        int tx0 = b.x0 / kTileSize, tx1 = (b.x1 - 1) / kTileSize;
+        int ty0 = b.y0 / kTileSize, ty1 = (b.y1 - 1) / kTileSize;
+        for (int ty = ty0; ty <= ty1; ++ty)
+            for (int tx = tx0; tx <= tx1; ++tx) visit(ty * grid.columns + tx);
+    };
+    for (const TileTriangle& t : range.triangles)
+        forEachTile(t, [&](int tile) { ++start[tile + 1]; });
+    for (int i = 0; i < grid.count(); ++i) start[i + 1] += start[i];
+    range.order.resize(start[grid.count()]);
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < range.triangles.size(); ++i)
+        forEachTile(range.triangles[i],
+                    [&](int tile) { range.order[fill[tile]++] = static_cast<std::uint32_t>(i); });
+}
+
+template <class Shader>
+void drawMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Shader& shader,
+                   FrameTarget& target) {
+    constexpr int K = Shader::kVaryingCount;
+    constexpr std::size_t kRangeTriangles = 1 << 14;
+
+    const FrontEndParams params{draw.cull, draw.screenSpaceVaryings, target.width, target.height,
+                                guardBandPlanes(target.width, target.height)};
+    const VertexStageOutput vs =
+        runVertexStage(mesh, draw.viewFromObject, draw.clipFromView, shader, params.planes,
+                       target.width, target.height, target.threads);
+    const Mat4 normalFromObject = normalMatrix(draw.viewFromObject);
+    const TileGrid grid(target.width, target.height);
+
+    // Front end.
+    const std::size_t triangleCount = mesh.triangles.size();
+    const int rangeCount =
+        static_cast<int>((triangleCount + kRangeTriangles - 1) / kRangeTriangles);
+    std::vector<BinnedRange> ranges(rangeCount);
+    parallelFor(rangeCount, target.threads, [&](int r) {
+        BinnedRange& range = ranges[r];
+        std::size_t begin = r * kRangeTriangles;
+        std::size_t end = std::min(triangleCount, begin + kRangeTriangles);
+        range.triangles.reserve(end - begin);
+        setUpTriangles(
+            mesh, vs, shader, normalFromObject, params, begin, end, range.counters,
+            [&](const SetTriangle& s) {
+                TileTriangle t;
+                t.setup = *s.setup;
+                t.backFace = s.backFace;
+                t.faceColour = s.faceColour;
+                t.clippedVaryings = s.fan != nullptr;
+                for (int k = 0; k < 3; ++k) {
+                    if (!s.fan) {
+                        t.varyingOffset[k] = s.vertexIds[k] * K;
+                        continue;
+                    }
+                    t.varyingOffset[k] = static_cast<std::uint32_t>(range.clippedVaryings.size());
+                    range.clippedVaryings.insert(range.clippedVaryings.end(), s.fan[k]->varyings,
+                                                 s.fan[k]->varyings + K);
+                }
+                range.triangles.push_back(t);
+            });
+        binRange(range, grid);
+    });
+    for (const BinnedRange& range : ranges) target.addCounters(range.counters);
+
+    // Back end.
+    std::vector<std::uint64_t> covered(grid.count(), 0), shaded(grid.count(), 0);
+    parallelFor(grid.count(), target.threads, [&](int tile) {
+        const int tx = (tile % grid.columns) * kTileSize, ty = (tile / grid.columns) * kTileSize;
+        const PixelRect rect{tx, ty, std::min(tx + kTileSize, target.width),
+                             std::min(ty + kTileSize, target.height)};
+        std::array<const TileTriangle*, kTileSize * kTileSize> owner{};
+        std::array<const BinnedRange*, kTileSize * kTileSize> ownerRange{};
+        for (const BinnedRange& range : ranges)
+            for (std::uint32_t i = range.binStart[tile]; i < range.binStart[tile + 1]; ++i) {
+                const TileTriangle& t = range.triangles[range.order[i]];
+                covered[tile] += rasterizeTriangle(t.setup, rect, target.depth, target.weights,
+                                                   [&](int x, int y, const float*) {
+                                                       int local = (y - ty) * kTileSize + (x - tx);
+                                                       owner[local] = &t;
+                                                       ownerRange[local] = &range;
+                                                   });
+            }
+        // Shade each visible pixel once, by the triangle that owns it.
+        for (int y = rect.y0; y < rect.y1; ++y)
+            for (int x = rect.x0; x < rect.x1; ++x) {
+                int local = (y - ty) * kTileSize + (x - tx);
+                const TileTriangle* t = owner[local];
+                if (!t) continue;
+                std::int64_t e[3];
+                float b[3], w[3];
+                edgeValuesAt(t->setup, x, y, e);
+                screenBarycentrics(t->setup, e, b);
+                interpolationWeights(t->setup, b, target.weights, w);
+                const float* store = t->clippedVaryings ? ownerRange[local]->clippedVaryings.data()
+                                                        : vs.varyings.data();
+                float interpolated[K > 0 ? K : 1];
+                for (int v = 0; v < K; ++v)
+                    interpolated[v] = w[0] * store[t->varyingOffset[0] + v] +
+                                      w[1] * store[t->varyingOffset[1] + v] +
+                                      w[2] * store[t->varyingOffset[2] + v];
+                target.colour[static_cast<std::size_t>(y) * target.width + x] =
+                    shader.pixel(interpolated, t->faceColour, t->backFace);
+                ++shaded[tile];
+            }
+    });
+    for (int tile = 0; tile < grid.count(); ++tile) {
+        target.stats.pixelsCovered += covered[tile];
+        target.stats.pixelsShaded += shaded[tile];
+    }
+}
+
+}  // namespace shadelab::detail
