@@ -7,13 +7,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "shadelab/core/huge_page_allocator.h"
 #include "shadelab/raster/triangle_setup.h"
 
 namespace shadelab {
 
 struct DepthBuffer {
     int width = 0, height = 0;
-    std::vector<float> depth;  // window depth in [0, 1], row 0 at the top
+    HugeVector<float> depth;  // window depth in [0, 1], row 0 at the top
 
     DepthBuffer(int w, int h) : width(w), height(h), depth(static_cast<std::size_t>(w) * h, 1.0f) {}
 };

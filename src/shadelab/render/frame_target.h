@@ -1,6 +1,8 @@
 // The sample buffers of one frame and the counters a frame gathers.
 #pragma once
 
+#include <algorithm>
+#include <chrono>
 #include <vector>
 
 #include "shadelab/raster/rasterizer.h"
@@ -12,19 +14,32 @@ namespace shadelab::detail {
 // Colour and depth per sample (ssaa times the image size in each direction).
 struct FrameTarget {
     int width, height;
-    std::vector<Vec3> colour;
+    HugeVector<Vec3> colour;
     DepthBuffer depth;
     int threads;
     WeightMode weights;
     RenderStats stats;
 
-    FrameTarget(int w, int h, Vec3 background, int threadCount, WeightMode mode)
-        : width(w),
-          height(h),
-          colour(static_cast<std::size_t>(w) * h, background),
-          depth(w, h),
-          threads(threadCount),
-          weights(mode) {}
+    FrameTarget(int w, int h, Vec3 background, int threadCount, WeightMode mode) : depth(0, 0) {
+        reset(w, h, background, threadCount, mode);
+    }
+
+    // Prepares the buffers for a new frame, keeping their memory when the size allows.
+    void reset(int w, int h, Vec3 background, int threadCount, WeightMode mode) {
+        width = depth.width = w;
+        height = depth.height = h;
+        threads = threadCount;
+        weights = mode;
+        stats = {};
+        std::size_t n = static_cast<std::size_t>(w) * h;
+        colour.resize(n);
+        depth.depth.resize(n);
+        parallelFor(h, threads, [&](int y) {
+            std::size_t row = static_cast<std::size_t>(y) * w;
+            std::fill_n(colour.begin() + row, w, background);
+            std::fill_n(depth.depth.begin() + row, w, 1.0f);
+        });
+    }
 
     void addCounters(const SetupCounters& c) {
         stats.trianglesCulled += c.culled;
@@ -32,6 +47,22 @@ struct FrameTarget {
         stats.trianglesSkipped += c.skipped;
         stats.trianglesOutside += c.outside;
     }
+};
+
+// Adds the wall time of its scope to a stage counter.
+class StageTimer {
+public:
+    explicit StageTimer(double& milliseconds)
+        : milliseconds_(milliseconds), start_(std::chrono::steady_clock::now()) {}
+    ~StageTimer() {
+        milliseconds_ +=
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)
+                .count();
+    }
+
+private:
+    double& milliseconds_;
+    std::chrono::steady_clock::time_point start_;
 };
 
 // What a pipeline needs to draw one object.

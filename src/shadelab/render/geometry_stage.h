@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "shadelab/core/huge_page_allocator.h"
 #include "shadelab/core/parallel.h"
 #include "shadelab/mesh/normals.h"
 #include "shadelab/raster/clipper.h"
@@ -42,21 +43,21 @@ constexpr std::uint8_t kNonFiniteOutcode = 0x80;
 
 struct VertexStageOutput {
     int varyingCount = 0;
-    std::vector<Vec3> positionsView;
-    std::vector<Vec4> positionsClip;
-    std::vector<float> varyings;         // varyingCount per vertex
-    std::vector<std::uint8_t> outcodes;  // clip outcode, or kNonFiniteOutcode
-    std::vector<FixedVertex> screen;     // valid where the outcode is 0
+    HugeVector<Vec3> positionsView;
+    HugeVector<Vec4> positionsClip;
+    HugeVector<float> varyings;         // varyingCount per vertex
+    HugeVector<std::uint8_t> outcodes;  // clip outcode, or kNonFiniteOutcode
+    HugeVector<FixedVertex> screen;     // valid where the outcode is 0
 };
 
+// Fills out (reusing its memory from an earlier frame).
 template <class Shader>
-VertexStageOutput runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject,
-                                 const Mat4& clipFromView, const Shader& shader,
-                                 const ClipPlanes& planes, int width, int height, int threads) {
+void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const Mat4& clipFromView,
+                    const Shader& shader, const ClipPlanes& planes, int width, int height,
+                    int threads, VertexStageOutput& out) {
     constexpr int K = Shader::kVaryingCount;
     const std::size_t n = mesh.positions.size();
     const Mat4 normalFromObject = normalMatrix(viewFromObject);
-    VertexStageOutput out;
     out.varyingCount = K;
     out.positionsView.resize(n);
     out.positionsClip.resize(n);
@@ -81,7 +82,6 @@ VertexStageOutput runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromOb
             if (out.outcodes[i] == 0) out.screen[i] = snapVertex(project(clip, width, height));
         }
     });
-    return out;
 }
 
 // Per-range counters, summed in range order after a parallel pass.

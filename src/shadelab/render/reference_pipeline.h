@@ -17,9 +17,9 @@ void drawMeshReference(const ShadingMesh& mesh, const DrawParams& draw, const Sh
 
     const FrontEndParams params{draw.cull, draw.screenSpaceVaryings, target.width, target.height,
                                 guardBandPlanes(target.width, target.height)};
-    const VertexStageOutput vs =
-        runVertexStage(mesh, draw.viewFromObject, draw.clipFromView, shader, params.planes,
-                       target.width, target.height, target.threads);
+    VertexStageOutput vs;
+    runVertexStage(mesh, draw.viewFromObject, draw.clipFromView, shader, params.planes,
+                   target.width, target.height, target.threads, vs);
     const Mat4 normalFromObject = normalMatrix(draw.viewFromObject);
 
     struct DrawTriangle {

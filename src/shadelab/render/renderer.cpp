@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 
 #include "shadelab/core/colour.h"
@@ -22,13 +23,46 @@ namespace {
 using detail::DrawParams;
 using detail::FrameTarget;
 
+// What the renderer keeps of one object between frames.
+struct ObjectState {
+    // The shading mesh is valid for this source mesh and these normal settings.
+    const TriangleMesh* source = nullptr;
+    const void* positionsData = nullptr;
+    std::size_t positionCount = 0, triangleCount = 0;
+    NormalMethod normals = NormalMethod::Auto;
+    float creaseDeg = 0;
+    ShadingMesh mesh;
+    detail::TiledWorkspace workspace;
+
+    const ShadingMesh& shadingMeshFor(const TriangleMesh& m, const RenderOptions& o) {
+        if (source != &m || positionsData != m.positions.data() ||
+            positionCount != m.positions.size() || triangleCount != m.triangles.size() ||
+            normals != o.normals || creaseDeg != o.creaseDeg) {
+            mesh = buildShadingMesh(m, o.normals, o.creaseDeg);
+            source = &m;
+            positionsData = m.positions.data();
+            positionCount = m.positions.size();
+            triangleCount = m.triangles.size();
+            normals = o.normals;
+            creaseDeg = o.creaseDeg;
+        }
+        return mesh;
+    }
+};
+
 template <class Shader>
 void drawMesh(const ShadingMesh& mesh, const DrawParams& draw, const Shader& shader,
-              RasterizerKind rasterizer, FrameTarget& target) {
+              RasterizerKind rasterizer, FrameTarget& target, ObjectState& state) {
     if (rasterizer == RasterizerKind::Reference)
         detail::drawMeshReference(mesh, draw, shader, target);
     else
-        detail::drawMeshTiled(mesh, draw, shader, target);
+        detail::drawMeshTiled(mesh, draw, shader, target, state.workspace);
+}
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
 Light defaultLight(const Camera& camera) {
@@ -98,17 +132,33 @@ Camera resolveCamera(const Scene& scene, const std::vector<TriangleMesh>& meshes
     return frameSphere(center, std::sqrt(radiusSquared), scene.fovYDeg, aspect);
 }
 
+struct Renderer::State {
+    FrameTarget target{0, 0, Vec3{}, 1, WeightMode::Perspective};
+    std::vector<ObjectState> objects;
+};
+
+Renderer::Renderer() : state_(std::make_unique<State>()) {}
+Renderer::~Renderer() = default;
+void Renderer::forget() { state_ = std::make_unique<State>(); }
+
 Image render(const Scene& scene, const std::vector<TriangleMesh>& meshes, RenderStats* stats) {
+    Renderer renderer;
+    return renderer.render(scene, meshes, stats);
+}
+
+Image Renderer::render(const Scene& scene, const std::vector<TriangleMesh>& meshes,
+                       RenderStats* stats) {
     const RenderOptions& options = scene.options;
     checkLimits(options);
     Camera camera = resolveCamera(scene, meshes);
     validateCamera(camera);
 
     const int ssaa = options.ssaa;
-    FrameTarget target(options.width * ssaa, options.height * ssaa, options.background,
-                       options.threads,
-                       options.interpolation == Interpolation::Screen ? WeightMode::Screen
-                                                                      : WeightMode::Perspective);
+    FrameTarget& target = state_->target;
+    target.reset(options.width * ssaa, options.height * ssaa, options.background, options.threads,
+                 options.interpolation == Interpolation::Screen ? WeightMode::Screen
+                                                                : WeightMode::Perspective);
+    state_->objects.resize(scene.objects.size());
     const Mat4 viewFromWorld = camera.viewFromWorld();
     const Mat4 clipFromView =
         camera.clipFromView(static_cast<float>(options.width) / static_cast<float>(options.height));
@@ -124,43 +174,63 @@ Image render(const Scene& scene, const std::vector<TriangleMesh>& meshes, Render
 
     for (std::size_t i = 0; i < scene.objects.size() && i < meshes.size(); ++i) {
         const SceneObject& object = scene.objects[i];
-        ShadingMesh mesh = buildShadingMesh(meshes[i], options.normals, options.creaseDeg);
+        ObjectState& state = state_->objects[i];
+        auto start = Clock::now();
+        const ShadingMesh& mesh = state.shadingMeshFor(meshes[i], options);
+        target.stats.normalsMs += millisecondsSince(start);
         target.stats.trianglesIn += mesh.triangles.size();
         DrawParams draw{viewFromWorld * object.worldFromObject, clipFromView, options.cull,
                         options.interpolation == Interpolation::Screen};
         ShaderInputs inputs{&lighting, &object.material, options.twoSided};
         switch (options.shading) {
             case ShadingMode::Flat:
-                drawMesh(mesh, draw, FlatShader{inputs}, options.rasterizer, target);
+                drawMesh(mesh, draw, FlatShader{inputs}, options.rasterizer, target, state);
                 break;
             case ShadingMode::Gouraud:
-                drawMesh(mesh, draw, GouraudShader{inputs}, options.rasterizer, target);
+                drawMesh(mesh, draw, GouraudShader{inputs}, options.rasterizer, target, state);
                 break;
             case ShadingMode::Phong:
-                drawMesh(mesh, draw, PhongShader{inputs}, options.rasterizer, target);
+                drawMesh(mesh, draw, PhongShader{inputs}, options.rasterizer, target, state);
                 break;
         }
     }
 
     // Resolve: box filter the ssaa x ssaa samples of each pixel in linear light, then encode.
+    auto resolveStart = Clock::now();
     Image image(options.width, options.height);
     const float sampleWeight = 1.0f / static_cast<float>(ssaa * ssaa);
-    parallelFor(options.height, options.threads, [&](int y) {
-        for (int x = 0; x < options.width; ++x) {
-            Vec3 sum{};
-            for (int sy = 0; sy < ssaa; ++sy)
-                for (int sx = 0; sx < ssaa; ++sx) {
-                    Vec3 c = target.colour[static_cast<std::size_t>(y * ssaa + sy) * target.width +
-                                           x * ssaa + sx];
-                    sum += Vec3{std::clamp(c.x, 0.0f, 1.0f), std::clamp(c.y, 0.0f, 1.0f),
-                                std::clamp(c.z, 0.0f, 1.0f)};
+    constexpr int kResolveRows = 16;
+    parallelFor((options.height + kResolveRows - 1) / kResolveRows, options.threads, [&](int task) {
+        int yEnd = std::min(options.height, (task + 1) * kResolveRows);
+        for (int y = task * kResolveRows; y < yEnd; ++y) {
+            std::uint8_t* out = image.at(0, y);
+            for (int x = 0; x < options.width; ++x, out += 3) {
+                Vec3 mean;
+                if (ssaa == 1) {
+                    mean = target.colour[static_cast<std::size_t>(y) * target.width + x];
+                } else {
+                    Vec3 sum{};
+                    for (int sy = 0; sy < ssaa; ++sy)
+                        for (int sx = 0; sx < ssaa; ++sx) {
+                            Vec3 c =
+                                target
+                                    .colour[static_cast<std::size_t>(y * ssaa + sy) * target.width +
+                                            x * ssaa + sx];
+                            sum += Vec3{std::clamp(c.x, 0.0f, 1.0f), std::clamp(c.y, 0.0f, 1.0f),
+                                        std::clamp(c.z, 0.0f, 1.0f)};
+                        }
+                    mean = sum * sampleWeight;
                 }
-            Vec3 mean = ssaa == 1 ? sum : sum * sampleWeight;
-            std::uint8_t* out = image.at(x, y);
-            for (int c = 0; c < 3; ++c)
-                out[c] = quantize(options.srgb ? linearToSrgb(mean[c]) : mean[c]);
+                // quantize() clamps, so an unfiltered sample needs no clamp of its own.
+                if (options.srgb)
+                    for (int c = 0; c < 3; ++c)
+                        out[c] = quantize(linearToSrgb(std::clamp(mean[c], 0.0f, 1.0f)));
+                else
+                    for (int c = 0; c < 3; ++c) out[c] = quantize(mean[c]);
+            }
         }
     });
+    target.stats.resolveMs = millisecondsSince(resolveStart);
     if (stats) *stats = target.stats;
     return image;
 }

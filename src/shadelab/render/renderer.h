@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "shadelab/image/image.h"
@@ -20,6 +21,12 @@ struct RenderStats {
     std::uint64_t pixelsCovered = 0;     // samples that passed the depth test
     std::uint64_t pixelsShaded = 0;      // samples shaded (the tiled pipeline shades each
                                          // visible sample once; the reference each covered one)
+    // Wall-clock milliseconds per stage, summed over objects.
+    double normalsMs = 0;  // building the shading mesh (vertex normals); 0 when reused
+    double vertexMs = 0;   // vertex stage
+    double setupMs = 0;    // clipping, set-up, culling and binning (the front end)
+    double rasterMs = 0;   // coverage, depth and shading (the back end)
+    double resolveMs = 0;  // SSAA filter and 8-bit encoding
 };
 
 // Loads the mesh of every object (a mesh named twice is read once). Throws Error(Input).
@@ -32,5 +39,25 @@ Camera resolveCamera(const Scene& scene, const std::vector<TriangleMesh>& meshes
 // beyond kMaxImageSide / kMaxImageSamples and Error(Usage) for an invalid camera.
 Image render(const Scene& scene, const std::vector<TriangleMesh>& meshes,
              RenderStats* stats = nullptr);
+
+// A renderer that keeps its buffers and each object's shading mesh (normals) from one frame to
+// the next, for rendering many frames: benchmarks, the viewer, parameter sweeps. The image is
+// the same as render()'s. Meshes are recognised by address and size: after changing a mesh in
+// place, call forget().
+class Renderer {
+public:
+    Renderer();
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    Image render(const Scene& scene, const std::vector<TriangleMesh>& meshes,
+                 RenderStats* stats = nullptr);
+    void forget();
+
+private:
+    struct State;
+    std::unique_ptr<State> state_;
+};
 
 }  // namespace shadelab

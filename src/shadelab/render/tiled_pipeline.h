@@ -13,8 +13,11 @@
 #pragma once
 
 #include <array>
+#include <optional>
 
 #include "shadelab/render/frame_target.h"
+#include "shadelab/shading/illumination_batch.h"
+#include "shadelab/shading/shaders.h"
 
 namespace shadelab::detail {
 
@@ -25,7 +28,7 @@ constexpr int kTileSize = 64;
 struct TileTriangle {
     TriangleSetup setup;
     std::uint32_t varyingOffset[3];  // in floats, per input vertex (source order)
-    bool clippedVaryings;
+    bool clippedVaryings;            // varyings in the range's store, not the vertex stage's
     bool backFace;
     Vec3 faceColour;
 };
@@ -33,11 +36,17 @@ struct TileTriangle {
 // One range of triangles after the front end, with its tile bins in compressed rows: the
 // triangles of tile t are order[binStart[t] .. binStart[t + 1]).
 struct BinnedRange {
-    std::vector<TileTriangle> triangles;
+    HugeVector<TileTriangle> triangles;
     std::vector<float> clippedVaryings;
     std::vector<std::uint32_t> binStart;
-    std::vector<std::uint32_t> order;
+    HugeVector<std::uint32_t> order;
     SetupCounters counters;
+};
+
+// A visibility-buffer entry: the triangle that owns a pixel and the range that holds it.
+struct Owner {
+    const TileTriangle* triangle;
+    const BinnedRange* range;
 };
 
 struct TileGrid {
@@ -69,27 +78,42 @@ inline void binRange(BinnedRange& range, const TileGrid& grid) {
                     [&](int tile) { range.order[fill[tile]++] = static_cast<std::uint32_t>(i); });
 }
 
+// Per-object memory the tiled pipeline keeps from frame to frame, so that a second frame of the
+// same scene touches no new pages.
+struct TiledWorkspace {
+    VertexStageOutput vertices;
+    std::vector<BinnedRange> ranges;
+};
+
 template <class Shader>
 void drawMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Shader& shader,
-                   FrameTarget& target) {
+                   FrameTarget& target, TiledWorkspace& workspace) {
     constexpr int K = Shader::kVaryingCount;
     constexpr std::size_t kRangeTriangles = 1 << 14;
 
     const FrontEndParams params{draw.cull, draw.screenSpaceVaryings, target.width, target.height,
                                 guardBandPlanes(target.width, target.height)};
-    const VertexStageOutput vs =
+    VertexStageOutput& vs = workspace.vertices;
+    {
+        StageTimer timer(target.stats.vertexMs);
         runVertexStage(mesh, draw.viewFromObject, draw.clipFromView, shader, params.planes,
-                       target.width, target.height, target.threads);
+                       target.width, target.height, target.threads, vs);
+    }
     const Mat4 normalFromObject = normalMatrix(draw.viewFromObject);
     const TileGrid grid(target.width, target.height);
 
     // Front end.
+    std::optional<StageTimer> timer(std::in_place, target.stats.setupMs);
     const std::size_t triangleCount = mesh.triangles.size();
     const int rangeCount =
         static_cast<int>((triangleCount + kRangeTriangles - 1) / kRangeTriangles);
-    std::vector<BinnedRange> ranges(rangeCount);
+    std::vector<BinnedRange>& ranges = workspace.ranges;
+    ranges.resize(rangeCount);
     parallelFor(rangeCount, target.threads, [&](int r) {
         BinnedRange& range = ranges[r];
+        range.triangles.clear();
+        range.clippedVaryings.clear();
+        range.counters = {};
         std::size_t begin = r * kRangeTriangles;
         std::size_t end = std::min(triangleCount, begin + kRangeTriangles);
         range.triangles.reserve(end - begin);
@@ -117,45 +141,89 @@ void drawMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Shader
     for (const BinnedRange& range : ranges) target.addCounters(range.counters);
 
     // Back end.
+    timer.emplace(target.stats.rasterMs);
     std::vector<std::uint64_t> covered(grid.count(), 0), shaded(grid.count(), 0);
     parallelFor(grid.count(), target.threads, [&](int tile) {
         const int tx = (tile % grid.columns) * kTileSize, ty = (tile / grid.columns) * kTileSize;
         const PixelRect rect{tx, ty, std::min(tx + kTileSize, target.width),
                              std::min(ty + kTileSize, target.height)};
-        std::array<const TileTriangle*, kTileSize * kTileSize> owner{};
-        std::array<const BinnedRange*, kTileSize * kTileSize> ownerRange{};
+        // The visibility buffer: which triangle (and so which range) owns each pixel. Only the
+        // rows of this tile are cleared: a cleared 64 x 64 buffer per tile is measurable.
+        thread_local std::array<Owner, kTileSize * kTileSize> owner;
+        for (int y = rect.y0; y < rect.y1; ++y)
+            std::fill_n(owner.begin() + (y - ty) * kTileSize, rect.x1 - rect.x0, Owner{});
         for (const BinnedRange& range : ranges)
             for (std::uint32_t i = range.binStart[tile]; i < range.binStart[tile + 1]; ++i) {
                 const TileTriangle& t = range.triangles[range.order[i]];
-                covered[tile] += rasterizeTriangle(t.setup, rect, target.depth, target.weights,
-                                                   [&](int x, int y, const float*) {
-                                                       int local = (y - ty) * kTileSize + (x - tx);
-                                                       owner[local] = &t;
-                                                       ownerRange[local] = &range;
-                                                   });
+                covered[tile] += rasterizeTriangle(
+                    t.setup, rect, target.depth, target.weights, [&](int x, int y, const float*) {
+                        owner[(y - ty) * kTileSize + (x - tx)] = {&t, &range};
+                    });
             }
         // Shade each visible pixel once, by the triangle that owns it.
-        for (int y = rect.y0; y < rect.y1; ++y)
-            for (int x = rect.x0; x < rect.x1; ++x) {
-                int local = (y - ty) * kTileSize + (x - tx);
-                const TileTriangle* t = owner[local];
-                if (!t) continue;
-                std::int64_t e[3];
-                float b[3], w[3];
-                edgeValuesAt(t->setup, x, y, e);
-                screenBarycentrics(t->setup, e, b);
-                interpolationWeights(t->setup, b, target.weights, w);
-                const float* store = t->clippedVaryings ? ownerRange[local]->clippedVaryings.data()
-                                                        : vs.varyings.data();
-                float interpolated[K > 0 ? K : 1];
-                for (int v = 0; v < K; ++v)
-                    interpolated[v] = w[0] * store[t->varyingOffset[0] + v] +
-                                      w[1] * store[t->varyingOffset[1] + v] +
-                                      w[2] * store[t->varyingOffset[2] + v];
-                target.colour[static_cast<std::size_t>(y) * target.width + x] =
-                    shader.pixel(interpolated, t->faceColour, t->backFace);
-                ++shaded[tile];
-            }
+        auto interpolate = [&](const TileTriangle& t, const BinnedRange& range, int x, int y,
+                               float* interpolated) {
+            std::int64_t e[3];
+            float b[3], w[3];
+            edgeValuesAt(t.setup, x, y, e);
+            screenBarycentrics(t.setup, e, b);
+            interpolationWeights(t.setup, b, target.weights, w);
+            const float* store =
+                t.clippedVaryings ? range.clippedVaryings.data() : vs.varyings.data();
+            for (int v = 0; v < K; ++v)
+                interpolated[v] = w[0] * store[t.varyingOffset[0] + v] +
+                                  w[1] * store[t.varyingOffset[1] + v] +
+                                  w[2] * store[t.varyingOffset[2] + v];
+        };
+        if constexpr (std::is_same_v<Shader, PhongShader>) {
+            // Per-pixel lighting eight pixels at a time, whichever triangles they belong to.
+            const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
+            IlluminationBatch batch;
+            std::size_t where[kBatchLanes];
+            int lanes = 0;
+            auto flush = [&] {
+                for (int l = lanes; l < kBatchLanes; ++l)  // idle lanes: any valid point
+                    for (int c = 0; c < 3; ++c) {
+                        batch.positionView[c][l] = batch.positionView[c][0];
+                        batch.normalView[c][l] = batch.normalView[c][0];
+                    }
+                illuminate(*shader.lighting, *shader.material, batch);
+                for (int l = 0; l < lanes; ++l)
+                    target.colour[where[l]] = {batch.colour[0][l], batch.colour[1][l],
+                                               batch.colour[2][l]};
+                lanes = 0;
+            };
+            for (int y = rect.y0; y < rect.y1; ++y)
+                for (int x = rect.x0; x < rect.x1; ++x) {
+                    const Owner& o = owner[(y - ty) * kTileSize + (x - tx)];
+                    const TileTriangle* t = o.triangle;
+                    if (!t) continue;
+                    float v[K];
+                    interpolate(*t, *o.range, x, y, v);
+                    // The back face's flipped normal, as PhongShader::pixel (negation is exact).
+                    float sign = t->backFace && shader.twoSided ? -1.0f : 1.0f;
+                    for (int c = 0; c < 3; ++c) {
+                        batch.positionView[c][lanes] = v[c];
+                        batch.normalView[c][lanes] = sign * v[3 + c];
+                    }
+                    where[lanes++] = static_cast<std::size_t>(y) * target.width + x;
+                    if (lanes == kBatchLanes) flush();
+                    ++shaded[tile];
+                }
+            if (lanes > 0) flush();
+        } else {
+            for (int y = rect.y0; y < rect.y1; ++y)
+                for (int x = rect.x0; x < rect.x1; ++x) {
+                    const Owner& o = owner[(y - ty) * kTileSize + (x - tx)];
+                    const TileTriangle* t = o.triangle;
+                    if (!t) continue;
+                    float interpolated[K > 0 ? K : 1];
+                    interpolate(*t, *o.range, x, y, interpolated);
+                    target.colour[static_cast<std::size_t>(y) * target.width + x] =
+                        shader.pixel(interpolated, t->faceColour, t->backFace);
+                    ++shaded[tile];
+                }
+        }
     });
     for (int tile = 0; tile < grid.count(); ++tile) {
         target.stats.pixelsCovered += covered[tile];

@@ -3,6 +3,7 @@
 //   I = E + I_a k_a O_d + sum_i f_att,i spot_i (I_d,i k_d O_d max(N.L,0) + I_s,i k_s O_s S_i)
 // with S_i = max(R.V,0)^n, R = 2(N.L)N - L (or Blinn's max(N.H,0)^n), S_i = 0 where N.L <= 0,
 // and f_att = min(1, 1/(a + b d + c d^2)). The result is clamped to [0,1] per channel.
+// Written once for one lane and for eight (lanes.h), so the SIMD path equals the scalar one.
 #pragma once
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include "shadelab/scene/light.h"
 #include "shadelab/scene/material.h"
 #include "shadelab/scene/scene.h"
+#include "shadelab/shading/lanes.h"
 
 namespace shadelab {
 
@@ -39,58 +41,136 @@ struct LightingSetup {
 };
 
 // f_att = min(1, 1/(a + b d + c d^2)); a non-positive denominator means no attenuation.
-inline float attenuationFactor(Vec3 abc, float distance) {
-    float denom = abc.x + abc.y * distance + abc.z * distance * distance;
-    if (!(denom > 0.0f)) return 1.0f;
-    return std::min(1.0f, 1.0f / denom);
+template <class F>
+inline F attenuationFactorLanes(Vec3 abc, F distance) {
+    using namespace lanes;
+    F denom = splat<F>(abc.x) + splat<F>(abc.y) * distance + splat<F>(abc.z) * distance * distance;
+    return select(denom > splat<F>(0.0f), minOf(splat<F>(1.0f), splat<F>(1.0f) / denom),
+                  splat<F>(1.0f));
 }
 
-// Radiance leaving positionView along -positionView. normalView must be unit length, or zero
-// for "no usable normal" (then only the emission and ambient terms remain).
-inline Vec3 evaluateIllumination(const LightingSetup& setup, const Material& m, Vec3 positionView,
-                                 Vec3 normalView) {
-    Vec3 result{};
-    if (setup.terms.emission) result += m.emission;
-    if (setup.terms.ambient) result += setup.ambient * m.color * m.ka;
-    Vec3 toViewer = normalizeOrZero(-positionView);
+inline float attenuationFactor(Vec3 abc, float distance) {
+    return attenuationFactorLanes<float>(abc, distance);
+}
+
+// A point, vector or colour in one lane or eight.
+template <class F>
+struct Vec3Lanes {
+    F x, y, z;
+};
+
+namespace detail {
+
+template <class F>
+inline Vec3Lanes<F> splat3(Vec3 v) {
+    return {lanes::splat<F>(v.x), lanes::splat<F>(v.y), lanes::splat<F>(v.z)};
+}
+template <class F>
+inline F dotLanes(const Vec3Lanes<F>& a, const Vec3Lanes<F>& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class F>
+inline Vec3Lanes<F> addLanes(const Vec3Lanes<F>& a, const Vec3Lanes<F>& b) {
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class F>
+inline Vec3Lanes<F> scaleLanes(const Vec3Lanes<F>& a, F s) {
+    return {a.x * s, a.y * s, a.z * s};
+}
+
+}  // namespace detail
+
+// normalizeOrZero of vec_math.h, lane by lane, with the same operations.
+template <class F>
+inline Vec3Lanes<F> normalizeOrZeroLanes(const Vec3Lanes<F>& a) {
+    using namespace lanes;
+    F len = squareRoot(detail::dotLanes(a, a));
+    auto usable = both(len > splat<F>(0.0f), len <= splat<F>(3.40282347e38f));
+    const F zero = splat<F>(0.0f);
+    return {select(usable, a.x / len, zero), select(usable, a.y / len, zero),
+            select(usable, a.z / len, zero)};
+}
+
+// Radiance leaving positionView along -positionView, for one lane or eight. normalView must be
+// unit length, or zero for "no usable normal" (then only the emission and ambient terms
+// remain). Every lane computes every term; lanes a term does not reach add nothing.
+template <class F>
+inline Vec3Lanes<F> evaluateIlluminationLanes(const LightingSetup& setup, const Material& m,
+                                              const Vec3Lanes<F>& positionView,
+                                              const Vec3Lanes<F>& normalView) {
+    using namespace lanes;
+    using detail::dotLanes;
+    const F zero = splat<F>(0.0f);
+    Vec3 base{};
+    if (setup.terms.emission) base += m.emission;
+    if (setup.terms.ambient) base += setup.ambient * m.color * m.ka;
+    Vec3Lanes<F> result = detail::splat3<F>(base);
+    Vec3Lanes<F> toViewer =
+        normalizeOrZeroLanes(Vec3Lanes<F>{-positionView.x, -positionView.y, -positionView.z});
     for (const EyeLight& light : setup.lights) {
-        Vec3 toLight;
-        float fatt = 1.0f;
+        Vec3Lanes<F> toLight;
+        F fatt = splat<F>(1.0f);
+        MaskOf<F> active = zero == zero;
         if (light.kind == LightKind::Directional) {
-            toLight = light.towardLightView;
+            toLight = detail::splat3<F>(light.towardLightView);
         } else {
-            Vec3 d = light.positionView - positionView;
-            float distance = length(d);
-            toLight = normalizeOrZero(d);
-            fatt = attenuationFactor(light.attenuation, distance);
+            Vec3Lanes<F> d{splat<F>(light.positionView.x) - positionView.x,
+                           splat<F>(light.positionView.y) - positionView.y,
+                           splat<F>(light.positionView.z) - positionView.z};
+            F distance = squareRoot(dotLanes(d, d));
+            toLight = normalizeOrZeroLanes(d);
+            fatt = attenuationFactorLanes(light.attenuation, distance);
             if (light.kind == LightKind::Spot) {
                 // OpenGL's spot: full cone test on the angle, then a power falloff.
-                float cosAngle = dot(-toLight, light.spotDirectionView);
-                if (cosAngle < light.cosSpotCutoff) continue;
-                fatt *= light.spotExponent == 0.0f
-                            ? 1.0f
-                            : std::pow(std::max(cosAngle, 0.0f), light.spotExponent);
+                F cosAngle = dotLanes(Vec3Lanes<F>{-toLight.x, -toLight.y, -toLight.z},
+                                      detail::splat3<F>(light.spotDirectionView));
+                active = cosAngle >= splat<F>(light.cosSpotCutoff);
+                if (light.spotExponent != 0.0f)
+                    fatt =
+                        fatt * powNonNegative(maxOf(cosAngle, zero), splat<F>(light.spotExponent));
             }
         }
-        float nDotL = dot(normalView, toLight);
-        if (!(nDotL > 0.0f)) continue;  // light behind the surface: no diffuse, no specular
-        Vec3 contribution{};
-        if (setup.terms.diffuse) contribution += light.diffuse * m.color * (m.kd * nDotL);
+        F nDotL = dotLanes(normalView, toLight);
+        active = both(active, nDotL > zero);  // light behind the surface: no diffuse, no specular
+        Vec3Lanes<F> contribution{zero, zero, zero};
+        if (setup.terms.diffuse)
+            contribution = detail::addLanes(
+                contribution, detail::scaleLanes(detail::splat3<F>(light.diffuse * m.color),
+                                                 splat<F>(m.kd) * nDotL));
         if (setup.terms.specular) {
-            float cosAlpha;
+            F cosAlpha;
             if (setup.specularModel == SpecularModel::Blinn) {
-                cosAlpha = dot(normalView, normalizeOrZero(toLight + toViewer));
+                cosAlpha =
+                    dotLanes(normalView, normalizeOrZeroLanes(detail::addLanes(toLight, toViewer)));
             } else {
-                Vec3 reflected = normalView * (2.0f * nDotL) - toLight;
-                cosAlpha = dot(reflected, toViewer);
+                F twoNDotL = splat<F>(2.0f) * nDotL;
+                Vec3Lanes<F> reflected{normalView.x * twoNDotL - toLight.x,
+                                       normalView.y * twoNDotL - toLight.y,
+                                       normalView.z * twoNDotL - toLight.z};
+                cosAlpha = dotLanes(reflected, toViewer);
             }
-            float s = std::pow(std::max(cosAlpha, 0.0f), m.shininess);
-            contribution += light.specular * m.specularColor * (m.ks * s);
+            F s = powNonNegative(maxOf(cosAlpha, zero), splat<F>(m.shininess));
+            contribution = detail::addLanes(
+                contribution,
+                detail::scaleLanes(detail::splat3<F>(light.specular * m.specularColor),
+                                   splat<F>(m.ks) * s));
         }
-        result += contribution * fatt;
+        result = {result.x + select(active, contribution.x * fatt, zero),
+                  result.y + select(active, contribution.y * fatt, zero),
+                  result.z + select(active, contribution.z * fatt, zero)};
     }
-    return {std::clamp(result.x, 0.0f, 1.0f), std::clamp(result.y, 0.0f, 1.0f),
-            std::clamp(result.z, 0.0f, 1.0f)};
+    auto clamp01 = [&](F v) {
+        return select(v < zero, zero, select(splat<F>(1.0f) < v, splat<F>(1.0f), v));
+    };
+    return {clamp01(result.x), clamp01(result.y), clamp01(result.z)};
+}
+
+inline Vec3 evaluateIllumination(const LightingSetup& setup, const Material& m, Vec3 positionView,
+                                 Vec3 normalView) {
+    Vec3Lanes<float> c =
+        evaluateIlluminationLanes<float>(setup, m, {positionView.x, positionView.y, positionView.z},
+                                         {normalView.x, normalView.y, normalView.z});
+    return {c.x, c.y, c.z};
 }
 
 }  // namespace shadelab

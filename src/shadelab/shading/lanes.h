@@ -1,0 +1,122 @@
+// The arithmetic the illumination model is written in, for one lane (float) or eight lanes
+// (GCC vector extensions). The model is one template instantiated for both, so the scalar
+// reference and the SIMD fast path perform the very same IEEE operations in the same order and
+// produce the same bits. Only +, -, *, /, sqrt, comparisons, selects, integer conversions and bit
+// casts are used: each is exactly rounded (or exact) in scalar and vector form alike.
+#pragma once
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+// The eight-lane functions are inline and never cross a translation unit boundary by value,
+// so the note that their ABI depends on -mavx does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace shadelab::lanes {
+
+typedef float Float8 __attribute__((vector_size(32)));
+typedef std::int32_t Int8 __attribute__((vector_size(32)));
+
+template <class F>
+struct Traits;
+template <>
+struct Traits<float> {
+    using Int = std::int32_t;
+    using Mask = bool;
+};
+template <>
+struct Traits<Float8> {
+    using Int = Int8;
+    using Mask = Int8;
+};
+template <class F>
+using IntOf = typename Traits<F>::Int;
+template <class F>
+using MaskOf = typename Traits<F>::Mask;
+
+template <class F>
+inline F splat(float v) {
+    if constexpr (std::is_same_v<F, float>)
+        return v;
+    else
+        return F{} + v;
+}
+
+inline float select(bool m, float a, float b) { return m ? a : b; }
+inline Float8 select(Int8 m, Float8 a, Float8 b) { return m ? a : b; }
+inline std::int32_t select(bool m, std::int32_t a, std::int32_t b) { return m ? a : b; }
+inline Int8 select(Int8 m, Int8 a, Int8 b) { return m ? a : b; }
+
+inline bool both(bool a, bool b) { return a && b; }
+inline Int8 both(Int8 a, Int8 b) { return a & b; }
+
+template <class F>
+inline F maxOf(F a, F b) {
+    return select(a > b, a, b);
+}
+template <class F>
+inline F minOf(F a, F b) {
+    return select(a < b, a, b);
+}
+
+inline float squareRoot(float a) { return std::sqrt(a); }
+inline Float8 squareRoot(Float8 a) {
+    Float8 r = a;
+    for (int i = 0; i < 8; ++i) r[i] = std::sqrt(a[i]);
+    return r;
+}
+
+inline std::int32_t bitsOf(float a) { return std::bit_cast<std::int32_t>(a); }
+inline Int8 bitsOf(Float8 a) { return std::bit_cast<Int8>(a); }
+inline float floatFromBits(std::int32_t a) { return std::bit_cast<float>(a); }
+inline Float8 floatFromBits(Int8 a) { return std::bit_cast<Float8>(a); }
+inline std::int32_t truncateToInt(float a) { return static_cast<std::int32_t>(a); }
+inline Int8 truncateToInt(Float8 a) { return __builtin_convertvector(a, Int8); }
+inline float toFloat(std::int32_t a) { return static_cast<float>(a); }
+inline Float8 toFloat(Int8 a) { return __builtin_convertvector(a, Float8); }
+
+// x^n for x >= 0 and n >= 0, as exp2(n log2 x) with polynomials accurate to a few parts in
+// 10^7 (std::pow differs between libm builds; this is the same everywhere). 0^0 = 1, as pow.
+template <class F>
+inline F powNonNegative(F x, F n) {
+    using I = IntOf<F>;
+    const F kMinNormal = splat<F>(1.17549435e-38f);
+    // log2 x = e + log2 m with m in [sqrt(1/2), sqrt(2)), by the series of atanh.
+    I bits = bitsOf(x);
+    I exponent = ((bits >> 23) & 0xff) - 127;
+    F m = floatFromBits((bits & 0x007fffff) | 0x3f800000);
+    auto big = m > splat<F>(1.41421356f);
+    m = select(big, m * splat<F>(0.5f), m);
+    exponent = select(big, exponent + 1, exponent);
+    F t = (m - splat<F>(1.0f)) / (m + splat<F>(1.0f));
+    F t2 = t * t;
+    F series = splat<F>(2.0f / 9.0f);
+    series = series * t2 + splat<F>(2.0f / 7.0f);
+    series = series * t2 + splat<F>(2.0f / 5.0f);
+    series = series * t2 + splat<F>(2.0f / 3.0f);
+    series = series * t2 + splat<F>(2.0f);
+    F log2x = toFloat(exponent) + t * series * splat<F>(1.44269504f);  // 1 / ln 2
+
+    // exp2 y = 2^k * 2^f with k = round(y), f in [-1/2, 1/2], by its Taylor series.
+    F y = n * log2x;
+    y = minOf(maxOf(y, splat<F>(-126.0f)), splat<F>(126.0f));
+    F half = select(y >= splat<F>(0.0f), splat<F>(0.5f), splat<F>(-0.5f));
+    I k = truncateToInt(y + half);
+    F f = (y - toFloat(k)) * splat<F>(0.693147181f);  // ln 2
+    F p = splat<F>(1.0f / 5040.0f);
+    p = p * f + splat<F>(1.0f / 720.0f);
+    p = p * f + splat<F>(1.0f / 120.0f);
+    p = p * f + splat<F>(1.0f / 24.0f);
+    p = p * f + splat<F>(1.0f / 6.0f);
+    p = p * f + splat<F>(0.5f);
+    p = p * f + splat<F>(1.0f);
+    p = p * f + splat<F>(1.0f);
+    F result = p * floatFromBits((k + 127) << 23);
+
+    // x below the normal range counts as 0 (its power is below float precision anyway).
+    F zeroPower = select(n > splat<F>(0.0f), splat<F>(0.0f), splat<F>(1.0f));
+    return select(x < kMinNormal, zeroPower, result);
+}
+
+}  // namespace shadelab::lanes

@@ -1,0 +1,91 @@
+// The eight-lane illumination kernels against the scalar model: the same bits, on every
+// instruction set this CPU has.
+#include "shadelab/shading/illumination_batch.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+namespace shadelab {
+namespace {
+
+LightingSetup randomLights(std::mt19937& rng, SpecularModel model) {
+    std::uniform_real_distribution<float> u(-3, 3), c(0, 1);
+    LightingSetup s;
+    s.ambient = {c(rng), c(rng), c(rng)};
+    s.specularModel = model;
+    for (LightKind kind : {LightKind::Point, LightKind::Directional, LightKind::Spot}) {
+        Light l;
+        l.kind = kind;
+        l.position = {u(rng), u(rng), u(rng)};
+        l.direction = {u(rng), u(rng), u(rng) - 3};
+        l.diffuse = {c(rng), c(rng), c(rng)};
+        l.specular = {c(rng), c(rng), c(rng)};
+        l.attenuation = {1, c(rng) * 0.2f, c(rng) * 0.05f};
+        l.spotCutoffDeg = 40;
+        l.spotExponent = kind == LightKind::Spot ? 3 : 0;
+        s.lights.push_back(toEyeSpace(l, Mat4::identity()));
+    }
+    return s;
+}
+
+bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expectKernelEqualsScalar(IlluminateBatchFn kernel) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-2, 2);
+    for (SpecularModel model : {SpecularModel::Phong, SpecularModel::Blinn})
+        for (float shininess : {0.0f, 1.0f, 7.5f, 32.0f, 200.0f}) {
+            LightingSetup setup = randomLights(rng, model);
+            Material m;
+            m.shininess = shininess;
+            m.emission = {0.01f, 0.02f, 0.0f};
+            for (int round = 0; round < 200; ++round) {
+                IlluminationBatch batch;
+                for (int l = 0; l < kBatchLanes; ++l)
+                    for (int c = 0; c < 3; ++c) {
+                        batch.positionView[c][l] = u(rng) + (c == 2 ? -4.0f : 0.0f);
+                        // Every eighth normal is zero: "no usable normal".
+                        batch.normalView[c][l] = (round % 8 == 0 && l == 3) ? 0.0f : u(rng);
+                    }
+                IlluminationBatch copy = batch;
+                kernel(setup, m, batch);
+                for (int l = 0; l < kBatchLanes; ++l) {
+                    Vec3 p{copy.positionView[0][l], copy.positionView[1][l],
+                           copy.positionView[2][l]};
+                    Vec3 n = normalizeOrZero(
+                        {copy.normalView[0][l], copy.normalView[1][l], copy.normalView[2][l]});
+                    Vec3 expected = evaluateIllumination(setup, m, p, n);
+                    for (int c = 0; c < 3; ++c)
+                        ASSERT_TRUE(sameBits(batch.colour[c][l], expected[c]))
+                            << "lane " << l << " channel " << c << ": " << batch.colour[c][l]
+                            << " vs " << expected[c];
+                }
+            }
+        }
+}
+
+TEST(IlluminationBatch, PortableKernelEqualsTheScalarModelBitForBit) {
+    expectKernelEqualsScalar(detail::illuminateBatchSse2);
+}
+
+TEST(IlluminationBatch, Avx2KernelEqualsTheScalarModelBitForBit) {
+    if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this CPU has no AVX2";
+    expectKernelEqualsScalar(detail::illuminateBatchAvx2);
+}
+
+TEST(IlluminationBatch, PowerIsCloseToStdPow) {
+    for (float n : {0.5f, 1.0f, 3.0f, 10.0f, 27.0f, 200.0f})
+        for (float x = 0.0f; x <= 1.0f; x += 1.0f / 512) {
+            float ours = lanes::powNonNegative(x, n);
+            float reference = std::pow(x, n);
+            EXPECT_NEAR(ours, reference, 2e-6f + 2e-6f * reference) << x << "^" << n;
+        }
+    EXPECT_EQ(lanes::powNonNegative(0.0f, 0.0f), 1.0f);
+    EXPECT_EQ(lanes::powNonNegative(0.0f, 5.0f), 0.0f);
+    EXPECT_EQ(lanes::powNonNegative(1.0f, 200.0f), 1.0f);
+}
+
+}  // namespace
+}  // namespace shadelab
