@@ -4,11 +4,13 @@
 #include <cstdint>
 #include <vector>
 
+#include "shadelab/core/huge_page_allocator.h"
+
 namespace shadelab {
 
 struct Image {
     int width = 0, height = 0;
-    std::vector<std::uint8_t> pixels;  // width * height * 3 bytes, R G B
+    HugeVector<std::uint8_t> pixels;  // width * height * 3 bytes, R G B
 
     Image() = default;
     Image(int w, int h) : width(w), height(h), pixels(static_cast<std::size_t>(w) * h * 3, 0) {}

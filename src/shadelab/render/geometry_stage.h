@@ -16,6 +16,8 @@
 #include "shadelab/raster/clipper.h"
 #include "shadelab/raster/triangle_setup.h"
 #include "shadelab/scene/scene.h"
+#include "shadelab/shading/illumination_batch.h"
+#include "shadelab/shading/shaders.h"
 
 namespace shadelab::detail {
 
@@ -50,11 +52,49 @@ struct VertexStageOutput {
     HugeVector<FixedVertex> screen;     // valid where the outcode is 0
 };
 
-// Fills out (reusing its memory from an earlier frame).
-template <class Shader>
+// Gouraud's vertex stage, eight vertices at a time through the SIMD kernel: the same bits as
+// GouraudShader::vertex, which lights normalizeOrZero(n) and its negation (normalising -n gives
+// exactly the negated unit normal). needBackColours false (back faces culled) leaves the back
+// colour equal to the front one, as it is never used.
+inline void gouraudVertexColours(const ShadingMesh& mesh, const Mat4& normalFromObject,
+                                 const GouraudShader& shader, bool needBackColours,
+                                 std::size_t begin, std::size_t end, VertexStageOutput& out) {
+    const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
+    const bool back = shader.twoSided && needBackColours;
+    IlluminationBatch front, flipped;
+    for (std::size_t first = begin; first < end; first += kBatchLanes) {
+        int count = static_cast<int>(std::min<std::size_t>(kBatchLanes, end - first));
+        for (int l = 0; l < kBatchLanes; ++l) {
+            std::size_t i = first + static_cast<std::size_t>(std::min(l, count - 1));
+            Vec3 p = out.positionsView[i];
+            Vec3 n = transformDirection(normalFromObject, mesh.normals[i]);
+            for (int c = 0; c < 3; ++c) {
+                front.positionView[c][l] = flipped.positionView[c][l] = p[c];
+                front.normalView[c][l] = n[c];
+                flipped.normalView[c][l] = -n[c];
+            }
+        }
+        illuminate(*shader.lighting, *shader.material, front);
+        if (back) illuminate(*shader.lighting, *shader.material, flipped);
+        const IlluminationBatch& backSource = back ? flipped : front;
+        for (int l = 0; l < count; ++l) {
+            float* v = out.varyings.data() + (first + l) * GouraudShader::kVaryingCount;
+            for (int c = 0; c < 3; ++c) {
+                v[c] = front.colour[c][l];
+                v[3 + c] = backSource.colour[c][l];
+            }
+        }
+    }
+}
+
+// Fills out (reusing its memory from an earlier frame). needBackColours: whether back faces can
+// be drawn (false when they are culled), which spares Gouraud's second lighting per vertex.
+// kBatched: Gouraud lighting through the SIMD kernel (the tiled pipeline), or through
+// GouraudShader::vertex one vertex at a time (the reference, the scalar path kept beside it).
+template <bool kBatched, class Shader>
 void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const Mat4& clipFromView,
                     const Shader& shader, const ClipPlanes& planes, int width, int height,
-                    int threads, VertexStageOutput& out) {
+                    int threads, bool needBackColours, VertexStageOutput& out) {
     constexpr int K = Shader::kVaryingCount;
     const std::size_t n = mesh.positions.size();
     const Mat4 normalFromObject = normalMatrix(viewFromObject);
@@ -66,14 +106,17 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
     out.screen.resize(n);
     constexpr std::size_t kRange = 4096;
     parallelFor(static_cast<int>((n + kRange - 1) / kRange), threads, [&](int task) {
-        std::size_t end = std::min(n, (task + 1) * kRange);
-        for (std::size_t i = task * kRange; i < end; ++i) {
+        std::size_t begin = task * kRange, end = std::min(n, begin + kRange);
+        for (std::size_t i = begin; i < end; ++i) {
             Vec3 p = transformPoint(viewFromObject, mesh.positions[i]);
-            Vec3 normal = normalizeOrZero(transformDirection(normalFromObject, mesh.normals[i]));
             Vec4 clip = clipFromView * Vec4(p, 1.0f);
             out.positionsView[i] = p;
             out.positionsClip[i] = clip;
-            shader.vertex(p, normal, out.varyings.data() + i * K);
+            if constexpr (!kBatched || !std::is_same_v<Shader, GouraudShader>) {
+                Vec3 normal =
+                    normalizeOrZero(transformDirection(normalFromObject, mesh.normals[i]));
+                shader.vertex(p, normal, out.varyings.data() + i * K);
+            }
             if (!isFiniteVec4(clip)) {
                 out.outcodes[i] = kNonFiniteOutcode;
                 continue;
@@ -81,6 +124,8 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
             out.outcodes[i] = static_cast<std::uint8_t>(outcode(clip, planes));
             if (out.outcodes[i] == 0) out.screen[i] = snapVertex(project(clip, width, height));
         }
+        if constexpr (kBatched && std::is_same_v<Shader, GouraudShader>)
+            gouraudVertexColours(mesh, normalFromObject, shader, needBackColours, begin, end, out);
     });
 }
 

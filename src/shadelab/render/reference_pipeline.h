@@ -18,8 +18,9 @@ void drawMeshReference(const ShadingMesh& mesh, const DrawParams& draw, const Sh
     const FrontEndParams params{draw.cull, draw.screenSpaceVaryings, target.width, target.height,
                                 guardBandPlanes(target.width, target.height)};
     VertexStageOutput vs;
-    runVertexStage(mesh, draw.viewFromObject, draw.clipFromView, shader, params.planes,
-                   target.width, target.height, target.threads, vs);
+    runVertexStage<false>(mesh, draw.viewFromObject, draw.clipFromView, shader, params.planes,
+                          target.width, target.height, target.threads, draw.cull != CullMode::Back,
+                          vs);
     const Mat4 normalFromObject = normalMatrix(draw.viewFromObject);
 
     struct DrawTriangle {
@@ -54,6 +55,8 @@ void drawMeshReference(const ShadingMesh& mesh, const DrawParams& draw, const Sh
                 });
         });
         for (const SetupCounters& c : counters) target.addCounters(c);
+        for (const std::vector<DrawTriangle>& range : drawn)
+            target.stats.trianglesBinned += range.size();
 
         std::vector<std::uint64_t> shadedPerBand(bandCount, 0);
         parallelFor(bandCount, target.threads, [&](int band) {

@@ -18,6 +18,9 @@ struct RenderStats {
     std::uint64_t trianglesClipped = 0;  // triangles that crossed a clip plane and were cut
     std::uint64_t trianglesSkipped = 0;  // with non-finite coordinates, skipped
     std::uint64_t trianglesOutside = 0;  // wholly outside the view volume
+    std::uint64_t trianglesBinned = 0;   // set-up triangles (pieces of clipped ones count each)
+                                         // handed to the rasterizer
+    std::uint64_t binEntries = 0;        // tiled pipeline: triangle-in-tile entries of the bins
     std::uint64_t pixelsCovered = 0;     // samples that passed the depth test
     std::uint64_t pixelsShaded = 0;      // samples shaded (the tiled pipeline shades each
                                          // visible sample once; the reference each covered one)

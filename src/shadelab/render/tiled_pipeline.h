@@ -96,8 +96,9 @@ void drawMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Shader
     VertexStageOutput& vs = workspace.vertices;
     {
         StageTimer timer(target.stats.vertexMs);
-        runVertexStage(mesh, draw.viewFromObject, draw.clipFromView, shader, params.planes,
-                       target.width, target.height, target.threads, vs);
+        runVertexStage<true>(mesh, draw.viewFromObject, draw.clipFromView, shader, params.planes,
+                             target.width, target.height, target.threads,
+                             draw.cull != CullMode::Back, vs);
     }
     const Mat4 normalFromObject = normalMatrix(draw.viewFromObject);
     const TileGrid grid(target.width, target.height);
@@ -138,7 +139,11 @@ void drawMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Shader
             });
         binRange(range, grid);
     });
-    for (const BinnedRange& range : ranges) target.addCounters(range.counters);
+    for (const BinnedRange& range : ranges) {
+        target.addCounters(range.counters);
+        target.stats.trianglesBinned += range.triangles.size();
+        target.stats.binEntries += range.order.size();
+    }
 
     // Back end.
     timer.emplace(target.stats.rasterMs);
