@@ -51,8 +51,7 @@ inline void edgeValuesAt(const TriangleSetup& t, int x, int y, std::int64_t e[3]
 // Screen-space barycentrics from edge values. Float with a fixed order of operations (and no
 // FMA contraction, see the build flags), so that every rasterizer reproduces them bit for bit.
 inline void screenBarycentrics(const TriangleSetup& t, const std::int64_t e[3], float b[3]) {
-    const float invArea = 1.0f / static_cast<float>(t.doubleArea);
-    for (int k = 0; k < 3; ++k) b[k] = static_cast<float>(e[k]) * invArea;
+    for (int k = 0; k < 3; ++k) b[k] = static_cast<float>(e[k]) * t.invDoubleArea;
 }
 
 // Depth is affine in screen space (z/w), whatever the attribute weights.
@@ -75,8 +74,10 @@ inline void interpolationWeights(const TriangleSetup& t, const float screen[3], 
 
 // Rasterizes t within clipRect. For each pixel whose centre is covered and whose depth is less
 // than the stored one, stores the depth and calls shade(x, y, weights), with weights[i] the
-// interpolation weight of input vertex i (they sum to 1). Returns the number of pixels shaded.
-template <class ShadeFn>
+// interpolation weight of input vertex i (they sum to 1); with kWeights false (coverage and
+// depth only, for a visibility buffer) weights is null. Returns the number of pixels that
+// passed the depth test.
+template <bool kWeights = true, class ShadeFn>
 std::uint64_t rasterizeTriangle(const TriangleSetup& t, const PixelRect& clipRect,
                                 DepthBuffer& depthBuffer, WeightMode mode, ShadeFn&& shade) {
     int x0 = std::max(t.bounds.x0, clipRect.x0), x1 = std::min(t.bounds.x1, clipRect.x1);
@@ -107,9 +108,13 @@ std::uint64_t rasterizeTriangle(const TriangleSetup& t, const PixelRect& clipRec
                     depthBuffer.depth[static_cast<std::size_t>(y) * depthBuffer.width + x];
                 if (z < stored) {
                     stored = z;
-                    float weights[3];
-                    interpolationWeights(t, b, mode, weights);
-                    shade(x, y, weights);
+                    if constexpr (kWeights) {
+                        float weights[3];
+                        interpolationWeights(t, b, mode, weights);
+                        shade(x, y, weights);
+                    } else {
+                        shade(x, y, nullptr);
+                    }
                     ++shaded;
                 }
             }

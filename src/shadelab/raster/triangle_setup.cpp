@@ -50,6 +50,7 @@ bool setupTriangle(const FixedVertex in[3], const PixelRect& viewport, TriangleS
         out.source[i] = s;
     }
     out.doubleArea = area;
+    out.invDoubleArea = 1.0f / static_cast<float>(area);
 
     // Pixel (px, py) has its centre at ((px + 0.5), (py + 0.5)) pixels; it can be covered only
     // if that centre lies within the fixed-point bounding box.

@@ -25,6 +25,7 @@ struct TriangleSetup {
     // Fixed-point vertices, reordered so that the doubled signed area is positive.
     std::int64_t x[3], y[3];
     std::int64_t doubleArea;
+    float invDoubleArea;  // 1 / float(doubleArea), once per triangle
     float z[3], invW[3];
     int source[3];     // input vertex index of each setup vertex
     bool frontFacing;  // the input vertices run counter-clockwise as the viewer sees them

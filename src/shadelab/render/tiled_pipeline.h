@@ -160,7 +160,7 @@ void drawMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Shader
         for (const BinnedRange& range : ranges)
             for (std::uint32_t i = range.binStart[tile]; i < range.binStart[tile + 1]; ++i) {
                 const TileTriangle& t = range.triangles[range.order[i]];
-                covered[tile] += rasterizeTriangle(
+                covered[tile] += rasterizeTriangle<false>(
                     t.setup, rect, target.depth, target.weights, [&](int x, int y, const float*) {
                         owner[(y - ty) * kTileSize + (x - tx)] = {&t, &range};
                     });
