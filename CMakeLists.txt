@@ -11,7 +11,9 @@ endif()
 
 option(SHADELAB_WERROR "Treat warnings as errors" OFF)
 option(SHADELAB_BUILD_TESTS "Build the test suite" ON)
+option(SHADELAB_BUILD_BENCH "Build the benchmarks (bench/)" ON)
 option(SHADELAB_SANITIZE "Sanitizers to build with, e.g. address,undefined or thread" "")
+option(SHADELAB_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
 set(SHADELAB_WARNINGS -Wall -Wextra -Wshadow -Wdouble-promotion)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -36,7 +38,7 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 # Each layer lists its own sources (src/shadelab/<layer>/sources.cmake), so the tree shows the
 # pipeline and a change to one layer touches one list.
 set(SHADELAB_SOURCES "")
-foreach(layer core mesh scene shading raster render image)
+foreach(layer core mesh scene shading raster render image gallery)
   include(src/shadelab/${layer}/sources.cmake)
 endforeach()
 
@@ -45,13 +47,28 @@ target_include_directories(shadelab_lib PUBLIC src)
 target_compile_options(shadelab_lib PRIVATE ${SHADELAB_WARNINGS})
 target_link_libraries(shadelab_lib PUBLIC PNG::PNG Threads::Threads PkgConfig::TOMLPP)
 
-add_executable(shadelab apps/cli/main.cpp apps/cli/render_options.cpp)
+add_executable(shadelab apps/cli/main.cpp apps/cli/render_options.cpp apps/cli/error_exit.cpp
+  apps/cli/gallery_command.cpp apps/cli/mesh_command.cpp)
 target_compile_options(shadelab PRIVATE ${SHADELAB_WARNINGS})
-target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}"
+  SHADELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes/gallery")
 target_include_directories(shadelab PRIVATE apps)
 target_link_libraries(shadelab PRIVATE shadelab_lib)
+
+# The OpenGL reference renderer, which the Mesa tests and the llvmpipe benchmark both link.
+if(SHADELAB_BUILD_TESTS OR SHADELAB_BUILD_BENCH)
+  add_subdirectory(tools/gl_reference)
+endif()
 
 if(SHADELAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(SHADELAB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+if(SHADELAB_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

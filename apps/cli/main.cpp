@@ -7,12 +7,15 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
-#include <new>
 #include <string>
 #include <vector>
 
+#include "cli/error_exit.h"
+#include "cli/gallery_command.h"
+#include "cli/mesh_command.h"
 #include "cli/render_options.h"
 #include "shadelab/core/error.h"
+#include "shadelab/gallery/overlay.h"
 #include "shadelab/image/png_io.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/render/renderer.h"
@@ -23,6 +26,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: shadelab render [MESH] [--scene FILE.toml] [options] -o OUT.png\n"
     "       shadelab bench  [MESH] [--scene FILE.toml] [options] [--frames N]\n"
+    "       shadelab gallery -o DIR [--only NAME]\n"
+    "       shadelab mesh check MESH | mesh repair MESH -o OUT.obj\n"
     "       shadelab --help | --version\n"
     "Run 'shadelab render --help' for every option.\n";
 
@@ -30,20 +35,6 @@ using Clock = std::chrono::steady_clock;
 
 double millisecondsSince(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-int exitCodeFor(ErrorKind kind) {
-    switch (kind) {
-        case ErrorKind::Usage:
-            return 2;
-        case ErrorKind::Input:
-            return 3;
-        case ErrorKind::Output:
-            return 4;
-        case ErrorKind::Limit:
-            return 5;
-    }
-    return 1;
 }
 
 // Refuses an output path that names one of the inputs: rendering over the mesh or scene file
@@ -65,15 +56,21 @@ void refuseOverwritingInputs(const RenderCommand& command) {
 void printStats(const RenderStats& s, double loadMs, double renderMs, double writeMs) {
     std::fprintf(stderr,
                  "triangles: %llu in, %llu culled, %llu clipped, %llu outside, %llu skipped "
-                 "(non-finite)\n"
-                 "pixels shaded: %llu\n"
+                 "(non-finite), %llu binned (%llu tile entries)\n"
+                 "pixels: %llu covered, %llu shaded\n"
+                 "render stages: normals %.1f ms, vertex %.1f ms, set-up and binning %.1f ms, "
+                 "raster and shading %.1f ms, resolve %.1f ms\n"
                  "time: load %.1f ms, render %.1f ms, encode+write %.1f ms\n",
                  static_cast<unsigned long long>(s.trianglesIn),
                  static_cast<unsigned long long>(s.trianglesCulled),
                  static_cast<unsigned long long>(s.trianglesClipped),
                  static_cast<unsigned long long>(s.trianglesOutside),
                  static_cast<unsigned long long>(s.trianglesSkipped),
-                 static_cast<unsigned long long>(s.pixelsShaded), loadMs, renderMs, writeMs);
+                 static_cast<unsigned long long>(s.trianglesBinned),
+                 static_cast<unsigned long long>(s.binEntries),
+                 static_cast<unsigned long long>(s.pixelsCovered),
+                 static_cast<unsigned long long>(s.pixelsShaded), s.normalsMs, s.vertexMs,
+                 s.setupMs, s.rasterMs, s.resolveMs, loadMs, renderMs, writeMs);
 }
 
 int runRender(const std::vector<std::string>& args) {
@@ -90,6 +87,11 @@ int runRender(const std::vector<std::string>& args) {
     RenderStats stats;
     Image image = render(command.scene, meshes, &stats);
     double renderMs = millisecondsSince(start);
+    if (command.showTJunctions) {
+        std::size_t marked = drawTJunctionMarkers(image, command.scene, meshes,
+                                                  resolveCamera(command.scene, meshes));
+        std::fprintf(stderr, "T-junctions marked: %zu\n", marked);
+    }
     start = Clock::now();
     writePng(image, command.outputPath);
     double writeMs = millisecondsSince(start);
@@ -105,12 +107,15 @@ int runBench(const std::vector<std::string>& args) {
         return 0;
     }
     std::vector<TriangleMesh> meshes = loadSceneMeshes(command.scene);
+    // One renderer for all frames, as an interactive or batch user would keep: the warm-up
+    // frame builds the normals and buffers that the timed frames reuse.
+    Renderer renderer;
     RenderStats stats;
-    render(command.scene, meshes, &stats);
+    renderer.render(command.scene, meshes, &stats);
     std::vector<double> frameMs;
     for (int i = 0; i < command.benchFrames; ++i) {
         auto start = Clock::now();
-        render(command.scene, meshes, nullptr);
+        renderer.render(command.scene, meshes, &stats);
         frameMs.push_back(millisecondsSince(start));
     }
     std::vector<double> sorted = frameMs;
@@ -148,25 +153,18 @@ int run(int argc, char** argv) {
     }
     if (sub == "render") return runRender(args);
     if (sub == "bench") return runBench(args);
-    throw Error(ErrorKind::Usage, "unknown command '" + sub + "' (expected render or bench)");
+    if (sub == "gallery") return runGalleryCommand(args);
+    if (sub == "mesh") return runMeshCommand(args);
+    throw Error(ErrorKind::Usage, "unknown command '" + sub + "' (expected render, bench, gallery or mesh)");
 }
 
 }  // namespace
 }  // namespace shadelab
 
 int main(int argc, char** argv) {
-    using namespace shadelab;
     try {
-        return run(argc, argv);
-    } catch (const Error& e) {
-        std::cerr << "shadelab: error: " << e.what() << "\n";
-        if (e.kind() == ErrorKind::Usage) std::cerr << "Run 'shadelab render --help' for usage.\n";
-        return exitCodeFor(e.kind());
-    } catch (const std::bad_alloc&) {
-        std::cerr << "shadelab: error: out of memory\n";
-        return 5;
-    } catch (const std::exception& e) {
-        std::cerr << "shadelab: internal error: " << e.what() << "\n";
-        return 1;
+        return shadelab::run(argc, argv);
+    } catch (...) {
+        return shadelab::reportCurrentException(std::cerr);
     }
 }

@@ -30,7 +30,7 @@ struct OptionSpec {
     std::string_view hint;  // what the value looks like, for "missing value" messages
 };
 
-constexpr std::array<OptionSpec, 35> kOptions{{
+constexpr std::array<OptionSpec, 36> kOptions{{
     {"--scene", ValueKind::Required, "FILE.toml"},
     {"--output", ValueKind::Required, "FILE.png"},
     {"--size", ValueKind::Required, "WxH"},
@@ -64,6 +64,7 @@ constexpr std::array<OptionSpec, 35> kOptions{{
     {"--terms", ValueKind::Required, "ambient,diffuse,specular,emission"},
     {"--frames", ValueKind::Required, "N"},
     {"--stats", ValueKind::None, ""},
+    {"--show-tjunctions", ValueKind::None, ""},
     {"--help", ValueKind::None, ""},
     {"-o", ValueKind::Required, "FILE.png"},
 }};
@@ -108,6 +109,7 @@ struct Flags {
     std::vector<Light> lights;
     std::vector<std::string> cameraFlags;  // in the order given, for messages
     bool stats = false;
+    bool showTJunctions = false;
 };
 
 // --- values -------------------------------------------------------------------------------
@@ -353,6 +355,8 @@ void applyOption(Flags& flags, std::string_view name, const std::string& value) 
         flags.frames = intValue(name, value, NumberRule{1, kMaxBenchFrames});
     } else if (name == "--stats") {
         flags.stats = true;
+    } else if (name == "--show-tjunctions") {
+        flags.showTJunctions = true;
     }
 }
 
@@ -500,6 +504,7 @@ RenderCommand parseRenderArgs(const std::vector<std::string>& args, bool bench) 
     // Every flag is checked before the scene file is read, so a typo is reported at once.
     Flags flags = readFlags(args, bench);
     command.stats = flags.stats;
+    command.showTJunctions = flags.showTJunctions;
     if (flags.frames) command.benchFrames = *flags.frames;
     if (flags.scenePath) {
         command.scenePath = *flags.scenePath;
@@ -548,6 +553,8 @@ Input and output
   --background R,G,B       background colour                              [0,0,0]
   --threads N              worker threads, 0 = all cores                   [0]
   --stats                  print the render counters afterwards
+  --show-tjunctions        mark the meshes' T-junction vertices in the image (see
+                           'shadelab mesh check')
   --frames N               bench only: frames to time                      [10]
 
 Shading

@@ -16,6 +16,7 @@ struct RenderCommand {
     std::string scenePath;   // --scene FILE, if given
     int benchFrames = 10;    // --frames (bench only)
     bool stats = false;      // --stats: print the render counters afterwards
+    bool showTJunctions = false;  // --show-tjunctions: mark T-junction vertices in the image
     bool help = false;       // --help: print renderHelpText(); nothing else is filled in
 };
 

@@ -84,7 +84,8 @@ TEST_F(Cli, StatsReportTheCounters) {
     RunResult r = run("render cube --size 32x32 --stats -o '" + path("a.png") + "'");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.err.find("triangles: 12 in"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("pixels shaded:"), std::string::npos);
+    EXPECT_NE(r.err.find(" shaded"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("render stages:"), std::string::npos) << r.err;
 }
 
 TEST_F(Cli, BenchPrintsOneJsonLine) {

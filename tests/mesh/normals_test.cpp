@@ -3,8 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <string>
 
+#include "shadelab/core/error.h"
 #include "support/test_meshes.h"
 
 namespace shadelab {
@@ -128,6 +131,93 @@ TEST(Normals, ZeroLengthFileNormalsFallBackToComputedOnes) {
     m.normalTriangles = {{0, 0, 0}};
     ShadingMesh s = buildShadingMesh(m, NormalMethod::Auto, 180.0f);
     for (Vec3 n : s.normals) expectVec(n, {0, 0, 1});
+}
+
+// Found by fuzz_stl: edges of about 1e-20 square to denormals, and the normal came out longer
+// than one; coordinates beyond 1e19 overflowed the cross product, and the normal came out zero.
+TEST(Normals, TinyAndHugeTrianglesStillGetUnitNormals) {
+    for (float scale : {1e-20f, 1e-30f, 1e-40f, 1e20f, 1e30f}) {
+        TriangleMesh m;
+        m.positions = {{0, 0, 0}, {2 * scale, 0, 0}, {0, 3 * scale, 0}};
+        m.triangles = {{0, 1, 2}};
+        expectVec(computeFaceNormals(m)[0], {0, 0, 1});
+        for (NormalMethod method : {NormalMethod::Mean, NormalMethod::Area, NormalMethod::Angle})
+            for (Vec3 n : computeVertexNormals(m, method)) EXPECT_LE(length(n), 1.0f + 1e-6f);
+    }
+}
+
+// Found by fuzz_ply: a file normal of denormal components (1e-39) was scaled by 2^129, which
+// overflows, and came out NaN.
+TEST(Normals, DenormalFileNormalsBecomeUnit) {
+    TriangleMesh m;
+    m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    m.triangles = {{0, 1, 2}};
+    m.normals = {{1e-39f, 0, 0}, {0, -1e-44f, 0}, {3e-39f, 4e-39f, 0}};
+    m.normalTriangles = {{0, 1, 2}};
+    ShadingMesh s = buildShadingMesh(m, NormalMethod::Auto, 180.0f);
+    expectVec(s.normals[s.triangles[0][0]], {1, 0, 0});
+    expectVec(s.normals[s.triangles[0][1]], {0, -1, 0});
+    expectVec(s.normals[s.triangles[0][2]], {0.6f, 0.8f, 0});
+}
+
+// Found by fuzz_obj: a polygon of thousands of corners is split into a fan whose triangles all
+// share the first corner, and crease normals compared each of them with all the others.
+TEST(Normals, CreaseNormalsOfAHugeFanAreQuick) {
+    TriangleMesh m;
+    constexpr int kCorners = 100000;
+    m.positions.push_back({0, 0, 0});
+    for (int i = 0; i < kCorners; ++i) {
+        float a = 6.2831853f * static_cast<float>(i) / kCorners;
+        m.positions.push_back({std::cos(a), std::sin(a), 0});
+    }
+    for (std::uint32_t i = 1; i < kCorners; ++i) m.triangles.push_back({0, i, i + 1});
+    auto start = std::chrono::steady_clock::now();
+    ShadingMesh s = buildShadingMesh(m, NormalMethod::Mean, 30.0f);
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+    ASSERT_EQ(s.triangles.size(), m.triangles.size());
+    for (Vec3 n : s.normals) expectVec(n, {0, 0, 1});
+}
+
+TEST(Normals, CreaseNormalsBeyondTheWorkLimitAreRefusedWithAMessage) {
+    // A cone of 20000 facets: every facet has its own normal, all around the apex.
+    TriangleMesh m;
+    constexpr int kFacets = 20000;
+    m.positions.push_back({0, 0, 1});
+    for (int i = 0; i < kFacets; ++i) {
+        float a = 6.2831853f * static_cast<float>(i) / kFacets;
+        m.positions.push_back({std::cos(a), std::sin(a), 0});
+    }
+    for (std::uint32_t i = 1; i < kFacets; ++i) m.triangles.push_back({0, i, i + 1});
+    try {
+        buildShadingMesh(m, NormalMethod::Mean, 30.0f);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.kind(), ErrorKind::Limit);
+        EXPECT_NE(std::string(e.what()).find("shared by 19999 triangles"), std::string::npos)
+            << e.what();
+    }
+    // Without a crease the same cone is smooth-shaded as usual.
+    EXPECT_EQ(buildShadingMesh(m, NormalMethod::Mean, 180.0f).triangles.size(), m.triangles.size());
+}
+
+TEST(Normals, AFileNormalPerCornerAroundOneVertexIsQuick) {
+    // 100000 triangles around one position, each corner with a normal of its own: the shading
+    // vertices are found by hashing, not by walking the position's list of normals.
+    TriangleMesh m = {};
+    constexpr std::uint32_t kTriangles = 100000;
+    m.positions = {{0, 0, 0}};
+    for (std::uint32_t i = 0; i < kTriangles; ++i) {
+        float a = static_cast<float>(i) * 6e-5f;
+        m.positions.push_back({std::cos(a), std::sin(a), 0});
+        m.positions.push_back({std::cos(a + 1e-5f), std::sin(a + 1e-5f), 0});
+        m.normals.push_back(normalizeOrZero({std::cos(a), std::sin(a), 1}));
+        m.triangles.push_back({0, 2 * i + 1, 2 * i + 2});
+        m.normalTriangles.push_back({i, i, i});
+    }
+    auto start = std::chrono::steady_clock::now();
+    ShadingMesh s = buildShadingMesh(m, NormalMethod::Auto, 180.0f);
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+    EXPECT_GT(s.positions.size(), 2 * std::size_t(kTriangles) + kTriangles / 2);
 }
 
 }  // namespace

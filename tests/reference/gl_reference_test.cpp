@@ -4,7 +4,7 @@
 // pixels allowed to differ are those whose centre lies within rounding of a triangle edge or a
 // spot cone, where two rasterizers' fill rules and float evaluation orders may fall on different
 // sides. SHADELAB_REFERENCE_IMAGES=DIR writes every comparison there as a PNG.
-#include "reference/gl_reference.h"
+#include "gl_reference/gl_reference.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,3 @@
 list(APPEND SHADELAB_TEST_SOURCES
-  reference/gl_reference.cpp
   reference/gl_reference_test.cpp
 )

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -652,6 +653,98 @@ TEST_F(SceneFileOnDisk, SaveSceneFileRewritesMeshPathsForItsFolder) {
     EXPECT_EQ(loaded.objects[1].mesh, "sphere:8:16");
     EXPECT_EQ(fs::weakly_canonical(loaded.objects[2].mesh),
               fs::weakly_canonical(folder_ / "meshes" / "c.obj"));
+}
+
+// Found by reading the code: the size limit was checked with the file's size, which a device
+// or a pipe does not have, so `--scene /dev/zero` read until memory ran out.
+TEST_F(SceneFileOnDisk, AnEndlessDeviceIsRefusedAtTheSizeLimit) {
+    auto start = std::chrono::steady_clock::now();
+    try {
+        loadSceneFile("/dev/zero");
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.kind(), ErrorKind::Limit);
+        EXPECT_EQ(std::string(e.what()), "/dev/zero: the scene file is over the limit of " +
+                                             std::to_string(kMaxSceneFileBytes) + " bytes");
+    }
+    // 16 MB read, not forever (loose: a sanitizer build reads slowly).
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+}
+
+// Found by fuzz_scene: toml++ 3.3 reaches __builtin_unreachable (undefined behaviour) when it
+// tests some non-ASCII characters for whitespace, which it does outside strings and comments.
+// Those are refused first, with their position.
+TEST(SceneFile, NonAsciiOutsideStringsIsRefusedWithItsPosition) {
+    EXPECT_EQ(parseFailure("[camera]\nfov = 45\xc2\xb0\n").message,
+              "scene.toml:2:9: the character U+00B0 is not allowed here: outside strings and "
+              "comments a TOML file is ASCII");
+    EXPECT_EQ(parseFailure("a = 1 \xff\n").message,
+              "scene.toml:1:7: the byte 0xFF is not allowed here: outside strings and comments a "
+              "TOML file is ASCII");
+    EXPECT_EQ(parseFailure("s = \"\"\"\\\n  \xc2\xa7\"\"\"\n").message,
+              "scene.toml:2:3: the character U+00A7 after a backslash in a string is not "
+              "supported (and no escape)");
+    // Found by fuzz_scene: toml++ tests any escaped character of a multi-line string.
+    EXPECT_EQ(parseFailure("s = \"\"\"b\\\xef\xb9\xbf\"\"\"\n").message,
+              "scene.toml:1:10: the character U+FE7F after a backslash in a string is not "
+              "supported (and no escape)");
+    EXPECT_EQ(parseFailure("s = \"\"\"b\\  \xef\xb9\xbf\"\"\"\n")
+                  .message.rfind("scene.toml:1:12: the character U+FE7F after a backslash", 0),
+              0u);
+    // Found by fuzz_scene: a quote inside a bare value does not start a string for toml++.
+    EXPECT_EQ(parseFailure("a = 44'44\xcd\xa4'\n").message,
+              "scene.toml:1:10: the character U+0364 is not allowed here: outside strings and "
+              "comments a TOML file is ASCII");
+    // Every character of the ranges that reach the undefined path, where a value ends.
+    for (char32_t c = 0xA1; c <= 0xFFFF; ++c) {
+        if (c >= 0xD800 && c <= 0xDFFF) continue;
+        std::string utf8;
+        if (c < 0x800) {
+            utf8 = {static_cast<char>(0xC0 | (c >> 6)), static_cast<char>(0x80 | (c & 0x3F))};
+        } else {
+            utf8 = {static_cast<char>(0xE0 | (c >> 12)),
+                    static_cast<char>(0x80 | ((c >> 6) & 0x3F)),
+                    static_cast<char>(0x80 | (c & 0x3F))};
+        }
+        Failure failure = parseFailure("[output]\nssaa = 2" + utf8 + "\n");
+        ASSERT_EQ(failure.message.rfind("scene.toml:2:9: the character U+", 0), 0u)
+            << failure.message;
+    }
+}
+
+TEST(SceneFile, NonAsciiInStringsAndCommentsIsRead) {
+    Scene scene = parseSceneToml(
+        "# Szene f\xc3\xbcr den Boden \xe2\x80\x94 \xc2\xb0\n"
+        "[output]\nfile = \"b\xc3\xb6"
+        "den.png\" # \xc3\xa9\n"
+        "[[object]]\nmesh = '\xd0\x9b.obj'\n"
+        "[[object]]\nmesh = \"\"\"\\\n   cube\"\"\"\n"
+        "[[object]]\nmesh = '''\xc2\xa7'''\n",
+        "scene.toml");
+    EXPECT_EQ(scene.output,
+              "b\xc3\xb6"
+              "den.png");
+    ASSERT_EQ(scene.objects.size(), 3u);
+    EXPECT_EQ(scene.objects[0].mesh, "\xd0\x9b.obj");
+    EXPECT_EQ(scene.objects[1].mesh, "cube");
+    EXPECT_EQ(scene.objects[2].mesh, "\xc2\xa7");
+}
+
+// Found by reading the code: keys and strings from the file went into messages as they were,
+// so a quoted key holding a line break made a two-line error, and a key of 100 KB a line of
+// 100 KB (and one of megabytes took seconds to compare with the known keys).
+TEST(SceneFile, KeysAndStringsInMessagesAreOneShortLine) {
+    EXPECT_EQ(parseFailure("\"a\\nb\" = 1\n").message, "scene.toml:1:1: unknown key 'a\\x0ab'");
+    EXPECT_EQ(parseFailure("[render]\nshading = \"fl\\tat\"\n").message.find('\t'),
+              std::string::npos);
+    // Found by fuzz_scene: toml++ quotes the character it stopped at as it is.
+    EXPECT_EQ(parseFailure("a = n\n").message.find('\n'), std::string::npos);
+    std::string key(4 << 20, 'k');
+    auto start = std::chrono::steady_clock::now();
+    Failure failure = parseFailure("[render]\n" + key + " = 1\n");
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+    EXPECT_EQ(failure.message,
+              "scene.toml:2:1: unknown key '" + std::string(40, 'k') + "...' in [render]");
 }
 
 }  // namespace

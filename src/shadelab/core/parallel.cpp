@@ -5,6 +5,7 @@
 #include <atomic>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -35,7 +36,16 @@ void parallelFor(int taskCount, int threadCount, const std::function<void(int)>&
     };
     std::vector<std::thread> threads;
     threads.reserve(threadCount - 1);
-    for (int t = 1; t < threadCount; ++t) threads.emplace_back(worker);
+    for (int t = 1; t < threadCount; ++t) {
+        // Without the memory for another thread's stack (a limit on address space, or
+        // --threads 1024), go on with the threads there are: the tasks are independent, so the
+        // result is the same. Letting the exception unwind past joinable threads would abort.
+        try {
+            threads.emplace_back(worker);
+        } catch (const std::system_error&) {
+            break;
+        }
+    }
     worker();
     for (std::thread& t : threads) t.join();
     if (failure) std::rethrow_exception(failure);

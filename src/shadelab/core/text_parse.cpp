@@ -131,10 +131,14 @@ std::string nearestName(std::string_view name, std::span<const std::string_view>
     std::string_view best;
     int bestDistance = std::numeric_limits<int>::max();
     for (std::string_view candidate : candidates) {
+        std::size_t allowed = std::max<std::size_t>(1, std::max(name.size(), candidate.size()) / 3);
+        // The distance is at least the difference in length: a key of megabytes is no typo,
+        // and comparing it character by character would take seconds.
+        std::size_t longer = std::max(name.size(), candidate.size());
+        std::size_t shorter = std::min(name.size(), candidate.size());
+        if (longer - shorter > allowed) continue;
         int distance = editDistance(name, candidate);
-        int allowed =
-            std::max<int>(1, static_cast<int>(std::max(name.size(), candidate.size()) / 3));
-        if (distance <= allowed && distance < bestDistance) {
+        if (distance <= static_cast<int>(allowed) && distance < bestDistance) {
             best = candidate;
             bestDistance = distance;
         }

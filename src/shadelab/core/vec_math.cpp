@@ -1,6 +1,8 @@
 // Matrix constructors and inverses for vec_math.h.
 #include "shadelab/core/vec_math.h"
 
+#include <algorithm>
+
 namespace shadelab {
 
 Mat4 translation(Vec3 t) {
@@ -48,7 +50,7 @@ bool invert(const Mat4& a, Mat4& out) {
     double m[4][8];
     for (int r = 0; r < 4; ++r)
         for (int c = 0; c < 4; ++c) {
-            m[r][c] = a.at(r, c);
+            m[r][c] = static_cast<double>(a.at(r, c));
             m[r][c + 4] = (r == c) ? 1.0 : 0.0;
         }
     for (int col = 0; col < 4; ++col) {
@@ -104,13 +106,41 @@ Mat4 lookAt(Vec3 eye, Vec3 target, Vec3 up) {
     return r;
 }
 
+Vec3 scaledToUnitRange(Vec3 a) {
+    float largest = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(a.z)});
+    if (!(largest > 0.0f) || !std::isfinite(largest)) return {};
+    int exponent;
+    std::frexp(largest, &exponent);
+    // In two steps: for a denormal largest component 2^-exponent alone would overflow.
+    return a * std::ldexp(1.0f, -exponent / 2) * std::ldexp(1.0f, exponent / 2 - exponent);
+}
+
+Vec3 normalizeOrZeroScaled(Vec3 a) {
+    Vec3 scaled = scaledToUnitRange(a);  // zero for a zero or non-finite a
+    float len = length(scaled);
+    if (!(len > 0.0f)) return {};
+    return scaled / len;
+}
+
+float lengthOfAny(Vec3 a) {
+    float len = length(a);
+    if (len >= 0x1p-60f && len <= 0x1p60f) return len;
+    float largest = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(a.z)});
+    if (largest == 0.0f || !std::isfinite(largest)) return len;  // 0, inf or NaN
+    int exponent;
+    std::frexp(largest, &exponent);
+    return std::ldexp(length(scaledToUnitRange(a)), exponent);
+}
+
 Mat4 perspective(float fovYDeg, float aspect, float nearPlane, float farPlane) {
     float f = 1.0f / std::tan(radians(fovYDeg) * 0.5f);
     Mat4 r;
     r.at(0, 0) = f / aspect;
     r.at(1, 1) = f;
     r.at(2, 2) = (farPlane + nearPlane) / (nearPlane - farPlane);
-    r.at(2, 3) = 2.0f * farPlane * nearPlane / (nearPlane - farPlane);
+    // Divided before multiplying: 2 * far * near overflows float once both pass about 1e19,
+    // which a camera framed on a mesh of such coordinates does.
+    r.at(2, 3) = 2.0f * farPlane * (nearPlane / (nearPlane - farPlane));
     r.at(3, 2) = -1.0f;
     r.at(3, 3) = 0.0f;
     return r;

@@ -40,16 +40,28 @@ constexpr Vec3 cross(Vec3 a, Vec3 b) {
 }
 inline float length(Vec3 a) { return std::sqrt(dot(a, a)); }
 
-// Unit vector along a; the zero vector (or a non-finite one) maps to zero so that degenerate
-// input never turns into NaN downstream.
-inline Vec3 normalizeOrZero(Vec3 a) {
-    float len = length(a);
-    if (!(len > 0.0f) || !std::isfinite(len)) return {};
-    return a / len;
-}
-
 inline bool isFinite(Vec3 a) {
     return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
+}
+
+// a times the power of two that brings its largest component into [0.5, 1), or zero when a is
+// zero or not finite. The scaling is exact, so a direction or length computed from the result
+// is the one computed from a wherever squaring a's components neither underflows nor overflows,
+// and right where it would (lengths beyond about 1e19 or below 1e-19).
+Vec3 scaledToUnitRange(Vec3 a);
+
+// length(a) for any finite a, with no overflow or underflow in the squares.
+float lengthOfAny(Vec3 a);
+
+// Unit vector along a; the zero vector (or a non-finite one) maps to zero so that degenerate
+// input never turns into NaN downstream. Lengths where the squares would overflow or underflow
+// (a camera 1e20 away, edges of 1e-20) take the scaled path, so the result is always unit or
+// zero.
+Vec3 normalizeOrZeroScaled(Vec3 a);
+inline Vec3 normalizeOrZero(Vec3 a) {
+    float len = length(a);
+    if (len >= 0x1p-60f && len <= 0x1p60f) return a / len;
+    return normalizeOrZeroScaled(a);
 }
 
 constexpr Vec3 minComponents(Vec3 a, Vec3 b) {

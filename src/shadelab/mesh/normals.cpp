@@ -2,10 +2,22 @@
 #include "shadelab/mesh/normals.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "shadelab/core/error.h"
 
 namespace shadelab {
 namespace {
+
+// Unit normal of triangle t, or zero when it is degenerate. The edges are scaled before the
+// cross product, which would overflow for coordinates beyond about 1e19.
+Vec3 unitFaceNormal(const TriangleMesh& mesh, const Triangle& t) {
+    Vec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+    return normalizeOrZero(cross(scaledToUnitRange(b - a), scaledToUnitRange(c - a)));
+}
 
 // Interior angle at corner `at` of a triangle, in radians; 0 for a degenerate corner.
 float cornerAngle(Vec3 at, Vec3 p, Vec3 q) {
@@ -57,12 +69,22 @@ VertexFaces buildVertexFaces(const TriangleMesh& mesh) {
     return vf;
 }
 
+std::string creaseLimitMessage(const VertexFaces& vf) {
+    std::uint32_t most = 0;
+    for (std::size_t v = 0; v + 1 < vf.start.size(); ++v)
+        most = std::max(most, vf.start[v + 1] - vf.start[v]);
+    return "crease normals: a vertex is shared by " + std::to_string(most) +
+           " triangles, too many to compare each face around it with every other (the limit "
+           "for this mesh was reached); use --crease 180 (crease = 180 in a scene file) for "
+           "smooth normals";
+}
+
 }  // namespace
 
 std::vector<Vec3> computeFaceNormals(const TriangleMesh& mesh) {
     std::vector<Vec3> normals(mesh.triangles.size());
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
-        normals[f] = normalizeOrZero(faceNormalScaled(mesh, mesh.triangles[f]));
+        normals[f] = unitFaceNormal(mesh, mesh.triangles[f]);
     return normals;
 }
 
@@ -82,27 +104,63 @@ namespace {
 
 // One shading vertex per distinct (position index, normal) pair: corners that end up with the
 // same normal keep sharing a vertex, so Gouraud stays continuous where the surface is smooth.
+// Pairs are found through a hash table (open addressing, linear probing, at most half full), so
+// that a position with thousands of distinct normals (the apex of a fine cone, or a file that
+// gives every corner its own normal) costs no more per corner than any other.
 class ShadingVertexTable {
 public:
-    ShadingVertexTable(ShadingMesh& out, std::size_t positionCount)
-        : out_(out), first_(positionCount, kNone) {}
+    ShadingVertexTable(ShadingMesh& out, std::size_t expectedVertices) : out_(out) {
+        std::size_t capacity = 64;
+        while (capacity < 2 * expectedVertices) capacity *= 2;
+        slots_.assign(capacity, kNone);
+    }
 
     std::uint32_t vertexFor(const TriangleMesh& mesh, std::uint32_t position, Vec3 normal) {
-        for (std::uint32_t v = first_[position]; v != kNone; v = next_[v])
-            if (out_.normals[v] == normal) return v;
+        std::size_t mask = slots_.size() - 1;
+        std::size_t slot = hash(position, normal) & mask;
+        for (;; slot = (slot + 1) & mask) {
+            std::uint32_t v = slots_[slot];
+            if (v == kNone) break;
+            if (positionOf_[v] == position && out_.normals[v] == normal) return v;
+        }
         auto v = static_cast<std::uint32_t>(out_.positions.size());
         out_.positions.push_back(mesh.positions[position]);
         out_.normals.push_back(normal);
-        next_.push_back(first_[position]);
-        first_[position] = v;
+        positionOf_.push_back(position);
+        slots_[slot] = v;
+        if (2 * out_.positions.size() > slots_.size()) grow();
         return v;
     }
 
 private:
     static constexpr std::uint32_t kNone = 0xffffffffu;
+
+    // Equal normals must hash alike: -0 == +0, so their bit patterns are unified first (the
+    // normals are finite, never NaN).
+    static std::size_t hash(std::uint32_t position, Vec3 n) {
+        std::uint64_t h = position * 0x9e3779b97f4a7c15ull;
+        for (int axis = 0; axis < 3; ++axis) {
+            auto bits = std::bit_cast<std::uint32_t>(n[axis] == 0.0f ? 0.0f : n[axis]);
+            h = (h ^ (h >> 29) ^ bits) * 0xbf58476d1ce4e5b9ull;
+        }
+        return static_cast<std::size_t>(h ^ (h >> 32));
+    }
+
+    void grow() {
+        std::vector<std::uint32_t> old(slots_.size() * 2, kNone);
+        old.swap(slots_);
+        std::size_t mask = slots_.size() - 1;
+        for (std::uint32_t v : old) {
+            if (v == kNone) continue;
+            std::size_t slot = hash(positionOf_[v], out_.normals[v]) & mask;
+            while (slots_[slot] != kNone) slot = (slot + 1) & mask;
+            slots_[slot] = v;
+        }
+    }
+
     ShadingMesh& out_;
-    std::vector<std::uint32_t> first_;
-    std::vector<std::uint32_t> next_;
+    std::vector<std::uint32_t> slots_;
+    std::vector<std::uint32_t> positionOf_;  // per shading vertex
 };
 
 }  // namespace
@@ -141,26 +199,59 @@ ShadingMesh buildShadingMesh(const TriangleMesh& mesh, NormalMethod method, floa
         return out;
     }
 
-    // Crease: a corner averages only the incident faces within creaseDeg of its own face.
+    // Crease: a corner averages only the incident faces within creaseDeg of its own face. That
+    // visits every face around a vertex once per corner there, which is quadratic in the number
+    // of faces sharing the vertex. Two things keep it bounded: corners with the position and
+    // face normal of the previous corner at that position get the same normal without the visit
+    // (the triangles of a fan-split planar polygon all share its normal), and a stated limit on
+    // the visits refuses the rest (a cone of millions of facets) instead of running for hours.
+    const std::uint64_t visitLimit =
+        kCreaseVisitAllowance + kCreaseVisitsPerCorner * 3 * std::uint64_t(mesh.triangles.size());
+    std::uint64_t visits = 0;
     float cosCrease = std::cos(radians(std::max(creaseDeg, 0.0f)));
     VertexFaces vf = buildVertexFaces(mesh);
+    // The corner angles, once each rather than once per visit (the same values, so the same
+    // sums as cornerContribution gives).
+    std::vector<float> angles;
+    if (method == NormalMethod::Angle) {
+        angles.resize(3 * mesh.triangles.size());
+        for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+            for (int k = 0; k < 3; ++k) {
+                const Triangle& t = mesh.triangles[f];
+                angles[3 * f + k] =
+                    cornerAngle(mesh.positions[t[k]], mesh.positions[t[(k + 1) % 3]],
+                                mesh.positions[t[(k + 2) % 3]]);
+            }
+    }
+    constexpr Vec3 kNoNormal{2, 2, 2};  // no unit or zero normal equals it
+    std::vector<Vec3> lastOwn(mesh.positions.size(), kNoNormal), lastNormal(mesh.positions.size());
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
         Vec3 own = out.faceNormals[f];
         for (int k = 0; k < 3; ++k) {
             std::uint32_t p = mesh.triangles[f][k];
+            if (lastOwn[p] == own) {
+                out.triangles[f][k] = table.vertexFor(mesh, p, lastNormal[p]);
+                continue;
+            }
             Vec3 sum{};
             if (own == Vec3{}) {
                 sum = smooth[p];
             } else {
+                visits += vf.start[p + 1] - vf.start[p];
+                if (visits > visitLimit) throw Error(ErrorKind::Limit, creaseLimitMessage(vf));
                 for (std::uint32_t s = vf.start[p]; s < vf.start[p + 1]; ++s) {
                     std::uint32_t g = vf.face[s];
                     if (dot(out.faceNormals[g], own) < cosCrease) continue;
-                    sum += cornerContribution(mesh, mesh.triangles[g], vf.corner[s],
-                                              out.faceNormals[g], method);
+                    sum += method == NormalMethod::Angle
+                               ? out.faceNormals[g] * angles[3 * std::size_t(g) + vf.corner[s]]
+                               : cornerContribution(mesh, mesh.triangles[g], vf.corner[s],
+                                                    out.faceNormals[g], method);
                 }
             }
             Vec3 n = normalizeOrZero(sum);
             if (n == Vec3{}) n = own;
+            lastOwn[p] = own;
+            lastNormal[p] = n;
             out.triangles[f][k] = table.vertexFor(mesh, p, n);
         }
     }

@@ -2,6 +2,7 @@
 // normal) pair, so that a crease or a file normal can give one position several normals.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "shadelab/mesh/triangle_mesh.h"
@@ -29,10 +30,18 @@ struct ShadingMesh {
     std::vector<Vec3> faceNormals;  // unit face normal per triangle (for flat shading)
 };
 
+// The work crease normals may take: comparisons of a corner's face with the faces around its
+// vertex, at most kCreaseVisitAllowance plus kCreaseVisitsPerCorner per corner of the mesh. An
+// ordinary mesh (about 6 faces around a vertex) uses a tenth of it; 3000 faces of different
+// normals around one vertex of a small mesh need 9 million and are refused.
+constexpr std::uint64_t kCreaseVisitAllowance = std::uint64_t(1) << 22;
+constexpr std::uint64_t kCreaseVisitsPerCorner = 64;
+
 // Builds the shading mesh. With method Auto and file normals present, the file's normals are
 // used as given. Otherwise vertex normals are computed with method; a crease angle below 180
 // degrees gives each corner the average over only those incident faces whose normals are within
 // creaseDeg of the corner's own face (smoothing groups), splitting vertices across sharp edges.
+// Throws Error(Limit) when crease normals would exceed the work limit above.
 ShadingMesh buildShadingMesh(const TriangleMesh& mesh, NormalMethod method, float creaseDeg);
 
 }  // namespace shadelab

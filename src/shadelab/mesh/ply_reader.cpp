@@ -112,7 +112,7 @@ double decodeReal(PlyType type, const unsigned char* p, bool swap) {
         case PlyType::UInt32:
             return loadBits<std::uint32_t>(p, swap);
         case PlyType::Float32:
-            return std::bit_cast<float>(loadBits<std::uint32_t>(p, swap));
+            return static_cast<double>(std::bit_cast<float>(loadBits<std::uint32_t>(p, swap)));
         case PlyType::Float64:
             return std::bit_cast<double>(loadBits<std::uint64_t>(p, swap));
     }

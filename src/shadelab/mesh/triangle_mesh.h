@@ -34,7 +34,7 @@ struct Bounds {
     bool empty = true;
     Vec3 center() const { return (min + max) * 0.5f; }
     // Radius of the bounding sphere around center().
-    float radius() const { return length(max - min) * 0.5f; }
+    float radius() const { return lengthOfAny(max - min) * 0.5f; }
 };
 
 Bounds computeBounds(const TriangleMesh& mesh);

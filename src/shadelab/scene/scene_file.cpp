@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -36,8 +37,8 @@ constexpr std::array<std::string_view, 6> kTopLevelKeys{"ambient", "output", "re
 constexpr std::array<std::string_view, 7> kOutputKeys{"file", "size", "width",     "height",
                                                       "ssaa", "srgb", "background"};
 constexpr std::array<std::string_view, 10> kRenderKeys{
-    "shading", "interpolation", "normals", "crease",  "specular",
-    "two_sided", "cull",        "terms",   "threads", "rasterizer"};
+    "shading",   "interpolation", "normals", "crease",  "specular",
+    "two_sided", "cull",          "terms",   "threads", "rasterizer"};
 constexpr std::array<std::string_view, 6> kCameraKeys{"eye", "target", "up", "fov", "near", "far"};
 constexpr std::array<std::string_view, 6> kObjectKeys{"mesh",  "translate", "rotate",
                                                       "scale", "matrix",    "material"};
@@ -77,6 +78,25 @@ std::string formatDouble(double v) {
     auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
     (void)ec;
     return std::string(buffer, end);
+}
+
+// A key or string from the file (or a toml++ message, which quotes the character it stopped at
+// as it is) as it may appear inside a one-line message: cut to maxShown characters, with control
+// characters (a quoted key may hold "\n") written as \xNN.
+std::string shown(std::string_view text, std::size_t maxShown = 40) {
+    std::string out;
+    for (std::size_t i = 0; i < text.size() && i < maxShown; ++i) {
+        auto c = static_cast<unsigned char>(text[i]);
+        if (c < 0x20 || c == 0x7f) {
+            char buffer[8];
+            std::snprintf(buffer, sizeof buffer, "\\x%02x", c);
+            out += buffer;
+        } else {
+            out += static_cast<char>(c);
+        }
+    }
+    if (text.size() > maxShown) out += "...";
+    return out;
 }
 
 bool isEarlier(const toml::source_position& a, const toml::source_position& b) {
@@ -152,7 +172,7 @@ private:
     void checkKeys(const toml::table& table, KeyList known, std::string_view tableName) const {
         const toml::key* unknown = firstUnknownKey(table, known);
         if (!unknown) return;
-        fail(unknown->source(), "unknown key '" + std::string(unknown->str()) + "' in " +
+        fail(unknown->source(), "unknown key '" + shown(unknown->str()) + "' in " +
                                     std::string(tableName) + suggestion(unknown->str(), known));
     }
 
@@ -168,7 +188,7 @@ private:
         } else if (node->is_array_of_tables()) {
             open = "[[", close = "]]", what = "table";
         }
-        std::string message = "unknown " + what + " " + open + std::string(unknown->str()) + close;
+        std::string message = "unknown " + what + " " + open + shown(unknown->str()) + close;
         std::string nearest = nearestName(unknown->str(), kTopLevelKeys);
         if (!nearest.empty()) {
             if (nearest == "light" || nearest == "object")
@@ -226,7 +246,7 @@ private:
     static std::string valueText(const toml::node& node) {
         if (const auto* integer = node.as_integer()) return std::to_string(integer->get());
         if (const auto* real = node.as_floating_point()) return formatDouble(real->get());
-        if (const auto* text = node.as_string()) return "'" + text->get() + "'";
+        if (const auto* text = node.as_string()) return "'" + shown(text->get()) + "'";
         return std::string(typeName(node.type()));
     }
 
@@ -276,7 +296,7 @@ private:
         if (std::optional<E> result = valueFromName(names, value->get())) return *result;
         std::array<std::string_view, N> known = namesOf(names);
         fail(node.source(), field.name() + " must be " + choiceList(names) + ", got '" +
-                                value->get() + "'" + suggestion(value->get(), known));
+                                shown(value->get()) + "'" + suggestion(value->get(), known));
     }
 
     // The numbers of an array of exactly count numbers, each finite as a float.
@@ -379,7 +399,7 @@ private:
             const auto* name = element.as_string();
             if (!name) failType(element, field, "an array of strings");
             if (!enableTerm(terms, name->get()))
-                fail(element.source(), "'terms' in [render] lists '" + name->get() +
+                fail(element.source(), "'terms' in [render] lists '" + shown(name->get()) +
                                            "', which is not " + choiceList(termNames()) +
                                            suggestion(name->get(), kTermNames));
         }
@@ -596,6 +616,148 @@ private:
     }
 };
 
+// --- before toml++ ---------------------------------------------------------------------------
+
+// toml++ 3.3 (Debian 12's) reaches __builtin_unreachable, undefined behaviour, when it asks
+// whether certain non-ASCII characters are whitespace: U+00A1 to U+0499 among them, as in
+// "fov = 45°" (toml++ issues 190 and 295, fixed upstream after 3.3). It asks that only outside
+// strings and comments, where TOML allows nothing but ASCII anyway, and of the first character
+// after a line-ending backslash in a multi-line string. This scan refuses such characters there
+// first, with their position, so that toml++ never meets them.
+class NonAsciiScan {
+public:
+    NonAsciiScan(std::string_view text, const std::string& path) : text_(text), path_(path) {}
+
+    void run() {
+        // Whether a bare token (a number, a key, a word) has begun since the last delimiter. A
+        // quote starts a string only where none has: TOML has strings only after a delimiter
+        // and '[', '{' or '.', while toml++ reads the rest of a bare token as one (44['x'),
+        // testing each of its characters for whitespace on the way.
+        bool inBareToken = false;
+        while (i_ < text_.size()) {
+            unsigned char c = byte(i_);
+            if (c == '#') {
+                while (i_ < text_.size() && text_[i_] != '\n') step();
+            } else if ((c == '"' || c == '\'') && !inBareToken) {
+                skipString(static_cast<char>(c));
+                inBareToken = true;  // a quote right after a string starts none either
+            } else if (c >= 0x80) {
+                fail("is not allowed here: outside strings and comments a TOML file is ASCII");
+            } else {
+                if (isDelimiter(static_cast<char>(c))) {
+                    inBareToken = false;
+                } else if (c != '[' && c != '{' && c != '.') {
+                    inBareToken = true;
+                }
+                step();
+            }
+        }
+    }
+
+private:
+    static bool isDelimiter(char c) {
+        return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '=' || c == ',' ||
+               c == ']' || c == '}';
+    }
+    unsigned char byte(std::size_t i) const { return static_cast<unsigned char>(text_[i]); }
+    bool startsWith(std::string_view s) const { return text_.substr(i_, s.size()) == s; }
+
+    // One byte on, keeping the line and the column (in characters, as toml++ counts them).
+    void step() {
+        unsigned char c = byte(i_++);
+        if (c == '\n') {
+            ++line_;
+            column_ = 1;
+        } else if ((c & 0xC0) != 0x80) {
+            ++column_;
+        }
+    }
+
+    void skipString(char quote) {
+        const std::string triple(3, quote);
+        bool multiLine = startsWith(triple);
+        for (int k = multiLine ? 3 : 1; k > 0; --k) step();
+        while (i_ < text_.size()) {
+            char c = text_[i_];
+            if (multiLine && startsWith(triple)) {
+                // Up to two more quotes belong to the string: """a""""" ends in a"".
+                for (int k = 0; k < 5 && i_ < text_.size() && text_[i_] == quote; ++k) step();
+                return;
+            }
+            if (!multiLine && (c == quote || c == '\n')) {
+                step();  // the end, or a line break toml++ will refuse
+                return;
+            }
+            if (quote == '"' && c == '\\') {
+                step();
+                skipAfterBackslash(multiLine);
+                continue;
+            }
+            step();
+        }
+    }
+
+    // After a backslash in a basic string. toml++ tests the escaped character for whitespace,
+    // and in a multi-line string so it does the blanks after it and, past a line-ending
+    // backslash, every character up to the next one that is not whitespace. A valid escape
+    // is ASCII, so a non-ASCII character at any of those places is refused.
+    void skipAfterBackslash(bool multiLine) {
+        auto isBlank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+        auto checkAscii = [&] {
+            if (i_ < text_.size() && byte(i_) >= 0x80)
+                fail("after a backslash in a string is not supported (and no escape)");
+        };
+        checkAscii();
+        if (!multiLine) {
+            if (i_ < text_.size() && text_[i_] != '\n') step();  // the escaped character
+            return;
+        }
+        std::size_t j = i_;
+        while (j < text_.size() && isBlank(text_[j])) ++j;
+        if (j == text_.size() || text_[j] != '\n') {
+            // An ordinary escape, or blanks that toml++ will refuse: one more character is
+            // tested after the blanks.
+            bool blanks = j > i_;
+            while (i_ < j) step();
+            checkAscii();
+            if (!blanks && i_ < text_.size() && text_[i_] != '\n') step();  // the escaped one
+            return;
+        }
+        while (i_ < text_.size() && (isBlank(text_[i_]) || text_[i_] == '\n')) step();
+        checkAscii();
+    }
+
+    [[noreturn]] void fail(const std::string& what) const {
+        throw Error(ErrorKind::Input, path_ + ":" + std::to_string(line_) + ":" +
+                                          std::to_string(column_) + ": " + describe() + " " + what);
+    }
+
+    // "the character U+00B0", or "the byte 0xFF" where the text is not UTF-8 there.
+    std::string describe() const {
+        unsigned char lead = byte(i_);
+        int extra = lead >= 0xF0 ? 3 : lead >= 0xE0 ? 2 : lead >= 0xC0 ? 1 : -1;
+        char buffer[32];
+        std::uint32_t codePoint = lead & (0x3F >> std::max(extra, 0));
+        bool valid = extra > 0 && lead < 0xF8 && i_ + extra < text_.size();
+        for (int k = 1; valid && k <= extra; ++k) {
+            unsigned char next = byte(i_ + static_cast<std::size_t>(k));
+            valid = (next & 0xC0) == 0x80;
+            codePoint = (codePoint << 6) | (next & 0x3F);
+        }
+        if (valid) {
+            std::snprintf(buffer, sizeof buffer, "the character U+%04X", codePoint);
+        } else {
+            std::snprintf(buffer, sizeof buffer, "the byte 0x%02X", lead);
+        }
+        return buffer;
+    }
+
+    std::string_view text_;
+    const std::string& path_;
+    std::size_t i_ = 0;
+    long line_ = 1, column_ = 1;
+};
+
 // --- writing ------------------------------------------------------------------------------
 
 std::string tomlString(std::string_view text) {
@@ -708,11 +870,13 @@ void writeObject(std::ostringstream& out, const SceneObject& object) {
 
 Scene parseSceneToml(std::string_view text, const std::string& pathForMessages) {
     SceneReader reader(pathForMessages);
+    NonAsciiScan(text, pathForMessages).run();
     toml::table root;
     try {
         root = toml::parse(text, pathForMessages);
     } catch (const toml::parse_error& e) {
-        reader.fail(e.source(), std::string(e.description()));
+        // toml++ quotes the character it stopped at as it is, a line break included.
+        reader.fail(e.source(), shown(e.description(), 200));
     }
     return reader.read(root);
 }

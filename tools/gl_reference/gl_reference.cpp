@@ -1,8 +1,9 @@
 // OpenGL reference renderer: a display-less EGL context (Mesa's surfaceless or device platform),
-// desktop GL 3.3 core (GLES 3.0 as a fallback), one float framebuffer per render, and the
-// illumination model in GLSL. The final resolve (box filter, sRGB, 8-bit rounding) is done on
-// the CPU exactly as Shadelab specifies it, so that only rasterization and shading are compared.
-#include "reference/gl_reference.h"
+// desktop GL 3.3 core (GLES 3.0 as a fallback), one framebuffer per uploaded scene, and the
+// illumination model in GLSL. With a float framebuffer the final resolve (box filter, sRGB,
+// 8-bit rounding) is done on the CPU exactly as Shadelab specifies it, so that only
+// rasterization and shading are compared.
+#include "gl_reference/gl_reference.h"
 
 // libglvnd's libOpenGL exports every core entry point, so prototypes link directly and no loader
 // is needed; the same dispatch serves a GLES context.
@@ -14,10 +15,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,8 +44,8 @@ struct GlContext {
     bool gles = false;
     bool hasNoperspective = true;  // GLES needs GL_NV_shader_noperspective_interpolation
     std::string description;
-    std::string error;                               // non-empty: the context could not be started
-    std::map<std::pair<int, int>, GLuint> programs;  // (shading mode, interpolation) -> program
+    std::string error;                       // non-empty: the context could not be started
+    std::map<std::string, GLuint> programs;  // by programKey()
 };
 
 bool hasExtension(const char* list, const char* name) {
@@ -118,11 +122,14 @@ bool createContext(GlContext& c, std::string& why) {
     return false;
 }
 
-GlContext startContext() {
+GlContext startContext(const OpenGLStartOptions& options) {
     GlContext c;
     // A reference must be the same everywhere: ask Mesa for llvmpipe even where a GPU exists
     // (without overriding a user who chose otherwise).
     setenv("LIBGL_ALWAYS_SOFTWARE", "1", 0);
+    // An explicit thread count wins over the environment: the benchmark states what it ran.
+    if (options.llvmpipeThreads > 0)
+        setenv("LP_NUM_THREADS", std::to_string(options.llvmpipeThreads).c_str(), 1);
 
     const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
@@ -179,9 +186,25 @@ GlContext startContext() {
     return c;
 }
 
+// The process's context, started at its first use with startOpenGL's options or the defaults.
+struct ContextRegistry {
+    bool started = false;
+    OpenGLStartOptions options;
+    GlContext context;
+};
+
+ContextRegistry& contextRegistry() {
+    static ContextRegistry registry;
+    return registry;
+}
+
 GlContext& glContext() {
-    static GlContext context = startContext();
-    return context;
+    ContextRegistry& r = contextRegistry();
+    if (!r.started) {
+        r.context = startContext(r.options);
+        r.started = true;
+    }
+    return r.context;
 }
 
 // The classic local illumination model, in eye space (viewer at the origin), per RGB channel:
@@ -195,8 +218,12 @@ const int kPoint = 0;
 const int kDirectional = 1;
 const int kSpot = 2;
 
-uniform int uLightCount;
-uniform int uLightKind[kMaxLights];
+// LIGHT_COUNT and LIGHT_KINDS (kPoint, kDirectional or kSpot per light) are compiled in, so
+// that the light loop unrolls and each light's kind is known, as a renderer's shader generator
+// would make it: no loop or branch on uniforms in the hot per-pixel code.
+#if LIGHT_COUNT > 0
+const int kLightKinds[LIGHT_COUNT] = int[LIGHT_COUNT](LIGHT_KINDS);
+#endif
 uniform vec3 uLightPosition[kMaxLights];     // eye space
 uniform vec3 uLightDirection[kMaxLights];    // eye space, unit, the way the light travels
 uniform vec3 uLightDiffuse[kMaxLights];
@@ -233,10 +260,10 @@ float powSafe(float x, float e) {
 vec3 shade(vec3 P, vec3 N) {
     vec3 colour = uTerms.x * uEmission + uTerms.y * uAmbient * uKa * uColor;
     vec3 V = normalizeOrZero(-P);
-    for (int i = 0; i < uLightCount; ++i) {
+    for (int i = 0; i < LIGHT_COUNT; ++i) {
         vec3 L;
         float factor = 1.0;  // f_att * spot
-        if (uLightKind[i] == kDirectional) {
+        if (kLightKinds[i] == kDirectional) {
             L = -uLightDirection[i];
         } else {
             vec3 toLight = uLightPosition[i] - P;
@@ -246,7 +273,7 @@ vec3 shade(vec3 P, vec3 N) {
             // A non-positive denominator is no physical attenuation: treat it as none.
             float denominator = k.x + k.y * d + k.z * d * d;
             factor = denominator > 0.0 ? min(1.0, 1.0 / denominator) : 1.0;
-            if (uLightKind[i] == kSpot) {
+            if (kLightKinds[i] == kSpot) {
                 float cosAngle = dot(-L, uLightDirection[i]);
                 factor *= cosAngle >= uSpotCosCutoff[i]
                               ? powSafe(max(cosAngle, 0.0), uSpotExponent[i]) : 0.0;
@@ -274,9 +301,12 @@ vec3 shade(vec3 P, vec3 N) {
 // SHADING is 0 flat, 1 Gouraud, 2 Phong; INTERP is the qualifier of the interpolated varyings.
 constexpr const char* kVertexGlsl = R"glsl(
 layout(location = 0) in vec3 aPosition;    // object space
-layout(location = 1) in vec3 aNormal;      // object space, vertex normal
+#if SHADING == 0
 layout(location = 2) in vec3 aFaceNormal;  // object space, this triangle's unit face normal
 layout(location = 3) in vec3 aCentroid;    // object space, this triangle's centroid
+#else
+layout(location = 1) in vec3 aNormal;      // object space, vertex normal
+#endif
 
 uniform mat4 uViewFromObject;
 uniform mat3 uNormalViewFromObject;  // normalMatrix(viewFromObject)
@@ -355,8 +385,18 @@ GLuint compileShader(GLenum stage, const std::string& source, std::string& why) 
     return 0;
 }
 
-GLuint buildProgram(GlContext& c, ShadingMode mode, Interpolation interpolation, std::string& why) {
-    auto key = std::make_pair(static_cast<int>(mode), static_cast<int>(interpolation));
+int lightKindCode(LightKind kind) {  // kPoint, kDirectional, kSpot of the GLSL
+    return kind == LightKind::Point ? 0 : kind == LightKind::Directional ? 1 : 2;
+}
+
+// The program for a shading mode, an interpolation and a list of light kinds (compiled in).
+GLuint buildProgram(GlContext& c, ShadingMode mode, Interpolation interpolation,
+                    const std::vector<Light>& lights, std::string& why) {
+    std::string kinds;
+    for (const Light& light : lights)
+        kinds += (kinds.empty() ? "" : ",") + std::to_string(lightKindCode(light.kind));
+    std::string key = std::to_string(static_cast<int>(mode)) + " " +
+                      std::to_string(static_cast<int>(interpolation)) + " " + kinds;
     if (auto found = c.programs.find(key); found != c.programs.end()) return found->second;
 
     bool screen = interpolation == Interpolation::Screen && mode != ShadingMode::Flat;
@@ -371,6 +411,8 @@ GLuint buildProgram(GlContext& c, ShadingMode mode, Interpolation interpolation,
     prelude += "#define MAX_LIGHTS " + std::to_string(kMaxLights) + "\n";
     prelude += "#define SHADING " + std::to_string(static_cast<int>(mode)) + "\n";
     prelude += std::string("#define INTERP ") + (screen ? "noperspective" : "smooth") + "\n";
+    prelude += "#define LIGHT_COUNT " + std::to_string(lights.size()) + "\n";
+    prelude += "#define LIGHT_KINDS " + kinds + "\n";
 
     GLuint vertex = compileShader(GL_VERTEX_SHADER, prelude + kLightingGlsl + kVertexGlsl, why);
     if (vertex == 0) return 0;
@@ -399,12 +441,25 @@ GLuint buildProgram(GlContext& c, ShadingMode mode, Interpolation interpolation,
     return program;
 }
 
-// Per-vertex attributes of the non-indexed draw: position, vertex normal, face normal, centroid.
-constexpr int kFloatsPerVertex = 12;
+// Vertex layouts. Gouraud and Phong: shared vertices (position, vertex normal) drawn with the
+// shading mesh's indices. Flat: three unshared vertices per triangle (position, face normal,
+// centroid), so that every vertex of a triangle carries that triangle's values.
+constexpr int kSmoothFloatsPerVertex = 6;
+constexpr int kFlatFloatsPerVertex = 9;
 
-std::vector<float> expandVertices(const ShadingMesh& mesh) {
+std::vector<float> smoothVertices(const ShadingMesh& mesh) {
     std::vector<float> data;
-    data.reserve(mesh.triangles.size() * 3 * kFloatsPerVertex);
+    data.reserve(mesh.positions.size() * kSmoothFloatsPerVertex);
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+        Vec3 p = mesh.positions[v], n = v < mesh.normals.size() ? mesh.normals[v] : Vec3{};
+        data.insert(data.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+    }
+    return data;
+}
+
+std::vector<float> flatVertices(const ShadingMesh& mesh) {
+    std::vector<float> data;
+    data.reserve(mesh.triangles.size() * 3 * kFlatFloatsPerVertex);
     auto push = [&data](Vec3 v) { data.insert(data.end(), {v.x, v.y, v.z}); };
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         const Triangle& tri = mesh.triangles[t];
@@ -413,7 +468,6 @@ std::vector<float> expandVertices(const ShadingMesh& mesh) {
         Vec3 faceNormal = t < mesh.faceNormals.size() ? mesh.faceNormals[t] : Vec3{};
         for (int k = 0; k < 3; ++k) {
             push(mesh.positions[tri[k]]);
-            push(mesh.normals[tri[k]]);
             push(faceNormal);
             push(centroid);
         }
@@ -425,20 +479,15 @@ GLint uniform(GLuint program, const char* name) { return glGetUniformLocation(pr
 
 void setLightUniforms(GLuint program, const Scene& scene, const Mat4& viewFromWorld) {
     int count = static_cast<int>(scene.lights.size());
-    glUniform1i(uniform(program, "uLightCount"), count);
     for (int i = 0; i < count; ++i) {
         const Light& light = scene.lights[static_cast<std::size_t>(i)];
         auto name = [i](const char* array) {
             return std::string(array) + "[" + std::to_string(i) + "]";
         };
-        int kind = light.kind == LightKind::Point         ? 0
-                   : light.kind == LightKind::Directional ? 1
-                                                          : 2;
         // Lights are given in world space; the model is evaluated in eye space, so positions
         // move as points (w = 1) and directions as directions (w = 0).
         Vec3 positionView = transformPoint(viewFromWorld, light.position);
         Vec3 directionView = normalizeOrZero(transformDirection(viewFromWorld, light.direction));
-        glUniform1i(uniform(program, name("uLightKind").c_str()), kind);
         glUniform3f(uniform(program, name("uLightPosition").c_str()), positionView.x,
                     positionView.y, positionView.z);
         glUniform3f(uniform(program, name("uLightDirection").c_str()), directionView.x,
@@ -520,65 +569,184 @@ Image resolve(const std::vector<float>& rgba, int width, int height, int ssaa, b
     return image;
 }
 
-// Framebuffer objects of one render, deleted on every exit path.
-struct DrawTargets {
-    GLuint framebuffer = 0, colour = 0, depth = 0, vertexArray = 0, vertexBuffer = 0;
-    ~DrawTargets() {
-        glDeleteBuffers(1, &vertexBuffer);
-        glDeleteVertexArrays(1, &vertexArray);
+// Flips the bottom-up RGBA8 readback into a top-down RGB image: GL has rounded already.
+Image resolveUnorm8(const std::vector<std::uint8_t>& rgba, int width, int height) {
+    Image image(width, height);
+    for (int y = 0; y < height; ++y) {
+        const std::uint8_t* row = &rgba[static_cast<std::size_t>(height - 1 - y) * width * 4];
+        for (int x = 0; x < width; ++x) {
+            std::uint8_t* out = image.at(x, y);
+            for (int ch = 0; ch < 3; ++ch) out[ch] = row[x * 4 + ch];
+        }
+    }
+    return image;
+}
+
+std::string glErrorText(GLenum error, const char* when) {
+    char text[96];
+    std::snprintf(text, sizeof text, "GL error 0x%04X %s", error, when);
+    return text;
+}
+
+void fail(std::string* whyNot, std::string why) {
+    if (whyNot != nullptr) *whyNot = std::move(why);
+}
+
+// fail() for a function that returns a pointer.
+std::nullptr_t refuse(std::string* whyNot, std::string why) {
+    fail(whyNot, std::move(why));
+    return nullptr;
+}
+
+// The buffers of one object, and what its draw call needs.
+struct DrawnObject {
+    GLuint vertexArray = 0, vertexBuffer = 0, indexBuffer = 0;
+    GLsizei count = 0;     // indices (indexed) or vertices (flat) to draw
+    bool indexed = false;  // Gouraud and Phong
+    Mat4 viewFromObject;
+    Material material;
+};
+
+}  // namespace
+
+struct OpenGLScene::State {
+    Scene scene;  // lights, ambient, options and materials, read at every draw
+    OpenGLColourFormat format = OpenGLColourFormat::Float32;
+    int ssaa = 1, sampleWidth = 0, sampleHeight = 0;
+    GLuint program = 0;  // owned by the context's program cache
+    GLuint framebuffer = 0, colour = 0, depth = 0;
+    Mat4 viewFromWorld, clipFromView;
+    std::vector<DrawnObject> objects;
+    std::size_t triangles = 0;
+    std::vector<float> pixelsFloat;         // Float32 readback, bottom-up RGBA
+    std::vector<std::uint8_t> pixelsUnorm;  // Unorm8 readback, bottom-up RGBA
+
+    ~State() {
+        for (DrawnObject& o : objects) {
+            glDeleteBuffers(1, &o.indexBuffer);
+            glDeleteBuffers(1, &o.vertexBuffer);
+            glDeleteVertexArrays(1, &o.vertexArray);
+        }
         glDeleteRenderbuffers(1, &depth);
         glDeleteRenderbuffers(1, &colour);
         glDeleteFramebuffers(1, &framebuffer);
     }
 };
 
-std::optional<Image> fail(std::string* whyNot, std::string why) {
-    if (whyNot != nullptr) *whyNot = std::move(why);
-    return std::nullopt;
-}
+OpenGLScene::OpenGLScene(std::unique_ptr<State> state) : state_(std::move(state)) {}
+OpenGLScene::~OpenGLScene() = default;
 
-}  // namespace
-
-std::string openGLDescription() { return glContext().description; }
-
-std::optional<Image> renderWithOpenGL(const Scene& scene, const std::vector<TriangleMesh>& meshes,
-                                      std::string* whyNot) {
+std::unique_ptr<OpenGLScene> OpenGLScene::upload(const Scene& scene,
+                                                 const std::vector<TriangleMesh>& meshes,
+                                                 OpenGLColourFormat format, std::string* whyNot) {
     GlContext& c = glContext();
-    if (!c.error.empty()) return fail(whyNot, c.error);
+    if (!c.error.empty()) return refuse(whyNot, c.error);
     if (!eglMakeCurrent(c.display, c.surface, c.surface, c.context))
-        return fail(whyNot, eglErrorText("eglMakeCurrent"));
+        return refuse(whyNot, eglErrorText("eglMakeCurrent"));
     if (meshes.size() != scene.objects.size())
-        return fail(whyNot, "meshes.size() differs from scene.objects.size()");
+        return refuse(whyNot, "meshes.size() differs from scene.objects.size()");
     if (scene.lights.size() > static_cast<std::size_t>(kMaxLights))
-        return fail(whyNot, "more than " + std::to_string(kMaxLights) + " lights");
+        return refuse(whyNot, "more than " + std::to_string(kMaxLights) + " lights");
 
     const RenderOptions& options = scene.options;
-    int ssaa = std::max(1, options.ssaa);
-    int sampleWidth = options.width * ssaa, sampleHeight = options.height * ssaa;
+    auto s = std::make_unique<State>();
+    s->scene = scene;
+    s->format = format;
+    s->ssaa = std::max(1, options.ssaa);
+    s->sampleWidth = options.width * s->ssaa;
+    s->sampleHeight = options.height * s->ssaa;
+    if (format == OpenGLColourFormat::Unorm8 && (s->ssaa != 1 || options.srgb))
+        return refuse(whyNot, "an RGBA8 framebuffer needs ssaa 1 and linear output");
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
-    if (options.width <= 0 || options.height <= 0 || sampleWidth > maxSize ||
-        sampleHeight > maxSize)
-        return fail(whyNot, "image size outside what the GL framebuffer allows");
+    if (options.width <= 0 || options.height <= 0 || s->sampleWidth > maxSize ||
+        s->sampleHeight > maxSize)
+        return refuse(whyNot, "image size outside what the GL framebuffer allows");
+    while (glGetError() != GL_NO_ERROR) {
+    }
 
-    DrawTargets targets;
-    glGenFramebuffers(1, &targets.framebuffer);
-    glBindFramebuffer(GL_FRAMEBUFFER, targets.framebuffer);
-    // A float colour buffer keeps the shader's value unrounded, so the resolve below rounds
-    // exactly once, as Shadelab does; 32-bit float depth is as fine as a CPU float z-buffer.
-    glGenRenderbuffers(1, &targets.colour);
-    glBindRenderbuffer(GL_RENDERBUFFER, targets.colour);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, sampleWidth, sampleHeight);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                              targets.colour);
-    glGenRenderbuffers(1, &targets.depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, targets.depth);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, sampleWidth, sampleHeight);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, targets.depth);
+    std::string why;
+    s->program = buildProgram(c, options.shading, options.interpolation, scene.lights, why);
+    if (s->program == 0) return refuse(whyNot, why);
+
+    glGenFramebuffers(1, &s->framebuffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, s->framebuffer);
+    // A float colour buffer keeps the shader's value unrounded, so the resolve rounds exactly
+    // once, as Shadelab does; 32-bit float depth is as fine as a CPU float z-buffer.
+    glGenRenderbuffers(1, &s->colour);
+    glBindRenderbuffer(GL_RENDERBUFFER, s->colour);
+    glRenderbufferStorage(GL_RENDERBUFFER,
+                          format == OpenGLColourFormat::Float32 ? GL_RGBA32F : GL_RGBA8,
+                          s->sampleWidth, s->sampleHeight);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s->colour);
+    glGenRenderbuffers(1, &s->depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, s->depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, s->sampleWidth, s->sampleHeight);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, s->depth);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        return fail(whyNot, "RGBA32F + DEPTH32F framebuffer is incomplete");
+        return refuse(whyNot, "colour + DEPTH32F framebuffer is incomplete");
 
-    glViewport(0, 0, sampleWidth, sampleHeight);
+    Camera camera = resolveCamera(scene, meshes);
+    s->viewFromWorld = camera.viewFromWorld();
+    s->clipFromView =
+        camera.clipFromView(static_cast<float>(options.width) / static_cast<float>(options.height));
+
+    bool flat = options.shading == ShadingMode::Flat;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        ShadingMesh mesh = buildShadingMesh(meshes[i], options.normals, options.creaseDeg);
+        if (mesh.triangles.empty()) continue;
+        DrawnObject o;
+        o.viewFromObject = s->viewFromWorld * scene.objects[i].worldFromObject;
+        o.material = scene.objects[i].material;
+        o.indexed = !flat;
+        glGenVertexArrays(1, &o.vertexArray);
+        glBindVertexArray(o.vertexArray);
+        glGenBuffers(1, &o.vertexBuffer);
+        glBindBuffer(GL_ARRAY_BUFFER, o.vertexBuffer);
+        // Pushed first, so that the destructor frees whatever was made when a call fails.
+        s->objects.push_back(o);
+        DrawnObject& kept = s->objects.back();
+        std::vector<float> vertices = flat ? flatVertices(mesh) : smoothVertices(mesh);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+                     vertices.data(), GL_STATIC_DRAW);
+        int stride = flat ? kFlatFloatsPerVertex : kSmoothFloatsPerVertex;
+        const GLuint flatAttributes[] = {0, 2, 3}, smoothAttributes[] = {0, 1};
+        const GLuint* attributes = flat ? flatAttributes : smoothAttributes;
+        int attributeCount = flat ? 3 : 2;
+        for (int a = 0; a < attributeCount; ++a) {
+            glEnableVertexAttribArray(attributes[a]);
+            glVertexAttribPointer(attributes[a], 3, GL_FLOAT, GL_FALSE,
+                                  static_cast<GLsizei>(stride * sizeof(float)),
+                                  reinterpret_cast<const void*>(a * 3 * sizeof(float)));
+        }
+        if (flat) {
+            kept.count = static_cast<GLsizei>(vertices.size() / kFlatFloatsPerVertex);
+        } else {
+            glGenBuffers(1, &kept.indexBuffer);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, kept.indexBuffer);
+            // Triangle is three uint32 indices, tightly packed: the index buffer as it is.
+            glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                         static_cast<GLsizeiptr>(mesh.triangles.size() * sizeof(Triangle)),
+                         mesh.triangles.data(), GL_STATIC_DRAW);
+            kept.count = static_cast<GLsizei>(mesh.triangles.size() * 3);
+        }
+        s->triangles += mesh.triangles.size();
+    }
+    glBindVertexArray(0);
+    if (GLenum error = glGetError(); error != GL_NO_ERROR)
+        return refuse(whyNot, glErrorText(error, "while uploading"));
+    if (format == OpenGLColourFormat::Float32)
+        s->pixelsFloat.resize(static_cast<std::size_t>(s->sampleWidth) * s->sampleHeight * 4);
+    else
+        s->pixelsUnorm.resize(static_cast<std::size_t>(s->sampleWidth) * s->sampleHeight * 4);
+    return std::unique_ptr<OpenGLScene>(new OpenGLScene(std::move(s)));
+}
+
+void OpenGLScene::draw() {
+    State& s = *state_;
+    const RenderOptions& options = s.scene.options;
+    glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer);
+    glViewport(0, 0, s.sampleWidth, s.sampleHeight);
     glDisable(GL_BLEND);
     glDisable(GL_DITHER);
     glEnable(GL_DEPTH_TEST);
@@ -593,54 +761,80 @@ std::optional<Image> renderWithOpenGL(const Scene& scene, const std::vector<Tria
     }
     glClearColor(options.background.x, options.background.y, options.background.z, 1.0f);
     // glClearDepthf is core only from GL 4.1, glClearDepth is absent from GLES.
-    if (c.gles)
+    if (glContext().gles)
         glClearDepthf(1.0f);
     else
         glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    std::string why;
-    GLuint program = buildProgram(c, options.shading, options.interpolation, why);
-    if (program == 0) return fail(whyNot, why);
-    glUseProgram(program);
-
-    Camera camera = resolveCamera(scene, meshes);
-    Mat4 viewFromWorld = camera.viewFromWorld();
-    Mat4 clipFromView =
-        camera.clipFromView(static_cast<float>(options.width) / static_cast<float>(options.height));
-    setLightUniforms(program, scene, viewFromWorld);
-
-    glGenVertexArrays(1, &targets.vertexArray);
-    glBindVertexArray(targets.vertexArray);
-    glGenBuffers(1, &targets.vertexBuffer);
-    glBindBuffer(GL_ARRAY_BUFFER, targets.vertexBuffer);
-    for (GLuint attribute = 0; attribute < 4; ++attribute) {
-        glEnableVertexAttribArray(attribute);
-        glVertexAttribPointer(attribute, 3, GL_FLOAT, GL_FALSE, kFloatsPerVertex * sizeof(float),
-                              reinterpret_cast<const void*>(attribute * 3 * sizeof(float)));
+    // Uniforms are set at every draw: the program is shared with other scenes of the same mode.
+    glUseProgram(s.program);
+    setLightUniforms(s.program, s.scene, s.viewFromWorld);
+    for (const DrawnObject& o : s.objects) {
+        setMatrixUniforms(s.program, o.viewFromObject, s.clipFromView);
+        setMaterialUniforms(s.program, s.scene, o.material);
+        glBindVertexArray(o.vertexArray);
+        if (o.indexed)
+            glDrawElements(GL_TRIANGLES, o.count, GL_UNSIGNED_INT, nullptr);
+        else
+            glDrawArrays(GL_TRIANGLES, 0, o.count);
     }
+    glBindVertexArray(0);
+}
 
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        const SceneObject& object = scene.objects[i];
-        ShadingMesh mesh = buildShadingMesh(meshes[i], options.normals, options.creaseDeg);
-        std::vector<float> vertices = expandVertices(mesh);
-        if (vertices.empty()) continue;
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
-                     vertices.data(), GL_STREAM_DRAW);
-        setMatrixUniforms(program, viewFromWorld * object.worldFromObject, clipFromView);
-        setMaterialUniforms(program, scene, object.material);
-        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size() / kFloatsPerVertex));
-    }
+void OpenGLScene::finish() { glFinish(); }
 
-    std::vector<float> rgba(static_cast<std::size_t>(sampleWidth) * sampleHeight * 4);
+bool OpenGLScene::readPixels(std::string* whyNot) {
+    State& s = *state_;
+    glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, sampleWidth, sampleHeight, GL_RGBA, GL_FLOAT, rgba.data());
+    if (s.format == OpenGLColourFormat::Float32)
+        glReadPixels(0, 0, s.sampleWidth, s.sampleHeight, GL_RGBA, GL_FLOAT, s.pixelsFloat.data());
+    else
+        glReadPixels(0, 0, s.sampleWidth, s.sampleHeight, GL_RGBA, GL_UNSIGNED_BYTE,
+                     s.pixelsUnorm.data());
     if (GLenum error = glGetError(); error != GL_NO_ERROR) {
-        char text[64];
-        std::snprintf(text, sizeof text, "GL error 0x%04X while drawing", error);
-        return fail(whyNot, text);
+        fail(whyNot, glErrorText(error, "while drawing"));
+        return false;
     }
-    return resolve(rgba, options.width, options.height, ssaa, options.srgb);
+    return true;
+}
+
+Image OpenGLScene::image() const {
+    const State& s = *state_;
+    const RenderOptions& options = s.scene.options;
+    if (s.format == OpenGLColourFormat::Unorm8)
+        return resolveUnorm8(s.pixelsUnorm, options.width, options.height);
+    return resolve(s.pixelsFloat, options.width, options.height, s.ssaa, options.srgb);
+}
+
+std::size_t OpenGLScene::triangleCount() const { return state_->triangles; }
+
+bool startOpenGL(const OpenGLStartOptions& options, std::string* whyNot) {
+    ContextRegistry& r = contextRegistry();
+    if (r.started && r.options.llvmpipeThreads != options.llvmpipeThreads) {
+        fail(whyNot, "the OpenGL context has already been started with another thread count");
+        return false;
+    }
+    if (!r.started) r.options = options;
+    GlContext& c = glContext();
+    if (!c.error.empty()) {
+        fail(whyNot, c.error);
+        return false;
+    }
+    return true;
+}
+
+std::string openGLDescription() { return glContext().description; }
+
+std::optional<Image> renderWithOpenGL(const Scene& scene, const std::vector<TriangleMesh>& meshes,
+                                      std::string* whyNot) {
+    std::unique_ptr<OpenGLScene> gl =
+        OpenGLScene::upload(scene, meshes, OpenGLColourFormat::Float32, whyNot);
+    if (!gl) return std::nullopt;
+    gl->draw();
+    if (!gl->readPixels(whyNot)) return std::nullopt;
+    return gl->image();
 }
 
 }  // namespace shadelab

@@ -1,0 +1,12 @@
+# Benchmarks (see bench/README.md). Built by default, never part of the test suite: speed is
+# decided by running these, not by timed tests.
+
+# Shadelab against Mesa's llvmpipe on the scenes of issue 3, with image agreement.
+add_executable(shadelab_compare compare_llvmpipe.cpp)
+target_compile_options(shadelab_compare PRIVATE ${SHADELAB_WARNINGS})
+target_link_libraries(shadelab_compare PRIVATE shadelab_lib shadelab_gl_reference)
+
+# Reads one mesh file K times in-process and prints the median: a reader's time alone.
+add_executable(shadelab_read_bench read_mesh.cpp)
+target_compile_options(shadelab_read_bench PRIVATE ${SHADELAB_WARNINGS})
+target_link_libraries(shadelab_read_bench PRIVATE shadelab_lib)

@@ -1,0 +1,677 @@
+// shadelab_compare: Shadelab's render() against Mesa's llvmpipe (GLSL shaders of the same
+// equations, through EGL) on the scenes of issue 3, in the same run. For each scene it times W
+// warm-up and N measured frames of each renderer, compares the two images, and prints a Markdown
+// table of medians, spreads, ratios against the targets and image agreement; then Shadelab with
+// 2 threads against 1, and the peak memory of a process that renders the 1M-triangle sphere.
+//
+// What a frame is: for Shadelab one render() call (shading mesh and normals, vertex stage,
+// clipping, rasterization, shading, resolve to an 8-bit image; no PNG), the time used for the
+// ratio; one Renderer::render() call of a Renderer that keeps its buffers and shading meshes
+// across frames is timed beside it. For llvmpipe the scene is uploaded once (vertex and index
+// buffers, compiled shaders) and a frame is clear + draw + glFinish, the time used for the ratio;
+// clear + draw + glReadPixels is timed separately and shown beside it.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gl_reference/gl_reference.h"
+#include "shadelab/core/parallel.h"
+#include "shadelab/image/image_compare.h"
+#include "shadelab/image/png_io.h"
+#include "shadelab/mesh/mesh_loader.h"
+#include "shadelab/mesh/primitives.h"
+#include "shadelab/render/renderer.h"
+
+namespace shadelab {
+namespace {
+
+constexpr const char* kDefaultBunnyPath = "/usr/share/glmark2/models/bunny.obj";
+// 2 * slices * (stacks - 1) = 998,000 triangles: the issue's "about 1M".
+constexpr int kSphereStacks = 500;
+constexpr int kSphereSlices = 1000;
+constexpr float kSphereCoverage = 0.5f;  // of the frame's pixels
+constexpr double kPeakRssLimitMb = 400.0;
+constexpr int kOffThreshold = 8;  // of 255, as the Mesa reference tests count
+
+constexpr const char* kUsage =
+    "usage: shadelab_compare [--frames N] [--warmup W] [--scenes LIST] [--size WxH]\n"
+    "                        [--threads N] [--bunny PATH] [--gl-format rgba8|rgba32f]\n"
+    "                        [--save-images DIR] [--no-rss]\n"
+    "  --frames N        timed frames per renderer and scene (default 10)\n"
+    "  --warmup W        untimed frames first (default 2)\n"
+    "  --scenes LIST     comma-separated, default all: sphere-phong, sphere-gouraud,\n"
+    "                    sphere-flat, quad-phong, bunny-phong, bunny-gouraud, bunny-flat,\n"
+    "                    threads (Shadelab's sphere-phong, 2 threads against 1)\n"
+    "  --size WxH        image size (default 1920x1080)\n"
+    "  --threads N       Shadelab's threads and llvmpipe's LP_NUM_THREADS (default 2)\n"
+    "  --bunny PATH      the Stanford bunny (default /usr/share/glmark2/models/bunny.obj)\n"
+    "  --gl-format F     llvmpipe's colour buffer: rgba8 (default, as an application draws) or\n"
+    "                    rgba32f (what the Mesa tests compare)\n"
+    "  --save-images DIR write each scene's Shadelab and llvmpipe images as PNG\n"
+    "  --no-rss          skip the peak-memory child process\n"
+    "  --only-shadelab-scene NAME   render NAME with Shadelab only, print nothing (the child\n"
+    "                    whose peak RSS is measured)\n";
+
+struct Options {
+    int frames = 10;
+    int warmup = 2;
+    int width = 1920, height = 1080;
+    int threads = 2;
+    std::vector<std::string> scenes;
+    std::string bunnyPath = kDefaultBunnyPath;
+    OpenGLColourFormat glFormat = OpenGLColourFormat::Unorm8;
+    std::string saveImagesDir;
+    bool measureRss = true;
+    std::string onlyShadelabScene;
+};
+
+const std::vector<std::string> kAllScenes = {"sphere-phong", "sphere-gouraud", "sphere-flat",
+                                             "quad-phong",   "bunny-phong",    "bunny-gouraud",
+                                             "bunny-flat",   "threads"};
+
+[[noreturn]] void usageError(const std::string& message) {
+    std::fprintf(stderr, "shadelab_compare: %s\n%s", message.c_str(), kUsage);
+    std::exit(2);
+}
+
+int parsePositive(const std::string& flag, const std::string& text, int minimum) {
+    char* end = nullptr;
+    long value = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || value < minimum || value > 1'000'000)
+        usageError(flag + ": expected an integer >= " + std::to_string(minimum) + ", got '" + text +
+                   "'");
+    return static_cast<int>(value);
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+    std::vector<std::string> items;
+    std::stringstream stream(text);
+    for (std::string item; std::getline(stream, item, ',');)
+        if (!item.empty()) items.push_back(item);
+    return items;
+}
+
+Options parseOptions(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        std::string flag = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) usageError(flag + " needs a value");
+            return argv[++i];
+        };
+        if (flag == "--help" || flag == "-h") {
+            std::fputs(kUsage, stdout);
+            std::exit(0);
+        } else if (flag == "--frames") {
+            o.frames = parsePositive(flag, value(), 1);
+        } else if (flag == "--warmup") {
+            o.warmup = parsePositive(flag, value(), 0);
+        } else if (flag == "--threads") {
+            o.threads = parsePositive(flag, value(), 1);
+        } else if (flag == "--size") {
+            std::string size = value();
+            std::size_t x = size.find('x');
+            if (x == std::string::npos) usageError("--size: expected WxH, got '" + size + "'");
+            o.width = parsePositive(flag, size.substr(0, x), 1);
+            o.height = parsePositive(flag, size.substr(x + 1), 1);
+        } else if (flag == "--scenes") {
+            o.scenes = splitList(value());
+            for (const std::string& s : o.scenes)
+                if (std::find(kAllScenes.begin(), kAllScenes.end(), s) == kAllScenes.end())
+                    usageError("--scenes: unknown scene '" + s + "'");
+        } else if (flag == "--bunny") {
+            o.bunnyPath = value();
+        } else if (flag == "--gl-format") {
+            std::string format = value();
+            if (format == "rgba8")
+                o.glFormat = OpenGLColourFormat::Unorm8;
+            else if (format == "rgba32f")
+                o.glFormat = OpenGLColourFormat::Float32;
+            else
+                usageError("--gl-format: expected rgba8 or rgba32f, got '" + format + "'");
+        } else if (flag == "--save-images") {
+            o.saveImagesDir = value();
+        } else if (flag == "--no-rss") {
+            o.measureRss = false;
+        } else if (flag == "--only-shadelab-scene") {
+            o.onlyShadelabScene = value();
+        } else {
+            usageError("unknown option '" + flag + "'");
+        }
+    }
+    if (o.scenes.empty()) o.scenes = kAllScenes;
+    return o;
+}
+
+// ---- The scenes ---------------------------------------------------------------------------------
+
+struct BenchScene {
+    std::string name;
+    std::string description;
+    Scene scene;
+    std::vector<TriangleMesh> meshes;
+    double targetRatio = 0;  // llvmpipe time / Shadelab time wanted
+};
+
+Light pointLight(Vec3 position, Vec3 colour, Vec3 attenuation = {1, 0, 0}) {
+    Light light;
+    light.kind = LightKind::Point;
+    light.position = position;
+    light.diffuse = colour;
+    light.specular = colour;
+    light.attenuation = attenuation;
+    return light;
+}
+
+Scene baseScene(const Options& o, ShadingMode shading) {
+    Scene scene;
+    scene.options.width = o.width;
+    scene.options.height = o.height;
+    scene.options.shading = shading;
+    scene.options.cull = CullMode::Back;  // the issue's --cull back
+    // With back faces culled, two-sided lighting cannot show in the image; off, so that neither
+    // renderer lights the back sides it never draws (the GLSL vertex stage would shade twice).
+    scene.options.twoSided = false;
+    scene.options.threads = o.threads;
+    scene.options.background = {0, 0, 0};
+    return scene;
+}
+
+// Pixels of a disc of radius r centred in a width x height frame that lie inside the frame.
+double discPixelsInFrame(double r, double width, double height) {
+    constexpr int kSteps = 4096;
+    double halfWidth = width / 2, halfHeight = std::min(height / 2, r), sum = 0;
+    double dy = 2 * halfHeight / kSteps;
+    for (int i = 0; i < kSteps; ++i) {
+        double y = -halfHeight + (i + 0.5) * dy;
+        sum += 2 * std::min(halfWidth, std::sqrt(std::max(0.0, r * r - y * y))) * dy;
+    }
+    return sum;
+}
+
+// Distance from the centre of the unit sphere at which its silhouette, seen straight on with
+// vertical field of view fovYDeg, covers `fraction` of the frame (clipped by the frame's edges).
+// The silhouette of a centred sphere is a disc of radius tan(a) / tan(fov/2) half-heights, with
+// sin(a) = 1 / distance.
+float sphereDistanceForCoverage(float fraction, int width, int height, float fovYDeg) {
+    double target = static_cast<double>(fraction) * width * height;
+    double low = 0, high = std::hypot(width, height) / 2;
+    for (int i = 0; i < 60; ++i) {
+        double mid = (low + high) / 2;
+        (discPixelsInFrame(mid, width, height) < target ? low : high) = mid;
+    }
+    double radiusNdc = low / (height / 2.0);
+    double t = radiusNdc * std::tan(static_cast<double>(radians(fovYDeg)) / 2);
+    return static_cast<float>(std::sqrt(1 + t * t) / t);
+}
+
+BenchScene sphereScene(const Options& o, ShadingMode shading, const std::string& name,
+                       double target) {
+    BenchScene b;
+    b.name = name;
+    b.scene = baseScene(o, shading);
+    SceneObject sphere;
+    sphere.mesh = "sphere:" + std::to_string(kSphereStacks) + ":" + std::to_string(kSphereSlices);
+    sphere.material.color = {0.8f, 0.55f, 0.35f};
+    b.scene.objects.push_back(sphere);
+    Camera camera;
+    camera.fovYDeg = 45.0f;
+    float distance = sphereDistanceForCoverage(kSphereCoverage, o.width, o.height, camera.fovYDeg);
+    camera.eye = {0, 0, distance};
+    camera.target = {0, 0, 0};
+    camera.nearPlane = std::max(0.05f, distance - 1.2f);
+    camera.farPlane = distance + 1.2f;
+    b.scene.camera = camera;
+    b.scene.lights = {
+        pointLight({4, 4, 6}, {0.6f, 0.6f, 0.6f}), pointLight({-5, 2, 4}, {0.15f, 0.25f, 0.5f}),
+        pointLight({0, -5, 3}, {0.4f, 0.25f, 0.15f}), pointLight({2, 0, 5}, {0.2f, 0.2f, 0.2f})};
+    b.meshes = {makeSphere(kSphereStacks, kSphereSlices)};
+    b.targetRatio = target;
+    b.description = sphere.mesh + " (" + std::to_string(b.meshes[0].triangles.size()) +
+                    " triangles), 4 point lights";
+    return b;
+}
+
+// The plane primitive scaled a little past the frame: every pixel is shaded once.
+BenchScene quadScene(const Options& o) {
+    BenchScene b;
+    b.name = "quad-phong";
+    b.scene = baseScene(o, ShadingMode::Phong);
+    float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
+    SceneObject plane;
+    plane.mesh = "plane";
+    plane.worldFromObject = scaling({aspect * 1.05f, 1.05f, 1.0f});
+    plane.material.color = {0.7f, 0.75f, 0.8f};
+    b.scene.objects.push_back(plane);
+    Camera camera;
+    camera.fovYDeg = 90.0f;  // at distance 1 the frame spans y in [-1, 1], x in [-aspect, aspect]
+    camera.eye = {0, 0, 1};
+    camera.target = {0, 0, 0};
+    camera.nearPlane = 0.1f;
+    camera.farPlane = 10.0f;
+    b.scene.camera = camera;
+    Vec3 attenuation{1, 0.3f, 0.3f};
+    b.scene.lights = {pointLight({-0.5f * aspect, 0.5f, 0.4f}, {0.6f, 0.3f, 0.2f}, attenuation),
+                      pointLight({0.5f * aspect, 0.5f, 0.4f}, {0.2f, 0.5f, 0.3f}, attenuation),
+                      pointLight({-0.5f * aspect, -0.5f, 0.4f}, {0.2f, 0.3f, 0.6f}, attenuation),
+                      pointLight({0.5f * aspect, -0.5f, 0.4f}, {0.5f, 0.5f, 0.5f}, attenuation)};
+    b.meshes = {makePlane(1)};
+    b.targetRatio = 5;
+    b.description = "plane (2 triangles) filling the frame, 4 point lights";
+    return b;
+}
+
+// The bunny framed automatically, one white light above and to the right of the camera.
+std::optional<BenchScene> bunnyScene(const Options& o, ShadingMode shading,
+                                     const std::string& name) {
+    if (!std::filesystem::exists(o.bunnyPath)) return std::nullopt;
+    BenchScene b;
+    b.name = name;
+    b.scene = baseScene(o, shading);
+    SceneObject bunny;
+    bunny.mesh = o.bunnyPath;
+    bunny.material.color = {0.85f, 0.85f, 0.8f};
+    b.scene.objects.push_back(bunny);
+    b.meshes = {loadMesh(o.bunnyPath)};
+    Camera camera = resolveCamera(b.scene, b.meshes);
+    b.scene.camera = camera;
+    float distance = length(camera.eye - camera.target);
+    b.scene.lights = {pointLight(camera.eye + Vec3{0.3f, 0.5f, 0.0f} * distance, {1, 1, 1})};
+    b.targetRatio = 10;
+    b.description = "Stanford bunny (" + std::to_string(b.meshes[0].triangles.size()) +
+                    " triangles), 1 point light";
+    return b;
+}
+
+// nullopt for a scene that cannot be built here (the bunny's file is missing).
+std::optional<BenchScene> makeScene(const Options& o, const std::string& name) {
+    if (name == "sphere-phong") return sphereScene(o, ShadingMode::Phong, name, 10);
+    if (name == "sphere-gouraud") return sphereScene(o, ShadingMode::Gouraud, name, 5);
+    if (name == "sphere-flat") return sphereScene(o, ShadingMode::Flat, name, 5);
+    if (name == "quad-phong") return quadScene(o);
+    if (name == "bunny-phong") return bunnyScene(o, ShadingMode::Phong, name);
+    if (name == "bunny-gouraud") return bunnyScene(o, ShadingMode::Gouraud, name);
+    if (name == "bunny-flat") return bunnyScene(o, ShadingMode::Flat, name);
+    return std::nullopt;
+}
+
+// ---- Timing -------------------------------------------------------------------------------------
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+struct Timing {
+    double median = 0, min = 0, max = 0;
+};
+
+Timing summarize(std::vector<double> ms) {
+    std::sort(ms.begin(), ms.end());
+    std::size_t n = ms.size();
+    Timing t;
+    if (n == 0) return t;
+    t.median = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+    t.min = ms.front();
+    t.max = ms.back();
+    return t;
+}
+
+std::string formatTiming(const Timing& t) {
+    char text[96];
+    std::snprintf(text, sizeof text, "%.1f (%.1f-%.1f)", t.median, t.min, t.max);
+    return text;
+}
+
+// Which Shadelab entry point a frame calls.
+enum class ShadelabApi {
+    Render,    // render(): a fresh call per frame, as the command line renders
+    Renderer,  // Renderer::render(): buffers and shading meshes kept from frame to frame
+};
+
+// W warm-up frames, then N timed; *image is the last frame.
+Timing timeShadelab(const BenchScene& b, int threads, ShadelabApi api, const Options& o,
+                    Image* image) {
+    Scene scene = b.scene;
+    scene.options.threads = threads;
+    Renderer renderer;
+    auto frame = [&] {
+        *image =
+            api == ShadelabApi::Render ? render(scene, b.meshes) : renderer.render(scene, b.meshes);
+    };
+    for (int i = 0; i < o.warmup; ++i) frame();
+    std::vector<double> ms;
+    for (int i = 0; i < o.frames; ++i) {
+        auto start = Clock::now();
+        frame();
+        ms.push_back(millisecondsSince(start));
+    }
+    return summarize(ms);
+}
+
+struct GlResult {
+    Timing finish;    // clear + draw + glFinish: the frame time
+    Timing readback;  // clear + draw + glReadPixels
+    Image image;
+    std::string error;  // non-empty: llvmpipe could not draw the scene
+};
+
+GlResult timeOpenGL(const BenchScene& b, const Options& o) {
+    GlResult r;
+    std::unique_ptr<OpenGLScene> gl = OpenGLScene::upload(b.scene, b.meshes, o.glFormat, &r.error);
+    if (!gl) return r;
+    // The first draw also compiles llvmpipe's shader variants: a warm-up frame at least.
+    for (int i = 0; i < std::max(1, o.warmup); ++i) {
+        gl->draw();
+        gl->finish();
+    }
+    std::vector<double> finishMs, readbackMs;
+    for (int i = 0; i < o.frames; ++i) {
+        auto start = Clock::now();
+        gl->draw();
+        gl->finish();
+        finishMs.push_back(millisecondsSince(start));
+    }
+    for (int i = 0; i < o.frames; ++i) {
+        auto start = Clock::now();
+        gl->draw();
+        bool ok = gl->readPixels(&r.error);
+        readbackMs.push_back(millisecondsSince(start));
+        if (!ok) return r;
+    }
+    r.finish = summarize(finishMs);
+    r.readback = summarize(readbackMs);
+    r.image = gl->image();
+    return r;
+}
+
+// Fraction of pixels that differ from the (black) background: the scene's screen coverage.
+double coverage(const Image& image) {
+    std::size_t covered = 0, count = static_cast<std::size_t>(image.width) * image.height;
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::uint8_t* p = &image.pixels[i * 3];
+        if (p[0] != 0 || p[1] != 0 || p[2] != 0) ++covered;
+    }
+    return count == 0 ? 0.0 : static_cast<double>(covered) / static_cast<double>(count);
+}
+
+std::string formatAgreement(const Image& a, const Image& b) {
+    ImageDifference d = compareImages(a, b, kOffThreshold);
+    if (!d.sameSize) return "size differs | -";
+    char text[96];
+    if (std::isinf(d.psnrDb))
+        std::snprintf(text, sizeof text, "identical | %.3f%%", 100.0 * d.fractionOverThreshold);
+    else
+        std::snprintf(text, sizeof text, "%.1f | %.3f%%", d.psnrDb,
+                      100.0 * d.fractionOverThreshold);
+    return text;
+}
+
+void saveImage(const Options& o, const Image& image, const std::string& name) {
+    if (o.saveImagesDir.empty()) return;
+    std::error_code ignored;
+    std::filesystem::create_directories(o.saveImagesDir, ignored);
+    std::string path = (std::filesystem::path(o.saveImagesDir) / (name + ".png")).string();
+    try {
+        writePng(image, path);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "shadelab_compare: %s not written: %s\n", path.c_str(), e.what());
+    }
+}
+
+// ---- Peak memory --------------------------------------------------------------------------------
+
+// The child: renders the scene once with Shadelab and exits, so that its peak RSS is Shadelab's
+// (mesh, shading mesh, buffers, image) and not llvmpipe's.
+int runOnlyShadelab(const Options& o) {
+    std::optional<BenchScene> b = makeScene(o, o.onlyShadelabScene);
+    if (!b) {
+        std::fprintf(stderr, "shadelab_compare: cannot build scene '%s'\n",
+                     o.onlyShadelabScene.c_str());
+        return 3;
+    }
+    Image image = render(b->scene, b->meshes);
+    return image.pixels.empty() ? 1 : 0;
+}
+
+// Re-executes this program with --only-shadelab-scene sphere-phong and returns the child's peak
+// resident set in bytes (wait4's ru_maxrss), or nullopt. Called before OpenGL starts, while this
+// process is small: a forked child starts with the parent's resident pages counted.
+std::optional<double> peakRssOfShadelabChild(const Options& o, std::string& note) {
+    std::string size = std::to_string(o.width) + "x" + std::to_string(o.height);
+    std::string threads = std::to_string(o.threads);
+    std::vector<std::string> args = {"shadelab_compare",
+                                     "--only-shadelab-scene",
+                                     "sphere-phong",
+                                     "--size",
+                                     size,
+                                     "--threads",
+                                     threads};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    std::fflush(nullptr);
+    pid_t pid = fork();
+    if (pid < 0) {
+        note = std::string("fork failed: ") + std::strerror(errno);
+        return std::nullopt;
+    }
+    if (pid == 0) {
+        execv("/proc/self/exe", argv.data());
+        _exit(127);
+    }
+    int status = 0;
+    rusage usage{};
+    if (wait4(pid, &status, 0, &usage) != pid) {
+        note = std::string("wait4 failed: ") + std::strerror(errno);
+        return std::nullopt;
+    }
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        note = "the child failed (status " + std::to_string(status) + ")";
+        return std::nullopt;
+    }
+    return static_cast<double>(usage.ru_maxrss) * 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+// ---- The report ---------------------------------------------------------------------------------
+
+std::string loadAverage() {
+    std::ifstream file("/proc/loadavg");
+    std::string one, five, fifteen;
+    file >> one >> five >> fifteen;
+    return one + " " + five + " " + fifteen;
+}
+
+// Threads of this process that llvmpipe named as its rasterizer threads ("llvmpipe-N"): what
+// LP_NUM_THREADS actually gave.
+int llvmpipeThreadCount() {
+    int count = 0;
+    std::error_code ec;
+    for (const auto& task : std::filesystem::directory_iterator("/proc/self/task", ec)) {
+        std::ifstream comm(task.path() / "comm");
+        std::string name;
+        std::getline(comm, name);
+        if (name.rfind("llvmpipe-", 0) == 0) ++count;
+    }
+    return count;
+}
+
+std::string nowText() {
+    std::time_t now = std::time(nullptr);
+    char text[64];
+    std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S %Z", std::localtime(&now));
+    return text;
+}
+
+int runComparison(const Options& o) {
+    std::optional<double> peakRss;
+    std::string rssNote;
+    bool wantsSphere =
+        std::find(o.scenes.begin(), o.scenes.end(), "sphere-phong") != o.scenes.end() ||
+        std::find(o.scenes.begin(), o.scenes.end(), "threads") != o.scenes.end();
+    if (o.measureRss && wantsSphere) {
+        std::fprintf(stderr, "peak RSS: rendering sphere-phong in a child process...\n");
+        peakRss = peakRssOfShadelabChild(o, rssNote);
+    }
+
+    OpenGLStartOptions start;
+    start.llvmpipeThreads = o.threads;
+    std::string glError;
+    bool glStarted = startOpenGL(start, &glError);
+    const char* lpThreads = std::getenv("LP_NUM_THREADS");
+
+    std::printf("## Shadelab against llvmpipe\n\n");
+    std::printf("- started: %s; load average at start: %s\n", nowText().c_str(),
+                loadAverage().c_str());
+    std::printf("- image %dx%d, back-face culling, %d warm-up + %d timed frames per renderer\n",
+                o.width, o.height, o.warmup, o.frames);
+    std::printf("- Shadelab: render() with %d thread(s) (hardware threads: %d)\n", o.threads,
+                hardwareThreads());
+    std::printf(
+        "- llvmpipe: %s, LP_NUM_THREADS=%s (%d rasterizer threads running), %s colour buffer + "
+        "DEPTH32F\n",
+        glStarted ? openGLDescription().c_str() : ("unavailable: " + glError).c_str(),
+        lpThreads != nullptr ? lpThreads : "(unset)", llvmpipeThreadCount(),
+        o.glFormat == OpenGLColourFormat::Unorm8 ? "RGBA8" : "RGBA32F");
+    std::printf(
+        "- frame: Shadelab = one render() call to an 8-bit image (ratio and met use it), and "
+        "one Renderer::render() call of a Renderer kept across frames (buffers and normals "
+        "reused) beside it; llvmpipe = clear + draw + glFinish of the scene uploaded once, and "
+        "clear + draw + glReadPixels beside it\n");
+    std::printf(
+        "- ms are median (min-max); ratio = llvmpipe / Shadelab; agreement: PSNR of "
+        "Shadelab's render() image against llvmpipe's, and pixels off by more than %d/255\n\n",
+        kOffThreshold);
+    std::printf(
+        "| scene | coverage | Shadelab render() ms | Shadelab Renderer ms | llvmpipe ms | "
+        "llvmpipe + readback ms | ratio | ratio, Renderer | target | met | PSNR dB | "
+        "off > %d/255 |\n",
+        kOffThreshold);
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::fflush(stdout);
+
+    std::vector<std::string> descriptions;
+    // sphere-phong with o.threads, reused by the threads table.
+    std::optional<Timing> spherePhong, spherePhongReused;
+    Image spherePhongImage;
+    for (const std::string& name : o.scenes) {
+        if (name == "threads") continue;
+        std::fprintf(stderr, "%s: building the scene...\n", name.c_str());
+        std::optional<BenchScene> b = makeScene(o, name);
+        if (!b) {
+            std::printf("| %s | skipped: %s not found | | | | | | | | | | |\n", name.c_str(),
+                        o.bunnyPath.c_str());
+            continue;
+        }
+        descriptions.push_back(b->name + ": " + b->description);
+        std::fprintf(stderr, "%s: Shadelab...\n", name.c_str());
+        Image shadelabImage;
+        Timing shadelab = timeShadelab(*b, o.threads, ShadelabApi::Render, o, &shadelabImage);
+        Image reusedImage;
+        Timing reused = timeShadelab(*b, o.threads, ShadelabApi::Renderer, o, &reusedImage);
+        if (reusedImage.pixels != shadelabImage.pixels)
+            std::fprintf(stderr, "%s: warning: Renderer's image differs from render()'s\n",
+                         name.c_str());
+        if (name == "sphere-phong") {
+            spherePhong = shadelab;
+            spherePhongReused = reused;
+            spherePhongImage = shadelabImage;
+        }
+        saveImage(o, shadelabImage, name + "-shadelab");
+        GlResult gl;
+        if (glStarted) {
+            std::fprintf(stderr, "%s: llvmpipe...\n", name.c_str());
+            gl = timeOpenGL(*b, o);
+        } else {
+            gl.error = glError;
+        }
+        char coverageText[32];
+        std::snprintf(coverageText, sizeof coverageText, "%.1f%%", 100.0 * coverage(shadelabImage));
+        if (!gl.error.empty()) {
+            std::printf("| %s | %s | %s | %s | unavailable: %s | | | | %.0fx | | | |\n",
+                        name.c_str(), coverageText, formatTiming(shadelab).c_str(),
+                        formatTiming(reused).c_str(), gl.error.c_str(), b->targetRatio);
+        } else {
+            saveImage(o, gl.image, name + "-llvmpipe");
+            double ratio = gl.finish.median / shadelab.median;
+            double reusedRatio = gl.finish.median / reused.median;
+            std::printf("| %s | %s | %s | %s | %s | %s | %.2f | %.2f | %.0fx | %s | %s |\n",
+                        name.c_str(), coverageText, formatTiming(shadelab).c_str(),
+                        formatTiming(reused).c_str(), formatTiming(gl.finish).c_str(),
+                        formatTiming(gl.readback).c_str(), ratio, reusedRatio, b->targetRatio,
+                        ratio >= b->targetRatio ? "yes" : "no",
+                        formatAgreement(shadelabImage, gl.image).c_str());
+        }
+        std::fflush(stdout);
+    }
+
+    if (std::find(o.scenes.begin(), o.scenes.end(), "threads") != o.scenes.end()) {
+        std::fprintf(stderr, "threads: Shadelab sphere-phong, 1 thread against %d...\n", o.threads);
+        std::optional<BenchScene> b = makeScene(o, "sphere-phong");
+        std::printf(
+            "\n| threads | Shadelab %d threads ms | Shadelab 1 thread ms | speed-up | target | "
+            "met | PSNR dB | off > %d/255 |\n",
+            o.threads, kOffThreshold);
+        std::printf("|---|---|---|---|---|---|---|---|\n");
+        for (ShadelabApi api : {ShadelabApi::Render, ShadelabApi::Renderer}) {
+            bool isRender = api == ShadelabApi::Render;
+            std::optional<Timing>& many = isRender ? spherePhong : spherePhongReused;
+            Image manyImage = spherePhongImage, oneImage;
+            if (!many) many = timeShadelab(*b, o.threads, api, o, &manyImage);
+            Timing one = timeShadelab(*b, 1, api, o, &oneImage);
+            double ratio = one.median / many->median;
+            std::printf("| sphere-phong, %s, %d against 1 | %s | %s | %.2f | 1.8x | %s | %s |\n",
+                        isRender ? "render()" : "Renderer", o.threads, formatTiming(*many).c_str(),
+                        formatTiming(one).c_str(), ratio, ratio >= 1.8 ? "yes" : "no",
+                        formatAgreement(manyImage, oneImage).c_str());
+        }
+    }
+
+    std::printf("\nScenes:\n\n");
+    for (const std::string& d : descriptions) std::printf("- %s\n", d.c_str());
+    if (peakRss) {
+        double mb = *peakRss / 1e6;
+        std::printf(
+            "\nPeak RSS of a process that builds sphere-phong and renders it once with "
+            "Shadelab (%d threads, no OpenGL): %.0f MB (limit %.0f MB: %s)\n",
+            o.threads, mb, kPeakRssLimitMb, mb < kPeakRssLimitMb ? "met" : "not met");
+    } else if (o.measureRss && wantsSphere) {
+        std::printf("\nPeak RSS: not measured (%s)\n", rssNote.c_str());
+    }
+    std::printf("\nLoad average at the end: %s\n", loadAverage().c_str());
+    return 0;
+}
+
+}  // namespace
+}  // namespace shadelab
+
+int main(int argc, char** argv) {
+    using namespace shadelab;
+    try {
+        Options options = parseOptions(argc, argv);
+        if (!options.onlyShadelabScene.empty()) return runOnlyShadelab(options);
+        return runComparison(options);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "shadelab_compare: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,7 @@
+// libFuzzer target: the PLY reader on arbitrary bytes (fuzz_support.h says what is checked).
+#include "fuzz_support.h"
+#include "shadelab/mesh/ply_reader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    return shadelab::fuzz::fuzzMeshReader(shadelab::readPly, data, size, "fuzz.ply");
+}

@@ -1,0 +1,5 @@
+list(APPEND SHADELAB_TEST_SOURCES
+  gallery/artifacts_test.cpp
+  gallery/figures_test.cpp
+  gallery/font_test.cpp
+)
