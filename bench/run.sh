@@ -40,7 +40,7 @@ commit="$(git rev-parse HEAD 2>/dev/null || echo unknown)"
 short="$(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
 # Uncommitted changes to what is measured (the library, the apps, the benchmark) are said.
 dirty="$(git status --porcelain -- src apps bench tools CMakeLists.txt 2>/dev/null |
-  grep -v '^?? bench/results/' | wc -l)"
+  { grep -v '^?? bench/results/' || true; } | wc -l)"
 stamp="$(date +%Y-%m-%d)"
 mkdir -p bench/results
 result="bench/results/${stamp}-${short}.md"

@@ -634,6 +634,8 @@ public:
         // and '[', '{' or '.', while toml++ reads the rest of a bare token as one (44['x'),
         // testing each of its characters for whitespace on the way.
         bool inBareToken = false;
+        // Inside an array '=' ends no key: toml++ reads "[0a=\"..." as one bare token.
+        int arrayDepth = 0;
         while (i_ < text_.size()) {
             unsigned char c = byte(i_);
             if (c == '#') {
@@ -644,7 +646,9 @@ public:
             } else if (c >= 0x80) {
                 fail("is not allowed here: outside strings and comments a TOML file is ASCII");
             } else {
-                if (isDelimiter(static_cast<char>(c))) {
+                if (c == '[') ++arrayDepth;
+                if (c == ']' && arrayDepth > 0) --arrayDepth;
+                if (isDelimiter(static_cast<char>(c)) && !(c == '=' && arrayDepth > 0)) {
                     inBareToken = false;
                 } else if (c != '[' && c != '{' && c != '.') {
                     inBareToken = true;
