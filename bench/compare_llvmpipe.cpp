@@ -1,6 +1,7 @@
 // shadelab_compare: Shadelab's render() against Mesa's llvmpipe (GLSL shaders of the same
 // equations, through EGL) on the scenes of issue 3, in the same run. For each scene it times W
-// warm-up and N measured frames of each renderer, compares the two images, and prints a Markdown
+// warm-up and N measured rounds, each round one frame of each renderer in turn (interleaved, so
+// that the machine's drifts fall on both), compares the two images, and prints a Markdown
 // table of medians, spreads, ratios against the targets and image agreement; then Shadelab with
 // 2 threads against 1, and the peak memory of a process that renders the 1M-triangle sphere.
 //
@@ -26,6 +27,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -342,66 +344,75 @@ std::string formatTiming(const Timing& t) {
     return text;
 }
 
-// Which Shadelab entry point a frame calls.
-enum class ShadelabApi {
-    Render,    // render(): a fresh call per frame, as the command line renders
-    Renderer,  // Renderer::render(): buffers and shading meshes kept from frame to frame
-};
-
-// W warm-up frames, then N timed; *image is the last frame.
-Timing timeShadelab(const BenchScene& b, int threads, ShadelabApi api, const Options& o,
-                    Image* image) {
-    Scene scene = b.scene;
-    scene.options.threads = threads;
-    Renderer renderer;
-    auto frame = [&] {
-        *image =
-            api == ShadelabApi::Render ? render(scene, b.meshes) : renderer.render(scene, b.meshes);
-    };
-    for (int i = 0; i < o.warmup; ++i) frame();
-    std::vector<double> ms;
-    for (int i = 0; i < o.frames; ++i) {
-        auto start = Clock::now();
-        frame();
-        ms.push_back(millisecondsSince(start));
-    }
-    return summarize(ms);
+// Times several kinds of frame in rounds: W untimed rounds, then N timed, each round one frame
+// of every kind in turn. Interleaved, a slow drift of the machine (other processes, the virtual
+// machine's host) falls on every kind alike instead of on whichever ran during it, so the ratios
+// hold better than the absolute times. A frame returns false to stop (an error).
+std::vector<Timing> timeInRounds(const std::vector<std::function<bool()>>& frames,
+                                 const Options& o) {
+    std::vector<std::vector<double>> ms(frames.size());
+    for (int round = 0; round < o.warmup + o.frames; ++round)
+        for (std::size_t k = 0; k < frames.size(); ++k) {
+            auto start = Clock::now();
+            if (!frames[k]()) return {};
+            if (round >= o.warmup) ms[k].push_back(millisecondsSince(start));
+        }
+    std::vector<Timing> timings;
+    for (std::vector<double>& series : ms) timings.push_back(summarize(series));
+    return timings;
 }
 
-struct GlResult {
-    Timing finish;    // clear + draw + glFinish: the frame time
-    Timing readback;  // clear + draw + glReadPixels
-    Image image;
-    std::string error;  // non-empty: llvmpipe could not draw the scene
+struct SceneTimes {
+    Timing render;    // Shadelab render(): the frame time of the ratio
+    Timing renderer;  // Shadelab Renderer::render() of one Renderer kept across frames
+    Timing glFinish;  // llvmpipe clear + draw + glFinish: the frame time of the ratio
+    Timing glRead;    // llvmpipe clear + draw + glReadPixels
+    Image renderImage, rendererImage, glImage;
+    std::string glError;  // non-empty: llvmpipe could not draw the scene (then no gl* times)
 };
 
-GlResult timeOpenGL(const BenchScene& b, const Options& o) {
-    GlResult r;
-    std::unique_ptr<OpenGLScene> gl = OpenGLScene::upload(b.scene, b.meshes, o.glFormat, &r.error);
-    if (!gl) return r;
-    // The first draw also compiles llvmpipe's shader variants: a warm-up frame at least.
-    for (int i = 0; i < std::max(1, o.warmup); ++i) {
-        gl->draw();
-        gl->finish();
+SceneTimes timeScene(const BenchScene& b, const Options& o, bool withOpenGL) {
+    SceneTimes t;
+    Renderer renderer;
+    std::unique_ptr<OpenGLScene> gl;
+    if (withOpenGL) {
+        gl = OpenGLScene::upload(b.scene, b.meshes, o.glFormat, &t.glError);
+        if (gl) {
+            // The first draw also compiles llvmpipe's shader variants.
+            gl->draw();
+            gl->finish();
+        }
     }
-    std::vector<double> finishMs, readbackMs;
-    for (int i = 0; i < o.frames; ++i) {
-        auto start = Clock::now();
-        gl->draw();
-        gl->finish();
-        finishMs.push_back(millisecondsSince(start));
+    std::vector<std::function<bool()>> frames = {[&] {
+                                                     t.renderImage = render(b.scene, b.meshes);
+                                                     return true;
+                                                 },
+                                                 [&] {
+                                                     t.rendererImage =
+                                                         renderer.render(b.scene, b.meshes);
+                                                     return true;
+                                                 }};
+    if (gl) {
+        frames.push_back([&] {
+            gl->draw();
+            gl->finish();
+            return true;
+        });
+        frames.push_back([&] {
+            gl->draw();
+            return gl->readPixels(&t.glError);
+        });
     }
-    for (int i = 0; i < o.frames; ++i) {
-        auto start = Clock::now();
-        gl->draw();
-        bool ok = gl->readPixels(&r.error);
-        readbackMs.push_back(millisecondsSince(start));
-        if (!ok) return r;
+    std::vector<Timing> timings = timeInRounds(frames, o);
+    if (timings.empty()) return t;  // a readback failed: glError says why
+    t.render = timings[0];
+    t.renderer = timings[1];
+    if (gl) {
+        t.glFinish = timings[2];
+        t.glRead = timings[3];
+        t.glImage = gl->image();
     }
-    r.finish = summarize(finishMs);
-    r.readback = summarize(readbackMs);
-    r.image = gl->image();
-    return r;
+    return t;
 }
 
 // Fraction of pixels that differ from the (black) background: the scene's screen coverage.
@@ -542,8 +553,10 @@ int runComparison(const Options& o) {
     std::printf("## Shadelab against llvmpipe\n\n");
     std::printf("- started: %s; load average at start: %s\n", nowText().c_str(),
                 loadAverage().c_str());
-    std::printf("- image %dx%d, back-face culling, %d warm-up + %d timed frames per renderer\n",
-                o.width, o.height, o.warmup, o.frames);
+    std::printf(
+        "- image %dx%d, back-face culling; %d warm-up + %d timed rounds per scene, each round "
+        "one frame of every column in turn\n",
+        o.width, o.height, o.warmup, o.frames);
     std::printf("- Shadelab: render() with %d thread(s) (hardware threads: %d)\n", o.threads,
                 hardwareThreads());
     std::printf(
@@ -570,9 +583,6 @@ int runComparison(const Options& o) {
     std::fflush(stdout);
 
     std::vector<std::string> descriptions;
-    // sphere-phong with o.threads, reused by the threads table.
-    std::optional<Timing> spherePhong, spherePhongReused;
-    Image spherePhongImage;
     for (const std::string& name : o.scenes) {
         if (name == "threads") continue;
         std::fprintf(stderr, "%s: building the scene...\n", name.c_str());
@@ -583,66 +593,72 @@ int runComparison(const Options& o) {
             continue;
         }
         descriptions.push_back(b->name + ": " + b->description);
-        std::fprintf(stderr, "%s: Shadelab...\n", name.c_str());
-        Image shadelabImage;
-        Timing shadelab = timeShadelab(*b, o.threads, ShadelabApi::Render, o, &shadelabImage);
-        Image reusedImage;
-        Timing reused = timeShadelab(*b, o.threads, ShadelabApi::Renderer, o, &reusedImage);
-        if (reusedImage.pixels != shadelabImage.pixels)
+        std::fprintf(stderr, "%s: timing Shadelab and llvmpipe in rounds...\n", name.c_str());
+        SceneTimes t = timeScene(*b, o, glStarted);
+        if (!glStarted) t.glError = glError;
+        if (t.rendererImage.pixels != t.renderImage.pixels)
             std::fprintf(stderr, "%s: warning: Renderer's image differs from render()'s\n",
                          name.c_str());
-        if (name == "sphere-phong") {
-            spherePhong = shadelab;
-            spherePhongReused = reused;
-            spherePhongImage = shadelabImage;
-        }
-        saveImage(o, shadelabImage, name + "-shadelab");
-        GlResult gl;
-        if (glStarted) {
-            std::fprintf(stderr, "%s: llvmpipe...\n", name.c_str());
-            gl = timeOpenGL(*b, o);
-        } else {
-            gl.error = glError;
-        }
+        saveImage(o, t.renderImage, name + "-shadelab");
         char coverageText[32];
-        std::snprintf(coverageText, sizeof coverageText, "%.1f%%", 100.0 * coverage(shadelabImage));
-        if (!gl.error.empty()) {
+        std::snprintf(coverageText, sizeof coverageText, "%.1f%%", 100.0 * coverage(t.renderImage));
+        if (!t.glError.empty()) {
             std::printf("| %s | %s | %s | %s | unavailable: %s | | | | %.0fx | | | |\n",
-                        name.c_str(), coverageText, formatTiming(shadelab).c_str(),
-                        formatTiming(reused).c_str(), gl.error.c_str(), b->targetRatio);
+                        name.c_str(), coverageText, formatTiming(t.render).c_str(),
+                        formatTiming(t.renderer).c_str(), t.glError.c_str(), b->targetRatio);
         } else {
-            saveImage(o, gl.image, name + "-llvmpipe");
-            double ratio = gl.finish.median / shadelab.median;
-            double reusedRatio = gl.finish.median / reused.median;
+            saveImage(o, t.glImage, name + "-llvmpipe");
+            double ratio = t.glFinish.median / t.render.median;
+            double reusedRatio = t.glFinish.median / t.renderer.median;
             std::printf("| %s | %s | %s | %s | %s | %s | %.2f | %.2f | %.0fx | %s | %s |\n",
-                        name.c_str(), coverageText, formatTiming(shadelab).c_str(),
-                        formatTiming(reused).c_str(), formatTiming(gl.finish).c_str(),
-                        formatTiming(gl.readback).c_str(), ratio, reusedRatio, b->targetRatio,
+                        name.c_str(), coverageText, formatTiming(t.render).c_str(),
+                        formatTiming(t.renderer).c_str(), formatTiming(t.glFinish).c_str(),
+                        formatTiming(t.glRead).c_str(), ratio, reusedRatio, b->targetRatio,
                         ratio >= b->targetRatio ? "yes" : "no",
-                        formatAgreement(shadelabImage, gl.image).c_str());
+                        formatAgreement(t.renderImage, t.glImage).c_str());
         }
         std::fflush(stdout);
     }
 
     if (std::find(o.scenes.begin(), o.scenes.end(), "threads") != o.scenes.end()) {
-        std::fprintf(stderr, "threads: Shadelab sphere-phong, 1 thread against %d...\n", o.threads);
+        std::fprintf(stderr, "threads: Shadelab sphere-phong, %d threads against 1...\n",
+                     o.threads);
         std::optional<BenchScene> b = makeScene(o, "sphere-phong");
+        Scene one = b->scene;
+        one.options.threads = 1;
+        Renderer manyRenderer, oneRenderer;
+        Image images[4];
+        std::vector<Timing> timings =
+            timeInRounds({[&] {
+                              images[0] = render(b->scene, b->meshes);
+                              return true;
+                          },
+                          [&] {
+                              images[1] = render(one, b->meshes);
+                              return true;
+                          },
+                          [&] {
+                              images[2] = manyRenderer.render(b->scene, b->meshes);
+                              return true;
+                          },
+                          [&] {
+                              images[3] = oneRenderer.render(one, b->meshes);
+                              return true;
+                          }},
+                         o);
         std::printf(
             "\n| threads | Shadelab %d threads ms | Shadelab 1 thread ms | speed-up | target | "
             "met | PSNR dB | off > %d/255 |\n",
             o.threads, kOffThreshold);
         std::printf("|---|---|---|---|---|---|---|---|\n");
-        for (ShadelabApi api : {ShadelabApi::Render, ShadelabApi::Renderer}) {
-            bool isRender = api == ShadelabApi::Render;
-            std::optional<Timing>& many = isRender ? spherePhong : spherePhongReused;
-            Image manyImage = spherePhongImage, oneImage;
-            if (!many) many = timeShadelab(*b, o.threads, api, o, &manyImage);
-            Timing one = timeShadelab(*b, 1, api, o, &oneImage);
-            double ratio = one.median / many->median;
+        for (int k = 0; k < 2; ++k) {
+            const Timing& many = timings[2 * k];
+            const Timing& single = timings[2 * k + 1];
+            double ratio = single.median / many.median;
             std::printf("| sphere-phong, %s, %d against 1 | %s | %s | %.2f | 1.8x | %s | %s |\n",
-                        isRender ? "render()" : "Renderer", o.threads, formatTiming(*many).c_str(),
-                        formatTiming(one).c_str(), ratio, ratio >= 1.8 ? "yes" : "no",
-                        formatAgreement(manyImage, oneImage).c_str());
+                        k == 0 ? "render()" : "Renderer", o.threads, formatTiming(many).c_str(),
+                        formatTiming(single).c_str(), ratio, ratio >= 1.8 ? "yes" : "no",
+                        formatAgreement(images[2 * k], images[2 * k + 1]).c_str());
         }
     }
 

@@ -695,6 +695,10 @@ TEST(SceneFile, NonAsciiOutsideStringsIsRefusedWithItsPosition) {
     EXPECT_EQ(parseFailure("a = 44'44\xcd\xa4'\n").message,
               "scene.toml:1:10: the character U+0364 is not allowed here: outside strings and "
               "comments a TOML file is ASCII");
+    // And in an array, where '=' ends no bare token (found by fuzz_scene, as was the next).
+    EXPECT_EQ(parseFailure("a = [0a=\"\xcd\xa4\"]\n")
+                  .message.rfind("scene.toml:1:10: the character U+0364 is not allowed here", 0),
+              0u);
     // Every character of the ranges that reach the undefined path, where a value ends.
     for (char32_t c = 0xA1; c <= 0xFFFF; ++c) {
         if (c >= 0xD800 && c <= 0xDFFF) continue;
@@ -719,12 +723,15 @@ TEST(SceneFile, NonAsciiInStringsAndCommentsIsRead) {
         "den.png\" # \xc3\xa9\n"
         "[[object]]\nmesh = '\xd0\x9b.obj'\n"
         "[[object]]\nmesh = \"\"\"\\\n   cube\"\"\"\n"
-        "[[object]]\nmesh = '''\xc2\xa7'''\n",
+        "[[object]]\nmesh = '''\xc2\xa7'''\n"
+        "[[object]]\nmesh=\"\xc3\xa9.obj\"\nmaterial = {color = [1, 0, 0], ka = 0.5}\n",
         "scene.toml");
     EXPECT_EQ(scene.output,
               "b\xc3\xb6"
               "den.png");
-    ASSERT_EQ(scene.objects.size(), 3u);
+    ASSERT_EQ(scene.objects.size(), 4u);
+    EXPECT_EQ(scene.objects[3].mesh, "\xc3\xa9.obj");
+    EXPECT_EQ(scene.objects[3].material.ka, 0.5f);
     EXPECT_EQ(scene.objects[0].mesh, "\xd0\x9b.obj");
     EXPECT_EQ(scene.objects[1].mesh, "cube");
     EXPECT_EQ(scene.objects[2].mesh, "\xc2\xa7");

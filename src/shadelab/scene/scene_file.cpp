@@ -629,40 +629,59 @@ public:
     NonAsciiScan(std::string_view text, const std::string& path) : text_(text), path_(path) {}
 
     void run() {
-        // Whether a bare token (a number, a key, a word) has begun since the last delimiter. A
-        // quote starts a string only where none has: TOML has strings only after a delimiter
-        // and '[', '{' or '.', while toml++ reads the rest of a bare token as one (44['x'),
-        // testing each of its characters for whitespace on the way.
+        // A quote starts a string only where TOML can have one: not inside a bare token (a
+        // number, a word, a key), which toml++ reads as one through anything that does not end
+        // a value (44['x' or [0a="x"), testing each of its characters for whitespace on the
+        // way. What ends a bare token depends on whether a key or a value is being read: '='
+        // ends a key, while in a value only blanks, ',', ']', '}' and comments do.
         bool inBareToken = false;
-        // Inside an array '=' ends no key: toml++ reads "[0a=\"..." as one bare token.
-        int arrayDepth = 0;
+        bool inValue = false;  // after the '=' of a key = value pair
+        std::string nesting;   // the '[' and '{' open in the value
         while (i_ < text_.size()) {
             unsigned char c = byte(i_);
             if (c == '#') {
                 while (i_ < text_.size() && text_[i_] != '\n') step();
-            } else if ((c == '"' || c == '\'') && !inBareToken) {
+                inBareToken = false;
+                continue;
+            }
+            if ((c == '"' || c == '\'') && !inBareToken) {
                 skipString(static_cast<char>(c));
                 inBareToken = true;  // a quote right after a string starts none either
-            } else if (c >= 0x80) {
-                fail("is not allowed here: outside strings and comments a TOML file is ASCII");
-            } else {
-                if (c == '[') ++arrayDepth;
-                if (c == ']' && arrayDepth > 0) --arrayDepth;
-                if (isDelimiter(static_cast<char>(c)) && !(c == '=' && arrayDepth > 0)) {
-                    inBareToken = false;
-                } else if (c != '[' && c != '{' && c != '.') {
-                    inBareToken = true;
-                }
-                step();
+                continue;
             }
+            if (c >= 0x80)
+                fail("is not allowed here: outside strings and comments a TOML file is ASCII");
+            if (c == '\n' && nesting.empty()) {
+                inValue = false;
+                inBareToken = false;
+            } else if (c == ' ' || c == '\t' || c == '\r' || c == '\n') {
+                inBareToken = false;
+            } else if (!inValue) {
+                // A key, or a [table] header.
+                if (c == '=') inValue = true;
+                inBareToken = !(c == '=' || c == '.' || c == '[' || c == ']' || c == ',' ||
+                                c == '{' || c == '}');
+                if (c == '}' && !nesting.empty()) {  // an empty inline table
+                    nesting.pop_back();
+                    inValue = true;
+                }
+            } else if (c == ',') {
+                inBareToken = false;
+                if (!nesting.empty() && nesting.back() == '{') inValue = false;
+            } else if (c == ']' || c == '}') {
+                inBareToken = false;
+                if (!nesting.empty()) nesting.pop_back();
+            } else if ((c == '[' || c == '{') && !inBareToken) {
+                nesting.push_back(static_cast<char>(c));
+                if (c == '{') inValue = false;  // keys first inside an inline table
+            } else {
+                inBareToken = true;
+            }
+            step();
         }
     }
 
 private:
-    static bool isDelimiter(char c) {
-        return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '=' || c == ',' ||
-               c == ']' || c == '}';
-    }
     unsigned char byte(std::size_t i) const { return static_cast<unsigned char>(text_[i]); }
     bool startsWith(std::string_view s) const { return text_.substr(i_, s.size()) == s; }
 
