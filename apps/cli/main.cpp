@@ -155,7 +155,8 @@ int run(int argc, char** argv) {
     if (sub == "bench") return runBench(args);
     if (sub == "gallery") return runGalleryCommand(args);
     if (sub == "mesh") return runMeshCommand(args);
-    throw Error(ErrorKind::Usage, "unknown command '" + sub + "' (expected render, bench, gallery or mesh)");
+    throw Error(ErrorKind::Usage,
+                "unknown command '" + sub + "' (expected render, bench, gallery or mesh)");
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ struct RenderCommand {
     int benchFrames = 10;    // --frames (bench only)
     bool stats = false;      // --stats: print the render counters afterwards
     bool showTJunctions = false;  // --show-tjunctions: mark T-junction vertices in the image
-    bool help = false;       // --help: print renderHelpText(); nothing else is filled in
+    bool help = false;            // --help: print renderHelpText(); nothing else is filled in
 };
 
 constexpr int kMaxBenchFrames = 100000;

@@ -9,9 +9,9 @@
 #include <string>
 #include <utility>
 
-#include "support/test_meshes.h"
 #include "shadelab/core/error.h"
 #include "shadelab/mesh/mesh_loader.h"
+#include "support/test_meshes.h"
 
 namespace shadelab {
 namespace {

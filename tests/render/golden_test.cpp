@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <string>
 
-#include "support/test_meshes.h"
 #include "shadelab/image/image_compare.h"
 #include "shadelab/image/png_io.h"
 #include "shadelab/render/renderer.h"
+#include "support/test_meshes.h"
 
 namespace shadelab {
 namespace {
