@@ -69,6 +69,8 @@ constexpr const char* kUsage =
     "                    rgba32f (what the Mesa tests compare)\n"
     "  --save-images DIR write each scene's Shadelab and llvmpipe images as PNG\n"
     "  --no-rss          skip the peak-memory child process\n"
+    "  --stats           print, for each scene, the --stats counters of one more frame of the\n"
+    "                    kept Renderer (where Shadelab's time goes) to stderr\n"
     "  --only-shadelab-scene NAME   render NAME with Shadelab only, print nothing (the child\n"
     "                    whose peak RSS is measured)\n";
 
@@ -82,6 +84,7 @@ struct Options {
     OpenGLColourFormat glFormat = OpenGLColourFormat::Unorm8;
     std::string saveImagesDir;
     bool measureRss = true;
+    bool stats = false;
     std::string onlyShadelabScene;
 };
 
@@ -153,6 +156,8 @@ Options parseOptions(int argc, char** argv) {
             o.saveImagesDir = value();
         } else if (flag == "--no-rss") {
             o.measureRss = false;
+        } else if (flag == "--stats") {
+            o.stats = true;
         } else if (flag == "--only-shadelab-scene") {
             o.onlyShadelabScene = value();
         } else {
@@ -405,6 +410,20 @@ SceneTimes timeScene(const BenchScene& b, const Options& o, bool withOpenGL) {
     }
     std::vector<Timing> timings = timeInRounds(frames, o);
     if (timings.empty()) return t;  // a readback failed: glError says why
+    if (o.stats) {
+        RenderStats s;
+        renderer.render(b.scene, b.meshes, &s);
+        std::fprintf(stderr,
+                     "%s: Renderer frame: %llu triangles in, %llu culled, %llu binned, %llu tile "
+                     "entries, %llu pixels shaded; ms: normals %.2f, vertex %.2f, set-up %.2f, "
+                     "raster+shade %.2f, resolve %.2f\n",
+                     b.name.c_str(), static_cast<unsigned long long>(s.trianglesIn),
+                     static_cast<unsigned long long>(s.trianglesCulled),
+                     static_cast<unsigned long long>(s.trianglesBinned),
+                     static_cast<unsigned long long>(s.binEntries),
+                     static_cast<unsigned long long>(s.pixelsShaded), s.normalsMs, s.vertexMs,
+                     s.setupMs, s.rasterMs, s.resolveMs);
+    }
     t.render = timings[0];
     t.renderer = timings[1];
     if (gl) {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -95,9 +96,11 @@ TEST(Normals, CreaseAngleSplitsTheCubeIntoFlatFaces) {
 }
 
 TEST(Normals, NoCreaseKeepsTheFilesSharedVertices) {
-    ShadingMesh s = buildShadingMesh(cube(), NormalMethod::Mean, 180.0f);
+    const TriangleMesh mesh = cube();
+    ShadingMesh s = buildShadingMesh(mesh, NormalMethod::Mean, 180.0f);
     EXPECT_EQ(s.positions.size(), 8u);
-    EXPECT_EQ(s.triangles, cube().triangles);
+    EXPECT_TRUE(std::equal(s.triangles.begin(), s.triangles.end(), mesh.triangles.begin(),
+                           mesh.triangles.end()));
 }
 
 TEST(Normals, CreaseKeepsSmoothRegionsShared) {

@@ -158,11 +158,13 @@ TEST_F(ExitCodes, Limit5ForAHugeImageAtOnceBeforeAnyAllocation) {
 
 TEST_F(ExitCodes, Limit5WhenMemoryRunsOutRenderingAnAllowedImage) {
     if (kSanitizedBuild) GTEST_SKIP() << "a limit on address space cannot work under sanitizers";
-    // 8192 x 8192 samples are allowed, and need 1 GiB: with 512 MiB of address space the render
-    // runs out of memory, and says so.
+    // 8192 x 8192 samples are allowed; with SSAA their colours need 768 MiB: with 512 MiB of
+    // address space the render runs out of memory, and says so.
     CliLimits limits;
     limits.addressSpaceBytes = 512LL << 20;
-    CliRun r = run({"render", "cube", "--size", "8192x8192", "-o", scratch_.file("a.png")}, limits);
+    CliRun r =
+        run({"render", "cube", "--size", "4096x4096", "--ssaa", "2", "-o", scratch_.file("a.png")},
+            limits);
     EXPECT_TRUE(r.exited) << "signal " << r.signal;
     EXPECT_EQ(r.exitCode, 5) << r.err;
     EXPECT_EQ(r.err, "shadelab: error: out of memory\n");

@@ -54,7 +54,7 @@ void expectKernelEqualsScalar(IlluminateBatchFn kernel) {
                 for (int l = 0; l < kBatchLanes; ++l) {
                     Vec3 p{copy.positionView[0][l], copy.positionView[1][l],
                            copy.positionView[2][l]};
-                    Vec3 n = normalizeOrZero(
+                    Vec3 n = normalizeForShading(
                         {copy.normalView[0][l], copy.normalView[1][l], copy.normalView[2][l]});
                     Vec3 expected = evaluateIllumination(setup, m, p, n);
                     for (int c = 0; c < 3; ++c)

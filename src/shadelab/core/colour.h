@@ -19,4 +19,13 @@ inline std::uint8_t quantize(float v) {
     return static_cast<std::uint8_t>(std::floor(v * 255.0f + 0.5f));
 }
 
+// One linear sample to 8-bit output: quantize() clamps; the sRGB curve needs a clamped input.
+inline void encodePixel(float r, float g, float b, bool srgb, std::uint8_t* out) {
+    const float c[3] = {r, g, b};
+    if (srgb)
+        for (int k = 0; k < 3; ++k) out[k] = quantize(linearToSrgb(std::clamp(c[k], 0.0f, 1.0f)));
+    else
+        for (int k = 0; k < 3; ++k) out[k] = quantize(c[k]);
+}
+
 }  // namespace shadelab

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "shadelab/core/error.h"
+#include "shadelab/core/parallel.h"
 
 namespace shadelab {
 namespace {
@@ -16,7 +17,30 @@ namespace {
 // cross product, which would overflow for coordinates beyond about 1e19.
 Vec3 unitFaceNormal(const TriangleMesh& mesh, const Triangle& t) {
     Vec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
-    return normalizeOrZero(cross(scaledToUnitRange(b - a), scaledToUnitRange(c - a)));
+    Vec3 u = b - a, v = c - a;
+    auto largest = [](Vec3 e) {
+        return std::max({std::fabs(e.x), std::fabs(e.y), std::fabs(e.z)});
+    };
+    float lu = largest(u), lv = largest(v);
+    // Edges of ordinary size need no scaling: scaling by powers of two changes no bit of the
+    // unit normal while nothing underflows or overflows, and frexp/ldexp per face cost more
+    // than the rest of the normal.
+    if (lu >= 0x1p-30f && lu <= 0x1p30f && lv >= 0x1p-30f && lv <= 0x1p30f)
+        return normalizeOrZero(cross(u, v));
+    return normalizeOrZero(cross(scaledToUnitRange(u), scaledToUnitRange(v)));
+}
+
+// Runs perFace(f) for every face, on all cores: callers write only face f's own results.
+constexpr int kFacesPerTask = 1 << 15;
+
+template <class PerFace>
+void forEachFaceInParallel(std::size_t faceCount, PerFace&& perFace) {
+    int tasks = static_cast<int>((faceCount + kFacesPerTask - 1) / kFacesPerTask);
+    parallelFor(tasks, 0, [&](int task) {
+        std::size_t begin = std::size_t(task) * kFacesPerTask;
+        std::size_t end = std::min(faceCount, begin + kFacesPerTask);
+        for (std::size_t f = begin; f < end; ++f) perFace(f);
+    });
 }
 
 // Interior angle at corner `at` of a triangle, in radians; 0 for a degenerate corner.
@@ -81,23 +105,61 @@ std::string creaseLimitMessage(const VertexFaces& vf) {
 
 }  // namespace
 
-std::vector<Vec3> computeFaceNormals(const TriangleMesh& mesh) {
-    std::vector<Vec3> normals(mesh.triangles.size());
-    for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+namespace {
+
+template <class Container>
+void computeFaceNormalsInto(const TriangleMesh& mesh, Container& normals) {
+    normals.resize(mesh.triangles.size());
+    forEachFaceInParallel(mesh.triangles.size(), [&](std::size_t f) {
         normals[f] = unitFaceNormal(mesh, mesh.triangles[f]);
+    });
+}
+
+}  // namespace
+
+std::vector<Vec3> computeFaceNormals(const TriangleMesh& mesh) {
+    std::vector<Vec3> normals;
+    computeFaceNormalsInto(mesh, normals);
     return normals;
 }
 
-std::vector<Vec3> computeVertexNormals(const TriangleMesh& mesh, NormalMethod method) {
-    std::vector<Vec3> faceNormals = computeFaceNormals(mesh);
-    std::vector<Vec3> sums(mesh.positions.size());
-    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-        const Triangle& t = mesh.triangles[f];
-        for (int k = 0; k < 3; ++k)
-            sums[t[k]] += cornerContribution(mesh, t, k, faceNormals[f], method);
+namespace {
+
+// Vertex normals from already computed unit face normals. The per-corner contributions are
+// computed in parallel; they are summed in face order on one thread (the order fixes the
+// rounding, so the normals do not depend on the thread count).
+template <class FaceNormals>
+HugeVector<Vec3> vertexNormalsFromFaces(const TriangleMesh& mesh, const FaceNormals& faceNormals,
+                                        NormalMethod method) {
+    HugeVector<Vec3> sums(mesh.positions.size());
+    const std::size_t faceCount = mesh.triangles.size();
+    if (method == NormalMethod::Mean || method == NormalMethod::Auto) {
+        for (std::size_t f = 0; f < faceCount; ++f)
+            for (std::uint32_t v : mesh.triangles[f]) sums[v] += faceNormals[f];
+    } else {
+        HugeVector<Vec3> corners(3 * faceCount);
+        forEachFaceInParallel(faceCount, [&](std::size_t f) {
+            for (int k = 0; k < 3; ++k)
+                corners[3 * f + k] =
+                    cornerContribution(mesh, mesh.triangles[f], k, faceNormals[f], method);
+        });
+        for (std::size_t f = 0; f < faceCount; ++f)
+            for (int k = 0; k < 3; ++k) sums[mesh.triangles[f][k]] += corners[3 * f + k];
     }
-    for (Vec3& n : sums) n = normalizeOrZero(n);
+    int tasks = static_cast<int>((sums.size() + kFacesPerTask - 1) / kFacesPerTask);
+    parallelFor(tasks, 0, [&](int task) {
+        std::size_t begin = std::size_t(task) * kFacesPerTask;
+        std::size_t end = std::min(sums.size(), begin + kFacesPerTask);
+        for (std::size_t v = begin; v < end; ++v) sums[v] = normalizeOrZero(sums[v]);
+    });
     return sums;
+}
+
+}  // namespace
+
+std::vector<Vec3> computeVertexNormals(const TriangleMesh& mesh, NormalMethod method) {
+    HugeVector<Vec3> normals = vertexNormalsFromFaces(mesh, computeFaceNormals(mesh), method);
+    return std::vector<Vec3>(normals.begin(), normals.end());
 }
 
 namespace {
@@ -167,23 +229,23 @@ private:
 
 ShadingMesh buildShadingMesh(const TriangleMesh& mesh, NormalMethod method, float creaseDeg) {
     ShadingMesh out;
-    out.faceNormals = computeFaceNormals(mesh);
-    out.triangles.resize(mesh.triangles.size());
+    computeFaceNormalsInto(mesh, out.faceNormals);
 
     bool useFileNormals = method == NormalMethod::Auto && mesh.hasFileNormals();
     bool useCrease = !useFileNormals && creaseDeg < 180.0f;
 
     if (!useFileNormals && !useCrease) {
         // Smooth everywhere: one normal per position, the file's topology as it is.
-        out.positions = mesh.positions;
-        out.normals = computeVertexNormals(mesh, method);
-        out.triangles = mesh.triangles;
+        out.positions.assign(mesh.positions.begin(), mesh.positions.end());
+        out.normals = vertexNormalsFromFaces(mesh, out.faceNormals, method);
+        out.triangles.assign(mesh.triangles.begin(), mesh.triangles.end());
         return out;
     }
 
     // File normals with a zero length (or a crease corner with no usable face) fall back to the
     // smooth computed normal, so nothing is shaded as if it had no normal at all.
-    std::vector<Vec3> smooth = computeVertexNormals(mesh, method);
+    HugeVector<Vec3> smooth = vertexNormalsFromFaces(mesh, out.faceNormals, method);
+    out.triangles.resize(mesh.triangles.size());
     ShadingVertexTable table(out, mesh.positions.size());
     out.positions.reserve(mesh.positions.size());
     out.normals.reserve(mesh.positions.size());

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "shadelab/core/huge_page_allocator.h"
 #include "shadelab/mesh/triangle_mesh.h"
 
 namespace shadelab {
@@ -23,11 +24,12 @@ std::vector<Vec3> computeFaceNormals(const TriangleMesh& mesh);
 // faces are all degenerate (or cancel out) gets the zero vector, never NaN. Auto means Mean.
 std::vector<Vec3> computeVertexNormals(const TriangleMesh& mesh, NormalMethod method);
 
+// Its arrays are HugeVectors: built afresh by every render() call, they are mostly fresh pages.
 struct ShadingMesh {
-    std::vector<Vec3> positions;  // object space
-    std::vector<Vec3> normals;    // object space, unit or zero; one per position
-    std::vector<Triangle> triangles;
-    std::vector<Vec3> faceNormals;  // unit face normal per triangle (for flat shading)
+    HugeVector<Vec3> positions;  // object space
+    HugeVector<Vec3> normals;    // object space, unit or zero; one per position
+    HugeVector<Triangle> triangles;
+    HugeVector<Vec3> faceNormals;  // unit face normal per triangle (for flat shading)
 };
 
 // The work crease normals may take: comparisons of a corner's face with the faces around its

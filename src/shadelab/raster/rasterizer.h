@@ -17,6 +17,7 @@ struct DepthBuffer {
     HugeVector<float> depth;  // window depth in [0, 1], row 0 at the top
 
     DepthBuffer(int w, int h) : width(w), height(h), depth(static_cast<std::size_t>(w) * h, 1.0f) {}
+    float& at(int x, int y) { return depth[static_cast<std::size_t>(y) * width + x]; }
 };
 
 enum class WeightMode {
@@ -73,13 +74,14 @@ inline void interpolationWeights(const TriangleSetup& t, const float screen[3], 
 }
 
 // Rasterizes t within clipRect. For each pixel whose centre is covered and whose depth is less
-// than the stored one, stores the depth and calls shade(x, y, weights), with weights[i] the
-// interpolation weight of input vertex i (they sum to 1); with kWeights false (coverage and
-// depth only, for a visibility buffer) weights is null. Returns the number of pixels that
-// passed the depth test.
-template <bool kWeights = true, class ShadeFn>
+// than the one stored in depthBuffer (a DepthBuffer, or any type with float& at(x, y) valid
+// within clipRect, such as one tile's), stores the depth and calls shade(x, y, weights), with
+// weights[i] the interpolation weight of input vertex i (they sum to 1); with kWeights false
+// (coverage and depth only, for a visibility buffer) weights is null. Returns the number of pixels
+// that passed the depth test.
+template <bool kWeights = true, class DepthTarget, class ShadeFn>
 std::uint64_t rasterizeTriangle(const TriangleSetup& t, const PixelRect& clipRect,
-                                DepthBuffer& depthBuffer, WeightMode mode, ShadeFn&& shade) {
+                                DepthTarget& depthBuffer, WeightMode mode, ShadeFn&& shade) {
     int x0 = std::max(t.bounds.x0, clipRect.x0), x1 = std::min(t.bounds.x1, clipRect.x1);
     int y0 = std::max(t.bounds.y0, clipRect.y0), y1 = std::min(t.bounds.y1, clipRect.y1);
     if (x0 >= x1 || y0 >= y1) return 0;
@@ -104,8 +106,7 @@ std::uint64_t rasterizeTriangle(const TriangleSetup& t, const PixelRect& clipRec
                 float b[3];
                 screenBarycentrics(t, e, b);
                 float z = depthAt(t, b);
-                float& stored =
-                    depthBuffer.depth[static_cast<std::size_t>(y) * depthBuffer.width + x];
+                float& stored = depthBuffer.at(x, y);
                 if (z < stored) {
                     stored = z;
                     if constexpr (kWeights) {

@@ -11,7 +11,9 @@
 
 namespace shadelab::detail {
 
-// Colour and depth per sample (ssaa times the image size in each direction).
+// Colour and depth per sample (ssaa times the image size in each direction). The reference
+// pipeline draws into both; the tiled one keeps depth per tile and writes colour here only to
+// be resolved (with SSAA), each sample once, so it needs neither buffer cleared.
 struct FrameTarget {
     int width, height;
     HugeVector<Vec3> colour;
@@ -20,19 +22,21 @@ struct FrameTarget {
     WeightMode weights;
     RenderStats stats;
 
-    FrameTarget(int w, int h, Vec3 background, int threadCount, WeightMode mode) : depth(0, 0) {
-        reset(w, h, background, threadCount, mode);
-    }
+    FrameTarget() : depth(0, 0) {}
+
+    enum class Buffers { Cleared, ColourUncleared, None };
 
     // Prepares the buffers for a new frame, keeping their memory when the size allows.
-    void reset(int w, int h, Vec3 background, int threadCount, WeightMode mode) {
+    void reset(int w, int h, Vec3 background, int threadCount, WeightMode mode, Buffers buffers) {
         width = depth.width = w;
         height = depth.height = h;
         threads = threadCount;
         weights = mode;
         stats = {};
         std::size_t n = static_cast<std::size_t>(w) * h;
+        if (buffers == Buffers::None) return;
         colour.resize(n);
+        if (buffers == Buffers::ColourUncleared) return;
         depth.depth.resize(n);
         parallelFor(h, threads, [&](int y) {
             std::size_t row = static_cast<std::size_t>(y) * w;

@@ -53,7 +53,7 @@ struct VertexStageOutput {
 };
 
 // Gouraud's vertex stage, eight vertices at a time through the SIMD kernel: the same bits as
-// GouraudShader::vertex, which lights normalizeOrZero(n) and its negation (normalising -n gives
+// GouraudShader::vertex, which lights normalizeForShading(n) and its negation (normalising -n gives
 // exactly the negated unit normal). needBackColours false (back faces culled) leaves the back
 // colour equal to the front one, as it is never used.
 inline void gouraudVertexColours(const ShadingMesh& mesh, const Mat4& normalFromObject,
@@ -114,7 +114,7 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
             out.positionsClip[i] = clip;
             if constexpr (!kBatched || !std::is_same_v<Shader, GouraudShader>) {
                 Vec3 normal =
-                    normalizeOrZero(transformDirection(normalFromObject, mesh.normals[i]));
+                    normalizeForShading(transformDirection(normalFromObject, mesh.normals[i]));
                 shader.vertex(p, normal, out.varyings.data() + i * K);
             }
             if (!isFiniteVec4(clip)) {
@@ -170,7 +170,7 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
         Vec3 a = vs.positionsView[tri[0]], b = vs.positionsView[tri[1]],
              c = vs.positionsView[tri[2]];
         Vec3 faceNormal =
-            normalizeOrZero(transformDirection(normalFromObject, mesh.faceNormals[f]));
+            normalizeForShading(transformDirection(normalFromObject, mesh.faceNormals[f]));
         return shader.face((a + b + c) / 3.0f, faceNormal, backFace);
     };
 
@@ -189,6 +189,17 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
         if ((codes[0] | codes[1] | codes[2]) == 0) {
             // Wholly inside: the common case, straight from the vertex stage.
             FixedVertex fixed[3] = {vs.screen[tri[0]], vs.screen[tri[1]], vs.screen[tri[2]]};
+            if (params.cull != CullMode::None) {
+                // Cull on the sign of the area before the rest of the set-up: with back faces
+                // culled, half of a closed mesh goes no further. (The set-up's own area test
+                // gives the same facing: frontFacing is area < 0.)
+                std::int64_t area = (fixed[1].x - fixed[0].x) * (fixed[2].y - fixed[0].y) -
+                                    (fixed[1].y - fixed[0].y) * (fixed[2].x - fixed[0].x);
+                if (area != 0 && isCulled(area > 0)) {
+                    ++counters.culled;
+                    continue;
+                }
+            }
             if (!setupTriangle(fixed, viewport, setup)) continue;
             bool backFace = !setup.frontFacing;
             if (isCulled(backFace)) {

@@ -50,19 +50,49 @@ struct ObjectState {
     }
 };
 
-template <class Shader>
-void drawMesh(const ShadingMesh& mesh, const DrawParams& draw, const Shader& shader,
-              RasterizerKind rasterizer, FrameTarget& target, ObjectState& state) {
-    if (rasterizer == RasterizerKind::Reference)
-        detail::drawMeshReference(mesh, draw, shader, target);
-    else
-        detail::drawMeshTiled(mesh, draw, shader, target, state.workspace);
-}
-
 using Clock = std::chrono::steady_clock;
 
 double millisecondsSince(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// What every object's draw shares.
+struct FrameSetup {
+    Mat4 viewFromWorld, clipFromView;
+    const LightingSetup* lighting;
+    Image* image;  // the tiled pipeline encodes into it directly when there is no SSAA
+};
+
+// Draws every object with one shader type: the reference pipeline object by object; the tiled
+// pipeline with each object's front end first, then one back end for the whole frame.
+template <class Shader>
+void drawObjects(const Scene& scene, const std::vector<TriangleMesh>& meshes,
+                 const FrameSetup& frame, FrameTarget& target, std::vector<ObjectState>& objects) {
+    const RenderOptions& options = scene.options;
+    const std::size_t count = std::min(scene.objects.size(), meshes.size());
+    std::vector<Shader> shaders;
+    shaders.reserve(count);
+    std::vector<detail::TiledDraw<Shader>> tiled;
+    for (std::size_t i = 0; i < count; ++i) {
+        const SceneObject& object = scene.objects[i];
+        ObjectState& state = objects[i];
+        auto start = Clock::now();
+        const ShadingMesh& mesh = state.shadingMeshFor(meshes[i], options);
+        target.stats.normalsMs += millisecondsSince(start);
+        target.stats.trianglesIn += mesh.triangles.size();
+        DrawParams draw{frame.viewFromWorld * object.worldFromObject, frame.clipFromView,
+                        options.cull, options.interpolation == Interpolation::Screen};
+        shaders.push_back(Shader{ShaderInputs{frame.lighting, &object.material, options.twoSided}});
+        if (options.rasterizer == RasterizerKind::Reference) {
+            detail::drawMeshReference(mesh, draw, shaders.back(), target);
+        } else {
+            detail::prepareMeshTiled(mesh, draw, shaders.back(), target, state.workspace);
+            tiled.push_back({&shaders.back(), &state.workspace});
+        }
+    }
+    if (options.rasterizer == RasterizerKind::Tiled)
+        detail::drawTiles(tiled, target,
+                          detail::TileOutput{frame.image, options.srgb, options.background});
 }
 
 Light defaultLight(const Camera& camera) {
@@ -109,14 +139,20 @@ Camera resolveCamera(const Scene& scene, const std::vector<TriangleMesh>& meshes
     // Frame the sphere around the centre of the world-space box that holds every vertex: much
     // tighter than the box's own bounding sphere for round objects.
     Bounds world;
+    // Only vertices that a triangle uses count; each is visited once, not once per corner.
+    std::vector<std::vector<bool>> used(std::min(scene.objects.size(), meshes.size()));
+    for (std::size_t i = 0; i < used.size(); ++i) {
+        used[i].assign(meshes[i].positions.size(), false);
+        for (const Triangle& t : meshes[i].triangles)
+            for (std::uint32_t v : t) used[i][v] = true;
+    }
     auto forEachWorldVertex = [&](auto&& visit) {
-        for (std::size_t i = 0; i < scene.objects.size() && i < meshes.size(); ++i)
-            for (const Triangle& t : meshes[i].triangles)
-                for (std::uint32_t v : t) {
-                    Vec3 w =
-                        transformPoint(scene.objects[i].worldFromObject, meshes[i].positions[v]);
-                    if (isFinite(w)) visit(w);
-                }
+        for (std::size_t i = 0; i < used.size(); ++i)
+            for (std::size_t v = 0; v < used[i].size(); ++v) {
+                if (!used[i][v]) continue;
+                Vec3 w = transformPoint(scene.objects[i].worldFromObject, meshes[i].positions[v]);
+                if (isFinite(w)) visit(w);
+            }
     };
     forEachWorldVertex([&](Vec3 w) {
         world.min = world.empty ? w : minComponents(world.min, w);
@@ -133,7 +169,7 @@ Camera resolveCamera(const Scene& scene, const std::vector<TriangleMesh>& meshes
 }
 
 struct Renderer::State {
-    FrameTarget target{0, 0, Vec3{}, 1, WeightMode::Perspective};
+    FrameTarget target;
     std::vector<ObjectState> objects;
 };
 
@@ -154,10 +190,14 @@ Image Renderer::render(const Scene& scene, const std::vector<TriangleMesh>& mesh
     validateCamera(camera);
 
     const int ssaa = options.ssaa;
+    const bool tiled = options.rasterizer == RasterizerKind::Tiled;
     FrameTarget& target = state_->target;
     target.reset(options.width * ssaa, options.height * ssaa, options.background, options.threads,
                  options.interpolation == Interpolation::Screen ? WeightMode::Screen
-                                                                : WeightMode::Perspective);
+                                                                : WeightMode::Perspective,
+                 !tiled      ? FrameTarget::Buffers::Cleared
+                 : ssaa == 1 ? FrameTarget::Buffers::None
+                             : FrameTarget::Buffers::ColourUncleared);
     state_->objects.resize(scene.objects.size());
     const Mat4 viewFromWorld = camera.viewFromWorld();
     const Mat4 clipFromView =
@@ -172,64 +212,54 @@ Image Renderer::render(const Scene& scene, const std::vector<TriangleMesh>& mesh
     for (const Light& light : scene.lights)
         lighting.lights.push_back(toEyeSpace(light, viewFromWorld));
 
-    for (std::size_t i = 0; i < scene.objects.size() && i < meshes.size(); ++i) {
-        const SceneObject& object = scene.objects[i];
-        ObjectState& state = state_->objects[i];
-        auto start = Clock::now();
-        const ShadingMesh& mesh = state.shadingMeshFor(meshes[i], options);
-        target.stats.normalsMs += millisecondsSince(start);
-        target.stats.trianglesIn += mesh.triangles.size();
-        DrawParams draw{viewFromWorld * object.worldFromObject, clipFromView, options.cull,
-                        options.interpolation == Interpolation::Screen};
-        ShaderInputs inputs{&lighting, &object.material, options.twoSided};
-        switch (options.shading) {
-            case ShadingMode::Flat:
-                drawMesh(mesh, draw, FlatShader{inputs}, options.rasterizer, target, state);
-                break;
-            case ShadingMode::Gouraud:
-                drawMesh(mesh, draw, GouraudShader{inputs}, options.rasterizer, target, state);
-                break;
-            case ShadingMode::Phong:
-                drawMesh(mesh, draw, PhongShader{inputs}, options.rasterizer, target, state);
-                break;
-        }
+    Image image(options.width, options.height);
+    // Without SSAA the tiled back end writes the finished pixels itself.
+    const bool encodedByTiles = tiled && ssaa == 1;
+    const FrameSetup frame{viewFromWorld, clipFromView, &lighting,
+                           encodedByTiles ? &image : nullptr};
+    switch (options.shading) {
+        case ShadingMode::Flat:
+            drawObjects<FlatShader>(scene, meshes, frame, target, state_->objects);
+            break;
+        case ShadingMode::Gouraud:
+            drawObjects<GouraudShader>(scene, meshes, frame, target, state_->objects);
+            break;
+        case ShadingMode::Phong:
+            drawObjects<PhongShader>(scene, meshes, frame, target, state_->objects);
+            break;
     }
 
     // Resolve: box filter the ssaa x ssaa samples of each pixel in linear light, then encode.
     auto resolveStart = Clock::now();
-    Image image(options.width, options.height);
     const float sampleWeight = 1.0f / static_cast<float>(ssaa * ssaa);
     constexpr int kResolveRows = 16;
-    parallelFor((options.height + kResolveRows - 1) / kResolveRows, options.threads, [&](int task) {
-        int yEnd = std::min(options.height, (task + 1) * kResolveRows);
-        for (int y = task * kResolveRows; y < yEnd; ++y) {
-            std::uint8_t* out = image.at(0, y);
-            for (int x = 0; x < options.width; ++x, out += 3) {
-                Vec3 mean;
-                if (ssaa == 1) {
-                    mean = target.colour[static_cast<std::size_t>(y) * target.width + x];
-                } else {
-                    Vec3 sum{};
-                    for (int sy = 0; sy < ssaa; ++sy)
-                        for (int sx = 0; sx < ssaa; ++sx) {
-                            Vec3 c =
-                                target
-                                    .colour[static_cast<std::size_t>(y * ssaa + sy) * target.width +
-                                            x * ssaa + sx];
-                            sum += Vec3{std::clamp(c.x, 0.0f, 1.0f), std::clamp(c.y, 0.0f, 1.0f),
-                                        std::clamp(c.z, 0.0f, 1.0f)};
+    if (!encodedByTiles)
+        parallelFor(
+            (options.height + kResolveRows - 1) / kResolveRows, options.threads, [&](int task) {
+                int yEnd = std::min(options.height, (task + 1) * kResolveRows);
+                for (int y = task * kResolveRows; y < yEnd; ++y) {
+                    std::uint8_t* out = image.at(0, y);
+                    for (int x = 0; x < options.width; ++x, out += 3) {
+                        Vec3 mean;
+                        if (ssaa == 1) {
+                            mean = target.colour[static_cast<std::size_t>(y) * target.width + x];
+                        } else {
+                            Vec3 sum{};
+                            for (int sy = 0; sy < ssaa; ++sy)
+                                for (int sx = 0; sx < ssaa; ++sx) {
+                                    Vec3 c = target.colour[static_cast<std::size_t>(y * ssaa + sy) *
+                                                               target.width +
+                                                           x * ssaa + sx];
+                                    sum += Vec3{std::clamp(c.x, 0.0f, 1.0f),
+                                                std::clamp(c.y, 0.0f, 1.0f),
+                                                std::clamp(c.z, 0.0f, 1.0f)};
+                                }
+                            mean = sum * sampleWeight;
                         }
-                    mean = sum * sampleWeight;
+                        encodePixel(mean.x, mean.y, mean.z, options.srgb, out);
+                    }
                 }
-                // quantize() clamps, so an unfiltered sample needs no clamp of its own.
-                if (options.srgb)
-                    for (int c = 0; c < 3; ++c)
-                        out[c] = quantize(linearToSrgb(std::clamp(mean[c], 0.0f, 1.0f)));
-                else
-                    for (int c = 0; c < 3; ++c) out[c] = quantize(mean[c]);
-            }
-        }
-    });
+            });
     target.stats.resolveMs = millisecondsSince(resolveStart);
     if (stats) *stats = target.stats;
     return image;

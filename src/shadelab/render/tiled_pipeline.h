@@ -1,12 +1,17 @@
 // The tiled pipeline: the fast path, pixel for pixel equal to the reference pipeline.
 //
-//   front end  triangle ranges set up in parallel (geometry_stage.h), each range binning its
-//              triangles into 64x64 tiles with compact per-tile index lists;
-//   back end   tiles in parallel, each owned by one thread: every triangle of the tile in
-//              submission order (range by range) goes through coverage and the depth test,
+//   front end  per object: the vertex stage, then triangle ranges set up in parallel
+//              (geometry_stage.h), each range binning its triangles into 64x64 tiles with
+//              compact per-tile index lists;
+//   back end   once for the whole frame, tiles in parallel, each owned by one thread: every
+//              triangle of the tile in submission order (object by object, range by range) goes
+//              through coverage and the depth test against the tile's own depth buffer,
 //              recording which triangle owns each pixel (a visibility buffer); then each
-//              visible pixel is shaded once, by its owner.
+//              visible pixel is shaded once, by its owner, and the finished tile is written out
+//              (as 8-bit pixels when there is no supersampling).
 //
+// The frame's depth and colour therefore live only in per-thread tile buffers that stay in
+// cache: no frame-sized buffer is cleared, and no separate resolve pass reads one back.
 // The output equals the reference's because each pixel sees the same triangles in the same
 // order with the same depth arithmetic, and is shaded by the same last depth-passing triangle
 // with the same weights; it cannot depend on the thread count because a tile is one task.
@@ -15,6 +20,8 @@
 #include <array>
 #include <optional>
 
+#include "shadelab/core/colour.h"
+#include "shadelab/image/image.h"
 #include "shadelab/render/frame_target.h"
 #include "shadelab/shading/illumination_batch.h"
 #include "shadelab/shading/shaders.h"
@@ -41,12 +48,6 @@ struct BinnedRange {
     std::vector<std::uint32_t> binStart;
     HugeVector<std::uint32_t> order;
     SetupCounters counters;
-};
-
-// A visibility-buffer entry: the triangle that owns a pixel and the range that holds it.
-struct Owner {
-    const TileTriangle* triangle;
-    const BinnedRange* range;
 };
 
 struct TileGrid {
@@ -85,9 +86,10 @@ struct TiledWorkspace {
     std::vector<BinnedRange> ranges;
 };
 
+// The front end of one object: its vertex stage, set-up and bins, into workspace.
 template <class Shader>
-void drawMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Shader& shader,
-                   FrameTarget& target, TiledWorkspace& workspace) {
+void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Shader& shader,
+                      FrameTarget& target, TiledWorkspace& workspace) {
     constexpr int K = Shader::kVaryingCount;
     constexpr std::size_t kRangeTriangles = 1 << 14;
 
@@ -103,8 +105,7 @@ void drawMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Shader
     const Mat4 normalFromObject = normalMatrix(draw.viewFromObject);
     const TileGrid grid(target.width, target.height);
 
-    // Front end.
-    std::optional<StageTimer> timer(std::in_place, target.stats.setupMs);
+    StageTimer timer(target.stats.setupMs);
     const std::size_t triangleCount = mesh.triangles.size();
     const int rangeCount =
         static_cast<int>((triangleCount + kRangeTriangles - 1) / kRangeTriangles);
@@ -144,74 +145,132 @@ void drawMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Shader
         target.stats.trianglesBinned += range.triangles.size();
         target.stats.binEntries += range.order.size();
     }
+}
 
-    // Back end.
-    timer.emplace(target.stats.rasterMs);
+// What the back end draws of one object: its shader (material) and its front end's output.
+template <class Shader>
+struct TiledDraw {
+    const Shader* shader;
+    const TiledWorkspace* workspace;
+};
+
+// Where the back end writes finished tiles: encoded straight into image when it is non-null
+// (one sample per pixel), else as linear samples into target.colour for the SSAA resolve.
+struct TileOutput {
+    Image* image = nullptr;
+    bool srgb = false;
+    Vec3 background;
+};
+
+// A visibility-buffer entry: the triangle that owns a pixel, the range that holds it and the
+// object (index into the draws) it belongs to.
+struct Owner {
+    const TileTriangle* triangle;
+    const BinnedRange* range;
+    std::size_t object;
+};
+
+// One tile's depth, visibility and colour: per thread, reused for every tile it draws.
+struct TileBuffers {
+    float depth[kTileSize * kTileSize];
+    Owner owner[kTileSize * kTileSize];
+    Vec3 colour[kTileSize * kTileSize];
+};
+
+// The tile's depth buffer as rasterizeTriangle sees it (frame coordinates).
+struct TileDepth {
+    float* data;
+    int x0, y0;
+    float& at(int x, int y) { return data[(y - y0) * kTileSize + (x - x0)]; }
+};
+
+// The back end of a frame: every tile, with every object's triangles in draw order.
+template <class Shader>
+void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
+               const TileOutput& output) {
+    constexpr int K = Shader::kVaryingCount;
+    StageTimer timer(target.stats.rasterMs);
+    const TileGrid grid(target.width, target.height);
     std::vector<std::uint64_t> covered(grid.count(), 0), shaded(grid.count(), 0);
     parallelFor(grid.count(), target.threads, [&](int tile) {
         const int tx = (tile % grid.columns) * kTileSize, ty = (tile / grid.columns) * kTileSize;
         const PixelRect rect{tx, ty, std::min(tx + kTileSize, target.width),
                              std::min(ty + kTileSize, target.height)};
-        // The visibility buffer: which triangle (and so which range) owns each pixel. Only the
-        // rows of this tile are cleared: a cleared 64 x 64 buffer per tile is measurable.
-        thread_local std::array<Owner, kTileSize * kTileSize> owner;
-        for (int y = rect.y0; y < rect.y1; ++y)
-            std::fill_n(owner.begin() + (y - ty) * kTileSize, rect.x1 - rect.x0, Owner{});
-        for (const BinnedRange& range : ranges)
-            for (std::uint32_t i = range.binStart[tile]; i < range.binStart[tile + 1]; ++i) {
-                const TileTriangle& t = range.triangles[range.order[i]];
-                covered[tile] += rasterizeTriangle<false>(
-                    t.setup, rect, target.depth, target.weights, [&](int x, int y, const float*) {
-                        owner[(y - ty) * kTileSize + (x - tx)] = {&t, &range};
-                    });
-            }
+        const int rectWidth = rect.x1 - rect.x0;
+        thread_local TileBuffers buffers;
+        auto index = [&](int x, int y) { return (y - ty) * kTileSize + (x - tx); };
+        // Only the rows of this tile are cleared: edge tiles are smaller.
+        for (int y = rect.y0; y < rect.y1; ++y) {
+            std::fill_n(buffers.depth + index(rect.x0, y), rectWidth, 1.0f);
+            std::fill_n(buffers.owner + index(rect.x0, y), rectWidth, Owner{});
+        }
+        TileDepth depth{buffers.depth, tx, ty};
+        for (std::size_t object = 0; object < draws.size(); ++object)
+            for (const BinnedRange& range : draws[object].workspace->ranges)
+                for (std::uint32_t i = range.binStart[tile]; i < range.binStart[tile + 1]; ++i) {
+                    const TileTriangle& t = range.triangles[range.order[i]];
+                    covered[tile] += rasterizeTriangle<false>(
+                        t.setup, rect, depth, target.weights, [&](int x, int y, const float*) {
+                            buffers.owner[index(x, y)] = {&t, &range, object};
+                        });
+                }
+
         // Shade each visible pixel once, by the triangle that owns it.
-        auto interpolate = [&](const TileTriangle& t, const BinnedRange& range, int x, int y,
-                               float* interpolated) {
+        auto interpolate = [&](const Owner& o, int x, int y, float* interpolated) {
+            const TileTriangle& t = *o.triangle;
             std::int64_t e[3];
             float b[3], w[3];
             edgeValuesAt(t.setup, x, y, e);
             screenBarycentrics(t.setup, e, b);
             interpolationWeights(t.setup, b, target.weights, w);
-            const float* store =
-                t.clippedVaryings ? range.clippedVaryings.data() : vs.varyings.data();
+            const float* store = t.clippedVaryings
+                                     ? o.range->clippedVaryings.data()
+                                     : draws[o.object].workspace->vertices.varyings.data();
             for (int v = 0; v < K; ++v)
                 interpolated[v] = w[0] * store[t.varyingOffset[0] + v] +
                                   w[1] * store[t.varyingOffset[1] + v] +
                                   w[2] * store[t.varyingOffset[2] + v];
         };
         if constexpr (std::is_same_v<Shader, PhongShader>) {
-            // Per-pixel lighting eight pixels at a time, whichever triangles they belong to.
+            // Per-pixel lighting eight pixels at a time, whichever triangles of one object
+            // (one material) they belong to.
             const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
             IlluminationBatch batch;
-            std::size_t where[kBatchLanes];
+            int where[kBatchLanes];
             int lanes = 0;
+            const Shader* batchShader = nullptr;
             auto flush = [&] {
                 for (int l = lanes; l < kBatchLanes; ++l)  // idle lanes: any valid point
                     for (int c = 0; c < 3; ++c) {
                         batch.positionView[c][l] = batch.positionView[c][0];
                         batch.normalView[c][l] = batch.normalView[c][0];
                     }
-                illuminate(*shader.lighting, *shader.material, batch);
+                illuminate(*batchShader->lighting, *batchShader->material, batch);
                 for (int l = 0; l < lanes; ++l)
-                    target.colour[where[l]] = {batch.colour[0][l], batch.colour[1][l],
-                                               batch.colour[2][l]};
+                    buffers.colour[where[l]] = {batch.colour[0][l], batch.colour[1][l],
+                                                batch.colour[2][l]};
                 lanes = 0;
             };
             for (int y = rect.y0; y < rect.y1; ++y)
                 for (int x = rect.x0; x < rect.x1; ++x) {
-                    const Owner& o = owner[(y - ty) * kTileSize + (x - tx)];
-                    const TileTriangle* t = o.triangle;
-                    if (!t) continue;
+                    const int i = index(x, y);
+                    const Owner& o = buffers.owner[i];
+                    if (!o.triangle) {
+                        buffers.colour[i] = output.background;
+                        continue;
+                    }
+                    const Shader* shader = draws[o.object].shader;
+                    if (lanes > 0 && shader != batchShader) flush();
+                    batchShader = shader;
                     float v[K];
-                    interpolate(*t, *o.range, x, y, v);
+                    interpolate(o, x, y, v);
                     // The back face's flipped normal, as PhongShader::pixel (negation is exact).
-                    float sign = t->backFace && shader.twoSided ? -1.0f : 1.0f;
+                    float sign = o.triangle->backFace && shader->twoSided ? -1.0f : 1.0f;
                     for (int c = 0; c < 3; ++c) {
                         batch.positionView[c][lanes] = v[c];
                         batch.normalView[c][lanes] = sign * v[3 + c];
                     }
-                    where[lanes++] = static_cast<std::size_t>(y) * target.width + x;
+                    where[lanes++] = i;
                     if (lanes == kBatchLanes) flush();
                     ++shaded[tile];
                 }
@@ -219,15 +278,32 @@ void drawMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Shader
         } else {
             for (int y = rect.y0; y < rect.y1; ++y)
                 for (int x = rect.x0; x < rect.x1; ++x) {
-                    const Owner& o = owner[(y - ty) * kTileSize + (x - tx)];
-                    const TileTriangle* t = o.triangle;
-                    if (!t) continue;
+                    const int i = index(x, y);
+                    const Owner& o = buffers.owner[i];
+                    if (!o.triangle) {
+                        buffers.colour[i] = output.background;
+                        continue;
+                    }
                     float interpolated[K > 0 ? K : 1];
-                    interpolate(*t, *o.range, x, y, interpolated);
-                    target.colour[static_cast<std::size_t>(y) * target.width + x] =
-                        shader.pixel(interpolated, t->faceColour, t->backFace);
+                    interpolate(o, x, y, interpolated);
+                    buffers.colour[i] = draws[o.object].shader->pixel(
+                        interpolated, o.triangle->faceColour, o.triangle->backFace);
                     ++shaded[tile];
                 }
+        }
+
+        // Write the finished tile out.
+        for (int y = rect.y0; y < rect.y1; ++y) {
+            const Vec3* row = buffers.colour + index(rect.x0, y);
+            if (output.image) {
+                std::uint8_t* out = output.image->at(rect.x0, y);
+                for (int x = 0; x < rectWidth; ++x, out += 3)
+                    encodePixel(row[x].x, row[x].y, row[x].z, output.srgb, out);
+            } else {
+                std::copy_n(
+                    row, rectWidth,
+                    target.colour.begin() + static_cast<std::size_t>(y) * target.width + rect.x0);
+            }
         }
     });
     for (int tile = 0; tile < grid.count(); ++tile) {

@@ -80,15 +80,25 @@ inline Vec3Lanes<F> scaleLanes(const Vec3Lanes<F>& a, F s) {
 
 }  // namespace detail
 
-// normalizeOrZero of vec_math.h, lane by lane, with the same operations.
+// a / |a|, or zero where |a| is zero or not finite, lane by lane. One division and three
+// multiplications rather than three divisions: the model normalises six vectors per pixel with
+// four lights, and divisions are its slowest instructions.
 template <class F>
 inline Vec3Lanes<F> normalizeOrZeroLanes(const Vec3Lanes<F>& a) {
     using namespace lanes;
     F len = squareRoot(detail::dotLanes(a, a));
     auto usable = both(len > splat<F>(0.0f), len <= splat<F>(3.40282347e38f));
     const F zero = splat<F>(0.0f);
-    return {select(usable, a.x / len, zero), select(usable, a.y / len, zero),
-            select(usable, a.z / len, zero)};
+    F inverse = splat<F>(1.0f) / len;
+    return {select(usable, a.x * inverse, zero), select(usable, a.y * inverse, zero),
+            select(usable, a.z * inverse, zero)};
+}
+
+// The normal the shaders light, from an unnormalised one: the same operations as the SIMD
+// kernel's own normalisation, so that the scalar and batched paths agree bit for bit.
+inline Vec3 normalizeForShading(Vec3 a) {
+    Vec3Lanes<float> n = normalizeOrZeroLanes<float>({a.x, a.y, a.z});
+    return {n.x, n.y, n.z};
 }
 
 // Radiance leaving positionView along -positionView, for one lane or eight. normalView must be
@@ -117,9 +127,15 @@ inline Vec3Lanes<F> evaluateIlluminationLanes(const LightingSetup& setup, const 
             Vec3Lanes<F> d{splat<F>(light.positionView.x) - positionView.x,
                            splat<F>(light.positionView.y) - positionView.y,
                            splat<F>(light.positionView.z) - positionView.z};
-            F distance = squareRoot(dotLanes(d, d));
             toLight = normalizeOrZeroLanes(d);
-            fatt = attenuationFactorLanes(light.attenuation, distance);
+            if (light.attenuation.y == 0.0f && light.attenuation.z == 0.0f) {
+                // Constant attenuation (the default 1, 0, 0): the same factor for every point,
+                // without the distance and a division per lane.
+                float a = light.attenuation.x;
+                fatt = splat<F>(a > 0.0f ? std::min(1.0f, 1.0f / a) : 1.0f);
+            } else {
+                fatt = attenuationFactorLanes(light.attenuation, squareRoot(dotLanes(d, d)));
+            }
             if (light.kind == LightKind::Spot) {
                 // OpenGL's spot: full cone test on the angle, then a power falloff.
                 F cosAngle = dotLanes(Vec3Lanes<F>{-toLight.x, -toLight.y, -toLight.z},

@@ -8,6 +8,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 // The eight-lane functions are inline and never cross a translation unit boundary by value,
 // so the note that their ABI depends on -mavx does not apply.
@@ -60,11 +61,24 @@ inline F minOf(F a, F b) {
     return select(a < b, a, b);
 }
 
+// The vector square root instruction: correctly rounded like the scalar one, so the lanes agree
+// with std::sqrt bit for bit (a per-lane std::sqrt would also test each lane for errno's sake).
 inline float squareRoot(float a) { return std::sqrt(a); }
 inline Float8 squareRoot(Float8 a) {
-    Float8 r = a;
-    for (int i = 0; i < 8; ++i) r[i] = std::sqrt(a[i]);
+#if defined(__AVX__)
+    return __builtin_ia32_sqrtps256(a);
+#else
+    typedef float Float4 __attribute__((vector_size(16)));
+    Float4 low, high;
+    std::memcpy(&low, &a, sizeof low);
+    std::memcpy(&high, reinterpret_cast<const char*>(&a) + sizeof low, sizeof high);
+    low = __builtin_ia32_sqrtps(low);
+    high = __builtin_ia32_sqrtps(high);
+    Float8 r;
+    std::memcpy(&r, &low, sizeof low);
+    std::memcpy(reinterpret_cast<char*>(&r) + sizeof low, &high, sizeof high);
     return r;
+#endif
 }
 
 inline std::int32_t bitsOf(float a) { return std::bit_cast<std::int32_t>(a); }

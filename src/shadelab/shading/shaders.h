@@ -58,7 +58,7 @@ struct PhongShader : ShaderInputs {
     }
     Vec3 face(Vec3, Vec3, bool) const { return {}; }
     Vec3 pixel(const float* v, Vec3, bool backFace) const {
-        Vec3 normal = normalizeOrZero(Vec3{v[3], v[4], v[5]});
+        Vec3 normal = normalizeForShading(Vec3{v[3], v[4], v[5]});
         return shade(Vec3{v[0], v[1], v[2]}, backFace && twoSided ? -normal : normal);
     }
 };
