@@ -393,8 +393,8 @@ SceneTimes timeScene(const BenchScene& b, const Options& o, bool withOpenGL) {
                                                      return true;
                                                  },
                                                  [&] {
-                                                     t.rendererImage =
-                                                         renderer.render(b.scene, b.meshes);
+                                                     renderer.render(b.scene, b.meshes,
+                                                                     t.rendererImage);
                                                      return true;
                                                  }};
     if (gl) {

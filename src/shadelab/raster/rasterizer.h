@@ -70,7 +70,13 @@ inline void interpolationWeights(const TriangleSetup& t, const float screen[3], 
         float invSum = 1.0f / (b[0] + b[1] + b[2]);
         for (float& v : b) v *= invSum;
     }
-    for (int k = 0; k < 3; ++k) weights[t.source[k]] = b[k];
+    // Set-up either keeps the input order or swaps vertices 1 and 2 (triangle_setup.cpp). A
+    // select instead of weights[t.source[k]] = b[k]: stores through computed indices followed
+    // by whole-array loads stall store forwarding, per pixel.
+    const bool swapped = t.source[1] == 2;
+    weights[0] = b[0];
+    weights[1] = swapped ? b[2] : b[1];
+    weights[2] = swapped ? b[1] : b[2];
 }
 
 // Rasterizes t within clipRect. For each pixel whose centre is covered and whose depth is less

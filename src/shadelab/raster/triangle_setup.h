@@ -27,7 +27,7 @@ struct TriangleSetup {
     std::int64_t doubleArea;
     float invDoubleArea;  // 1 / float(doubleArea), once per triangle
     float z[3], invW[3];
-    int source[3];     // input vertex index of each setup vertex
+    int source[3];     // input vertex index of each setup vertex: {0, 1, 2} or {0, 2, 1}
     bool frontFacing;  // the input vertices run counter-clockwise as the viewer sees them
     PixelRect bounds;  // pixels whose centres may be covered, clipped to the viewport
 };

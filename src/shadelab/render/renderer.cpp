@@ -184,6 +184,13 @@ Image render(const Scene& scene, const std::vector<TriangleMesh>& meshes, Render
 
 Image Renderer::render(const Scene& scene, const std::vector<TriangleMesh>& meshes,
                        RenderStats* stats) {
+    Image image;
+    render(scene, meshes, image, stats);
+    return image;
+}
+
+void Renderer::render(const Scene& scene, const std::vector<TriangleMesh>& meshes, Image& image,
+                      RenderStats* stats) {
     const RenderOptions& options = scene.options;
     checkLimits(options);
     Camera camera = resolveCamera(scene, meshes);
@@ -212,7 +219,10 @@ Image Renderer::render(const Scene& scene, const std::vector<TriangleMesh>& mesh
     for (const Light& light : scene.lights)
         lighting.lights.push_back(toEyeSpace(light, viewFromWorld));
 
-    Image image(options.width, options.height);
+    // Every pixel is written below, so the image's old contents need no clearing.
+    image.width = options.width;
+    image.height = options.height;
+    image.pixels.resize(static_cast<std::size_t>(options.width) * options.height * 3);
     // Without SSAA the tiled back end writes the finished pixels itself.
     const bool encodedByTiles = tiled && ssaa == 1;
     const FrameSetup frame{viewFromWorld, clipFromView, &lighting,
@@ -262,7 +272,6 @@ Image Renderer::render(const Scene& scene, const std::vector<TriangleMesh>& mesh
             });
     target.stats.resolveMs = millisecondsSince(resolveStart);
     if (stats) *stats = target.stats;
-    return image;
 }
 
 }  // namespace shadelab

@@ -56,6 +56,10 @@ public:
 
     Image render(const Scene& scene, const std::vector<TriangleMesh>& meshes,
                  RenderStats* stats = nullptr);
+    // The same, into image, reusing its memory: frame after frame of the same size touch no
+    // new pages (a fresh 1920x1080 image is 6 MB of page faults).
+    void render(const Scene& scene, const std::vector<TriangleMesh>& meshes, Image& image,
+                RenderStats* stats = nullptr);
     void forget();
 
 private:

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <array>
+#include <cstring>
 #include <optional>
 
 #include "shadelab/core/colour.h"
@@ -162,19 +163,21 @@ struct TileOutput {
     Vec3 background;
 };
 
-// A visibility-buffer entry: the triangle that owns a pixel, the range that holds it and the
-// object (index into the draws) it belongs to.
-struct Owner {
+// A triangle of the tile being drawn: the entries of a tile's bins, numbered from 1 in the
+// order they are drawn. The visibility buffer holds these numbers (0: no triangle), four bytes
+// a pixel, so that clearing it per tile is cheap.
+struct TileEntry {
     const TileTriangle* triangle;
-    const BinnedRange* range;
-    std::size_t object;
+    const float* varyings;  // the store its varyingOffset indexes
+    std::uint32_t object;   // index into the draws
 };
 
-// One tile's depth, visibility and colour: per thread, reused for every tile it draws.
+// One tile's depth and visibility: per thread, reused for every tile it draws.
 struct TileBuffers {
     float depth[kTileSize * kTileSize];
-    Owner owner[kTileSize * kTileSize];
-    Vec3 colour[kTileSize * kTileSize];
+    std::uint32_t owner[kTileSize * kTileSize];
+    std::vector<TileEntry> entries;
+    std::uint8_t bytes[kTileSize * kTileSize * 3];  // encoded pixels (TileWriter)
 };
 
 // The tile's depth buffer as rasterizeTriangle sees it (frame coordinates).
@@ -184,6 +187,42 @@ struct TileDepth {
     float& at(int x, int y) { return data[(y - y0) * kTileSize + (x - x0)]; }
 };
 
+// Writes a tile's finished colours where TileOutput says: encoded into a tile-sized byte buffer
+// that stays in L1 and is copied to the image row by row (byte stores straight into the image
+// alias everything, and miss), or as linear samples into target.colour.
+struct TileWriter {
+    const TileOutput& output;
+    FrameTarget& target;
+    std::uint8_t backgroundBytes[3];
+
+    TileWriter(const TileOutput& o, FrameTarget& t) : output(o), target(t) {
+        encodePixel(o.background.x, o.background.y, o.background.z, o.srgb, backgroundBytes);
+    }
+    // bytes: the tile's kTileSize x kTileSize x 3 buffer; (x, y) in frame coordinates.
+    void write(std::uint8_t* bytes, int tx, int ty, int x, int y, float r, float g, float b) const {
+        if (output.image)
+            encodePixel(r, g, b, output.srgb, bytes + ((y - ty) * kTileSize + (x - tx)) * 3);
+        else
+            target.colour[static_cast<std::size_t>(y) * target.width + x] = {r, g, b};
+    }
+    void writeBackground(std::uint8_t* bytes, int tx, int ty, int x, int y) const {
+        if (output.image) {
+            std::uint8_t* out = bytes + ((y - ty) * kTileSize + (x - tx)) * 3;
+            out[0] = backgroundBytes[0];
+            out[1] = backgroundBytes[1];
+            out[2] = backgroundBytes[2];
+        } else {
+            target.colour[static_cast<std::size_t>(y) * target.width + x] = output.background;
+        }
+    }
+    void finishTile(const std::uint8_t* bytes, const PixelRect& rect) const {
+        if (!output.image) return;
+        for (int y = rect.y0; y < rect.y1; ++y)
+            std::memcpy(output.image->at(rect.x0, y), bytes + (y - rect.y0) * kTileSize * 3,
+                        static_cast<std::size_t>(rect.x1 - rect.x0) * 3);
+    }
+};
+
 // The back end of a frame: every tile, with every object's triangles in draw order.
 template <class Shader>
 void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
@@ -191,6 +230,7 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
     constexpr int K = Shader::kVaryingCount;
     StageTimer timer(target.stats.rasterMs);
     const TileGrid grid(target.width, target.height);
+    const TileWriter writer(output, target);
     std::vector<std::uint64_t> covered(grid.count(), 0), shaded(grid.count(), 0);
     parallelFor(grid.count(), target.threads, [&](int tile) {
         const int tx = (tile % grid.columns) * kTileSize, ty = (tile / grid.columns) * kTileSize;
@@ -202,30 +242,48 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         // Only the rows of this tile are cleared: edge tiles are smaller.
         for (int y = rect.y0; y < rect.y1; ++y) {
             std::fill_n(buffers.depth + index(rect.x0, y), rectWidth, 1.0f);
-            std::fill_n(buffers.owner + index(rect.x0, y), rectWidth, Owner{});
+            std::fill_n(buffers.owner + index(rect.x0, y), rectWidth, 0u);
         }
+        std::vector<TileEntry>& entries = buffers.entries;
+        entries.clear();
+        entries.push_back({});  // number 0: no triangle
         TileDepth depth{buffers.depth, tx, ty};
-        for (std::size_t object = 0; object < draws.size(); ++object)
-            for (const BinnedRange& range : draws[object].workspace->ranges)
-                for (std::uint32_t i = range.binStart[tile]; i < range.binStart[tile + 1]; ++i) {
+        // Counted in locals: an increment through covered[tile] in the pixel loop is a store
+        // the compiler cannot keep in a register.
+        std::uint64_t coveredHere = 0, shadedHere = 0;
+        for (std::size_t object = 0; object < draws.size(); ++object) {
+            const TiledWorkspace& workspace = *draws[object].workspace;
+            for (const BinnedRange& range : workspace.ranges)
+                for (std::uint32_t i = range.binStart[tile], end = range.binStart[tile + 1];
+                     i < end; ++i) {
+                    // The triangles were written by the front end in mesh order and are read
+                    // here in tile order, mostly from memory: ask for a few ahead.
+                    constexpr std::uint32_t kPrefetchDistance = 6;
+                    if (i + kPrefetchDistance < end)
+                        __builtin_prefetch(&range.triangles[range.order[i + kPrefetchDistance]]);
                     const TileTriangle& t = range.triangles[range.order[i]];
-                    covered[tile] += rasterizeTriangle<false>(
-                        t.setup, rect, depth, target.weights, [&](int x, int y, const float*) {
-                            buffers.owner[index(x, y)] = {&t, &range, object};
-                        });
+                    const auto number = static_cast<std::uint32_t>(entries.size());
+                    std::uint64_t passed = rasterizeTriangle<false>(
+                        t.setup, rect, depth, target.weights,
+                        [&](int x, int y, const float*) { buffers.owner[index(x, y)] = number; });
+                    if (passed == 0) continue;
+                    coveredHere += passed;
+                    entries.push_back({&t,
+                                       t.clippedVaryings ? range.clippedVaryings.data()
+                                                         : workspace.vertices.varyings.data(),
+                                       static_cast<std::uint32_t>(object)});
                 }
+        }
 
-        // Shade each visible pixel once, by the triangle that owns it.
-        auto interpolate = [&](const Owner& o, int x, int y, float* interpolated) {
-            const TileTriangle& t = *o.triangle;
+        // Shade each visible pixel once, by the triangle that owns it, and write it out.
+        auto interpolate = [&](const TileEntry& entry, int x, int y, float* interpolated) {
+            const TileTriangle& t = *entry.triangle;
             std::int64_t e[3];
             float b[3], w[3];
             edgeValuesAt(t.setup, x, y, e);
             screenBarycentrics(t.setup, e, b);
             interpolationWeights(t.setup, b, target.weights, w);
-            const float* store = t.clippedVaryings
-                                     ? o.range->clippedVaryings.data()
-                                     : draws[o.object].workspace->vertices.varyings.data();
+            const float* store = entry.varyings;
             for (int v = 0; v < K; ++v)
                 interpolated[v] = w[0] * store[t.varyingOffset[0] + v] +
                                   w[1] * store[t.varyingOffset[1] + v] +
@@ -236,75 +294,68 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
             // (one material) they belong to.
             const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
             IlluminationBatch batch;
-            int where[kBatchLanes];
+            int whereX[kBatchLanes], whereY[kBatchLanes];
             int lanes = 0;
-            const Shader* batchShader = nullptr;
+            std::uint32_t batchObject = 0;
             auto flush = [&] {
                 for (int l = lanes; l < kBatchLanes; ++l)  // idle lanes: any valid point
                     for (int c = 0; c < 3; ++c) {
                         batch.positionView[c][l] = batch.positionView[c][0];
                         batch.normalView[c][l] = batch.normalView[c][0];
                     }
-                illuminate(*batchShader->lighting, *batchShader->material, batch);
+                const Shader& shader = *draws[batchObject].shader;
+                illuminate(*shader.lighting, *shader.material, batch);
                 for (int l = 0; l < lanes; ++l)
-                    buffers.colour[where[l]] = {batch.colour[0][l], batch.colour[1][l],
-                                                batch.colour[2][l]};
+                    writer.write(buffers.bytes, tx, ty, whereX[l], whereY[l], batch.colour[0][l],
+                                 batch.colour[1][l], batch.colour[2][l]);
                 lanes = 0;
             };
             for (int y = rect.y0; y < rect.y1; ++y)
                 for (int x = rect.x0; x < rect.x1; ++x) {
-                    const int i = index(x, y);
-                    const Owner& o = buffers.owner[i];
-                    if (!o.triangle) {
-                        buffers.colour[i] = output.background;
+                    const std::uint32_t owner = buffers.owner[index(x, y)];
+                    if (owner == 0) {
+                        writer.writeBackground(buffers.bytes, tx, ty, x, y);
                         continue;
                     }
-                    const Shader* shader = draws[o.object].shader;
-                    if (lanes > 0 && shader != batchShader) flush();
-                    batchShader = shader;
+                    const TileEntry& entry = entries[owner];
+                    if (lanes > 0 && entry.object != batchObject) flush();
+                    batchObject = entry.object;
                     float v[K];
-                    interpolate(o, x, y, v);
+                    interpolate(entry, x, y, v);
                     // The back face's flipped normal, as PhongShader::pixel (negation is exact).
-                    float sign = o.triangle->backFace && shader->twoSided ? -1.0f : 1.0f;
+                    float sign = entry.triangle->backFace && draws[entry.object].shader->twoSided
+                                     ? -1.0f
+                                     : 1.0f;
                     for (int c = 0; c < 3; ++c) {
                         batch.positionView[c][lanes] = v[c];
                         batch.normalView[c][lanes] = sign * v[3 + c];
                     }
-                    where[lanes++] = i;
-                    if (lanes == kBatchLanes) flush();
-                    ++shaded[tile];
+                    whereX[lanes] = x;
+                    whereY[lanes] = y;
+                    if (++lanes == kBatchLanes) flush();
+                    ++shadedHere;
                 }
             if (lanes > 0) flush();
         } else {
             for (int y = rect.y0; y < rect.y1; ++y)
                 for (int x = rect.x0; x < rect.x1; ++x) {
-                    const int i = index(x, y);
-                    const Owner& o = buffers.owner[i];
-                    if (!o.triangle) {
-                        buffers.colour[i] = output.background;
+                    const std::uint32_t owner = buffers.owner[index(x, y)];
+                    if (owner == 0) {
+                        writer.writeBackground(buffers.bytes, tx, ty, x, y);
                         continue;
                     }
+                    const TileEntry& entry = entries[owner];
                     float interpolated[K > 0 ? K : 1];
-                    interpolate(o, x, y, interpolated);
-                    buffers.colour[i] = draws[o.object].shader->pixel(
-                        interpolated, o.triangle->faceColour, o.triangle->backFace);
-                    ++shaded[tile];
+                    interpolate(entry, x, y, interpolated);
+                    Vec3 c = draws[entry.object].shader->pixel(
+                        interpolated, entry.triangle->faceColour, entry.triangle->backFace);
+                    writer.write(buffers.bytes, tx, ty, x, y, c.x, c.y, c.z);
+                    ++shadedHere;
                 }
         }
-
-        // Write the finished tile out.
-        for (int y = rect.y0; y < rect.y1; ++y) {
-            const Vec3* row = buffers.colour + index(rect.x0, y);
-            if (output.image) {
-                std::uint8_t* out = output.image->at(rect.x0, y);
-                for (int x = 0; x < rectWidth; ++x, out += 3)
-                    encodePixel(row[x].x, row[x].y, row[x].z, output.srgb, out);
-            } else {
-                std::copy_n(
-                    row, rectWidth,
-                    target.colour.begin() + static_cast<std::size_t>(y) * target.width + rect.x0);
-            }
-        }
+        writer.finishTile(buffers.bytes, rect);
+        covered[tile] = coveredHere;
+        shaded[tile] = shadedHere;
     });
     for (int tile = 0; tile < grid.count(); ++tile) {
         target.stats.pixelsCovered += covered[tile];
