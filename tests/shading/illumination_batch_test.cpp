@@ -75,6 +75,11 @@ TEST(IlluminationBatch, Avx2KernelEqualsTheScalarModelBitForBit) {
     expectKernelEqualsScalar(detail::illuminateBatchAvx2);
 }
 
+TEST(IlluminationBatch, Avx512KernelEqualsTheScalarModelBitForBit) {
+    if (!__builtin_cpu_supports("avx512f")) GTEST_SKIP() << "this CPU has no AVX-512";
+    expectKernelEqualsScalar(detail::illuminateBatchAvx512);
+}
+
 TEST(IlluminationBatch, PowerIsCloseToStdPow) {
     for (float n : {0.5f, 1.0f, 3.0f, 10.0f, 27.0f, 200.0f})
         for (float x = 0.0f; x <= 1.0f; x += 1.0f / 512) {

@@ -3,9 +3,12 @@ list(APPEND SHADELAB_TEST_SOURCES
   shading/illumination_test.cpp
 )
 
-# The AVX2 kernel's object file must define no global symbol but its entry point: an inline
-# function emitted there, built for AVX2, could be picked by the linker for every caller
-# (see illumination_batch_kernel.h).
-add_test(NAME IsaKernel.Avx2ObjectDefinesOnlyItsEntryPoint
-  COMMAND sh -c "! nm -C --defined-only \"$0\" | grep -E ' [TWVU] ' | grep -v 'illuminateBatchAvx2'"
-          "${PROJECT_BINARY_DIR}/CMakeFiles/shadelab_lib.dir/src/shadelab/shading/illumination_batch_avx2.cpp.o")
+# The AVX2 and AVX-512 kernels' object files must define no global symbol but their entry
+# points: an inline function emitted there, built for that instruction set, could be picked by
+# the linker for every caller (see illumination_batch_kernel.h).
+foreach(isa Avx2 Avx512)
+  string(TOLOWER ${isa} file_isa)
+  add_test(NAME IsaKernel.${isa}ObjectDefinesOnlyItsEntryPoint
+    COMMAND sh -c "! nm -C --defined-only \"$0\" | grep -E ' [TWVU] ' | grep -v 'illuminateBatch${isa}'"
+            "${PROJECT_BINARY_DIR}/CMakeFiles/shadelab_lib.dir/src/shadelab/shading/illumination_batch_${file_isa}.cpp.o")
+endforeach()

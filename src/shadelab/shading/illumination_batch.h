@@ -1,5 +1,6 @@
-// The illumination model for eight points at once, on the widest vector unit the CPU has
-// (chosen once at start-up: AVX2, or the portable SSE2 build of the same code). Bit for bit equal
+// The illumination model for sixteen points at once, on the widest vector unit the CPU has
+// (chosen once at start-up: AVX-512, AVX2, or the portable SSE2 build of the same code).
+// AVX2 and SSE2 evaluate the sixteen as two halves of eight. Bit for bit equal
 // to evaluateIllumination on each point, since both are one template (illumination.h).
 #pragma once
 
@@ -7,25 +8,26 @@
 
 namespace shadelab {
 
-constexpr int kBatchLanes = 8;
+constexpr int kBatchLanes = 16;
 
-// Eight points in structure-of-arrays form: positions and unnormalised normals in eye space.
+// kBatchLanes points in structure-of-arrays form: positions and unnormalised normals in eye space.
 struct IlluminationBatch {
-    alignas(32) float positionView[3][kBatchLanes];
-    alignas(32) float normalView[3][kBatchLanes];  // normalised here, as PhongShader does
-    alignas(32) float colour[3][kBatchLanes];      // out
+    alignas(64) float positionView[3][kBatchLanes];
+    alignas(64) float normalView[3][kBatchLanes];  // normalised here, as PhongShader does
+    alignas(64) float colour[3][kBatchLanes];      // out
 };
 
 using IlluminateBatchFn = void (*)(const LightingSetup&, const Material&, IlluminationBatch&);
 
 // The implementation for this CPU.
 IlluminateBatchFn illuminateBatchForThisCpu();
-// The name of the instruction set it uses ("avx2" or "sse2").
+// The name of the instruction set it uses ("avx512", "avx2" or "sse2").
 const char* illuminationBatchIsa();
 
 namespace detail {
 void illuminateBatchSse2(const LightingSetup&, const Material&, IlluminationBatch&);
 void illuminateBatchAvx2(const LightingSetup&, const Material&, IlluminationBatch&);
+void illuminateBatchAvx512(const LightingSetup&, const Material&, IlluminationBatch&);
 }  // namespace detail
 
 }  // namespace shadelab

@@ -1,5 +1,5 @@
-// The body of the eight-lane illumination kernel, included by one source file per instruction
-// set (each compiled with its own flags) under the name ILLUMINATE_BATCH_NAME.
+// The body of the illumination kernel (kBatchLanes lanes), included by one source file per
+// instruction set (each compiled with its own flags) under the name ILLUMINATE_BATCH_NAME.
 #include <cstring>
 
 #include "shadelab/shading/illumination_batch.h"
@@ -9,23 +9,33 @@ namespace shadelab::detail {
 // flatten: everything the kernel calls is inlined into it, so this file emits no out-of-line
 // copy of a shared inline function built with its instruction set (which the linker could then
 // pick for every caller, breaking CPUs without it). The build checks that (nm, see CMake).
+// ILLUMINATE_BATCH_LANES: the vector width the file evaluates the model in: 16 with AVX-512
+// (one register); 8 for AVX2 and SSE2, twice per batch (GCC lowers 16-lane vectors badly without
+// AVX-512, partly to scalar code).
 __attribute__((flatten)) void ILLUMINATE_BATCH_NAME(const LightingSetup& setup,
                                                     const Material& material,
                                                     IlluminationBatch& batch) {
-    using lanes::Float8;
-    auto load = [](const float* p) {
-        Float8 v;
-        std::memcpy(&v, p, sizeof v);
-        return v;
-    };
-    Vec3Lanes<Float8> position{load(batch.positionView[0]), load(batch.positionView[1]),
-                               load(batch.positionView[2])};
-    Vec3Lanes<Float8> normal = normalizeOrZeroLanes(Vec3Lanes<Float8>{
-        load(batch.normalView[0]), load(batch.normalView[1]), load(batch.normalView[2])});
-    Vec3Lanes<Float8> c = evaluateIlluminationLanes<Float8>(setup, material, position, normal);
-    std::memcpy(batch.colour[0], &c.x, sizeof c.x);
-    std::memcpy(batch.colour[1], &c.y, sizeof c.y);
-    std::memcpy(batch.colour[2], &c.z, sizeof c.z);
+#if ILLUMINATE_BATCH_LANES == 16
+    using F = lanes::Float16;
+#else
+    using F = lanes::Float8;
+#endif
+    constexpr int kWidth = sizeof(F) / sizeof(float);
+    for (int first = 0; first < kBatchLanes; first += kWidth) {
+        auto load = [&](const float* p) {
+            F v;
+            std::memcpy(&v, p + first, sizeof v);
+            return v;
+        };
+        Vec3Lanes<F> position{load(batch.positionView[0]), load(batch.positionView[1]),
+                              load(batch.positionView[2])};
+        Vec3Lanes<F> normal = normalizeOrZeroLanes(Vec3Lanes<F>{
+            load(batch.normalView[0]), load(batch.normalView[1]), load(batch.normalView[2])});
+        Vec3Lanes<F> c = evaluateIlluminationLanes<F>(setup, material, position, normal);
+        std::memcpy(batch.colour[0] + first, &c.x, sizeof c.x);
+        std::memcpy(batch.colour[1] + first, &c.y, sizeof c.y);
+        std::memcpy(batch.colour[2] + first, &c.z, sizeof c.z);
+    }
 }
 
 }  // namespace shadelab::detail

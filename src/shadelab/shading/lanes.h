@@ -1,8 +1,9 @@
-// The arithmetic the illumination model is written in, for one lane (float) or eight lanes
-// (GCC vector extensions). The model is one template instantiated for both, so the scalar
-// reference and the SIMD fast path perform the very same IEEE operations in the same order and
-// produce the same bits. Only +, -, *, /, sqrt, comparisons, selects, integer conversions and bit
-// casts are used: each is exactly rounded (or exact) in scalar and vector form alike.
+// The arithmetic the illumination model is written in, for one lane (float) or eight or sixteen
+// lanes (GCC vector extensions; the compiler splits a vector wider than the unit into halves). The
+// model is one template instantiated for both, so the scalar reference and the SIMD fast path
+// perform the very same IEEE operations in the same order and produce the same bits. Only +, -, *,
+// /, sqrt, comparisons, selects, integer conversions and bit casts are used: each is exactly
+// rounded (or exact) in scalar and vector form alike.
 #pragma once
 
 #include <bit>
@@ -18,6 +19,8 @@ namespace shadelab::lanes {
 
 typedef float Float8 __attribute__((vector_size(32)));
 typedef std::int32_t Int8 __attribute__((vector_size(32)));
+typedef float Float16 __attribute__((vector_size(64)));
+typedef std::int32_t Int16 __attribute__((vector_size(64)));
 
 template <class F>
 struct Traits;
@@ -30,6 +33,11 @@ template <>
 struct Traits<Float8> {
     using Int = Int8;
     using Mask = Int8;
+};
+template <>
+struct Traits<Float16> {
+    using Int = Int16;
+    using Mask = Int16;
 };
 template <class F>
 using IntOf = typename Traits<F>::Int;
@@ -48,9 +56,12 @@ inline float select(bool m, float a, float b) { return m ? a : b; }
 inline Float8 select(Int8 m, Float8 a, Float8 b) { return m ? a : b; }
 inline std::int32_t select(bool m, std::int32_t a, std::int32_t b) { return m ? a : b; }
 inline Int8 select(Int8 m, Int8 a, Int8 b) { return m ? a : b; }
+inline Float16 select(Int16 m, Float16 a, Float16 b) { return m ? a : b; }
+inline Int16 select(Int16 m, Int16 a, Int16 b) { return m ? a : b; }
 
 inline bool both(bool a, bool b) { return a && b; }
 inline Int8 both(Int8 a, Int8 b) { return a & b; }
+inline Int16 both(Int16 a, Int16 b) { return a & b; }
 
 template <class F>
 inline F maxOf(F a, F b) {
@@ -80,15 +91,30 @@ inline Float8 squareRoot(Float8 a) {
     return r;
 #endif
 }
+inline Float16 squareRoot(Float16 a) {
+    Float8 low, high;
+    std::memcpy(&low, &a, sizeof low);
+    std::memcpy(&high, reinterpret_cast<const char*>(&a) + sizeof low, sizeof high);
+    low = squareRoot(low);
+    high = squareRoot(high);
+    Float16 r;
+    std::memcpy(&r, &low, sizeof low);
+    std::memcpy(reinterpret_cast<char*>(&r) + sizeof low, &high, sizeof high);
+    return r;
+}
 
 inline std::int32_t bitsOf(float a) { return std::bit_cast<std::int32_t>(a); }
 inline Int8 bitsOf(Float8 a) { return std::bit_cast<Int8>(a); }
+inline Int16 bitsOf(Float16 a) { return std::bit_cast<Int16>(a); }
 inline float floatFromBits(std::int32_t a) { return std::bit_cast<float>(a); }
 inline Float8 floatFromBits(Int8 a) { return std::bit_cast<Float8>(a); }
+inline Float16 floatFromBits(Int16 a) { return std::bit_cast<Float16>(a); }
 inline std::int32_t truncateToInt(float a) { return static_cast<std::int32_t>(a); }
 inline Int8 truncateToInt(Float8 a) { return __builtin_convertvector(a, Int8); }
+inline Int16 truncateToInt(Float16 a) { return __builtin_convertvector(a, Int16); }
 inline float toFloat(std::int32_t a) { return static_cast<float>(a); }
 inline Float8 toFloat(Int8 a) { return __builtin_convertvector(a, Float8); }
+inline Float16 toFloat(Int16 a) { return __builtin_convertvector(a, Float16); }
 
 // x^n for x >= 0 and n >= 0, as exp2(n log2 x) with polynomials accurate to a few parts in
 // 10^7 (std::pow differs between libm builds; this is the same everywhere). 0^0 = 1, as pow.

@@ -1,0 +1,5 @@
+// The illumination kernel for CPUs with AVX-512 (this file is compiled with -mavx512f and
+// without FMA, so that it rounds exactly like the scalar path): one 16-lane register per value.
+#define ILLUMINATE_BATCH_LANES 16
+#define ILLUMINATE_BATCH_NAME illuminateBatchAvx512
+#include "shadelab/shading/illumination_batch_kernel.h"
