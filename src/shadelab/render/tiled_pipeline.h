@@ -223,6 +223,67 @@ struct TileWriter {
     }
 };
 
+constexpr int kMinVectorRun = 6;
+
+// The varyings of n <= kBatchLanes consecutive pixels (x0 + i, y) of one triangle into
+// out[v][first + i]: the same bits as edgeValuesAt, screenBarycentrics and interpolationWeights
+// at each pixel, in loops the compiler vectorises. Edge values step in doubles, which hold them
+// exactly (under 2^53 within the guard band), and a double holding an integer converts to the
+// same float as the integer itself.
+template <int K>
+inline void interpolateRun(const TileTriangle& t, const float* store, WeightMode mode, int x0,
+                           int y, int n, float (*out)[kBatchLanes], int first) {
+    const TriangleSetup& s = t.setup;
+    if (n < kMinVectorRun) {
+        // Short runs (small triangles) one pixel at a time: the vector loops below always
+        // compute every lane.
+        for (int i = 0; i < n; ++i) {
+            std::int64_t e[3];
+            float b[3], w[3];
+            edgeValuesAt(s, x0 + i, y, e);
+            screenBarycentrics(s, e, b);
+            interpolationWeights(s, b, mode, w);
+            for (int v = 0; v < K; ++v)
+                out[v][first + i] = w[0] * store[t.varyingOffset[0] + v] +
+                                    w[1] * store[t.varyingOffset[1] + v] +
+                                    w[2] * store[t.varyingOffset[2] + v];
+        }
+        return;
+    }
+    std::int64_t e0[3];
+    edgeValuesAt(s, x0, y, e0);
+    alignas(64) float b[3][kBatchLanes];
+    for (int k = 0; k < 3; ++k) {
+        const int a = (k + 1) % 3, c = (k + 2) % 3;
+        const double start = static_cast<double>(e0[k]);
+        const double step = static_cast<double>(-(s.y[c] - s.y[a]) * kSubpixelScale);
+        for (int i = 0; i < kBatchLanes; ++i)
+            b[k][i] = static_cast<float>(start + static_cast<double>(i) * step) * s.invDoubleArea;
+    }
+    if (mode == WeightMode::Perspective) {
+        for (int i = 0; i < kBatchLanes; ++i) {
+            float p0 = b[0][i] * s.invW[0], p1 = b[1][i] * s.invW[1], p2 = b[2][i] * s.invW[2];
+            float invSum = 1.0f / (p0 + p1 + p2);
+            b[0][i] = p0 * invSum;
+            b[1][i] = p1 * invSum;
+            b[2][i] = p2 * invSum;
+        }
+    }
+    // Weights of the input vertices: set-up swapped vertices 1 and 2 or kept them.
+    const bool swapped = s.source[1] == 2;
+    const float* w0 = b[0];
+    const float* w1 = swapped ? b[2] : b[1];
+    const float* w2 = swapped ? b[1] : b[2];
+    const float* v0 = store + t.varyingOffset[0];
+    const float* v1 = store + t.varyingOffset[1];
+    const float* v2 = store + t.varyingOffset[2];
+    for (int v = 0; v < K; ++v) {
+        alignas(64) float r[kBatchLanes];
+        for (int i = 0; i < kBatchLanes; ++i) r[i] = w0[i] * v0[v] + w1[i] * v1[v] + w2[i] * v2[v];
+        for (int i = 0; i < n; ++i) out[v][first + i] = r[i];
+    }
+}
+
 // The back end of a frame: every tile, with every object's triangles in draw order.
 template <class Shader>
 void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
@@ -276,19 +337,6 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         }
 
         // Shade each visible pixel once, by the triangle that owns it, and write it out.
-        auto interpolate = [&](const TileEntry& entry, int x, int y, float* interpolated) {
-            const TileTriangle& t = *entry.triangle;
-            std::int64_t e[3];
-            float b[3], w[3];
-            edgeValuesAt(t.setup, x, y, e);
-            screenBarycentrics(t.setup, e, b);
-            interpolationWeights(t.setup, b, target.weights, w);
-            const float* store = entry.varyings;
-            for (int v = 0; v < K; ++v)
-                interpolated[v] = w[0] * store[t.varyingOffset[0] + v] +
-                                  w[1] * store[t.varyingOffset[1] + v] +
-                                  w[2] * store[t.varyingOffset[2] + v];
-        };
         if constexpr (std::is_same_v<Shader, PhongShader>) {
             // Per-pixel lighting eight pixels at a time, whichever triangles of one object
             // (one material) they belong to.
@@ -310,48 +358,75 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                                  batch.colour[1][l], batch.colour[2][l]);
                 lanes = 0;
             };
-            for (int y = rect.y0; y < rect.y1; ++y)
-                for (int x = rect.x0; x < rect.x1; ++x) {
-                    const std::uint32_t owner = buffers.owner[index(x, y)];
+            alignas(64) float run[K][kBatchLanes];
+            for (int y = rect.y0; y < rect.y1; ++y) {
+                const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
+                for (int x = rect.x0; x < rect.x1;) {
+                    const std::uint32_t owner = ownerRow[x - tx];
                     if (owner == 0) {
                         writer.writeBackground(buffers.bytes, tx, ty, x, y);
+                        ++x;
                         continue;
                     }
                     const TileEntry& entry = entries[owner];
                     if (lanes > 0 && entry.object != batchObject) flush();
                     batchObject = entry.object;
-                    float v[K];
-                    interpolate(entry, x, y, v);
+                    // The pixels of this row that the same triangle owns, as many as the batch
+                    // has room for, interpolated together.
+                    int n = 1;
+                    while (n < kBatchLanes - lanes && x + n < rect.x1 &&
+                           ownerRow[x + n - tx] == owner)
+                        ++n;
+                    interpolateRun<K>(*entry.triangle, entry.varyings, target.weights, x, y, n, run,
+                                      0);
                     // The back face's flipped normal, as PhongShader::pixel (negation is exact).
                     float sign = entry.triangle->backFace && draws[entry.object].shader->twoSided
                                      ? -1.0f
                                      : 1.0f;
-                    for (int c = 0; c < 3; ++c) {
-                        batch.positionView[c][lanes] = v[c];
-                        batch.normalView[c][lanes] = sign * v[3 + c];
+                    for (int i = 0; i < n; ++i) {
+                        for (int c = 0; c < 3; ++c) {
+                            batch.positionView[c][lanes + i] = run[c][i];
+                            batch.normalView[c][lanes + i] = sign * run[3 + c][i];
+                        }
+                        whereX[lanes + i] = x + i;
+                        whereY[lanes + i] = y;
                     }
-                    whereX[lanes] = x;
-                    whereY[lanes] = y;
-                    if (++lanes == kBatchLanes) flush();
-                    ++shadedHere;
+                    lanes += n;
+                    x += n;
+                    shadedHere += static_cast<std::uint64_t>(n);
+                    if (lanes == kBatchLanes) flush();
                 }
+            }
             if (lanes > 0) flush();
         } else {
-            for (int y = rect.y0; y < rect.y1; ++y)
-                for (int x = rect.x0; x < rect.x1; ++x) {
-                    const std::uint32_t owner = buffers.owner[index(x, y)];
+            alignas(64) float run[K > 0 ? K : 1][kBatchLanes];
+            for (int y = rect.y0; y < rect.y1; ++y) {
+                const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
+                for (int x = rect.x0; x < rect.x1;) {
+                    const std::uint32_t owner = ownerRow[x - tx];
                     if (owner == 0) {
                         writer.writeBackground(buffers.bytes, tx, ty, x, y);
+                        ++x;
                         continue;
                     }
                     const TileEntry& entry = entries[owner];
-                    float interpolated[K > 0 ? K : 1];
-                    interpolate(entry, x, y, interpolated);
-                    Vec3 c = draws[entry.object].shader->pixel(
-                        interpolated, entry.triangle->faceColour, entry.triangle->backFace);
-                    writer.write(buffers.bytes, tx, ty, x, y, c.x, c.y, c.z);
-                    ++shadedHere;
+                    int n = 1;
+                    while (n < kBatchLanes && x + n < rect.x1 && ownerRow[x + n - tx] == owner) ++n;
+                    if constexpr (K > 0)
+                        interpolateRun<K>(*entry.triangle, entry.varyings, target.weights, x, y, n,
+                                          run, 0);
+                    const Shader& shader = *draws[entry.object].shader;
+                    for (int i = 0; i < n; ++i) {
+                        float interpolated[K > 0 ? K : 1];
+                        for (int v = 0; v < K; ++v) interpolated[v] = run[v][i];
+                        Vec3 c = shader.pixel(interpolated, entry.triangle->faceColour,
+                                              entry.triangle->backFace);
+                        writer.write(buffers.bytes, tx, ty, x + i, y, c.x, c.y, c.z);
+                    }
+                    x += n;
+                    shadedHere += static_cast<std::uint64_t>(n);
                 }
+            }
         }
         writer.finishTile(buffers.bytes, rect);
         covered[tile] = coveredHere;

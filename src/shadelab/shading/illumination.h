@@ -117,7 +117,8 @@ inline Vec3Lanes<F> evaluateIlluminationLanes(const LightingSetup& setup, const 
     Vec3Lanes<F> result = detail::splat3<F>(base);
     Vec3Lanes<F> toViewer =
         normalizeOrZeroLanes(Vec3Lanes<F>{-positionView.x, -positionView.y, -positionView.z});
-    for (const EyeLight& light : setup.lights) {
+    // One light's term, zero in lanes it does not reach.
+    auto lightTerm = [&](const EyeLight& light) {
         Vec3Lanes<F> toLight;
         F fatt = splat<F>(1.0f);
         MaskOf<F> active = zero == zero;
@@ -171,10 +172,22 @@ inline Vec3Lanes<F> evaluateIlluminationLanes(const LightingSetup& setup, const 
                 detail::scaleLanes(detail::splat3<F>(light.specular * m.specularColor),
                                    splat<F>(m.ks) * s));
         }
-        result = {result.x + select(active, contribution.x * fatt, zero),
-                  result.y + select(active, contribution.y * fatt, zero),
-                  result.z + select(active, contribution.z * fatt, zero)};
+        return Vec3Lanes<F>{select(active, contribution.x * fatt, zero),
+                            select(active, contribution.y * fatt, zero),
+                            select(active, contribution.z * fatt, zero)};
+    };
+    // Two lights per step: their terms are independent chains of long-latency operations
+    // (square roots, divisions, the power's polynomials) that the CPU can then overlap. They are
+    // still added in the lights' order, so the sum rounds as one light at a time would.
+    const std::size_t lightCount = setup.lights.size();
+    std::size_t next = 0;
+    for (; next + 1 < lightCount; next += 2) {
+        Vec3Lanes<F> first = lightTerm(setup.lights[next]);
+        Vec3Lanes<F> second = lightTerm(setup.lights[next + 1]);
+        result = detail::addLanes(result, first);
+        result = detail::addLanes(result, second);
     }
+    if (next < lightCount) result = detail::addLanes(result, lightTerm(setup.lights[next]));
     auto clamp01 = [&](F v) {
         return select(v < zero, zero, select(splat<F>(1.0f) < v, splat<F>(1.0f), v));
     };
