@@ -111,12 +111,11 @@ int runBench(const std::vector<std::string>& args) {
     // frame builds the normals and buffers that the timed frames reuse.
     Renderer renderer;
     RenderStats stats;
-    Image image;
-    renderer.render(command.scene, meshes, image, &stats);
+    renderer.render(command.scene, meshes, &stats);
     std::vector<double> frameMs;
     for (int i = 0; i < command.benchFrames; ++i) {
         auto start = Clock::now();
-        renderer.render(command.scene, meshes, image, &stats);
+        renderer.render(command.scene, meshes, &stats);
         frameMs.push_back(millisecondsSince(start));
     }
     std::vector<double> sorted = frameMs;
