@@ -33,13 +33,6 @@ ClipPlanes makeClipPlanes(float guardBandX, float guardBandY) {
     }};
 }
 
-unsigned outcode(const Vec4& v, const ClipPlanes& planes) {
-    unsigned mask = 0;
-    for (int p = 0; p < kClipPlaneCount; ++p)
-        if (planeDistance(planes.planes[p], v) < 0.0f) mask |= 1u << p;
-    return mask;
-}
-
 ClipResult clipTriangle(const ClipVertex in[3], int varyingCount, const ClipPlanes& planes,
                         bool screenSpaceVaryings, ClipVertex out[kMaxClippedVertices]) {
     // Trivial accept and reject first: nearly every triangle is one or the other.

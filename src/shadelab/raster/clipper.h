@@ -27,8 +27,16 @@ struct ClipPlanes {
 ClipPlanes makeClipPlanes(float guardBandX, float guardBandY);
 
 // Bit p is set when v is outside plane p. A triangle whose three outcodes are zero needs no
-// clipping; one whose outcodes share a bit is wholly outside.
-unsigned outcode(const Vec4& v, const ClipPlanes& planes);
+// clipping; one whose outcodes share a bit is wholly outside. Inline: the vertex stage calls it
+// for every vertex.
+inline unsigned outcode(const Vec4& v, const ClipPlanes& planes) {
+    unsigned mask = 0;
+    for (int p = 0; p < kClipPlaneCount; ++p) {
+        const Vec4& q = planes.planes[p];
+        if (q.x * v.x + q.y * v.y + q.z * v.z + q.w * v.w < 0.0f) mask |= 1u << p;
+    }
+    return mask;
+}
 
 // Varyings at a new vertex are interpolated linearly in clip space, which is what a
 // perspective-correct rasterizer needs. With screenSpaceVaryings they are instead interpolated

@@ -7,10 +7,6 @@
 namespace shadelab {
 namespace {
 
-std::int64_t snap(float pixels) {
-    return static_cast<std::int64_t>(std::llround(static_cast<double>(pixels) * kSubpixelScale));
-}
-
 // Floor division for a positive divisor, correct for negative numerators too.
 std::int64_t floorDiv(std::int64_t a, std::int64_t b) {
     std::int64_t q = a / b;
@@ -18,8 +14,6 @@ std::int64_t floorDiv(std::int64_t a, std::int64_t b) {
 }
 
 }  // namespace
-
-FixedVertex snapVertex(const RasterVertex& v) { return {snap(v.x), snap(v.y), v.z, v.invW}; }
 
 bool setupTriangle(const RasterVertex in[3], const PixelRect& viewport, TriangleSetup& out) {
     FixedVertex fixed[3] = {snapVertex(in[0]), snapVertex(in[1]), snapVertex(in[2])};

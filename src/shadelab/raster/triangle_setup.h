@@ -38,7 +38,16 @@ struct FixedVertex {
     float z = 0, invW = 1;
 };
 
-FixedVertex snapVertex(const RasterVertex& v);
+// Rounds to the nearest 1/256 pixel, halves away from zero (as llround, without the call): x
+// times 256 is exact in double, and so is adding one half to it within the guard band's range.
+inline std::int64_t snapToSubpixels(float pixels) {
+    double scaled = static_cast<double>(pixels) * kSubpixelScale;
+    return static_cast<std::int64_t>(scaled + (scaled < 0 ? -0.5 : 0.5));
+}
+
+inline FixedVertex snapVertex(const RasterVertex& v) {
+    return {snapToSubpixels(v.x), snapToSubpixels(v.y), v.z, v.invW};
+}
 
 // Returns false (nothing to draw) for a triangle with zero area after snapping or one whose
 // bounding box misses the viewport.
