@@ -140,10 +140,27 @@ struct SetupCounters {
 struct SetTriangle {
     const TriangleSetup* setup;
     bool backFace;
-    Vec3 faceColour;
+    Vec3 faceColour;  // zero when the caller lights faces itself (kFaceColours false)
     const std::uint32_t* vertexIds;
     const ClipVertex* const* fan;
+    std::uint32_t face;  // the mesh triangle it comes from
 };
+
+// The flat shader's lighting of face f, from what runs it: the centroid and the unnormalised
+// eye-space face normal (normalised as normalizeForShading does, and negated for a back face
+// lit two-sided). setUpTriangles lights faces through FlatShader::face; the tiled pipeline
+// batches these inputs through the SIMD kernel instead, for the same bits.
+struct FaceLightingInput {
+    Vec3 centroidView, normalView;
+};
+
+inline FaceLightingInput faceLightingInput(const ShadingMesh& mesh, const VertexStageOutput& vs,
+                                           const Mat4& normalFromObject, std::size_t f, bool flip) {
+    const Triangle& tri = mesh.triangles[f];
+    Vec3 a = vs.positionsView[tri[0]], b = vs.positionsView[tri[1]], c = vs.positionsView[tri[2]];
+    Vec3 n = transformDirection(normalFromObject, mesh.faceNormals[f]);
+    return {(a + b + c) / 3.0f, flip ? -n : n};
+}
 
 struct FrontEndParams {
     CullMode cull = CullMode::None;
@@ -153,8 +170,9 @@ struct FrontEndParams {
 };
 
 // Sets up triangles [begin, end) in order, calling emit(const SetTriangle&) for each piece
-// that survives clipping and culling.
-template <class Shader, class Emit>
+// that survives clipping and culling. kFaceColours false leaves the flat shader's face colours
+// to the caller (see FaceLightingInput).
+template <bool kFaceColours = true, class Shader, class Emit>
 void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const Shader& shader,
                     const Mat4& normalFromObject, const FrontEndParams& params, std::size_t begin,
                     std::size_t end, SetupCounters& counters, Emit&& emit) {
@@ -165,13 +183,12 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
                (params.cull == CullMode::Front && !backFace);
     };
     auto faceColourOf = [&](std::size_t f, bool backFace) {
-        if constexpr (!Shader::kUsesFaceColour) return Vec3{};
-        const Triangle& tri = mesh.triangles[f];
-        Vec3 a = vs.positionsView[tri[0]], b = vs.positionsView[tri[1]],
-             c = vs.positionsView[tri[2]];
-        Vec3 faceNormal =
-            normalizeForShading(transformDirection(normalFromObject, mesh.faceNormals[f]));
-        return shader.face((a + b + c) / 3.0f, faceNormal, backFace);
+        if constexpr (!Shader::kUsesFaceColour || !kFaceColours) {
+            return Vec3{};
+        } else {
+            FaceLightingInput in = faceLightingInput(mesh, vs, normalFromObject, f, false);
+            return shader.face(in.centroidView, normalizeForShading(in.normalView), backFace);
+        }
     };
 
     for (std::size_t f = begin; f < end; ++f) {
@@ -206,7 +223,8 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
                 ++counters.culled;
                 continue;
             }
-            emit(SetTriangle{&setup, backFace, faceColourOf(f, backFace), tri.data(), nullptr});
+            emit(SetTriangle{&setup, backFace, faceColourOf(f, backFace), tri.data(), nullptr,
+                             static_cast<std::uint32_t>(f)});
             continue;
         }
 
@@ -240,7 +258,8 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
                 faceColour = faceColourOf(f, backFace);
                 haveFaceColour = true;
             }
-            emit(SetTriangle{&setup, backFace, faceColour, nullptr, fan});
+            emit(SetTriangle{&setup, backFace, faceColour, nullptr, fan,
+                             static_cast<std::uint32_t>(f)});
             drewAny = true;
         }
         if (!drewAny && culledAny) ++counters.culled;

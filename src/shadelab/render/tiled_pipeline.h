@@ -87,6 +87,33 @@ struct TiledWorkspace {
     std::vector<BinnedRange> ranges;
 };
 
+// Flat shading's face colours, kBatchLanes faces at a time through the SIMD kernel: the same
+// bits as FlatShader::face in setUpTriangles (faceLightingInput, normalised in the kernel as
+// normalizeForShading does; negating before normalising gives the negated unit normal).
+inline void lightFacesInBatches(const ShadingMesh& mesh, const VertexStageOutput& vs,
+                                const FlatShader& shader, const Mat4& normalFromObject,
+                                const std::vector<std::uint32_t>& faces, BinnedRange& range) {
+    const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
+    IlluminationBatch batch;
+    const std::size_t count = range.triangles.size();
+    for (std::size_t first = 0; first < count; first += kBatchLanes) {
+        const int lanes = static_cast<int>(std::min<std::size_t>(kBatchLanes, count - first));
+        for (int l = 0; l < kBatchLanes; ++l) {
+            std::size_t i = first + static_cast<std::size_t>(std::min(l, lanes - 1));
+            bool flip = range.triangles[i].backFace && shader.twoSided;
+            FaceLightingInput in = faceLightingInput(mesh, vs, normalFromObject, faces[i], flip);
+            for (int c = 0; c < 3; ++c) {
+                batch.positionView[c][l] = in.centroidView[c];
+                batch.normalView[c][l] = in.normalView[c];
+            }
+        }
+        illuminate(*shader.lighting, *shader.material, batch);
+        for (int l = 0; l < lanes; ++l)
+            range.triangles[first + l].faceColour = {batch.colour[0][l], batch.colour[1][l],
+                                                     batch.colour[2][l]};
+    }
+}
+
 // The front end of one object: its vertex stage, set-up and bins, into workspace.
 template <class Shader>
 void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Shader& shader,
@@ -120,9 +147,13 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
         std::size_t begin = r * kRangeTriangles;
         std::size_t end = std::min(triangleCount, begin + kRangeTriangles);
         range.triangles.reserve(end - begin);
-        setUpTriangles(
+        constexpr bool kBatchedFaces = std::is_same_v<Shader, FlatShader>;
+        thread_local std::vector<std::uint32_t> faces;  // of range.triangles, when batched
+        faces.clear();
+        setUpTriangles<!kBatchedFaces>(
             mesh, vs, shader, normalFromObject, params, begin, end, range.counters,
             [&](const SetTriangle& s) {
+                if constexpr (kBatchedFaces) faces.push_back(s.face);
                 TileTriangle t;
                 t.setup = *s.setup;
                 t.backFace = s.backFace;
@@ -139,6 +170,8 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
                 }
                 range.triangles.push_back(t);
             });
+        if constexpr (kBatchedFaces)
+            lightFacesInBatches(mesh, vs, shader, normalFromObject, faces, range);
         binRange(range, grid);
     });
     for (const BinnedRange& range : ranges) {
