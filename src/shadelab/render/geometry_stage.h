@@ -46,7 +46,6 @@ constexpr std::uint8_t kNonFiniteOutcode = 0x80;
 struct VertexStageOutput {
     int varyingCount = 0;
     HugeVector<Vec3> positionsView;
-    HugeVector<Vec4> positionsClip;
     HugeVector<float> varyings;         // varyingCount per vertex
     HugeVector<std::uint8_t> outcodes;  // clip outcode, or kNonFiniteOutcode
     HugeVector<FixedVertex> screen;     // valid where the outcode is 0
@@ -100,7 +99,6 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
     const Mat4 normalFromObject = normalMatrix(viewFromObject);
     out.varyingCount = K;
     out.positionsView.resize(n);
-    out.positionsClip.resize(n);
     out.varyings.resize(n * K);
     out.outcodes.resize(n);
     out.screen.resize(n);
@@ -111,7 +109,6 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
             Vec3 p = transformPoint(viewFromObject, mesh.positions[i]);
             Vec4 clip = clipFromView * Vec4(p, 1.0f);
             out.positionsView[i] = p;
-            out.positionsClip[i] = clip;
             if constexpr (!kBatched || !std::is_same_v<Shader, GouraudShader>) {
                 Vec3 normal =
                     normalizeForShading(transformDirection(normalFromObject, mesh.normals[i]));
@@ -163,6 +160,7 @@ inline FaceLightingInput faceLightingInput(const ShadingMesh& mesh, const Vertex
 }
 
 struct FrontEndParams {
+    Mat4 clipFromView;
     CullMode cull = CullMode::None;
     bool screenSpaceVaryings = false;
     int width = 0, height = 0;
@@ -230,7 +228,9 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
 
         ClipVertex in[3];
         for (int k = 0; k < 3; ++k) {
-            in[k].position = vs.positionsClip[tri[k]];
+            // Recomputed rather than stored for every vertex: the same expression as in the
+            // vertex stage, so the same bits, and only the few clipped triangles need it.
+            in[k].position = params.clipFromView * Vec4(vs.positionsView[tri[k]], 1.0f);
             for (int v = 0; v < K; ++v) in[k].varyings[v] = vs.varyings[tri[k] * K + v];
         }
         ClipVertex polygon[kMaxClippedVertices];

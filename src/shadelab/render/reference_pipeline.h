@@ -15,8 +15,9 @@ void drawMeshReference(const ShadingMesh& mesh, const DrawParams& draw, const Sh
     constexpr std::size_t kSetupRange = 2048;
     constexpr int kBandRows = 16;
 
-    const FrontEndParams params{draw.cull, draw.screenSpaceVaryings, target.width, target.height,
-                                guardBandPlanes(target.width, target.height)};
+    const FrontEndParams params{
+        draw.clipFromView, draw.cull,     draw.screenSpaceVaryings,
+        target.width,      target.height, guardBandPlanes(target.width, target.height)};
     VertexStageOutput vs;
     runVertexStage<false>(mesh, draw.viewFromObject, draw.clipFromView, shader, params.planes,
                           target.width, target.height, target.threads, draw.cull != CullMode::Back,

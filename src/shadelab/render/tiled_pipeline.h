@@ -121,8 +121,9 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
     constexpr int K = Shader::kVaryingCount;
     constexpr std::size_t kRangeTriangles = 1 << 14;
 
-    const FrontEndParams params{draw.cull, draw.screenSpaceVaryings, target.width, target.height,
-                                guardBandPlanes(target.width, target.height)};
+    const FrontEndParams params{
+        draw.clipFromView, draw.cull,     draw.screenSpaceVaryings,
+        target.width,      target.height, guardBandPlanes(target.width, target.height)};
     VertexStageOutput& vs = workspace.vertices;
     {
         StageTimer timer(target.stats.vertexMs);
