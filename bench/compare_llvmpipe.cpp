@@ -585,17 +585,18 @@ int runComparison(const Options& o) {
         lpThreads != nullptr ? lpThreads : "(unset)", llvmpipeThreadCount(),
         o.glFormat == OpenGLColourFormat::Unorm8 ? "RGBA8" : "RGBA32F");
     std::printf(
-        "- frame: Shadelab = one render() call to an 8-bit image (ratio and met use it), and "
-        "one Renderer::render() call of a Renderer kept across frames (buffers and normals "
-        "reused) beside it; llvmpipe = clear + draw + glFinish of the scene uploaded once, and "
-        "clear + draw + glReadPixels beside it\n");
+        "- frame: Shadelab = one Renderer::render() call of a Renderer kept across frames "
+        "(buffers and normals reused, as llvmpipe reuses its uploaded buffers; ratio and met use "
+        "it), and one render() call (which also builds the normals and buffers) beside it; "
+        "llvmpipe = clear + draw + glFinish of the scene uploaded once, and clear + draw + "
+        "glReadPixels beside it\n");
     std::printf(
         "- ms are median (min-max); ratio = llvmpipe / Shadelab; agreement: PSNR of "
         "Shadelab's render() image against llvmpipe's, and pixels off by more than %d/255\n\n",
         kOffThreshold);
     std::printf(
-        "| scene | coverage | Shadelab render() ms | Shadelab Renderer ms | llvmpipe ms | "
-        "llvmpipe + readback ms | ratio | ratio, Renderer | target | met | PSNR dB | "
+        "| scene | coverage | Shadelab Renderer ms | Shadelab render() ms | llvmpipe ms | "
+        "llvmpipe + readback ms | ratio | ratio, render() | target | met | PSNR dB | "
         "off > %d/255 |\n",
         kOffThreshold);
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -623,16 +624,16 @@ int runComparison(const Options& o) {
         std::snprintf(coverageText, sizeof coverageText, "%.1f%%", 100.0 * coverage(t.renderImage));
         if (!t.glError.empty()) {
             std::printf("| %s | %s | %s | %s | unavailable: %s | | | | %.0fx | | | |\n",
-                        name.c_str(), coverageText, formatTiming(t.render).c_str(),
-                        formatTiming(t.renderer).c_str(), t.glError.c_str(), b->targetRatio);
+                        name.c_str(), coverageText, formatTiming(t.renderer).c_str(),
+                        formatTiming(t.render).c_str(), t.glError.c_str(), b->targetRatio);
         } else {
             saveImage(o, t.glImage, name + "-llvmpipe");
-            double ratio = t.glFinish.median / t.render.median;
-            double reusedRatio = t.glFinish.median / t.renderer.median;
+            double ratio = t.glFinish.median / t.renderer.median;
+            double oneCallRatio = t.glFinish.median / t.render.median;
             std::printf("| %s | %s | %s | %s | %s | %s | %.2f | %.2f | %.0fx | %s | %s |\n",
-                        name.c_str(), coverageText, formatTiming(t.render).c_str(),
-                        formatTiming(t.renderer).c_str(), formatTiming(t.glFinish).c_str(),
-                        formatTiming(t.glRead).c_str(), ratio, reusedRatio, b->targetRatio,
+                        name.c_str(), coverageText, formatTiming(t.renderer).c_str(),
+                        formatTiming(t.render).c_str(), formatTiming(t.glFinish).c_str(),
+                        formatTiming(t.glRead).c_str(), ratio, oneCallRatio, b->targetRatio,
                         ratio >= b->targetRatio ? "yes" : "no",
                         formatAgreement(t.renderImage, t.glImage).c_str());
         }

@@ -64,8 +64,9 @@ struct Scene {
 };
 
 // Largest image the renderer accepts: per side, and in samples (pixels times ssaa squared; each
-// sample costs 16 bytes of colour and depth while rendering).
+// sample costs up to 16 bytes of colour and depth while rendering: the reference rasterizer's
+// colour and depth, the tiled one's colour samples with SSAA).
 constexpr int kMaxImageSide = 16384;
-constexpr long long kMaxImageSamples = 8192LL * 8192LL;  // 16 bytes each: about 1 GiB
+constexpr long long kMaxImageSamples = 8192LL * 8192LL;  // at 16 bytes each: 1 GiB
 
 }  // namespace shadelab
