@@ -45,7 +45,8 @@ inline void edgeValuesAt(const TriangleSetup& t, int x, int y, std::int64_t e[3]
     std::int64_t py = std::int64_t{y} * kSubpixelScale + half;
     for (int k = 0; k < 3; ++k) {
         int a = (k + 1) % 3, b = (k + 2) % 3;
-        e[k] = (t.x[b] - t.x[a]) * (py - t.y[a]) - (t.y[b] - t.y[a]) * (px - t.x[a]);
+        e[k] = std::int64_t{t.x[b] - t.x[a]} * (py - t.y[a]) -
+               std::int64_t{t.y[b] - t.y[a]} * (px - t.x[a]);
     }
 }
 

@@ -1,4 +1,2 @@
-list(APPEND SHADELAB_SOURCES
-  src/shadelab/raster/clipper.cpp
-  src/shadelab/raster/triangle_setup.cpp
-)
+list(APPEND SHADELAB_SOURCES src / shadelab / raster / clipper.cpp src / shadelab / raster /
+     triangle_setup.cpp)

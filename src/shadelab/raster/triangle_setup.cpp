@@ -37,21 +37,21 @@ bool setupTriangle(const FixedVertex in[3], const PixelRect& viewport, TriangleS
     }
     for (int i = 0; i < 3; ++i) {
         int s = order[i];
-        out.x[i] = x[s];
-        out.y[i] = y[s];
+        out.x[i] = static_cast<std::int32_t>(x[s]);
+        out.y[i] = static_cast<std::int32_t>(y[s]);
         out.z[i] = in[s].z;
         out.invW[i] = in[s].invW;
-        out.source[i] = s;
+        out.source[i] = static_cast<std::uint8_t>(s);
     }
     out.doubleArea = area;
     out.invDoubleArea = 1.0f / static_cast<float>(area);
 
     // Pixel (px, py) has its centre at ((px + 0.5), (py + 0.5)) pixels; it can be covered only
     // if that centre lies within the fixed-point bounding box.
-    std::int64_t minX = std::min({out.x[0], out.x[1], out.x[2]});
-    std::int64_t maxX = std::max({out.x[0], out.x[1], out.x[2]});
-    std::int64_t minY = std::min({out.y[0], out.y[1], out.y[2]});
-    std::int64_t maxY = std::max({out.y[0], out.y[1], out.y[2]});
+    std::int64_t minX = std::min({x[0], x[1], x[2]});
+    std::int64_t maxX = std::max({x[0], x[1], x[2]});
+    std::int64_t minY = std::min({y[0], y[1], y[2]});
+    std::int64_t maxY = std::max({y[0], y[1], y[2]});
     const std::int64_t half = kSubpixelScale / 2;
     std::int64_t px0 = floorDiv(minX - half + kSubpixelScale - 1, kSubpixelScale);
     std::int64_t px1 = floorDiv(maxX - half, kSubpixelScale) + 1;

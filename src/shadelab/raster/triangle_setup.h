@@ -21,20 +21,23 @@ struct PixelRect {
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
 
+// Fixed-point coordinates fit 32 bits: within the guard band (clipper.h) they stay below
+// (16384 + 2 * 8192) * 256 in magnitude. Edge functions multiply them in 64 bits. The record is
+// kept small because the tiled pipeline stores one per triangle and reads it back per tile.
 struct TriangleSetup {
     // Fixed-point vertices, reordered so that the doubled signed area is positive.
-    std::int64_t x[3], y[3];
+    std::int32_t x[3], y[3];
     std::int64_t doubleArea;
     float invDoubleArea;  // 1 / float(doubleArea), once per triangle
     float z[3], invW[3];
-    int source[3];     // input vertex index of each setup vertex: {0, 1, 2} or {0, 2, 1}
-    bool frontFacing;  // the input vertices run counter-clockwise as the viewer sees them
-    PixelRect bounds;  // pixels whose centres may be covered, clipped to the viewport
+    std::uint8_t source[3];  // input vertex index of each setup vertex: {0, 1, 2} or {0, 2, 1}
+    bool frontFacing;        // the input vertices run counter-clockwise as the viewer sees them
+    PixelRect bounds;        // pixels whose centres may be covered, clipped to the viewport
 };
 
 // A projected vertex snapped to the fixed-point grid.
 struct FixedVertex {
-    std::int64_t x = 0, y = 0;
+    std::int32_t x = 0, y = 0;
     float z = 0, invW = 1;
 };
 
@@ -46,7 +49,8 @@ inline std::int64_t snapToSubpixels(float pixels) {
 }
 
 inline FixedVertex snapVertex(const RasterVertex& v) {
-    return {snapToSubpixels(v.x), snapToSubpixels(v.y), v.z, v.invW};
+    return {static_cast<std::int32_t>(snapToSubpixels(v.x)),
+            static_cast<std::int32_t>(snapToSubpixels(v.y)), v.z, v.invW};
 }
 
 // Returns false (nothing to draw) for a triangle with zero area after snapping or one whose

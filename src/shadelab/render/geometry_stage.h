@@ -208,8 +208,9 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
                 // Cull on the sign of the area before the rest of the set-up: with back faces
                 // culled, half of a closed mesh goes no further. (The set-up's own area test
                 // gives the same facing: frontFacing is area < 0.)
-                std::int64_t area = (fixed[1].x - fixed[0].x) * (fixed[2].y - fixed[0].y) -
-                                    (fixed[1].y - fixed[0].y) * (fixed[2].x - fixed[0].x);
+                std::int64_t area =
+                    std::int64_t{fixed[1].x - fixed[0].x} * (fixed[2].y - fixed[0].y) -
+                    std::int64_t{fixed[1].y - fixed[0].y} * (fixed[2].x - fixed[0].x);
                 if (area != 0 && isCulled(area > 0)) {
                     ++counters.culled;
                     continue;
