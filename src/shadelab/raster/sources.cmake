@@ -1,2 +1,4 @@
-list(APPEND SHADELAB_SOURCES src / shadelab / raster / clipper.cpp src / shadelab / raster /
-     triangle_setup.cpp)
+list(APPEND SHADELAB_SOURCES
+  src/shadelab/raster/clipper.cpp
+  src/shadelab/raster/triangle_setup.cpp
+)
