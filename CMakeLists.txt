@@ -38,7 +38,7 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 # Each layer lists its own sources (src/shadelab/<layer>/sources.cmake), so the tree shows the
 # pipeline and a change to one layer touches one list.
 set(SHADELAB_SOURCES "")
-foreach(layer core mesh scene shading raster render image gallery)
+foreach(layer core mesh scene shading raster render image gallery viewer)
   include(src/shadelab/${layer}/sources.cmake)
 endforeach()
 
@@ -47,13 +47,35 @@ target_include_directories(shadelab_lib PUBLIC src)
 target_compile_options(shadelab_lib PRIVATE ${SHADELAB_WARNINGS})
 target_link_libraries(shadelab_lib PUBLIC PNG::PNG Threads::Threads PkgConfig::TOMLPP)
 
+# The interactive viewer's window (`shadelab view`, apps/viewer/): SDL2 and Dear ImGui from
+# Debian's packages (libsdl2-dev, libimgui-dev; scripts/setup.sh installs them). Debian's
+# libimgui.a holds the core only; the SDL2 and SDL_Renderer backends ship as sources with the
+# package's examples and are compiled here, without our warnings (they are not our code).
+pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+set(SHADELAB_IMGUI_BACKENDS_DIR "/usr/share/doc/libimgui-dev/examples/backends" CACHE PATH
+  "Folder holding Dear ImGui's imgui_impl_sdl.cpp and imgui_impl_sdlrenderer.cpp")
+foreach(backend imgui_impl_sdl.cpp imgui_impl_sdlrenderer.cpp)
+  if(NOT EXISTS "${SHADELAB_IMGUI_BACKENDS_DIR}/${backend}")
+    message(FATAL_ERROR "${SHADELAB_IMGUI_BACKENDS_DIR}/${backend} not found: the viewer needs "
+      "the Dear ImGui backend sources of Debian's libimgui-dev (run scripts/setup.sh, or set "
+      "SHADELAB_IMGUI_BACKENDS_DIR to the folder that holds them)")
+  endif()
+endforeach()
+add_library(shadelab_imgui_backends STATIC
+  ${SHADELAB_IMGUI_BACKENDS_DIR}/imgui_impl_sdl.cpp
+  ${SHADELAB_IMGUI_BACKENDS_DIR}/imgui_impl_sdlrenderer.cpp)
+target_include_directories(shadelab_imgui_backends PUBLIC /usr/include/imgui/backends)
+target_link_libraries(shadelab_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::SDL2)
+
 add_executable(shadelab apps/cli/main.cpp apps/cli/render_options.cpp apps/cli/error_exit.cpp
-  apps/cli/gallery_command.cpp apps/cli/mesh_command.cpp)
+  apps/cli/gallery_command.cpp apps/cli/mesh_command.cpp apps/viewer/view_command.cpp
+  apps/viewer/viewer_window.cpp)
 target_compile_options(shadelab PRIVATE ${SHADELAB_WARNINGS})
 target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}"
   SHADELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes/gallery")
 target_include_directories(shadelab PRIVATE apps)
-target_link_libraries(shadelab PRIVATE shadelab_lib)
+target_link_libraries(shadelab PRIVATE shadelab_lib shadelab_imgui_backends)
 
 # The OpenGL reference renderer, which the Mesa tests and the llvmpipe benchmark both link.
 if(SHADELAB_BUILD_TESTS OR SHADELAB_BUILD_BENCH)

@@ -59,13 +59,14 @@ for step in "${steps[@]}"; do
         tsan)
             timed "tsan: build" build tsan
             # The threaded code: the renderer (parallelFor, bands and tiles on every thread
-            # count), the thread-count determinism tests, and the command line end to end
+            # count), the viewer's render thread, the thread-count determinism tests, and the
+            # command line end to end
             # (its child processes are built with TSan too). The whole suite takes about a
             # minute under TSan too, but its tests with time bounds (a mesh checked in under a
             # second) fail at TSan's speed.
             timed "tsan: threaded tests" \
                 ctest --test-dir build/tsan -j "$jobs" --output-on-failure --timeout 900 \
-                -R 'Renderer|Thread|Parallel|Tiled|Golden|Cli|ExitCodes|NastyGeometry' \
+                -R 'Renderer|RenderWorker|Thread|Parallel|Tiled|Golden|Cli|ExitCodes|NastyGeometry' \
                 -E "$not_mesa"
             ;;
         fuzz)

@@ -21,4 +21,19 @@ fi
 for mode in screen perspective; do
   $bin render --scene examples/receding_floor.toml --interpolation "$mode" -o "$out/floor_$mode.png"
 done
+# The viewer's window (README, "Interactive viewer"), under a virtual X server: the script
+# places the two lights where their markers show and takes a screenshot of the whole window.
+if [ -f "$bunny" ] && command -v xvfb-run >/dev/null; then
+  script=$(mktemp)
+  trap 'rm -f "$script"' EXIT
+  cat >"$script" <<STEPS
+set light 0 position 0.9 0.9 1.3
+set light 1 position -1.1 0.1 0.9
+wait frames 3
+screenshot window $out/viewer.png
+STEPS
+  xvfb-run -a -s "-screen 0 1920x1080x24" $bin view "$bunny" --size 900x680 \
+    --color 0.85,0.8,0.7 --light "$light" --light "$fill" --ks 0.4 --shininess 24 \
+    --script "$script"
+fi
 echo "wrote $out"

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # Test sources mirror src/shadelab/: each folder lists its own files in sources.cmake.
 set(SHADELAB_TEST_SOURCES "")
-foreach(layer core mesh scene shading raster render image gallery cli reference robustness)
+foreach(layer core mesh scene shading raster render image gallery viewer cli reference robustness)
   include(${layer}/sources.cmake)
 endforeach()
 
@@ -21,6 +21,15 @@ target_compile_definitions(shadelab_tests PRIVATE
   SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SHADELAB_CLI_PATH="$<TARGET_FILE:shadelab>")
 add_dependencies(shadelab_tests shadelab)
+
+# The viewer's end-to-end test starts the real window on a virtual X server (Debian's xvfb, which
+# scripts/setup.sh installs). Without xvfb-run the test fails and says so rather than passing.
+find_program(SHADELAB_XVFB_RUN xvfb-run)
+if(NOT SHADELAB_XVFB_RUN)
+  message(WARNING "xvfb-run not found (Debian package xvfb): the viewer's end-to-end test will fail")
+  set(SHADELAB_XVFB_RUN "")
+endif()
+target_compile_definitions(shadelab_tests PRIVATE SHADELAB_XVFB_RUN="${SHADELAB_XVFB_RUN}")
 
 gtest_discover_tests(shadelab_tests DISCOVERY_TIMEOUT 60
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,6 +1,7 @@
 // The `shadelab` command: argument dispatch, timing and error reporting only; all the work is
 // in the library. Exit codes: 0 success, 1 internal error, 2 usage error, 3 unreadable or
-// invalid input, 4 output could not be written, 5 a request over a stated limit.
+// invalid input, 4 output could not be written, 5 a request over a stated limit, 7 (view) no
+// window could be opened.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,6 +20,7 @@
 #include "shadelab/image/png_io.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/render/renderer.h"
+#include "viewer/view_command.h"
 
 namespace shadelab {
 namespace {
@@ -26,6 +28,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: shadelab render [MESH] [--scene FILE.toml] [options] -o OUT.png\n"
     "       shadelab bench  [MESH] [--scene FILE.toml] [options] [--frames N]\n"
+    "       shadelab view   [MESH] [--scene FILE.toml] [options] [--script FILE]\n"
     "       shadelab gallery -o DIR [--only NAME]\n"
     "       shadelab mesh check MESH | mesh repair MESH -o OUT.obj\n"
     "       shadelab --help | --version\n"
@@ -153,10 +156,11 @@ int run(int argc, char** argv) {
     }
     if (sub == "render") return runRender(args);
     if (sub == "bench") return runBench(args);
+    if (sub == "view") return runViewCommand(args);
     if (sub == "gallery") return runGalleryCommand(args);
     if (sub == "mesh") return runMeshCommand(args);
     throw Error(ErrorKind::Usage,
-                "unknown command '" + sub + "' (expected render, bench, gallery or mesh)");
+                "unknown command '" + sub + "' (expected render, bench, view, gallery or mesh)");
 }
 
 }  // namespace

@@ -30,7 +30,7 @@ struct OptionSpec {
     std::string_view hint;  // what the value looks like, for "missing value" messages
 };
 
-constexpr std::array<OptionSpec, 36> kOptions{{
+constexpr std::array<OptionSpec, 37> kOptions{{
     {"--scene", ValueKind::Required, "FILE.toml"},
     {"--output", ValueKind::Required, "FILE.png"},
     {"--size", ValueKind::Required, "WxH"},
@@ -63,6 +63,7 @@ constexpr std::array<OptionSpec, 36> kOptions{{
     {"--threads", ValueKind::Required, "N"},
     {"--terms", ValueKind::Required, "ambient,diffuse,specular,emission"},
     {"--frames", ValueKind::Required, "N"},
+    {"--script", ValueKind::Required, "FILE"},
     {"--stats", ValueKind::None, ""},
     {"--show-tjunctions", ValueKind::None, ""},
     {"--help", ValueKind::None, ""},
@@ -92,7 +93,7 @@ std::string quoted(std::string_view text) { return "'" + std::string(text) + "'"
 // Everything the flags say, kept apart from the scene until the scene file (or the demo) is
 // loaded, so that flags override it whatever order they come in.
 struct Flags {
-    std::optional<std::string> mesh, scenePath, output;
+    std::optional<std::string> mesh, scenePath, output, script;
     std::optional<int> width, height, ssaa, threads, frames;
     std::optional<ShadingMode> shading;
     std::optional<Interpolation> interpolation;
@@ -353,6 +354,9 @@ void applyOption(Flags& flags, std::string_view name, const std::string& value) 
         flags.terms = termsValue(value);
     } else if (name == "--frames") {
         flags.frames = intValue(name, value, NumberRule{1, kMaxBenchFrames});
+    } else if (name == "--script") {
+        if (value.empty()) usageError(name, "expected a file name");
+        flags.script = value;
     } else if (name == "--stats") {
         flags.stats = true;
     } else if (name == "--show-tjunctions") {
@@ -360,7 +364,7 @@ void applyOption(Flags& flags, std::string_view name, const std::string& value) 
     }
 }
 
-Flags readFlags(const std::vector<std::string>& args, bool bench) {
+Flags readFlags(const std::vector<std::string>& args, RenderCommandKind kind) {
     Flags flags;
     bool optionsEnded = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
@@ -391,7 +395,16 @@ Flags readFlags(const std::vector<std::string>& args, bool bench) {
             throw Error(ErrorKind::Usage,
                         "unknown option " + quoted(name) + suggestion(bare, known, "--"));
         }
-        if (spec->name == "--frames" && !bench) usageError(name, "is only for 'shadelab bench'");
+        if (spec->name == "--frames" && kind != RenderCommandKind::Bench)
+            usageError(name, "is only for 'shadelab bench'");
+        if (spec->name == "--script" && kind != RenderCommandKind::View)
+            usageError(name, "is only for 'shadelab view'");
+        if (kind == RenderCommandKind::View &&
+            (spec->name == "-o" || spec->name == "--output" || spec->name == "--stats" ||
+             spec->name == "--show-tjunctions"))
+            usageError(name,
+                       "is not for 'shadelab view' (save a screenshot or the scene from the "
+                       "window, then 'shadelab render --scene')");
         std::string value;
         switch (spec->value) {
             case ValueKind::None:
@@ -491,7 +504,7 @@ void applyFlags(const Flags& flags, Scene& scene) {
 
 }  // namespace
 
-RenderCommand parseRenderArgs(const std::vector<std::string>& args, bool bench) {
+RenderCommand parseRenderArgs(const std::vector<std::string>& args, RenderCommandKind kind) {
     RenderCommand command;
     // --help wins over everything else on the line, including mistakes in it.
     for (const std::string& arg : args) {
@@ -502,7 +515,8 @@ RenderCommand parseRenderArgs(const std::vector<std::string>& args, bool bench) 
         }
     }
     // Every flag is checked before the scene file is read, so a typo is reported at once.
-    Flags flags = readFlags(args, bench);
+    Flags flags = readFlags(args, kind);
+    if (flags.script) command.scriptPath = *flags.script;
     command.stats = flags.stats;
     command.showTJunctions = flags.showTJunctions;
     if (flags.frames) command.benchFrames = *flags.frames;
@@ -521,7 +535,7 @@ RenderCommand parseRenderArgs(const std::vector<std::string>& args, bool bench) 
     applyFlags(flags, scene);
 
     command.outputPath = scene.output;
-    if (!bench && command.outputPath.empty())
+    if (kind == RenderCommandKind::Render && command.outputPath.empty())
         usageError("-o/--output", "missing: give -o FILE.png (or output.file in the scene file)");
     const RenderOptions& options = scene.options;
     std::string violation = imageSamplesViolation(options.width, options.height, options.ssaa);

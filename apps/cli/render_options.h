@@ -15,6 +15,7 @@ struct RenderCommand {
     std::string outputPath;  // -o, else the scene file's output.file; empty only for bench
     std::string scenePath;   // --scene FILE, if given
     int benchFrames = 10;    // --frames (bench only)
+    std::string scriptPath;  // --script FILE (view only)
     bool stats = false;      // --stats: print the render counters afterwards
     bool showTJunctions = false;  // --show-tjunctions: mark T-junction vertices in the image
     bool help = false;            // --help: print renderHelpText(); nothing else is filled in
@@ -30,7 +31,14 @@ constexpr int kMaxBenchFrames = 100000;
 // the scene is demoScene(). Throws Error(Usage) for a bad command line (the message names the
 // option), Error(Limit) for an image over kMaxImageSide per side or kMaxImageSamples in total
 // (checked before anything is allocated), and the scene file's Error(Input) as it is.
-RenderCommand parseRenderArgs(const std::vector<std::string>& args, bool bench);
+//
+// For `view` (RenderCommandKind::View) there is no output: -o, --frames, --stats and
+// --show-tjunctions are refused, and --script FILE is accepted.
+enum class RenderCommandKind { Render, Bench, View };
+RenderCommand parseRenderArgs(const std::vector<std::string>& args, RenderCommandKind kind);
+inline RenderCommand parseRenderArgs(const std::vector<std::string>& args, bool bench) {
+    return parseRenderArgs(args, bench ? RenderCommandKind::Bench : RenderCommandKind::Render);
+}
 
 // What `shadelab render --help` prints: every option, the scene file in brief, the exit codes
 // and an example.

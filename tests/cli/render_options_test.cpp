@@ -510,5 +510,31 @@ TEST_F(RenderOptionsWithScene, FlagErrorsComeBeforeTheSceneFileIsRead) {
     EXPECT_EQ(failure.kind, ErrorKind::Usage);
 }
 
+TEST(RenderOptions, ViewTakesAScriptAndNeedsNoOutput) {
+    RenderCommand command = parseRenderArgs({"cube", "--script", "steps.txt", "--shading", "flat"},
+                                            RenderCommandKind::View);
+    EXPECT_EQ(command.scriptPath, "steps.txt");
+    EXPECT_TRUE(command.outputPath.empty());
+    EXPECT_EQ(command.scene.options.shading, ShadingMode::Flat);
+}
+
+TEST(RenderOptions, ViewRefusesOutputOptionsAndOnlyViewTakesAScript) {
+    for (const char* option : {"-o", "--stats", "--show-tjunctions"}) {
+        Args args = {"cube", option};
+        if (std::string(option) == "-o") args.push_back("x.png");
+        try {
+            parseRenderArgs(args, RenderCommandKind::View);
+            ADD_FAILURE() << option << " was accepted";
+        } catch (const Error& e) {
+            EXPECT_EQ(e.kind(), ErrorKind::Usage);
+            EXPECT_NE(std::string(e.what()).find("not for 'shadelab view'"), std::string::npos)
+                << e.what();
+        }
+    }
+    Failure failure = parseFailure({"cube", "--script", "s.txt", "-o", "x.png"});
+    EXPECT_EQ(failure.kind, ErrorKind::Usage);
+    EXPECT_NE(failure.message.find("only for 'shadelab view'"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace shadelab

@@ -58,13 +58,12 @@ inline std::string readWholeFile(const std::filesystem::path& path) {
     return s.str();
 }
 
-// Runs SHADELAB_CLI_PATH with args; its output goes to files in scratch (which must exist).
-inline CliRun runCli(const std::vector<std::string>& args, const std::filesystem::path& scratch,
-                     const CliLimits& limits = {}) {
+// Runs the program command[0] (a path) with arguments command[1...]; its output goes to files
+// in scratch (which must exist).
+inline CliRun runProgram(std::vector<std::string> argv0, const std::filesystem::path& scratch,
+                         const CliLimits& limits = {}) {
     const std::string outPath = (scratch / "child.stdout").string();
     const std::string errPath = (scratch / "child.stderr").string();
-    std::vector<std::string> argv0 = {SHADELAB_CLI_PATH};
-    argv0.insert(argv0.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (std::string& a : argv0) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -119,6 +118,14 @@ inline CliRun runCli(const std::vector<std::string>& args, const std::filesystem
     run.out = readWholeFile(outPath);
     run.err = readWholeFile(errPath);
     return run;
+}
+
+// Runs SHADELAB_CLI_PATH with args; its output goes to files in scratch (which must exist).
+inline CliRun runCli(const std::vector<std::string>& args, const std::filesystem::path& scratch,
+                     const CliLimits& limits = {}) {
+    std::vector<std::string> argv0 = {SHADELAB_CLI_PATH};
+    argv0.insert(argv0.end(), args.begin(), args.end());
+    return runProgram(std::move(argv0), scratch, limits);
 }
 
 inline int lineCount(const std::string& s) {

@@ -1,0 +1,73 @@
+// The `view` subcommand: parses the render options, loads the scene, opens the window.
+#include "viewer/view_command.h"
+
+#include <iostream>
+#include <optional>
+
+#include "cli/render_options.h"
+#include "shadelab/core/error.h"
+#include "shadelab/render/renderer.h"
+#include "viewer/viewer_window.h"
+
+namespace shadelab {
+
+std::string viewHelpText() {
+    return R"(Usage: shadelab view [MESH] [--scene FILE.toml] [render options] [--script FILE]
+
+Opens a window with the rendered image and a panel that changes every parameter live.
+Takes the options of 'shadelab render' (see 'shadelab render --help') except -o, --stats,
+--show-tjunctions; --size is the image size (the window's image area).
+
+Mouse (on the image)
+  left drag              orbit about the target; on a light's marker: move that light in
+                         the view plane (a directional light turns)
+  right or middle drag,  pan
+  shift + left drag
+  wheel                  zoom
+Keys
+  r reframe   w wireframe   f face normals   n vertex normals   l light markers
+  1 flat   2 Gouraud   3 Phong   Esc quit
+Drop a mesh (.obj .ply .stl .off) or a scene (.toml) on the window to open it.
+While the mouse drags or a slider moves the image renders at half resolution.
+
+  --script FILE      run the steps of FILE (one per line, # comments), then quit: set,
+                     add light, remove light, drag light N by DX,DY, orbit/pan by DX,DY,
+                     zoom by N, key K, toggle OVERLAY, open FILE, save scene FILE.toml,
+                     screenshot image|window FILE.png, wait frames N, measure frames N,
+                     quit. See README.md, "Interactive viewer".
+
+Exit codes
+  0 success   2 usage error   3 unreadable input or a failed script step (FILE:LINE)
+  7 no window could be opened (no display: set DISPLAY, or use 'shadelab render')
+)";
+}
+
+int runViewCommand(const std::vector<std::string>& args) {
+    RenderCommand command = parseRenderArgs(args, RenderCommandKind::View);
+    if (command.help) {
+        std::cout << viewHelpText();
+        return 0;
+    }
+    // The script is read (and every line checked) before the window opens.
+    std::optional<Script> script;
+    if (!command.scriptPath.empty()) script = loadScript(command.scriptPath);
+
+    ViewerState state;
+    try {
+        std::vector<TriangleMesh> meshes = loadSceneMeshes(command.scene);
+        state = ViewerState(command.scene, std::move(meshes));
+    } catch (const Error& e) {
+        if (e.kind() != ErrorKind::Input && e.kind() != ErrorKind::Limit) throw;
+        // A mesh that does not load leaves the window open, empty, with the message in the
+        // panel, where another file can be opened.
+        std::cerr << "shadelab view: " << e.what() << "\n";
+        Scene empty = command.scene;
+        empty.objects.clear();
+        state = ViewerState(empty, {});
+        state.status = e.what();
+        state.statusIsError = true;
+    }
+    return runViewerWindow(state, script ? &*script : nullptr);
+}
+
+}  // namespace shadelab

@@ -1,0 +1,100 @@
+// What the viewer draws over the render: the wireframe, face and vertex normals as short lines,
+// and a marker for each light. Lines are depth-tested against a depth buffer of the objects
+// drawn here (the renderer keeps its own depth to itself), so hidden edges and normals on the
+// far side do not show.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "shadelab/image/image.h"
+#include "shadelab/mesh/normals.h"
+#include "shadelab/mesh/triangle_mesh.h"
+#include "shadelab/scene/scene.h"
+
+namespace shadelab {
+
+// What is drawn over the render (never saved in the scene file, never in `screenshot image`).
+struct OverlayFlags {
+    bool wireframe = false;
+    bool faceNormals = false;
+    bool vertexNormals = false;
+    bool lightMarkers = true;
+};
+
+// The shading meshes (vertex normals as the renderer computes them for the scene's normal
+// settings) of each object, shared so that a frame being drawn on another thread keeps the
+// ones it started with when the settings change.
+using OverlayGeometry = std::shared_ptr<const std::vector<ShadingMesh>>;
+
+struct OverlayColours {
+    Vec3 wireframe{0.2f, 0.9f, 0.3f};
+    Vec3 faceNormal{1.0f, 0.85f, 0.1f};
+    Vec3 vertexNormal{0.2f, 0.6f, 1.0f};
+    Vec3 light{1.0f, 0.2f, 0.8f};
+    Vec3 selectedLight{1.0f, 1.0f, 1.0f};
+};
+
+// Scene-space view depth of every pixel of a width x height image of the objects seen by
+// camera (positive, world units along the view direction; +infinity where nothing is), with
+// the renderer's pixel conventions. Triangles reaching behind the near plane are left out
+// (the overlays only need it approximately there).
+std::vector<float> overlayDepth(const Scene& scene, const std::vector<TriangleMesh>& meshes,
+                                const Camera& camera, int width, int height);
+
+// Each edge of each mesh once (a shared edge belongs to two triangles), as vertex pairs.
+using MeshEdges = std::vector<std::vector<std::array<std::uint32_t, 2>>>;
+MeshEdges uniqueEdges(const std::vector<TriangleMesh>& meshes);
+
+// What the overlays keep between frames: overlayDepth, computed again only when the camera, the
+// image size, the meshes or the objects' placement change, not for lighting or material (a
+// light's slider dragged with the wireframe on); and the meshes' unique edges. Used by one
+// thread at a time.
+class OverlayDepthCache {
+public:
+    const std::vector<float>& depth(const Scene& scene, const std::vector<TriangleMesh>& meshes,
+                                    std::uint64_t meshGeneration, const Camera& camera, int width,
+                                    int height);
+    const MeshEdges& edges(const std::vector<TriangleMesh>& meshes, std::uint64_t meshGeneration);
+
+private:
+    std::string key_;
+    std::vector<float> depth_;
+    std::uint64_t edgesGeneration_ = ~std::uint64_t(0);
+    MeshEdges edges_;
+};
+
+// Draws the enabled overlays over image, a render of scene seen by camera (of any size: the
+// overlays are drawn at the image's size). geometry[i] is the shading mesh of object i (for
+// vertex normals); normal lines are normalLength world units long. The marker of light
+// highlightLight (-1: none) is drawn in the selected colour. lightCenter and lightReach place
+// directional lights' markers (lightMarkerWorld). depth, when given, is overlayDepth at the
+// image's size; edges, when given, uniqueEdges(meshes) (else each triangle's edges are drawn,
+// shared ones twice).
+void drawOverlays(Image& image, const Scene& scene, const std::vector<TriangleMesh>& meshes,
+                  const std::vector<ShadingMesh>& geometry, const Camera& camera,
+                  const OverlayFlags& flags, float normalLength, Vec3 lightCenter, float lightReach,
+                  int highlightLight = -1, const OverlayColours& colours = {},
+                  const std::vector<float>* depth = nullptr, const MeshEdges* edges = nullptr);
+
+// Everything drawing the overlays of one frame needs, copied from the viewer's state so that
+// the render thread can draw them over the image it rendered, with the same camera.
+struct OverlaySnapshot {
+    Scene scene;  // with its camera
+    OverlayFlags flags;
+    OverlayGeometry geometry;  // null unless vertex normals are drawn
+    float normalLength = 0;
+    Vec3 lightCenter{0, 0, 0};
+    float lightReach = 1;
+    int highlightLight = -1;
+    std::uint64_t meshGeneration = 0;
+};
+
+// drawOverlays for a snapshot; meshes are the snapshot scene's. cache may be null.
+void drawOverlays(Image& image, const OverlaySnapshot& snapshot,
+                  const std::vector<TriangleMesh>& meshes, OverlayDepthCache* cache);
+
+}  // namespace shadelab

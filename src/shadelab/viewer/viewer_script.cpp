@@ -1,0 +1,437 @@
+// The viewer's script mode (viewer_script.h). One interpreter serves both reading (state is
+// null: the arguments are only checked) and running, so the two cannot disagree on a step.
+#include "shadelab/viewer/viewer_script.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "shadelab/core/error.h"
+#include "shadelab/core/text_parse.h"
+#include "shadelab/image/png_io.h"
+#include "shadelab/scene/scene_schema.h"
+
+namespace shadelab {
+namespace {
+
+// The words of one step, read left to right; every mistake names the script's line.
+class Words {
+public:
+    Words(const ScriptStep& step, const std::string& path) : step_(step), path_(path) {}
+
+    [[noreturn]] void fail(const std::string& message) const {
+        throw Error(ErrorKind::Input, locate(path_, step_.line, message));
+    }
+    std::string command() const {
+        std::string text;
+        for (std::size_t i = 0; i < step_.words.size() && i < next_; ++i)
+            text += (i ? " " : "") + step_.words[i];
+        return "'" + text + "'";
+    }
+    bool done() const { return next_ >= step_.words.size(); }
+    std::string word(const char* what) {
+        if (done()) fail(command() + ": missing " + what);
+        return step_.words[next_++];
+    }
+    void expect(const char* keyword) {
+        std::string w = word(keyword);
+        if (w != keyword) fail(command() + ": expected '" + keyword + "'");
+    }
+    void end() {
+        if (!done()) fail("unexpected '" + step_.words[next_] + "' after " + command());
+    }
+    float number(const char* what, const NumberRule& rule = NumberRule{}) {
+        std::string w = word(what);
+        std::optional<float> value = parseFloat(w);
+        if (!value) fail(command() + ": expected a number for " + what);
+        std::string violation = ruleViolation(static_cast<double>(*value), rule);
+        if (!violation.empty()) fail(command() + ": " + what + " " + violation);
+        return *value;
+    }
+    int integer(const char* what, const NumberRule& rule) {
+        std::string w = word(what);
+        std::optional<long long> value = parseInteger(w);
+        if (!value) fail(command() + ": expected a whole number for " + what);
+        std::string violation = ruleViolation(static_cast<double>(*value), rule);
+        if (!violation.empty()) fail(command() + ": " + what + " " + violation);
+        return static_cast<int>(*value);
+    }
+    // Three numbers as "X Y Z", "X,Y,Z", or (grey = true) one number.
+    Vec3 vector(const char* what, bool grey) {
+        std::string w = word(what);
+        if (std::optional<Vec3> v = grey ? parseVec3OrGrey(w) : parseVec3(w)) return *v;
+        std::optional<float> x = parseFloat(w);
+        if (x && !done()) {
+            std::optional<float> y = parseFloat(step_.words[next_]);
+            std::optional<float> z =
+                next_ + 1 < step_.words.size() ? parseFloat(step_.words[next_ + 1]) : std::nullopt;
+            if (y && z) {
+                next_ += 2;
+                return {*x, *y, *z};
+            }
+        }
+        fail(command() + ": expected " + what + " as three numbers" + (grey ? " or one" : ""));
+    }
+    Vec3 colour(const char* what) {
+        Vec3 c = vector(what, true);
+        std::string violation = colourViolation(c);
+        if (!violation.empty()) fail(command() + ": " + violation);
+        return c;
+    }
+    // "DX,DY" in pixels.
+    Vec2 pixels() {
+        std::string w = word("DX,DY");
+        std::vector<std::string_view> parts = splitList(w, ',');
+        std::optional<float> x, y;
+        if (parts.size() == 2) {
+            x = parseFloat(parts[0]);
+            y = parseFloat(parts[1]);
+        }
+        if (!x || !y) fail(command() + ": expected DX,DY (two numbers of pixels), got '" + w + "'");
+        return {*x, *y};
+    }
+    template <class E, std::size_t N>
+    E name(const char* what, const std::array<NamedValue<E>, N>& names) {
+        std::string w = word(what);
+        if (std::optional<E> value = valueFromName(names, w)) return *value;
+        fail(command() + ": expected " + choiceList(names) + ", got '" + w + "'" +
+             suggestion(w, namesOf(names)));
+    }
+    bool onOff(const char* what) {
+        std::string w = word(what);
+        if (w == "on" || w == "true") return true;
+        if (w == "off" || w == "false") return false;
+        fail(command() + ": expected on or off, got '" + w + "'");
+    }
+
+private:
+    const ScriptStep& step_;
+    const std::string& path_;
+    std::size_t next_ = 0;
+};
+
+Light& lightAt(ViewerState& state, Words& words, int index) {
+    if (index < 0 || static_cast<std::size_t>(index) >= state.scene.lights.size())
+        words.fail(words.command() + ": there are " + std::to_string(state.scene.lights.size()) +
+                   " lights (numbered from 0)");
+    return state.scene.lights[static_cast<std::size_t>(index)];
+}
+
+// The keys ViewerState::key knows.
+constexpr const char* kViewerKeys = "rwfnl123";
+constexpr NumberRule kLightIndexRule{0, 1e6};
+constexpr NumberRule kFramesRule{1, 100000};
+
+void setOption(ViewerState* state, Words& words) {
+    std::string what = words.word("what to set");
+    RenderOptions scratchOptions;
+    RenderOptions& options = state ? state->scene.options : scratchOptions;
+    if (what == "shading") {
+        options.shading = words.name("the shading", kShadingNames);
+    } else if (what == "interpolation") {
+        options.interpolation = words.name("the interpolation", kInterpolationNames);
+    } else if (what == "normals") {
+        options.normals = words.name("the normals", kNormalMethodNames);
+    } else if (what == "crease") {
+        options.creaseDeg = words.number("the crease angle", kCreaseRule);
+    } else if (what == "specular") {
+        options.specular = words.name("the specular model", kSpecularModelNames);
+    } else if (what == "two-sided") {
+        options.twoSided = words.onOff("two-sided");
+    } else if (what == "cull") {
+        options.cull = words.name("the culling", kCullModeNames);
+    } else if (what == "terms") {
+        TermMask terms{false, false, false, false};
+        std::string list = words.word("the terms");
+        for (std::string_view term : splitList(list, ','))
+            if (!enableTerm(terms, term))
+                words.fail(words.command() + ": unknown term '" + std::string(term) + "'" +
+                           suggestion(term, kTermNames));
+        options.terms = terms;
+    } else if (what == "background") {
+        options.background = words.colour("the background");
+    } else if (what == "ambient") {
+        Vec3 ambient = words.colour("the ambient intensity");
+        if (state) state->scene.ambient = ambient;
+    } else if (what == "size") {
+        std::string size = words.word("WxH");
+        std::size_t x = size.find_first_of("xX");
+        std::optional<long long> w, h;
+        if (x != std::string::npos) {
+            w = parseInteger(std::string_view(size).substr(0, x));
+            h = parseInteger(std::string_view(size).substr(x + 1));
+        }
+        if (!w || !h || *w < 1 || *h < 1 || *w > kMaxImageSide || *h > kMaxImageSide)
+            words.fail(words.command() + ": expected WxH with sides from 1 to " +
+                       std::to_string(kMaxImageSide));
+        if (state) state->setImageSize(static_cast<int>(*w), static_cast<int>(*h));
+    } else if (what == "material") {
+        std::string key = words.word("the material key");
+        Material scratch;
+        Material* material = &scratch;
+        if (state && state->selectedObject < state->scene.objects.size())
+            material = &state->scene.objects[state->selectedObject].material;
+        if (key == "ka")
+            material->ka = words.number("ka", kCoefficientRule);
+        else if (key == "kd")
+            material->kd = words.number("kd", kCoefficientRule);
+        else if (key == "ks")
+            material->ks = words.number("ks", kCoefficientRule);
+        else if (key == "shininess")
+            material->shininess = words.number("the shininess", kShininessRule);
+        else if (key == "color")
+            material->color = words.colour("the colour");
+        else if (key == "specular-color")
+            material->specularColor = words.colour("the specular colour");
+        else if (key == "emission")
+            material->emission = words.colour("the emission");
+        else
+            words.fail(words.command() +
+                       ": expected ka, kd, ks, shininess, color, specular-color or emission");
+    } else if (what == "light") {
+        int index = words.integer("the light number", kLightIndexRule);
+        Light scratch;
+        Light& light = state ? lightAt(*state, words, index) : scratch;
+        std::string key = words.word("the light key");
+        if (key == "position") {
+            light.position = words.vector("the position", false);
+        } else if (key == "direction") {
+            Vec3 d = words.vector("the direction", false);
+            std::string violation = directionViolation(d);
+            if (!violation.empty()) words.fail(words.command() + ": " + violation);
+            light.direction = d;
+        } else if (key == "diffuse") {
+            light.diffuse = words.colour("the diffuse intensity");
+        } else if (key == "specular") {
+            light.specular = words.colour("the specular intensity");
+        } else if (key == "attenuation") {
+            Vec3 a = words.vector("the attenuation", false);
+            std::string violation = attenuationViolation(a);
+            if (!violation.empty()) words.fail(words.command() + ": " + violation);
+            light.attenuation = a;
+        } else if (key == "type") {
+            light.kind = words.name("the light type", kLightKindNames);
+        } else if (key == "cutoff") {
+            light.spotCutoffDeg = words.number("the cutoff", kSpotCutoffRule);
+        } else if (key == "exponent") {
+            light.spotExponent = words.number("the exponent", kSpotExponentRule);
+        } else {
+            words.fail(words.command() +
+                       ": expected position, direction, diffuse, specular, attenuation, type, "
+                       "cutoff or exponent");
+        }
+    } else {
+        words.fail("'set " + what +
+                   "': expected shading, interpolation, normals, crease, specular, two-sided, "
+                   "cull, terms, background, ambient, size, material or light");
+    }
+}
+
+// Runs (state non-null) or checks (state null) one step.
+WindowRequest interpret(ViewerState* state, Renderer* renderer, const ScriptStep& step,
+                        const std::string& path, InputDelivery input) {
+    Words words(step, path);
+    WindowRequest request;
+    std::string verb = words.word("a step");
+    if (verb == "set") {
+        setOption(state, words);
+    } else if (verb == "add") {
+        words.expect("light");
+        LightKind kind = words.name("the light type", kLightKindNames);
+        if (state) state->addLight(kind);
+    } else if (verb == "remove") {
+        words.expect("light");
+        int index = words.integer("the light number", kLightIndexRule);
+        if (state) {
+            lightAt(*state, words, index);
+            state->removeLight(static_cast<std::size_t>(index));
+        }
+    } else if (verb == "drag" || verb == "orbit" || verb == "pan") {
+        int index = -1;
+        if (verb == "drag") {
+            words.expect("light");
+            index = words.integer("the light number", kLightIndexRule);
+        }
+        words.expect("by");
+        PointerGesture gesture;
+        gesture.by = words.pixels();
+        if (state) {
+            if (verb == "drag") {
+                lightAt(*state, words, index);
+                // Press on the light's marker when it is on screen, as a user would (at the
+                // centre of the pixel under it); a light with no marker in view (behind the
+                // eye) is grabbed from the image centre instead.
+                float x = 0, y = 0;
+                if (state->overlays.lightMarkers &&
+                    state->lightMarkerPixel(static_cast<std::size_t>(index), x, y)) {
+                    gesture.x = std::floor(x) + 0.5f;
+                    gesture.y = std::floor(y) + 0.5f;
+                    if (state->pickLight(gesture.x, gesture.y) != index)
+                        words.fail(words.command() + ": another light's marker covers light " +
+                                   std::to_string(index) + "'s");
+                } else {
+                    gesture.x = std::floor(0.5f * static_cast<float>(state->imageWidth())) + 0.5f;
+                    gesture.y = std::floor(0.5f * static_cast<float>(state->imageHeight())) + 0.5f;
+                    gesture.lightWithoutMarker = index;
+                }
+            } else {
+                // From the image's top-left pixel, where a light marker is unlikely.
+                gesture.button = verb == "orbit" ? PointerButton::Left : PointerButton::Right;
+                if (verb == "orbit" && state->overlays.lightMarkers &&
+                    state->pickLight(gesture.x, gesture.y) >= 0)
+                    words.fail(words.command() + ": a light marker is under the pointer");
+            }
+            if (input == InputDelivery::ToState) {
+                performGesture(*state, gesture);
+            } else {
+                request.kind = WindowRequest::Kind::Pointer;
+                request.gesture = gesture;
+            }
+        }
+    } else if (verb == "zoom") {
+        words.expect("by");
+        float steps = words.number("the wheel steps");
+        if (state && input == InputDelivery::ToState) state->wheel(steps);
+        request.kind = input == InputDelivery::ToWindow ? WindowRequest::Kind::Wheel
+                                                        : WindowRequest::Kind::None;
+        request.wheelSteps = steps;
+    } else if (verb == "key") {
+        std::string key = words.word("the key");
+        if (key.size() != 1 || std::string_view(kViewerKeys).find(key[0]) == std::string_view::npos)
+            words.fail(words.command() + ": not a viewer key (r, w, f, n, l, 1, 2, 3)");
+        if (state && input == InputDelivery::ToState) state->key(key[0]);
+        request.kind =
+            input == InputDelivery::ToWindow ? WindowRequest::Kind::Key : WindowRequest::Kind::None;
+        request.key = key[0];
+    } else if (verb == "toggle") {
+        std::string what = words.word("the overlay");
+        OverlayFlags scratch;
+        OverlayFlags& o = state ? state->overlays : scratch;
+        if (what == "wireframe")
+            o.wireframe = !o.wireframe;
+        else if (what == "face-normals")
+            o.faceNormals = !o.faceNormals;
+        else if (what == "vertex-normals")
+            o.vertexNormals = !o.vertexNormals;
+        else if (what == "light-markers")
+            o.lightMarkers = !o.lightMarkers;
+        else
+            words.fail(words.command() +
+                       ": expected wireframe, face-normals, vertex-normals or light-markers");
+    } else if (verb == "open") {
+        std::string file = words.word("the file");
+        if (state && input == InputDelivery::ToState) state->open(file);
+        if (input == InputDelivery::ToWindow) {
+            request.kind = WindowRequest::Kind::Drop;
+            request.path = file;
+        }
+    } else if (verb == "save") {
+        words.expect("scene");
+        std::string file = words.word("the file");
+        if (state) {
+            try {
+                state->saveScene(file);
+            } catch (const Error& e) {
+                words.fail(e.what());
+            }
+        }
+    } else if (verb == "screenshot") {
+        std::string what = words.word("image or window");
+        if (what != "image" && what != "window")
+            words.fail(words.command() + ": expected image or window");
+        std::string file = words.word("the file");
+        if (what == "window") {
+            request.kind = WindowRequest::Kind::ScreenshotWindow;
+            request.path = file;
+        } else if (state && renderer) {
+            try {
+                writePng(state->render(*renderer), file);
+            } catch (const Error& e) {
+                words.fail(e.what());
+            }
+        }
+    } else if (verb == "wait" || verb == "measure") {
+        words.expect("frames");
+        request.frames = words.integer("the frame count", kFramesRule);
+        request.kind =
+            verb == "wait" ? WindowRequest::Kind::WaitFrames : WindowRequest::Kind::MeasureFrames;
+        if (verb == "measure" && !words.done()) {
+            words.expect("half");
+            request.divisor = 2;
+        }
+    } else if (verb == "quit") {
+        request.kind = WindowRequest::Kind::Quit;
+    } else {
+        static constexpr std::array<std::string_view, 16> kVerbs{
+            "set",    "add",  "remove", "drag",       "orbit", "pan",     "zoom", "key",
+            "toggle", "open", "save",   "screenshot", "wait",  "measure", "quit", "#"};
+        words.fail("unknown step '" + verb + "'" + suggestion(verb, kVerbs));
+    }
+    words.end();
+    return request;
+}
+
+}  // namespace
+
+Script parseScript(std::string_view text, const std::string& path) {
+    Script script;
+    script.path = path;
+    int line = 0;
+    std::size_t at = 0;
+    while (at <= text.size()) {
+        std::size_t end = text.find('\n', at);
+        if (end == std::string_view::npos) end = text.size();
+        std::string_view row = text.substr(at, end - at);
+        at = end + 1;
+        ++line;
+        if (std::size_t hash = row.find('#'); hash != std::string_view::npos)
+            row = row.substr(0, hash);
+        ScriptStep step;
+        step.line = line;
+        std::size_t i = 0;
+        while (i < row.size()) {
+            if (row[i] == ' ' || row[i] == '\t' || row[i] == '\r') {
+                ++i;
+                continue;
+            }
+            std::size_t j = row.find_first_of(" \t\r", i);
+            if (j == std::string_view::npos) j = row.size();
+            step.words.emplace_back(row.substr(i, j - i));
+            i = j;
+        }
+        if (step.words.empty()) continue;
+        interpret(nullptr, nullptr, step, path, InputDelivery::ToState);
+        script.steps.push_back(std::move(step));
+        if (end == text.size()) break;
+    }
+    return script;
+}
+
+Script loadScript(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(ErrorKind::Input, path + ": cannot read the script");
+    std::stringstream text;
+    text << in.rdbuf();
+    return parseScript(text.str(), path);
+}
+
+void performGesture(ViewerState& state, const PointerGesture& gesture) {
+    if (gesture.lightWithoutMarker >= 0)
+        state.pointerDownOnLight(static_cast<std::size_t>(gesture.lightWithoutMarker), gesture.x,
+                                 gesture.y);
+    else
+        state.pointerDown(gesture.button, gesture.x, gesture.y);
+    // A few moves, as a mouse reports them.
+    for (int i = 1; i <= kGestureMoves; ++i) {
+        float t = static_cast<float>(i) / kGestureMoves;
+        state.pointerMove(gesture.x + gesture.by.x * t, gesture.y + gesture.by.y * t);
+    }
+    state.pointerUp();
+}
+
+WindowRequest applyScriptStep(ViewerState& state, Renderer& renderer, const ScriptStep& step,
+                              const std::string& scriptPath, InputDelivery input) {
+    return interpret(&state, &renderer, step, scriptPath, input);
+}
+
+}  // namespace shadelab

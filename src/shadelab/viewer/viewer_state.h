@@ -1,0 +1,128 @@
+// The interactive viewer's state without any window: the scene being edited, its meshes, the
+// orbit camera, the overlays, and the pointer and key handling that turns mouse drags into
+// camera moves and light moves. The window (apps/viewer/viewer_window.cpp) feeds it real
+// events; the script mode (viewer_script.h) feeds it synthetic ones through the same functions;
+// the tests drive it directly. toScene() is the one Scene the viewer renders and saves.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "shadelab/image/image.h"
+#include "shadelab/mesh/triangle_mesh.h"
+#include "shadelab/render/renderer.h"
+#include "shadelab/scene/scene.h"
+#include "shadelab/viewer/orbit_camera.h"
+#include "shadelab/viewer/overlay_drawing.h"
+
+namespace shadelab {
+
+enum class PointerButton { Left, Middle, Right };
+enum class DragMode { None, Orbit, Pan, Light };
+
+class ViewerState {
+public:
+    // An empty state: no object, the default options, one light. open() fills it.
+    ViewerState();
+    // The state for scene, whose meshes (loadSceneMeshes(scene)) are given. The camera is the
+    // scene's, else the one the renderer would frame; without lights the renderer's default
+    // light (near the camera) is made explicit, so that it can be edited and dragged.
+    ViewerState(Scene scene, std::vector<TriangleMesh> meshes);
+
+    // Everything the panel edits. scene.camera is not used while viewing: the orbit is the
+    // camera, and toScene() writes it out.
+    Scene scene;
+    std::vector<TriangleMesh> meshes;  // meshes[i] is scene.objects[i]'s
+    OrbitCamera orbit;
+    OverlayFlags overlays;
+    std::size_t selectedObject = 0;  // whose material the panel edits
+    std::string status;              // the last message for the panel (an error or what was done)
+    bool statusIsError = false;
+    // Counts every change of meshes (open()): the window re-renders when it changes, since a
+    // file opened again under the same name gives the same scene text.
+    std::uint64_t meshGeneration = 0;
+
+    // The scene that is rendered and saved: scene with the orbit's camera, at the full image
+    // size divided by `divisor` (1 = full resolution; 2 while the mouse drags), with the
+    // same camera, so a reduced image shows the same view.
+    Scene toScene(int divisor = 1) const;
+    Camera camera() const { return orbit.toCamera(); }
+    int imageWidth() const { return scene.options.width; }
+    int imageHeight() const { return scene.options.height; }
+
+    // Renders toScene(divisor) with renderer (kept by the caller across frames).
+    Image render(Renderer& renderer, int divisor = 1, RenderStats* stats = nullptr) const;
+    // A copy of image (a render of toScene(d) for any d) with the enabled overlays drawn.
+    Image withOverlays(const Image& image) const;
+    // What drawing the overlays over a render of toScene(divisor) needs, copied (the vertex
+    // normals are built here, on the caller's thread, when they are shown), for drawOverlays
+    // on another thread.
+    OverlaySnapshot overlaySnapshot(int divisor = 1) const;
+
+    // The full-resolution image size (the window's image area). Keeps the camera.
+    void setImageSize(int width, int height);
+    // The camera the renderer would frame on the objects, as for a scene without a camera.
+    void reframe();
+
+    // Opens a mesh (.obj .ply .stl .off or a primitive such as sphere:16:32) in place of the
+    // objects, keeping the options, the selected object's material and the lights (moved and
+    // scaled with the object's bounds, so they light it as they lit the old one), or a scene
+    // file (.toml) in place of everything. On failure nothing changes, status holds the
+    // error and the result is false.
+    bool open(const std::string& path);
+    // Writes toScene() to path (saveSceneFile). Throws Error(Output).
+    void saveScene(const std::string& path) const;
+
+    // A light of kind between the camera and the object (above right of the eye, as the
+    // renderer's default light), pointing at the object's centre.
+    void addLight(LightKind kind);
+    // false (and nothing removed) when index is out of range.
+    bool removeLight(std::size_t index);
+
+    // The pointer, in full-resolution image pixels (x right, y down). Left on a light's marker
+    // drags that light, left elsewhere orbits, right, middle or shift + left pans.
+    void pointerDown(PointerButton button, float x, float y, bool shift = false);
+    // Starts dragging light index from (x, y) whether or not its marker is there (a light
+    // behind the eye, such as the default one, has no marker on screen): the panel's "left
+    // drag moves light N" and the script's `drag light N`. pointerMove and pointerUp follow.
+    void pointerDownOnLight(std::size_t index, float x, float y);
+    void pointerMove(float x, float y);
+    void pointerUp();
+    DragMode dragMode() const { return drag_; }
+    int draggedLight() const { return dragLightIndex_; }
+    // Mouse wheel: positive steps zoom in.
+    void wheel(float steps);
+    // A key: r reframes, w wireframe, n vertex normals, f face normals, l light markers,
+    // 1 2 3 flat / Gouraud / Phong. Returns false for a key that does nothing.
+    bool key(char key);
+
+    // The light whose marker is within kPickRadius pixels of (x, y), nearest first; -1 if none.
+    int pickLight(float x, float y) const;
+    // Where light i's marker is in the full-resolution image; visible false when off screen.
+    bool lightMarkerPixel(std::size_t index, float& x, float& y) const;
+
+    // The world-space sphere around the objects (as the renderer frames it).
+    Vec3 sceneCenter() const { return center_; }
+    float sceneRadius() const { return radius_; }
+
+    static constexpr float kPickRadius = 12.0f;
+
+private:
+    void measureScene();
+    OverlayGeometry overlayGeometry() const;
+    Light defaultLight() const;
+
+    Vec3 center_{0, 0, 0};
+    float radius_ = 1;
+    DragMode drag_ = DragMode::None;
+    int dragLightIndex_ = -1;
+    float lastX_ = 0, lastY_ = 0;
+    // Vertex normals for the overlay, rebuilt when the meshes or the normal settings change.
+    mutable OverlayGeometry overlayGeometry_;
+    mutable std::uint64_t geometryGeneration_ = ~std::uint64_t(0);
+    mutable NormalMethod geometryNormals_ = NormalMethod::Auto;
+    mutable float geometryCreaseDeg_ = -1;
+};
+
+}  // namespace shadelab

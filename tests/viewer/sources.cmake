@@ -1,0 +1,9 @@
+list(APPEND SHADELAB_TEST_SOURCES
+  viewer/light_drag_test.cpp
+  viewer/orbit_camera_test.cpp
+  viewer/overlay_drawing_test.cpp
+  viewer/render_worker_test.cpp
+  viewer/viewer_script_test.cpp
+  viewer/viewer_state_test.cpp
+  viewer/viewer_window_test.cpp
+)
