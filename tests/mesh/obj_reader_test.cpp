@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <random>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "shadelab/core/error.h"
 #include "shadelab/mesh/mesh_loader.h"
@@ -234,6 +236,186 @@ TEST(ObjReader, CoordinatesRoundExactlyLikeStrtof) {
         float expected = std::strtof(text, nullptr);
         ASSERT_EQ(std::memcmp(&parsed, &expected, sizeof parsed), 0)
             << text << ": " << parsed << " vs " << expected;
+    }
+}
+
+// Numbers where a hand-written conversion goes wrong: the extremes of the float range, values
+// halfway between two floats, more digits than a 64-bit mantissa holds, leading zeros, the
+// short forms, and inf / nan. Each must give strtof's bits, through the reader as a whole too.
+TEST(ObjReader, TrickyNumbersReadExactlyAsStrtofReadsThem) {
+    const char* const kNumbers[] = {"0",
+                                    "-0",
+                                    "0.0",
+                                    "-0.0",
+                                    ".5",
+                                    "-.5",
+                                    "5.",
+                                    "+5",
+                                    "+.5e1",
+                                    "00000.5",
+                                    "0.000001",
+                                    "1e-45",
+                                    "-1e-45",
+                                    "1.4e-45",
+                                    "7e-46",
+                                    "8e-46",
+                                    "1e-46",
+                                    "1.17549435e-38",
+                                    "1.1754942e-38",
+                                    "3.4028235e38",
+                                    "3.40282356e38",
+                                    "3.4028236e38",
+                                    "1e38",
+                                    "1e39",
+                                    "-1e39",
+                                    "1e-50",
+                                    "1e22",
+                                    "1e23",
+                                    "1e-22",
+                                    "1e-23",
+                                    "16777216",
+                                    "16777217",
+                                    "16777218",
+                                    "33554435",
+                                    "1.00000005960464477539",
+                                    "1.0000000596046448",
+                                    "1.0000000596046449",
+                                    "0.1",
+                                    "0.2",
+                                    "0.3",
+                                    "0.30000001192092896",
+                                    "9007199254740993",
+                                    "9007199254740992.5",
+                                    "1234567890123456789",
+                                    "12345678901234567890",
+                                    "123456789012345678901234567890",
+                                    "0.000000000000000000000000000000000000000000001234",
+                                    "4.9406564584124654e-324",
+                                    "1E5",
+                                    "1e+5",
+                                    "1e05",
+                                    "-2.5E-3",
+                                    "0.296502",
+                                    "-0.907931",
+                                    "340282346638528859811704183"
+                                    "484516925440.0",
+                                    "inf",
+                                    "-inf",
+                                    "INF",
+                                    "Infinity",
+                                    "-infinity",
+                                    "nan",
+                                    "NaN",
+                                    "-nan"};
+    for (const char* text : kNumbers) {
+        float parsed = 0;
+        ASSERT_TRUE(detail::parseFloat(text, parsed)) << text;
+        float expected = std::strtof(text, nullptr);
+        if (std::isnan(expected)) {
+            EXPECT_TRUE(std::isnan(parsed)) << text;
+            continue;
+        }
+        EXPECT_EQ(std::memcmp(&parsed, &expected, sizeof parsed), 0)
+            << text << ": " << parsed << " vs " << expected;
+        TriangleMesh mesh = readObj(
+            std::string("v ") + text + " 0 " + text + "\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "mem.obj");
+        EXPECT_EQ(std::memcmp(&mesh.positions[0].x, &expected, sizeof expected), 0) << text;
+        EXPECT_EQ(std::memcmp(&mesh.positions[0].z, &expected, sizeof expected), 0) << text;
+    }
+    // Not numbers as a whole: refused, as before the fast path.
+    for (const char* text : {"", "+", "-", ".", "e5", "1e", "1e+", "1.5x", "0x10", "--1", "+-1",
+                             "1..2", "1e5.5", " 1"}) {
+        float parsed = 0;
+        EXPECT_FALSE(detail::parseFloat(text, parsed)) << "'" << text << "'";
+    }
+}
+
+// The reader takes the usual lines ("v X Y Z", "f A B C", "f A/B/C ...") on a fast path and
+// anything else (here: a comment at the end of every line) on the general path; both must give
+// the same mesh, bit for bit, and the same first error.
+TEST(ObjReader, TheFastPathAndTheGeneralPathReadTheSameMesh) {
+    std::mt19937_64 random(2024);
+    auto number = [&] {
+        char text[64];
+        double v = std::ldexp(static_cast<double>(random() % 2000001) - 1000000.0,
+                              static_cast<int>(random() % 40) - 30);
+        switch (random() % 4) {
+            case 0:
+                std::snprintf(text, sizeof text, "%.6f", v);
+                break;
+            case 1:
+                std::snprintf(text, sizeof text, "%.9g", v);
+                break;
+            case 2:
+                std::snprintf(text, sizeof text, "%.17e", v);
+                break;
+            default:
+                std::snprintf(text, sizeof text, "%.3E", v);
+                break;
+        }
+        return std::string(text);
+    };
+    std::vector<std::string> lines;
+    int vertices = 0, normals = 0, texCoords = 0;
+    for (int i = 0; i < 3000; ++i) {
+        unsigned kind = random() % 8;
+        if (kind < 3 || vertices < 3) {
+            lines.push_back("v " + number() + " " + number() + (random() % 2 ? "\t" : " ") +
+                            number());
+            ++vertices;
+        } else if (kind == 3) {
+            lines.push_back("vn " + number() + " " + number() + " " + number());
+            ++normals;
+        } else if (kind == 4) {
+            lines.push_back("vt " + number() + " " + number());
+            ++texCoords;
+        } else {
+            int corners = 3 + static_cast<int>(random() % 20);  // past the fast path's 16 too
+            unsigned form = random() % 4;
+            std::string line = "f";
+            for (int k = 0; k < corners; ++k) {
+                int v = 1 + static_cast<int>(random() % static_cast<unsigned>(vertices));
+                std::string corner =
+                    random() % 4 == 0 ? std::to_string(v - vertices - 1) : std::to_string(v);
+                if ((form == 1 || form == 3) && texCoords > 0)
+                    corner += "/" + std::to_string(1 + random() % texCoords);
+                else if (form == 1 || form == 3)
+                    corner += "/";
+                if (form >= 2 && normals > 0) {
+                    if (form == 2) corner += "/";
+                    corner += "/" + std::to_string(1 + random() % normals);
+                }
+                line += " " + corner;
+            }
+            lines.push_back(line);
+        }
+    }
+    std::string fast, general;
+    for (const std::string& line : lines) {
+        fast += line + (random() % 3 == 0 ? "\r\n" : "\n");
+        general += line + " # general\n";
+    }
+    TriangleMesh a = readObj(fast, "mem.obj");
+    TriangleMesh b = readObj(general, "mem.obj");
+    ASSERT_EQ(a.positions.size(), b.positions.size());
+    ASSERT_EQ(a.triangles.size(), b.triangles.size());
+    ASSERT_EQ(a.normals.size(), b.normals.size());
+    EXPECT_EQ(
+        std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(Vec3)), 0);
+    EXPECT_EQ(a.triangles, b.triangles);
+    EXPECT_EQ(a.normalTriangles, b.normalTriangles);
+    // The same errors whichever path meets them.
+    for (const char* bad :
+         {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n", "v 0 0 0\nf 1 1 -2\n",
+          "v 0 0 0\nv 1 0 0\nf 1 2\n", "v 0 0 0\nf 1 1 1/1\n", "v 0 0 0\nf 1 1 1//1\n", "v 0 0\n",
+          "v 0 0 0 0 0 x\n", "v 0 0 0\nf 1 1 1x\n", "v 0 0 0\nf 1 1 5\n"}) {
+        std::string commented;
+        for (std::string_view rest = bad; !rest.empty();) {
+            std::size_t newline = rest.find('\n');
+            commented += std::string(rest.substr(0, newline)) + " # c\n";
+            rest.remove_prefix(newline + 1);
+        }
+        EXPECT_EQ(objError(bad), objError(commented)) << bad;
     }
 }
 

@@ -312,6 +312,55 @@ std::string writeMillionTrianglePly() {
     return path;
 }
 
+// The usual binary layout (float coordinates, then "list uchar int" indices alone) is read by
+// fast paths; any other layout, or an unusual record, by the general loop. Both must give the
+// same mesh, bit for bit: here with quads among the triangles, and NaNs (a signalling one
+// too) and negative zero among the coordinates.
+TEST(PlyReader, TheFastPathsAndTheGeneralLoopGiveTheSameMeshBitForBit) {
+    const std::uint32_t kCoordinateBits[] = {0x3f800000, 0x80000000, 0x7fa00001, 0xffc00002,
+                                             0x7f800000, 0x00000001, 0xbe99999a, 0x4b000001};
+    constexpr int kVertices = 64;
+    auto build = [&](bool bigEndian, bool usualLayout) {
+        std::string text = std::string("ply\nformat ") +
+                           (bigEndian ? "binary_big_endian" : "binary_little_endian") +
+                           " 1.0\nelement vertex " + std::to_string(kVertices) + "\n" + kXyz;
+        // A list on the vertices, or a scalar before the indices, leaves the fast paths out.
+        if (!usualLayout) text += "property list uchar float extra\n";
+        text += "element face 40\n";
+        if (!usualLayout) text += "property uchar flags\n";
+        text += "property list uchar uint vertex_indices\nend_header\n";
+        for (int v = 0; v < kVertices; ++v) {
+            for (int axis = 0; axis < 3; ++axis) {
+                put<std::uint32_t>(text, kCoordinateBits[(v * 3 + axis) % 8] + v, bigEndian);
+            }
+            if (!usualLayout) put<std::uint8_t>(text, 0, bigEndian);
+        }
+        for (int f = 0; f < 40; ++f) {
+            if (!usualLayout) put<std::uint8_t>(text, 7, bigEndian);
+            int corners = f % 7 == 3 ? 4 : 3;
+            put<std::uint8_t>(text, static_cast<std::uint8_t>(corners), bigEndian);
+            for (int k = 0; k < corners; ++k) {
+                put<std::uint32_t>(text, static_cast<std::uint32_t>((f * 5 + k * 11) % kVertices),
+                                   bigEndian);
+            }
+        }
+        return readPly(text, "mem.ply");
+    };
+    for (bool bigEndian : {false, true}) {
+        TriangleMesh fast = build(bigEndian, true);
+        TriangleMesh general = build(bigEndian, false);
+        ASSERT_EQ(fast.positions.size(), static_cast<std::size_t>(kVertices));
+        ASSERT_EQ(fast.triangles.size(), 40u + 6u);  // 6 quads of 2 triangles
+        ASSERT_EQ(general.positions.size(), fast.positions.size());
+        EXPECT_EQ(std::memcmp(fast.positions.data(), general.positions.data(),
+                              fast.positions.size() * sizeof(Vec3)),
+                  0);
+        EXPECT_EQ(fast.triangles, general.triangles);
+        // The file's bits, signalling NaN included.
+        EXPECT_EQ(std::bit_cast<std::uint32_t>(fast.positions[0].z), 0x7fa00001u);
+    }
+}
+
 TEST(PlyReader, AMillionTriangleBinaryFileLoads) {
     std::string path = writeMillionTrianglePly();
     double bestMs = 1e9;

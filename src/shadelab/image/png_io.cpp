@@ -1,17 +1,25 @@
-// libpng encoder and decoder behind png_io.h, with atomic file replacement.
+// The PNG encoder (zlib, in parallel strips) and the libpng decoder behind png_io.h, with atomic
+// file replacement.
 #include "shadelab/image/png_io.h"
 
 #include <png.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <zlib.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
+#include <memory>
+#include <new>
 #include <vector>
 
 #include "shadelab/core/error.h"
+#include "shadelab/core/parallel.h"
 
 namespace shadelab {
 namespace {
@@ -20,47 +28,170 @@ namespace {
     throw Error(ErrorKind::Output, path + ": cannot write: " + why);
 }
 
-void appendToVector(png_structp png, png_bytep data, png_size_t length) {
-    auto* out = static_cast<std::vector<unsigned char>*>(png_get_io_ptr(png));
-    out->insert(out->end(), data, data + length);
+// The encoder writes the PNG itself (signature, IHDR, IDAT, IEND) around zlib's deflate, rather
+// than through libpng, so that the image can be compressed in strips on every core: libpng
+// compresses one row after another on one thread, and at 1920x1080 that took 18 ms, a fifth of
+// a whole `shadelab render` of the bunny. The choices, and what they cost in size (bytes, the
+// libpng encoder's level 2 with Sub -> this one):
+//   bunny, 1920x1080       277,074 -> 252,534    demo scene, 1920x1080   417,915 -> 439,312
+//   gallery 04, 792x634    135,049 -> 131,822    gallery 12, 938x648     183,426 -> 210,989
+// - Up on every row: one subtraction per byte, vectorised. Paeth would give the smallest files
+//   of the fixed filters here, but cost 6 ms per 1920x1080 image in plain C++, and adaptive
+//   filtering would try every filter on every row. Sub, the filter before, gave larger files
+//   than Up with run-length matching on two of the three images.
+// - Z_RLE (matches at distance 1 only) instead of a compression level: zlib's time is mostly
+//   per input byte whatever the level, Z_RLE was the quickest, and with Up it compressed the
+//   bunny and the demo better than level 1 (a figure with fine texture, 15% worse).
+// - Strips of about kStripBytes, each deflated alone and joined into one zlib stream (as pigz
+//   does): each strip starts with an empty history, which costs well under 1% of the size.
+//   The strips depend on the image size alone, so the file is the same on any number of
+//   threads.
+constexpr std::size_t kStripBytes = std::size_t(1) << 20;
+constexpr std::uint8_t kUpFilter = 2;  // the PNG filter type byte
+
+// The Up filter (PNG specification, 9.2): each byte less the byte above it; above is a row of
+// zeros for the first row.
+void filterRowUp(const std::uint8_t* __restrict row, const std::uint8_t* __restrict above,
+                 std::size_t bytes, std::uint8_t* __restrict out) {
+    out[0] = kUpFilter;
+    for (std::size_t i = 0; i < bytes; ++i)
+        out[i + 1] = static_cast<std::uint8_t>(row[i] - above[i]);
 }
 
-void flushNothing(png_structp) {}
+// One strip of rows, filtered and deflated (raw deflate: no zlib header or checksum) into its
+// slice of a shared output buffer.
+struct Strip {
+    int firstRow = 0, rowCount = 0;
+    unsigned char* out = nullptr;  // the slice: room for deflateBound of the strip
+    std::size_t capacity = 0;
+    std::size_t size = 0;  // bytes written
+    uLong adler = 1;       // Adler-32 of the strip's filtered bytes
+    std::size_t filteredBytes = 0;
+};
 
-void throwingPngError(png_structp png, png_const_charp message) {
-    // libpng requires that an error handler does not return; longjmp back to the caller.
-    auto* text = static_cast<std::string*>(png_get_error_ptr(png));
-    if (text) *text = message;
-    png_longjmp(png, 1);
+// deflateBound without a stream: deflateBound of an unconfigured stream gives zlib's most
+// conservative bound, and a sync flush adds at most an empty stored block.
+std::size_t stripCapacity(std::size_t filteredBytes) {
+    return compressBound(static_cast<uLong>(filteredBytes)) + 64;
 }
 
-void ignorePngWarning(png_structp, png_const_charp) {}
-
-std::vector<unsigned char> encodePng(const Image& image, const std::string& path) {
-    std::vector<unsigned char> bytes;
-    std::string why;
-    png_structp png =
-        png_create_write_struct(PNG_LIBPNG_VER_STRING, &why, throwingPngError, ignorePngWarning);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!png || !info) failOutput(path, "out of memory in the PNG encoder");
-    if (setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        failOutput(path, why);
+void deflateStrip(const Image& image, bool last, Strip& strip, const std::string& path) {
+    const std::size_t rowBytes = static_cast<std::size_t>(image.width) * 3;
+    const std::size_t filteredRowBytes = rowBytes + 1;
+    z_stream z{};
+    if (deflateInit2(&z, 1, Z_DEFLATED, -15, 8, Z_RLE) != Z_OK) {
+        failOutput(path, "out of memory in the PNG encoder");
     }
-    png_set_write_fn(png, &bytes, appendToVector, flushNothing);
-    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-                 static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    // Fast settings: rendered images compress well with the Sub filter, and encoding must not
-    // dominate a headless render.
-    png_set_compression_level(png, 2);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-    png_write_info(png, info);
-    for (int y = 0; y < image.height; ++y)
-        png_write_row(png, const_cast<png_bytep>(image.at(0, y)));
-    png_write_end(png, nullptr);
-    png_destroy_write_struct(&png, &info);
-    return bytes;
+    // A few rows at a time through a small buffer that stays in cache, rather than the whole
+    // strip filtered first: that would be as large as the image, in fresh memory.
+    constexpr int kRowsPerBatch = 8;
+    std::vector<std::uint8_t> filtered(filteredRowBytes * kRowsPerBatch);
+    std::vector<std::uint8_t> zeroRow(strip.firstRow == 0 ? rowBytes : 0, 0);
+    z.next_out = strip.out;
+    z.avail_out = static_cast<uInt>(strip.capacity);
+    bool ok = true;
+    const int endRow = strip.firstRow + strip.rowCount;
+    for (int y = strip.firstRow; ok && y < endRow; y += kRowsPerBatch) {
+        int batch = std::min(kRowsPerBatch, endRow - y);
+        for (int k = 0; k < batch; ++k) {
+            const std::uint8_t* above = y + k == 0 ? zeroRow.data() : image.at(0, y + k - 1);
+            filterRowUp(image.at(0, y + k), above, rowBytes, &filtered[k * filteredRowBytes]);
+        }
+        const auto batchBytes = static_cast<uInt>(filteredRowBytes * batch);
+        strip.adler = adler32(strip.adler, filtered.data(), batchBytes);
+        strip.filteredBytes += batchBytes;
+        z.next_in = filtered.data();
+        z.avail_in = batchBytes;
+        int flush = y + batch < endRow ? Z_NO_FLUSH : (last ? Z_FINISH : Z_SYNC_FLUSH);
+        int result = deflate(&z, flush);
+        ok = z.avail_in == 0 && (result == Z_OK || result == Z_STREAM_END);
+    }
+    strip.size = strip.capacity - z.avail_out;
+    deflateEnd(&z);
+    if (!ok) failOutput(path, "the PNG encoder failed");
+}
+
+void storeBigEndian(unsigned char* p, std::uint32_t value) {
+    p[0] = static_cast<unsigned char>(value >> 24);
+    p[1] = static_cast<unsigned char>(value >> 16);
+    p[2] = static_cast<unsigned char>(value >> 8);
+    p[3] = static_cast<unsigned char>(value);
+}
+
+// Appends a chunk (PNG specification, 5.3) of size bytes: the length, the type, the data that
+// fill writes at the pointer it is given, and the CRC-32 of type and data.
+template <typename Fill>
+void appendChunk(std::vector<unsigned char>& png, const char* type, std::size_t size, Fill fill) {
+    const std::size_t at = png.size();
+    png.resize(at + 12 + size);
+    unsigned char* chunk = png.data() + at;
+    storeBigEndian(chunk, static_cast<std::uint32_t>(size));
+    std::memcpy(chunk + 4, type, 4);
+    fill(chunk + 8);
+    storeBigEndian(chunk + 8 + size,
+                   static_cast<std::uint32_t>(crc32(0, chunk + 4, static_cast<uInt>(size + 4))));
+}
+
+std::vector<unsigned char> encodePng(const Image& image, const std::string& path, int threads) {
+    if (image.width <= 0 || image.height <= 0 || image.width > (1 << 24) ||
+        image.height > (1 << 24)) {
+        failOutput(path, "no PNG can hold an image of " + std::to_string(image.width) + "x" +
+                             std::to_string(image.height) + " pixels");
+    }
+    const std::size_t filteredRowBytes = static_cast<std::size_t>(image.width) * 3 + 1;
+    const int stripRows = static_cast<int>(std::clamp<std::size_t>(
+        kStripBytes / filteredRowBytes, 1, static_cast<std::size_t>(image.height)));
+    const int stripCount = (image.height + stripRows - 1) / stripRows;
+    std::vector<Strip> strips(static_cast<std::size_t>(stripCount));
+    std::size_t totalCapacity = 0;
+    for (int s = 0; s < stripCount; ++s) {
+        Strip& strip = strips[static_cast<std::size_t>(s)];
+        strip.firstRow = s * stripRows;
+        strip.rowCount = std::min(stripRows, image.height - strip.firstRow);
+        strip.capacity = stripCapacity(filteredRowBytes * static_cast<std::size_t>(strip.rowCount));
+        totalCapacity += strip.capacity;
+    }
+    // One allocation for every strip's output, not value-initialised: only the pages that
+    // compressed bytes land in are touched, faulting in fresh memory being costly on our
+    // machines (one buffer per strip, each a fresh mapping, cost 2 ms more per image).
+    std::unique_ptr<unsigned char[]> output(new unsigned char[totalCapacity]);
+    std::size_t offset = 0;
+    for (Strip& strip : strips) {
+        strip.out = output.get() + offset;
+        offset += strip.capacity;
+    }
+    parallelFor(stripCount, threads, [&](int s) {
+        deflateStrip(image, s + 1 == stripCount, strips[static_cast<std::size_t>(s)], path);
+    });
+
+    // The zlib stream: header, the strips' deflate data in order, the Adler-32 of it all.
+    std::size_t zlibBytes = 2 + 4;
+    uLong adler = 1;
+    for (const Strip& strip : strips) {
+        zlibBytes += strip.size;
+        adler = adler32_combine(adler, strip.adler, static_cast<z_off_t>(strip.filteredBytes));
+    }
+    static constexpr unsigned char kSignature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    std::vector<unsigned char> png(std::begin(kSignature), std::end(kSignature));
+    png.reserve(sizeof kSignature + (12 + 13) + (12 + zlibBytes) + 12);
+    appendChunk(png, "IHDR", 13, [&](unsigned char* p) {
+        storeBigEndian(p, static_cast<std::uint32_t>(image.width));
+        storeBigEndian(p + 4, static_cast<std::uint32_t>(image.height));
+        // 8 bits per sample, RGB, deflate, adaptive filtering (the only method), no interlace.
+        const unsigned char rest[] = {8, 2, 0, 0, 0};
+        std::memcpy(p + 8, rest, sizeof rest);
+    });
+    appendChunk(png, "IDAT", zlibBytes, [&](unsigned char* p) {
+        *p++ = 0x78;  // deflate, 32 KiB window
+        *p++ = 0x01;  // fastest compression, no dictionary; makes the pair a multiple of 31
+        for (const Strip& strip : strips) {
+            std::memcpy(p, strip.out, strip.size);
+            p += strip.size;
+        }
+        storeBigEndian(p, static_cast<std::uint32_t>(adler));
+    });
+    appendChunk(png, "IEND", 0, [](unsigned char*) {});
+    return png;
 }
 
 }  // namespace
@@ -101,8 +232,8 @@ void writeFileAtomically(const std::string& path, const void* data, std::size_t 
     }
 }
 
-void writePng(const Image& image, const std::string& path) {
-    std::vector<unsigned char> bytes = encodePng(image, path);
+void writePng(const Image& image, const std::string& path, int threads) {
+    std::vector<unsigned char> bytes = encodePng(image, path, threads);
     writeFileAtomically(path, bytes.data(), bytes.size());
 }
 

@@ -55,14 +55,33 @@ std::string extensionOf(const std::string& path) {
 }
 
 // Memory for a file's bytes: an anonymous mapping, not zero-filled byte by byte as a std::string
-// would be, and faulted in cheaply. On our (virtual) machines this made reading the bunny about
-// three times, and a 19 MB PLY seven times, faster.
+// would be, and faulted in cheaply; or the file itself mapped read-only. On our (virtual)
+// machines this made reading the bunny about three times, and a 19 MB PLY seven times, faster.
 class FileBuffer {
 public:
     explicit FileBuffer(std::size_t capacity) { allocate(capacity); }
     ~FileBuffer() { release(); }
     FileBuffer(const FileBuffer&) = delete;
     FileBuffer& operator=(const FileBuffer&) = delete;
+
+    // The first size bytes of the open file fd, mapped; nullptr if the file system cannot map
+    // it (the caller then reads it).
+    static std::unique_ptr<FileBuffer> map(int fd, std::size_t size) {
+        // Preferred to read() for a regular file because the bytes are then the page cache's
+        // own pages: reading copies them into fresh anonymous memory, and on our virtual
+        // machines the first touch of fresh memory costs 6-11 us per 4 KiB page, which made
+        // copying the bunny's 2.4 MB take 3-5 ms against 0.2 ms to map it. MAP_POPULATE maps
+        // every page now, in one call, instead of one fault per page as the parser reaches it.
+        // Known and accepted: a file truncated by another process while it is read ends the
+        // process with SIGBUS, as it does for every program that maps its input.
+        void* p = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+        if (p == MAP_FAILED) return nullptr;
+        std::unique_ptr<FileBuffer> buffer(new FileBuffer());
+        buffer->data_ = static_cast<char*>(p);
+        buffer->capacity_ = size;
+        buffer->size = size;
+        return buffer;
+    }
 
     char* data() { return data_; }
     std::size_t capacity() const { return capacity_; }
@@ -77,6 +96,8 @@ public:
     }
 
 private:
+    FileBuffer() = default;
+
     void allocate(std::size_t capacity) {
         // A small buffer is faulted in by the kernel in one go; a large one gets huge pages
         // (which MAP_POPULATE would pre-empt with small ones).
@@ -120,6 +141,12 @@ std::unique_ptr<FileBuffer> readFile(const std::string& path, const std::string&
     const bool regular = S_ISREG(info.st_mode);
     if (regular && static_cast<std::uint64_t>(info.st_size) > kMaxMeshFileBytes) {
         fail(path, "file larger than any mesh within the limits");
+    }
+    // A regular file of size 0 may still have contents (procfs, sysfs): those are read.
+    if (regular && info.st_size > 0) {
+        if (auto mapped = FileBuffer::map(file.fd, static_cast<std::size_t>(info.st_size))) {
+            return mapped;
+        }
     }
 
     // One byte more than the file's size, so that the end shows without growing the buffer; a

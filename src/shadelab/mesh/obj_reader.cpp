@@ -1,7 +1,9 @@
 // OBJ parsing: a hand-written tokenizer over the whole file, one statement per line.
 #include "shadelab/mesh/obj_reader.h"
 
+#include <bit>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "shadelab/mesh/mesh_loader.h"
@@ -24,12 +26,6 @@ struct ForwardReference {
     char kind;           // 'v', 't' or 'n'
 };
 
-struct Corner {
-    std::uint32_t position;
-    std::uint32_t normal;
-    bool hasNormal;
-};
-
 const char* describe(char kind) {
     return kind == 'v' ? "vertex" : (kind == 't' ? "texture coordinate" : "normal");
 }
@@ -38,8 +34,30 @@ struct Counts {
     std::size_t positions = 0, normals = 0, faces = 0;
 };
 
-// A first pass so that the vectors are allocated once. A plain loop over the bytes: calling
-// memchr once per (short) line costs more than it saves.
+// The next '\n' at or after p, or end. Eight bytes at a time: lines are short, and a loop per
+// byte was most of the time of the first pass below, while memchr costs a call per line.
+const char* findNewline(const char* p, const char* end) {
+    constexpr std::uint64_t kOnes = 0x0101010101010101ull;
+    constexpr std::uint64_t kHighBits = 0x8080808080808080ull;
+    while (end - p >= 8) {
+        std::uint64_t word;
+        std::memcpy(&word, p, sizeof word);
+        std::uint64_t x = word ^ (kOnes * '\n');
+        // A zero byte of x (a '\n' of word) sets its high bit here, and the lowest bit set
+        // belongs to the first of them (higher ones may be false alarms: they are not used).
+        std::uint64_t zeroBytes = (x - kOnes) & ~x & kHighBits;
+        if constexpr (std::endian::native == std::endian::little) {
+            if (zeroBytes != 0) return p + (std::countr_zero(zeroBytes) >> 3);
+        } else {
+            if (zeroBytes != 0) break;  // the byte loop finds it
+        }
+        p += 8;
+    }
+    while (p != end && *p != '\n') ++p;
+    return p;
+}
+
+// A first pass so that the vectors are allocated once.
 Counts countStatements(std::string_view text) {
     Counts counts;
     const char* p = text.data();
@@ -51,7 +69,7 @@ Counts countStatements(std::string_view text) {
             if (p[0] == 'v' && p[1] == 'n') ++counts.normals;
             if (p[0] == 'f' && (p[1] == ' ' || p[1] == '\t')) ++counts.faces;
         }
-        while (p != end && *p != '\n') ++p;
+        p = findNewline(p, end);
         if (p != end) ++p;
     }
     return counts;
@@ -71,6 +89,10 @@ private:
     Vec3 readVector(const char* what);
     void readTrailingNumbers(const char* what);
     void readFace();
+    void addPolygon(const std::uint32_t* positions, const std::uint32_t* normals,
+                    std::size_t cornerCount, bool faceHasNormals);
+    bool tryFastVertex(const char* p);
+    bool tryFastFace(const char* p);
     std::uint32_t resolve(std::int64_t index, std::size_t count, char kind);
     [[noreturn]] void failCorner(const char* start);
 
@@ -80,7 +102,8 @@ private:
     TriangleMesh mesh_;
     std::size_t texCoordCount_ = 0;
     bool everyFaceHasNormals_ = true;
-    std::vector<Corner> polygon_;
+    // The corners of the face being read (a normal index is 0 where the corner has none).
+    std::vector<std::uint32_t> polygonPositions_, polygonNormals_;
     std::vector<ForwardReference> forward_;
 };
 
@@ -139,19 +162,21 @@ void ObjParser::failCorner(const char* start) {
 }
 
 void ObjParser::readFace() {
-    polygon_.clear();
+    polygonPositions_.clear();
+    polygonNormals_.clear();
     bool faceHasNormals = true;
     const char* const end = scanner_.end();
-    // Corners are parsed in place (this loop is most of the time spent on a large file):
-    // v, v/vt, v//vn or v/vt/vn, then a blank or the end of the line.
+    // Corners are parsed in place: v, v/vt, v//vn or v/vt/vn, then a blank or the end of the
+    // line.
     for (;;) {
         const char* start = scanner_.cursor();
         if (start == end || *start == '\n' || *start == '#') break;
-        Corner corner{};
+        std::uint32_t normal = 0;
+        bool hasNormal = false;
         std::int64_t index;
         const char* p = detail::scanInteger(start, end, index);
         if (p == nullptr) failCorner(start);
-        corner.position = resolve(index, mesh_.positions.size(), 'v');
+        std::uint32_t position = resolve(index, mesh_.positions.size(), 'v');
         if (p != end && *p == '/') {
             ++p;
             if (p != end && *p != '/' && !detail::isTokenDelimiter(*p)) {
@@ -162,21 +187,29 @@ void ObjParser::readFace() {
             if (p != end && *p == '/') {
                 p = detail::scanInteger(p + 1, end, index);
                 if (p == nullptr) failCorner(start);
-                corner.normal = resolve(index, mesh_.normals.size(), 'n');
-                corner.hasNormal = true;
+                normal = resolve(index, mesh_.normals.size(), 'n');
+                hasNormal = true;
             }
         }
         if (p != end && !detail::isTokenDelimiter(*p)) failCorner(start);
-        if (!corner.hasNormal) faceHasNormals = false;
-        polygon_.push_back(corner);
+        if (!hasNormal) faceHasNormals = false;
+        polygonPositions_.push_back(position);
+        polygonNormals_.push_back(normal);
         scanner_.advanceTo(p);
     }
-    if (polygon_.size() < 3) {
+    addPolygon(polygonPositions_.data(), polygonNormals_.data(), polygonPositions_.size(),
+               faceHasNormals);
+}
+
+// Fan-triangulates a face's corners (resolved, in file order) onto the mesh.
+void ObjParser::addPolygon(const std::uint32_t* positions, const std::uint32_t* normals,
+                           std::size_t cornerCount, bool faceHasNormals) {
+    if (cornerCount < 3) {
         fail("face has " +
-             detail::countOf(static_cast<std::int64_t>(polygon_.size()), "vertex", "vertices") +
+             detail::countOf(static_cast<std::int64_t>(cornerCount), "vertex", "vertices") +
              " (at least 3 needed)");
     }
-    std::size_t newTriangles = polygon_.size() - 2;
+    std::size_t newTriangles = cornerCount - 2;
     if (newTriangles > kMaxMeshTriangles - mesh_.triangles.size()) {
         fail("more than " + std::to_string(kMaxMeshTriangles) + " triangles");
     }
@@ -185,15 +218,119 @@ void ObjParser::readFace() {
         everyFaceHasNormals_ = false;
         mesh_.normalTriangles = {};
     }
-    const Corner& first = polygon_[0];
-    for (std::size_t k = 1; k + 1 < polygon_.size(); ++k) {
-        const Corner& b = polygon_[k];
-        const Corner& c = polygon_[k + 1];
-        mesh_.triangles.push_back({first.position, b.position, c.position});
+    // Element by element into the new triangle rather than push_back of a temporary: the
+    // temporary's copy read back what had just been stored, a store-forwarding stall that was
+    // half the time of a face.
+    for (std::size_t k = 1; k + 1 < cornerCount; ++k) {
+        Triangle& triangle = mesh_.triangles.emplace_back();
+        triangle[0] = positions[0];
+        triangle[1] = positions[k];
+        triangle[2] = positions[k + 1];
         if (everyFaceHasNormals_) {
-            mesh_.normalTriangles.push_back({first.normal, b.normal, c.normal});
+            Triangle& normalTriangle = mesh_.normalTriangles.emplace_back();
+            normalTriangle[0] = normals[0];
+            normalTriangle[1] = normals[k];
+            normalTriangle[2] = normals[k + 1];
         }
     }
+}
+
+// The blanks of TextScanner inside a line, but for the ones (VT, FF) that no exporter writes:
+// the fast paths below leave those, like everything else unusual, to the general path.
+inline bool isFastBlank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+inline const char* skipFastBlanks(const char* p, const char* end) {
+    while (p != end && isFastBlank(*p)) ++p;
+    return p;
+}
+
+inline bool atStatementEnd(const char* p, const char* end) { return p == end || *p == '\n'; }
+
+// The fast paths take the lines that make up nearly all of a large file ("v X Y Z", "f A B C",
+// "f A/B/C ..." with nothing after them) and commit nothing until the whole line has parsed.
+// On anything else (a comment, a continuation, a fourth coordinate, a syntax error) they return
+// false having changed nothing, and the general path reads the line from its start, so that
+// every message, limit and rule stays the general path's. The numbers are parsed by the same
+// scanFloat and scanInteger as there, so the values are the same.
+bool ObjParser::tryFastVertex(const char* p) {
+    const char* const end = scanner_.end();
+    if (mesh_.positions.size() == kMaxMeshVertices) return false;
+    // Parsed straight into its place (see addPolygon on temporaries), and taken back if the
+    // line is not one for this path.
+    Vec3& v = mesh_.positions.emplace_back();
+    for (int axis = 0; axis < 3; ++axis) {
+        p = detail::scanFloat(skipFastBlanks(p, end), end, v[axis]);
+        if (p == nullptr || (p != end && !detail::isTokenDelimiter(*p))) {
+            mesh_.positions.pop_back();
+            return false;
+        }
+    }
+    p = skipFastBlanks(p, end);
+    if (!atStatementEnd(p, end)) {
+        mesh_.positions.pop_back();
+        return false;
+    }
+    scanner_.advanceTo(p);
+    return true;
+}
+
+bool ObjParser::tryFastFace(const char* p) {
+    const char* const end = scanner_.end();
+    // Indices as written, before resolving: resolving may record a forward reference, which
+    // must happen only once the line is known to be taken here.
+    struct RawCorner {
+        std::int64_t position, texCoord, normal;
+        bool hasTexCoord, hasNormal;
+    };
+    constexpr int kMaxFastCorners = 16;
+    RawCorner raw[kMaxFastCorners];
+    int cornerCount = 0;
+    for (;;) {
+        p = skipFastBlanks(p, end);
+        if (atStatementEnd(p, end)) break;
+        if (cornerCount == kMaxFastCorners) return false;
+        RawCorner& corner = raw[cornerCount++];
+        corner.hasTexCoord = corner.hasNormal = false;
+        p = detail::scanInteger(p, end, corner.position);
+        if (p == nullptr) return false;
+        if (p != end && *p == '/') {
+            ++p;
+            if (p != end && *p != '/' && !detail::isTokenDelimiter(*p)) {
+                p = detail::scanInteger(p, end, corner.texCoord);
+                if (p == nullptr) return false;
+                corner.hasTexCoord = true;
+            }
+            if (p != end && *p == '/') {
+                p = detail::scanInteger(p + 1, end, corner.normal);
+                if (p == nullptr) return false;
+                corner.hasNormal = true;
+            }
+        }
+        if (p != end && !detail::isTokenDelimiter(*p)) return false;
+    }
+    if (cornerCount < 3) return false;
+    // Resolved in the general path's order (position, texture coordinate, normal, corner by
+    // corner), so that the first bad index is the one reported.
+    std::uint32_t positions[kMaxFastCorners], normals[kMaxFastCorners];
+    bool faceHasNormals = true;
+    for (int k = 0; k < cornerCount; ++k) {
+        const RawCorner& r = raw[k];
+        // Inline for the usual index, an earlier vertex counted from 1.
+        const auto positionCount = static_cast<std::int64_t>(mesh_.positions.size());
+        positions[k] = r.position > 0 && r.position <= positionCount
+                           ? static_cast<std::uint32_t>(r.position - 1)
+                           : resolve(r.position, mesh_.positions.size(), 'v');
+        if (r.hasTexCoord) resolve(r.texCoord, texCoordCount_, 't');
+        normals[k] = 0;
+        if (r.hasNormal) {
+            normals[k] = resolve(r.normal, mesh_.normals.size(), 'n');
+        } else {
+            faceHasNormals = false;
+        }
+    }
+    addPolygon(positions, normals, static_cast<std::size_t>(cornerCount), faceHasNormals);
+    scanner_.advanceTo(p);
+    return true;
 }
 
 TriangleMesh ObjParser::parse() {
@@ -205,6 +342,14 @@ TriangleMesh ObjParser::parse() {
     if (counts.normals > 0) detail::reserveLarge(mesh_.normalTriangles, counts.faces);
 
     while (!scanner_.atEnd()) {
+        const char* line = scanner_.cursor();
+        if (scanner_.end() - line >= 2 && isFastBlank(line[1])) {
+            if ((line[0] == 'v' && tryFastVertex(line + 2)) ||
+                (line[0] == 'f' && tryFastFace(line + 2))) {
+                scanner_.skipLine();
+                continue;
+            }
+        }
         std::string_view keyword = scanner_.nextToken();
         if (keyword == "v") {
             if (mesh_.positions.size() == kMaxMeshVertices) {

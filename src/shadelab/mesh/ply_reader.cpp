@@ -2,6 +2,7 @@
 // decodes the properties we use and skips the rest.
 #include "shadelab/mesh/ply_reader.h"
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -119,6 +120,14 @@ double decodeReal(PlyType type, const unsigned char* p, bool swap) {
     return 0;
 }
 
+// A property as the float the mesh stores. A float property is taken as its bits, never through
+// a double: the conversion would turn a signalling NaN into a quiet one, or not, as the compiler
+// happened to fold it.
+float decodeFloat(PlyType type, const unsigned char* p, bool swap) {
+    if (type == PlyType::Float32) return std::bit_cast<float>(loadBits<std::uint32_t>(p, swap));
+    return static_cast<float>(decodeReal(type, p, swap));
+}
+
 // Integer types only (the header check guarantees it for counts and indices).
 std::int64_t decodeInteger(PlyType type, const unsigned char* p, bool swap) {
     switch (type) {
@@ -160,6 +169,10 @@ private:
     void addTriangles(std::size_t cornerCount);
 
     void readBinaryElement(const Element& element);
+    std::uint64_t readFixedVertexRecords(const Element& element, const unsigned char*& p,
+                                         const unsigned char* end, bool swap);
+    std::uint64_t readTriangleRecords(const Element& element, const unsigned char*& p,
+                                      const unsigned char* end, bool swap);
     void readAsciiElement(const Element& element);
     std::string_view nextAsciiToken(const Element& element, std::uint64_t record);
 
@@ -364,9 +377,90 @@ void PlyParser::checkCounts() const {
 
 // Fan-triangulates polygon_ (already validated) onto the mesh.
 void PlyParser::addTriangles(std::size_t cornerCount) {
+    // Element by element: push_back of a temporary stalled on reading back what had just been
+    // stored (store forwarding).
     for (std::size_t k = 1; k + 1 < cornerCount; ++k) {
-        mesh_.triangles.push_back({polygon_[0], polygon_[k], polygon_[k + 1]});
+        Triangle& triangle = mesh_.triangles.emplace_back();
+        triangle[0] = polygon_[0];
+        triangle[1] = polygon_[k];
+        triangle[2] = polygon_[k + 1];
     }
+}
+
+// The vertex records when every property is a scalar: each used property is decoded at its
+// offset in the record, the checks on the remaining bytes being made once for all the whole
+// records. The values are converted as in the general loop (decodeFloat).
+std::uint64_t PlyParser::readFixedVertexRecords(const Element& element, const unsigned char*& p,
+                                                const unsigned char* end, bool swap) {
+    struct Field {
+        std::size_t offset;
+        PlyType type;
+        int slot;
+    };
+    Field fields[6];
+    int fieldCount = 0;
+    bool allFloat = true;
+    std::size_t recordBytes = 0;
+    for (const Property& property : element.properties) {
+        if (property.role != Role::None) {
+            fields[fieldCount++] = {recordBytes, property.type, static_cast<int>(property.role)};
+            allFloat = allFloat && property.type == PlyType::Float32;
+        }
+        recordBytes += typeSize(property.type);
+    }
+    const std::uint64_t records =
+        std::min<std::uint64_t>(element.count, static_cast<std::size_t>(end - p) / recordBytes);
+    // Stored straight into the arrays (zeroed by resize, like the unused slots of the general
+    // loop's record): going through a record on the stack stalled on every load of it.
+    Vec3* positions = mesh_.positions.data();
+    Vec3* normals = hasNormals_ ? mesh_.normals.data() : nullptr;
+    for (std::uint64_t record = 0; record < records; ++record, p += recordBytes) {
+        for (int f = 0; f < fieldCount; ++f) {
+            const Field& field = fields[f];
+            float& slot =
+                field.slot < 3 ? positions[record][field.slot] : normals[record][field.slot - 3];
+            slot = allFloat ? std::bit_cast<float>(loadBits<std::uint32_t>(p + field.offset, swap))
+                            : decodeFloat(field.type, p + field.offset, swap);
+        }
+    }
+    return records;
+}
+
+// The face records of the usual layout, the index list alone with a one-byte count and 32-bit
+// indices: the triangles, up to the first record that is not one (another corner count, an
+// index out of range, the end of the data), which is left to the general loop.
+std::uint64_t PlyParser::readTriangleRecords(const Element& element, const unsigned char*& p,
+                                             const unsigned char* end, bool swap) {
+    if (element.properties.size() != 1) return 0;
+    const Property& indices = element.properties[0];
+    if (indices.role != Role::Indices || typeSize(indices.countType) != 1 ||
+        typeSize(indices.type) != 4) {
+        return 0;
+    }
+    const std::uint64_t vertexCount = vertexElement_->count;
+    constexpr std::size_t kRecordBytes = 1 + 3 * 4;
+    std::uint64_t record = 0;
+    for (; record < element.count; ++record, p += kRecordBytes) {
+        if (static_cast<std::size_t>(end - p) < kRecordBytes || p[0] != 3 ||
+            mesh_.triangles.size() == kMaxMeshTriangles) {
+            break;
+        }
+        std::uint32_t corner[3];
+        bool inRange = true;
+        for (int k = 0; k < 3; ++k) {
+            std::uint32_t bits = loadBits<std::uint32_t>(p + 1 + 4 * k, swap);
+            // Int32 or UInt32 alike: a negative Int32 reads as 2^31 or more, beyond any vertex
+            // count within the limits, and goes to the general loop to be reported.
+            inRange = inRange && bits < vertexCount;
+            corner[k] = bits;
+        }
+        if (!inRange) break;
+        Triangle& triangle = mesh_.triangles.emplace_back();
+        triangle[0] = corner[0];
+        triangle[1] = corner[1];
+        triangle[2] = corner[2];
+    }
+    return record;
 }
 
 void PlyParser::readBinaryElement(const Element& element) {
@@ -402,15 +496,22 @@ void PlyParser::readBinaryElement(const Element& element) {
         return;
     }
 
-    for (std::uint64_t record = 0; record < element.count; ++record) {
+    // The fast paths take the records they can and leave p at the first one they do not; the
+    // loop below reads the rest, with every check and message.
+    std::uint64_t record = 0;
+    if (isVertex && fixedSize) {
+        record = readFixedVertexRecords(element, p, end, swap);
+    } else if (&element == faceElement_) {
+        record = readTriangleRecords(element, p, end, swap);
+    }
+    for (; record < element.count; ++record) {
         float values[6] = {};
         for (const Property& property : element.properties) {
             const std::size_t itemSize = typeSize(property.type);
             if (!property.isList) {
                 if (static_cast<std::size_t>(end - p) < itemSize) truncated(record);
                 if (property.role != Role::None) {
-                    values[static_cast<int>(property.role)] =
-                        static_cast<float>(decodeReal(property.type, p, swap));
+                    values[static_cast<int>(property.role)] = decodeFloat(property.type, p, swap);
                 }
                 p += itemSize;
                 continue;

@@ -3,7 +3,6 @@
 
 #include <sys/mman.h>
 
-#include <bit>
 #include <charconv>
 #include <cstdlib>
 #include <cstring>
@@ -72,76 +71,9 @@ const char* skipPlus(const char* first, const char* last) {
     return first;
 }
 
-inline bool isDigit(char c) { return static_cast<unsigned char>(c - '0') < 10; }
-
-// Exactly representable powers of ten for the fast path below.
-constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                   1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
-                                   1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-
-// The decimal numbers mesh files are made of ("0.296502", "-1.5e-3"), converted at a fraction of
-// the cost of from_chars. Clinger's fast path: with at most 53 bits of digits and a power of ten
-// up to 1e22, both exact in double, one multiplication or division gives the correctly rounded
-// double. Rounding that to float is then correct too, unless the double sits exactly halfway
-// between two floats (the true value may be on either side): that case, and anything else
-// unusual (inf, nan, many digits, large exponents), returns nullptr for the general path.
-const char* scanFloatFast(const char* p, const char* last, float& value) {
-    bool negative = p != last && *p == '-';
-    if (negative) ++p;
-    std::uint64_t mantissa = 0;
-    int significantDigits = 0, exponent = 0;
-    bool anyDigit = false;
-    for (; p != last && isDigit(*p); ++p) {
-        anyDigit = true;
-        if (mantissa == 0 && *p == '0') continue;
-        if (++significantDigits > 19) return nullptr;
-        mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p - '0');
-    }
-    if (p != last && *p == '.') {
-        for (++p; p != last && isDigit(*p); ++p) {
-            anyDigit = true;
-            --exponent;
-            if (mantissa == 0 && *p == '0') continue;
-            if (++significantDigits > 19) return nullptr;
-            mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p - '0');
-        }
-    }
-    if (!anyDigit) return nullptr;
-    if (p != last && (*p == 'e' || *p == 'E')) {
-        const char* q = p + 1;
-        bool negativeExponent = q != last && *q == '-';
-        if (q != last && (*q == '-' || *q == '+')) ++q;
-        // "1e" or "1e+" end the number before the 'e', as from_chars does.
-        if (q != last && isDigit(*q)) {
-            int written = 0;
-            for (; q != last && isDigit(*q); ++q) {
-                if (written > 1000) return nullptr;
-                written = written * 10 + (*q - '0');
-            }
-            exponent += negativeExponent ? -written : written;
-            p = q;
-        }
-    }
-    if (mantissa == 0) {
-        value = negative ? -0.0f : 0.0f;
-        return p;
-    }
-    if (mantissa > (std::uint64_t(1) << 53) || exponent < -22 || exponent > 22) return nullptr;
-    double exact = static_cast<double>(mantissa);
-    exact = exponent < 0 ? exact / kPowersOfTen[-exponent] : exact * kPowersOfTen[exponent];
-    // The result lies within [1e-22, 1e38], where floats are normal: a float keeps 24 of the
-    // double's 53 significant bits, and a halfway double has exactly the top dropped bit set.
-    std::uint64_t bits = std::bit_cast<std::uint64_t>(exact);
-    constexpr std::uint64_t kDroppedMask = (std::uint64_t(1) << 29) - 1;
-    if ((bits & kDroppedMask) == (std::uint64_t(1) << 28)) return nullptr;
-    float rounded = static_cast<float>(exact);
-    value = negative ? -rounded : rounded;
-    return p;
-}
-
 }  // namespace
 
-const char* scanFloat(const char* first, const char* last, float& value) {
+const char* scanFloatGeneral(const char* first, const char* last, float& value) {
     first = skipPlus(first, last);
     if (const char* end = scanFloatFast(first, last, value)) return end;
     auto [ptr, ec] = std::from_chars(first, last, value);
@@ -155,7 +87,7 @@ const char* scanFloat(const char* first, const char* last, float& value) {
     return ptr;
 }
 
-const char* scanInteger(const char* first, const char* last, std::int64_t& value) {
+const char* scanIntegerGeneral(const char* first, const char* last, std::int64_t& value) {
     first = skipPlus(first, last);
     // Up to 18 digits cannot overflow int64; longer numbers take the checked general path.
     const char* p = first;

@@ -2,6 +2,7 @@
 // line-aware scanner over text held in memory. Internal to the mesh layer.
 #pragma once
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -30,9 +31,110 @@ bool parseFloat(std::string_view token, float& value);
 bool parseInteger(std::string_view token, std::int64_t& value);
 
 // The in-place forms: parse a number starting at first, return the end of what was parsed, or
-// nullptr if no number starts there. The caller decides what may follow.
-const char* scanFloat(const char* first, const char* last, float& value);
-const char* scanInteger(const char* first, const char* last, std::int64_t& value);
+// nullptr if no number starts there. The caller decides what may follow. Inline, with the
+// common spellings handled here and the rest by the general forms below: a large mesh file is
+// mostly numbers, and these two calls were 40% of the time to read the bunny.
+inline const char* scanFloat(const char* first, const char* last, float& value);
+inline const char* scanInteger(const char* first, const char* last, std::int64_t& value);
+
+// The general forms: every spelling, '+' signs, out-of-range values and from_chars' rules.
+const char* scanFloatGeneral(const char* first, const char* last, float& value);
+const char* scanIntegerGeneral(const char* first, const char* last, std::int64_t& value);
+
+inline bool isDigit(char c) { return static_cast<unsigned char>(c - '0') < 10; }
+
+// Exactly representable powers of ten for the fast path below.
+inline constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                          1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                          1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// The decimal numbers mesh files are made of ("0.296502", "-1.5e-3"), converted at a fraction of
+// the cost of from_chars. Clinger's fast path: with at most 53 bits of digits and a power of ten
+// up to 1e22, both exact in double, one multiplication or division gives the correctly rounded
+// double. Rounding that to float is then correct too, unless the double sits exactly halfway
+// between two floats (the true value may be on either side): that case, and anything else
+// unusual (inf, nan, many digits, large exponents), returns nullptr for the general path.
+inline const char* scanFloatFast(const char* p, const char* last, float& value) {
+    const bool negative = p != last && *p == '-';
+    if (negative) ++p;
+    // Leading zeros are not significant; the digits after them are gathered in tight loops
+    // (a test per digit for "still leading" cost a fifth of the time), and more than 19 of them,
+    // which could overflow the mantissa, are counted afterwards and left to the general path.
+    const char* const integerStart = p;
+    while (p != last && *p == '0') ++p;
+    const char* significantStart = p;
+    std::uint64_t mantissa = 0;
+    for (; p != last && isDigit(*p); ++p)
+        mantissa = mantissa * 10 + static_cast<unsigned>(*p - '0');
+    std::ptrdiff_t significantDigits = p - significantStart;
+    bool anyDigit = p != integerStart;
+    int exponent = 0;
+    if (p != last && *p == '.') {
+        const char* const fractionStart = ++p;
+        if (mantissa == 0) {
+            while (p != last && *p == '0') ++p;
+        }
+        significantStart = p;
+        for (; p != last && isDigit(*p); ++p)
+            mantissa = mantissa * 10 + static_cast<unsigned>(*p - '0');
+        significantDigits += p - significantStart;
+        anyDigit = anyDigit || p != fractionStart;
+        if (p - fractionStart > 1000) return nullptr;
+        exponent = -static_cast<int>(p - fractionStart);
+    }
+    if (!anyDigit || significantDigits > 19) return nullptr;
+    if (p != last && (*p == 'e' || *p == 'E')) {
+        const char* q = p + 1;
+        bool negativeExponent = q != last && *q == '-';
+        if (q != last && (*q == '-' || *q == '+')) ++q;
+        // "1e" or "1e+" end the number before the 'e', as from_chars does.
+        if (q != last && isDigit(*q)) {
+            int written = 0;
+            for (; q != last && isDigit(*q); ++q) {
+                if (written > 1000) return nullptr;
+                written = written * 10 + (*q - '0');
+            }
+            exponent += negativeExponent ? -written : written;
+            p = q;
+        }
+    }
+    if (mantissa == 0) {
+        value = negative ? -0.0f : 0.0f;
+        return p;
+    }
+    if (mantissa > (std::uint64_t(1) << 53) || exponent < -22 || exponent > 22) return nullptr;
+    double exact = static_cast<double>(mantissa);
+    exact = exponent < 0 ? exact / kPowersOfTen[-exponent] : exact * kPowersOfTen[exponent];
+    // The result lies within [1e-22, 1e38], where floats are normal: a float keeps 24 of the
+    // double's 53 significant bits, and a halfway double has exactly the top dropped bit set.
+    std::uint64_t bits = std::bit_cast<std::uint64_t>(exact);
+    constexpr std::uint64_t kDroppedMask = (std::uint64_t(1) << 29) - 1;
+    if ((bits & kDroppedMask) == (std::uint64_t(1) << 28)) return nullptr;
+    float rounded = static_cast<float>(exact);
+    value = negative ? -rounded : rounded;
+    return p;
+}
+
+inline const char* scanFloat(const char* first, const char* last, float& value) {
+    // A leading '+' is left to the general form, which strips it and comes back here.
+    if (first != last && *first != '+') {
+        if (const char* end = scanFloatFast(first, last, value)) return end;
+    }
+    return scanFloatGeneral(first, last, value);
+}
+
+inline const char* scanInteger(const char* first, const char* last, std::int64_t& value) {
+    // Up to 9 plain digits, the indices of any mesh within the limits; the rest (signs, long
+    // numbers, overflow) goes to the general form.
+    const char* p = first;
+    std::int64_t magnitude = 0;
+    for (; p != last && isDigit(*p) && p - first < 9; ++p) magnitude = magnitude * 10 + (*p - '0');
+    if (p != first && (p == last || !isDigit(*p))) {
+        value = magnitude;
+        return p;
+    }
+    return scanIntegerGeneral(first, last, value);
+}
 
 // What separates tokens: blanks and the end of a line.
 inline bool isTokenDelimiter(char c) {
