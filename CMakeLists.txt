@@ -69,13 +69,21 @@ target_include_directories(shadelab_imgui_backends PUBLIC /usr/include/imgui/bac
 target_link_libraries(shadelab_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::SDL2)
 
 add_executable(shadelab apps/cli/main.cpp apps/cli/render_options.cpp apps/cli/error_exit.cpp
-  apps/cli/gallery_command.cpp apps/cli/mesh_command.cpp apps/viewer/view_command.cpp
-  apps/viewer/viewer_window.cpp)
+  apps/cli/gallery_command.cpp apps/cli/mesh_command.cpp)
 target_compile_options(shadelab PRIVATE ${SHADELAB_WARNINGS})
 target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}"
   SHADELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes/gallery")
 target_include_directories(shadelab PRIVATE apps)
-target_link_libraries(shadelab PRIVATE shadelab_lib shadelab_imgui_backends)
+target_link_libraries(shadelab PRIVATE shadelab_lib)
+
+# `shadelab view` execs shadelab-view from the same folder: only the viewer links SDL2 and its
+# chain of libraries, which would add about 15 ms to the start of every `shadelab render`.
+add_executable(shadelab-view apps/viewer/view_main.cpp apps/viewer/view_command.cpp
+  apps/viewer/viewer_window.cpp apps/cli/render_options.cpp apps/cli/error_exit.cpp)
+target_compile_options(shadelab-view PRIVATE ${SHADELAB_WARNINGS})
+target_include_directories(shadelab-view PRIVATE apps)
+target_link_libraries(shadelab-view PRIVATE shadelab_lib shadelab_imgui_backends)
+add_dependencies(shadelab shadelab-view)
 
 # The OpenGL reference renderer, which the Mesa tests and the llvmpipe benchmark both link.
 if(SHADELAB_BUILD_TESTS OR SHADELAB_BUILD_BENCH)

@@ -2,12 +2,17 @@
 // in the library. Exit codes: 0 success, 1 internal error, 2 usage error, 3 unreadable or
 // invalid input, 4 output could not be written, 5 a request over a stated limit, 7 (view) no
 // window could be opened.
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,7 +25,6 @@
 #include "shadelab/image/png_io.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/render/renderer.h"
-#include "viewer/view_command.h"
 
 namespace shadelab {
 namespace {
@@ -138,6 +142,26 @@ int runBench(const std::vector<std::string>& args) {
     return 0;
 }
 
+// `shadelab view` is the program shadelab-view beside this one: the window's libraries (SDL2,
+// X11, Wayland, D-Bus: 57 shared libraries) cost every process that links them about 15 ms to
+// load, a seventh of a whole `shadelab render`, so only the viewer links them.
+int execViewer(const char* argv0, const std::vector<std::string>& args) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) self = argv0;
+    const std::string viewer = (self.parent_path() / "shadelab-view").string();
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(viewer.c_str()));
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    std::fflush(stdout);
+    ::execv(viewer.c_str(), argv.data());
+    // Not an Error: an installation without the viewer is an internal error (exit 1).
+    throw std::runtime_error("view: cannot start " + viewer + ": " + std::strerror(errno) +
+                             " (the viewer is built as shadelab-view beside shadelab)");
+}
+
 int run(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty()) {
@@ -156,7 +180,7 @@ int run(int argc, char** argv) {
     }
     if (sub == "render") return runRender(args);
     if (sub == "bench") return runBench(args);
-    if (sub == "view") return runViewCommand(args);
+    if (sub == "view") return execViewer(argv[0], args);
     if (sub == "gallery") return runGalleryCommand(args);
     if (sub == "mesh") return runMeshCommand(args);
     throw Error(ErrorKind::Usage,
