@@ -118,11 +118,12 @@ int runBench(const std::vector<std::string>& args) {
     // frame builds the normals and buffers that the timed frames reuse.
     Renderer renderer;
     RenderStats stats;
-    renderer.render(command.scene, meshes, &stats);
+    Image image;  // reused, as the renderer's buffers are
+    renderer.render(command.scene, meshes, image, &stats);
     std::vector<double> frameMs;
     for (int i = 0; i < command.benchFrames; ++i) {
         auto start = Clock::now();
-        renderer.render(command.scene, meshes, &stats);
+        renderer.render(command.scene, meshes, image, &stats);
         frameMs.push_back(millisecondsSince(start));
     }
     std::vector<double> sorted = frameMs;
