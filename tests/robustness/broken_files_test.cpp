@@ -24,7 +24,7 @@ using testing::lineCount;
 using testing::runCli;
 using testing::ScratchDir;
 
-constexpr double kMaxSeconds = 1.0;
+constexpr double kMaxSeconds = 1.0 * testing::kTimeBoundScale;
 constexpr double kMaxRssMb = 256.0;
 constexpr long long kAddressSpaceBytes = 1LL << 30;
 

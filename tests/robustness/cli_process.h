@@ -35,6 +35,10 @@ constexpr bool kSanitizedBuild = false;
 constexpr bool kSanitizedBuild = false;
 #endif
 
+// Time bounds in these tests catch hangs and quadratic work, not speed; a sanitized process
+// runs several times slower (and starts slower), so its bounds are this much looser.
+constexpr double kTimeBoundScale = kSanitizedBuild ? 5.0 : 1.0;
+
 struct CliRun {
     bool exited = false;  // ended by exit(); otherwise by a signal, or killed for hanging
     int exitCode = -1;

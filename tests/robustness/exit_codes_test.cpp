@@ -137,7 +137,7 @@ TEST_F(ExitCodes, Limit5ForAHugeImageAtOnceBeforeAnyAllocation) {
     CliRun r = run({"render", "cube", "--size", "100000x100000", "-o", scratch_.file("a.png")});
     EXPECT_EQ(r.exitCode, 5);
     EXPECT_EQ(lineCount(r.err), 1) << r.err;
-    EXPECT_LT(r.wallSeconds, 1.0);
+    EXPECT_LT(r.wallSeconds, 1.0 * testing::kTimeBoundScale);
     if (!kSanitizedBuild) {
         EXPECT_LT(r.maxRssMb, 64.0);
     }
@@ -152,7 +152,7 @@ TEST_F(ExitCodes, Limit5ForAHugeImageAtOnceBeforeAnyAllocation) {
     // A scene file that never ends.
     r = run({"render", "--scene", "/dev/zero", "-o", scratch_.file("a.png")});
     EXPECT_EQ(r.exitCode, 5) << r.err;
-    EXPECT_LT(r.wallSeconds, 2.0);
+    EXPECT_LT(r.wallSeconds, 2.0 * testing::kTimeBoundScale);
     EXPECT_FALSE(fs::exists(scratch_.file("a.png")));
 }
 
