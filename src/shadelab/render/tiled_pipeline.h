@@ -371,8 +371,32 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         }
 
         // Shade each visible pixel once, by the triangle that owns it, and write it out.
+        // Walks the tile row by row: the background where no triangle is visible, and each run of
+        // consecutive pixels of a row that one triangle owns handed to shadeRun(entry, x, y, n)
+        // at once; beginRun(entry) is told of the run first and says how long it may be.
+        auto forEachRun = [&](auto&& beginRun, auto&& shadeRun) {
+            for (int y = rect.y0; y < rect.y1; ++y) {
+                const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
+                for (int x = rect.x0; x < rect.x1;) {
+                    const std::uint32_t owner = ownerRow[x - tx];
+                    if (owner == 0) {
+                        writer.writeBackground(buffers.bytes, tx, ty, x, y);
+                        ++x;
+                        continue;
+                    }
+                    const TileEntry& entry = entries[owner];
+                    const int limit = beginRun(entry);
+                    int n = 1;
+                    while (n < limit && x + n < rect.x1 && ownerRow[x + n - tx] == owner) ++n;
+                    shadeRun(entry, x, y, n);
+                    x += n;
+                    shadedHere += static_cast<std::uint64_t>(n);
+                }
+            }
+        };
+        alignas(64) float run[K > 0 ? K : 1][kBatchLanes];
         if constexpr (std::is_same_v<Shader, PhongShader>) {
-            // Per-pixel lighting eight pixels at a time, whichever triangles of one object
+            // Per-pixel lighting kBatchLanes pixels at a time, whichever triangles of one object
             // (one material) they belong to.
             const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
             IlluminationBatch batch;
@@ -392,75 +416,45 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                                  batch.colour[1][l], batch.colour[2][l]);
                 lanes = 0;
             };
-            alignas(64) float run[K][kBatchLanes];
-            for (int y = rect.y0; y < rect.y1; ++y) {
-                const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
-                for (int x = rect.x0; x < rect.x1;) {
-                    const std::uint32_t owner = ownerRow[x - tx];
-                    if (owner == 0) {
-                        writer.writeBackground(buffers.bytes, tx, ty, x, y);
-                        ++x;
-                        continue;
+            auto beginRun = [&](const TileEntry& entry) {
+                if (lanes > 0 && entry.object != batchObject) flush();
+                batchObject = entry.object;
+                return kBatchLanes - lanes;  // as many pixels as the batch has room for
+            };
+            auto shadeRun = [&](const TileEntry& entry, int x, int y, int n) {
+                interpolateRun<K>(*entry.triangle, entry.varyings, target.weights, x, y, n, run, 0);
+                // The back face's flipped normal, as PhongShader::pixel (negation is exact).
+                float sign =
+                    entry.triangle->backFace && draws[entry.object].shader->twoSided ? -1.0f : 1.0f;
+                for (int i = 0; i < n; ++i) {
+                    for (int c = 0; c < 3; ++c) {
+                        batch.positionView[c][lanes + i] = run[c][i];
+                        batch.normalView[c][lanes + i] = sign * run[3 + c][i];
                     }
-                    const TileEntry& entry = entries[owner];
-                    if (lanes > 0 && entry.object != batchObject) flush();
-                    batchObject = entry.object;
-                    // The pixels of this row that the same triangle owns, as many as the batch
-                    // has room for, interpolated together.
-                    int n = 1;
-                    while (n < kBatchLanes - lanes && x + n < rect.x1 &&
-                           ownerRow[x + n - tx] == owner)
-                        ++n;
-                    interpolateRun<K>(*entry.triangle, entry.varyings, target.weights, x, y, n, run,
-                                      0);
-                    // The back face's flipped normal, as PhongShader::pixel (negation is exact).
-                    float sign = entry.triangle->backFace && draws[entry.object].shader->twoSided
-                                     ? -1.0f
-                                     : 1.0f;
-                    for (int i = 0; i < n; ++i) {
-                        for (int c = 0; c < 3; ++c) {
-                            batch.positionView[c][lanes + i] = run[c][i];
-                            batch.normalView[c][lanes + i] = sign * run[3 + c][i];
-                        }
-                        whereX[lanes + i] = x + i;
-                        whereY[lanes + i] = y;
-                    }
-                    lanes += n;
-                    x += n;
-                    shadedHere += static_cast<std::uint64_t>(n);
-                    if (lanes == kBatchLanes) flush();
+                    whereX[lanes + i] = x + i;
+                    whereY[lanes + i] = y;
                 }
-            }
+                lanes += n;
+                if (lanes == kBatchLanes) flush();
+            };
+            forEachRun(beginRun, shadeRun);
             if (lanes > 0) flush();
         } else {
-            alignas(64) float run[K > 0 ? K : 1][kBatchLanes];
-            for (int y = rect.y0; y < rect.y1; ++y) {
-                const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
-                for (int x = rect.x0; x < rect.x1;) {
-                    const std::uint32_t owner = ownerRow[x - tx];
-                    if (owner == 0) {
-                        writer.writeBackground(buffers.bytes, tx, ty, x, y);
-                        ++x;
-                        continue;
-                    }
-                    const TileEntry& entry = entries[owner];
-                    int n = 1;
-                    while (n < kBatchLanes && x + n < rect.x1 && ownerRow[x + n - tx] == owner) ++n;
-                    if constexpr (K > 0)
-                        interpolateRun<K>(*entry.triangle, entry.varyings, target.weights, x, y, n,
-                                          run, 0);
-                    const Shader& shader = *draws[entry.object].shader;
-                    for (int i = 0; i < n; ++i) {
-                        float interpolated[K > 0 ? K : 1];
-                        for (int v = 0; v < K; ++v) interpolated[v] = run[v][i];
-                        Vec3 c = shader.pixel(interpolated, entry.triangle->faceColour,
-                                              entry.triangle->backFace);
-                        writer.write(buffers.bytes, tx, ty, x + i, y, c.x, c.y, c.z);
-                    }
-                    x += n;
-                    shadedHere += static_cast<std::uint64_t>(n);
+            auto beginRun = [](const TileEntry&) { return kBatchLanes; };
+            auto shadeRun = [&](const TileEntry& entry, int x, int y, int n) {
+                if constexpr (K > 0)
+                    interpolateRun<K>(*entry.triangle, entry.varyings, target.weights, x, y, n, run,
+                                      0);
+                const Shader& shader = *draws[entry.object].shader;
+                for (int i = 0; i < n; ++i) {
+                    float interpolated[K > 0 ? K : 1];
+                    for (int v = 0; v < K; ++v) interpolated[v] = run[v][i];
+                    Vec3 c = shader.pixel(interpolated, entry.triangle->faceColour,
+                                          entry.triangle->backFace);
+                    writer.write(buffers.bytes, tx, ty, x + i, y, c.x, c.y, c.z);
                 }
-            }
+            };
+            forEachRun(beginRun, shadeRun);
         }
         writer.finishTile(buffers.bytes, rect);
         covered[tile] = coveredHere;
