@@ -1,7 +1,11 @@
 // An allocator for the large per-frame buffers (sample buffers, vertex and triangle arrays).
 // On the virtual machines Shadelab runs on, a first touch of a 4 KiB page costs microseconds,
-// so a 100 MB frame spent more time in page faults than in rendering. Allocations of 1 MiB and
+// so a 100 MB frame spent more time in page faults than in rendering. Allocations of 256 KiB and
 // more are aligned to 2 MiB and marked for transparent huge pages, which cuts the faults 512-fold.
+// The threshold is low because even the bunny's arrays (a few hundred KiB each) cost 64 faults
+// of ~10 us per 256 KiB against ~0.1 ms for one huge page: 9 ms of its 12 ms of normals, a tenth
+// of a whole `shadelab render`; the price is up to 2 MiB of memory per array (the bunny's render
+// peaks at 38 MB instead of 26).
 #pragma once
 
 #include <sys/mman.h>
@@ -46,7 +50,7 @@ struct HugePageAllocator {
 
 private:
     static constexpr std::size_t kHugePage = 2u << 20;
-    static constexpr std::size_t kHugeThreshold = 1u << 20;
+    static constexpr std::size_t kHugeThreshold = 256u << 10;
 };
 
 template <class T>
