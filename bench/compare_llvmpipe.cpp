@@ -576,8 +576,7 @@ int runComparison(const Options& o) {
         "- image %dx%d, back-face culling; %d warm-up + %d timed rounds per scene, each round "
         "one frame of every column in turn\n",
         o.width, o.height, o.warmup, o.frames);
-    std::printf("- Shadelab: %d thread(s) (hardware threads: %d)\n", o.threads,
-                hardwareThreads());
+    std::printf("- Shadelab: %d thread(s) (hardware threads: %d)\n", o.threads, hardwareThreads());
     std::printf(
         "- llvmpipe: %s, LP_NUM_THREADS=%s (%d rasterizer threads running), %s colour buffer + "
         "DEPTH32F\n",

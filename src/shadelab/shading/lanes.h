@@ -75,32 +75,30 @@ inline F minOf(F a, F b) {
 // The vector square root instruction: correctly rounded like the scalar one, so the lanes agree
 // with std::sqrt bit for bit (a per-lane std::sqrt would also test each lane for errno's sake).
 inline float squareRoot(float a) { return std::sqrt(a); }
+// The square root of a vector as its two halves, for a vector wider than one instruction takes.
+template <class Half, class Whole, class HalfRoot>
+inline Whole squareRootByHalves(Whole a, HalfRoot halfRoot) {
+    Half low, high;
+    std::memcpy(&low, &a, sizeof low);
+    std::memcpy(&high, reinterpret_cast<const char*>(&a) + sizeof low, sizeof high);
+    low = halfRoot(low);
+    high = halfRoot(high);
+    Whole r;
+    std::memcpy(&r, &low, sizeof low);
+    std::memcpy(reinterpret_cast<char*>(&r) + sizeof low, &high, sizeof high);
+    return r;
+}
+
 inline Float8 squareRoot(Float8 a) {
 #if defined(__AVX__)
     return __builtin_ia32_sqrtps256(a);
 #else
     typedef float Float4 __attribute__((vector_size(16)));
-    Float4 low, high;
-    std::memcpy(&low, &a, sizeof low);
-    std::memcpy(&high, reinterpret_cast<const char*>(&a) + sizeof low, sizeof high);
-    low = __builtin_ia32_sqrtps(low);
-    high = __builtin_ia32_sqrtps(high);
-    Float8 r;
-    std::memcpy(&r, &low, sizeof low);
-    std::memcpy(reinterpret_cast<char*>(&r) + sizeof low, &high, sizeof high);
-    return r;
+    return squareRootByHalves<Float4>(a, [](Float4 h) { return __builtin_ia32_sqrtps(h); });
 #endif
 }
 inline Float16 squareRoot(Float16 a) {
-    Float8 low, high;
-    std::memcpy(&low, &a, sizeof low);
-    std::memcpy(&high, reinterpret_cast<const char*>(&a) + sizeof low, sizeof high);
-    low = squareRoot(low);
-    high = squareRoot(high);
-    Float16 r;
-    std::memcpy(&r, &low, sizeof low);
-    std::memcpy(reinterpret_cast<char*>(&r) + sizeof low, &high, sizeof high);
-    return r;
+    return squareRootByHalves<Float8>(a, [](Float8 h) { return squareRoot(h); });
 }
 
 inline std::int32_t bitsOf(float a) { return std::bit_cast<std::int32_t>(a); }
