@@ -16,7 +16,8 @@ inline float linearToSrgb(float v) {
 inline std::uint8_t quantize(float v) {
     if (!(v > 0.0f)) return 0;
     v = std::min(v, 1.0f);
-    return static_cast<std::uint8_t>(std::floor(v * 255.0f + 0.5f));
+    // v * 255 + 0.5 is positive here, so truncation is the floor (and one instruction).
+    return static_cast<std::uint8_t>(static_cast<int>(v * 255.0f + 0.5f));
 }
 
 // One linear sample to 8-bit output: quantize() clamps; the sRGB curve needs a clamped input.

@@ -227,10 +227,12 @@ struct TileDepth {
 struct TileWriter {
     const TileOutput& output;
     FrameTarget& target;
-    std::uint8_t backgroundBytes[3];
+    std::uint8_t backgroundRow[kTileSize * 3];  // a tile's row of encoded background
 
     TileWriter(const TileOutput& o, FrameTarget& t) : output(o), target(t) {
-        encodePixel(o.background.x, o.background.y, o.background.z, o.srgb, backgroundBytes);
+        for (int x = 0; x < kTileSize; ++x)
+            encodePixel(o.background.x, o.background.y, o.background.z, o.srgb,
+                        backgroundRow + 3 * x);
     }
     // bytes: the tile's kTileSize x kTileSize x 3 buffer; (x, y) in frame coordinates.
     void write(std::uint8_t* bytes, int tx, int ty, int x, int y, float r, float g, float b) const {
@@ -239,14 +241,24 @@ struct TileWriter {
         else
             target.colour[static_cast<std::size_t>(y) * target.width + x] = {r, g, b};
     }
-    void writeBackground(std::uint8_t* bytes, int tx, int ty, int x, int y) const {
+    // n pixels of background from (x, y) on.
+    void writeBackground(std::uint8_t* bytes, int tx, int ty, int x, int y, int n) const {
         if (output.image) {
             std::uint8_t* out = bytes + ((y - ty) * kTileSize + (x - tx)) * 3;
-            out[0] = backgroundBytes[0];
-            out[1] = backgroundBytes[1];
-            out[2] = backgroundBytes[2];
+            std::memcpy(out, backgroundRow, static_cast<std::size_t>(n) * 3);
         } else {
-            target.colour[static_cast<std::size_t>(y) * target.width + x] = output.background;
+            std::fill_n(target.colour.begin() + static_cast<std::ptrdiff_t>(y) * target.width + x,
+                        n, output.background);
+        }
+    }
+    // A tile no triangle touches, written out directly.
+    void writeEmptyTile(const PixelRect& rect) const {
+        for (int y = rect.y0; y < rect.y1; ++y) {
+            if (output.image)
+                std::memcpy(output.image->at(rect.x0, y), backgroundRow,
+                            static_cast<std::size_t>(rect.x1 - rect.x0) * 3);
+            else
+                writeBackground(nullptr, rect.x0, rect.y0, rect.x0, y, rect.x1 - rect.x0);
         }
     }
     void finishTile(const std::uint8_t* bytes, const PixelRect& rect) const {
@@ -332,6 +344,14 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         const PixelRect rect{tx, ty, std::min(tx + kTileSize, target.width),
                              std::min(ty + kTileSize, target.height)};
         const int rectWidth = rect.x1 - rect.x0;
+        bool touched = false;  // by any triangle's bounding box
+        for (const TiledDraw<Shader>& draw : draws)
+            for (const BinnedRange& range : draw.workspace->ranges)
+                touched = touched || range.binStart[tile] != range.binStart[tile + 1];
+        if (!touched) {
+            writer.writeEmptyTile(rect);
+            return;
+        }
         thread_local TileBuffers buffers;
         auto index = [&](int x, int y) { return (y - ty) * kTileSize + (x - tx); };
         // Only the rows of this tile are cleared: edge tiles are smaller.
@@ -380,8 +400,10 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                 for (int x = rect.x0; x < rect.x1;) {
                     const std::uint32_t owner = ownerRow[x - tx];
                     if (owner == 0) {
-                        writer.writeBackground(buffers.bytes, tx, ty, x, y);
-                        ++x;
+                        int n = 1;
+                        while (x + n < rect.x1 && ownerRow[x + n - tx] == 0) ++n;
+                        writer.writeBackground(buffers.bytes, tx, ty, x, y, n);
+                        x += n;
                         continue;
                     }
                     const TileEntry& entry = entries[owner];

@@ -143,8 +143,7 @@ inline Vec3Lanes<F> evaluateIlluminationLanes(const LightingSetup& setup, const 
                                       detail::splat3<F>(light.spotDirectionView));
                 active = cosAngle >= splat<F>(light.cosSpotCutoff);
                 if (light.spotExponent != 0.0f)
-                    fatt =
-                        fatt * powNonNegative(maxOf(cosAngle, zero), splat<F>(light.spotExponent));
+                    fatt = fatt * powOfExponent(maxOf(cosAngle, zero), light.spotExponent);
             }
         }
         F nDotL = dotLanes(normalView, toLight);
@@ -166,7 +165,7 @@ inline Vec3Lanes<F> evaluateIlluminationLanes(const LightingSetup& setup, const 
                                        normalView.z * twoNDotL - toLight.z};
                 cosAlpha = dotLanes(reflected, toViewer);
             }
-            F s = powNonNegative(maxOf(cosAlpha, zero), splat<F>(m.shininess));
+            F s = powOfExponent(maxOf(cosAlpha, zero), m.shininess);
             contribution = detail::addLanes(
                 contribution,
                 detail::scaleLanes(detail::splat3<F>(light.specular * m.specularColor),

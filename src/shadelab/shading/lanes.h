@@ -157,4 +157,33 @@ inline F powNonNegative(F x, F n) {
     return select(x < kMinNormal, zeroPower, result);
 }
 
+// x^n for x >= 0 and a whole n in [0, kMaxSquaringExponent], by repeated squaring: at most
+// 2 log2 n + 1 multiplications (five for the default shininess 32) instead of powNonNegative's
+// two polynomials and a division, and closer to the true power. The bits of n drive a scalar loop,
+// so every lane (and the scalar path) performs the same multiplications in the same order.
+constexpr float kMaxSquaringExponent = 4096.0f;
+
+inline bool isSquaringExponent(float n) {
+    return n >= 0.0f && n <= kMaxSquaringExponent && n == static_cast<float>(static_cast<int>(n));
+}
+
+// x^n for x >= 0 and n >= 0: by squaring for a whole n (the usual shininess), else exp2(n log2 x).
+// (One function: a vector-returning helper that GCC declines to inline is a -Wpsabi error in the
+// SSE2 kernel, which the pragma above cannot silence.)
+template <class F>
+__attribute__((always_inline)) inline F powOfExponent(F x, float n) {
+    if (!isSquaringExponent(n)) return powNonNegative(x, splat<F>(n));
+    F result = splat<F>(1.0f);
+    bool first = true;  // result is still 1: take the factor itself, with no multiplication
+    F power = x;
+    for (auto bits = static_cast<unsigned>(n); bits != 0; bits >>= 1) {
+        if (bits & 1u) {
+            result = first ? power : result * power;
+            first = false;
+        }
+        if (bits > 1u) power = power * power;
+    }
+    return result;
+}
+
 }  // namespace shadelab::lanes
