@@ -92,5 +92,25 @@ TEST(IlluminationBatch, PowerIsCloseToStdPow) {
     EXPECT_EQ(lanes::powNonNegative(1.0f, 200.0f), 1.0f);
 }
 
+TEST(IlluminationBatch, WholeExponentsArePowersBySquaringCloseToStdPow) {
+    // 32 is the default shininess; 4096 the largest whole exponent taken by squaring.
+    for (float n : {0.0f, 1.0f, 2.0f, 5.0f, 32.0f, 77.0f, 4096.0f})
+        for (float x = 0.0f; x <= 1.0f; x += 1.0f / 512) {
+            float ours = lanes::powOfExponent(x, n);
+            double reference = std::pow(static_cast<double>(x), static_cast<double>(n));
+            // Each squaring doubles the relative error: about n ulps at worst.
+            EXPECT_NEAR(ours, reference, 1e-30 + reference * static_cast<double>(n) * 1.2e-7)
+                << x << "^" << n;
+        }
+    EXPECT_EQ(lanes::powOfExponent(0.0f, 0.0f), 1.0f);
+    EXPECT_EQ(lanes::powOfExponent(0.0f, 32.0f), 0.0f);
+    EXPECT_EQ(lanes::powOfExponent(1.0f, 4096.0f), 1.0f);
+    EXPECT_EQ(lanes::powOfExponent(0.5f, 3.0f), 0.125f);
+    // Not whole, or too large: the exp2/log2 path.
+    EXPECT_FALSE(lanes::isSquaringExponent(7.5f));
+    EXPECT_FALSE(lanes::isSquaringExponent(5000.0f));
+    EXPECT_NEAR(lanes::powOfExponent(0.5f, 7.5f), std::pow(0.5f, 7.5f), 1e-6f);
+}
+
 }  // namespace
 }  // namespace shadelab
