@@ -23,6 +23,7 @@
 
 #include "shadelab/core/colour.h"
 #include "shadelab/image/image.h"
+#include "shadelab/raster/tile_coverage.h"
 #include "shadelab/render/frame_target.h"
 #include "shadelab/shading/illumination_batch.h"
 #include "shadelab/shading/shaders.h"
@@ -214,13 +215,6 @@ struct TileBuffers {
     std::uint8_t bytes[kTileSize * kTileSize * 3];  // encoded pixels (TileWriter)
 };
 
-// The tile's depth buffer as rasterizeTriangle sees it (frame coordinates).
-struct TileDepth {
-    float* data;
-    int x0, y0;
-    float& at(int x, int y) { return data[(y - y0) * kTileSize + (x - x0)]; }
-};
-
 // Writes a tile's finished colours where TileOutput says: encoded into a tile-sized byte buffer
 // that stays in L1 and is copied to the image row by row (byte stores straight into the image
 // alias everything, and miss), or as linear samples into target.colour.
@@ -362,7 +356,7 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         std::vector<TileEntry>& entries = buffers.entries;
         entries.clear();
         entries.push_back({});  // number 0: no triangle
-        TileDepth depth{buffers.depth, tx, ty};
+        const TileCoverageTarget coverage{buffers.depth, buffers.owner, tx, ty, kTileSize};
         // Counted in locals: an increment through covered[tile] in the pixel loop is a store
         // the compiler cannot keep in a register.
         std::uint64_t coveredHere = 0, shadedHere = 0;
@@ -378,9 +372,7 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                         __builtin_prefetch(&range.triangles[range.order[i + kPrefetchDistance]]);
                     const TileTriangle& t = range.triangles[range.order[i]];
                     const auto number = static_cast<std::uint32_t>(entries.size());
-                    std::uint64_t passed = rasterizeTriangle<false>(
-                        t.setup, rect, depth, target.weights,
-                        [&](int x, int y, const float*) { buffers.owner[index(x, y)] = number; });
+                    std::uint64_t passed = rasterizeCoverageInTile(t.setup, rect, coverage, number);
                     if (passed == 0) continue;
                     coveredHere += passed;
                     entries.push_back({&t,

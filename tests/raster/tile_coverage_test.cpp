@@ -1,0 +1,99 @@
+// The vectorised tile coverage against the reference rasterizer: the same pixels, the same depth
+// bits and the same pass counts, on both of its paths (32-bit and double edge values).
+#include "shadelab/raster/tile_coverage.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstring>
+#include <random>
+#include <vector>
+
+namespace shadelab {
+namespace {
+
+constexpr int kTile = 64;
+
+struct ReferenceTileDepth {
+    float* data;
+    int x0, y0;
+    float& at(int x, int y) { return data[(y - y0) * kTile + (x - x0)]; }
+};
+
+// Draws triangles with both rasterizers into one tile at (tx, ty) of a viewport and compares
+// the buffers after each triangle.
+void expectSameAsReference(const std::vector<std::array<RasterVertex, 3>>& triangles, int tx,
+                           int ty, const PixelRect& viewport, int* fastPathCount = nullptr,
+                           int* setUpCount = nullptr) {
+    std::vector<float> depthRef(kTile * kTile, 1.0f), depthFast(kTile * kTile, 1.0f);
+    std::vector<std::uint32_t> ownerRef(kTile * kTile, 0), ownerFast(kTile * kTile, 0);
+    const PixelRect rect{tx, ty, std::min(tx + kTile, viewport.x1),
+                         std::min(ty + kTile, viewport.y1)};
+    std::uint32_t number = 0;
+    for (const auto& v : triangles) {
+        TriangleSetup t;
+        if (!setupTriangle(v.data(), viewport, t)) continue;
+        ++number;
+        if (setUpCount) ++*setUpCount;
+        if (fastPathCount && edgeValuesFit32Bits(t)) ++*fastPathCount;
+        ReferenceTileDepth ref{depthRef.data(), tx, ty};
+        std::uint64_t expected = rasterizeTriangle<false>(
+            t, rect, ref, WeightMode::Screen,
+            [&](int x, int y, const float*) { ownerRef[(y - ty) * kTile + (x - tx)] = number; });
+        std::uint64_t got = rasterizeCoverageInTile(
+            t, rect, {depthFast.data(), ownerFast.data(), tx, ty, kTile}, number);
+        ASSERT_EQ(got, expected) << "triangle " << number;
+        ASSERT_EQ(ownerFast, ownerRef) << "triangle " << number;
+        ASSERT_EQ(std::memcmp(depthFast.data(), depthRef.data(), depthRef.size() * sizeof(float)),
+                  0)
+            << "triangle " << number;
+    }
+}
+
+TEST(TileCoverage, RandomSmallAndLargeTrianglesMatchTheReferenceRasterizer) {
+    std::mt19937 rng(7);
+    const PixelRect viewport{0, 0, 300, 200};
+    for (int tile = 0; tile < 6; ++tile) {
+        const int tx = (tile % 3) * kTile * 2, ty = (tile / 3) * kTile * 2;  // incl. edge tiles
+        for (float size : {1.5f, 6.0f, 40.0f, 150.0f, 5000.0f}) {
+            std::uniform_real_distribution<float> centre(-20.0f, 320.0f), offset(-size, size),
+                depth(0.0f, 1.0f);
+            std::vector<std::array<RasterVertex, 3>> triangles;
+            for (int i = 0; i < 300; ++i) {
+                float cx = tx + 32 + offset(rng) * 0.5f, cy = ty + 32 + offset(rng) * 0.5f;
+                if (i % 5 == 0) cx = centre(rng);
+                std::array<RasterVertex, 3> v;
+                for (RasterVertex& p : v) p = {cx + offset(rng), cy + offset(rng), depth(rng), 1};
+                triangles.push_back(v);
+            }
+            int fast = 0, setUp = 0;
+            expectSameAsReference(triangles, tx, ty, viewport, &fast, &setUp);
+            if (size <= 6.0f) {
+                EXPECT_EQ(fast, setUp) << "small triangles take the 32-bit path";
+            }
+            if (size >= 5000.0f) {
+                EXPECT_LT(fast, 10) << "huge ones the double path";
+            }
+        }
+    }
+}
+
+TEST(TileCoverage, EdgesThroughPixelCentresFollowTheTopLeftRule) {
+    // A grid of triangles whose edges pass exactly through pixel centres, at depths that tie.
+    std::vector<std::array<RasterVertex, 3>> triangles;
+    for (int y = 0; y < 64; y += 4)
+        for (int x = 0; x < 64; x += 4) {
+            RasterVertex a{x + 0.5f, y + 0.5f, 0.5f, 1}, b{x + 4.5f, y + 0.5f, 0.5f, 1},
+                c{x + 4.5f, y + 4.5f, 0.5f, 1}, d{x + 0.5f, y + 4.5f, 0.5f, 1};
+            triangles.push_back({a, b, c});
+            triangles.push_back({a, c, d});
+        }
+    expectSameAsReference(triangles, 0, 0, {0, 0, 64, 64});
+    // A guard-band-sized triangle covering the whole tile.
+    expectSameAsReference({{RasterVertex{-8000, -8000, 0.3f, 1}, RasterVertex{8000, -7000, 0.6f, 1},
+                            RasterVertex{100, 9000, 0.9f, 1}}},
+                          64, 0, {0, 0, 1920, 1080});
+}
+
+}  // namespace
+}  // namespace shadelab
