@@ -19,6 +19,8 @@
 
 #include <array>
 #include <cstring>
+
+#include <emmintrin.h>
 #include <optional>
 
 #include "shadelab/core/colour.h"
@@ -212,7 +214,7 @@ struct TileBuffers {
     float depth[kTileSize * kTileSize];
     std::uint32_t owner[kTileSize * kTileSize];
     std::vector<TileEntry> entries;
-    std::uint8_t bytes[kTileSize * kTileSize * 3];  // encoded pixels (TileWriter)
+    alignas(64) std::uint8_t bytes[kTileSize * kTileSize * 3];  // encoded pixels (TileWriter)
 };
 
 // Writes a tile's finished colours where TileOutput says: encoded into a tile-sized byte buffer
@@ -255,11 +257,24 @@ struct TileWriter {
                 writeBackground(nullptr, rect.x0, rect.y0, rect.x0, y, rect.x1 - rect.x0);
         }
     }
+    // The image is written once per frame and not read back by the renderer: its rows go out
+    // with streaming stores where they are 16-byte aligned (whole tiles of a width that is a
+    // multiple of 16, as 1920), which skips reading each destination cache line first.
     void finishTile(const std::uint8_t* bytes, const PixelRect& rect) const {
         if (!output.image) return;
-        for (int y = rect.y0; y < rect.y1; ++y)
-            std::memcpy(output.image->at(rect.x0, y), bytes + (y - rect.y0) * kTileSize * 3,
-                        static_cast<std::size_t>(rect.x1 - rect.x0) * 3);
+        const std::size_t rowBytes = static_cast<std::size_t>(rect.x1 - rect.x0) * 3;
+        for (int y = rect.y0; y < rect.y1; ++y) {
+            std::uint8_t* out = output.image->at(rect.x0, y);
+            const std::uint8_t* in = bytes + (y - rect.y0) * kTileSize * 3;
+            if (reinterpret_cast<std::uintptr_t>(out) % 16 != 0 || rowBytes % 16 != 0) {
+                std::memcpy(out, in, rowBytes);
+                continue;
+            }
+            for (std::size_t i = 0; i < rowBytes; i += 16)
+                _mm_stream_si128(reinterpret_cast<__m128i*>(out + i),
+                                 _mm_load_si128(reinterpret_cast<const __m128i*>(in + i)));
+        }
+        _mm_sfence();  // the streaming stores are ordered before the tile's task ends
     }
 };
 
