@@ -2,6 +2,8 @@
 // shading mode, interpolation, culling and thread count.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "shadelab/render/renderer.h"
@@ -85,6 +87,17 @@ void expectSameAsReference(Scene s, const std::vector<TriangleMesh>& meshes, con
 
 TEST(TiledPipeline, EqualsTheReferenceOnATriangleSoupOfSliversAndHugeTriangles) {
     expectSameAsReference(baseScene(203, 157), {triangleSoup(1, 600)}, "soup");
+}
+
+TEST(TiledPipeline, EqualsTheReferenceWithNonFiniteAndFarAwayVertices) {
+    // The vertex stage runs four vertices at a time and falls back to one at a time from a group
+    // with a vertex that is not finite: every group position and kind of bad value.
+    TriangleMesh soup = triangleSoup(5, 400);
+    const float inf = std::numeric_limits<float>::infinity();
+    for (std::size_t i = 0; i < soup.positions.size(); i += 37)
+        soup.positions[i].x = (i / 37) % 3 == 0 ? inf : (i / 37) % 3 == 1 ? -inf : std::nanf("");
+    for (std::size_t i = 11; i < soup.positions.size(); i += 53) soup.positions[i] *= 1e20f;
+    expectSameAsReference(baseScene(203, 157), {soup}, "non-finite soup");
 }
 
 TEST(TiledPipeline, EqualsTheReferenceOnADenseSphere) {

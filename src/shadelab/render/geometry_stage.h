@@ -86,6 +86,76 @@ inline void gouraudVertexColours(const ShadingMesh& mesh, const Mat4& normalFrom
     }
 }
 
+// The vertex stage for vertices [first, first + 4), four lanes at a time: per lane the same
+// operations in the same order as the scalar loop of runVertexStage (Mat4 * Vec4 as written in
+// vec_math.h, outcode, project, snapVertex), so the same bits. Returns false, doing nothing,
+// when a lane is not finite in clip space: the scalar loop handles those vertices.
+template <class Shader>
+bool vertexStageFourLanes(const ShadingMesh& mesh, const Mat4& viewFromObject,
+                          const Mat4& clipFromView, const Mat4& normalFromObject,
+                          const Shader& shader, const ClipPlanes& planes, int width, int height,
+                          std::size_t first, VertexStageOutput& out) {
+    using lanes::Float4;
+    using lanes::Int4;
+    typedef double Double4 __attribute__((vector_size(32)));
+    constexpr int K = Shader::kVaryingCount;
+    const Vec3* pos = mesh.positions.data() + first;
+    const Vec3* nrm = mesh.normals.data() + first;
+    const Float4 in[3] = {{pos[0].x, pos[1].x, pos[2].x, pos[3].x},
+                          {pos[0].y, pos[1].y, pos[2].y, pos[3].y},
+                          {pos[0].z, pos[1].z, pos[2].z, pos[3].z}};
+    const Float4 normalIn[3] = {{nrm[0].x, nrm[1].x, nrm[2].x, nrm[3].x},
+                                {nrm[0].y, nrm[1].y, nrm[2].y, nrm[3].y},
+                                {nrm[0].z, nrm[1].z, nrm[2].z, nrm[3].z}};
+    // a * (v, w) as operator*(Mat4, Vec4) computes it, row by row.
+    auto transform = [](const Mat4& a, const Float4 v[3], float w, Float4 out4[4], int rows) {
+        for (int r = 0; r < rows; ++r)
+            out4[r] = a.at(r, 0) * v[0] + a.at(r, 1) * v[1] + a.at(r, 2) * v[2] + a.at(r, 3) * w;
+    };
+    Float4 p[4], clip[4], n[4];
+    transform(viewFromObject, in, 1.0f, p, 3);
+    transform(clipFromView, p, 1.0f, clip, 4);
+    auto finite = [](Float4 v) {
+        return (lanes::bitsOf(v) & 0x7fffffff) < 0x7f800000;  // not infinite, not NaN
+    };
+    Int4 allFinite = finite(clip[0]) & finite(clip[1]) & finite(clip[2]) & finite(clip[3]);
+    if (!(allFinite[0] & allFinite[1] & allFinite[2] & allFinite[3])) return false;
+
+    if constexpr (!std::is_same_v<Shader, GouraudShader> && K > 0) {
+        transform(normalFromObject, normalIn, 0.0f, n, 3);
+        Vec3Lanes<Float4> unit = normalizeOrZeroLanes(Vec3Lanes<Float4>{n[0], n[1], n[2]});
+        for (int l = 0; l < 4; ++l)
+            shader.vertex(Vec3{p[0][l], p[1][l], p[2][l]}, Vec3{unit.x[l], unit.y[l], unit.z[l]},
+                          out.varyings.data() + (first + l) * K);
+    }
+    Int4 codes{};
+    for (int q = 0; q < kClipPlaneCount; ++q) {
+        const Vec4& plane = planes.planes[q];
+        Float4 d = plane.x * clip[0] + plane.y * clip[1] + plane.z * clip[2] + plane.w * clip[3];
+        codes |= (d < 0.0f) & (1 << q);
+    }
+    // project(), then snapToSubpixels() in doubles; lanes outside the guard band get any
+    // position (only outcode-0 vertices are read), kept in range for the conversion.
+    const Float4 invW = 1.0f / clip[3];
+    const Float4 sx = (clip[0] * invW + 1.0f) * 0.5f * static_cast<float>(width);
+    const Float4 sy = (1.0f - clip[1] * invW) * 0.5f * static_cast<float>(height);
+    const Float4 sz = clip[2] * invW * 0.5f + 0.5f;
+    const Int4 inside = codes == 0;
+    auto snap = [&](Float4 pixels) {
+        Double4 scaled = __builtin_convertvector(inside ? pixels : Float4{}, Double4) *
+                         static_cast<double>(kSubpixelScale);
+        Double4 rounded = scaled + (scaled < 0.0 ? Double4{} - 0.5 : Double4{} + 0.5);
+        return __builtin_convertvector(rounded, Int4);  // truncation, as the scalar cast
+    };
+    const Int4 fx = snap(sx), fy = snap(sy);
+    for (int l = 0; l < 4; ++l) {
+        out.positionsView[first + l] = {p[0][l], p[1][l], p[2][l]};
+        out.outcodes[first + l] = static_cast<std::uint8_t>(codes[l]);
+        if (codes[l] == 0) out.screen[first + l] = {fx[l], fy[l], sz[l], invW[l]};
+    }
+    return true;
+}
+
 // Fills out (reusing its memory from an earlier frame). needBackColours: whether back faces can
 // be drawn (false when they are culled), which spares Gouraud's second lighting per vertex.
 // kBatched: Gouraud lighting through the SIMD kernel (the tiled pipeline), or through
@@ -105,7 +175,13 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
     constexpr std::size_t kRange = 4096;
     parallelFor(static_cast<int>((n + kRange - 1) / kRange), threads, [&](int task) {
         std::size_t begin = task * kRange, end = std::min(n, begin + kRange);
-        for (std::size_t i = begin; i < end; ++i) {
+        std::size_t i = begin;
+        if constexpr (kBatched)
+            for (; i + 4 <= end; i += 4)
+                if (!vertexStageFourLanes(mesh, viewFromObject, clipFromView, normalFromObject,
+                                          shader, planes, width, height, i, out))
+                    break;  // a vertex not finite: the rest of the range one by one
+        for (; i < end; ++i) {
             Vec3 p = transformPoint(viewFromObject, mesh.positions[i]);
             Vec4 clip = clipFromView * Vec4(p, 1.0f);
             out.positionsView[i] = p;

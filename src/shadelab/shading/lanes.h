@@ -17,6 +17,8 @@
 
 namespace shadelab::lanes {
 
+typedef float Float4 __attribute__((vector_size(16)));
+typedef std::int32_t Int4 __attribute__((vector_size(16)));
 typedef float Float8 __attribute__((vector_size(32)));
 typedef std::int32_t Int8 __attribute__((vector_size(32)));
 typedef float Float16 __attribute__((vector_size(64)));
@@ -28,6 +30,11 @@ template <>
 struct Traits<float> {
     using Int = std::int32_t;
     using Mask = bool;
+};
+template <>
+struct Traits<Float4> {
+    using Int = Int4;
+    using Mask = Int4;
 };
 template <>
 struct Traits<Float8> {
@@ -53,6 +60,8 @@ inline F splat(float v) {
 }
 
 inline float select(bool m, float a, float b) { return m ? a : b; }
+inline Float4 select(Int4 m, Float4 a, Float4 b) { return m ? a : b; }
+inline Int4 select(Int4 m, Int4 a, Int4 b) { return m ? a : b; }
 inline Float8 select(Int8 m, Float8 a, Float8 b) { return m ? a : b; }
 inline std::int32_t select(bool m, std::int32_t a, std::int32_t b) { return m ? a : b; }
 inline Int8 select(Int8 m, Int8 a, Int8 b) { return m ? a : b; }
@@ -60,6 +69,7 @@ inline Float16 select(Int16 m, Float16 a, Float16 b) { return m ? a : b; }
 inline Int16 select(Int16 m, Int16 a, Int16 b) { return m ? a : b; }
 
 inline bool both(bool a, bool b) { return a && b; }
+inline Int4 both(Int4 a, Int4 b) { return a & b; }
 inline Int8 both(Int8 a, Int8 b) { return a & b; }
 inline Int16 both(Int16 a, Int16 b) { return a & b; }
 
@@ -89,12 +99,12 @@ inline Whole squareRootByHalves(Whole a, HalfRoot halfRoot) {
     return r;
 }
 
+inline Float4 squareRoot(Float4 a) { return __builtin_ia32_sqrtps(a); }
 inline Float8 squareRoot(Float8 a) {
 #if defined(__AVX__)
     return __builtin_ia32_sqrtps256(a);
 #else
-    typedef float Float4 __attribute__((vector_size(16)));
-    return squareRootByHalves<Float4>(a, [](Float4 h) { return __builtin_ia32_sqrtps(h); });
+    return squareRootByHalves<Float4>(a, [](Float4 h) { return squareRoot(h); });
 #endif
 }
 inline Float16 squareRoot(Float16 a) {
@@ -102,6 +112,7 @@ inline Float16 squareRoot(Float16 a) {
 }
 
 inline std::int32_t bitsOf(float a) { return std::bit_cast<std::int32_t>(a); }
+inline Int4 bitsOf(Float4 a) { return std::bit_cast<Int4>(a); }
 inline Int8 bitsOf(Float8 a) { return std::bit_cast<Int8>(a); }
 inline Int16 bitsOf(Float16 a) { return std::bit_cast<Int16>(a); }
 inline float floatFromBits(std::int32_t a) { return std::bit_cast<float>(a); }
