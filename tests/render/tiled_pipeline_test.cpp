@@ -100,6 +100,14 @@ TEST(TiledPipeline, EqualsTheReferenceWithNonFiniteAndFarAwayVertices) {
     expectSameAsReference(baseScene(203, 157), {soup}, "non-finite soup");
 }
 
+TEST(TiledPipeline, EqualsTheReferenceWithTheSrgbCurve) {
+    // The sRGB output goes through encodePixel per pixel; linear output is quantised in batches.
+    Scene s = baseScene(160, 120);
+    s.options.srgb = true;
+    s.objects[0].worldFromObject = translation({0, 0, -1});
+    expectSameAsReference(s, {uvSphere(40, 80)}, "sRGB sphere");
+}
+
 TEST(TiledPipeline, EqualsTheReferenceOnADenseSphere) {
     Scene s = baseScene(320, 240);
     s.objects[0].worldFromObject = translation({0, 0, -1});

@@ -1,8 +1,19 @@
-// Fork-join with an atomic task counter (see parallel.h).
+// Fork-join on a pool of threads kept for the life of the process (see parallel.h).
+//
+// A frame calls parallelFor several times (vertex stage, set-up, tiles, PNG strips); starting and
+// joining threads for each call cost tens of microseconds apiece and gave every call cold
+// thread-local buffers, a few percent of a small frame. The pool's threads are started on demand
+// (up to the largest thread count asked for) and wait on a condition variable between calls.
+//
+// The caller always runs tasks itself, claiming indices from the same atomic counter as the
+// helpers, so a call completes even when every pool thread is busy elsewhere (concurrent callers,
+// or a task that itself calls parallelFor): helpers only ever speed it up.
 #include "shadelab/core/parallel.h"
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
+#include <deque>
 #include <exception>
 #include <mutex>
 #include <system_error>
@@ -13,6 +24,98 @@ namespace shadelab {
 
 int hardwareThreads() { return std::max(1u, std::thread::hardware_concurrency()); }
 
+namespace {
+
+// One parallelFor call: its tasks, handed out by an atomic counter.
+struct Job {
+    const std::function<void(int)>* task;
+    int taskCount;
+    int helpersWanted;  // pool threads that may join (the caller is the other one)
+    std::atomic<int> next{0};
+    int helpersJoined = 0;  // under the pool's mutex
+    int helpersActive = 0;  // under the pool's mutex
+    std::exception_ptr failure;
+    std::mutex failureMutex;
+
+    void runTasks() {
+        for (int i; (i = next.fetch_add(1, std::memory_order_relaxed)) < taskCount;) {
+            try {
+                (*task)(i);
+            } catch (...) {
+                std::lock_guard<std::mutex> lock(failureMutex);
+                if (!failure) failure = std::current_exception();
+            }
+        }
+    }
+};
+
+class ThreadPool {
+public:
+    ~ThreadPool() {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            stopping_ = true;
+        }
+        workAvailable_.notify_all();
+        for (std::thread& t : threads_) t.join();
+    }
+
+    // Runs job on the calling thread and on up to job.helpersWanted pool threads.
+    void run(Job& job) {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            // Without the memory for another thread's stack (a limit on address space, or
+            // --threads 1024), go on with the threads there are: the tasks are independent, so
+            // the result is the same.
+            while (static_cast<int>(threads_.size()) < job.helpersWanted) {
+                try {
+                    threads_.emplace_back([this] { workerLoop(); });
+                } catch (const std::system_error&) {
+                    break;
+                }
+            }
+            queue_.push_back(&job);
+        }
+        workAvailable_.notify_all();
+        job.runTasks();
+        // Every index is claimed: take the job off the queue so that no helper joins late, and
+        // wait for the helpers still running its last tasks.
+        std::unique_lock<std::mutex> lock(mutex_);
+        auto queued = std::find(queue_.begin(), queue_.end(), &job);
+        if (queued != queue_.end()) queue_.erase(queued);
+        helperFinished_.wait(lock, [&] { return job.helpersActive == 0; });
+    }
+
+private:
+    void workerLoop() {
+        std::unique_lock<std::mutex> lock(mutex_);
+        for (;;) {
+            workAvailable_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+            if (stopping_) return;
+            Job* job = queue_.front();
+            ++job->helpersActive;
+            if (++job->helpersJoined >= job->helpersWanted) queue_.pop_front();
+            lock.unlock();
+            job->runTasks();
+            lock.lock();
+            if (--job->helpersActive == 0) helperFinished_.notify_all();
+        }
+    }
+
+    std::mutex mutex_;
+    std::condition_variable workAvailable_, helperFinished_;
+    std::deque<Job*> queue_;
+    std::vector<std::thread> threads_;
+    bool stopping_ = false;
+};
+
+ThreadPool& pool() {
+    static ThreadPool instance;
+    return instance;
+}
+
+}  // namespace
+
 void parallelFor(int taskCount, int threadCount, const std::function<void(int)>& task) {
     if (taskCount <= 0) return;
     if (threadCount <= 0) threadCount = hardwareThreads();
@@ -21,34 +124,12 @@ void parallelFor(int taskCount, int threadCount, const std::function<void(int)>&
         for (int i = 0; i < taskCount; ++i) task(i);
         return;
     }
-    std::atomic<int> next{0};
-    std::exception_ptr failure;
-    std::mutex failureMutex;
-    auto worker = [&] {
-        for (int i; (i = next.fetch_add(1)) < taskCount;) {
-            try {
-                task(i);
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(failureMutex);
-                if (!failure) failure = std::current_exception();
-            }
-        }
-    };
-    std::vector<std::thread> threads;
-    threads.reserve(threadCount - 1);
-    for (int t = 1; t < threadCount; ++t) {
-        // Without the memory for another thread's stack (a limit on address space, or
-        // --threads 1024), go on with the threads there are: the tasks are independent, so the
-        // result is the same. Letting the exception unwind past joinable threads would abort.
-        try {
-            threads.emplace_back(worker);
-        } catch (const std::system_error&) {
-            break;
-        }
-    }
-    worker();
-    for (std::thread& t : threads) t.join();
-    if (failure) std::rethrow_exception(failure);
+    Job job;
+    job.task = &task;
+    job.taskCount = taskCount;
+    job.helpersWanted = threadCount - 1;
+    pool().run(job);
+    if (job.failure) std::rethrow_exception(job.failure);
 }
 
 }  // namespace shadelab

@@ -17,10 +17,10 @@
 // with the same weights; it cannot depend on the thread count because a tile is one task.
 #pragma once
 
+#include <emmintrin.h>
+
 #include <array>
 #include <cstring>
-
-#include <emmintrin.h>
 #include <optional>
 
 #include "shadelab/core/colour.h"
@@ -122,7 +122,7 @@ template <class Shader>
 void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Shader& shader,
                       FrameTarget& target, TiledWorkspace& workspace) {
     constexpr int K = Shader::kVaryingCount;
-    constexpr std::size_t kRangeTriangles = 1 << 14;
+    constexpr std::size_t kRangeTriangles = 1 << 13;  // the bunny: 9 ranges for 2 threads
 
     const FrontEndParams params{
         draw.clipFromView, draw.cull,     draw.screenSpaceVaryings,
@@ -230,6 +230,11 @@ struct TileWriter {
             encodePixel(o.background.x, o.background.y, o.background.z, o.srgb,
                         backgroundRow + 3 * x);
     }
+    // Whether write() stores quantize() of each channel (8-bit output without the sRGB curve).
+    bool encodesLinearBytes() const { return output.image && !output.srgb; }
+    std::uint8_t* tileBytesAt(std::uint8_t* bytes, int tx, int ty, int x, int y) const {
+        return bytes + ((y - ty) * kTileSize + (x - tx)) * 3;
+    }
     // bytes: the tile's kTileSize x kTileSize x 3 buffer; (x, y) in frame coordinates.
     void write(std::uint8_t* bytes, int tx, int ty, int x, int y, float r, float g, float b) const {
         if (output.image)
@@ -281,32 +286,34 @@ struct TileWriter {
 constexpr int kMinVectorRun = 6;
 
 // The varyings of n <= kBatchLanes consecutive pixels (x0 + i, y) of one triangle into
-// out[v][first + i]: the same bits as edgeValuesAt, screenBarycentrics and interpolationWeights
-// at each pixel, in loops the compiler vectorises. Edge values step in doubles, which hold them
-// exactly (under 2^53 within the guard band), and a double holding an integer converts to the
-// same float as the integer itself.
+// out[v][i]: the same bits as edgeValuesAt, screenBarycentrics and interpolationWeights at each
+// pixel. out[v] may point into the middle of a batch's rows (the next free lane). Short runs go
+// pixel by pixel, stepping the exact 64-bit edge values; longer ones in loops the compiler
+// vectorises, with edge values stepped in doubles, which hold them exactly (under 2^53 within the
+// guard band); a double holding an integer converts to the same float as the integer itself.
 template <int K>
 inline void interpolateRun(const TileTriangle& t, const float* store, WeightMode mode, int x0,
-                           int y, int n, float (*out)[kBatchLanes], int first) {
+                           int y, int n, float* const out[K]) {
     const TriangleSetup& s = t.setup;
+    const float* v0 = store + t.varyingOffset[0];
+    const float* v1 = store + t.varyingOffset[1];
+    const float* v2 = store + t.varyingOffset[2];
+    std::int64_t e0[3];
+    edgeValuesAt(s, x0, y, e0);
     if (n < kMinVectorRun) {
-        // Short runs (small triangles) one pixel at a time: the vector loops below always
-        // compute every lane.
+        // Short runs (small triangles): the vector loops below always compute every lane.
+        const std::int64_t step[3] = {-std::int64_t{s.y[2] - s.y[1]} * kSubpixelScale,
+                                      -std::int64_t{s.y[0] - s.y[2]} * kSubpixelScale,
+                                      -std::int64_t{s.y[1] - s.y[0]} * kSubpixelScale};
         for (int i = 0; i < n; ++i) {
-            std::int64_t e[3];
             float b[3], w[3];
-            edgeValuesAt(s, x0 + i, y, e);
-            screenBarycentrics(s, e, b);
+            screenBarycentrics(s, e0, b);
             interpolationWeights(s, b, mode, w);
-            for (int v = 0; v < K; ++v)
-                out[v][first + i] = w[0] * store[t.varyingOffset[0] + v] +
-                                    w[1] * store[t.varyingOffset[1] + v] +
-                                    w[2] * store[t.varyingOffset[2] + v];
+            for (int v = 0; v < K; ++v) out[v][i] = w[0] * v0[v] + w[1] * v1[v] + w[2] * v2[v];
+            for (int k = 0; k < 3; ++k) e0[k] += step[k];
         }
         return;
     }
-    std::int64_t e0[3];
-    edgeValuesAt(s, x0, y, e0);
     alignas(64) float b[3][kBatchLanes];
     for (int k = 0; k < 3; ++k) {
         const int a = (k + 1) % 3, c = (k + 2) % 3;
@@ -329,14 +336,31 @@ inline void interpolateRun(const TileTriangle& t, const float* store, WeightMode
     const float* w0 = b[0];
     const float* w1 = swapped ? b[2] : b[1];
     const float* w2 = swapped ? b[1] : b[2];
-    const float* v0 = store + t.varyingOffset[0];
-    const float* v1 = store + t.varyingOffset[1];
-    const float* v2 = store + t.varyingOffset[2];
     for (int v = 0; v < K; ++v) {
         alignas(64) float r[kBatchLanes];
         for (int i = 0; i < kBatchLanes; ++i) r[i] = w0[i] * v0[v] + w1[i] * v1[v] + w2[i] * v2[v];
-        for (int i = 0; i < n; ++i) out[v][first + i] = r[i];
+        for (int i = 0; i < n; ++i) out[v][i] = r[i];
     }
+}
+
+// Encodes lanes [0, n) of a batch's colours (kBatchLanes per channel, already in [0, 1] or NaN)
+// as quantize() does, four lanes at a time: bytes[3 * lane + channel].
+inline void quantizeBatch(const float (&colour)[3][kBatchLanes], std::uint8_t* bytes) {
+    using lanes::Float4;
+    using lanes::Int4;
+    alignas(16) std::int32_t q[3][kBatchLanes];
+    for (int c = 0; c < 3; ++c)
+        for (int i = 0; i < kBatchLanes; i += 4) {
+            Float4 v;
+            std::memcpy(&v, &colour[c][i], sizeof v);
+            // !(v > 0) -> 0 (NaN too), min(v, 1), then v * 255 + 0.5 truncated: quantize().
+            v = v > 0.0f ? v : Float4{};
+            v = v < 1.0f ? v : Float4{} + 1.0f;
+            Int4 r = __builtin_convertvector(v * 255.0f + 0.5f, Int4);
+            std::memcpy(&q[c][i], &r, sizeof r);
+        }
+    for (int i = 0; i < kBatchLanes; ++i)
+        for (int c = 0; c < 3; ++c) bytes[3 * i + c] = static_cast<std::uint8_t>(q[c][i]);
 }
 
 // The back end of a frame: every tile, with every object's triangles in draw order.
@@ -440,9 +464,17 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                     }
                 const Shader& shader = *draws[batchObject].shader;
                 illuminate(*shader.lighting, *shader.material, batch);
-                for (int l = 0; l < lanes; ++l)
-                    writer.write(buffers.bytes, tx, ty, whereX[l], whereY[l], batch.colour[0][l],
-                                 batch.colour[1][l], batch.colour[2][l]);
+                if (writer.encodesLinearBytes()) {
+                    std::uint8_t encoded[3 * kBatchLanes];
+                    quantizeBatch(batch.colour, encoded);
+                    for (int l = 0; l < lanes; ++l)
+                        std::memcpy(writer.tileBytesAt(buffers.bytes, tx, ty, whereX[l], whereY[l]),
+                                    encoded + 3 * l, 3);
+                } else {
+                    for (int l = 0; l < lanes; ++l)
+                        writer.write(buffers.bytes, tx, ty, whereX[l], whereY[l],
+                                     batch.colour[0][l], batch.colour[1][l], batch.colour[2][l]);
+                }
                 lanes = 0;
             };
             auto beginRun = [&](const TileEntry& entry) {
@@ -451,15 +483,16 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                 return kBatchLanes - lanes;  // as many pixels as the batch has room for
             };
             auto shadeRun = [&](const TileEntry& entry, int x, int y, int n) {
-                interpolateRun<K>(*entry.triangle, entry.varyings, target.weights, x, y, n, run, 0);
+                float* const rows[6] = {
+                    batch.positionView[0] + lanes, batch.positionView[1] + lanes,
+                    batch.positionView[2] + lanes, batch.normalView[0] + lanes,
+                    batch.normalView[1] + lanes,   batch.normalView[2] + lanes};
+                interpolateRun<K>(*entry.triangle, entry.varyings, target.weights, x, y, n, rows);
                 // The back face's flipped normal, as PhongShader::pixel (negation is exact).
-                float sign =
-                    entry.triangle->backFace && draws[entry.object].shader->twoSided ? -1.0f : 1.0f;
+                if (entry.triangle->backFace && draws[entry.object].shader->twoSided)
+                    for (int c = 0; c < 3; ++c)
+                        for (int i = 0; i < n; ++i) rows[3 + c][i] = -rows[3 + c][i];
                 for (int i = 0; i < n; ++i) {
-                    for (int c = 0; c < 3; ++c) {
-                        batch.positionView[c][lanes + i] = run[c][i];
-                        batch.normalView[c][lanes + i] = sign * run[3 + c][i];
-                    }
                     whereX[lanes + i] = x + i;
                     whereY[lanes + i] = y;
                 }
@@ -471,9 +504,12 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         } else {
             auto beginRun = [](const TileEntry&) { return kBatchLanes; };
             auto shadeRun = [&](const TileEntry& entry, int x, int y, int n) {
-                if constexpr (K > 0)
-                    interpolateRun<K>(*entry.triangle, entry.varyings, target.weights, x, y, n, run,
-                                      0);
+                if constexpr (K > 0) {
+                    float* rows[K];
+                    for (int v = 0; v < K; ++v) rows[v] = run[v];
+                    interpolateRun<K>(*entry.triangle, entry.varyings, target.weights, x, y, n,
+                                      rows);
+                }
                 const Shader& shader = *draws[entry.object].shader;
                 for (int i = 0; i < n; ++i) {
                     float interpolated[K > 0 ? K : 1];
