@@ -20,8 +20,10 @@
 #include <emmintrin.h>
 
 #include <array>
+#include <atomic>
 #include <cstring>
 #include <optional>
+#include <utility>
 
 #include "shadelab/core/colour.h"
 #include "shadelab/image/image.h"
@@ -44,14 +46,75 @@ struct TileTriangle {
     Vec3 faceColour;
 };
 
-// One range of triangles after the front end, with its tile bins in compressed rows: the
-// triangles of tile t are order[binStart[t] .. binStart[t + 1]).
+// The set-up triangles of one object, shared by its ranges: each range fills blocks of
+// kBlockTriangles that it takes in turn from a shared counter. Storage is reserved for the worst
+// case (every triangle survives) but only the blocks in use are ever touched, so a frame that
+// culls three quarters of a mesh touches a quarter of the memory. (A vector per range reserved
+// for all of its triangles made every range touch a whole huge page: 244 MB zeroed for the 1M
+// sphere's first frame instead of ~30.)
+class TriangleStore {
+public:
+    static constexpr std::uint32_t kBlockTriangles = 1024;
+
+    TriangleStore() = default;
+    TriangleStore(TriangleStore&& other) noexcept { *this = std::move(other); }
+    TriangleStore& operator=(TriangleStore&& other) noexcept {
+        if (this != &other) {
+            release();
+            data_ = std::exchange(other.data_, nullptr);
+            capacityBlocks_ = std::exchange(other.capacityBlocks_, 0);
+        }
+        return *this;
+    }
+    ~TriangleStore() { release(); }
+
+    // Makes room for triangleCount triangles set up by rangeCount ranges, and empties the store.
+    void reset(std::size_t triangleCount, std::size_t rangeCount) {
+        std::size_t blocks = (triangleCount + kBlockTriangles - 1) / kBlockTriangles + rangeCount;
+        if (blocks > capacityBlocks_) {
+            release();
+            data_ = HugePageAllocator<TileTriangle>().allocate(blocks * kBlockTriangles);
+            capacityBlocks_ = blocks;
+        }
+        nextBlock_.store(0, std::memory_order_relaxed);
+    }
+    // The first index of a fresh block (thread-safe).
+    std::uint32_t takeBlock() {
+        return nextBlock_.fetch_add(1, std::memory_order_relaxed) * kBlockTriangles;
+    }
+    TileTriangle& operator[](std::uint32_t i) { return data_[i]; }
+    const TileTriangle& operator[](std::uint32_t i) const { return data_[i]; }
+
+private:
+    void release() {
+        if (data_) HugePageAllocator<TileTriangle>().deallocate(data_, 0);
+        data_ = nullptr;
+        capacityBlocks_ = 0;
+    }
+    TileTriangle* data_ = nullptr;
+    std::size_t capacityBlocks_ = 0;
+    std::atomic<std::uint32_t> nextBlock_{0};
+};
+
+// One range of triangles after the front end: the store indices of its triangles in submission
+// order, and its tile bins in compressed rows: the triangles of tile t are
+// store[order[binStart[t] .. binStart[t + 1])].
 struct BinnedRange {
-    HugeVector<TileTriangle> triangles;
+    std::vector<std::uint32_t> triangles;  // store indices
     std::vector<float> clippedVaryings;
     std::vector<std::uint32_t> binStart;
     HugeVector<std::uint32_t> order;
     SetupCounters counters;
+
+    // Appends a triangle to the range, taking a new block of the store when the last is full.
+    TileTriangle& append(TriangleStore& store) {
+        std::uint32_t index =
+            triangles.empty() || (triangles.back() + 1) % TriangleStore::kBlockTriangles == 0
+                ? store.takeBlock()
+                : triangles.back() + 1;
+        triangles.push_back(index);
+        return store[index];
+    }
 };
 
 struct TileGrid {
@@ -62,7 +125,7 @@ struct TileGrid {
     int count() const { return columns * rows; }
 };
 
-inline void binRange(BinnedRange& range, const TileGrid& grid) {
+inline void binRange(BinnedRange& range, const TriangleStore& store, const TileGrid& grid) {
     // Counting sort by tile keeps each tile's triangles in submission order.
     std::vector<std::uint32_t>& start = range.binStart;
     start.assign(grid.count() + 1, 0);
@@ -73,20 +136,20 @@ inline void binRange(BinnedRange& range, const TileGrid& grid) {
         for (int ty = ty0; ty <= ty1; ++ty)
             for (int tx = tx0; tx <= tx1; ++tx) visit(ty * grid.columns + tx);
     };
-    for (const TileTriangle& t : range.triangles)
-        forEachTile(t, [&](int tile) { ++start[tile + 1]; });
+    for (std::uint32_t i : range.triangles)
+        forEachTile(store[i], [&](int tile) { ++start[tile + 1]; });
     for (int i = 0; i < grid.count(); ++i) start[i + 1] += start[i];
     range.order.resize(start[grid.count()]);
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < range.triangles.size(); ++i)
-        forEachTile(range.triangles[i],
-                    [&](int tile) { range.order[fill[tile]++] = static_cast<std::uint32_t>(i); });
+    for (std::uint32_t i : range.triangles)
+        forEachTile(store[i], [&](int tile) { range.order[fill[tile]++] = i; });
 }
 
 // Per-object memory the tiled pipeline keeps from frame to frame, so that a second frame of the
 // same scene touches no new pages.
 struct TiledWorkspace {
     VertexStageOutput vertices;
+    TriangleStore triangles;
     std::vector<BinnedRange> ranges;
 };
 
@@ -95,7 +158,8 @@ struct TiledWorkspace {
 // normalizeForShading does; negating before normalising gives the negated unit normal).
 inline void lightFacesInBatches(const ShadingMesh& mesh, const VertexStageOutput& vs,
                                 const FlatShader& shader, const Mat4& normalFromObject,
-                                const std::vector<std::uint32_t>& faces, BinnedRange& range) {
+                                const std::vector<std::uint32_t>& faces, TriangleStore& store,
+                                const BinnedRange& range) {
     const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
     IlluminationBatch batch;
     const std::size_t count = range.triangles.size();
@@ -103,7 +167,7 @@ inline void lightFacesInBatches(const ShadingMesh& mesh, const VertexStageOutput
         const int lanes = static_cast<int>(std::min<std::size_t>(kBatchLanes, count - first));
         for (int l = 0; l < kBatchLanes; ++l) {
             std::size_t i = first + static_cast<std::size_t>(std::min(l, lanes - 1));
-            bool flip = range.triangles[i].backFace && shader.twoSided;
+            bool flip = store[range.triangles[i]].backFace && shader.twoSided;
             FaceLightingInput in = faceLightingInput(mesh, vs, normalFromObject, faces[i], flip);
             for (int c = 0; c < 3; ++c) {
                 batch.positionView[c][l] = in.centroidView[c];
@@ -112,8 +176,8 @@ inline void lightFacesInBatches(const ShadingMesh& mesh, const VertexStageOutput
         }
         illuminate(*shader.lighting, *shader.material, batch);
         for (int l = 0; l < lanes; ++l)
-            range.triangles[first + l].faceColour = {batch.colour[0][l], batch.colour[1][l],
-                                                     batch.colour[2][l]};
+            store[range.triangles[first + l]].faceColour = {batch.colour[0][l], batch.colour[1][l],
+                                                            batch.colour[2][l]};
     }
 }
 
@@ -143,6 +207,8 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
         static_cast<int>((triangleCount + kRangeTriangles - 1) / kRangeTriangles);
     std::vector<BinnedRange>& ranges = workspace.ranges;
     ranges.resize(rangeCount);
+    TriangleStore& store = workspace.triangles;
+    store.reset(triangleCount, static_cast<std::size_t>(rangeCount));
     parallelFor(rangeCount, target.threads, [&](int r) {
         BinnedRange& range = ranges[r];
         range.triangles.clear();
@@ -150,7 +216,6 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
         range.counters = {};
         std::size_t begin = r * kRangeTriangles;
         std::size_t end = std::min(triangleCount, begin + kRangeTriangles);
-        range.triangles.reserve(end - begin);
         constexpr bool kBatchedFaces = std::is_same_v<Shader, FlatShader>;
         thread_local std::vector<std::uint32_t> faces;  // of range.triangles, when batched
         faces.clear();
@@ -158,7 +223,7 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
             mesh, vs, shader, normalFromObject, params, begin, end, range.counters,
             [&](const SetTriangle& s) {
                 if constexpr (kBatchedFaces) faces.push_back(s.face);
-                TileTriangle t;
+                TileTriangle& t = range.append(store);
                 t.setup = *s.setup;
                 t.backFace = s.backFace;
                 t.faceColour = s.faceColour;
@@ -172,11 +237,10 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
                     range.clippedVaryings.insert(range.clippedVaryings.end(), s.fan[k]->varyings,
                                                  s.fan[k]->varyings + K);
                 }
-                range.triangles.push_back(t);
             });
         if constexpr (kBatchedFaces)
-            lightFacesInBatches(mesh, vs, shader, normalFromObject, faces, range);
-        binRange(range, grid);
+            lightFacesInBatches(mesh, vs, shader, normalFromObject, faces, store, range);
+        binRange(range, store, grid);
     });
     for (const BinnedRange& range : ranges) {
         target.addCounters(range.counters);
@@ -401,6 +465,7 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         std::uint64_t coveredHere = 0, shadedHere = 0;
         for (std::size_t object = 0; object < draws.size(); ++object) {
             const TiledWorkspace& workspace = *draws[object].workspace;
+            const TriangleStore& store = workspace.triangles;
             for (const BinnedRange& range : workspace.ranges)
                 for (std::uint32_t i = range.binStart[tile], end = range.binStart[tile + 1];
                      i < end; ++i) {
@@ -408,8 +473,8 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                     // here in tile order, mostly from memory: ask for a few ahead.
                     constexpr std::uint32_t kPrefetchDistance = 6;
                     if (i + kPrefetchDistance < end)
-                        __builtin_prefetch(&range.triangles[range.order[i + kPrefetchDistance]]);
-                    const TileTriangle& t = range.triangles[range.order[i]];
+                        __builtin_prefetch(&store[range.order[i + kPrefetchDistance]]);
+                    const TileTriangle& t = store[range.order[i]];
                     const auto number = static_cast<std::uint32_t>(entries.size());
                     std::uint64_t passed = rasterizeCoverageInTile(t.setup, rect, coverage, number);
                     if (passed == 0) continue;
