@@ -20,11 +20,12 @@ struct ReferenceTileDepth {
     float& at(int x, int y) { return data[(y - y0) * kTile + (x - x0)]; }
 };
 
-// Draws triangles with both rasterizers into one tile at (tx, ty) of a viewport and compares
-// the buffers after each triangle.
-void expectSameAsReference(const std::vector<std::array<RasterVertex, 3>>& triangles, int tx,
-                           int ty, const PixelRect& viewport, int* fastPathCount = nullptr,
-                           int* setUpCount = nullptr) {
+// Draws triangles with the reference rasterizer and with coverage into one tile at (tx, ty) of a
+// viewport and compares the buffers after each triangle.
+void expectSameAsReferenceWith(TileCoverageFn coverage,
+                               const std::vector<std::array<RasterVertex, 3>>& triangles, int tx,
+                               int ty, const PixelRect& viewport, int* fastPathCount,
+                               int* setUpCount) {
     std::vector<float> depthRef(kTile * kTile, 1.0f), depthFast(kTile * kTile, 1.0f);
     std::vector<std::uint32_t> ownerRef(kTile * kTile, 0), ownerFast(kTile * kTile, 0);
     const PixelRect rect{tx, ty, std::min(tx + kTile, viewport.x1),
@@ -40,13 +41,29 @@ void expectSameAsReference(const std::vector<std::array<RasterVertex, 3>>& trian
         std::uint64_t expected = rasterizeTriangle<false>(
             t, rect, ref, WeightMode::Screen,
             [&](int x, int y, const float*) { ownerRef[(y - ty) * kTile + (x - tx)] = number; });
-        std::uint64_t got = rasterizeCoverageInTile(
-            t, rect, {depthFast.data(), ownerFast.data(), tx, ty, kTile}, number);
+        std::uint64_t got =
+            coverage(t, rect, {depthFast.data(), ownerFast.data(), tx, ty, kTile}, number);
         ASSERT_EQ(got, expected) << "triangle " << number;
         ASSERT_EQ(ownerFast, ownerRef) << "triangle " << number;
         ASSERT_EQ(std::memcmp(depthFast.data(), depthRef.data(), depthRef.size() * sizeof(float)),
                   0)
             << "triangle " << number;
+    }
+}
+
+// Both implementations: four lanes (SSE2) and, where the CPU has AVX2, eight.
+void expectSameAsReference(const std::vector<std::array<RasterVertex, 3>>& triangles, int tx,
+                           int ty, const PixelRect& viewport, int* fastPathCount = nullptr,
+                           int* setUpCount = nullptr) {
+    std::vector<TileCoverageFn> implementations{detail::rasterizeCoverageInTileSse2};
+    if (__builtin_cpu_supports("avx2"))
+        implementations.push_back(detail::rasterizeCoverageInTileAvx2);
+    for (TileCoverageFn coverage : implementations) {
+        SCOPED_TRACE(coverage == detail::rasterizeCoverageInTileSse2 ? "sse2" : "avx2");
+        int fast = 0, setUp = 0;
+        expectSameAsReferenceWith(coverage, triangles, tx, ty, viewport, &fast, &setUp);
+        if (fastPathCount) *fastPathCount = fast;
+        if (setUpCount) *setUpCount = setUp;
     }
 }
 

@@ -470,10 +470,15 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                 for (std::uint32_t i = range.binStart[tile], end = range.binStart[tile + 1];
                      i < end; ++i) {
                     // The triangles were written by the front end in mesh order and are read
-                    // here in tile order, mostly from memory: ask for a few ahead.
-                    constexpr std::uint32_t kPrefetchDistance = 6;
-                    if (i + kPrefetchDistance < end)
-                        __builtin_prefetch(&store[range.order[i + kPrefetchDistance]]);
+                    // here in tile order, mostly from memory: ask for a few ahead, both cache
+                    // lines of the 112-byte record (coverage reads its bounds at the end).
+                    constexpr std::uint32_t kPrefetchDistance = 8;
+                    if (i + kPrefetchDistance < end) {
+                        const char* ahead = reinterpret_cast<const char*>(
+                            &store[range.order[i + kPrefetchDistance]]);
+                        __builtin_prefetch(ahead);
+                        __builtin_prefetch(ahead + sizeof(TileTriangle) - 1);
+                    }
                     const TileTriangle& t = store[range.order[i]];
                     const auto number = static_cast<std::uint32_t>(entries.size());
                     std::uint64_t passed = rasterizeCoverageInTile(t.setup, rect, coverage, number);

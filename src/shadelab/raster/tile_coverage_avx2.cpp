@@ -1,0 +1,16 @@
+// Tile coverage eight lanes at a time, for CPUs with AVX2 (this file is compiled with -mavx2 and
+// without FMA; see tile_coverage_kernel.h). Eight, not sixteen, even where AVX-512 exists: the
+// dense meshes' triangles are a few pixels wide, so wider groups would mostly compute lanes
+// outside them.
+#include "shadelab/raster/tile_coverage_kernel.h"
+
+namespace shadelab::detail {
+
+__attribute__((flatten)) std::uint64_t rasterizeCoverageInTileAvx2(const TriangleSetup& t,
+                                                                   const PixelRect& clipRect,
+                                                                   const TileCoverageTarget& target,
+                                                                   std::uint32_t number) {
+    return rasterizeCoverageLanes<8>(t, clipRect, target, number);
+}
+
+}  // namespace shadelab::detail

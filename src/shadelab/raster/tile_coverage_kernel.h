@@ -1,0 +1,152 @@
+// The body of the tile coverage (tile_coverage.h) for N lanes, included by one source file per
+// instruction set, each compiled with its own flags; everything it calls is inlined into the
+// entry point there (flatten), so that no function built for AVX2 can be picked by the linker
+// for other callers (the build checks the object's symbols, tests/raster/sources.cmake).
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+
+#include "shadelab/raster/tile_coverage.h"
+
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace shadelab::detail {
+
+// The vector types of N lanes (a vector_size that depends on a template argument is ignored).
+template <int N>
+struct CoverageVectors;
+template <>
+struct CoverageVectors<4> {
+    typedef float Float __attribute__((vector_size(16)));
+    typedef std::int32_t Int __attribute__((vector_size(16)));
+    typedef double Double __attribute__((vector_size(32)));
+};
+template <>
+struct CoverageVectors<8> {
+    typedef float Float __attribute__((vector_size(32)));
+    typedef std::int32_t Int __attribute__((vector_size(32)));
+    typedef double Double __attribute__((vector_size(64)));
+};
+
+// Rasterizes t within clipRect (inside the target's tile): for each covered pixel whose depth
+// is less than the stored one, stores the depth and sets its owner to number. Returns how many
+// pixels passed, as rasterizeTriangle<false> does.
+template <int N>
+inline std::uint64_t rasterizeCoverageLanes(const TriangleSetup& t, const PixelRect& clipRect,
+                                            const TileCoverageTarget& target,
+                                            std::uint32_t number) {
+    using FloatN = typename CoverageVectors<N>::Float;
+    using IntN = typename CoverageVectors<N>::Int;
+    using DoubleN = typename CoverageVectors<N>::Double;
+    const int x0 = std::max(t.bounds.x0, clipRect.x0), x1 = std::min(t.bounds.x1, clipRect.x1);
+    const int y0 = std::max(t.bounds.y0, clipRect.y0), y1 = std::min(t.bounds.y1, clipRect.y1);
+    if (x0 >= x1 || y0 >= y1) return 0;
+
+    // Groups of N pixels aligned to the tile's columns, so that no group leaves its row.
+    const int groupX0 = target.x0 + ((x0 - target.x0) & ~(N - 1));
+    std::int64_t rowStart[3];
+    edgeValuesAt(t, groupX0, y0, rowStart);
+    std::int64_t stepX[3], stepY[3], threshold[3];
+    for (int k = 0; k < 3; ++k) {
+        const int a = (k + 1) % 3, b = (k + 2) % 3;
+        const std::int64_t dx = t.x[b] - t.x[a], dy = t.y[b] - t.y[a];
+        stepX[k] = -dy * kSubpixelScale;
+        stepY[k] = dx * kSubpixelScale;
+        // e + bias >= 0 with bias 0 or -1: e >= threshold.
+        threshold[k] = -detail::fillRuleBias(dx, dy);
+    }
+    const FloatN invArea = FloatN{} + t.invDoubleArea;
+    const FloatN z0 = FloatN{} + t.z[0], z1 = FloatN{} + t.z[1], z2 = FloatN{} + t.z[2];
+    IntN lane;
+    for (int i = 0; i < N; ++i) lane[i] = i;
+    const IntN ownerNumber = IntN{} + static_cast<std::int32_t>(number);
+    std::uint64_t passed = 0;
+    // One bit per lane (movmskps): a horizontal test in one instruction.
+    auto laneBits = [](IntN mask) {
+        if constexpr (N == 8)
+            return __builtin_ia32_movmskps256(reinterpret_cast<FloatN>(mask));
+        else
+            return __builtin_ia32_movmskps(reinterpret_cast<FloatN>(mask));
+    };
+
+    // The depth test of one group of N pixels at x, given which are inside the edges and
+    // their edge values as floats.
+    auto shadeGroup = [&](float* depthRow, std::uint32_t* ownerRow, int x, IntN covered,
+                          const FloatN f[3]) {
+        const IntN column = IntN{} + x + lane;
+        covered &= (column >= x0) & (column < x1);
+        FloatN b0 = f[0] * invArea, b1 = f[1] * invArea, b2 = f[2] * invArea;
+        FloatN z = b0 * z0 + b1 * z1 + b2 * z2;
+        FloatN stored;
+        __builtin_memcpy(&stored, depthRow, sizeof stored);
+        IntN pass = covered & (z < stored);
+        const int passBits = laneBits(pass);
+        if (passBits == 0) return;
+        FloatN newDepth = pass ? z : stored;
+        __builtin_memcpy(depthRow, &newDepth, sizeof newDepth);
+        IntN owners;
+        __builtin_memcpy(&owners, ownerRow, sizeof owners);
+        owners = pass ? ownerNumber : owners;
+        __builtin_memcpy(ownerRow, &owners, sizeof owners);
+        passed += static_cast<std::uint64_t>(__builtin_popcount(passBits));
+    };
+
+    if (edgeValuesFit32Bits(t)) {
+        IntN row[3], groupStep[3], limit[3];
+        for (int k = 0; k < 3; ++k) {
+            const auto start = static_cast<std::int32_t>(rowStart[k]);
+            const auto step = static_cast<std::int32_t>(stepX[k]);
+            for (int i = 0; i < N; ++i) row[k][i] = start + i * step;
+            groupStep[k] = IntN{} + static_cast<std::int32_t>(N * stepX[k]);
+            limit[k] = IntN{} + static_cast<std::int32_t>(threshold[k]);
+        }
+        for (int y = y0; y < y1; ++y) {
+            float* depthRow = target.depth + (y - target.y0) * target.stride - target.x0;
+            std::uint32_t* ownerRow = target.owner + (y - target.y0) * target.stride - target.x0;
+            IntN e[3] = {row[0], row[1], row[2]};
+            for (int x = groupX0; x < x1; x += N) {
+                IntN covered = (e[0] >= limit[0]) & (e[1] >= limit[1]) & (e[2] >= limit[2]);
+                if (laneBits(covered) != 0) {
+                    const FloatN f[3] = {__builtin_convertvector(e[0], FloatN),
+                                         __builtin_convertvector(e[1], FloatN),
+                                         __builtin_convertvector(e[2], FloatN)};
+                    shadeGroup(depthRow + x, ownerRow + x, x, covered, f);
+                }
+                for (int k = 0; k < 3; ++k) e[k] += groupStep[k];
+            }
+            for (int k = 0; k < 3; ++k) row[k] += static_cast<std::int32_t>(stepY[k]);
+        }
+        return passed;
+    }
+
+    DoubleN laneD;
+    for (int i = 0; i < N; ++i) laneD[i] = i;
+    DoubleN row[3], groupStep[3];
+    FloatN limitF[3];
+    for (int k = 0; k < 3; ++k) {
+        row[k] =
+            (DoubleN{} + static_cast<double>(rowStart[k])) + laneD * static_cast<double>(stepX[k]);
+        groupStep[k] = DoubleN{} + static_cast<double>(N * stepX[k]);
+        limitF[k] = FloatN{} + static_cast<float>(threshold[k]);
+    }
+    for (int y = y0; y < y1; ++y) {
+        float* depthRow = target.depth + (y - target.y0) * target.stride - target.x0;
+        std::uint32_t* ownerRow = target.owner + (y - target.y0) * target.stride - target.x0;
+        DoubleN e[3] = {row[0], row[1], row[2]};
+        for (int x = groupX0; x < x1; x += N) {
+            // Rounding to float keeps an integer's order against 0 and 1 (the thresholds), so
+            // the edge test can be made on the floats the depth needs anyway.
+            const FloatN f[3] = {__builtin_convertvector(e[0], FloatN),
+                                 __builtin_convertvector(e[1], FloatN),
+                                 __builtin_convertvector(e[2], FloatN)};
+            IntN covered = (f[0] >= limitF[0]) & (f[1] >= limitF[1]) & (f[2] >= limitF[2]);
+            if (laneBits(covered) != 0) shadeGroup(depthRow + x, ownerRow + x, x, covered, f);
+            for (int k = 0; k < 3; ++k) e[k] += groupStep[k];
+        }
+        for (int k = 0; k < 3; ++k) row[k] += static_cast<double>(stepY[k]);
+    }
+    return passed;
+}
+
+}  // namespace shadelab::detail

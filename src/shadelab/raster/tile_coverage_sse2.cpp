@@ -1,0 +1,13 @@
+// Tile coverage four lanes at a time, for any x86-64 CPU (see tile_coverage_kernel.h).
+#include "shadelab/raster/tile_coverage_kernel.h"
+
+namespace shadelab::detail {
+
+__attribute__((flatten)) std::uint64_t rasterizeCoverageInTileSse2(const TriangleSetup& t,
+                                                                   const PixelRect& clipRect,
+                                                                   const TileCoverageTarget& target,
+                                                                   std::uint32_t number) {
+    return rasterizeCoverageLanes<4>(t, clipRect, target, number);
+}
+
+}  // namespace shadelab::detail
