@@ -351,8 +351,10 @@ constexpr int kMinVectorRun = 6;
 
 // The varyings of n <= kBatchLanes consecutive pixels (x0 + i, y) of one triangle into
 // out[v][i]: the same bits as edgeValuesAt, screenBarycentrics and interpolationWeights at each
-// pixel. out[v] may point into the middle of a batch's rows (the next free lane). Short runs go
-// pixel by pixel, stepping the exact 64-bit edge values; longer ones in loops the compiler
+// pixel. out[v] may point into the middle of a batch's rows (the next free lane); runs of
+// kMinVectorRun or more write all of out[v][0 .. kBatchLanes) (IlluminationBatch's rows have the
+// room), which the compiler stores as whole vectors rather than calling memcpy for n floats. Short
+// runs go pixel by pixel, stepping the exact 64-bit edge values; longer ones in loops the compiler
 // vectorises, with edge values stepped in doubles, which hold them exactly (under 2^53 within the
 // guard band); a double holding an integer converts to the same float as the integer itself.
 template <int K>
@@ -403,7 +405,7 @@ inline void interpolateRun(const TileTriangle& t, const float* store, WeightMode
     for (int v = 0; v < K; ++v) {
         alignas(64) float r[kBatchLanes];
         for (int i = 0; i < kBatchLanes; ++i) r[i] = w0[i] * v0[v] + w1[i] * v1[v] + w2[i] * v2[v];
-        for (int i = 0; i < n; ++i) out[v][i] = r[i];
+        for (int i = 0; i < kBatchLanes; ++i) out[v][i] = r[i];
     }
 }
 

@@ -10,11 +10,15 @@ namespace shadelab {
 
 constexpr int kBatchLanes = 16;
 
+// The input rows are twice as long as a batch, so that a run of up to kBatchLanes pixels can be
+// stored whole (fixed-size vector stores) from any free lane on; only the first kBatchLanes count.
+constexpr int kBatchRow = 2 * kBatchLanes;
+
 // kBatchLanes points in structure-of-arrays form: positions and unnormalised normals in eye space.
 struct IlluminationBatch {
-    alignas(64) float positionView[3][kBatchLanes];
-    alignas(64) float normalView[3][kBatchLanes];  // normalised here, as PhongShader does
-    alignas(64) float colour[3][kBatchLanes];      // out
+    alignas(64) float positionView[3][kBatchRow];
+    alignas(64) float normalView[3][kBatchRow];  // normalised here, as PhongShader does
+    alignas(64) float colour[3][kBatchLanes];    // out
 };
 
 using IlluminateBatchFn = void (*)(const LightingSetup&, const Material&, IlluminationBatch&);
