@@ -117,8 +117,15 @@ inline Vec3Lanes<F> evaluateIlluminationLanes(const LightingSetup& setup, const 
     Vec3Lanes<F> result = detail::splat3<F>(base);
     Vec3Lanes<F> toViewer =
         normalizeOrZeroLanes(Vec3Lanes<F>{-positionView.x, -positionView.y, -positionView.z});
-    // One light's term, zero in lanes it does not reach.
-    auto lightTerm = [&](const EyeLight& light) {
+    const bool phongSpecular = setup.terms.specular && setup.specularModel == SpecularModel::Phong;
+    // R.V = (2 (N.L) N - L).V = 2 (N.L) (N.V) - L.V: N.V once per point instead of R per light.
+    const F nDotV = phongSpecular ? dotLanes(normalView, toViewer) : zero;
+    // One light's weights of its diffuse and specular colours: (k_d N.L f_att, k_s S f_att), zero
+    // in lanes the light does not reach.
+    struct Weights {
+        F diffuse, specular;
+    };
+    auto lightWeights = [&](const EyeLight& light) {
         Vec3Lanes<F> toLight;
         F fatt = splat<F>(1.0f);
         MaskOf<F> active = zero == zero;
@@ -129,13 +136,21 @@ inline Vec3Lanes<F> evaluateIlluminationLanes(const LightingSetup& setup, const 
                            splat<F>(light.positionView.y) - positionView.y,
                            splat<F>(light.positionView.z) - positionView.z};
             toLight = normalizeOrZeroLanes(d);
-            if (light.attenuation.y == 0.0f && light.attenuation.z == 0.0f) {
+            const Vec3 abc = light.attenuation;
+            if (abc.y == 0.0f && abc.z == 0.0f) {
                 // Constant attenuation (the default 1, 0, 0): the same factor for every point,
                 // without the distance and a division per lane.
-                float a = light.attenuation.x;
-                fatt = splat<F>(a > 0.0f ? std::min(1.0f, 1.0f / a) : 1.0f);
+                fatt = splat<F>(abc.x > 0.0f ? std::min(1.0f, 1.0f / abc.x) : 1.0f);
+            } else if (abc.x > 0.0f && abc.y >= 0.0f && abc.z >= 0.0f) {
+                // The usual coefficients: the denominator is positive, and with a >= 1 its
+                // inverse is at most 1, so the tests of attenuationFactorLanes fall away.
+                F distance = squareRoot(dotLanes(d, d));
+                F denom = splat<F>(abc.x) + splat<F>(abc.y) * distance +
+                          splat<F>(abc.z) * distance * distance;
+                fatt = splat<F>(1.0f) / denom;
+                if (abc.x < 1.0f) fatt = minOf(splat<F>(1.0f), fatt);
             } else {
-                fatt = attenuationFactorLanes(light.attenuation, squareRoot(dotLanes(d, d)));
+                fatt = attenuationFactorLanes(abc, squareRoot(dotLanes(d, d)));
             }
             if (light.kind == LightKind::Spot) {
                 // OpenGL's spot: full cone test on the angle, then a power falloff.
@@ -148,45 +163,38 @@ inline Vec3Lanes<F> evaluateIlluminationLanes(const LightingSetup& setup, const 
         }
         F nDotL = dotLanes(normalView, toLight);
         active = both(active, nDotL > zero);  // light behind the surface: no diffuse, no specular
-        Vec3Lanes<F> contribution{zero, zero, zero};
-        if (setup.terms.diffuse)
-            contribution = detail::addLanes(
-                contribution, detail::scaleLanes(detail::splat3<F>(light.diffuse * m.color),
-                                                 splat<F>(m.kd) * nDotL));
+        Weights w{zero, zero};
+        if (setup.terms.diffuse) w.diffuse = select(active, splat<F>(m.kd) * nDotL * fatt, zero);
         if (setup.terms.specular) {
             F cosAlpha;
-            if (setup.specularModel == SpecularModel::Blinn) {
+            if (phongSpecular)
+                cosAlpha = splat<F>(2.0f) * nDotL * nDotV - dotLanes(toLight, toViewer);
+            else
                 cosAlpha =
                     dotLanes(normalView, normalizeOrZeroLanes(detail::addLanes(toLight, toViewer)));
-            } else {
-                F twoNDotL = splat<F>(2.0f) * nDotL;
-                Vec3Lanes<F> reflected{normalView.x * twoNDotL - toLight.x,
-                                       normalView.y * twoNDotL - toLight.y,
-                                       normalView.z * twoNDotL - toLight.z};
-                cosAlpha = dotLanes(reflected, toViewer);
-            }
             F s = powOfExponent(maxOf(cosAlpha, zero), m.shininess);
-            contribution = detail::addLanes(
-                contribution,
-                detail::scaleLanes(detail::splat3<F>(light.specular * m.specularColor),
-                                   splat<F>(m.ks) * s));
+            w.specular = select(active, splat<F>(m.ks) * s * fatt, zero);
         }
-        return Vec3Lanes<F>{select(active, contribution.x * fatt, zero),
-                            select(active, contribution.y * fatt, zero),
-                            select(active, contribution.z * fatt, zero)};
+        return w;
+    };
+    auto addLight = [&](const EyeLight& light, const Weights& w) {
+        const Vec3 d = light.diffuse * m.color, sp = light.specular * m.specularColor;
+        result.x = result.x + splat<F>(d.x) * w.diffuse + splat<F>(sp.x) * w.specular;
+        result.y = result.y + splat<F>(d.y) * w.diffuse + splat<F>(sp.y) * w.specular;
+        result.z = result.z + splat<F>(d.z) * w.diffuse + splat<F>(sp.z) * w.specular;
     };
     // Two lights per step: their terms are independent chains of long-latency operations
-    // (square roots, divisions, the power's polynomials) that the CPU can then overlap. They are
-    // still added in the lights' order, so the sum rounds as one light at a time would.
+    // (square roots, divisions, the power's multiplications) that the CPU can then overlap. They
+    // are still added in the lights' order, so the sum rounds as one light at a time would.
     const std::size_t lightCount = setup.lights.size();
     std::size_t next = 0;
     for (; next + 1 < lightCount; next += 2) {
-        Vec3Lanes<F> first = lightTerm(setup.lights[next]);
-        Vec3Lanes<F> second = lightTerm(setup.lights[next + 1]);
-        result = detail::addLanes(result, first);
-        result = detail::addLanes(result, second);
+        Weights first = lightWeights(setup.lights[next]);
+        Weights second = lightWeights(setup.lights[next + 1]);
+        addLight(setup.lights[next], first);
+        addLight(setup.lights[next + 1], second);
     }
-    if (next < lightCount) result = detail::addLanes(result, lightTerm(setup.lights[next]));
+    if (next < lightCount) addLight(setup.lights[next], lightWeights(setup.lights[next]));
     auto clamp01 = [&](F v) {
         return select(v < zero, zero, select(splat<F>(1.0f) < v, splat<F>(1.0f), v));
     };
