@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 
 #include "shadelab/raster/tile_coverage.h"
 
@@ -32,6 +33,13 @@ struct CoverageVectors<8> {
 // Rasterizes t within clipRect (inside the target's tile): for each covered pixel whose depth
 // is less than the stored one, stores the depth and sets its owner to number. Returns how many
 // pixels passed, as rasterizeTriangle<false> does.
+// {start, start + step, ..., start + (N - 1) step} built in registers: element-wise stores
+// followed by a vector load stall on store forwarding, per triangle.
+template <class V, class T, int... I>
+inline V rampOf(T start, T step, std::integer_sequence<int, I...>) {
+    return V{static_cast<T>(start + static_cast<T>(I) * step)...};
+}
+
 template <int N>
 inline std::uint64_t rasterizeCoverageLanes(const TriangleSetup& t, const PixelRect& clipRect,
                                             const TileCoverageTarget& target,
@@ -58,8 +66,8 @@ inline std::uint64_t rasterizeCoverageLanes(const TriangleSetup& t, const PixelR
     }
     const FloatN invArea = FloatN{} + t.invDoubleArea;
     const FloatN z0 = FloatN{} + t.z[0], z1 = FloatN{} + t.z[1], z2 = FloatN{} + t.z[2];
-    IntN lane;
-    for (int i = 0; i < N; ++i) lane[i] = i;
+    const auto lanes = std::make_integer_sequence<int, N>{};
+    const IntN lane = rampOf<IntN, std::int32_t>(0, 1, lanes);
     const IntN ownerNumber = IntN{} + static_cast<std::int32_t>(number);
     std::uint64_t passed = 0;
     // One bit per lane (movmskps): a horizontal test in one instruction.
@@ -97,7 +105,7 @@ inline std::uint64_t rasterizeCoverageLanes(const TriangleSetup& t, const PixelR
         for (int k = 0; k < 3; ++k) {
             const auto start = static_cast<std::int32_t>(rowStart[k]);
             const auto step = static_cast<std::int32_t>(stepX[k]);
-            for (int i = 0; i < N; ++i) row[k][i] = start + i * step;
+            row[k] = rampOf<IntN>(start, step, lanes);
             groupStep[k] = IntN{} + static_cast<std::int32_t>(N * stepX[k]);
             limit[k] = IntN{} + static_cast<std::int32_t>(threshold[k]);
         }
@@ -120,13 +128,11 @@ inline std::uint64_t rasterizeCoverageLanes(const TriangleSetup& t, const PixelR
         return passed;
     }
 
-    DoubleN laneD;
-    for (int i = 0; i < N; ++i) laneD[i] = i;
     DoubleN row[3], groupStep[3];
     FloatN limitF[3];
     for (int k = 0; k < 3; ++k) {
         row[k] =
-            (DoubleN{} + static_cast<double>(rowStart[k])) + laneD * static_cast<double>(stepX[k]);
+            rampOf<DoubleN>(static_cast<double>(rowStart[k]), static_cast<double>(stepX[k]), lanes);
         groupStep[k] = DoubleN{} + static_cast<double>(N * stepX[k]);
         limitF[k] = FloatN{} + static_cast<float>(threshold[k]);
     }
