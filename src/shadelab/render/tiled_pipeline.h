@@ -371,11 +371,15 @@ inline void interpolateRun(const TileTriangle& t, const float* store, WeightMode
         const std::int64_t step[3] = {-std::int64_t{s.y[2] - s.y[1]} * kSubpixelScale,
                                       -std::int64_t{s.y[0] - s.y[2]} * kSubpixelScale,
                                       -std::int64_t{s.y[1] - s.y[0]} * kSubpixelScale};
+        // The vertices' varyings in locals: the stores to out could alias them otherwise, and
+        // every pixel would load them again.
+        float a0[K], a1[K], a2[K];
+        for (int v = 0; v < K; ++v) a0[v] = v0[v], a1[v] = v1[v], a2[v] = v2[v];
         for (int i = 0; i < n; ++i) {
             float b[3], w[3];
             screenBarycentrics(s, e0, b);
             interpolationWeights(s, b, mode, w);
-            for (int v = 0; v < K; ++v) out[v][i] = w[0] * v0[v] + w[1] * v1[v] + w[2] * v2[v];
+            for (int v = 0; v < K; ++v) out[v][i] = w[0] * a0[v] + w[1] * a1[v] + w[2] * a2[v];
             for (int k = 0; k < 3; ++k) e0[k] += step[k];
         }
         return;
@@ -576,6 +580,32 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         } else {
             auto beginRun = [](const TileEntry&) { return kBatchLanes; };
             auto shadeRun = [&](const TileEntry& entry, int x, int y, int n) {
+                const TileTriangle& t = *entry.triangle;
+                if constexpr (std::is_same_v<Shader, GouraudShader>) {
+                    // GouraudShader::pixel: the back colour (varyings 3-5) for a back face, else
+                    // the front one; only those three are interpolated.
+                    float* rows[3] = {run[0], run[1], run[2]};
+                    interpolateRun<3>(t, entry.varyings + (t.backFace ? 3 : 0), target.weights, x,
+                                      y, n, rows);
+                    for (int i = 0; i < n; ++i)
+                        writer.write(buffers.bytes, tx, ty, x + i, y, run[0][i], run[1][i],
+                                     run[2][i]);
+                    return;
+                } else if constexpr (std::is_same_v<Shader, FlatShader>) {
+                    // One colour for the whole run, encoded once.
+                    const Vec3 c = t.faceColour;
+                    if (writer.encodesLinearBytes()) {
+                        std::uint8_t encoded[3];
+                        encodePixel(c.x, c.y, c.z, false, encoded);
+                        for (int i = 0; i < n; ++i)
+                            std::memcpy(writer.tileBytesAt(buffers.bytes, tx, ty, x + i, y),
+                                        encoded, 3);
+                    } else {
+                        for (int i = 0; i < n; ++i)
+                            writer.write(buffers.bytes, tx, ty, x + i, y, c.x, c.y, c.z);
+                    }
+                    return;
+                }
                 if constexpr (K > 0) {
                     float* rows[K];
                     for (int v = 0; v < K; ++v) rows[v] = run[v];
