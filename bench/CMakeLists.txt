@@ -10,3 +10,9 @@ target_link_libraries(shadelab_compare PRIVATE shadelab_lib shadelab_gl_referenc
 add_executable(shadelab_read_bench read_mesh.cpp)
 target_compile_options(shadelab_read_bench PRIVATE ${SHADELAB_WARNINGS})
 target_link_libraries(shadelab_read_bench PRIVATE shadelab_lib)
+
+# The inner kernels per instruction set (Google Benchmark, Debian's libbenchmark-dev).
+find_package(benchmark REQUIRED)
+add_executable(shadelab_kernels kernels.cpp)
+target_compile_options(shadelab_kernels PRIVATE ${SHADELAB_WARNINGS})
+target_link_libraries(shadelab_kernels PRIVATE shadelab_lib benchmark::benchmark)

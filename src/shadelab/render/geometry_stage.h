@@ -142,9 +142,13 @@ bool vertexStageFourLanes(const ShadingMesh& mesh, const Mat4& viewFromObject,
     const Float4 sz = clip[2] * invW * 0.5f + 0.5f;
     const Int4 inside = codes == 0;
     auto snap = [&](Float4 pixels) {
-        Double4 scaled = __builtin_convertvector(inside ? pixels : Float4{}, Double4) *
-                         static_cast<double>(kSubpixelScale);
-        Double4 rounded = scaled + (scaled < 0.0 ? Double4{} - 0.5 : Double4{} + 0.5);
+        pixels = inside ? pixels : Float4{};
+        Double4 scaled =
+            __builtin_convertvector(pixels, Double4) * static_cast<double>(kSubpixelScale);
+        // scaled < 0 exactly where pixels < 0; tested on the floats, since SSE2 compares a
+        // four-double vector one lane at a time.
+        const Float4 half = pixels < 0.0f ? Float4{} - 0.5f : Float4{} + 0.5f;
+        Double4 rounded = scaled + __builtin_convertvector(half, Double4);
         return __builtin_convertvector(rounded, Int4);  // truncation, as the scalar cast
     };
     const Int4 fx = snap(sx), fy = snap(sy);

@@ -135,21 +135,23 @@ inline Vec3Lanes<F> evaluateIlluminationLanes(const LightingSetup& setup, const 
             Vec3Lanes<F> d{splat<F>(light.positionView.x) - positionView.x,
                            splat<F>(light.positionView.y) - positionView.y,
                            splat<F>(light.positionView.z) - positionView.z};
-            toLight = normalizeOrZeroLanes(d);
             const Vec3 abc = light.attenuation;
             if (abc.y == 0.0f && abc.z == 0.0f) {
                 // Constant attenuation (the default 1, 0, 0): the same factor for every point,
                 // without the distance and a division per lane.
+                toLight = normalizeOrZeroLanes(d);
                 fatt = splat<F>(abc.x > 0.0f ? std::min(1.0f, 1.0f / abc.x) : 1.0f);
             } else if (abc.x > 0.0f && abc.y >= 0.0f && abc.z >= 0.0f) {
                 // The usual coefficients: the denominator is positive, and with a >= 1 its
                 // inverse is at most 1, so the tests of attenuationFactorLanes fall away.
+                toLight = normalizeOrZeroLanes(d);
                 F distance = squareRoot(dotLanes(d, d));
                 F denom = splat<F>(abc.x) + splat<F>(abc.y) * distance +
                           splat<F>(abc.z) * distance * distance;
                 fatt = splat<F>(1.0f) / denom;
                 if (abc.x < 1.0f) fatt = minOf(splat<F>(1.0f), fatt);
             } else {
+                toLight = normalizeOrZeroLanes(d);
                 fatt = attenuationFactorLanes(abc, squareRoot(dotLanes(d, d)));
             }
             if (light.kind == LightKind::Spot) {
@@ -188,6 +190,16 @@ inline Vec3Lanes<F> evaluateIlluminationLanes(const LightingSetup& setup, const 
     // are still added in the lights' order, so the sum rounds as one light at a time would.
     const std::size_t lightCount = setup.lights.size();
     std::size_t next = 0;
+    for (; next + 3 < lightCount; next += 4) {
+        Weights w0 = lightWeights(setup.lights[next]);
+        Weights w1 = lightWeights(setup.lights[next + 1]);
+        Weights w2 = lightWeights(setup.lights[next + 2]);
+        Weights w3 = lightWeights(setup.lights[next + 3]);
+        addLight(setup.lights[next], w0);
+        addLight(setup.lights[next + 1], w1);
+        addLight(setup.lights[next + 2], w2);
+        addLight(setup.lights[next + 3], w3);
+    }
     for (; next + 1 < lightCount; next += 2) {
         Weights first = lightWeights(setup.lights[next]);
         Weights second = lightWeights(setup.lights[next + 1]);

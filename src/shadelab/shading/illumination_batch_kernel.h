@@ -9,16 +9,18 @@ namespace shadelab::detail {
 // flatten: everything the kernel calls is inlined into it, so this file emits no out-of-line
 // copy of a shared inline function built with its instruction set (which the linker could then
 // pick for every caller, breaking CPUs without it). The build checks that (nm, see CMake).
-// ILLUMINATE_BATCH_LANES: the vector width the file evaluates the model in: 16 with AVX-512
-// (one register); 8 for AVX2 and SSE2, twice per batch (GCC lowers 16-lane vectors badly without
-// AVX-512, partly to scalar code).
+// ILLUMINATE_BATCH_LANES: the vector width the file evaluates the model in: one register, 16
+// with AVX-512, 8 with AVX2, 4 with SSE2 (GCC lowers vectors wider than the unit badly, the
+// comparisons one lane at a time: an SSE2 build of 8 lanes was ten times slower than AVX2).
 __attribute__((flatten)) void ILLUMINATE_BATCH_NAME(const LightingSetup& setup,
                                                     const Material& material,
                                                     IlluminationBatch& batch) {
 #if ILLUMINATE_BATCH_LANES == 16
     using F = lanes::Float16;
-#else
+#elif ILLUMINATE_BATCH_LANES == 8
     using F = lanes::Float8;
+#else
+    using F = lanes::Float4;
 #endif
     constexpr int kWidth = sizeof(F) / sizeof(float);
     for (int first = 0; first < kBatchLanes; first += kWidth) {

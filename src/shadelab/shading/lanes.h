@@ -116,12 +116,15 @@ inline Int4 bitsOf(Float4 a) { return std::bit_cast<Int4>(a); }
 inline Int8 bitsOf(Float8 a) { return std::bit_cast<Int8>(a); }
 inline Int16 bitsOf(Float16 a) { return std::bit_cast<Int16>(a); }
 inline float floatFromBits(std::int32_t a) { return std::bit_cast<float>(a); }
+inline Float4 floatFromBits(Int4 a) { return std::bit_cast<Float4>(a); }
 inline Float8 floatFromBits(Int8 a) { return std::bit_cast<Float8>(a); }
 inline Float16 floatFromBits(Int16 a) { return std::bit_cast<Float16>(a); }
 inline std::int32_t truncateToInt(float a) { return static_cast<std::int32_t>(a); }
+inline Int4 truncateToInt(Float4 a) { return __builtin_convertvector(a, Int4); }
 inline Int8 truncateToInt(Float8 a) { return __builtin_convertvector(a, Int8); }
 inline Int16 truncateToInt(Float16 a) { return __builtin_convertvector(a, Int16); }
 inline float toFloat(std::int32_t a) { return static_cast<float>(a); }
+inline Float4 toFloat(Int4 a) { return __builtin_convertvector(a, Float4); }
 inline Float8 toFloat(Int8 a) { return __builtin_convertvector(a, Float8); }
 inline Float16 toFloat(Int16 a) { return __builtin_convertvector(a, Float16); }
 
