@@ -529,7 +529,12 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
             // (one material) they belong to.
             const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
             IlluminationBatch batch;
-            int whereX[kBatchLanes], whereY[kBatchLanes];
+            // Where the batch's lanes go: runs of consecutive pixels of one row.
+            struct BatchRun {
+                int x, y, n, lane;
+            };
+            BatchRun runs[kBatchLanes];
+            int runCount = 0;
             int lanes = 0;
             std::uint32_t batchObject = 0;
             auto flush = [&] {
@@ -543,15 +548,20 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                 if (writer.encodesLinearBytes()) {
                     std::uint8_t encoded[3 * kBatchLanes];
                     quantizeBatch(batch.colour, encoded);
-                    for (int l = 0; l < lanes; ++l)
-                        std::memcpy(writer.tileBytesAt(buffers.bytes, tx, ty, whereX[l], whereY[l]),
-                                    encoded + 3 * l, 3);
+                    for (int r = 0; r < runCount; ++r)
+                        std::memcpy(writer.tileBytesAt(buffers.bytes, tx, ty, runs[r].x, runs[r].y),
+                                    encoded + 3 * runs[r].lane, 3 * runs[r].n);
                 } else {
-                    for (int l = 0; l < lanes; ++l)
-                        writer.write(buffers.bytes, tx, ty, whereX[l], whereY[l],
-                                     batch.colour[0][l], batch.colour[1][l], batch.colour[2][l]);
+                    for (int r = 0; r < runCount; ++r)
+                        for (int i = 0; i < runs[r].n; ++i) {
+                            const int l = runs[r].lane + i;
+                            writer.write(buffers.bytes, tx, ty, runs[r].x + i, runs[r].y,
+                                         batch.colour[0][l], batch.colour[1][l],
+                                         batch.colour[2][l]);
+                        }
                 }
                 lanes = 0;
+                runCount = 0;
             };
             auto beginRun = [&](const TileEntry& entry) {
                 if (lanes > 0 && entry.object != batchObject) flush();
@@ -568,10 +578,7 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                 if (entry.triangle->backFace && draws[entry.object].shader->twoSided)
                     for (int c = 0; c < 3; ++c)
                         for (int i = 0; i < n; ++i) rows[3 + c][i] = -rows[3 + c][i];
-                for (int i = 0; i < n; ++i) {
-                    whereX[lanes + i] = x + i;
-                    whereY[lanes + i] = y;
-                }
+                runs[runCount++] = {x, y, n, lanes};
                 lanes += n;
                 if (lanes == kBatchLanes) flush();
             };
