@@ -40,7 +40,9 @@
 #include "shadelab/image/png_io.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/primitives.h"
+#include "shadelab/raster/tile_coverage.h"
 #include "shadelab/render/renderer.h"
+#include "shadelab/shading/illumination_batch.h"
 
 namespace shadelab {
 namespace {
@@ -576,7 +578,11 @@ int runComparison(const Options& o) {
         "- image %dx%d, back-face culling; %d warm-up + %d timed rounds per scene, each round "
         "one frame of every column in turn\n",
         o.width, o.height, o.warmup, o.frames);
-    std::printf("- Shadelab: %d thread(s) (hardware threads: %d)\n", o.threads, hardwareThreads());
+    std::printf(
+        "- Shadelab: %d thread(s) (hardware threads: %d); illumination kernel %s, tile coverage "
+        "%s\n",
+        o.threads, hardwareThreads(), illuminationBatchIsa(),
+        tileCoverageForThisCpu() == detail::rasterizeCoverageInTileAvx2 ? "avx2" : "sse2");
     std::printf(
         "- llvmpipe: %s, LP_NUM_THREADS=%s (%d rasterizer threads running), %s colour buffer + "
         "DEPTH32F\n",
