@@ -47,11 +47,13 @@ Isa fasterOfAvx512AndAvx2() {
     using Clock = std::chrono::steady_clock;
     auto timeOf = [&](IlluminateBatchFn fn) {
         auto start = Clock::now();
-        for (int i = 0; i < 64; ++i) fn(setup, material, batch);
+        for (int i = 0; i < 32; ++i) fn(setup, material, batch);
         return Clock::now() - start;
     };
+    timeOf(detail::illuminateBatchAvx512);  // the first calls fault in code and warm the unit
+    timeOf(detail::illuminateBatchAvx2);
     Clock::duration best512 = Clock::duration::max(), best2 = Clock::duration::max();
-    for (int round = 0; round < 8; ++round) {  // the minimum of several: the machine is shared
+    for (int round = 0; round < 16; ++round) {  // the minimum of several: the machine is shared
         best512 = std::min(best512, timeOf(detail::illuminateBatchAvx512));
         best2 = std::min(best2, timeOf(detail::illuminateBatchAvx2));
     }
