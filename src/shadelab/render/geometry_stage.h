@@ -45,11 +45,27 @@ constexpr std::uint8_t kNonFiniteOutcode = 0x80;
 
 struct VertexStageOutput {
     int varyingCount = 0;
+    // Eye-space positions: in positionsView, or, for the Phong shader, whose first three
+    // varyings are the very same floats, only there (a sixth less memory written per frame, and
+    // the vertex stage is bound by memory bandwidth: two threads ran it no faster than one).
+    bool positionsInVaryings = false;
     HugeVector<Vec3> positionsView;
     HugeVector<float> varyings;         // varyingCount per vertex
     HugeVector<std::uint8_t> outcodes;  // clip outcode, or kNonFiniteOutcode
     HugeVector<FixedVertex> screen;     // valid where the outcode is 0
+
+    Vec3 positionView(std::size_t i) const {
+        if (positionsInVaryings) {
+            const float* v = varyings.data() + i * static_cast<std::size_t>(varyingCount);
+            return {v[0], v[1], v[2]};
+        }
+        return positionsView[i];
+    }
 };
+
+// Shaders whose varyings begin with the eye-space position (PhongShader::vertex).
+template <class Shader>
+constexpr bool kPositionInVaryings = std::is_same_v<Shader, PhongShader>;
 
 // Gouraud's vertex stage, eight vertices at a time through the SIMD kernel: the same bits as
 // GouraudShader::vertex, which lights normalizeForShading(n) and its negation (normalising -n gives
@@ -153,7 +169,8 @@ bool vertexStageFourLanes(const ShadingMesh& mesh, const Mat4& viewFromObject,
     };
     const Int4 fx = snap(sx), fy = snap(sy);
     for (int l = 0; l < 4; ++l) {
-        out.positionsView[first + l] = {p[0][l], p[1][l], p[2][l]};
+        if constexpr (!kPositionInVaryings<Shader>)
+            out.positionsView[first + l] = {p[0][l], p[1][l], p[2][l]};
         out.outcodes[first + l] = static_cast<std::uint8_t>(codes[l]);
         if (codes[l] == 0) out.screen[first + l] = {fx[l], fy[l], sz[l], invW[l]};
     }
@@ -172,7 +189,8 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
     const std::size_t n = mesh.positions.size();
     const Mat4 normalFromObject = normalMatrix(viewFromObject);
     out.varyingCount = K;
-    out.positionsView.resize(n);
+    out.positionsInVaryings = kPositionInVaryings<Shader>;
+    out.positionsView.resize(kPositionInVaryings<Shader> ? 0 : n);
     out.varyings.resize(n * K);
     out.outcodes.resize(n);
     out.screen.resize(n);
@@ -188,7 +206,7 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
         for (; i < end; ++i) {
             Vec3 p = transformPoint(viewFromObject, mesh.positions[i]);
             Vec4 clip = clipFromView * Vec4(p, 1.0f);
-            out.positionsView[i] = p;
+            if constexpr (!kPositionInVaryings<Shader>) out.positionsView[i] = p;
             if constexpr (!kBatched || !std::is_same_v<Shader, GouraudShader>) {
                 Vec3 normal =
                     normalizeForShading(transformDirection(normalFromObject, mesh.normals[i]));
@@ -234,7 +252,7 @@ struct FaceLightingInput {
 inline FaceLightingInput faceLightingInput(const ShadingMesh& mesh, const VertexStageOutput& vs,
                                            const Mat4& normalFromObject, std::size_t f, bool flip) {
     const Triangle& tri = mesh.triangles[f];
-    Vec3 a = vs.positionsView[tri[0]], b = vs.positionsView[tri[1]], c = vs.positionsView[tri[2]];
+    Vec3 a = vs.positionView(tri[0]), b = vs.positionView(tri[1]), c = vs.positionView(tri[2]);
     Vec3 n = transformDirection(normalFromObject, mesh.faceNormals[f]);
     return {(a + b + c) / 3.0f, flip ? -n : n};
 }
@@ -311,7 +329,7 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
         for (int k = 0; k < 3; ++k) {
             // Recomputed rather than stored for every vertex: the same expression as in the
             // vertex stage, so the same bits, and only the few clipped triangles need it.
-            in[k].position = params.clipFromView * Vec4(vs.positionsView[tri[k]], 1.0f);
+            in[k].position = params.clipFromView * Vec4(vs.positionView(tri[k]), 1.0f);
             for (int v = 0; v < K; ++v) in[k].varyings[v] = vs.varyings[tri[k] * K + v];
         }
         ClipVertex polygon[kMaxClippedVertices];
