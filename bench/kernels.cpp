@@ -53,7 +53,7 @@ void illuminate(benchmark::State& state, IlluminateBatchFn fn) {
 }
 
 void coverage(benchmark::State& state, TileCoverageFn fn, float size) {
-    // A triangle of the given size in pixels inside a 64x64 tile at the origin.
+    // A triangle of the given size in pixels at the corner of a 64x64 tile at the origin.
     RasterVertex v[3] = {
         {10.3f, 10.6f, 0.4f, 1}, {10.3f + size, 11.1f, 0.5f, 1}, {10.9f, 10.6f + size, 0.6f, 1}};
     TriangleSetup t;
@@ -62,8 +62,10 @@ void coverage(benchmark::State& state, TileCoverageFn fn, float size) {
     std::vector<float> depth(64 * 64);
     std::vector<std::uint32_t> owner(64 * 64);
     std::uint64_t pixels = 0;
+    // Only the rows the triangle can reach are reset between iterations.
+    const auto resetEnd = depth.begin() + 64 * std::min(64, t.bounds.y1);
     for (auto _ : state) {
-        std::fill(depth.begin(), depth.end(), 1.0f);
+        std::fill(depth.begin(), resetEnd, 1.0f);
         pixels += fn(t, viewport, {depth.data(), owner.data(), 0, 0, 64}, 1);
         benchmark::DoNotOptimize(depth.data());
     }

@@ -288,5 +288,21 @@ TEST(Renderer, AutomaticCameraFramesTheWholeObject) {
     EXPECT_NE(image.at(32, 24)[1], 0);
 }
 
+TEST(Renderer, KeptRendererReframesWhenTheObjectsChange) {
+    // A kept Renderer caches the automatic framing; a moved object or another mesh must be
+    // framed anew, each frame equal to a fresh render().
+    Scene s;
+    s.objects.push_back({"", Mat4::identity(), Material{}});
+    s.options.width = 64;
+    s.options.height = 48;
+    const std::vector<TriangleMesh> sphere{uvSphere(16, 32)}, cubeMesh{cube()};
+    Renderer renderer;
+    for (int frame = 0; frame < 4; ++frame) {
+        s.objects[0].worldFromObject = frame < 2 ? Mat4::identity() : translation({2, 0, 0});
+        const auto& meshes = frame == 3 ? cubeMesh : sphere;
+        EXPECT_EQ(renderer.render(s, meshes).pixels, render(s, meshes).pixels) << "frame " << frame;
+    }
+}
+
 }  // namespace
 }  // namespace shadelab

@@ -64,6 +64,17 @@ inline std::uint64_t rasterizeCoverageLanes(const TriangleSetup& t, const PixelR
         // e + bias >= 0 with bias 0 or -1: e >= threshold.
         threshold[k] = -detail::fillRuleBias(dx, dy);
     }
+    if (!edgeValuesFit32Bits(t)) {
+        // A large triangle: skip it in one test where the pixels of this tile all lie outside
+        // one of its edges (half of a big quad's tiles for each of its two triangles). An edge
+        // function is affine, so its largest value over the rectangle is at a corner.
+        for (int k = 0; k < 3; ++k) {
+            const std::int64_t left = rowStart[k] + (x0 - groupX0) * stepX[k];
+            const std::int64_t right = rowStart[k] + (x1 - 1 - groupX0) * stepX[k];
+            const std::int64_t rows = (y1 - 1 - y0) * stepY[k];
+            if (std::max({left, right, left + rows, right + rows}) < threshold[k]) return 0;
+        }
+    }
     const FloatN invArea = FloatN{} + t.invDoubleArea;
     const FloatN z0 = FloatN{} + t.z[0], z1 = FloatN{} + t.z[1], z2 = FloatN{} + t.z[2];
     const auto lanes = std::make_integer_sequence<int, N>{};

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 
 #include "shadelab/core/colour.h"
 #include "shadelab/core/error.h"
@@ -134,10 +135,17 @@ std::vector<TriangleMesh> loadSceneMeshes(const Scene& scene) {
     return meshes;
 }
 
-Camera resolveCamera(const Scene& scene, const std::vector<TriangleMesh>& meshes) {
-    if (scene.camera) return *scene.camera;
-    // Frame the sphere around the centre of the world-space box that holds every vertex: much
-    // tighter than the box's own bounding sphere for round objects.
+namespace {
+
+// What automatic framing looks at.
+struct FramingSphere {
+    Vec3 center;
+    float radius = 0;
+};
+
+// The sphere around the centre of the world-space box that holds every vertex: much tighter
+// than the box's own bounding sphere for round objects.
+FramingSphere framingSphere(const Scene& scene, const std::vector<TriangleMesh>& meshes) {
     Bounds world;
     // Only vertices that a triangle uses count; each is visited once, not once per corner.
     std::vector<std::vector<bool>> used(std::min(scene.objects.size(), meshes.size()));
@@ -163,14 +171,61 @@ Camera resolveCamera(const Scene& scene, const std::vector<TriangleMesh>& meshes
     float radiusSquared = 0;
     forEachWorldVertex(
         [&](Vec3 w) { radiusSquared = std::max(radiusSquared, dot(w - center, w - center)); });
+    return {center, std::sqrt(radiusSquared)};
+}
+
+Camera framedCamera(const Scene& scene, const FramingSphere& sphere) {
     float aspect =
         static_cast<float>(scene.options.width) / static_cast<float>(scene.options.height);
-    return frameSphere(center, std::sqrt(radiusSquared), scene.fovYDeg, aspect);
+    return frameSphere(sphere.center, sphere.radius, scene.fovYDeg, aspect);
+}
+
+// The framing sphere of the last frame and what it was computed from: a serial pass over every
+// vertex, a twentieth of a two-thread bunny frame, that the next frame of the same objects need
+// not repeat. Meshes are recognised by address and size, as the shading meshes are.
+struct FramingCache {
+    struct Key {
+        const void* positions;
+        std::size_t positionCount;
+        const void* triangles;
+        std::size_t triangleCount;
+        Mat4 worldFromObject;
+        bool operator==(const Key& o) const {
+            return positions == o.positions && positionCount == o.positionCount &&
+                   triangles == o.triangles && triangleCount == o.triangleCount &&
+                   std::memcmp(&worldFromObject, &o.worldFromObject, sizeof(Mat4)) == 0;
+        }
+    };
+    std::vector<Key> keys;
+    FramingSphere sphere;
+    bool valid = false;
+
+    const FramingSphere& sphereFor(const Scene& scene, const std::vector<TriangleMesh>& meshes) {
+        std::vector<Key> now;
+        for (std::size_t i = 0; i < std::min(scene.objects.size(), meshes.size()); ++i)
+            now.push_back({meshes[i].positions.data(), meshes[i].positions.size(),
+                           meshes[i].triangles.data(), meshes[i].triangles.size(),
+                           scene.objects[i].worldFromObject});
+        if (!valid || now != keys) {
+            sphere = framingSphere(scene, meshes);
+            keys = std::move(now);
+            valid = true;
+        }
+        return sphere;
+    }
+};
+
+}  // namespace
+
+Camera resolveCamera(const Scene& scene, const std::vector<TriangleMesh>& meshes) {
+    if (scene.camera) return *scene.camera;
+    return framedCamera(scene, framingSphere(scene, meshes));
 }
 
 struct Renderer::State {
     FrameTarget target;
     std::vector<ObjectState> objects;
+    FramingCache framing;
 };
 
 Renderer::Renderer() : state_(std::make_unique<State>()) {}
@@ -193,7 +248,8 @@ void Renderer::render(const Scene& scene, const std::vector<TriangleMesh>& meshe
                       RenderStats* stats) {
     const RenderOptions& options = scene.options;
     checkLimits(options);
-    Camera camera = resolveCamera(scene, meshes);
+    Camera camera = scene.camera ? *scene.camera
+                                 : framedCamera(scene, state_->framing.sphereFor(scene, meshes));
     validateCamera(camera);
 
     const int ssaa = options.ssaa;
