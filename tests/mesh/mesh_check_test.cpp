@@ -14,6 +14,7 @@
 #include "shadelab/mesh/obj_reader.h"
 #include "shadelab/mesh/ply_reader.h"
 #include "shadelab/mesh/primitives.h"
+#include "support/time_bounds.h"
 
 namespace shadelab {
 namespace {
@@ -171,12 +172,13 @@ TEST(MeshCheck, TheBunnyIsCheckedWellUnderASecond) {
     MeshReport r = checkMesh(m);
     double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_LT(seconds, 1.0);
+    // Bounds that catch quadratic work, not speed (looser under sanitizers).
+    EXPECT_LT(seconds, 1.0 * testing::kTimeBoundScale);
     EXPECT_EQ(r.vertexCount, m.positions.size());
     auto startRepair = std::chrono::steady_clock::now();
     TriangleMesh repaired = repairMesh(m);
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - startRepair).count();
-    EXPECT_LT(seconds, 2.0);
+    EXPECT_LT(seconds, 2.0 * testing::kTimeBoundScale);
     EXPECT_TRUE(checkMesh(repaired).tJunctions.empty());
 }
 

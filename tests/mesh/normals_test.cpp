@@ -10,6 +10,7 @@
 
 #include "shadelab/core/error.h"
 #include "support/test_meshes.h"
+#include "support/time_bounds.h"
 
 namespace shadelab {
 namespace {
@@ -176,7 +177,8 @@ TEST(Normals, CreaseNormalsOfAHugeFanAreQuick) {
     for (std::uint32_t i = 1; i < kCorners; ++i) m.triangles.push_back({0, i, i + 1});
     auto start = std::chrono::steady_clock::now();
     ShadingMesh s = buildShadingMesh(m, NormalMethod::Mean, 30.0f);
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+    EXPECT_LT(std::chrono::steady_clock::now() - start,
+              std::chrono::duration<double>(2 * testing::kTimeBoundScale));
     ASSERT_EQ(s.triangles.size(), m.triangles.size());
     for (Vec3 n : s.normals) expectVec(n, {0, 0, 1});
 }
@@ -219,7 +221,8 @@ TEST(Normals, AFileNormalPerCornerAroundOneVertexIsQuick) {
     }
     auto start = std::chrono::steady_clock::now();
     ShadingMesh s = buildShadingMesh(m, NormalMethod::Auto, 180.0f);
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+    EXPECT_LT(std::chrono::steady_clock::now() - start,
+              std::chrono::duration<double>(2 * testing::kTimeBoundScale));
     EXPECT_GT(s.positions.size(), 2 * std::size_t(kTriangles) + kTriangles / 2);
 }
 

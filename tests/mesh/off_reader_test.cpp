@@ -9,6 +9,7 @@
 
 #include "shadelab/core/error.h"
 #include "shadelab/mesh/mesh_loader.h"
+#include "support/time_bounds.h"
 
 namespace shadelab {
 namespace {
@@ -97,7 +98,8 @@ TEST(OffReader, RejectsAbsurdCountsBeforeAllocating) {
     EXPECT_EQ(offError("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2147483648 0 1 2\n"),
               "mem.off:6: face lists 3 of its 2147483648 vertex indices");
     // Loose on purpose: catches a huge allocation or a hang, not a slow machine.
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
+    EXPECT_LT(std::chrono::steady_clock::now() - start,
+              std::chrono::duration<double>(1 * testing::kTimeBoundScale));
 }
 
 TEST(OffReader, ErrorsGiveTheLine) {

@@ -19,6 +19,7 @@
 
 #include "shadelab/core/error.h"
 #include "shadelab/mesh/mesh_loader.h"
+#include "support/time_bounds.h"
 
 namespace shadelab {
 namespace {
@@ -278,7 +279,8 @@ TEST(PlyReader, RejectsCountsTheFileCannotHoldBeforeAllocating) {
         "mem.ply");
     EXPECT_TRUE(mesh.positions.empty());
     // Loose on purpose: catches a huge allocation or a hang, not a slow machine.
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
+    EXPECT_LT(std::chrono::steady_clock::now() - start,
+              std::chrono::duration<double>(1 * testing::kTimeBoundScale));
 }
 
 // Writes a binary PLY grid of about a million triangles into a temporary file.

@@ -227,7 +227,7 @@ TEST_F(NastyGeometry, ThousandsOfLightsFromASceneFileRender) {
     CliRun run;
     Image image = render({"--scene", scratch_.write("lights.toml", scene)}, "lights.png", &run);
     EXPECT_GT(nonBackgroundPixels(image), 32 * 24 / 4);
-    EXPECT_LT(run.wallSeconds, 10.0);
+    EXPECT_LT(run.wallSeconds, 10.0 * testing::kTimeBoundScale);
     Image one = render({"--scene", scratch_.file("lights.toml"), "--threads", "1"}, "one.png");
     EXPECT_EQ(one.pixels, image.pixels);
 }

@@ -13,6 +13,7 @@
 
 #include "shadelab/core/error.h"
 #include "shadelab/scene/demo_scene.h"
+#include "support/time_bounds.h"
 
 namespace shadelab {
 namespace {
@@ -668,7 +669,8 @@ TEST_F(SceneFileOnDisk, AnEndlessDeviceIsRefusedAtTheSizeLimit) {
                                              std::to_string(kMaxSceneFileBytes) + " bytes");
     }
     // 16 MB read, not forever (loose: a sanitizer build reads slowly).
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+    EXPECT_LT(std::chrono::steady_clock::now() - start,
+              std::chrono::duration<double>(5 * testing::kTimeBoundScale));
 }
 
 // Found by fuzz_scene: toml++ 3.3 reaches __builtin_unreachable (undefined behaviour) when it
@@ -749,7 +751,8 @@ TEST(SceneFile, KeysAndStringsInMessagesAreOneShortLine) {
     std::string key(4 << 20, 'k');
     auto start = std::chrono::steady_clock::now();
     Failure failure = parseFailure("[render]\n" + key + " = 1\n");
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+    EXPECT_LT(std::chrono::steady_clock::now() - start,
+              std::chrono::duration<double>(2 * testing::kTimeBoundScale));
     EXPECT_EQ(failure.message,
               "scene.toml:2:1: unknown key '" + std::string(40, 'k') + "...' in [render]");
 }
