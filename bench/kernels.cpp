@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "shadelab/raster/tile_coverage.h"
+#include "shadelab/render/tiled_pipeline.h"
 #include "shadelab/shading/illumination_batch.h"
 
 namespace shadelab {
@@ -72,6 +73,33 @@ void coverage(benchmark::State& state, TileCoverageFn fn, float size) {
     state.SetItemsProcessed(static_cast<std::int64_t>(pixels));
 }
 
+// Phong's varyings (eye-space position and normal) of a run of n pixels of a small triangle.
+void interpolate(benchmark::State& state, int n) {
+    RasterVertex v[3] = {
+        {10.3f, 10.6f, 0.4f, 0.5f}, {16.1f, 11.1f, 0.5f, 0.6f}, {10.9f, 15.2f, 0.6f, 0.7f}};
+    detail::TileTriangle t{};
+    setupTriangle(v, PixelRect{0, 0, 64, 64}, t.setup);
+    t.varyingOffset[0] = 0;
+    t.varyingOffset[1] = 6;
+    t.varyingOffset[2] = 12;
+    const float varyings[18] = {0.1f, 0.2f, -1.0f, 0.0f, 0.0f,  1.0f,  0.15f, 0.2f, -1.1f,
+                                0.1f, 0.0f, 1.0f,  0.1f, 0.25f, -1.0f, 0.0f,  0.1f, 1.0f};
+    IlluminationBatch batch{};
+    float* const rows[6] = {batch.positionView[0], batch.positionView[1], batch.positionView[2],
+                            batch.normalView[0],   batch.normalView[1],   batch.normalView[2]};
+    for (auto _ : state) {
+        detail::interpolateRun<6>(t, varyings, WeightMode::Perspective, 11, 12, n, rows);
+        benchmark::DoNotOptimize(batch.positionView);
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * n);  // pixels
+}
+
+BENCHMARK_CAPTURE(interpolate, run1, 1);
+BENCHMARK_CAPTURE(interpolate, run2, 2);
+BENCHMARK_CAPTURE(interpolate, run3, 3);
+BENCHMARK_CAPTURE(interpolate, run5, 5);
+BENCHMARK_CAPTURE(interpolate, run16, 16);
 BENCHMARK_CAPTURE(illuminate, sse2, detail::illuminateBatchSse2);
 BENCHMARK_CAPTURE(illuminate, avx2, detail::illuminateBatchAvx2);
 BENCHMARK_CAPTURE(illuminate, avx512, detail::illuminateBatchAvx512);
