@@ -278,6 +278,8 @@ struct TileBuffers {
     float depth[kTileSize * kTileSize];
     std::uint32_t owner[kTileSize * kTileSize];
     std::vector<TileEntry> entries;
+    std::vector<std::uint32_t> entryStart;               // Phong: each entry's first pixel below
+    std::uint16_t pixelsByEntry[kTileSize * kTileSize];  // Phong: visible pixels, by owner
     alignas(64) std::uint8_t bytes[kTileSize * kTileSize * 3];  // encoded pixels (TileWriter)
 };
 
@@ -413,6 +415,62 @@ inline void interpolateRun(const TileTriangle& t, const float* store, WeightMode
     }
 }
 
+// The varyings of m <= W pixels of one triangle anywhere in a tile into out[v][0 .. W) (lanes
+// from m on repeat the last pixel and are to be ignored): the same bits as edgeValuesAt,
+// screenBarycentrics and interpolationWeights at each pixel. pixels[i] is
+// (y - ty) * kTileSize + (x - tx); origin holds the exact edge values at the tile's first pixel
+// centre (tx, ty). The edge values of a pixel are origin + dx stepX + dy stepY, integers that
+// doubles hold exactly (under 2^53 within the guard band), so they convert to the same floats.
+// A triangle's pixels are interpolated together, in vectors, wherever they are in the tile: the
+// small triangles of dense meshes have runs of one or two pixels per row.
+template <int K, int W>
+inline void interpolatePixels(const TriangleSetup& s, const double origin[3],
+                              const std::uint16_t* pixels, int m, const float* v0, const float* v1,
+                              const float* v2, WeightMode mode, float* const out[K]) {
+    const int firstX = pixels[0] % kTileSize, firstY = pixels[0] / kTileSize;
+    // Pixels of one row, side by side (a large triangle's): one step per lane.
+    const bool oneRun = pixels[m - 1] - pixels[0] == m - 1 && firstX + m <= kTileSize;
+    alignas(64) double dx[W] = {}, dy[W] = {};
+    if (!oneRun)
+        for (int i = 0; i < W; ++i) {
+            const int p = pixels[i < m ? i : m - 1];
+            dx[i] = static_cast<double>(p % kTileSize);
+            dy[i] = static_cast<double>(p / kTileSize);
+        }
+    alignas(64) float b[3][W];
+    for (int k = 0; k < 3; ++k) {
+        const int a = (k + 1) % 3, c = (k + 2) % 3;
+        const double stepX = static_cast<double>(-(s.y[c] - s.y[a]) * kSubpixelScale);
+        const double stepY = static_cast<double>((s.x[c] - s.x[a]) * kSubpixelScale);
+        if (oneRun) {
+            const double rowStart = origin[k] + static_cast<double>(firstX) * stepX +
+                                    static_cast<double>(firstY) * stepY;
+            for (int i = 0; i < W; ++i)
+                b[k][i] =
+                    static_cast<float>(rowStart + static_cast<double>(i) * stepX) * s.invDoubleArea;
+        } else {
+            for (int i = 0; i < W; ++i)
+                b[k][i] =
+                    static_cast<float>(origin[k] + dx[i] * stepX + dy[i] * stepY) * s.invDoubleArea;
+        }
+    }
+    if (mode == WeightMode::Perspective) {
+        for (int i = 0; i < W; ++i) {
+            float p0 = b[0][i] * s.invW[0], p1 = b[1][i] * s.invW[1], p2 = b[2][i] * s.invW[2];
+            float invSum = 1.0f / (p0 + p1 + p2);
+            b[0][i] = p0 * invSum;
+            b[1][i] = p1 * invSum;
+            b[2][i] = p2 * invSum;
+        }
+    }
+    const bool swapped = s.source[1] == 2;
+    const float* w0 = b[0];
+    const float* w1 = swapped ? b[2] : b[1];
+    const float* w2 = swapped ? b[1] : b[2];
+    for (int v = 0; v < K; ++v)
+        for (int i = 0; i < W; ++i) out[v][i] = w0[i] * v0[v] + w1[i] * v1[v] + w2[i] * v2[v];
+}
+
 // Encodes lanes [0, n) of a batch's colours (kBatchLanes per channel, already in [0, 1] or NaN)
 // as quantize() does, four lanes at a time: bytes[3 * lane + channel].
 inline void quantizeBatch(const float (&colour)[3][kBatchLanes], std::uint8_t* bytes) {
@@ -525,65 +583,179 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         };
         alignas(64) float run[K > 0 ? K : 1][kBatchLanes];
         if constexpr (std::is_same_v<Shader, PhongShader>) {
-            // Per-pixel lighting kBatchLanes pixels at a time, whichever triangles of one object
-            // (one material) they belong to.
-            const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
-            IlluminationBatch batch;
-            // Where the batch's lanes go: runs of consecutive pixels of one row.
-            struct BatchRun {
-                int x, y, n, lane;
-            };
-            BatchRun runs[kBatchLanes];
-            int runCount = 0;
-            int lanes = 0;
-            std::uint32_t batchObject = 0;
-            auto flush = [&] {
-                for (int l = lanes; l < kBatchLanes; ++l)  // idle lanes: any valid point
-                    for (int c = 0; c < 3; ++c) {
-                        batch.positionView[c][l] = batch.positionView[c][0];
-                        batch.normalView[c][l] = batch.normalView[c][0];
-                    }
-                const Shader& shader = *draws[batchObject].shader;
-                illuminate(*shader.lighting, *shader.material, batch);
-                if (writer.encodesLinearBytes()) {
-                    std::uint8_t encoded[3 * kBatchLanes];
-                    quantizeBatch(batch.colour, encoded);
-                    for (int r = 0; r < runCount; ++r)
-                        std::memcpy(writer.tileBytesAt(buffers.bytes, tx, ty, runs[r].x, runs[r].y),
-                                    encoded + 3 * runs[r].lane, 3 * runs[r].n);
-                } else {
-                    for (int r = 0; r < runCount; ++r)
-                        for (int i = 0; i < runs[r].n; ++i) {
-                            const int l = runs[r].lane + i;
-                            writer.write(buffers.bytes, tx, ty, runs[r].x + i, runs[r].y,
-                                         batch.colour[0][l], batch.colour[1][l],
-                                         batch.colour[2][l]);
+            // Small triangles (under 32 covered pixels each on average, as dense meshes have)
+            // are shaded triangle by triangle, large ones run by run along the rows; both give
+            // the same bits, the first in fewer operations for a few pixels per row, the second
+            // for long rows.
+            if (coveredHere < 32 * (entries.size() - 1)) {
+                // Per-pixel lighting kBatchLanes pixels at a time, whichever triangles of one
+                // object (one material) they belong to. The visible pixels are first grouped by the
+                // triangle that owns them (a counting sort over the owner buffer, in row order), so
+                // that each triangle's pixels are interpolated together, in vectors
+                // (interpolatePixels).
+                const auto entryCount = static_cast<std::uint32_t>(entries.size());
+                std::vector<std::uint32_t>& start = buffers.entryStart;
+                start.assign(entryCount + 1, 0);
+                for (int y = rect.y0; y < rect.y1; ++y) {
+                    const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
+                    for (int x = rect.x0; x < rect.x1;) {
+                        if (ownerRow[x - tx] != 0) {
+                            ++start[ownerRow[x - tx] + 1];
+                            ++x;
+                            continue;
                         }
+                        int n = 1;
+                        while (x + n < rect.x1 && ownerRow[x + n - tx] == 0) ++n;
+                        writer.writeBackground(buffers.bytes, tx, ty, x, y, n);
+                        x += n;
+                    }
                 }
-                lanes = 0;
-                runCount = 0;
-            };
-            auto beginRun = [&](const TileEntry& entry) {
-                if (lanes > 0 && entry.object != batchObject) flush();
-                batchObject = entry.object;
-                return kBatchLanes - lanes;  // as many pixels as the batch has room for
-            };
-            auto shadeRun = [&](const TileEntry& entry, int x, int y, int n) {
-                float* const rows[6] = {
-                    batch.positionView[0] + lanes, batch.positionView[1] + lanes,
-                    batch.positionView[2] + lanes, batch.normalView[0] + lanes,
-                    batch.normalView[1] + lanes,   batch.normalView[2] + lanes};
-                interpolateRun<K>(*entry.triangle, entry.varyings, target.weights, x, y, n, rows);
-                // The back face's flipped normal, as PhongShader::pixel (negation is exact).
-                if (entry.triangle->backFace && draws[entry.object].shader->twoSided)
-                    for (int c = 0; c < 3; ++c)
-                        for (int i = 0; i < n; ++i) rows[3 + c][i] = -rows[3 + c][i];
-                runs[runCount++] = {x, y, n, lanes};
-                lanes += n;
-                if (lanes == kBatchLanes) flush();
-            };
-            forEachRun(beginRun, shadeRun);
-            if (lanes > 0) flush();
+                for (std::uint32_t o = 0; o < entryCount; ++o) start[o + 1] += start[o];
+                shadedHere += start[entryCount];
+                // Filling moves each start[o] to the end of entry o's pixels: entry o then spans
+                // [start[o - 1], start[o]) (start[0] stays 0: no pixel has owner 0 here).
+                for (int y = rect.y0; y < rect.y1; ++y) {
+                    const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
+                    for (int x = rect.x0; x < rect.x1; ++x)
+                        if (const std::uint32_t owner = ownerRow[x - tx]; owner != 0)
+                            buffers.pixelsByEntry[start[owner]++] =
+                                static_cast<std::uint16_t>(index(x, y));
+                }
+
+                const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
+                IlluminationBatch batch;
+                std::uint16_t lanePixel[kBatchLanes];  // where each lane's colour goes in the tile
+                int lanes = 0;
+                std::uint32_t batchObject = 0;
+                auto flush = [&] {
+                    for (int l = lanes; l < kBatchLanes; ++l)  // idle lanes: any valid point
+                        for (int c = 0; c < 3; ++c) {
+                            batch.positionView[c][l] = batch.positionView[c][0];
+                            batch.normalView[c][l] = batch.normalView[c][0];
+                        }
+                    const Shader& shader = *draws[batchObject].shader;
+                    illuminate(*shader.lighting, *shader.material, batch);
+                    if (writer.encodesLinearBytes()) {
+                        std::uint8_t encoded[3 * kBatchLanes];
+                        quantizeBatch(batch.colour, encoded);
+                        for (int l = 0; l < lanes; ++l)
+                            std::memcpy(buffers.bytes + 3 * lanePixel[l], encoded + 3 * l, 3);
+                    } else {
+                        for (int l = 0; l < lanes; ++l)
+                            writer.write(buffers.bytes, tx, ty, tx + lanePixel[l] % kTileSize,
+                                         ty + lanePixel[l] / kTileSize, batch.colour[0][l],
+                                         batch.colour[1][l], batch.colour[2][l]);
+                    }
+                    lanes = 0;
+                };
+                for (std::uint32_t o = 1; o < entryCount; ++o) {
+                    const std::uint32_t first = start[o - 1], last = start[o];
+                    if (first == last) continue;  // every pixel it drew was overdrawn
+                    const TileEntry& entry = entries[o];
+                    if (lanes > 0 && entry.object != batchObject) flush();
+                    batchObject = entry.object;
+                    const TileTriangle& t = *entry.triangle;
+                    std::int64_t e[3];
+                    edgeValuesAt(t.setup, tx, ty, e);
+                    const double origin[3] = {static_cast<double>(e[0]), static_cast<double>(e[1]),
+                                              static_cast<double>(e[2])};
+                    const float* v0 = entry.varyings + t.varyingOffset[0];
+                    const float* v1 = entry.varyings + t.varyingOffset[1];
+                    const float* v2 = entry.varyings + t.varyingOffset[2];
+                    // The back face's flipped normal, as PhongShader::pixel (negation is exact).
+                    const bool flip = t.backFace && draws[entry.object].shader->twoSided;
+                    for (std::uint32_t i = first; i < last;) {
+                        const int m = static_cast<int>(std::min<std::uint32_t>(
+                            last - i, static_cast<std::uint32_t>(kBatchLanes - lanes)));
+                        float* const rows[6] = {
+                            batch.positionView[0] + lanes, batch.positionView[1] + lanes,
+                            batch.positionView[2] + lanes, batch.normalView[0] + lanes,
+                            batch.normalView[1] + lanes,   batch.normalView[2] + lanes};
+                        // As many lanes as the pixels need: a dense mesh's triangle has a few.
+                        const std::uint16_t* pixels = buffers.pixelsByEntry + i;
+                        if (m <= 4)
+                            interpolatePixels<K, 4>(t.setup, origin, pixels, m, v0, v1, v2,
+                                                    target.weights, rows);
+                        else if (m <= 8)
+                            interpolatePixels<K, 8>(t.setup, origin, pixels, m, v0, v1, v2,
+                                                    target.weights, rows);
+                        else
+                            interpolatePixels<K, kBatchLanes>(t.setup, origin, pixels, m, v0, v1,
+                                                              v2, target.weights, rows);
+                        if (flip)
+                            for (int c = 3; c < 6; ++c)
+                                for (int j = 0; j < m; ++j) rows[c][j] = -rows[c][j];
+                        for (int j = 0; j < m; ++j)
+                            lanePixel[lanes + j] = buffers.pixelsByEntry[i + j];
+                        lanes += m;
+                        i += static_cast<std::uint32_t>(m);
+                        if (lanes == kBatchLanes) flush();
+                    }
+                }
+                if (lanes > 0) flush();
+            } else {
+                // Per-pixel lighting kBatchLanes pixels at a time, whichever triangles of one
+                // object (one material) they belong to.
+                const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
+                IlluminationBatch batch;
+                // Where the batch's lanes go: runs of consecutive pixels of one row.
+                struct BatchRun {
+                    int x, y, n, lane;
+                };
+                BatchRun runs[kBatchLanes];
+                int runCount = 0;
+                int lanes = 0;
+                std::uint32_t batchObject = 0;
+                auto flush = [&] {
+                    for (int l = lanes; l < kBatchLanes; ++l)  // idle lanes: any valid point
+                        for (int c = 0; c < 3; ++c) {
+                            batch.positionView[c][l] = batch.positionView[c][0];
+                            batch.normalView[c][l] = batch.normalView[c][0];
+                        }
+                    const Shader& shader = *draws[batchObject].shader;
+                    illuminate(*shader.lighting, *shader.material, batch);
+                    if (writer.encodesLinearBytes()) {
+                        std::uint8_t encoded[3 * kBatchLanes];
+                        quantizeBatch(batch.colour, encoded);
+                        for (int r = 0; r < runCount; ++r)
+                            std::memcpy(
+                                writer.tileBytesAt(buffers.bytes, tx, ty, runs[r].x, runs[r].y),
+                                encoded + 3 * runs[r].lane, 3 * runs[r].n);
+                    } else {
+                        for (int r = 0; r < runCount; ++r)
+                            for (int i = 0; i < runs[r].n; ++i) {
+                                const int l = runs[r].lane + i;
+                                writer.write(buffers.bytes, tx, ty, runs[r].x + i, runs[r].y,
+                                             batch.colour[0][l], batch.colour[1][l],
+                                             batch.colour[2][l]);
+                            }
+                    }
+                    lanes = 0;
+                    runCount = 0;
+                };
+                auto beginRun = [&](const TileEntry& entry) {
+                    if (lanes > 0 && entry.object != batchObject) flush();
+                    batchObject = entry.object;
+                    return kBatchLanes - lanes;  // as many pixels as the batch has room for
+                };
+                auto shadeRun = [&](const TileEntry& entry, int x, int y, int n) {
+                    float* const rows[6] = {
+                        batch.positionView[0] + lanes, batch.positionView[1] + lanes,
+                        batch.positionView[2] + lanes, batch.normalView[0] + lanes,
+                        batch.normalView[1] + lanes,   batch.normalView[2] + lanes};
+                    interpolateRun<K>(*entry.triangle, entry.varyings, target.weights, x, y, n,
+                                      rows);
+                    // The back face's flipped normal, as PhongShader::pixel (negation is exact).
+                    if (entry.triangle->backFace && draws[entry.object].shader->twoSided)
+                        for (int c = 0; c < 3; ++c)
+                            for (int i = 0; i < n; ++i) rows[3 + c][i] = -rows[3 + c][i];
+                    runs[runCount++] = {x, y, n, lanes};
+                    lanes += n;
+                    if (lanes == kBatchLanes) flush();
+                };
+                forEachRun(beginRun, shadeRun);
+                if (lanes > 0) flush();
+            }
         } else {
             auto beginRun = [](const TileEntry&) { return kBatchLanes; };
             auto shadeRun = [&](const TileEntry& entry, int x, int y, int n) {
