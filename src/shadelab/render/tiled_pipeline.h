@@ -581,47 +581,78 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                 }
             }
         };
+        // Groups the tile's visible pixels by the triangle that owns them (a counting sort over
+        // the owner buffer, in row order) and writes the background: afterwards entry o's pixels
+        // are buffers.pixelsByEntry[start[o - 1] .. start[o]), with start the array returned.
+        // Small triangles are then shaded triangle by triangle, each one's pixels interpolated
+        // together in vectors (interpolatePixels) rather than in runs of one or two per row.
+        auto groupPixelsByOwner = [&]() -> const std::vector<std::uint32_t>& {
+            const auto entryCount = static_cast<std::uint32_t>(entries.size());
+            std::vector<std::uint32_t>& start = buffers.entryStart;
+            start.assign(entryCount + 1, 0);
+            for (int y = rect.y0; y < rect.y1; ++y) {
+                const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
+                for (int x = rect.x0; x < rect.x1;) {
+                    if (ownerRow[x - tx] != 0) {
+                        ++start[ownerRow[x - tx] + 1];
+                        ++x;
+                        continue;
+                    }
+                    int n = 1;
+                    while (x + n < rect.x1 && ownerRow[x + n - tx] == 0) ++n;
+                    writer.writeBackground(buffers.bytes, tx, ty, x, y, n);
+                    x += n;
+                }
+            }
+            for (std::uint32_t o = 0; o < entryCount; ++o) start[o + 1] += start[o];
+            shadedHere += start[entryCount];
+            // Filling moves each start[o] to the end of entry o's pixels (start[0] stays 0: no
+            // pixel has owner 0 here).
+            for (int y = rect.y0; y < rect.y1; ++y) {
+                const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
+                for (int x = rect.x0; x < rect.x1; ++x)
+                    if (const std::uint32_t owner = ownerRow[x - tx]; owner != 0)
+                        buffers.pixelsByEntry[start[owner]++] =
+                            static_cast<std::uint16_t>(index(x, y));
+            }
+            return start;
+        };
+        // Interpolates K varyings of the pixels [i, i + m) of pixelsByEntry, all owned by t,
+        // into out, in as many lanes as they need.
+        auto interpolateGroup =
+            [&]<int KV>(const TileTriangle& t, const double origin[3], std::uint32_t i, int m,
+                        const float* v0, const float* v1, const float* v2, float* const out[KV]) {
+                const std::uint16_t* pixels = buffers.pixelsByEntry + i;
+                if (m <= 4)
+                    interpolatePixels<KV, 4>(t.setup, origin, pixels, m, v0, v1, v2, target.weights,
+                                             out);
+                else if (m <= 8)
+                    interpolatePixels<KV, 8>(t.setup, origin, pixels, m, v0, v1, v2, target.weights,
+                                             out);
+                else
+                    interpolatePixels<KV, kBatchLanes>(t.setup, origin, pixels, m, v0, v1, v2,
+                                                       target.weights, out);
+            };
+        auto edgeOrigin = [&](const TileTriangle& t, double origin[3]) {
+            std::int64_t e[3];
+            edgeValuesAt(t.setup, tx, ty, e);
+            for (int k = 0; k < 3; ++k) origin[k] = static_cast<double>(e[k]);
+        };
+        const bool smallTriangles = coveredHere < 32 * (entries.size() - 1);
         alignas(64) float run[K > 0 ? K : 1][kBatchLanes];
         if constexpr (std::is_same_v<Shader, PhongShader>) {
             // Small triangles (under 32 covered pixels each on average, as dense meshes have)
             // are shaded triangle by triangle, large ones run by run along the rows; both give
             // the same bits, the first in fewer operations for a few pixels per row, the second
             // for long rows.
-            if (coveredHere < 32 * (entries.size() - 1)) {
+            if (smallTriangles) {
                 // Per-pixel lighting kBatchLanes pixels at a time, whichever triangles of one
                 // object (one material) they belong to. The visible pixels are first grouped by the
                 // triangle that owns them (a counting sort over the owner buffer, in row order), so
                 // that each triangle's pixels are interpolated together, in vectors
                 // (interpolatePixels).
                 const auto entryCount = static_cast<std::uint32_t>(entries.size());
-                std::vector<std::uint32_t>& start = buffers.entryStart;
-                start.assign(entryCount + 1, 0);
-                for (int y = rect.y0; y < rect.y1; ++y) {
-                    const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
-                    for (int x = rect.x0; x < rect.x1;) {
-                        if (ownerRow[x - tx] != 0) {
-                            ++start[ownerRow[x - tx] + 1];
-                            ++x;
-                            continue;
-                        }
-                        int n = 1;
-                        while (x + n < rect.x1 && ownerRow[x + n - tx] == 0) ++n;
-                        writer.writeBackground(buffers.bytes, tx, ty, x, y, n);
-                        x += n;
-                    }
-                }
-                for (std::uint32_t o = 0; o < entryCount; ++o) start[o + 1] += start[o];
-                shadedHere += start[entryCount];
-                // Filling moves each start[o] to the end of entry o's pixels: entry o then spans
-                // [start[o - 1], start[o]) (start[0] stays 0: no pixel has owner 0 here).
-                for (int y = rect.y0; y < rect.y1; ++y) {
-                    const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
-                    for (int x = rect.x0; x < rect.x1; ++x)
-                        if (const std::uint32_t owner = ownerRow[x - tx]; owner != 0)
-                            buffers.pixelsByEntry[start[owner]++] =
-                                static_cast<std::uint16_t>(index(x, y));
-                }
-
+                const std::vector<std::uint32_t>& start = groupPixelsByOwner();
                 const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
                 IlluminationBatch batch;
                 std::uint16_t lanePixel[kBatchLanes];  // where each lane's colour goes in the tile
@@ -655,10 +686,8 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                     if (lanes > 0 && entry.object != batchObject) flush();
                     batchObject = entry.object;
                     const TileTriangle& t = *entry.triangle;
-                    std::int64_t e[3];
-                    edgeValuesAt(t.setup, tx, ty, e);
-                    const double origin[3] = {static_cast<double>(e[0]), static_cast<double>(e[1]),
-                                              static_cast<double>(e[2])};
+                    double origin[3];
+                    edgeOrigin(t, origin);
                     const float* v0 = entry.varyings + t.varyingOffset[0];
                     const float* v1 = entry.varyings + t.varyingOffset[1];
                     const float* v2 = entry.varyings + t.varyingOffset[2];
@@ -671,17 +700,7 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                             batch.positionView[0] + lanes, batch.positionView[1] + lanes,
                             batch.positionView[2] + lanes, batch.normalView[0] + lanes,
                             batch.normalView[1] + lanes,   batch.normalView[2] + lanes};
-                        // As many lanes as the pixels need: a dense mesh's triangle has a few.
-                        const std::uint16_t* pixels = buffers.pixelsByEntry + i;
-                        if (m <= 4)
-                            interpolatePixels<K, 4>(t.setup, origin, pixels, m, v0, v1, v2,
-                                                    target.weights, rows);
-                        else if (m <= 8)
-                            interpolatePixels<K, 8>(t.setup, origin, pixels, m, v0, v1, v2,
-                                                    target.weights, rows);
-                        else
-                            interpolatePixels<K, kBatchLanes>(t.setup, origin, pixels, m, v0, v1,
-                                                              v2, target.weights, rows);
+                        interpolateGroup.template operator()<K>(t, origin, i, m, v0, v1, v2, rows);
                         if (flip)
                             for (int c = 3; c < 6; ++c)
                                 for (int j = 0; j < m; ++j) rows[c][j] = -rows[c][j];
@@ -757,6 +776,37 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                 if (lanes > 0) flush();
             }
         } else {
+            bool groupedGouraud = false;
+            if constexpr (std::is_same_v<Shader, GouraudShader>) {
+                // Small triangles triangle by triangle, as Phong's: only the colour each shows
+                // (GouraudShader::pixel: varyings 3-5 for a back face) is interpolated.
+                groupedGouraud = smallTriangles;
+                if (groupedGouraud) {
+                    const auto entryCount = static_cast<std::uint32_t>(entries.size());
+                    const std::vector<std::uint32_t>& start = groupPixelsByOwner();
+                    for (std::uint32_t o = 1; o < entryCount; ++o) {
+                        const TileEntry& entry = entries[o];
+                        const TileTriangle& t = *entry.triangle;
+                        double origin[3];
+                        edgeOrigin(t, origin);
+                        const float* colours = entry.varyings + (t.backFace ? 3 : 0);
+                        float* const rows[3] = {run[0], run[1], run[2]};
+                        for (std::uint32_t i = start[o - 1]; i < start[o];) {
+                            const int m = static_cast<int>(std::min<std::uint32_t>(
+                                start[o] - i, static_cast<std::uint32_t>(kBatchLanes)));
+                            interpolateGroup.template operator()<3>(
+                                t, origin, i, m, colours + t.varyingOffset[0],
+                                colours + t.varyingOffset[1], colours + t.varyingOffset[2], rows);
+                            for (int j = 0; j < m; ++j) {
+                                const int p = buffers.pixelsByEntry[i + j];
+                                writer.write(buffers.bytes, tx, ty, tx + p % kTileSize,
+                                             ty + p / kTileSize, run[0][j], run[1][j], run[2][j]);
+                            }
+                            i += static_cast<std::uint32_t>(m);
+                        }
+                    }
+                }
+            }
             auto beginRun = [](const TileEntry&) { return kBatchLanes; };
             auto shadeRun = [&](const TileEntry& entry, int x, int y, int n) {
                 const TileTriangle& t = *entry.triangle;
@@ -800,7 +850,7 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                     writer.write(buffers.bytes, tx, ty, x + i, y, c.x, c.y, c.z);
                 }
             };
-            forEachRun(beginRun, shadeRun);
+            if (!groupedGouraud) forEachRun(beginRun, shadeRun);
         }
         writer.finishTile(buffers.bytes, rect);
         covered[tile] = coveredHere;
