@@ -349,6 +349,31 @@ struct TileWriter {
     }
 };
 
+// The varyings of W pixels of one triangle from their screen barycentrics b (in set-up vertex
+// order, overwritten): interpolationWeights' operations lane by lane, then the weighted sums, in
+// loops the compiler vectorises.
+template <int K, int W>
+inline void varyingsFromBarycentrics(const TriangleSetup& s, float (&b)[3][W], WeightMode mode,
+                                     const float* v0, const float* v1, const float* v2,
+                                     float* const out[K]) {
+    if (mode == WeightMode::Perspective) {
+        for (int i = 0; i < W; ++i) {
+            float p0 = b[0][i] * s.invW[0], p1 = b[1][i] * s.invW[1], p2 = b[2][i] * s.invW[2];
+            float invSum = 1.0f / (p0 + p1 + p2);
+            b[0][i] = p0 * invSum;
+            b[1][i] = p1 * invSum;
+            b[2][i] = p2 * invSum;
+        }
+    }
+    // Weights of the input vertices: set-up swapped vertices 1 and 2 or kept them.
+    const bool swapped = s.source[1] == 2;
+    const float* w0 = b[0];
+    const float* w1 = swapped ? b[2] : b[1];
+    const float* w2 = swapped ? b[1] : b[2];
+    for (int v = 0; v < K; ++v)
+        for (int i = 0; i < W; ++i) out[v][i] = w0[i] * v0[v] + w1[i] * v1[v] + w2[i] * v2[v];
+}
+
 constexpr int kMinVectorRun = 6;
 
 // The varyings of n <= kBatchLanes consecutive pixels (x0 + i, y) of one triangle into
@@ -394,25 +419,7 @@ inline void interpolateRun(const TileTriangle& t, const float* store, WeightMode
         for (int i = 0; i < kBatchLanes; ++i)
             b[k][i] = static_cast<float>(start + static_cast<double>(i) * step) * s.invDoubleArea;
     }
-    if (mode == WeightMode::Perspective) {
-        for (int i = 0; i < kBatchLanes; ++i) {
-            float p0 = b[0][i] * s.invW[0], p1 = b[1][i] * s.invW[1], p2 = b[2][i] * s.invW[2];
-            float invSum = 1.0f / (p0 + p1 + p2);
-            b[0][i] = p0 * invSum;
-            b[1][i] = p1 * invSum;
-            b[2][i] = p2 * invSum;
-        }
-    }
-    // Weights of the input vertices: set-up swapped vertices 1 and 2 or kept them.
-    const bool swapped = s.source[1] == 2;
-    const float* w0 = b[0];
-    const float* w1 = swapped ? b[2] : b[1];
-    const float* w2 = swapped ? b[1] : b[2];
-    for (int v = 0; v < K; ++v) {
-        alignas(64) float r[kBatchLanes];
-        for (int i = 0; i < kBatchLanes; ++i) r[i] = w0[i] * v0[v] + w1[i] * v1[v] + w2[i] * v2[v];
-        for (int i = 0; i < kBatchLanes; ++i) out[v][i] = r[i];
-    }
+    varyingsFromBarycentrics<K>(s, b, mode, v0, v1, v2, out);
 }
 
 // The varyings of m <= W pixels of one triangle anywhere in a tile into out[v][0 .. W) (lanes
@@ -454,21 +461,7 @@ inline void interpolatePixels(const TriangleSetup& s, const double origin[3],
                     static_cast<float>(origin[k] + dx[i] * stepX + dy[i] * stepY) * s.invDoubleArea;
         }
     }
-    if (mode == WeightMode::Perspective) {
-        for (int i = 0; i < W; ++i) {
-            float p0 = b[0][i] * s.invW[0], p1 = b[1][i] * s.invW[1], p2 = b[2][i] * s.invW[2];
-            float invSum = 1.0f / (p0 + p1 + p2);
-            b[0][i] = p0 * invSum;
-            b[1][i] = p1 * invSum;
-            b[2][i] = p2 * invSum;
-        }
-    }
-    const bool swapped = s.source[1] == 2;
-    const float* w0 = b[0];
-    const float* w1 = swapped ? b[2] : b[1];
-    const float* w2 = swapped ? b[1] : b[2];
-    for (int v = 0; v < K; ++v)
-        for (int i = 0; i < W; ++i) out[v][i] = w0[i] * v0[v] + w1[i] * v1[v] + w2[i] * v2[v];
+    varyingsFromBarycentrics<K>(s, b, mode, v0, v1, v2, out);
 }
 
 // Encodes lanes [0, n) of a batch's colours (kBatchLanes per channel, already in [0, 1] or NaN)
