@@ -634,140 +634,107 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         const bool smallTriangles = coveredHere < 32 * (entries.size() - 1);
         alignas(64) float run[K > 0 ? K : 1][kBatchLanes];
         if constexpr (std::is_same_v<Shader, PhongShader>) {
-            // Small triangles (under 32 covered pixels each on average, as dense meshes have)
-            // are shaded triangle by triangle, large ones run by run along the rows; both give
-            // the same bits, the first in fewer operations for a few pixels per row, the second
-            // for long rows.
+            // Per-pixel lighting kBatchLanes pixels at a time, whichever triangles of one object
+            // (one material) they belong to. Small triangles (under 32 covered pixels each on
+            // average, as dense meshes have) fill the batch triangle by triangle, their pixels
+            // grouped by owner; large ones run by run along the rows. Both give the same bits,
+            // the first in fewer operations for a few pixels per row, the second for long rows.
+            const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
+            IlluminationBatch batch;
+            std::uint16_t lanePixel[kBatchLanes];  // where each lane's colour goes in the tile
+            int lanes = 0;
+            std::uint32_t batchObject = 0;
+            auto flush = [&] {
+                for (int l = lanes; l < kBatchLanes; ++l)  // idle lanes: any valid point
+                    for (int c = 0; c < 3; ++c) {
+                        batch.positionView[c][l] = batch.positionView[c][0];
+                        batch.normalView[c][l] = batch.normalView[c][0];
+                    }
+                const Shader& shader = *draws[batchObject].shader;
+                illuminate(*shader.lighting, *shader.material, batch);
+                if (writer.encodesLinearBytes()) {
+                    std::uint8_t encoded[3 * kBatchLanes];
+                    quantizeBatch(batch.colour, encoded);
+                    // Lanes of consecutive pixels (a row run of a large triangle) at once.
+                    // Small triangles' pixels one by one (a copy the compiler inlines); large
+                    // ones' lanes of consecutive pixels (a row run) at once.
+                    for (int l = 0, n; l < lanes; l += n) {
+                        n = 1;
+                        if (smallTriangles) {
+                            std::memcpy(buffers.bytes + 3 * lanePixel[l], encoded + 3 * l, 3);
+                            continue;
+                        }
+                        while (l + n < lanes && lanePixel[l + n] == lanePixel[l] + n) ++n;
+                        std::memcpy(buffers.bytes + 3 * lanePixel[l], encoded + 3 * l,
+                                    3 * static_cast<std::size_t>(n));
+                    }
+                } else {
+                    for (int l = 0; l < lanes; ++l)
+                        writer.write(buffers.bytes, tx, ty, tx + lanePixel[l] % kTileSize,
+                                     ty + lanePixel[l] / kTileSize, batch.colour[0][l],
+                                     batch.colour[1][l], batch.colour[2][l]);
+                }
+                lanes = 0;
+            };
+            // Room in the batch for pixels of entry (a new object's material needs a new batch),
+            // and where their varyings go.
+            auto beginPixels = [&](const TileEntry& entry) {
+                if (lanes > 0 && entry.object != batchObject) flush();
+                batchObject = entry.object;
+                return kBatchLanes - lanes;
+            };
+            auto nextRows = [&] {
+                return std::array<float*, 6>{
+                    batch.positionView[0] + lanes, batch.positionView[1] + lanes,
+                    batch.positionView[2] + lanes, batch.normalView[0] + lanes,
+                    batch.normalView[1] + lanes,   batch.normalView[2] + lanes};
+            };
+            // After n pixels' varyings are in: the back face's flipped normal, as
+            // PhongShader::pixel (negation is exact); the batch is lit once full.
+            auto endPixels = [&](const TileEntry& entry, int n) {
+                if (entry.triangle->backFace && draws[entry.object].shader->twoSided)
+                    for (int c = 0; c < 3; ++c)
+                        for (int i = 0; i < n; ++i)
+                            batch.normalView[c][lanes + i] = -batch.normalView[c][lanes + i];
+                lanes += n;
+                if (lanes == kBatchLanes) flush();
+            };
             if (smallTriangles) {
-                // Per-pixel lighting kBatchLanes pixels at a time, whichever triangles of one
-                // object (one material) they belong to. The visible pixels are first grouped by the
-                // triangle that owns them (a counting sort over the owner buffer, in row order), so
-                // that each triangle's pixels are interpolated together, in vectors
-                // (interpolatePixels).
                 const auto entryCount = static_cast<std::uint32_t>(entries.size());
                 const std::vector<std::uint32_t>& start = groupPixelsByOwner();
-                const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
-                IlluminationBatch batch;
-                std::uint16_t lanePixel[kBatchLanes];  // where each lane's colour goes in the tile
-                int lanes = 0;
-                std::uint32_t batchObject = 0;
-                auto flush = [&] {
-                    for (int l = lanes; l < kBatchLanes; ++l)  // idle lanes: any valid point
-                        for (int c = 0; c < 3; ++c) {
-                            batch.positionView[c][l] = batch.positionView[c][0];
-                            batch.normalView[c][l] = batch.normalView[c][0];
-                        }
-                    const Shader& shader = *draws[batchObject].shader;
-                    illuminate(*shader.lighting, *shader.material, batch);
-                    if (writer.encodesLinearBytes()) {
-                        std::uint8_t encoded[3 * kBatchLanes];
-                        quantizeBatch(batch.colour, encoded);
-                        for (int l = 0; l < lanes; ++l)
-                            std::memcpy(buffers.bytes + 3 * lanePixel[l], encoded + 3 * l, 3);
-                    } else {
-                        for (int l = 0; l < lanes; ++l)
-                            writer.write(buffers.bytes, tx, ty, tx + lanePixel[l] % kTileSize,
-                                         ty + lanePixel[l] / kTileSize, batch.colour[0][l],
-                                         batch.colour[1][l], batch.colour[2][l]);
-                    }
-                    lanes = 0;
-                };
                 for (std::uint32_t o = 1; o < entryCount; ++o) {
                     const std::uint32_t first = start[o - 1], last = start[o];
                     if (first == last) continue;  // every pixel it drew was overdrawn
                     const TileEntry& entry = entries[o];
-                    if (lanes > 0 && entry.object != batchObject) flush();
-                    batchObject = entry.object;
                     const TileTriangle& t = *entry.triangle;
                     double origin[3];
                     edgeOrigin(t, origin);
                     const float* v0 = entry.varyings + t.varyingOffset[0];
                     const float* v1 = entry.varyings + t.varyingOffset[1];
                     const float* v2 = entry.varyings + t.varyingOffset[2];
-                    // The back face's flipped normal, as PhongShader::pixel (negation is exact).
-                    const bool flip = t.backFace && draws[entry.object].shader->twoSided;
                     for (std::uint32_t i = first; i < last;) {
-                        const int m = static_cast<int>(std::min<std::uint32_t>(
-                            last - i, static_cast<std::uint32_t>(kBatchLanes - lanes)));
-                        float* const rows[6] = {
-                            batch.positionView[0] + lanes, batch.positionView[1] + lanes,
-                            batch.positionView[2] + lanes, batch.normalView[0] + lanes,
-                            batch.normalView[1] + lanes,   batch.normalView[2] + lanes};
-                        interpolateGroup.template operator()<K>(t, origin, i, m, v0, v1, v2, rows);
-                        if (flip)
-                            for (int c = 3; c < 6; ++c)
-                                for (int j = 0; j < m; ++j) rows[c][j] = -rows[c][j];
+                        const int m = std::min(static_cast<int>(last - i), beginPixels(entry));
+                        const std::array<float*, 6> rows = nextRows();
+                        interpolateGroup.template operator()<K>(t, origin, i, m, v0, v1, v2,
+                                                                rows.data());
                         for (int j = 0; j < m; ++j)
                             lanePixel[lanes + j] = buffers.pixelsByEntry[i + j];
-                        lanes += m;
+                        endPixels(entry, m);
                         i += static_cast<std::uint32_t>(m);
-                        if (lanes == kBatchLanes) flush();
                     }
                 }
-                if (lanes > 0) flush();
             } else {
-                // Per-pixel lighting kBatchLanes pixels at a time, whichever triangles of one
-                // object (one material) they belong to.
-                const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
-                IlluminationBatch batch;
-                // Where the batch's lanes go: runs of consecutive pixels of one row.
-                struct BatchRun {
-                    int x, y, n, lane;
-                };
-                BatchRun runs[kBatchLanes];
-                int runCount = 0;
-                int lanes = 0;
-                std::uint32_t batchObject = 0;
-                auto flush = [&] {
-                    for (int l = lanes; l < kBatchLanes; ++l)  // idle lanes: any valid point
-                        for (int c = 0; c < 3; ++c) {
-                            batch.positionView[c][l] = batch.positionView[c][0];
-                            batch.normalView[c][l] = batch.normalView[c][0];
-                        }
-                    const Shader& shader = *draws[batchObject].shader;
-                    illuminate(*shader.lighting, *shader.material, batch);
-                    if (writer.encodesLinearBytes()) {
-                        std::uint8_t encoded[3 * kBatchLanes];
-                        quantizeBatch(batch.colour, encoded);
-                        for (int r = 0; r < runCount; ++r)
-                            std::memcpy(
-                                writer.tileBytesAt(buffers.bytes, tx, ty, runs[r].x, runs[r].y),
-                                encoded + 3 * runs[r].lane, 3 * runs[r].n);
-                    } else {
-                        for (int r = 0; r < runCount; ++r)
-                            for (int i = 0; i < runs[r].n; ++i) {
-                                const int l = runs[r].lane + i;
-                                writer.write(buffers.bytes, tx, ty, runs[r].x + i, runs[r].y,
-                                             batch.colour[0][l], batch.colour[1][l],
-                                             batch.colour[2][l]);
-                            }
-                    }
-                    lanes = 0;
-                    runCount = 0;
-                };
-                auto beginRun = [&](const TileEntry& entry) {
-                    if (lanes > 0 && entry.object != batchObject) flush();
-                    batchObject = entry.object;
-                    return kBatchLanes - lanes;  // as many pixels as the batch has room for
-                };
                 auto shadeRun = [&](const TileEntry& entry, int x, int y, int n) {
-                    float* const rows[6] = {
-                        batch.positionView[0] + lanes, batch.positionView[1] + lanes,
-                        batch.positionView[2] + lanes, batch.normalView[0] + lanes,
-                        batch.normalView[1] + lanes,   batch.normalView[2] + lanes};
+                    const std::array<float*, 6> rows = nextRows();
                     interpolateRun<K>(*entry.triangle, entry.varyings, target.weights, x, y, n,
-                                      rows);
-                    // The back face's flipped normal, as PhongShader::pixel (negation is exact).
-                    if (entry.triangle->backFace && draws[entry.object].shader->twoSided)
-                        for (int c = 0; c < 3; ++c)
-                            for (int i = 0; i < n; ++i) rows[3 + c][i] = -rows[3 + c][i];
-                    runs[runCount++] = {x, y, n, lanes};
-                    lanes += n;
-                    if (lanes == kBatchLanes) flush();
+                                      rows.data());
+                    for (int i = 0; i < n; ++i)
+                        lanePixel[lanes + i] = static_cast<std::uint16_t>(index(x + i, y));
+                    endPixels(entry, n);
                 };
-                forEachRun(beginRun, shadeRun);
-                if (lanes > 0) flush();
+                forEachRun(beginPixels, shadeRun);
             }
+            if (lanes > 0) flush();
         } else {
             bool groupedGouraud = false;
             if constexpr (std::is_same_v<Shader, GouraudShader>) {
