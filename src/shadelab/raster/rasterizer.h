@@ -50,6 +50,15 @@ inline void edgeValuesAt(const TriangleSetup& t, int x, int y, std::int64_t e[3]
     }
 }
 
+// How the value of edge k (opposite vertex k, from vertex k+1 to vertex k+2) changes from one
+// pixel centre to the next one to the right, and to the next one down.
+inline std::int64_t edgeStepX(const TriangleSetup& t, int k) {
+    return -std::int64_t{t.y[(k + 2) % 3] - t.y[(k + 1) % 3]} * kSubpixelScale;
+}
+inline std::int64_t edgeStepY(const TriangleSetup& t, int k) {
+    return std::int64_t{t.x[(k + 2) % 3] - t.x[(k + 1) % 3]} * kSubpixelScale;
+}
+
 // Screen-space barycentrics from edge values. Float with a fixed order of operations (and no
 // FMA contraction, see the build flags), so that every rasterizer reproduces them bit for bit.
 inline void screenBarycentrics(const TriangleSetup& t, const std::int64_t e[3], float b[3]) {
@@ -99,10 +108,9 @@ std::uint64_t rasterizeTriangle(const TriangleSetup& t, const PixelRect& clipRec
     edgeValuesAt(t, x0, y0, rowStart);
     for (int k = 0; k < 3; ++k) {
         int a = (k + 1) % 3, b = (k + 2) % 3;
-        std::int64_t dx = t.x[b] - t.x[a], dy = t.y[b] - t.y[a];
-        stepX[k] = -dy * kSubpixelScale;
-        stepY[k] = dx * kSubpixelScale;
-        bias[k] = detail::fillRuleBias(dx, dy);
+        stepX[k] = edgeStepX(t, k);
+        stepY[k] = edgeStepY(t, k);
+        bias[k] = detail::fillRuleBias(t.x[b] - t.x[a], t.y[b] - t.y[a]);
     }
 
     std::uint64_t shaded = 0;

@@ -58,13 +58,13 @@ inline std::uint64_t rasterizeCoverageLanes(const TriangleSetup& t, const PixelR
     std::int64_t stepX[3], stepY[3], threshold[3];
     for (int k = 0; k < 3; ++k) {
         const int a = (k + 1) % 3, b = (k + 2) % 3;
-        const std::int64_t dx = t.x[b] - t.x[a], dy = t.y[b] - t.y[a];
-        stepX[k] = -dy * kSubpixelScale;
-        stepY[k] = dx * kSubpixelScale;
+        stepX[k] = edgeStepX(t, k);
+        stepY[k] = edgeStepY(t, k);
         // e + bias >= 0 with bias 0 or -1: e >= threshold.
-        threshold[k] = -detail::fillRuleBias(dx, dy);
+        threshold[k] = -detail::fillRuleBias(t.x[b] - t.x[a], t.y[b] - t.y[a]);
     }
-    if (!edgeValuesFit32Bits(t)) {
+    const bool fits32Bits = edgeValuesFit32Bits(t);
+    if (!fits32Bits) {
         // A large triangle: skip it in one test where the pixels of this tile all lie outside
         // one of its edges (half of a big quad's tiles for each of its two triangles). An edge
         // function is affine, so its largest value over the rectangle is at a corner.
@@ -111,7 +111,7 @@ inline std::uint64_t rasterizeCoverageLanes(const TriangleSetup& t, const PixelR
         passed += static_cast<std::uint64_t>(__builtin_popcount(passBits));
     };
 
-    if (edgeValuesFit32Bits(t)) {
+    if (fits32Bits) {
         IntN row[3], groupStep[3], limit[3];
         for (int k = 0; k < 3; ++k) {
             const auto start = static_cast<std::int32_t>(rowStart[k]);

@@ -278,8 +278,8 @@ struct TileBuffers {
     float depth[kTileSize * kTileSize];
     std::uint32_t owner[kTileSize * kTileSize];
     std::vector<TileEntry> entries;
-    std::vector<std::uint32_t> entryStart;               // Phong: each entry's first pixel below
-    std::uint16_t pixelsByEntry[kTileSize * kTileSize];  // Phong: visible pixels, by owner
+    std::vector<std::uint32_t> entryStart;               // groupPixelsByOwner: pixels' ends
+    std::uint16_t pixelsByEntry[kTileSize * kTileSize];  // groupPixelsByOwner: pixels, by owner
     alignas(64) std::uint8_t bytes[kTileSize * kTileSize * 3];  // encoded pixels (TileWriter)
 };
 
@@ -395,9 +395,7 @@ inline void interpolateRun(const TileTriangle& t, const float* store, WeightMode
     edgeValuesAt(s, x0, y, e0);
     if (n < kMinVectorRun) {
         // Short runs (small triangles): the vector loops below always compute every lane.
-        const std::int64_t step[3] = {-std::int64_t{s.y[2] - s.y[1]} * kSubpixelScale,
-                                      -std::int64_t{s.y[0] - s.y[2]} * kSubpixelScale,
-                                      -std::int64_t{s.y[1] - s.y[0]} * kSubpixelScale};
+        const std::int64_t step[3] = {edgeStepX(s, 0), edgeStepX(s, 1), edgeStepX(s, 2)};
         // The vertices' varyings in locals: the stores to out could alias them otherwise, and
         // every pixel would load them again.
         float a0[K], a1[K], a2[K];
@@ -413,9 +411,8 @@ inline void interpolateRun(const TileTriangle& t, const float* store, WeightMode
     }
     alignas(64) float b[3][kBatchLanes];
     for (int k = 0; k < 3; ++k) {
-        const int a = (k + 1) % 3, c = (k + 2) % 3;
         const double start = static_cast<double>(e0[k]);
-        const double step = static_cast<double>(-(s.y[c] - s.y[a]) * kSubpixelScale);
+        const double step = static_cast<double>(edgeStepX(s, k));
         for (int i = 0; i < kBatchLanes; ++i)
             b[k][i] = static_cast<float>(start + static_cast<double>(i) * step) * s.invDoubleArea;
     }
@@ -446,9 +443,8 @@ inline void interpolatePixels(const TriangleSetup& s, const double origin[3],
         }
     alignas(64) float b[3][W];
     for (int k = 0; k < 3; ++k) {
-        const int a = (k + 1) % 3, c = (k + 2) % 3;
-        const double stepX = static_cast<double>(-(s.y[c] - s.y[a]) * kSubpixelScale);
-        const double stepY = static_cast<double>((s.x[c] - s.x[a]) * kSubpixelScale);
+        const double stepX = static_cast<double>(edgeStepX(s, k));
+        const double stepY = static_cast<double>(edgeStepY(s, k));
         if (oneRun) {
             const double rowStart = origin[k] + static_cast<double>(firstX) * stepX +
                                     static_cast<double>(firstY) * stepY;
@@ -655,18 +651,17 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                 if (writer.encodesLinearBytes()) {
                     std::uint8_t encoded[3 * kBatchLanes];
                     quantizeBatch(batch.colour, encoded);
-                    // Lanes of consecutive pixels (a row run of a large triangle) at once.
-                    // Small triangles' pixels one by one (a copy the compiler inlines); large
-                    // ones' lanes of consecutive pixels (a row run) at once.
-                    for (int l = 0, n; l < lanes; l += n) {
-                        n = 1;
-                        if (smallTriangles) {
+                    if (smallTriangles) {
+                        // Pixels one by one: a copy the compiler inlines.
+                        for (int l = 0; l < lanes; ++l)
                             std::memcpy(buffers.bytes + 3 * lanePixel[l], encoded + 3 * l, 3);
-                            continue;
+                    } else {
+                        // Lanes of consecutive pixels (a row run) at once.
+                        for (int l = 0, n = 1; l < lanes; l += n) {
+                            for (n = 1; l + n < lanes && lanePixel[l + n] == lanePixel[l] + n;) ++n;
+                            std::memcpy(buffers.bytes + 3 * lanePixel[l], encoded + 3 * l,
+                                        3 * static_cast<std::size_t>(n));
                         }
-                        while (l + n < lanes && lanePixel[l + n] == lanePixel[l] + n) ++n;
-                        std::memcpy(buffers.bytes + 3 * lanePixel[l], encoded + 3 * l,
-                                    3 * static_cast<std::size_t>(n));
                     }
                 } else {
                     for (int l = 0; l < lanes; ++l)

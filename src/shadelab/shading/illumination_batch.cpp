@@ -10,32 +10,22 @@ namespace {
 
 enum class Isa { Sse2, Avx2, Avx512 };
 
-Isa isaOfThisCpu() {
-#if defined(__x86_64__) || defined(__i386__)
-    // SHADELAB_ISA=sse2 forces the portable kernel, avx2 the AVX2 one, and avx512 the AVX-512
-    // one where the CPU has it (to compare them on one machine).
-    const char* forced = std::getenv("SHADELAB_ISA");
-    std::string_view want = forced ? forced : "";
-    if (want != "avx2" && want != "sse2" && __builtin_cpu_supports("avx512f")) return Isa::Avx512;
-    if (want != "sse2" && __builtin_cpu_supports("avx2")) return Isa::Avx2;
-#endif
-    return Isa::Sse2;
-}
-
 // The AVX-512 kernel is built, tested bit for bit, and chosen by SHADELAB_ISA=avx512, but not by
 // default: the kernel is bound by the latency of its chains of dependent operations more than by
 // width, and the AVX2 build, whose two 8-lane halves of a batch are independent chains the CPU
 // overlaps, was the faster on the machine the benchmarks ran on (AMD EPYC, family 26: quad-phong
 // frames 38-39 ms against 42-59 with AVX-512, one thread). Timing both at start-up was tried and
 // dropped: on a shared machine the choice flipped from one process to the next.
+// SHADELAB_ISA=sse2 forces the portable kernel (to compare them on one machine).
 Isa chosenIsa() {
     static const Isa chosen = [] {
-        Isa isa = isaOfThisCpu();
+#if defined(__x86_64__) || defined(__i386__)
         const char* forced = std::getenv("SHADELAB_ISA");
-        if (isa == Isa::Avx512 && std::string_view(forced ? forced : "") != "avx512" &&
-            __builtin_cpu_supports("avx2"))
-            return Isa::Avx2;
-        return isa;
+        const std::string_view want = forced ? forced : "";
+        if (want == "avx512" && __builtin_cpu_supports("avx512f")) return Isa::Avx512;
+        if (want != "sse2" && __builtin_cpu_supports("avx2")) return Isa::Avx2;
+#endif
+        return Isa::Sse2;
     }();
     return chosen;
 }
