@@ -1,5 +1,6 @@
 // The vectorised tile coverage against the reference rasterizer: the same pixels, the same depth
-// bits and the same pass counts, on both of its paths (32-bit and double edge values).
+// bits and the same pass counts, on both of its paths (32-bit and double edge values); and the
+// colour kernel: the same colour bits as the reference rasterizer's weights give.
 #include "shadelab/raster/tile_coverage.h"
 
 #include <gtest/gtest.h>
@@ -67,22 +68,30 @@ void expectSameAsReference(const std::vector<std::array<RasterVertex, 3>>& trian
     }
 }
 
+// Random triangles of sizes from a pixel to the guard band around the tile at (tx, ty).
+std::vector<std::array<RasterVertex, 3>> randomTriangles(std::mt19937& rng, float size, int tx,
+                                                         int ty) {
+    std::uniform_real_distribution<float> centre(-20.0f, 320.0f), offset(-size, size),
+        depth(0.0f, 1.0f), invW(0.2f, 3.0f);
+    std::vector<std::array<RasterVertex, 3>> triangles;
+    for (int i = 0; i < 300; ++i) {
+        float cx = tx + 32 + offset(rng) * 0.5f, cy = ty + 32 + offset(rng) * 0.5f;
+        if (i % 5 == 0) cx = centre(rng);
+        std::array<RasterVertex, 3> v;
+        for (RasterVertex& p : v) p = {cx + offset(rng), cy + offset(rng), depth(rng), invW(rng)};
+        triangles.push_back(v);
+    }
+    return triangles;
+}
+
 TEST(TileCoverage, RandomSmallAndLargeTrianglesMatchTheReferenceRasterizer) {
     std::mt19937 rng(7);
     const PixelRect viewport{0, 0, 300, 200};
     for (int tile = 0; tile < 6; ++tile) {
         const int tx = (tile % 3) * kTile * 2, ty = (tile / 3) * kTile * 2;  // incl. edge tiles
         for (float size : {1.5f, 6.0f, 40.0f, 150.0f, 5000.0f}) {
-            std::uniform_real_distribution<float> centre(-20.0f, 320.0f), offset(-size, size),
-                depth(0.0f, 1.0f);
-            std::vector<std::array<RasterVertex, 3>> triangles;
-            for (int i = 0; i < 300; ++i) {
-                float cx = tx + 32 + offset(rng) * 0.5f, cy = ty + 32 + offset(rng) * 0.5f;
-                if (i % 5 == 0) cx = centre(rng);
-                std::array<RasterVertex, 3> v;
-                for (RasterVertex& p : v) p = {cx + offset(rng), cy + offset(rng), depth(rng), 1};
-                triangles.push_back(v);
-            }
+            const std::vector<std::array<RasterVertex, 3>> triangles =
+                randomTriangles(rng, size, tx, ty);
             int fast = 0, setUp = 0;
             expectSameAsReference(triangles, tx, ty, viewport, &fast, &setUp);
             if (size <= 6.0f) {
@@ -110,6 +119,83 @@ TEST(TileCoverage, EdgesThroughPixelCentresFollowTheTopLeftRule) {
     expectSameAsReference({{RasterVertex{-8000, -8000, 0.3f, 1}, RasterVertex{8000, -7000, 0.6f, 1},
                             RasterVertex{100, 9000, 0.9f, 1}}},
                           64, 0, {0, 0, 1920, 1080});
+}
+
+// The colour kernel against the reference rasterizer's weights, in one tile: colour planes,
+// depth and pass counts after each triangle, for Gouraud colours in both weight modes and for
+// constant (flat) colours.
+void expectSameColoursAsReference(TileColourFn kernel,
+                                  const std::vector<std::array<RasterVertex, 3>>& triangles, int tx,
+                                  int ty, const PixelRect& viewport, WeightMode mode, bool constant,
+                                  std::mt19937& rng) {
+    std::vector<float> depthRef(kTile * kTile, 1.0f), depthFast(kTile * kTile, 1.0f);
+    std::vector<float> colourRef(3 * kTile * kTile, -1.0f), colourFast(3 * kTile * kTile, -1.0f);
+    const PixelRect rect{tx, ty, std::min(tx + kTile, viewport.x1),
+                         std::min(ty + kTile, viewport.y1)};
+    std::uniform_real_distribution<float> channel(0.0f, 1.5f);
+    const TileColourTarget target{depthFast.data(),
+                                  {colourFast.data(), colourFast.data() + kTile * kTile,
+                                   colourFast.data() + 2 * kTile * kTile},
+                                  tx,
+                                  ty,
+                                  kTile};
+    int number = 0;
+    for (const auto& v : triangles) {
+        TriangleSetup t;
+        if (!setupTriangle(v.data(), viewport, t)) continue;
+        ++number;
+        float vertexColour[3][3];
+        for (auto& c : vertexColour)
+            for (float& x : c) x = channel(rng);
+        TriangleColours colours;
+        colours.constant = constant;
+        colours.mode = mode;
+        for (int k = 0; k < 3; ++k) {
+            colours.constantColour[k] = vertexColour[0][k];
+            colours.vertex[k] = vertexColour[k];
+        }
+        ReferenceTileDepth ref{depthRef.data(), tx, ty};
+        std::uint64_t expected =
+            rasterizeTriangle(t, rect, ref, mode, [&](int x, int y, const float* w) {
+                for (int k = 0; k < 3; ++k) {
+                    float c = constant ? vertexColour[0][k]
+                                       : w[0] * vertexColour[0][k] + w[1] * vertexColour[1][k] +
+                                             w[2] * vertexColour[2][k];
+                    colourRef[k * kTile * kTile + (y - ty) * kTile + (x - tx)] = c;
+                }
+            });
+        std::uint64_t got = kernel(t, rect, target, colours);
+        ASSERT_EQ(got, expected) << "triangle " << number;
+        ASSERT_EQ(std::memcmp(depthFast.data(), depthRef.data(), depthRef.size() * sizeof(float)),
+                  0)
+            << "triangle " << number;
+        ASSERT_EQ(
+            std::memcmp(colourFast.data(), colourRef.data(), colourRef.size() * sizeof(float)), 0)
+            << "triangle " << number;
+    }
+}
+
+TEST(TileCoverage, ColourKernelGivesTheReferenceRasterizersColours) {
+    std::vector<TileColourFn> implementations{detail::rasterizeColourInTileSse2};
+    if (__builtin_cpu_supports("avx2"))
+        implementations.push_back(detail::rasterizeColourInTileAvx2);
+    const PixelRect viewport{0, 0, 300, 200};
+    for (TileColourFn kernel : implementations) {
+        SCOPED_TRACE(kernel == detail::rasterizeColourInTileSse2 ? "sse2" : "avx2");
+        std::mt19937 rng(11);
+        for (int tile : {0, 4}) {  // an inner tile and an edge tile
+            const int tx = (tile % 3) * kTile * 2, ty = (tile / 3) * kTile * 2;
+            for (float size : {1.5f, 6.0f, 40.0f, 5000.0f})
+                for (WeightMode mode : {WeightMode::Perspective, WeightMode::Screen})
+                    for (bool constant : {false, true}) {
+                        SCOPED_TRACE(::testing::Message()
+                                     << "size " << size << " mode " << static_cast<int>(mode)
+                                     << " constant " << constant);
+                        expectSameColoursAsReference(kernel, randomTriangles(rng, size, tx, ty), tx,
+                                                     ty, viewport, mode, constant, rng);
+                    }
+        }
+    }
 }
 
 }  // namespace

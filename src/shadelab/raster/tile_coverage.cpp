@@ -6,13 +6,25 @@
 
 namespace shadelab {
 
-TileCoverageFn tileCoverageForThisCpu() {
+namespace {
+
+bool useAvx2() {
 #if defined(__x86_64__) || defined(__i386__)
     const char* forced = std::getenv("SHADELAB_ISA");
-    if (std::string_view(forced ? forced : "") != "sse2" && __builtin_cpu_supports("avx2"))
-        return detail::rasterizeCoverageInTileAvx2;
+    return std::string_view(forced ? forced : "") != "sse2" && __builtin_cpu_supports("avx2");
+#else
+    return false;
 #endif
-    return detail::rasterizeCoverageInTileSse2;
+}
+
+}  // namespace
+
+TileCoverageFn tileCoverageForThisCpu() {
+    return useAvx2() ? detail::rasterizeCoverageInTileAvx2 : detail::rasterizeCoverageInTileSse2;
+}
+
+TileColourFn tileColourForThisCpu() {
+    return useAvx2() ? detail::rasterizeColourInTileAvx2 : detail::rasterizeColourInTileSse2;
 }
 
 }  // namespace shadelab

@@ -1,9 +1,10 @@
 // Coverage and depth of one triangle within one tile, several pixels at a time, for the tiled
-// pipeline's visibility buffer. Bit for bit what rasterizeTriangle<false> does pixel by pixel:
-// the same exact edge values, the same fill rule, the same float barycentrics and depth, the same
-// depth test; only the arithmetic is laid out in vectors (GCC vector extensions): four lanes with
-// SSE2, the baseline of every x86-64, or eight with AVX2, chosen at run time
-// (tile_coverage_kernel.h, compiled once per instruction set).
+// pipeline: with the triangle's number for each pixel that passes (a visibility buffer, shaded
+// afterwards), or with its colour there (shaded at once, for flat and Gouraud shading). Bit for bit
+// what rasterizeTriangle<false> does pixel by pixel: the same exact edge values, the same fill
+// rule, the same float barycentrics and depth, the same depth test; only the arithmetic is laid out
+// in vectors (GCC vector extensions): four lanes with SSE2, the baseline of every x86-64, or eight
+// with AVX2, chosen at run time (tile_coverage_kernel.h, compiled once per instruction set).
 //
 // Edge values are integers. A triangle whose vertices span little (most of a dense mesh's) keeps
 // every edge value of its bounding box within 32 bits, and steps them in 32-bit lanes; larger
@@ -25,6 +26,24 @@ struct TileCoverageTarget {
     int x0, y0, stride;  // stride a multiple of 8
 };
 
+// A tile's depth and colour buffers (one float plane per channel), indexed as TileCoverageTarget.
+struct TileColourTarget {
+    float* depth;
+    float* colour[3];
+    int x0, y0, stride;  // stride a multiple of 8
+};
+
+// The colour a triangle gives the pixels it wins: constantColour (flat shading) or, when constant
+// is false, the colours of its input vertices interpolated with interpolationWeights in mode and
+// summed in input vertex order, w0 c0 + w1 c1 + w2 c2 (Gouraud): the same bits as the reference
+// rasterizer's weights and the tiled pipeline's varyingsFromBarycentrics.
+struct TriangleColours {
+    bool constant = false;
+    float constantColour[3] = {0, 0, 0};
+    const float* vertex[3] = {nullptr, nullptr, nullptr};  // three floats each, input order
+    WeightMode mode = WeightMode::Perspective;
+};
+
 // Whether every edge value t can reach within its bounding box, widened by eight pixels each way
 // for the lanes a group of pixels computes beyond it, fits 32 bits: |e| <= 2 spanX spanY.
 inline bool edgeValuesFit32Bits(const TriangleSetup& t) {
@@ -40,8 +59,15 @@ inline bool edgeValuesFit32Bits(const TriangleSetup& t) {
 using TileCoverageFn = std::uint64_t (*)(const TriangleSetup& t, const PixelRect& clipRect,
                                          const TileCoverageTarget& target, std::uint32_t number);
 
-// The implementation for this CPU (AVX2 or SSE2; SHADELAB_ISA=sse2 forces the portable one).
+// Rasterizes t within clipRect as TileCoverageFn does, storing the colour that colours gives each
+// pixel that passes instead of a number.
+using TileColourFn = std::uint64_t (*)(const TriangleSetup& t, const PixelRect& clipRect,
+                                       const TileColourTarget& target,
+                                       const TriangleColours& colours);
+
+// The implementations for this CPU (AVX2 or SSE2; SHADELAB_ISA=sse2 forces the portable ones).
 TileCoverageFn tileCoverageForThisCpu();
+TileColourFn tileColourForThisCpu();
 
 inline std::uint64_t rasterizeCoverageInTile(const TriangleSetup& t, const PixelRect& clipRect,
                                              const TileCoverageTarget& target,
@@ -50,11 +76,22 @@ inline std::uint64_t rasterizeCoverageInTile(const TriangleSetup& t, const Pixel
     return chosen(t, clipRect, target, number);
 }
 
+inline std::uint64_t rasterizeColourInTile(const TriangleSetup& t, const PixelRect& clipRect,
+                                           const TileColourTarget& target,
+                                           const TriangleColours& colours) {
+    static const TileColourFn chosen = tileColourForThisCpu();
+    return chosen(t, clipRect, target, colours);
+}
+
 namespace detail {
 std::uint64_t rasterizeCoverageInTileSse2(const TriangleSetup&, const PixelRect&,
                                           const TileCoverageTarget&, std::uint32_t);
 std::uint64_t rasterizeCoverageInTileAvx2(const TriangleSetup&, const PixelRect&,
                                           const TileCoverageTarget&, std::uint32_t);
+std::uint64_t rasterizeColourInTileSse2(const TriangleSetup&, const PixelRect&,
+                                        const TileColourTarget&, const TriangleColours&);
+std::uint64_t rasterizeColourInTileAvx2(const TriangleSetup&, const PixelRect&,
+                                        const TileColourTarget&, const TriangleColours&);
 }  // namespace detail
 
 }  // namespace shadelab

@@ -13,4 +13,11 @@ __attribute__((flatten)) std::uint64_t rasterizeCoverageInTileAvx2(const Triangl
     return rasterizeCoverageLanes<8>(t, clipRect, target, number);
 }
 
+__attribute__((flatten)) std::uint64_t rasterizeColourInTileAvx2(const TriangleSetup& t,
+                                                                 const PixelRect& clipRect,
+                                                                 const TileColourTarget& target,
+                                                                 const TriangleColours& colours) {
+    return rasterizeColourLanes<8>(t, clipRect, target, colours);
+}
+
 }  // namespace shadelab::detail

@@ -30,9 +30,6 @@ struct CoverageVectors<8> {
     typedef double Double __attribute__((vector_size(64)));
 };
 
-// Rasterizes t within clipRect (inside the target's tile): for each covered pixel whose depth
-// is less than the stored one, stores the depth and sets its owner to number. Returns how many
-// pixels passed, as rasterizeTriangle<false> does.
 // {start, start + step, ..., start + (N - 1) step} built in registers: element-wise stores
 // followed by a vector load stall on store forwarding, per triangle.
 template <class V, class T, int... I>
@@ -40,10 +37,77 @@ inline V rampOf(T start, T step, std::integer_sequence<int, I...>) {
     return V{static_cast<T>(start + static_cast<T>(I) * step)...};
 }
 
+// What the owner kernel stores for the pixels that pass: the triangle's number (visibility buffer).
 template <int N>
-inline std::uint64_t rasterizeCoverageLanes(const TriangleSetup& t, const PixelRect& clipRect,
-                                            const TileCoverageTarget& target,
-                                            std::uint32_t number) {
+struct OwnerWrite {
+    using FloatN = typename CoverageVectors<N>::Float;
+    using IntN = typename CoverageVectors<N>::Int;
+    std::uint32_t* owner;
+    IntN number;
+
+    OwnerWrite(const TileCoverageTarget& target, std::uint32_t n)
+        : owner(target.owner), number(IntN{} + static_cast<std::int32_t>(n)) {}
+    void operator()(std::ptrdiff_t pixel, IntN pass, FloatN, FloatN, FloatN) const {
+        IntN owners;
+        __builtin_memcpy(&owners, owner + pixel, sizeof owners);
+        owners = pass ? number : owners;
+        __builtin_memcpy(owner + pixel, &owners, sizeof owners);
+    }
+};
+
+// What the colour kernel stores for the pixels that pass: the triangle's colour there, as
+// interpolationWeights and a weighted sum in input vertex order give it (the tiled pipeline's
+// varyingsFromBarycentrics), or its one constant colour.
+template <int N>
+struct ColourWrite {
+    using FloatN = typename CoverageVectors<N>::Float;
+    using IntN = typename CoverageVectors<N>::Int;
+    float* plane[3];
+    const TriangleColours& colours;
+    bool perspective, swapped;
+    FloatN invW[3];
+
+    ColourWrite(const TriangleSetup& t, const TileColourTarget& target, const TriangleColours& c)
+        : plane{target.colour[0], target.colour[1], target.colour[2]},
+          colours(c),
+          perspective(c.mode == WeightMode::Perspective),
+          swapped(t.source[1] == 2),
+          invW{FloatN{} + t.invW[0], FloatN{} + t.invW[1], FloatN{} + t.invW[2]} {}
+    void operator()(std::ptrdiff_t pixel, IntN pass, FloatN b0, FloatN b1, FloatN b2) const {
+        FloatN c[3];
+        if (colours.constant) {
+            for (int k = 0; k < 3; ++k) c[k] = FloatN{} + colours.constantColour[k];
+        } else {
+            if (perspective) {
+                b0 *= invW[0];
+                b1 *= invW[1];
+                b2 *= invW[2];
+                const FloatN invSum = 1.0f / (b0 + b1 + b2);
+                b0 *= invSum;
+                b1 *= invSum;
+                b2 *= invSum;
+            }
+            const FloatN w0 = b0, w1 = swapped ? b2 : b1, w2 = swapped ? b1 : b2;
+            const float* const* v = colours.vertex;
+            for (int k = 0; k < 3; ++k) c[k] = w0 * v[0][k] + w1 * v[1][k] + w2 * v[2][k];
+        }
+        for (int k = 0; k < 3; ++k) {
+            FloatN old;
+            __builtin_memcpy(&old, plane[k] + pixel, sizeof old);
+            old = pass ? c[k] : old;
+            __builtin_memcpy(plane[k] + pixel, &old, sizeof old);
+        }
+    }
+};
+
+// Rasterizes t within clipRect (inside the target's tile): for each covered pixel whose depth
+// is less than the stored one, stores the depth and has write store what else the pixel gets
+// (write(pixel, pass, b0, b1, b2): the index of the group's first pixel in the tile's buffers,
+// which lanes passed, and their screen barycentrics). Returns how many pixels passed, as
+// rasterizeTriangle does.
+template <int N, class Target, class Write>
+inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& clipRect,
+                                    const Target& target, const Write& write) {
     using FloatN = typename CoverageVectors<N>::Float;
     using IntN = typename CoverageVectors<N>::Int;
     using DoubleN = typename CoverageVectors<N>::Double;
@@ -79,7 +143,6 @@ inline std::uint64_t rasterizeCoverageLanes(const TriangleSetup& t, const PixelR
     const FloatN z0 = FloatN{} + t.z[0], z1 = FloatN{} + t.z[1], z2 = FloatN{} + t.z[2];
     const auto lanes = std::make_integer_sequence<int, N>{};
     const IntN lane = rampOf<IntN, std::int32_t>(0, 1, lanes);
-    const IntN ownerNumber = IntN{} + static_cast<std::int32_t>(number);
     std::uint64_t passed = 0;
     // One bit per lane (movmskps): a horizontal test in one instruction.
     auto laneBits = [](IntN mask) {
@@ -91,24 +154,25 @@ inline std::uint64_t rasterizeCoverageLanes(const TriangleSetup& t, const PixelR
 
     // The depth test of one group of N pixels at x, given which are inside the edges and
     // their edge values as floats.
-    auto shadeGroup = [&](float* depthRow, std::uint32_t* ownerRow, int x, IntN covered,
-                          const FloatN f[3]) {
+    auto shadeGroup = [&](std::ptrdiff_t rowPixel, int x, IntN covered, const FloatN f[3]) {
         const IntN column = IntN{} + x + lane;
         covered &= (column >= x0) & (column < x1);
         FloatN b0 = f[0] * invArea, b1 = f[1] * invArea, b2 = f[2] * invArea;
         FloatN z = b0 * z0 + b1 * z1 + b2 * z2;
+        const std::ptrdiff_t pixel = rowPixel + x;
         FloatN stored;
-        __builtin_memcpy(&stored, depthRow, sizeof stored);
+        __builtin_memcpy(&stored, target.depth + pixel, sizeof stored);
         IntN pass = covered & (z < stored);
         const int passBits = laneBits(pass);
         if (passBits == 0) return;
         FloatN newDepth = pass ? z : stored;
-        __builtin_memcpy(depthRow, &newDepth, sizeof newDepth);
-        IntN owners;
-        __builtin_memcpy(&owners, ownerRow, sizeof owners);
-        owners = pass ? ownerNumber : owners;
-        __builtin_memcpy(ownerRow, &owners, sizeof owners);
+        __builtin_memcpy(target.depth + pixel, &newDepth, sizeof newDepth);
+        write(pixel, pass, b0, b1, b2);
         passed += static_cast<std::uint64_t>(__builtin_popcount(passBits));
+    };
+    // The index in the tile's buffers of pixel (0, y): buffers start at the tile's corner.
+    auto rowPixelOf = [&](int y) {
+        return static_cast<std::ptrdiff_t>(y - target.y0) * target.stride - target.x0;
     };
 
     if (fits32Bits) {
@@ -121,8 +185,7 @@ inline std::uint64_t rasterizeCoverageLanes(const TriangleSetup& t, const PixelR
             limit[k] = IntN{} + static_cast<std::int32_t>(threshold[k]);
         }
         for (int y = y0; y < y1; ++y) {
-            float* depthRow = target.depth + (y - target.y0) * target.stride - target.x0;
-            std::uint32_t* ownerRow = target.owner + (y - target.y0) * target.stride - target.x0;
+            const std::ptrdiff_t rowPixel = rowPixelOf(y);
             IntN e[3] = {row[0], row[1], row[2]};
             for (int x = groupX0; x < x1; x += N) {
                 IntN covered = (e[0] >= limit[0]) & (e[1] >= limit[1]) & (e[2] >= limit[2]);
@@ -130,7 +193,7 @@ inline std::uint64_t rasterizeCoverageLanes(const TriangleSetup& t, const PixelR
                     const FloatN f[3] = {__builtin_convertvector(e[0], FloatN),
                                          __builtin_convertvector(e[1], FloatN),
                                          __builtin_convertvector(e[2], FloatN)};
-                    shadeGroup(depthRow + x, ownerRow + x, x, covered, f);
+                    shadeGroup(rowPixel, x, covered, f);
                 }
                 for (int k = 0; k < 3; ++k) e[k] += groupStep[k];
             }
@@ -148,8 +211,7 @@ inline std::uint64_t rasterizeCoverageLanes(const TriangleSetup& t, const PixelR
         limitF[k] = FloatN{} + static_cast<float>(threshold[k]);
     }
     for (int y = y0; y < y1; ++y) {
-        float* depthRow = target.depth + (y - target.y0) * target.stride - target.x0;
-        std::uint32_t* ownerRow = target.owner + (y - target.y0) * target.stride - target.x0;
+        const std::ptrdiff_t rowPixel = rowPixelOf(y);
         DoubleN e[3] = {row[0], row[1], row[2]};
         for (int x = groupX0; x < x1; x += N) {
             // Rounding to float keeps an integer's order against 0 and 1 (the thresholds), so
@@ -158,12 +220,26 @@ inline std::uint64_t rasterizeCoverageLanes(const TriangleSetup& t, const PixelR
                                  __builtin_convertvector(e[1], FloatN),
                                  __builtin_convertvector(e[2], FloatN)};
             IntN covered = (f[0] >= limitF[0]) & (f[1] >= limitF[1]) & (f[2] >= limitF[2]);
-            if (laneBits(covered) != 0) shadeGroup(depthRow + x, ownerRow + x, x, covered, f);
+            if (laneBits(covered) != 0) shadeGroup(rowPixel, x, covered, f);
             for (int k = 0; k < 3; ++k) e[k] += groupStep[k];
         }
         for (int k = 0; k < 3; ++k) row[k] += static_cast<double>(stepY[k]);
     }
     return passed;
+}
+
+template <int N>
+inline std::uint64_t rasterizeCoverageLanes(const TriangleSetup& t, const PixelRect& clipRect,
+                                            const TileCoverageTarget& target,
+                                            std::uint32_t number) {
+    return rasterizeLanes<N>(t, clipRect, target, OwnerWrite<N>(target, number));
+}
+
+template <int N>
+inline std::uint64_t rasterizeColourLanes(const TriangleSetup& t, const PixelRect& clipRect,
+                                          const TileColourTarget& target,
+                                          const TriangleColours& colours) {
+    return rasterizeLanes<N>(t, clipRect, target, ColourWrite<N>(t, target, colours));
 }
 
 }  // namespace shadelab::detail

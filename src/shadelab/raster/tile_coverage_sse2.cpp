@@ -10,4 +10,11 @@ __attribute__((flatten)) std::uint64_t rasterizeCoverageInTileSse2(const Triangl
     return rasterizeCoverageLanes<4>(t, clipRect, target, number);
 }
 
+__attribute__((flatten)) std::uint64_t rasterizeColourInTileSse2(const TriangleSetup& t,
+                                                                 const PixelRect& clipRect,
+                                                                 const TileColourTarget& target,
+                                                                 const TriangleColours& colours) {
+    return rasterizeColourLanes<4>(t, clipRect, target, colours);
+}
+
 }  // namespace shadelab::detail

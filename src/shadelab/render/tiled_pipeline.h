@@ -273,15 +273,31 @@ struct TileEntry {
     std::uint32_t object;   // index into the draws
 };
 
-// One tile's depth and visibility: per thread, reused for every tile it draws.
+// Shaders whose pixels take their colour as the tile's coverage finds them (TileColourFn): a flat
+// or Gouraud colour costs less to compute than to defer. Phong lights each visible pixel once.
+template <class Shader>
+constexpr bool kShadedWhileCovered =
+    std::is_same_v<Shader, FlatShader> || std::is_same_v<Shader, GouraudShader>;
+
+// One tile's depth, visibility and colours: per thread, reused for every tile it draws.
 struct TileBuffers {
-    float depth[kTileSize * kTileSize];
-    std::uint32_t owner[kTileSize * kTileSize];
+    alignas(64) float depth[kTileSize * kTileSize];
+    alignas(64) std::uint32_t owner[kTileSize * kTileSize];  // Phong: visibility buffer
+    alignas(64) float colour[3][kTileSize * kTileSize];      // flat, Gouraud: one plane a channel
     std::vector<TileEntry> entries;
     std::vector<std::uint32_t> entryStart;               // groupPixelsByOwner: pixels' ends
     std::uint16_t pixelsByEntry[kTileSize * kTileSize];  // groupPixelsByOwner: pixels, by owner
     alignas(64) std::uint8_t bytes[kTileSize * kTileSize * 3];  // encoded pixels (TileWriter)
 };
+
+// quantize() of four floats at once: !(v > 0) -> 0 (NaN too), min(v, 1), then v * 255 + 0.5
+// truncated.
+inline lanes::Int4 quantizeFour(lanes::Float4 v) {
+    using lanes::Float4;
+    v = v > 0.0f ? v : Float4{};
+    v = v < 1.0f ? v : Float4{} + 1.0f;
+    return __builtin_convertvector(v * 255.0f + 0.5f, lanes::Int4);
+}
 
 // Writes a tile's finished colours where TileOutput says: encoded into a tile-sized byte buffer
 // that stays in L1 and is copied to the image row by row (byte stores straight into the image
@@ -316,6 +332,46 @@ struct TileWriter {
         } else {
             std::fill_n(target.colour.begin() + static_cast<std::ptrdiff_t>(y) * target.width + x,
                         n, output.background);
+        }
+    }
+    // The tile's pixels from its depth and colour planes (indexed as TileBuffers'): the colour
+    // where a triangle was drawn (depth below its cleared 1), else the background.
+    void writeColourPlanes(std::uint8_t* bytes, const PixelRect& rect, const float* depth,
+                           const float (&colour)[3][kTileSize * kTileSize]) const {
+        const int tx = rect.x0, ty = rect.y0, width = rect.x1 - rect.x0;
+        for (int y = rect.y0; y < rect.y1; ++y) {
+            const int row = (y - ty) * kTileSize;
+            int x = 0;
+            if (encodesLinearBytes()) {
+                // Four pixels at a time: groups wholly background are copied, others quantised.
+                std::uint8_t* out = bytes + 3 * row;
+                for (; x + 4 <= width; x += 4) {
+                    lanes::Float4 d;
+                    std::memcpy(&d, depth + row + x, sizeof d);
+                    const lanes::Int4 drawn = d < 1.0f;
+                    if (!(drawn[0] | drawn[1] | drawn[2] | drawn[3])) {
+                        std::memcpy(out + 3 * x, backgroundRow, 12);
+                        continue;
+                    }
+                    lanes::Int4 q[3];
+                    for (int c = 0; c < 3; ++c) {
+                        lanes::Float4 v;
+                        std::memcpy(&v, colour[c] + row + x, sizeof v);
+                        q[c] = quantizeFour(v);
+                    }
+                    for (int l = 0; l < 4; ++l)
+                        for (int c = 0; c < 3; ++c)
+                            out[3 * (x + l) + c] =
+                                drawn[l] ? static_cast<std::uint8_t>(q[c][l]) : backgroundRow[c];
+                }
+            }
+            for (; x < width; ++x) {
+                const int i = row + x;
+                if (depth[i] < 1.0f)
+                    write(bytes, tx, ty, tx + x, y, colour[0][i], colour[1][i], colour[2][i]);
+                else
+                    writeBackground(bytes, tx, ty, tx + x, y, 1);
+            }
         }
     }
     // A tile no triangle touches, written out directly.
@@ -470,10 +526,7 @@ inline void quantizeBatch(const float (&colour)[3][kBatchLanes], std::uint8_t* b
         for (int i = 0; i < kBatchLanes; i += 4) {
             Float4 v;
             std::memcpy(&v, &colour[c][i], sizeof v);
-            // !(v > 0) -> 0 (NaN too), min(v, 1), then v * 255 + 0.5 truncated: quantize().
-            v = v > 0.0f ? v : Float4{};
-            v = v < 1.0f ? v : Float4{} + 1.0f;
-            Int4 r = __builtin_convertvector(v * 255.0f + 0.5f, Int4);
+            Int4 r = quantizeFour(v);
             std::memcpy(&q[c][i], &r, sizeof r);
         }
     for (int i = 0; i < kBatchLanes; ++i)
@@ -505,112 +558,153 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         thread_local TileBuffers buffers;
         auto index = [&](int x, int y) { return (y - ty) * kTileSize + (x - tx); };
         // Only the rows of this tile are cleared: edge tiles are smaller.
-        for (int y = rect.y0; y < rect.y1; ++y) {
+        for (int y = rect.y0; y < rect.y1; ++y)
             std::fill_n(buffers.depth + index(rect.x0, y), rectWidth, 1.0f);
-            std::fill_n(buffers.owner + index(rect.x0, y), rectWidth, 0u);
-        }
-        std::vector<TileEntry>& entries = buffers.entries;
-        entries.clear();
-        entries.push_back({});  // number 0: no triangle
-        const TileCoverageTarget coverage{buffers.depth, buffers.owner, tx, ty, kTileSize};
+        // Calls visit(object, workspace, range, triangle) for the tile's triangles in draw order.
+        auto forEachBinnedTriangle = [&](auto&& visit) {
+            for (std::size_t object = 0; object < draws.size(); ++object) {
+                const TiledWorkspace& workspace = *draws[object].workspace;
+                const TriangleStore& store = workspace.triangles;
+                for (const BinnedRange& range : workspace.ranges)
+                    for (std::uint32_t i = range.binStart[tile], end = range.binStart[tile + 1];
+                         i < end; ++i) {
+                        // The triangles were written by the front end in mesh order and are read
+                        // here in tile order, mostly from memory: ask for a few ahead, both
+                        // cache lines of the 112-byte record (coverage reads its bounds last).
+                        constexpr std::uint32_t kPrefetchDistance = 8;
+                        if (i + kPrefetchDistance < end) {
+                            const char* ahead = reinterpret_cast<const char*>(
+                                &store[range.order[i + kPrefetchDistance]]);
+                            __builtin_prefetch(ahead);
+                            __builtin_prefetch(ahead + sizeof(TileTriangle) - 1);
+                        }
+                        visit(object, workspace, range, store[range.order[i]]);
+                    }
+            }
+        };
         // Counted in locals: an increment through covered[tile] in the pixel loop is a store
         // the compiler cannot keep in a register.
         std::uint64_t coveredHere = 0, shadedHere = 0;
-        for (std::size_t object = 0; object < draws.size(); ++object) {
-            const TiledWorkspace& workspace = *draws[object].workspace;
-            const TriangleStore& store = workspace.triangles;
-            for (const BinnedRange& range : workspace.ranges)
-                for (std::uint32_t i = range.binStart[tile], end = range.binStart[tile + 1];
-                     i < end; ++i) {
-                    // The triangles were written by the front end in mesh order and are read
-                    // here in tile order, mostly from memory: ask for a few ahead, both cache
-                    // lines of the 112-byte record (coverage reads its bounds at the end).
-                    constexpr std::uint32_t kPrefetchDistance = 8;
-                    if (i + kPrefetchDistance < end) {
-                        const char* ahead = reinterpret_cast<const char*>(
-                            &store[range.order[i + kPrefetchDistance]]);
-                        __builtin_prefetch(ahead);
-                        __builtin_prefetch(ahead + sizeof(TileTriangle) - 1);
-                    }
-                    const TileTriangle& t = store[range.order[i]];
-                    const auto number = static_cast<std::uint32_t>(entries.size());
-                    std::uint64_t passed = rasterizeCoverageInTile(t.setup, rect, coverage, number);
-                    if (passed == 0) continue;
-                    coveredHere += passed;
-                    entries.push_back({&t,
-                                       t.clippedVaryings ? range.clippedVaryings.data()
-                                                         : workspace.vertices.varyings.data(),
-                                       static_cast<std::uint32_t>(object)});
+        if constexpr (kShadedWhileCovered<Shader>) {
+            // Each pixel that passes the depth test takes its colour at once, as in the reference
+            // rasterizer. A flat or Gouraud colour is a few operations, so colouring the pixels
+            // that a later triangle overdraws (under 1% on a closed mesh) costs less than a
+            // visibility buffer's second pass over the tile.
+            const TileColourTarget colourTarget{
+                buffers.depth,
+                {buffers.colour[0], buffers.colour[1], buffers.colour[2]},
+                tx,
+                ty,
+                kTileSize};
+            forEachBinnedTriangle([&](std::size_t, const TiledWorkspace& workspace,
+                                      const BinnedRange& range, const TileTriangle& t) {
+                TriangleColours colours;
+                if constexpr (std::is_same_v<Shader, FlatShader>) {
+                    colours.constant = true;
+                    for (int c = 0; c < 3; ++c) colours.constantColour[c] = t.faceColour[c];
+                } else {
+                    // GouraudShader::pixel: the back colour (varyings 3-5) for a back face, else
+                    // the front one.
+                    const float* varyings =
+                        (t.clippedVaryings ? range.clippedVaryings.data()
+                                           : workspace.vertices.varyings.data()) +
+                        (t.backFace ? 3 : 0);
+                    for (int k = 0; k < 3; ++k) colours.vertex[k] = varyings + t.varyingOffset[k];
+                    colours.mode = target.weights;
                 }
-        }
+                coveredHere += rasterizeColourInTile(t.setup, rect, colourTarget, colours);
+            });
+            shadedHere = coveredHere;
+            writer.writeColourPlanes(buffers.bytes, rect, buffers.depth, buffers.colour);
+        } else {
+            // Phong: a visibility buffer, then per-pixel lighting of each visible pixel once.
+            for (int y = rect.y0; y < rect.y1; ++y)
+                std::fill_n(buffers.owner + index(rect.x0, y), rectWidth, 0u);
+            std::vector<TileEntry>& entries = buffers.entries;
+            entries.clear();
+            entries.push_back({});  // number 0: no triangle
+            const TileCoverageTarget coverage{buffers.depth, buffers.owner, tx, ty, kTileSize};
+            forEachBinnedTriangle([&](std::size_t object, const TiledWorkspace& workspace,
+                                      const BinnedRange& range, const TileTriangle& t) {
+                const auto number = static_cast<std::uint32_t>(entries.size());
+                std::uint64_t passed = rasterizeCoverageInTile(t.setup, rect, coverage, number);
+                if (passed == 0) return;
+                coveredHere += passed;
+                entries.push_back({&t,
+                                   t.clippedVaryings ? range.clippedVaryings.data()
+                                                     : workspace.vertices.varyings.data(),
+                                   static_cast<std::uint32_t>(object)});
+            });
 
-        // Shade each visible pixel once, by the triangle that owns it, and write it out.
-        // Walks the tile row by row: the background where no triangle is visible, and each run of
-        // consecutive pixels of a row that one triangle owns handed to shadeRun(entry, x, y, n)
-        // at once; beginRun(entry) is told of the run first and says how long it may be.
-        auto forEachRun = [&](auto&& beginRun, auto&& shadeRun) {
-            for (int y = rect.y0; y < rect.y1; ++y) {
-                const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
-                for (int x = rect.x0; x < rect.x1;) {
-                    const std::uint32_t owner = ownerRow[x - tx];
-                    if (owner == 0) {
+            // Shade each visible pixel once, by the triangle that owns it, and write it out.
+            // Walks the tile row by row: the background where no triangle is visible, and each run
+            // of consecutive pixels of a row that one triangle owns handed to shadeRun(entry, x, y,
+            // n) at once; beginRun(entry) is told of the run first and says how long it may be.
+            auto forEachRun = [&](auto&& beginRun, auto&& shadeRun) {
+                for (int y = rect.y0; y < rect.y1; ++y) {
+                    const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
+                    for (int x = rect.x0; x < rect.x1;) {
+                        const std::uint32_t owner = ownerRow[x - tx];
+                        if (owner == 0) {
+                            int n = 1;
+                            while (x + n < rect.x1 && ownerRow[x + n - tx] == 0) ++n;
+                            writer.writeBackground(buffers.bytes, tx, ty, x, y, n);
+                            x += n;
+                            continue;
+                        }
+                        const TileEntry& entry = entries[owner];
+                        const int limit = beginRun(entry);
+                        int n = 1;
+                        while (n < limit && x + n < rect.x1 && ownerRow[x + n - tx] == owner) ++n;
+                        shadeRun(entry, x, y, n);
+                        x += n;
+                        shadedHere += static_cast<std::uint64_t>(n);
+                    }
+                }
+            };
+            // Groups the tile's visible pixels by the triangle that owns them (a counting sort over
+            // the owner buffer, in row order) and writes the background: afterwards entry o's
+            // pixels are buffers.pixelsByEntry[start[o - 1] .. start[o]), with start the array
+            // returned. Small triangles are then shaded triangle by triangle, each one's pixels
+            // interpolated together in vectors (interpolatePixels) rather than in runs of one or
+            // two per row.
+            auto groupPixelsByOwner = [&]() -> const std::vector<std::uint32_t>& {
+                const auto entryCount = static_cast<std::uint32_t>(entries.size());
+                std::vector<std::uint32_t>& start = buffers.entryStart;
+                start.assign(entryCount + 1, 0);
+                for (int y = rect.y0; y < rect.y1; ++y) {
+                    const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
+                    for (int x = rect.x0; x < rect.x1;) {
+                        if (ownerRow[x - tx] != 0) {
+                            ++start[ownerRow[x - tx] + 1];
+                            ++x;
+                            continue;
+                        }
                         int n = 1;
                         while (x + n < rect.x1 && ownerRow[x + n - tx] == 0) ++n;
                         writer.writeBackground(buffers.bytes, tx, ty, x, y, n);
                         x += n;
-                        continue;
                     }
-                    const TileEntry& entry = entries[owner];
-                    const int limit = beginRun(entry);
-                    int n = 1;
-                    while (n < limit && x + n < rect.x1 && ownerRow[x + n - tx] == owner) ++n;
-                    shadeRun(entry, x, y, n);
-                    x += n;
-                    shadedHere += static_cast<std::uint64_t>(n);
                 }
-            }
-        };
-        // Groups the tile's visible pixels by the triangle that owns them (a counting sort over
-        // the owner buffer, in row order) and writes the background: afterwards entry o's pixels
-        // are buffers.pixelsByEntry[start[o - 1] .. start[o]), with start the array returned.
-        // Small triangles are then shaded triangle by triangle, each one's pixels interpolated
-        // together in vectors (interpolatePixels) rather than in runs of one or two per row.
-        auto groupPixelsByOwner = [&]() -> const std::vector<std::uint32_t>& {
-            const auto entryCount = static_cast<std::uint32_t>(entries.size());
-            std::vector<std::uint32_t>& start = buffers.entryStart;
-            start.assign(entryCount + 1, 0);
-            for (int y = rect.y0; y < rect.y1; ++y) {
-                const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
-                for (int x = rect.x0; x < rect.x1;) {
-                    if (ownerRow[x - tx] != 0) {
-                        ++start[ownerRow[x - tx] + 1];
-                        ++x;
-                        continue;
-                    }
-                    int n = 1;
-                    while (x + n < rect.x1 && ownerRow[x + n - tx] == 0) ++n;
-                    writer.writeBackground(buffers.bytes, tx, ty, x, y, n);
-                    x += n;
+                for (std::uint32_t o = 0; o < entryCount; ++o) start[o + 1] += start[o];
+                shadedHere += start[entryCount];
+                // Filling moves each start[o] to the end of entry o's pixels (start[0] stays 0: no
+                // pixel has owner 0 here).
+                for (int y = rect.y0; y < rect.y1; ++y) {
+                    const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
+                    for (int x = rect.x0; x < rect.x1; ++x)
+                        if (const std::uint32_t owner = ownerRow[x - tx]; owner != 0)
+                            buffers.pixelsByEntry[start[owner]++] =
+                                static_cast<std::uint16_t>(index(x, y));
                 }
-            }
-            for (std::uint32_t o = 0; o < entryCount; ++o) start[o + 1] += start[o];
-            shadedHere += start[entryCount];
-            // Filling moves each start[o] to the end of entry o's pixels (start[0] stays 0: no
-            // pixel has owner 0 here).
-            for (int y = rect.y0; y < rect.y1; ++y) {
-                const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
-                for (int x = rect.x0; x < rect.x1; ++x)
-                    if (const std::uint32_t owner = ownerRow[x - tx]; owner != 0)
-                        buffers.pixelsByEntry[start[owner]++] =
-                            static_cast<std::uint16_t>(index(x, y));
-            }
-            return start;
-        };
-        // Interpolates K varyings of the pixels [i, i + m) of pixelsByEntry, all owned by t,
-        // into out, in as many lanes as they need.
-        auto interpolateGroup =
-            [&]<int KV>(const TileTriangle& t, const double origin[3], std::uint32_t i, int m,
-                        const float* v0, const float* v1, const float* v2, float* const out[KV]) {
+                return start;
+            };
+            // Interpolates K varyings of the pixels [i, i + m) of pixelsByEntry, all owned by t,
+            // into out, in as many lanes as they need.
+            auto interpolateGroup = [&]<int KV>(const TileTriangle& t, const double origin[3],
+                                                std::uint32_t i, int m, const float* v0,
+                                                const float* v1, const float* v2,
+                                                float* const out[KV]) {
                 const std::uint16_t* pixels = buffers.pixelsByEntry + i;
                 if (m <= 4)
                     interpolatePixels<KV, 4>(t.setup, origin, pixels, m, v0, v1, v2, target.weights,
@@ -622,14 +716,12 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                     interpolatePixels<KV, kBatchLanes>(t.setup, origin, pixels, m, v0, v1, v2,
                                                        target.weights, out);
             };
-        auto edgeOrigin = [&](const TileTriangle& t, double origin[3]) {
-            std::int64_t e[3];
-            edgeValuesAt(t.setup, tx, ty, e);
-            for (int k = 0; k < 3; ++k) origin[k] = static_cast<double>(e[k]);
-        };
-        const bool smallTriangles = coveredHere < 32 * (entries.size() - 1);
-        alignas(64) float run[K > 0 ? K : 1][kBatchLanes];
-        if constexpr (std::is_same_v<Shader, PhongShader>) {
+            auto edgeOrigin = [&](const TileTriangle& t, double origin[3]) {
+                std::int64_t e[3];
+                edgeValuesAt(t.setup, tx, ty, e);
+                for (int k = 0; k < 3; ++k) origin[k] = static_cast<double>(e[k]);
+            };
+            const bool smallTriangles = coveredHere < 32 * (entries.size() - 1);
             // Per-pixel lighting kBatchLanes pixels at a time, whichever triangles of one object
             // (one material) they belong to. Small triangles (under 32 covered pixels each on
             // average, as dense meshes have) fill the batch triangle by triangle, their pixels
@@ -730,82 +822,6 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                 forEachRun(beginPixels, shadeRun);
             }
             if (lanes > 0) flush();
-        } else {
-            bool groupedGouraud = false;
-            if constexpr (std::is_same_v<Shader, GouraudShader>) {
-                // Small triangles triangle by triangle, as Phong's: only the colour each shows
-                // (GouraudShader::pixel: varyings 3-5 for a back face) is interpolated.
-                groupedGouraud = smallTriangles;
-                if (groupedGouraud) {
-                    const auto entryCount = static_cast<std::uint32_t>(entries.size());
-                    const std::vector<std::uint32_t>& start = groupPixelsByOwner();
-                    for (std::uint32_t o = 1; o < entryCount; ++o) {
-                        const TileEntry& entry = entries[o];
-                        const TileTriangle& t = *entry.triangle;
-                        double origin[3];
-                        edgeOrigin(t, origin);
-                        const float* colours = entry.varyings + (t.backFace ? 3 : 0);
-                        float* const rows[3] = {run[0], run[1], run[2]};
-                        for (std::uint32_t i = start[o - 1]; i < start[o];) {
-                            const int m = static_cast<int>(std::min<std::uint32_t>(
-                                start[o] - i, static_cast<std::uint32_t>(kBatchLanes)));
-                            interpolateGroup.template operator()<3>(
-                                t, origin, i, m, colours + t.varyingOffset[0],
-                                colours + t.varyingOffset[1], colours + t.varyingOffset[2], rows);
-                            for (int j = 0; j < m; ++j) {
-                                const int p = buffers.pixelsByEntry[i + j];
-                                writer.write(buffers.bytes, tx, ty, tx + p % kTileSize,
-                                             ty + p / kTileSize, run[0][j], run[1][j], run[2][j]);
-                            }
-                            i += static_cast<std::uint32_t>(m);
-                        }
-                    }
-                }
-            }
-            auto beginRun = [](const TileEntry&) { return kBatchLanes; };
-            auto shadeRun = [&](const TileEntry& entry, int x, int y, int n) {
-                const TileTriangle& t = *entry.triangle;
-                if constexpr (std::is_same_v<Shader, GouraudShader>) {
-                    // GouraudShader::pixel: the back colour (varyings 3-5) for a back face, else
-                    // the front one; only those three are interpolated.
-                    float* rows[3] = {run[0], run[1], run[2]};
-                    interpolateRun<3>(t, entry.varyings + (t.backFace ? 3 : 0), target.weights, x,
-                                      y, n, rows);
-                    for (int i = 0; i < n; ++i)
-                        writer.write(buffers.bytes, tx, ty, x + i, y, run[0][i], run[1][i],
-                                     run[2][i]);
-                    return;
-                } else if constexpr (std::is_same_v<Shader, FlatShader>) {
-                    // One colour for the whole run, encoded once.
-                    const Vec3 c = t.faceColour;
-                    if (writer.encodesLinearBytes()) {
-                        std::uint8_t encoded[3];
-                        encodePixel(c.x, c.y, c.z, false, encoded);
-                        for (int i = 0; i < n; ++i)
-                            std::memcpy(writer.tileBytesAt(buffers.bytes, tx, ty, x + i, y),
-                                        encoded, 3);
-                    } else {
-                        for (int i = 0; i < n; ++i)
-                            writer.write(buffers.bytes, tx, ty, x + i, y, c.x, c.y, c.z);
-                    }
-                    return;
-                }
-                if constexpr (K > 0) {
-                    float* rows[K];
-                    for (int v = 0; v < K; ++v) rows[v] = run[v];
-                    interpolateRun<K>(*entry.triangle, entry.varyings, target.weights, x, y, n,
-                                      rows);
-                }
-                const Shader& shader = *draws[entry.object].shader;
-                for (int i = 0; i < n; ++i) {
-                    float interpolated[K > 0 ? K : 1];
-                    for (int v = 0; v < K; ++v) interpolated[v] = run[v][i];
-                    Vec3 c = shader.pixel(interpolated, entry.triangle->faceColour,
-                                          entry.triangle->backFace);
-                    writer.write(buffers.bytes, tx, ty, x + i, y, c.x, c.y, c.z);
-                }
-            };
-            if (!groupedGouraud) forEachRun(beginRun, shadeRun);
         }
         writer.finishTile(buffers.bytes, rect);
         covered[tile] = coveredHere;
