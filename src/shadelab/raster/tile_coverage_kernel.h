@@ -154,6 +154,9 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
 
     // The depth test of one group of N pixels at x, given which are inside the edges and
     // their edge values as floats.
+    // A triangle of a few groups of pixels (a dense mesh's) writes each of them without testing
+    // whether any of its pixels passed: those tests are hard to predict.
+    const bool fewGroups = (y1 - y0) * ((x1 - groupX0 + N - 1) / N) <= 4;
     auto shadeGroup = [&](std::ptrdiff_t rowPixel, int x, IntN covered, const FloatN f[3]) {
         const IntN column = IntN{} + x + lane;
         covered &= (column >= x0) & (column < x1);
@@ -164,7 +167,7 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
         __builtin_memcpy(&stored, target.depth + pixel, sizeof stored);
         IntN pass = covered & (z < stored);
         const int passBits = laneBits(pass);
-        if (passBits == 0) return;
+        if (passBits == 0 && !fewGroups) return;
         FloatN newDepth = pass ? z : stored;
         __builtin_memcpy(target.depth + pixel, &newDepth, sizeof newDepth);
         write(pixel, pass, b0, b1, b2);
@@ -189,7 +192,7 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
             IntN e[3] = {row[0], row[1], row[2]};
             for (int x = groupX0; x < x1; x += N) {
                 IntN covered = (e[0] >= limit[0]) & (e[1] >= limit[1]) & (e[2] >= limit[2]);
-                if (laneBits(covered) != 0) {
+                if (fewGroups || laneBits(covered) != 0) {
                     const FloatN f[3] = {__builtin_convertvector(e[0], FloatN),
                                          __builtin_convertvector(e[1], FloatN),
                                          __builtin_convertvector(e[2], FloatN)};

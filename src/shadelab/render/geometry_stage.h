@@ -53,6 +53,10 @@ struct VertexStageOutput {
     HugeVector<float> varyings;         // varyingCount per vertex
     HugeVector<std::uint8_t> outcodes;  // clip outcode, or kNonFiniteOutcode
     HugeVector<FixedVertex> screen;     // valid where the outcode is 0
+    // Gouraud's colours not lit yet (the tiled pipeline lights only the vertices of triangles
+    // that survive culling, after set-up): set-up lights the vertices of the triangles it clips
+    // itself, with GouraudShader::vertex.
+    bool varyingsDeferred = false;
 
     Vec3 positionView(std::size_t i) const {
         if (positionsInVaryings) {
@@ -67,20 +71,21 @@ struct VertexStageOutput {
 template <class Shader>
 constexpr bool kPositionInVaryings = std::is_same_v<Shader, PhongShader>;
 
-// Gouraud's vertex stage, eight vertices at a time through the SIMD kernel: the same bits as
-// GouraudShader::vertex, which lights normalizeForShading(n) and its negation (normalising -n gives
-// exactly the negated unit normal). needBackColours false (back faces culled) leaves the back
-// colour equal to the front one, as it is never used.
+// Gouraud's lighting of vertices ids[0 .. count), kBatchLanes at a time through the SIMD kernel:
+// the same bits as GouraudShader::vertex, which lights normalizeForShading(n) and its negation
+// (normalising -n gives exactly the negated unit normal). needBackColours false (back faces
+// culled) leaves the back colour equal to the front one, as it is never used.
 inline void gouraudVertexColours(const ShadingMesh& mesh, const Mat4& normalFromObject,
                                  const GouraudShader& shader, bool needBackColours,
-                                 std::size_t begin, std::size_t end, VertexStageOutput& out) {
+                                 const std::uint32_t* ids, std::size_t count,
+                                 VertexStageOutput& out) {
     const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
     const bool back = shader.twoSided && needBackColours;
     IlluminationBatch front, flipped;
-    for (std::size_t first = begin; first < end; first += kBatchLanes) {
-        int count = static_cast<int>(std::min<std::size_t>(kBatchLanes, end - first));
+    for (std::size_t first = 0; first < count; first += kBatchLanes) {
+        const int lanes = static_cast<int>(std::min<std::size_t>(kBatchLanes, count - first));
         for (int l = 0; l < kBatchLanes; ++l) {
-            std::size_t i = first + static_cast<std::size_t>(std::min(l, count - 1));
+            const std::size_t i = ids[first + static_cast<std::size_t>(std::min(l, lanes - 1))];
             Vec3 p = out.positionsView[i];
             Vec3 n = transformDirection(normalFromObject, mesh.normals[i]);
             for (int c = 0; c < 3; ++c) {
@@ -92,8 +97,9 @@ inline void gouraudVertexColours(const ShadingMesh& mesh, const Mat4& normalFrom
         illuminate(*shader.lighting, *shader.material, front);
         if (back) illuminate(*shader.lighting, *shader.material, flipped);
         const IlluminationBatch& backSource = back ? flipped : front;
-        for (int l = 0; l < count; ++l) {
-            float* v = out.varyings.data() + (first + l) * GouraudShader::kVaryingCount;
+        for (int l = 0; l < lanes; ++l) {
+            float* v = out.varyings.data() +
+                       static_cast<std::size_t>(ids[first + l]) * GouraudShader::kVaryingCount;
             for (int c = 0; c < 3; ++c) {
                 v[c] = front.colour[c][l];
                 v[3 + c] = backSource.colour[c][l];
@@ -177,19 +183,20 @@ bool vertexStageFourLanes(const ShadingMesh& mesh, const Mat4& viewFromObject,
     return true;
 }
 
-// Fills out (reusing its memory from an earlier frame). needBackColours: whether back faces can
-// be drawn (false when they are culled), which spares Gouraud's second lighting per vertex.
-// kBatched: Gouraud lighting through the SIMD kernel (the tiled pipeline), or through
-// GouraudShader::vertex one vertex at a time (the reference, the scalar path kept beside it).
+// Fills out (reusing its memory from an earlier frame). kBatched: the tiled pipeline's, four
+// vertices at a time and with Gouraud's lighting left to it (varyingsDeferred: it lights only the
+// vertices of triangles that survive culling, through the SIMD kernel), or the reference's, one
+// vertex at a time with GouraudShader::vertex (the scalar path kept beside it).
 template <bool kBatched, class Shader>
 void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const Mat4& clipFromView,
                     const Shader& shader, const ClipPlanes& planes, int width, int height,
-                    int threads, bool needBackColours, VertexStageOutput& out) {
+                    int threads, VertexStageOutput& out) {
     constexpr int K = Shader::kVaryingCount;
     const std::size_t n = mesh.positions.size();
     const Mat4 normalFromObject = normalMatrix(viewFromObject);
     out.varyingCount = K;
     out.positionsInVaryings = kPositionInVaryings<Shader>;
+    out.varyingsDeferred = kBatched && std::is_same_v<Shader, GouraudShader>;
     out.positionsView.resize(kPositionInVaryings<Shader> ? 0 : n);
     out.varyings.resize(n * K);
     out.outcodes.resize(n);
@@ -219,8 +226,6 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
             out.outcodes[i] = static_cast<std::uint8_t>(outcode(clip, planes));
             if (out.outcodes[i] == 0) out.screen[i] = snapVertex(project(clip, width, height));
         }
-        if constexpr (kBatched && std::is_same_v<Shader, GouraudShader>)
-            gouraudVertexColours(mesh, normalFromObject, shader, needBackColours, begin, end, out);
     });
 }
 
@@ -330,6 +335,14 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
             // Recomputed rather than stored for every vertex: the same expression as in the
             // vertex stage, so the same bits, and only the few clipped triangles need it.
             in[k].position = params.clipFromView * Vec4(vs.positionView(tri[k]), 1.0f);
+            if (vs.varyingsDeferred) {
+                // As the reference's vertex stage lights it.
+                shader.vertex(
+                    vs.positionView(tri[k]),
+                    normalizeForShading(transformDirection(normalFromObject, mesh.normals[tri[k]])),
+                    in[k].varyings);
+                continue;
+            }
             for (int v = 0; v < K; ++v) in[k].varyings[v] = vs.varyings[tri[k] * K + v];
         }
         ClipVertex polygon[kMaxClippedVertices];

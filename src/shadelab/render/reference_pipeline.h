@@ -20,8 +20,7 @@ void drawMeshReference(const ShadingMesh& mesh, const DrawParams& draw, const Sh
         target.width,      target.height, guardBandPlanes(target.width, target.height)};
     VertexStageOutput vs;
     runVertexStage<false>(mesh, draw.viewFromObject, draw.clipFromView, shader, params.planes,
-                          target.width, target.height, target.threads, draw.cull != CullMode::Back,
-                          vs);
+                          target.width, target.height, target.threads, vs);
     const Mat4 normalFromObject = normalMatrix(draw.viewFromObject);
 
     struct DrawTriangle {

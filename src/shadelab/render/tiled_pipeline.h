@@ -149,6 +149,7 @@ inline void binRange(BinnedRange& range, const TriangleStore& store, const TileG
 // same scene touches no new pages.
 struct TiledWorkspace {
     VertexStageOutput vertices;
+    HugeVector<std::uint8_t> vertexUsed;  // Gouraud: by a triangle that survived set-up
     TriangleStore triangles;
     std::vector<BinnedRange> ranges;
 };
@@ -195,13 +196,15 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
     {
         StageTimer timer(target.stats.vertexMs);
         runVertexStage<true>(mesh, draw.viewFromObject, draw.clipFromView, shader, params.planes,
-                             target.width, target.height, target.threads,
-                             draw.cull != CullMode::Back, vs);
+                             target.width, target.height, target.threads, vs);
     }
+    // Gouraud: which vertices the triangles that survive set-up use, lit afterwards.
+    constexpr bool kLightsUsedVertices = std::is_same_v<Shader, GouraudShader>;
+    if constexpr (kLightsUsedVertices) workspace.vertexUsed.assign(mesh.positions.size(), 0);
     const Mat4 normalFromObject = normalMatrix(draw.viewFromObject);
     const TileGrid grid(target.width, target.height);
 
-    StageTimer timer(target.stats.setupMs);
+    std::optional<StageTimer> setUpTimer(target.stats.setupMs);
     const std::size_t triangleCount = mesh.triangles.size();
     const int rangeCount =
         static_cast<int>((triangleCount + kRangeTriangles - 1) / kRangeTriangles);
@@ -231,6 +234,9 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
                 for (int k = 0; k < 3; ++k) {
                     if (!s.fan) {
                         t.varyingOffset[k] = s.vertexIds[k] * K;
+                        if constexpr (kLightsUsedVertices)  // ranges share vertices
+                            std::atomic_ref<std::uint8_t>(workspace.vertexUsed[s.vertexIds[k]])
+                                .store(1, std::memory_order_relaxed);
                         continue;
                     }
                     t.varyingOffset[k] = static_cast<std::uint32_t>(range.clippedVaryings.size());
@@ -246,6 +252,21 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
         target.addCounters(range.counters);
         target.stats.trianglesBinned += range.triangles.size();
         target.stats.binEntries += range.order.size();
+    }
+    setUpTimer.reset();
+    if constexpr (kLightsUsedVertices) {
+        StageTimer timer(target.stats.vertexMs);
+        // About a third of a closed mesh's vertices, seen from outside with back faces culled.
+        constexpr std::size_t kChunk = 4096;
+        const std::size_t n = mesh.positions.size();
+        parallelFor(static_cast<int>((n + kChunk - 1) / kChunk), target.threads, [&](int chunk) {
+            std::uint32_t ids[kChunk];
+            std::size_t count = 0;
+            for (std::size_t i = chunk * kChunk, end = std::min(n, i + kChunk); i < end; ++i)
+                if (workspace.vertexUsed[i]) ids[count++] = static_cast<std::uint32_t>(i);
+            gouraudVertexColours(mesh, normalFromObject, shader, draw.cull != CullMode::Back, ids,
+                                 count, vs);
+        });
     }
 }
 
