@@ -306,19 +306,21 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
         TriangleSetup setup;
         if ((codes[0] | codes[1] | codes[2]) == 0) {
             // Wholly inside: the common case, straight from the vertex stage.
-            FixedVertex fixed[3] = {vs.screen[tri[0]], vs.screen[tri[1]], vs.screen[tri[2]]};
+            const FixedVertex &a = vs.screen[tri[0]], &b = vs.screen[tri[1]],
+                              &c = vs.screen[tri[2]];
             if (params.cull != CullMode::None) {
                 // Cull on the sign of the area before the rest of the set-up: with back faces
                 // culled, half of a closed mesh goes no further. (The set-up's own area test
-                // gives the same facing: frontFacing is area < 0.)
+                // gives the same facing: frontFacing is area < 0.) Read in place: copying the
+                // vertices first and reading them back costs more than the test.
                 std::int64_t area =
-                    std::int64_t{fixed[1].x - fixed[0].x} * (fixed[2].y - fixed[0].y) -
-                    std::int64_t{fixed[1].y - fixed[0].y} * (fixed[2].x - fixed[0].x);
+                    std::int64_t{b.x - a.x} * (c.y - a.y) - std::int64_t{b.y - a.y} * (c.x - a.x);
                 if (area != 0 && isCulled(area > 0)) {
                     ++counters.culled;
                     continue;
                 }
             }
+            const FixedVertex fixed[3] = {a, b, c};
             if (!setupTriangle(fixed, viewport, setup)) continue;
             bool backFace = !setup.frontFacing;
             if (isCulled(backFace)) {
