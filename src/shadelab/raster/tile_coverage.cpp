@@ -27,4 +27,8 @@ TileColourFn tileColourForThisCpu() {
     return useAvx2() ? detail::rasterizeColourInTileAvx2 : detail::rasterizeColourInTileSse2;
 }
 
+TileVaryingsFn tileVaryingsForThisCpu() {
+    return useAvx2() ? detail::rasterizeVaryingsInTileAvx2 : detail::rasterizeVaryingsInTileSse2;
+}
+
 }  // namespace shadelab

@@ -44,6 +44,30 @@ struct TriangleColours {
     WeightMode mode = WeightMode::Perspective;
 };
 
+// Where the Phong kernel appends the pixels that pass, in the order they pass: each one's index
+// in the tile (y - y0) * stride + (x - x0) and its six varyings, one plane each. Whole vectors are
+// stored, so the planes need room for count + the pixels of clipRect + 8 entries.
+struct PixelStream {
+    static constexpr int kVaryings = 6;
+    std::uint32_t* pixel;
+    float* varyings[kVaryings];
+    std::uint32_t count = 0;
+};
+
+struct TileStreamTarget {
+    float* depth;
+    int x0, y0, stride;  // stride a multiple of 8
+    PixelStream* stream;
+};
+
+// The varyings a Phong triangle interpolates: its input vertices' six each (eye-space position
+// and normal), with weights in mode; negateNormal: a back face lit on both sides.
+struct TriangleVaryings {
+    const float* vertex[3] = {nullptr, nullptr, nullptr};
+    WeightMode mode = WeightMode::Perspective;
+    bool negateNormal = false;
+};
+
 // Whether every edge value t can reach within its bounding box, widened by eight pixels each way
 // for the lanes a group of pixels computes beyond it, fits 32 bits: |e| <= 2 spanX spanY.
 inline bool edgeValuesFit32Bits(const TriangleSetup& t) {
@@ -65,9 +89,16 @@ using TileColourFn = std::uint64_t (*)(const TriangleSetup& t, const PixelRect& 
                                        const TileColourTarget& target,
                                        const TriangleColours& colours);
 
+// Rasterizes t within clipRect as TileCoverageFn does, appending the pixels that pass and their
+// interpolated varyings to target.stream.
+using TileVaryingsFn = std::uint64_t (*)(const TriangleSetup& t, const PixelRect& clipRect,
+                                         const TileStreamTarget& target,
+                                         const TriangleVaryings& varyings);
+
 // The implementations for this CPU (AVX2 or SSE2; SHADELAB_ISA=sse2 forces the portable ones).
 TileCoverageFn tileCoverageForThisCpu();
 TileColourFn tileColourForThisCpu();
+TileVaryingsFn tileVaryingsForThisCpu();
 
 inline std::uint64_t rasterizeCoverageInTile(const TriangleSetup& t, const PixelRect& clipRect,
                                              const TileCoverageTarget& target,
@@ -83,6 +114,13 @@ inline std::uint64_t rasterizeColourInTile(const TriangleSetup& t, const PixelRe
     return chosen(t, clipRect, target, colours);
 }
 
+inline std::uint64_t rasterizeVaryingsInTile(const TriangleSetup& t, const PixelRect& clipRect,
+                                             const TileStreamTarget& target,
+                                             const TriangleVaryings& varyings) {
+    static const TileVaryingsFn chosen = tileVaryingsForThisCpu();
+    return chosen(t, clipRect, target, varyings);
+}
+
 namespace detail {
 std::uint64_t rasterizeCoverageInTileSse2(const TriangleSetup&, const PixelRect&,
                                           const TileCoverageTarget&, std::uint32_t);
@@ -92,6 +130,10 @@ std::uint64_t rasterizeColourInTileSse2(const TriangleSetup&, const PixelRect&,
                                         const TileColourTarget&, const TriangleColours&);
 std::uint64_t rasterizeColourInTileAvx2(const TriangleSetup&, const PixelRect&,
                                         const TileColourTarget&, const TriangleColours&);
+std::uint64_t rasterizeVaryingsInTileSse2(const TriangleSetup&, const PixelRect&,
+                                          const TileStreamTarget&, const TriangleVaryings&);
+std::uint64_t rasterizeVaryingsInTileAvx2(const TriangleSetup&, const PixelRect&,
+                                          const TileStreamTarget&, const TriangleVaryings&);
 }  // namespace detail
 
 }  // namespace shadelab

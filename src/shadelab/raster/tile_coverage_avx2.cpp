@@ -20,4 +20,10 @@ __attribute__((flatten)) std::uint64_t rasterizeColourInTileAvx2(const TriangleS
     return rasterizeColourLanes<8>(t, clipRect, target, colours);
 }
 
+__attribute__((flatten)) std::uint64_t rasterizeVaryingsInTileAvx2(
+    const TriangleSetup& t, const PixelRect& clipRect, const TileStreamTarget& target,
+    const TriangleVaryings& varyings) {
+    return rasterizeVaryingsLanes<8>(t, clipRect, target, varyings);
+}
+
 }  // namespace shadelab::detail

@@ -47,7 +47,7 @@ struct OwnerWrite {
 
     OwnerWrite(const TileCoverageTarget& target, std::uint32_t n)
         : owner(target.owner), number(IntN{} + static_cast<std::int32_t>(n)) {}
-    void operator()(std::ptrdiff_t pixel, IntN pass, FloatN, FloatN, FloatN) const {
+    void operator()(std::ptrdiff_t pixel, IntN pass, int, FloatN, FloatN, FloatN) const {
         IntN owners;
         __builtin_memcpy(&owners, owner + pixel, sizeof owners);
         owners = pass ? number : owners;
@@ -62,21 +62,28 @@ template <int N>
 struct ColourWrite {
     using FloatN = typename CoverageVectors<N>::Float;
     using IntN = typename CoverageVectors<N>::Int;
+    // Everything is copied in: the vector stores (memcpy) may alias anything the caller holds,
+    // which would have every group reload it.
     float* plane[3];
-    const TriangleColours& colours;
-    bool perspective, swapped;
+    bool constant, perspective, swapped;
+    float vertex[3][3];  // the constant colour in vertex[0]
     FloatN invW[3];
 
     ColourWrite(const TriangleSetup& t, const TileColourTarget& target, const TriangleColours& c)
         : plane{target.colour[0], target.colour[1], target.colour[2]},
-          colours(c),
+          constant(c.constant),
           perspective(c.mode == WeightMode::Perspective),
           swapped(t.source[1] == 2),
-          invW{FloatN{} + t.invW[0], FloatN{} + t.invW[1], FloatN{} + t.invW[2]} {}
-    void operator()(std::ptrdiff_t pixel, IntN pass, FloatN b0, FloatN b1, FloatN b2) const {
+          vertex{},
+          invW{FloatN{} + t.invW[0], FloatN{} + t.invW[1], FloatN{} + t.invW[2]} {
+        for (int k = 0; k < 3; ++k)
+            for (int i = 0; i < 3; ++i)
+                vertex[i][k] = constant ? (i == 0 ? c.constantColour[k] : 0.0f) : c.vertex[i][k];
+    }
+    void operator()(std::ptrdiff_t pixel, IntN pass, int, FloatN b0, FloatN b1, FloatN b2) const {
         FloatN c[3];
-        if (colours.constant) {
-            for (int k = 0; k < 3; ++k) c[k] = FloatN{} + colours.constantColour[k];
+        if (constant) {
+            for (int k = 0; k < 3; ++k) c[k] = FloatN{} + vertex[0][k];
         } else {
             if (perspective) {
                 b0 *= invW[0];
@@ -88,8 +95,8 @@ struct ColourWrite {
                 b2 *= invSum;
             }
             const FloatN w0 = b0, w1 = swapped ? b2 : b1, w2 = swapped ? b1 : b2;
-            const float* const* v = colours.vertex;
-            for (int k = 0; k < 3; ++k) c[k] = w0 * v[0][k] + w1 * v[1][k] + w2 * v[2][k];
+            for (int k = 0; k < 3; ++k)
+                c[k] = w0 * vertex[0][k] + w1 * vertex[1][k] + w2 * vertex[2][k];
         }
         for (int k = 0; k < 3; ++k) {
             FloatN old;
@@ -100,11 +107,83 @@ struct ColourWrite {
     }
 };
 
+// For each N-bit mask, the lanes whose bit is set, in order, then zeros: the shuffle that packs
+// the lanes that passed to the front of a vector (AVX2 has no compress instruction).
+template <int N>
+struct PackingShuffles {
+    std::int32_t lanes[1 << N][N];
+    constexpr PackingShuffles() : lanes{} {
+        for (int mask = 0; mask < (1 << N); ++mask)
+            for (int lane = 0, next = 0; lane < N; ++lane)
+                if (mask & (1 << lane)) lanes[mask][next++] = lane;
+    }
+};
+
+// What the Phong kernel stores for the pixels that pass: appends each one's index in the tile
+// and its six varyings (the weights of interpolationWeights, summed in input vertex order as the
+// tiled pipeline's varyingsFromBarycentrics does; the normal negated for a back face lit on both
+// sides, as PhongShader::pixel does) to the stream, in the order they pass.
+template <int N>
+struct VaryingsWrite {
+    using FloatN = typename CoverageVectors<N>::Float;
+    using IntN = typename CoverageVectors<N>::Int;
+    static constexpr int K = PixelStream::kVaryings;
+    static constexpr PackingShuffles<N> kPacking{};
+    // Copied in, as ColourWrite's; count is written back by finish().
+    float* plane[K];
+    std::uint32_t* pixelOut;
+    mutable std::uint32_t count;
+    bool perspective, swapped, negateNormal;
+    float vertex[3][K];
+    FloatN invW[3];
+    IntN lane;
+
+    VaryingsWrite(const TriangleSetup& t, const TileStreamTarget& target, const TriangleVaryings& v)
+        : pixelOut(target.stream->pixel),
+          count(target.stream->count),
+          perspective(v.mode == WeightMode::Perspective),
+          swapped(t.source[1] == 2),
+          negateNormal(v.negateNormal),
+          invW{FloatN{} + t.invW[0], FloatN{} + t.invW[1], FloatN{} + t.invW[2]},
+          lane(rampOf<IntN, std::int32_t>(0, 1, std::make_integer_sequence<int, N>{})) {
+        for (int k = 0; k < K; ++k) {
+            plane[k] = target.stream->varyings[k];
+            for (int i = 0; i < 3; ++i) vertex[i][k] = v.vertex[i][k];
+        }
+    }
+    void operator()(std::ptrdiff_t pixel, IntN, int passBits, FloatN b0, FloatN b1,
+                    FloatN b2) const {
+        if (perspective) {
+            b0 *= invW[0];
+            b1 *= invW[1];
+            b2 *= invW[2];
+            const FloatN invSum = 1.0f / (b0 + b1 + b2);
+            b0 *= invSum;
+            b1 *= invSum;
+            b2 *= invSum;
+        }
+        const FloatN w0 = b0, w1 = swapped ? b2 : b1, w2 = swapped ? b1 : b2;
+        IntN pack;
+        __builtin_memcpy(&pack, kPacking.lanes[passBits], sizeof pack);
+        for (int k = 0; k < K; ++k) {
+            FloatN value = w0 * vertex[0][k] + w1 * vertex[1][k] + w2 * vertex[2][k];
+            if (k >= 3 && negateNormal) value = -value;
+            value = __builtin_shuffle(value, pack);
+            __builtin_memcpy(plane[k] + count, &value, sizeof value);
+        }
+        const IntN pixels =
+            __builtin_shuffle(IntN{} + static_cast<std::int32_t>(pixel) + lane, pack);
+        __builtin_memcpy(pixelOut + count, &pixels, sizeof pixels);
+        count += static_cast<std::uint32_t>(__builtin_popcount(passBits));
+    }
+    void finish(PixelStream& stream) const { stream.count = count; }
+};
+
 // Rasterizes t within clipRect (inside the target's tile): for each covered pixel whose depth
 // is less than the stored one, stores the depth and has write store what else the pixel gets
-// (write(pixel, pass, b0, b1, b2): the index of the group's first pixel in the tile's buffers,
-// which lanes passed, and their screen barycentrics). Returns how many pixels passed, as
-// rasterizeTriangle does.
+// (write(pixel, pass, passBits, b0, b1, b2): the index of the group's first pixel in the tile's
+// buffers, which lanes passed as a mask and as bits, and their screen barycentrics). Returns how
+// many pixels passed, as rasterizeTriangle does.
 template <int N, class Target, class Write>
 inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& clipRect,
                                     const Target& target, const Write& write) {
@@ -139,6 +218,9 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
             if (std::max({left, right, left + rows, right + rows}) < threshold[k]) return 0;
         }
     }
+    // The target in locals, as the writes' members (see ColourWrite).
+    float* const depth = target.depth;
+    const int tileX0 = target.x0, tileY0 = target.y0, stride = target.stride;
     const FloatN invArea = FloatN{} + t.invDoubleArea;
     const FloatN z0 = FloatN{} + t.z[0], z1 = FloatN{} + t.z[1], z2 = FloatN{} + t.z[2];
     const auto lanes = std::make_integer_sequence<int, N>{};
@@ -164,18 +246,18 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
         FloatN z = b0 * z0 + b1 * z1 + b2 * z2;
         const std::ptrdiff_t pixel = rowPixel + x;
         FloatN stored;
-        __builtin_memcpy(&stored, target.depth + pixel, sizeof stored);
+        __builtin_memcpy(&stored, depth + pixel, sizeof stored);
         IntN pass = covered & (z < stored);
         const int passBits = laneBits(pass);
         if (passBits == 0 && !fewGroups) return;
         FloatN newDepth = pass ? z : stored;
-        __builtin_memcpy(target.depth + pixel, &newDepth, sizeof newDepth);
-        write(pixel, pass, b0, b1, b2);
+        __builtin_memcpy(depth + pixel, &newDepth, sizeof newDepth);
+        write(pixel, pass, passBits, b0, b1, b2);
         passed += static_cast<std::uint64_t>(__builtin_popcount(passBits));
     };
     // The index in the tile's buffers of pixel (0, y): buffers start at the tile's corner.
     auto rowPixelOf = [&](int y) {
-        return static_cast<std::ptrdiff_t>(y - target.y0) * target.stride - target.x0;
+        return static_cast<std::ptrdiff_t>(y - tileY0) * stride - tileX0;
     };
 
     if (fits32Bits) {
@@ -243,6 +325,16 @@ inline std::uint64_t rasterizeColourLanes(const TriangleSetup& t, const PixelRec
                                           const TileColourTarget& target,
                                           const TriangleColours& colours) {
     return rasterizeLanes<N>(t, clipRect, target, ColourWrite<N>(t, target, colours));
+}
+
+template <int N>
+inline std::uint64_t rasterizeVaryingsLanes(const TriangleSetup& t, const PixelRect& clipRect,
+                                            const TileStreamTarget& target,
+                                            const TriangleVaryings& varyings) {
+    const VaryingsWrite<N> write(t, target, varyings);
+    const std::uint64_t passed = rasterizeLanes<N>(t, clipRect, target, write);
+    write.finish(*target.stream);
+    return passed;
 }
 
 }  // namespace shadelab::detail

@@ -17,4 +17,10 @@ __attribute__((flatten)) std::uint64_t rasterizeColourInTileSse2(const TriangleS
     return rasterizeColourLanes<4>(t, clipRect, target, colours);
 }
 
+__attribute__((flatten)) std::uint64_t rasterizeVaryingsInTileSse2(
+    const TriangleSetup& t, const PixelRect& clipRect, const TileStreamTarget& target,
+    const TriangleVaryings& varyings) {
+    return rasterizeVaryingsLanes<4>(t, clipRect, target, varyings);
+}
+
 }  // namespace shadelab::detail

@@ -300,14 +300,17 @@ template <class Shader>
 constexpr bool kShadedWhileCovered =
     std::is_same_v<Shader, FlatShader> || std::is_same_v<Shader, GouraudShader>;
 
+constexpr std::uint32_t kStreamFlush = 1024;
+constexpr std::uint32_t kStreamCapacity = kStreamFlush + kTileSize * kTileSize + 16;
+
 // One tile's depth, visibility and colours: per thread, reused for every tile it draws.
 struct TileBuffers {
     alignas(64) float depth[kTileSize * kTileSize];
-    alignas(64) std::uint32_t owner[kTileSize * kTileSize];  // Phong: visibility buffer
-    alignas(64) float colour[3][kTileSize * kTileSize];      // flat, Gouraud: one plane a channel
-    std::vector<TileEntry> entries;
-    std::vector<std::uint32_t> entryStart;               // groupPixelsByOwner: pixels' ends
-    std::uint16_t pixelsByEntry[kTileSize * kTileSize];  // groupPixelsByOwner: pixels, by owner
+    alignas(64) float colour[3][kTileSize * kTileSize];  // one plane a channel
+    // Phong: the pixels that passed and their varyings, lit once more than kStreamFlush wait (a
+    // triangle adds at most a tile's pixels, and whole vectors are stored).
+    alignas(64) std::uint32_t streamPixel[kStreamCapacity];
+    alignas(64) float streamVaryings[PixelStream::kVaryings][kStreamCapacity];
     alignas(64) std::uint8_t bytes[kTileSize * kTileSize * 3];  // encoded pixels (TileWriter)
 };
 
@@ -558,7 +561,6 @@ inline void quantizeBatch(const float (&colour)[3][kBatchLanes], std::uint8_t* b
 template <class Shader>
 void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                const TileOutput& output) {
-    constexpr int K = Shader::kVaryingCount;
     StageTimer timer(target.stats.rasterMs);
     const TileGrid grid(target.width, target.height);
     const TileWriter writer(output, target);
@@ -638,211 +640,56 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
             shadedHere = coveredHere;
             writer.writeColourPlanes(buffers.bytes, rect, buffers.depth, buffers.colour);
         } else {
-            // Phong: a visibility buffer, then per-pixel lighting of each visible pixel once.
-            for (int y = rect.y0; y < rect.y1; ++y)
-                std::fill_n(buffers.owner + index(rect.x0, y), rectWidth, 0u);
-            std::vector<TileEntry>& entries = buffers.entries;
-            entries.clear();
-            entries.push_back({});  // number 0: no triangle
-            const TileCoverageTarget coverage{buffers.depth, buffers.owner, tx, ty, kTileSize};
-            forEachBinnedTriangle([&](std::size_t object, const TiledWorkspace& workspace,
-                                      const BinnedRange& range, const TileTriangle& t) {
-                const auto number = static_cast<std::uint32_t>(entries.size());
-                std::uint64_t passed = rasterizeCoverageInTile(t.setup, rect, coverage, number);
-                if (passed == 0) return;
-                coveredHere += passed;
-                entries.push_back({&t,
-                                   t.clippedVaryings ? range.clippedVaryings.data()
-                                                     : workspace.vertices.varyings.data(),
-                                   static_cast<std::uint32_t>(object)});
-            });
-
-            // Shade each visible pixel once, by the triangle that owns it, and write it out.
-            // Walks the tile row by row: the background where no triangle is visible, and each run
-            // of consecutive pixels of a row that one triangle owns handed to shadeRun(entry, x, y,
-            // n) at once; beginRun(entry) is told of the run first and says how long it may be.
-            auto forEachRun = [&](auto&& beginRun, auto&& shadeRun) {
-                for (int y = rect.y0; y < rect.y1; ++y) {
-                    const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
-                    for (int x = rect.x0; x < rect.x1;) {
-                        const std::uint32_t owner = ownerRow[x - tx];
-                        if (owner == 0) {
-                            int n = 1;
-                            while (x + n < rect.x1 && ownerRow[x + n - tx] == 0) ++n;
-                            writer.writeBackground(buffers.bytes, tx, ty, x, y, n);
-                            x += n;
-                            continue;
-                        }
-                        const TileEntry& entry = entries[owner];
-                        const int limit = beginRun(entry);
-                        int n = 1;
-                        while (n < limit && x + n < rect.x1 && ownerRow[x + n - tx] == owner) ++n;
-                        shadeRun(entry, x, y, n);
-                        x += n;
-                        shadedHere += static_cast<std::uint64_t>(n);
-                    }
-                }
-            };
-            // Groups the tile's visible pixels by the triangle that owns them (a counting sort over
-            // the owner buffer, in row order) and writes the background: afterwards entry o's
-            // pixels are buffers.pixelsByEntry[start[o - 1] .. start[o]), with start the array
-            // returned. Small triangles are then shaded triangle by triangle, each one's pixels
-            // interpolated together in vectors (interpolatePixels) rather than in runs of one or
-            // two per row.
-            auto groupPixelsByOwner = [&]() -> const std::vector<std::uint32_t>& {
-                const auto entryCount = static_cast<std::uint32_t>(entries.size());
-                std::vector<std::uint32_t>& start = buffers.entryStart;
-                start.assign(entryCount + 1, 0);
-                for (int y = rect.y0; y < rect.y1; ++y) {
-                    const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
-                    for (int x = rect.x0; x < rect.x1;) {
-                        if (ownerRow[x - tx] != 0) {
-                            ++start[ownerRow[x - tx] + 1];
-                            ++x;
-                            continue;
-                        }
-                        int n = 1;
-                        while (x + n < rect.x1 && ownerRow[x + n - tx] == 0) ++n;
-                        writer.writeBackground(buffers.bytes, tx, ty, x, y, n);
-                        x += n;
-                    }
-                }
-                for (std::uint32_t o = 0; o < entryCount; ++o) start[o + 1] += start[o];
-                shadedHere += start[entryCount];
-                // Filling moves each start[o] to the end of entry o's pixels (start[0] stays 0: no
-                // pixel has owner 0 here).
-                for (int y = rect.y0; y < rect.y1; ++y) {
-                    const std::uint32_t* ownerRow = buffers.owner + index(0, y) + tx;
-                    for (int x = rect.x0; x < rect.x1; ++x)
-                        if (const std::uint32_t owner = ownerRow[x - tx]; owner != 0)
-                            buffers.pixelsByEntry[start[owner]++] =
-                                static_cast<std::uint16_t>(index(x, y));
-                }
-                return start;
-            };
-            // Interpolates K varyings of the pixels [i, i + m) of pixelsByEntry, all owned by t,
-            // into out, in as many lanes as they need.
-            auto interpolateGroup = [&]<int KV>(const TileTriangle& t, const double origin[3],
-                                                std::uint32_t i, int m, const float* v0,
-                                                const float* v1, const float* v2,
-                                                float* const out[KV]) {
-                const std::uint16_t* pixels = buffers.pixelsByEntry + i;
-                if (m <= 4)
-                    interpolatePixels<KV, 4>(t.setup, origin, pixels, m, v0, v1, v2, target.weights,
-                                             out);
-                else if (m <= 8)
-                    interpolatePixels<KV, 8>(t.setup, origin, pixels, m, v0, v1, v2, target.weights,
-                                             out);
-                else
-                    interpolatePixels<KV, kBatchLanes>(t.setup, origin, pixels, m, v0, v1, v2,
-                                                       target.weights, out);
-            };
-            auto edgeOrigin = [&](const TileTriangle& t, double origin[3]) {
-                std::int64_t e[3];
-                edgeValuesAt(t.setup, tx, ty, e);
-                for (int k = 0; k < 3; ++k) origin[k] = static_cast<double>(e[k]);
-            };
-            const bool smallTriangles = coveredHere < 32 * (entries.size() - 1);
-            // Per-pixel lighting kBatchLanes pixels at a time, whichever triangles of one object
-            // (one material) they belong to. Small triangles (under 32 covered pixels each on
-            // average, as dense meshes have) fill the batch triangle by triangle, their pixels
-            // grouped by owner; large ones run by run along the rows. Both give the same bits,
-            // the first in fewer operations for a few pixels per row, the second for long rows.
+            // Phong: the kernel appends each pixel that passes, with its interpolated position
+            // and normal, to a stream, lit kBatchLanes pixels at a time in the order they passed
+            // (so a pixel that a later triangle overdraws takes the later colour), whichever
+            // triangles of one object (one material) they belong to.
+            PixelStream stream{buffers.streamPixel, {}, 0};
+            for (int v = 0; v < PixelStream::kVaryings; ++v)
+                stream.varyings[v] = buffers.streamVaryings[v];
+            const TileStreamTarget streamTarget{buffers.depth, tx, ty, kTileSize, &stream};
             const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
             IlluminationBatch batch;
-            std::uint16_t lanePixel[kBatchLanes];  // where each lane's colour goes in the tile
-            int lanes = 0;
-            std::uint32_t batchObject = 0;
-            auto flush = [&] {
-                for (int l = lanes; l < kBatchLanes; ++l)  // idle lanes: any valid point
+            std::size_t streamObject = 0;
+            auto lightStream = [&] {
+                const Shader& shader = *draws[streamObject].shader;
+                for (std::uint32_t first = 0; first < stream.count; first += kBatchLanes) {
+                    const int lanes = static_cast<int>(
+                        std::min<std::uint32_t>(kBatchLanes, stream.count - first));
                     for (int c = 0; c < 3; ++c) {
-                        batch.positionView[c][l] = batch.positionView[c][0];
-                        batch.normalView[c][l] = batch.normalView[c][0];
-                    }
-                const Shader& shader = *draws[batchObject].shader;
-                illuminate(*shader.lighting, *shader.material, batch);
-                if (writer.encodesLinearBytes()) {
-                    std::uint8_t encoded[3 * kBatchLanes];
-                    quantizeBatch(batch.colour, encoded);
-                    if (smallTriangles) {
-                        // Pixels one by one: a copy the compiler inlines.
-                        for (int l = 0; l < lanes; ++l)
-                            std::memcpy(buffers.bytes + 3 * lanePixel[l], encoded + 3 * l, 3);
-                    } else {
-                        // Lanes of consecutive pixels (a row run) at once.
-                        for (int l = 0, n = 1; l < lanes; l += n) {
-                            for (n = 1; l + n < lanes && lanePixel[l + n] == lanePixel[l] + n;) ++n;
-                            std::memcpy(buffers.bytes + 3 * lanePixel[l], encoded + 3 * l,
-                                        3 * static_cast<std::size_t>(n));
+                        std::memcpy(batch.positionView[c], stream.varyings[c] + first,
+                                    kBatchLanes * sizeof(float));
+                        std::memcpy(batch.normalView[c], stream.varyings[3 + c] + first,
+                                    kBatchLanes * sizeof(float));
+                        for (int l = lanes; l < kBatchLanes; ++l) {  // idle lanes: a valid point
+                            batch.positionView[c][l] = batch.positionView[c][0];
+                            batch.normalView[c][l] = batch.normalView[c][0];
                         }
                     }
-                } else {
-                    for (int l = 0; l < lanes; ++l)
-                        writer.write(buffers.bytes, tx, ty, tx + lanePixel[l] % kTileSize,
-                                     ty + lanePixel[l] / kTileSize, batch.colour[0][l],
-                                     batch.colour[1][l], batch.colour[2][l]);
-                }
-                lanes = 0;
-            };
-            // Room in the batch for pixels of entry (a new object's material needs a new batch),
-            // and where their varyings go.
-            auto beginPixels = [&](const TileEntry& entry) {
-                if (lanes > 0 && entry.object != batchObject) flush();
-                batchObject = entry.object;
-                return kBatchLanes - lanes;
-            };
-            auto nextRows = [&] {
-                return std::array<float*, 6>{
-                    batch.positionView[0] + lanes, batch.positionView[1] + lanes,
-                    batch.positionView[2] + lanes, batch.normalView[0] + lanes,
-                    batch.normalView[1] + lanes,   batch.normalView[2] + lanes};
-            };
-            // After n pixels' varyings are in: the back face's flipped normal, as
-            // PhongShader::pixel (negation is exact); the batch is lit once full.
-            auto endPixels = [&](const TileEntry& entry, int n) {
-                if (entry.triangle->backFace && draws[entry.object].shader->twoSided)
-                    for (int c = 0; c < 3; ++c)
-                        for (int i = 0; i < n; ++i)
-                            batch.normalView[c][lanes + i] = -batch.normalView[c][lanes + i];
-                lanes += n;
-                if (lanes == kBatchLanes) flush();
-            };
-            if (smallTriangles) {
-                const auto entryCount = static_cast<std::uint32_t>(entries.size());
-                const std::vector<std::uint32_t>& start = groupPixelsByOwner();
-                for (std::uint32_t o = 1; o < entryCount; ++o) {
-                    const std::uint32_t first = start[o - 1], last = start[o];
-                    if (first == last) continue;  // every pixel it drew was overdrawn
-                    const TileEntry& entry = entries[o];
-                    const TileTriangle& t = *entry.triangle;
-                    double origin[3];
-                    edgeOrigin(t, origin);
-                    const float* v0 = entry.varyings + t.varyingOffset[0];
-                    const float* v1 = entry.varyings + t.varyingOffset[1];
-                    const float* v2 = entry.varyings + t.varyingOffset[2];
-                    for (std::uint32_t i = first; i < last;) {
-                        const int m = std::min(static_cast<int>(last - i), beginPixels(entry));
-                        const std::array<float*, 6> rows = nextRows();
-                        interpolateGroup.template operator()<K>(t, origin, i, m, v0, v1, v2,
-                                                                rows.data());
-                        for (int j = 0; j < m; ++j)
-                            lanePixel[lanes + j] = buffers.pixelsByEntry[i + j];
-                        endPixels(entry, m);
-                        i += static_cast<std::uint32_t>(m);
+                    illuminate(*shader.lighting, *shader.material, batch);
+                    for (int l = 0; l < lanes; ++l) {
+                        const std::uint32_t pixel = stream.pixel[first + l];
+                        for (int c = 0; c < 3; ++c) buffers.colour[c][pixel] = batch.colour[c][l];
                     }
                 }
-            } else {
-                auto shadeRun = [&](const TileEntry& entry, int x, int y, int n) {
-                    const std::array<float*, 6> rows = nextRows();
-                    interpolateRun<K>(*entry.triangle, entry.varyings, target.weights, x, y, n,
-                                      rows.data());
-                    for (int i = 0; i < n; ++i)
-                        lanePixel[lanes + i] = static_cast<std::uint16_t>(index(x + i, y));
-                    endPixels(entry, n);
-                };
-                forEachRun(beginPixels, shadeRun);
-            }
-            if (lanes > 0) flush();
+                stream.count = 0;
+            };
+            forEachBinnedTriangle([&](std::size_t object, const TiledWorkspace& workspace,
+                                      const BinnedRange& range, const TileTriangle& t) {
+                if (stream.count > 0 && (object != streamObject || stream.count > kStreamFlush))
+                    lightStream();
+                streamObject = object;
+                const float* varyings = t.clippedVaryings ? range.clippedVaryings.data()
+                                                          : workspace.vertices.varyings.data();
+                TriangleVaryings v;
+                for (int k = 0; k < 3; ++k) v.vertex[k] = varyings + t.varyingOffset[k];
+                v.mode = target.weights;
+                v.negateNormal = t.backFace && draws[object].shader->twoSided;
+                coveredHere += rasterizeVaryingsInTile(t.setup, rect, streamTarget, v);
+            });
+            if (stream.count > 0) lightStream();
+            shadedHere = coveredHere;
+            writer.writeColourPlanes(buffers.bytes, rect, buffers.depth, buffers.colour);
         }
         writer.finishTile(buffers.bytes, rect);
         covered[tile] = coveredHere;
