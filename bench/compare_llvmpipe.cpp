@@ -582,7 +582,7 @@ int runComparison(const Options& o) {
         "- Shadelab: %d thread(s) (hardware threads: %d); illumination kernel %s, tile coverage "
         "%s\n",
         o.threads, hardwareThreads(), illuminationBatchIsa(),
-        tileCoverageForThisCpu() == detail::rasterizeCoverageInTileAvx2 ? "avx2" : "sse2");
+        tileColourForThisCpu() == detail::rasterizeColourInTileAvx2 ? "avx2" : "sse2");
     std::printf(
         "- llvmpipe: %s, LP_NUM_THREADS=%s (%d rasterizer threads running), %s colour buffer + "
         "DEPTH32F\n",

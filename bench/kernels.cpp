@@ -1,14 +1,14 @@
 // Micro-benchmarks of the back end's inner kernels, each instruction set side by side in one run
 // (Google Benchmark): the illumination kernel (sixteen points, four point lights with distance
 // attenuation, Phong specular with the default shininess, as the quad-phong scene) and the tile
-// coverage (one small and one tile-filling triangle). They say which variant is faster on this
-// machine and what a kernel costs per pixel; bench/run.sh and shadelab_compare decide the targets.
+// kernels of Gouraud and Phong (one small and one tile-filling triangle). They say which variant is
+// faster on this machine and what a kernel costs per pixel; bench/run.sh and shadelab_compare
+// decide the targets.
 #include <benchmark/benchmark.h>
 
 #include <vector>
 
 #include "shadelab/raster/tile_coverage.h"
-#include "shadelab/render/tiled_pipeline.h"
 #include "shadelab/shading/illumination_batch.h"
 
 namespace shadelab {
@@ -53,60 +53,71 @@ void illuminate(benchmark::State& state, IlluminateBatchFn fn) {
     state.SetItemsProcessed(state.iterations() * kBatchLanes);  // pixels
 }
 
-void coverage(benchmark::State& state, TileCoverageFn fn, float size) {
-    // A triangle of the given size in pixels at the corner of a 64x64 tile at the origin.
-    RasterVertex v[3] = {
-        {10.3f, 10.6f, 0.4f, 1}, {10.3f + size, 11.1f, 0.5f, 1}, {10.9f, 10.6f + size, 0.6f, 1}};
+// A triangle of the given size in pixels at the corner of a 64x64 tile at the origin.
+TriangleSetup cornerTriangle(float size) {
+    RasterVertex v[3] = {{10.3f, 10.6f, 0.4f, 0.5f},
+                         {10.3f + size, 11.1f, 0.5f, 0.6f},
+                         {10.9f, 10.6f + size, 0.6f, 0.7f}};
     TriangleSetup t;
-    const PixelRect viewport{0, 0, 64, 64};
-    setupTriangle(v, viewport, t);
-    std::vector<float> depth(64 * 64);
-    std::vector<std::uint32_t> owner(64 * 64);
+    setupTriangle(v, PixelRect{0, 0, 64, 64}, t);
+    return t;
+}
+
+// Gouraud's kernel: coverage, depth and the interpolated colour of each pixel that passes.
+void colour(benchmark::State& state, TileColourFn fn, float size) {
+    const TriangleSetup t = cornerTriangle(size);
+    std::vector<float> depth(64 * 64), planes(3 * 64 * 64);
+    const float vertexColour[3][3] = {{0.1f, 0.2f, 0.3f}, {0.4f, 0.5f, 0.6f}, {0.7f, 0.8f, 0.9f}};
+    TriangleColours colours;
+    for (int i = 0; i < 3; ++i) colours.vertex[i] = vertexColour[i];
+    const TileColourTarget target{
+        depth.data(), {planes.data(), planes.data() + 4096, planes.data() + 8192}, 0, 0, 64};
     std::uint64_t pixels = 0;
     // Only the rows the triangle can reach are reset between iterations.
     const auto resetEnd = depth.begin() + 64 * std::min(64, t.bounds.y1);
     for (auto _ : state) {
         std::fill(depth.begin(), resetEnd, 1.0f);
-        pixels += fn(t, viewport, {depth.data(), owner.data(), 0, 0, 64}, 1);
-        benchmark::DoNotOptimize(depth.data());
+        pixels += fn(t, PixelRect{0, 0, 64, 64}, target, colours);
+        benchmark::DoNotOptimize(planes.data());
     }
     state.SetItemsProcessed(static_cast<std::int64_t>(pixels));
 }
 
-// Phong's varyings (eye-space position and normal) of a run of n pixels of a small triangle.
-void interpolate(benchmark::State& state, int n) {
-    RasterVertex v[3] = {
-        {10.3f, 10.6f, 0.4f, 0.5f}, {16.1f, 11.1f, 0.5f, 0.6f}, {10.9f, 15.2f, 0.6f, 0.7f}};
-    detail::TileTriangle t{};
-    setupTriangle(v, PixelRect{0, 0, 64, 64}, t.setup);
-    t.varyingOffset[0] = 0;
-    t.varyingOffset[1] = 6;
-    t.varyingOffset[2] = 12;
-    const float varyings[18] = {0.1f, 0.2f, -1.0f, 0.0f, 0.0f,  1.0f,  0.15f, 0.2f, -1.1f,
-                                0.1f, 0.0f, 1.0f,  0.1f, 0.25f, -1.0f, 0.0f,  0.1f, 1.0f};
-    IlluminationBatch batch{};
-    float* const rows[6] = {batch.positionView[0], batch.positionView[1], batch.positionView[2],
-                            batch.normalView[0],   batch.normalView[1],   batch.normalView[2]};
+// Phong's kernel: coverage, depth and each passing pixel streamed with its six varyings.
+void varyings(benchmark::State& state, TileVaryingsFn fn, float size) {
+    const TriangleSetup t = cornerTriangle(size);
+    std::vector<float> depth(64 * 64), planes(6 * 4112);
+    std::vector<std::uint32_t> pixelIds(4112);
+    const float vertexVaryings[3][6] = {{0.1f, 0.2f, -1.0f, 0.0f, 0.0f, 1.0f},
+                                        {0.15f, 0.2f, -1.1f, 0.1f, 0.0f, 1.0f},
+                                        {0.1f, 0.25f, -1.0f, 0.0f, 0.1f, 1.0f}};
+    TriangleVaryings v;
+    for (int i = 0; i < 3; ++i) v.vertex[i] = vertexVaryings[i];
+    PixelStream stream{pixelIds.data(), {}, 0};
+    for (int k = 0; k < 6; ++k) stream.varyings[k] = planes.data() + k * 4112;
+    const TileStreamTarget target{depth.data(), 0, 0, 64, &stream};
+    std::uint64_t pixels = 0;
+    const auto resetEnd = depth.begin() + 64 * std::min(64, t.bounds.y1);
     for (auto _ : state) {
-        detail::interpolateRun<6>(t, varyings, WeightMode::Perspective, 11, 12, n, rows);
-        benchmark::DoNotOptimize(batch.positionView);
-        benchmark::ClobberMemory();
+        std::fill(depth.begin(), resetEnd, 1.0f);
+        stream.count = 0;
+        pixels += fn(t, PixelRect{0, 0, 64, 64}, target, v);
+        benchmark::DoNotOptimize(planes.data());
     }
-    state.SetItemsProcessed(state.iterations() * n);  // pixels
+    state.SetItemsProcessed(static_cast<std::int64_t>(pixels));
 }
 
-BENCHMARK_CAPTURE(interpolate, run1, 1);
-BENCHMARK_CAPTURE(interpolate, run2, 2);
-BENCHMARK_CAPTURE(interpolate, run3, 3);
-BENCHMARK_CAPTURE(interpolate, run5, 5);
-BENCHMARK_CAPTURE(interpolate, run16, 16);
 BENCHMARK_CAPTURE(illuminate, sse2, detail::illuminateBatchSse2);
 BENCHMARK_CAPTURE(illuminate, avx2, detail::illuminateBatchAvx2);
 BENCHMARK_CAPTURE(illuminate, avx512, detail::illuminateBatchAvx512);
-BENCHMARK_CAPTURE(coverage, sse2_small, detail::rasterizeCoverageInTileSse2, 3.0f);
-BENCHMARK_CAPTURE(coverage, avx2_small, detail::rasterizeCoverageInTileAvx2, 3.0f);
-BENCHMARK_CAPTURE(coverage, sse2_tile, detail::rasterizeCoverageInTileSse2, 200.0f);
-BENCHMARK_CAPTURE(coverage, avx2_tile, detail::rasterizeCoverageInTileAvx2, 200.0f);
+BENCHMARK_CAPTURE(colour, sse2_small, detail::rasterizeColourInTileSse2, 3.0f);
+BENCHMARK_CAPTURE(colour, avx2_small, detail::rasterizeColourInTileAvx2, 3.0f);
+BENCHMARK_CAPTURE(colour, sse2_tile, detail::rasterizeColourInTileSse2, 200.0f);
+BENCHMARK_CAPTURE(colour, avx2_tile, detail::rasterizeColourInTileAvx2, 200.0f);
+BENCHMARK_CAPTURE(varyings, sse2_small, detail::rasterizeVaryingsInTileSse2, 3.0f);
+BENCHMARK_CAPTURE(varyings, avx2_small, detail::rasterizeVaryingsInTileAvx2, 3.0f);
+BENCHMARK_CAPTURE(varyings, sse2_tile, detail::rasterizeVaryingsInTileSse2, 200.0f);
+BENCHMARK_CAPTURE(varyings, avx2_tile, detail::rasterizeVaryingsInTileAvx2, 200.0f);
 
 }  // namespace
 }  // namespace shadelab

@@ -6,5 +6,5 @@ list(APPEND SHADELAB_TEST_SOURCES
 # As for the illumination kernels (tests/shading/sources.cmake): the AVX2 coverage object must
 # define no global symbol but its entry points.
 add_test(NAME IsaKernel.Avx2CoverageObjectDefinesOnlyItsEntryPoints
-  COMMAND sh -c "! nm -C --defined-only \"$0\" | grep -E ' [TWVU] ' | grep -v -e 'rasterizeCoverageInTileAvx2' -e 'rasterizeColourInTileAvx2' -e 'rasterizeVaryingsInTileAvx2' -e 'DW.ref.__gxx_personality_v0'"
+  COMMAND sh -c "! nm -C --defined-only \"$0\" | grep -E ' [TWVU] ' | grep -v -e 'rasterizeColourInTileAvx2' -e 'rasterizeVaryingsInTileAvx2' -e 'DW.ref.__gxx_personality_v0'"
           "${PROJECT_BINARY_DIR}/CMakeFiles/shadelab_lib.dir/src/shadelab/raster/tile_coverage_avx2.cpp.o")

@@ -1,10 +1,12 @@
-// The vectorised tile coverage against the reference rasterizer: the same pixels, the same depth
-// bits and the same pass counts, on both of its paths (32-bit and double edge values); and the
-// colour kernel: the same colour bits as the reference rasterizer's weights give.
+// The vectorised tile kernels against the reference rasterizer: the same pixels, the same depth
+// bits and the same pass counts, on both of the coverage's paths (32-bit and double edge values);
+// the same colour bits (flat, Gouraud) and the same streamed pixels and varyings (Phong) as the
+// reference rasterizer's weights give.
 #include "shadelab/raster/tile_coverage.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <random>
@@ -21,17 +23,24 @@ struct ReferenceTileDepth {
     float& at(int x, int y) { return data[(y - y0) * kTile + (x - x0)]; }
 };
 
-// Draws triangles with the reference rasterizer and with coverage into one tile at (tx, ty) of a
-// viewport and compares the buffers after each triangle.
-void expectSameAsReferenceWith(TileCoverageFn coverage,
+// Draws triangles with the reference rasterizer and with the colour kernel into one tile at
+// (tx, ty) of a viewport, each triangle in a constant colour that numbers it, and compares the
+// depth, the pass counts and which triangle each pixel shows after each triangle.
+void expectSameAsReferenceWith(TileColourFn kernel,
                                const std::vector<std::array<RasterVertex, 3>>& triangles, int tx,
                                int ty, const PixelRect& viewport, int* fastPathCount,
                                int* setUpCount) {
     std::vector<float> depthRef(kTile * kTile, 1.0f), depthFast(kTile * kTile, 1.0f);
-    std::vector<std::uint32_t> ownerRef(kTile * kTile, 0), ownerFast(kTile * kTile, 0);
+    std::vector<float> ownerRef(kTile * kTile, 0), colourFast(3 * kTile * kTile, 0);
     const PixelRect rect{tx, ty, std::min(tx + kTile, viewport.x1),
                          std::min(ty + kTile, viewport.y1)};
-    std::uint32_t number = 0;
+    const TileColourTarget target{depthFast.data(),
+                                  {colourFast.data(), colourFast.data() + kTile * kTile,
+                                   colourFast.data() + 2 * kTile * kTile},
+                                  tx,
+                                  ty,
+                                  kTile};
+    int number = 0;
     for (const auto& v : triangles) {
         TriangleSetup t;
         if (!setupTriangle(v.data(), viewport, t)) continue;
@@ -40,12 +49,16 @@ void expectSameAsReferenceWith(TileCoverageFn coverage,
         if (fastPathCount && edgeValuesFit32Bits(t)) ++*fastPathCount;
         ReferenceTileDepth ref{depthRef.data(), tx, ty};
         std::uint64_t expected = rasterizeTriangle<false>(
-            t, rect, ref, WeightMode::Screen,
-            [&](int x, int y, const float*) { ownerRef[(y - ty) * kTile + (x - tx)] = number; });
-        std::uint64_t got =
-            coverage(t, rect, {depthFast.data(), ownerFast.data(), tx, ty, kTile}, number);
+            t, rect, ref, WeightMode::Screen, [&](int x, int y, const float*) {
+                ownerRef[(y - ty) * kTile + (x - tx)] = static_cast<float>(number);
+            });
+        TriangleColours colours;
+        colours.constant = true;
+        colours.constantColour[0] = static_cast<float>(number);
+        std::uint64_t got = kernel(t, rect, target, colours);
         ASSERT_EQ(got, expected) << "triangle " << number;
-        ASSERT_EQ(ownerFast, ownerRef) << "triangle " << number;
+        ASSERT_TRUE(std::equal(ownerRef.begin(), ownerRef.end(), colourFast.begin()))
+            << "triangle " << number;
         ASSERT_EQ(std::memcmp(depthFast.data(), depthRef.data(), depthRef.size() * sizeof(float)),
                   0)
             << "triangle " << number;
@@ -56,13 +69,13 @@ void expectSameAsReferenceWith(TileCoverageFn coverage,
 void expectSameAsReference(const std::vector<std::array<RasterVertex, 3>>& triangles, int tx,
                            int ty, const PixelRect& viewport, int* fastPathCount = nullptr,
                            int* setUpCount = nullptr) {
-    std::vector<TileCoverageFn> implementations{detail::rasterizeCoverageInTileSse2};
+    std::vector<TileColourFn> implementations{detail::rasterizeColourInTileSse2};
     if (__builtin_cpu_supports("avx2"))
-        implementations.push_back(detail::rasterizeCoverageInTileAvx2);
-    for (TileCoverageFn coverage : implementations) {
-        SCOPED_TRACE(coverage == detail::rasterizeCoverageInTileSse2 ? "sse2" : "avx2");
+        implementations.push_back(detail::rasterizeColourInTileAvx2);
+    for (TileColourFn kernel : implementations) {
+        SCOPED_TRACE(kernel == detail::rasterizeColourInTileSse2 ? "sse2" : "avx2");
         int fast = 0, setUp = 0;
-        expectSameAsReferenceWith(coverage, triangles, tx, ty, viewport, &fast, &setUp);
+        expectSameAsReferenceWith(kernel, triangles, tx, ty, viewport, &fast, &setUp);
         if (fastPathCount) *fastPathCount = fast;
         if (setUpCount) *setUpCount = setUp;
     }
@@ -194,6 +207,86 @@ TEST(TileCoverage, ColourKernelGivesTheReferenceRasterizersColours) {
                         expectSameColoursAsReference(kernel, randomTriangles(rng, size, tx, ty), tx,
                                                      ty, viewport, mode, constant, rng);
                     }
+        }
+    }
+}
+
+// The Phong kernel against the reference rasterizer's weights: after each triangle, the stream
+// holds exactly the pixels that passed, in order, each with the varyings the reference pipeline
+// sums from the weights (the normal negated when asked), and the depth is the reference's.
+TEST(TileCoverage, VaryingsKernelStreamsThePixelsThatPassWithTheReferencesVaryings) {
+    std::vector<TileVaryingsFn> implementations{detail::rasterizeVaryingsInTileSse2};
+    if (__builtin_cpu_supports("avx2"))
+        implementations.push_back(detail::rasterizeVaryingsInTileAvx2);
+    const PixelRect viewport{0, 0, 300, 200};
+    constexpr int K = PixelStream::kVaryings;
+    constexpr std::size_t kRoom = kTile * kTile + 16;
+    for (TileVaryingsFn kernel : implementations) {
+        SCOPED_TRACE(kernel == detail::rasterizeVaryingsInTileSse2 ? "sse2" : "avx2");
+        std::mt19937 rng(13);
+        std::uniform_real_distribution<float> value(-2.0f, 2.0f);
+        for (int tile : {0, 4}) {
+            const int tx = (tile % 3) * kTile * 2, ty = (tile / 3) * kTile * 2;
+            const PixelRect rect{tx, ty, std::min(tx + kTile, viewport.x1),
+                                 std::min(ty + kTile, viewport.y1)};
+            for (float size : {1.5f, 6.0f, 40.0f, 5000.0f})
+                for (WeightMode mode : {WeightMode::Perspective, WeightMode::Screen}) {
+                    SCOPED_TRACE(::testing::Message()
+                                 << "size " << size << " mode " << static_cast<int>(mode));
+                    std::vector<float> depthRef(kTile * kTile, 1.0f),
+                        depthFast(kTile * kTile, 1.0f);
+                    std::vector<std::uint32_t> pixels(kRoom);
+                    std::vector<std::vector<float>> planes(K, std::vector<float>(kRoom));
+                    PixelStream stream{pixels.data(), {}, 0};
+                    for (int k = 0; k < K; ++k) stream.varyings[k] = planes[k].data();
+                    const TileStreamTarget target{depthFast.data(), tx, ty, kTile, &stream};
+                    int number = 0;
+                    for (const auto& v : randomTriangles(rng, size, tx, ty)) {
+                        TriangleSetup t;
+                        if (!setupTriangle(v.data(), viewport, t)) continue;
+                        ++number;
+                        float vertexVaryings[3][K];
+                        for (auto& vertex : vertexVaryings)
+                            for (float& x : vertex) x = value(rng);
+                        TriangleVaryings varyings;
+                        for (int i = 0; i < 3; ++i) varyings.vertex[i] = vertexVaryings[i];
+                        varyings.mode = mode;
+                        varyings.negateNormal = number % 3 == 0;
+                        // The reference's pixels, in its order (row by row, as the kernel's).
+                        std::vector<std::uint32_t> expectedPixels;
+                        std::vector<std::array<float, K>> expectedVaryings;
+                        ReferenceTileDepth ref{depthRef.data(), tx, ty};
+                        const std::uint64_t expected = rasterizeTriangle(
+                            t, rect, ref, mode, [&](int x, int y, const float* w) {
+                                expectedPixels.push_back(
+                                    static_cast<std::uint32_t>((y - ty) * kTile + (x - tx)));
+                                std::array<float, K> out;
+                                for (int k = 0; k < K; ++k) {
+                                    out[k] = w[0] * vertexVaryings[0][k] +
+                                             w[1] * vertexVaryings[1][k] +
+                                             w[2] * vertexVaryings[2][k];
+                                    if (k >= 3 && varyings.negateNormal) out[k] = -out[k];
+                                }
+                                expectedVaryings.push_back(out);
+                            });
+                        stream.count = 0;
+                        ASSERT_EQ(kernel(t, rect, target, varyings), expected)
+                            << "triangle " << number;
+                        ASSERT_EQ(stream.count, expected) << "triangle " << number;
+                        for (std::uint32_t i = 0; i < stream.count; ++i) {
+                            ASSERT_EQ(pixels[i], expectedPixels[i]) << "triangle " << number;
+                            for (int k = 0; k < K; ++k)
+                                ASSERT_EQ(std::memcmp(&planes[k][i], &expectedVaryings[i][k],
+                                                      sizeof(float)),
+                                          0)
+                                    << "triangle " << number << " pixel " << i << " varying " << k;
+                        }
+                        ASSERT_EQ(std::memcmp(depthFast.data(), depthRef.data(),
+                                              depthRef.size() * sizeof(float)),
+                                  0)
+                            << "triangle " << number;
+                    }
+                }
         }
     }
 }

@@ -19,10 +19,6 @@ bool useAvx2() {
 
 }  // namespace
 
-TileCoverageFn tileCoverageForThisCpu() {
-    return useAvx2() ? detail::rasterizeCoverageInTileAvx2 : detail::rasterizeCoverageInTileSse2;
-}
-
 TileColourFn tileColourForThisCpu() {
     return useAvx2() ? detail::rasterizeColourInTileAvx2 : detail::rasterizeColourInTileSse2;
 }

@@ -1,7 +1,8 @@
 // Coverage and depth of one triangle within one tile, several pixels at a time, for the tiled
-// pipeline: with the triangle's number for each pixel that passes (a visibility buffer, shaded
-// afterwards), or with its colour there (shaded at once, for flat and Gouraud shading). Bit for bit
-// what rasterizeTriangle<false> does pixel by pixel: the same exact edge values, the same fill
+// pipeline, which shades each pixel as it passes the depth test, as the reference rasterizer
+// does: flat and Gouraud pixels get their colour in the tile's colour planes, Phong pixels are
+// appended with their interpolated varyings to a stream that is lit in batches. Bit for bit what
+// rasterizeTriangle does pixel by pixel: the same exact edge values, the same fill
 // rule, the same float barycentrics and depth, the same depth test; only the arithmetic is laid out
 // in vectors (GCC vector extensions): four lanes with SSE2, the baseline of every x86-64, or eight
 // with AVX2, chosen at run time (tile_coverage_kernel.h, compiled once per instruction set).
@@ -19,14 +20,8 @@
 
 namespace shadelab {
 
-// A tile's depth and owner buffers, row-major with the given stride, for pixels from (x0, y0).
-struct TileCoverageTarget {
-    float* depth;
-    std::uint32_t* owner;
-    int x0, y0, stride;  // stride a multiple of 8
-};
-
-// A tile's depth and colour buffers (one float plane per channel), indexed as TileCoverageTarget.
+// A tile's depth and colour buffers (one float plane per channel), row-major with the given
+// stride, for pixels from (x0, y0).
 struct TileColourTarget {
     float* depth;
     float* colour[3];
@@ -36,7 +31,7 @@ struct TileColourTarget {
 // The colour a triangle gives the pixels it wins: constantColour (flat shading) or, when constant
 // is false, the colours of its input vertices interpolated with interpolationWeights in mode and
 // summed in input vertex order, w0 c0 + w1 c1 + w2 c2 (Gouraud): the same bits as the reference
-// rasterizer's weights and the tiled pipeline's varyingsFromBarycentrics.
+// rasterizer's weights and the reference pipeline's sum of varyings.
 struct TriangleColours {
     bool constant = false;
     float constantColour[3] = {0, 0, 0};
@@ -77,35 +72,22 @@ inline bool edgeValuesFit32Bits(const TriangleSetup& t) {
     return (spanX + kMargin) * (spanY + kMargin) < (std::int64_t{1} << 29);
 }
 
-// Rasterizes t within clipRect (inside the target's tile): for each covered pixel whose depth
-// is less than the stored one, stores the depth and sets its owner to number. Returns how many
-// pixels passed, as rasterizeTriangle<false> does.
-using TileCoverageFn = std::uint64_t (*)(const TriangleSetup& t, const PixelRect& clipRect,
-                                         const TileCoverageTarget& target, std::uint32_t number);
-
-// Rasterizes t within clipRect as TileCoverageFn does, storing the colour that colours gives each
-// pixel that passes instead of a number.
+// Rasterizes t within clipRect (inside the target's tile): for each covered pixel whose depth is
+// less than the stored one, stores the depth and the colour that colours gives it. Returns how
+// many pixels passed, as rasterizeTriangle does.
 using TileColourFn = std::uint64_t (*)(const TriangleSetup& t, const PixelRect& clipRect,
                                        const TileColourTarget& target,
                                        const TriangleColours& colours);
 
-// Rasterizes t within clipRect as TileCoverageFn does, appending the pixels that pass and their
+// Rasterizes t within clipRect as TileColourFn does, appending the pixels that pass and their
 // interpolated varyings to target.stream.
 using TileVaryingsFn = std::uint64_t (*)(const TriangleSetup& t, const PixelRect& clipRect,
                                          const TileStreamTarget& target,
                                          const TriangleVaryings& varyings);
 
 // The implementations for this CPU (AVX2 or SSE2; SHADELAB_ISA=sse2 forces the portable ones).
-TileCoverageFn tileCoverageForThisCpu();
 TileColourFn tileColourForThisCpu();
 TileVaryingsFn tileVaryingsForThisCpu();
-
-inline std::uint64_t rasterizeCoverageInTile(const TriangleSetup& t, const PixelRect& clipRect,
-                                             const TileCoverageTarget& target,
-                                             std::uint32_t number) {
-    static const TileCoverageFn chosen = tileCoverageForThisCpu();
-    return chosen(t, clipRect, target, number);
-}
 
 inline std::uint64_t rasterizeColourInTile(const TriangleSetup& t, const PixelRect& clipRect,
                                            const TileColourTarget& target,
@@ -122,10 +104,6 @@ inline std::uint64_t rasterizeVaryingsInTile(const TriangleSetup& t, const Pixel
 }
 
 namespace detail {
-std::uint64_t rasterizeCoverageInTileSse2(const TriangleSetup&, const PixelRect&,
-                                          const TileCoverageTarget&, std::uint32_t);
-std::uint64_t rasterizeCoverageInTileAvx2(const TriangleSetup&, const PixelRect&,
-                                          const TileCoverageTarget&, std::uint32_t);
 std::uint64_t rasterizeColourInTileSse2(const TriangleSetup&, const PixelRect&,
                                         const TileColourTarget&, const TriangleColours&);
 std::uint64_t rasterizeColourInTileAvx2(const TriangleSetup&, const PixelRect&,

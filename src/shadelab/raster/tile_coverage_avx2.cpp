@@ -6,13 +6,6 @@
 
 namespace shadelab::detail {
 
-__attribute__((flatten)) std::uint64_t rasterizeCoverageInTileAvx2(const TriangleSetup& t,
-                                                                   const PixelRect& clipRect,
-                                                                   const TileCoverageTarget& target,
-                                                                   std::uint32_t number) {
-    return rasterizeCoverageLanes<8>(t, clipRect, target, number);
-}
-
 __attribute__((flatten)) std::uint64_t rasterizeColourInTileAvx2(const TriangleSetup& t,
                                                                  const PixelRect& clipRect,
                                                                  const TileColourTarget& target,

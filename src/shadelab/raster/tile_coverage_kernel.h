@@ -37,27 +37,9 @@ inline V rampOf(T start, T step, std::integer_sequence<int, I...>) {
     return V{static_cast<T>(start + static_cast<T>(I) * step)...};
 }
 
-// What the owner kernel stores for the pixels that pass: the triangle's number (visibility buffer).
-template <int N>
-struct OwnerWrite {
-    using FloatN = typename CoverageVectors<N>::Float;
-    using IntN = typename CoverageVectors<N>::Int;
-    std::uint32_t* owner;
-    IntN number;
-
-    OwnerWrite(const TileCoverageTarget& target, std::uint32_t n)
-        : owner(target.owner), number(IntN{} + static_cast<std::int32_t>(n)) {}
-    void operator()(std::ptrdiff_t pixel, IntN pass, int, FloatN, FloatN, FloatN) const {
-        IntN owners;
-        __builtin_memcpy(&owners, owner + pixel, sizeof owners);
-        owners = pass ? number : owners;
-        __builtin_memcpy(owner + pixel, &owners, sizeof owners);
-    }
-};
-
 // What the colour kernel stores for the pixels that pass: the triangle's colour there, as
-// interpolationWeights and a weighted sum in input vertex order give it (the tiled pipeline's
-// varyingsFromBarycentrics), or its one constant colour.
+// interpolationWeights and a weighted sum in input vertex order give it (as the reference
+// pipeline sums varyings), or its one constant colour.
 template <int N>
 struct ColourWrite {
     using FloatN = typename CoverageVectors<N>::Float;
@@ -121,7 +103,7 @@ struct PackingShuffles {
 
 // What the Phong kernel stores for the pixels that pass: appends each one's index in the tile
 // and its six varyings (the weights of interpolationWeights, summed in input vertex order as the
-// tiled pipeline's varyingsFromBarycentrics does; the normal negated for a back face lit on both
+// reference pipeline does; the normal negated for a back face lit on both
 // sides, as PhongShader::pixel does) to the stream, in the order they pass.
 template <int N>
 struct VaryingsWrite {
@@ -311,13 +293,6 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
         for (int k = 0; k < 3; ++k) row[k] += static_cast<double>(stepY[k]);
     }
     return passed;
-}
-
-template <int N>
-inline std::uint64_t rasterizeCoverageLanes(const TriangleSetup& t, const PixelRect& clipRect,
-                                            const TileCoverageTarget& target,
-                                            std::uint32_t number) {
-    return rasterizeLanes<N>(t, clipRect, target, OwnerWrite<N>(target, number));
 }
 
 template <int N>

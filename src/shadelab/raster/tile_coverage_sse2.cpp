@@ -3,13 +3,6 @@
 
 namespace shadelab::detail {
 
-__attribute__((flatten)) std::uint64_t rasterizeCoverageInTileSse2(const TriangleSetup& t,
-                                                                   const PixelRect& clipRect,
-                                                                   const TileCoverageTarget& target,
-                                                                   std::uint32_t number) {
-    return rasterizeCoverageLanes<4>(t, clipRect, target, number);
-}
-
 __attribute__((flatten)) std::uint64_t rasterizeColourInTileSse2(const TriangleSetup& t,
                                                                  const PixelRect& clipRect,
                                                                  const TileColourTarget& target,

@@ -5,16 +5,18 @@
 //              compact per-tile index lists;
 //   back end   once for the whole frame, tiles in parallel, each owned by one thread: every
 //              triangle of the tile in submission order (object by object, range by range) goes
-//              through coverage and the depth test against the tile's own depth buffer,
-//              recording which triangle owns each pixel (a visibility buffer); then each
-//              visible pixel is shaded once, by its owner, and the finished tile is written out
-//              (as 8-bit pixels when there is no supersampling).
+//              through coverage and the depth test against the tile's own depth buffer, and
+//              each pixel that passes is shaded then, as in the reference rasterizer (flat and
+//              Gouraud colours at once, Phong pixels through a stream lit sixteen at a time);
+//              the finished tile is written out (as 8-bit pixels when there is no
+//              supersampling).
 //
 // The frame's depth and colour therefore live only in per-thread tile buffers that stay in
 // cache: no frame-sized buffer is cleared, and no separate resolve pass reads one back.
 // The output equals the reference's because each pixel sees the same triangles in the same
-// order with the same depth arithmetic, and is shaded by the same last depth-passing triangle
-// with the same weights; it cannot depend on the thread count because a tile is one task.
+// order with the same depth arithmetic, and ends with the colour of the same last depth-passing
+// triangle, computed with the same weights; it cannot depend on the thread count because a tile is
+// one task.
 #pragma once
 
 #include <emmintrin.h>
@@ -285,15 +287,6 @@ struct TileOutput {
     Vec3 background;
 };
 
-// A triangle of the tile being drawn: the entries of a tile's bins, numbered from 1 in the
-// order they are drawn. The visibility buffer holds these numbers (0: no triangle), four bytes
-// a pixel, so that clearing it per tile is cheap.
-struct TileEntry {
-    const TileTriangle* triangle;
-    const float* varyings;  // the store its varyingOffset indexes
-    std::uint32_t object;   // index into the draws
-};
-
 // Shaders whose pixels take their colour as the tile's coverage finds them (TileColourFn): a flat
 // or Gouraud colour costs less to compute than to defer. Phong lights each visible pixel once.
 template <class Shader>
@@ -338,9 +331,6 @@ struct TileWriter {
     }
     // Whether write() stores quantize() of each channel (8-bit output without the sRGB curve).
     bool encodesLinearBytes() const { return output.image && !output.srgb; }
-    std::uint8_t* tileBytesAt(std::uint8_t* bytes, int tx, int ty, int x, int y) const {
-        return bytes + ((y - ty) * kTileSize + (x - tx)) * 3;
-    }
     // bytes: the tile's kTileSize x kTileSize x 3 buffer; (x, y) in frame coordinates.
     void write(std::uint8_t* bytes, int tx, int ty, int x, int y, float r, float g, float b) const {
         if (output.image)
@@ -428,134 +418,6 @@ struct TileWriter {
         _mm_sfence();  // the streaming stores are ordered before the tile's task ends
     }
 };
-
-// The varyings of W pixels of one triangle from their screen barycentrics b (in set-up vertex
-// order, overwritten): interpolationWeights' operations lane by lane, then the weighted sums, in
-// loops the compiler vectorises.
-template <int K, int W>
-inline void varyingsFromBarycentrics(const TriangleSetup& s, float (&b)[3][W], WeightMode mode,
-                                     const float* v0, const float* v1, const float* v2,
-                                     float* const out[K]) {
-    if (mode == WeightMode::Perspective) {
-        for (int i = 0; i < W; ++i) {
-            float p0 = b[0][i] * s.invW[0], p1 = b[1][i] * s.invW[1], p2 = b[2][i] * s.invW[2];
-            float invSum = 1.0f / (p0 + p1 + p2);
-            b[0][i] = p0 * invSum;
-            b[1][i] = p1 * invSum;
-            b[2][i] = p2 * invSum;
-        }
-    }
-    // Weights of the input vertices: set-up swapped vertices 1 and 2 or kept them.
-    const bool swapped = s.source[1] == 2;
-    const float* w0 = b[0];
-    const float* w1 = swapped ? b[2] : b[1];
-    const float* w2 = swapped ? b[1] : b[2];
-    for (int v = 0; v < K; ++v)
-        for (int i = 0; i < W; ++i) out[v][i] = w0[i] * v0[v] + w1[i] * v1[v] + w2[i] * v2[v];
-}
-
-constexpr int kMinVectorRun = 6;
-
-// The varyings of n <= kBatchLanes consecutive pixels (x0 + i, y) of one triangle into
-// out[v][i]: the same bits as edgeValuesAt, screenBarycentrics and interpolationWeights at each
-// pixel. out[v] may point into the middle of a batch's rows (the next free lane); runs of
-// kMinVectorRun or more write all of out[v][0 .. kBatchLanes) (IlluminationBatch's rows have the
-// room), which the compiler stores as whole vectors rather than calling memcpy for n floats. Short
-// runs go pixel by pixel, stepping the exact 64-bit edge values; longer ones in loops the compiler
-// vectorises, with edge values stepped in doubles, which hold them exactly (under 2^53 within the
-// guard band); a double holding an integer converts to the same float as the integer itself.
-template <int K>
-inline void interpolateRun(const TileTriangle& t, const float* store, WeightMode mode, int x0,
-                           int y, int n, float* const out[K]) {
-    const TriangleSetup& s = t.setup;
-    const float* v0 = store + t.varyingOffset[0];
-    const float* v1 = store + t.varyingOffset[1];
-    const float* v2 = store + t.varyingOffset[2];
-    std::int64_t e0[3];
-    edgeValuesAt(s, x0, y, e0);
-    if (n < kMinVectorRun) {
-        // Short runs (small triangles): the vector loops below always compute every lane.
-        const std::int64_t step[3] = {edgeStepX(s, 0), edgeStepX(s, 1), edgeStepX(s, 2)};
-        // The vertices' varyings in locals: the stores to out could alias them otherwise, and
-        // every pixel would load them again.
-        float a0[K], a1[K], a2[K];
-        for (int v = 0; v < K; ++v) a0[v] = v0[v], a1[v] = v1[v], a2[v] = v2[v];
-        for (int i = 0; i < n; ++i) {
-            float b[3], w[3];
-            screenBarycentrics(s, e0, b);
-            interpolationWeights(s, b, mode, w);
-            for (int v = 0; v < K; ++v) out[v][i] = w[0] * a0[v] + w[1] * a1[v] + w[2] * a2[v];
-            for (int k = 0; k < 3; ++k) e0[k] += step[k];
-        }
-        return;
-    }
-    alignas(64) float b[3][kBatchLanes];
-    for (int k = 0; k < 3; ++k) {
-        const double start = static_cast<double>(e0[k]);
-        const double step = static_cast<double>(edgeStepX(s, k));
-        for (int i = 0; i < kBatchLanes; ++i)
-            b[k][i] = static_cast<float>(start + static_cast<double>(i) * step) * s.invDoubleArea;
-    }
-    varyingsFromBarycentrics<K>(s, b, mode, v0, v1, v2, out);
-}
-
-// The varyings of m <= W pixels of one triangle anywhere in a tile into out[v][0 .. W) (lanes
-// from m on repeat the last pixel and are to be ignored): the same bits as edgeValuesAt,
-// screenBarycentrics and interpolationWeights at each pixel. pixels[i] is
-// (y - ty) * kTileSize + (x - tx); origin holds the exact edge values at the tile's first pixel
-// centre (tx, ty). The edge values of a pixel are origin + dx stepX + dy stepY, integers that
-// doubles hold exactly (under 2^53 within the guard band), so they convert to the same floats.
-// A triangle's pixels are interpolated together, in vectors, wherever they are in the tile: the
-// small triangles of dense meshes have runs of one or two pixels per row.
-template <int K, int W>
-inline void interpolatePixels(const TriangleSetup& s, const double origin[3],
-                              const std::uint16_t* pixels, int m, const float* v0, const float* v1,
-                              const float* v2, WeightMode mode, float* const out[K]) {
-    const int firstX = pixels[0] % kTileSize, firstY = pixels[0] / kTileSize;
-    // Pixels of one row, side by side (a large triangle's): one step per lane.
-    const bool oneRun = pixels[m - 1] - pixels[0] == m - 1 && firstX + m <= kTileSize;
-    alignas(64) double dx[W] = {}, dy[W] = {};
-    if (!oneRun)
-        for (int i = 0; i < W; ++i) {
-            const int p = pixels[i < m ? i : m - 1];
-            dx[i] = static_cast<double>(p % kTileSize);
-            dy[i] = static_cast<double>(p / kTileSize);
-        }
-    alignas(64) float b[3][W];
-    for (int k = 0; k < 3; ++k) {
-        const double stepX = static_cast<double>(edgeStepX(s, k));
-        const double stepY = static_cast<double>(edgeStepY(s, k));
-        if (oneRun) {
-            const double rowStart = origin[k] + static_cast<double>(firstX) * stepX +
-                                    static_cast<double>(firstY) * stepY;
-            for (int i = 0; i < W; ++i)
-                b[k][i] =
-                    static_cast<float>(rowStart + static_cast<double>(i) * stepX) * s.invDoubleArea;
-        } else {
-            for (int i = 0; i < W; ++i)
-                b[k][i] =
-                    static_cast<float>(origin[k] + dx[i] * stepX + dy[i] * stepY) * s.invDoubleArea;
-        }
-    }
-    varyingsFromBarycentrics<K>(s, b, mode, v0, v1, v2, out);
-}
-
-// Encodes lanes [0, n) of a batch's colours (kBatchLanes per channel, already in [0, 1] or NaN)
-// as quantize() does, four lanes at a time: bytes[3 * lane + channel].
-inline void quantizeBatch(const float (&colour)[3][kBatchLanes], std::uint8_t* bytes) {
-    using lanes::Float4;
-    using lanes::Int4;
-    alignas(16) std::int32_t q[3][kBatchLanes];
-    for (int c = 0; c < 3; ++c)
-        for (int i = 0; i < kBatchLanes; i += 4) {
-            Float4 v;
-            std::memcpy(&v, &colour[c][i], sizeof v);
-            Int4 r = quantizeFour(v);
-            std::memcpy(&q[c][i], &r, sizeof r);
-        }
-    for (int i = 0; i < kBatchLanes; ++i)
-        for (int c = 0; c < 3; ++c) bytes[3 * i + c] = static_cast<std::uint8_t>(q[c][i]);
-}
 
 // The back end of a frame: every tile, with every object's triangles in draw order.
 template <class Shader>
