@@ -22,9 +22,8 @@ struct RenderStats {
                                          // handed to the rasterizer
     std::uint64_t binEntries = 0;        // tiled pipeline: triangle-in-tile entries of the bins
     std::uint64_t pixelsCovered = 0;     // samples that passed the depth test
-    std::uint64_t pixelsShaded = 0;      // samples shaded: each covered one (the reference,
-                                         // and the tiled pipeline's flat and Gouraud), or each
-                                         // visible one once (the tiled pipeline's Phong)
+    std::uint64_t pixelsShaded = 0;      // samples shaded: both pipelines shade each covered
+                                         // one as it passes (so equal to pixelsCovered)
     // Wall-clock milliseconds per stage, summed over objects.
     double normalsMs = 0;  // building the shading mesh (vertex normals); 0 when reused
     double vertexMs = 0;   // vertex stage
