@@ -37,14 +37,15 @@ inline TriangleMesh uvSphere(int stacks, int slices) {
     m.positions.push_back({0, -1, 0});
     auto ring = [&](int i, int j) { return std::uint32_t(1 + (i - 1) * slices + (j % slices)); };
     std::uint32_t south = std::uint32_t(m.positions.size() - 1);
-    for (int j = 0; j < slices; ++j) {
-        m.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
-        for (int i = 1; i + 1 < stacks; ++i) {
+    // Band by band, as makeSphere (mesh/primitives.cpp).
+    for (int j = 0; j < slices; ++j) m.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
+    for (int i = 1; i + 1 < stacks; ++i)
+        for (int j = 0; j < slices; ++j) {
             m.triangles.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)});
             m.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
         }
+    for (int j = 0; j < slices; ++j)
         m.triangles.push_back({ring(stacks - 1, j), south, ring(stacks - 1, j + 1)});
-    }
     return m;
 }
 

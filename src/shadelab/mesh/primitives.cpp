@@ -53,13 +53,17 @@ TriangleMesh makeSphere(int stacks, int slices) {
     auto ring = [&](std::uint32_t r, std::uint32_t s) {
         return 1 + (r - 1) * ringSize + s % ringSize;
     };
-    for (std::uint32_t s = 0; s < ringSize; ++s) {
+    // Triangles band by band, in the order of the vertices they use: consecutive triangles share
+    // cache lines of vertex data. (Slice by slice, each quad's vertices were a ring, 16 KB of
+    // screen positions for the 1M-triangle sphere, away from the last quad's, and set-up waited
+    // on memory for every one.)
+    for (std::uint32_t s = 0; s < ringSize; ++s)
         mesh.triangles.push_back({0, ring(1, s), ring(1, s + 1)});
-        for (std::uint32_t r = 1; r < ringCount; ++r) {
+    for (std::uint32_t r = 1; r < ringCount; ++r)
+        for (std::uint32_t s = 0; s < ringSize; ++s)
             addQuad(mesh, ring(r, s), ring(r + 1, s), ring(r + 1, s + 1), ring(r, s + 1));
-        }
+    for (std::uint32_t s = 0; s < ringSize; ++s)
         mesh.triangles.push_back({ring(ringCount, s), south, ring(ringCount, s + 1)});
-    }
     return mesh;
 }
 
