@@ -30,11 +30,12 @@ struct CoverageVectors<8> {
     typedef double Double __attribute__((vector_size(64)));
 };
 
-// {start, start + step, ..., start + (N - 1) step} built in registers: element-wise stores
-// followed by a vector load stall on store forwarding, per triangle.
-template <class V, class T, int... I>
-inline V rampOf(T start, T step, std::integer_sequence<int, I...>) {
-    return V{static_cast<T>(start + static_cast<T>(I) * step)...};
+// {0, 1, ..., N - 1}: a constant. A triangle's ramps of edge values are start + lanes * step, one
+// vector multiply each (element by element they took eight scalar inserts, and element-wise
+// stores followed by a vector load stall on store forwarding).
+template <class V, int... I>
+constexpr V laneIndices(std::integer_sequence<int, I...>) {
+    return V{static_cast<decltype(V{}[0])>(I)...};
 }
 
 // What the colour kernel stores for the pixels that pass: the triangle's colour there, as
@@ -127,7 +128,7 @@ struct VaryingsWrite {
           swapped(t.source[1] == 2),
           negateNormal(v.negateNormal),
           invW{FloatN{} + t.invW[0], FloatN{} + t.invW[1], FloatN{} + t.invW[2]},
-          lane(rampOf<IntN, std::int32_t>(0, 1, std::make_integer_sequence<int, N>{})) {
+          lane(laneIndices<IntN>(std::make_integer_sequence<int, N>{})) {
         for (int k = 0; k < K; ++k) {
             plane[k] = target.stream->varyings[k];
             for (int i = 0; i < 3; ++i) vertex[i][k] = v.vertex[i][k];
@@ -206,7 +207,7 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
     const FloatN invArea = FloatN{} + t.invDoubleArea;
     const FloatN z0 = FloatN{} + t.z[0], z1 = FloatN{} + t.z[1], z2 = FloatN{} + t.z[2];
     const auto lanes = std::make_integer_sequence<int, N>{};
-    const IntN lane = rampOf<IntN, std::int32_t>(0, 1, lanes);
+    const IntN lane = laneIndices<IntN>(lanes);
     std::uint64_t passed = 0;
     // One bit per lane (movmskps): a horizontal test in one instruction.
     auto laneBits = [](IntN mask) {
@@ -247,7 +248,7 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
         for (int k = 0; k < 3; ++k) {
             const auto start = static_cast<std::int32_t>(rowStart[k]);
             const auto step = static_cast<std::int32_t>(stepX[k]);
-            row[k] = rampOf<IntN>(start, step, lanes);
+            row[k] = start + lane * step;
             groupStep[k] = IntN{} + static_cast<std::int32_t>(N * stepX[k]);
             limit[k] = IntN{} + static_cast<std::int32_t>(threshold[k]);
         }
@@ -272,8 +273,9 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
     DoubleN row[3], groupStep[3];
     FloatN limitF[3];
     for (int k = 0; k < 3; ++k) {
-        row[k] =
-            rampOf<DoubleN>(static_cast<double>(rowStart[k]), static_cast<double>(stepX[k]), lanes);
+        // Exact: integers under 2^53.
+        row[k] = static_cast<double>(rowStart[k]) +
+                 laneIndices<DoubleN>(lanes) * static_cast<double>(stepX[k]);
         groupStep[k] = DoubleN{} + static_cast<double>(N * stepX[k]);
         limitF[k] = FloatN{} + static_cast<float>(threshold[k]);
     }
