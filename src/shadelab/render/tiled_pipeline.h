@@ -423,6 +423,7 @@ struct TileWriter {
 template <class Shader>
 void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                const TileOutput& output) {
+    constexpr int K = Shader::kVaryingCount;
     StageTimer timer(target.stats.rasterMs);
     const TileGrid grid(target.width, target.height);
     const TileWriter writer(output, target);
@@ -454,15 +455,26 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                     for (std::uint32_t i = range.binStart[tile], end = range.binStart[tile + 1];
                          i < end; ++i) {
                         // The triangles were written by the front end in mesh order and are read
-                        // here in tile order, mostly from memory: ask for a few ahead, both
-                        // cache lines of the 112-byte record (coverage reads its bounds last).
-                        constexpr std::uint32_t kPrefetchDistance = 8;
-                        if (i + kPrefetchDistance < end) {
+                        // here in tile order, mostly from memory: ask for both cache lines of the
+                        // 112-byte record of a triangle a few ahead (coverage reads its bounds
+                        // last) and, once that record is in, for its vertices' varyings, which
+                        // the kernel reads first.
+                        constexpr std::uint32_t kRecordsAhead = 16, kVaryingsAhead = 8;
+                        if (i + kRecordsAhead < end) {
                             const char* ahead = reinterpret_cast<const char*>(
-                                &store[range.order[i + kPrefetchDistance]]);
+                                &store[range.order[i + kRecordsAhead]]);
                             __builtin_prefetch(ahead);
                             __builtin_prefetch(ahead + sizeof(TileTriangle) - 1);
                         }
+                        if constexpr (K > 0)
+                            if (i + kVaryingsAhead < end) {
+                                const TileTriangle& soon = store[range.order[i + kVaryingsAhead]];
+                                const float* varyings = soon.clippedVaryings
+                                                            ? range.clippedVaryings.data()
+                                                            : workspace.vertices.varyings.data();
+                                for (int k = 0; k < 3; ++k)
+                                    __builtin_prefetch(varyings + soon.varyingOffset[k]);
+                            }
                         visit(object, workspace, range, store[range.order[i]]);
                     }
             }
