@@ -23,6 +23,21 @@ struct ReferenceTileDepth {
     float& at(int x, int y) { return data[(y - y0) * kTile + (x - x0)]; }
 };
 
+// The tile at (tx, ty), clipped to the viewport.
+PixelRect tileRect(int tx, int ty, const PixelRect& viewport) {
+    return {tx, ty, std::min(tx + kTile, viewport.x1), std::min(ty + kTile, viewport.y1)};
+}
+
+// A tile's colour target over depth and three planes in colour (3 kTile x kTile floats).
+TileColourTarget colourTarget(std::vector<float>& depth, std::vector<float>& colour, int tx,
+                              int ty) {
+    return {depth.data(),
+            {colour.data(), colour.data() + kTile * kTile, colour.data() + 2 * kTile * kTile},
+            tx,
+            ty,
+            kTile};
+}
+
 // Draws triangles with the reference rasterizer and with the colour kernel into one tile at
 // (tx, ty) of a viewport, each triangle in a constant colour that numbers it, and compares the
 // depth, the pass counts and which triangle each pixel shows after each triangle.
@@ -32,14 +47,8 @@ void expectSameAsReferenceWith(TileColourFn kernel,
                                int* setUpCount) {
     std::vector<float> depthRef(kTile * kTile, 1.0f), depthFast(kTile * kTile, 1.0f);
     std::vector<float> ownerRef(kTile * kTile, 0), colourFast(3 * kTile * kTile, 0);
-    const PixelRect rect{tx, ty, std::min(tx + kTile, viewport.x1),
-                         std::min(ty + kTile, viewport.y1)};
-    const TileColourTarget target{depthFast.data(),
-                                  {colourFast.data(), colourFast.data() + kTile * kTile,
-                                   colourFast.data() + 2 * kTile * kTile},
-                                  tx,
-                                  ty,
-                                  kTile};
+    const PixelRect rect = tileRect(tx, ty, viewport);
+    const TileColourTarget target = colourTarget(depthFast, colourFast, tx, ty);
     int number = 0;
     for (const auto& v : triangles) {
         TriangleSetup t;
@@ -143,15 +152,9 @@ void expectSameColoursAsReference(TileColourFn kernel,
                                   std::mt19937& rng) {
     std::vector<float> depthRef(kTile * kTile, 1.0f), depthFast(kTile * kTile, 1.0f);
     std::vector<float> colourRef(3 * kTile * kTile, -1.0f), colourFast(3 * kTile * kTile, -1.0f);
-    const PixelRect rect{tx, ty, std::min(tx + kTile, viewport.x1),
-                         std::min(ty + kTile, viewport.y1)};
+    const PixelRect rect = tileRect(tx, ty, viewport);
     std::uniform_real_distribution<float> channel(0.0f, 1.5f);
-    const TileColourTarget target{depthFast.data(),
-                                  {colourFast.data(), colourFast.data() + kTile * kTile,
-                                   colourFast.data() + 2 * kTile * kTile},
-                                  tx,
-                                  ty,
-                                  kTile};
+    const TileColourTarget target = colourTarget(depthFast, colourFast, tx, ty);
     int number = 0;
     for (const auto& v : triangles) {
         TriangleSetup t;
@@ -227,8 +230,7 @@ TEST(TileCoverage, VaryingsKernelStreamsThePixelsThatPassWithTheReferencesVaryin
         std::uniform_real_distribution<float> value(-2.0f, 2.0f);
         for (int tile : {0, 4}) {
             const int tx = (tile % 3) * kTile * 2, ty = (tile / 3) * kTile * 2;
-            const PixelRect rect{tx, ty, std::min(tx + kTile, viewport.x1),
-                                 std::min(ty + kTile, viewport.y1)};
+            const PixelRect rect = tileRect(tx, ty, viewport);
             for (float size : {1.5f, 6.0f, 40.0f, 5000.0f})
                 for (WeightMode mode : {WeightMode::Perspective, WeightMode::Screen}) {
                     SCOPED_TRACE(::testing::Message()

@@ -38,6 +38,25 @@ constexpr V laneIndices(std::integer_sequence<int, I...>) {
     return V{static_cast<decltype(V{}[0])>(I)...};
 }
 
+// interpolationWeights lane by lane: the weights w of the input vertices from screen
+// barycentrics b (set-up vertex order), divided by w and renormalised in perspective mode.
+template <class FloatN>
+inline void weightsOfLanes(FloatN b0, FloatN b1, FloatN b2, bool perspective,
+                           const FloatN (&invW)[3], bool swapped, FloatN (&w)[3]) {
+    if (perspective) {
+        b0 *= invW[0];
+        b1 *= invW[1];
+        b2 *= invW[2];
+        const FloatN invSum = 1.0f / (b0 + b1 + b2);
+        b0 *= invSum;
+        b1 *= invSum;
+        b2 *= invSum;
+    }
+    w[0] = b0;
+    w[1] = swapped ? b2 : b1;
+    w[2] = swapped ? b1 : b2;
+}
+
 // What the colour kernel stores for the pixels that pass: the triangle's colour there, as
 // interpolationWeights and a weighted sum in input vertex order give it (as the reference
 // pipeline sums varyings), or its one constant colour.
@@ -68,18 +87,10 @@ struct ColourWrite {
         if (constant) {
             for (int k = 0; k < 3; ++k) c[k] = FloatN{} + vertex[0][k];
         } else {
-            if (perspective) {
-                b0 *= invW[0];
-                b1 *= invW[1];
-                b2 *= invW[2];
-                const FloatN invSum = 1.0f / (b0 + b1 + b2);
-                b0 *= invSum;
-                b1 *= invSum;
-                b2 *= invSum;
-            }
-            const FloatN w0 = b0, w1 = swapped ? b2 : b1, w2 = swapped ? b1 : b2;
+            FloatN w[3];
+            weightsOfLanes(b0, b1, b2, perspective, invW, swapped, w);
             for (int k = 0; k < 3; ++k)
-                c[k] = w0 * vertex[0][k] + w1 * vertex[1][k] + w2 * vertex[2][k];
+                c[k] = w[0] * vertex[0][k] + w[1] * vertex[1][k] + w[2] * vertex[2][k];
         }
         for (int k = 0; k < 3; ++k) {
             FloatN old;
@@ -136,20 +147,12 @@ struct VaryingsWrite {
     }
     void operator()(std::ptrdiff_t pixel, IntN, int passBits, FloatN b0, FloatN b1,
                     FloatN b2) const {
-        if (perspective) {
-            b0 *= invW[0];
-            b1 *= invW[1];
-            b2 *= invW[2];
-            const FloatN invSum = 1.0f / (b0 + b1 + b2);
-            b0 *= invSum;
-            b1 *= invSum;
-            b2 *= invSum;
-        }
-        const FloatN w0 = b0, w1 = swapped ? b2 : b1, w2 = swapped ? b1 : b2;
+        FloatN w[3];
+        weightsOfLanes(b0, b1, b2, perspective, invW, swapped, w);
         IntN pack;
         __builtin_memcpy(&pack, kPacking.lanes[passBits], sizeof pack);
         for (int k = 0; k < K; ++k) {
-            FloatN value = w0 * vertex[0][k] + w1 * vertex[1][k] + w2 * vertex[2][k];
+            FloatN value = w[0] * vertex[0][k] + w[1] * vertex[1][k] + w[2] * vertex[2][k];
             if (k >= 3 && negateNormal) value = -value;
             value = __builtin_shuffle(value, pack);
             __builtin_memcpy(plane[k] + count, &value, sizeof value);
