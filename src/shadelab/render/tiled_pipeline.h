@@ -304,7 +304,8 @@ struct TileBuffers {
     // triangle adds at most a tile's pixels, and whole vectors are stored).
     alignas(64) std::uint32_t streamPixel[kStreamCapacity];
     alignas(64) float streamVaryings[PixelStream::kVaryings][kStreamCapacity];
-    alignas(64) std::uint8_t bytes[kTileSize * kTileSize * 3];  // encoded pixels (TileWriter)
+    // Encoded pixels (TileWriter), and a byte for writeColourPlanes' last 4-byte store.
+    alignas(64) std::uint8_t bytes[kTileSize * kTileSize * 3 + 1];
 };
 
 // quantize() of four floats at once: !(v > 0) -> 0 (NaN too), min(v, 1), then v * 255 + 0.5
@@ -357,8 +358,15 @@ struct TileWriter {
             const int row = (y - ty) * kTileSize;
             int x = 0;
             if (encodesLinearBytes()) {
-                // Four pixels at a time: groups wholly background are copied, others quantised.
+                // Four pixels at a time: groups wholly background are copied, others quantised
+                // and packed as 0x00BBGGRR words (the background's where nothing was drawn),
+                // stored 4 bytes apiece 3 bytes apart, each overwriting the spare byte of the
+                // one before (the buffer has a byte of room after its last row).
                 std::uint8_t* out = bytes + 3 * row;
+                const lanes::Int4 background =
+                    lanes::Int4{} + static_cast<std::int32_t>(backgroundRow[0] |
+                                                              (backgroundRow[1] << 8) |
+                                                              (backgroundRow[2] << 16));
                 for (; x + 4 <= width; x += 4) {
                     lanes::Float4 d;
                     std::memcpy(&d, depth + row + x, sizeof d);
@@ -373,10 +381,12 @@ struct TileWriter {
                         std::memcpy(&v, colour[c] + row + x, sizeof v);
                         q[c] = quantizeFour(v);
                     }
-                    for (int l = 0; l < 4; ++l)
-                        for (int c = 0; c < 3; ++c)
-                            out[3 * (x + l) + c] =
-                                drawn[l] ? static_cast<std::uint8_t>(q[c][l]) : backgroundRow[c];
+                    lanes::Int4 packed = q[0] | (q[1] << 8) | (q[2] << 16);
+                    packed = drawn ? packed : background;
+                    for (int l = 0; l < 4; ++l) {
+                        const std::uint32_t word = static_cast<std::uint32_t>(packed[l]);
+                        std::memcpy(out + 3 * (x + l), &word, 4);
+                    }
                 }
             }
             for (; x < width; ++x) {
@@ -446,7 +456,8 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         // Only the rows of this tile are cleared: edge tiles are smaller.
         for (int y = rect.y0; y < rect.y1; ++y)
             std::fill_n(buffers.depth + index(rect.x0, y), rectWidth, 1.0f);
-        // Calls visit(object, workspace, range, triangle) for the tile's triangles in draw order.
+        // Calls visit(object, workspace, range, triangle) for the tile's triangles in draw
+        // order.
         auto forEachBinnedTriangle = [&](auto&& visit) {
             for (std::size_t object = 0; object < draws.size(); ++object) {
                 const TiledWorkspace& workspace = *draws[object].workspace;
@@ -454,11 +465,11 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                 for (const BinnedRange& range : workspace.ranges)
                     for (std::uint32_t i = range.binStart[tile], end = range.binStart[tile + 1];
                          i < end; ++i) {
-                        // The triangles were written by the front end in mesh order and are read
-                        // here in tile order, mostly from memory: ask for both cache lines of the
-                        // 112-byte record of a triangle a few ahead (coverage reads its bounds
-                        // last) and, once that record is in, for its vertices' varyings, which
-                        // the kernel reads first.
+                        // The triangles were written by the front end in mesh order and are
+                        // read here in tile order, mostly from memory: ask for both cache lines
+                        // of the 112-byte record of a triangle a few ahead (coverage reads its
+                        // bounds last) and, once that record is in, for its vertices' varyings,
+                        // which the kernel reads first.
                         constexpr std::uint32_t kRecordsAhead = 16, kVaryingsAhead = 8;
                         if (i + kRecordsAhead < end) {
                             const char* ahead = reinterpret_cast<const char*>(
@@ -483,10 +494,10 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         // the compiler cannot keep in a register.
         std::uint64_t coveredHere = 0, shadedHere = 0;
         if constexpr (kShadedWhileCovered<Shader>) {
-            // Each pixel that passes the depth test takes its colour at once, as in the reference
-            // rasterizer. A flat or Gouraud colour is a few operations, so colouring the pixels
-            // that a later triangle overdraws (under 1% on a closed mesh) costs less than a
-            // visibility buffer's second pass over the tile.
+            // Each pixel that passes the depth test takes its colour at once, as in the
+            // reference rasterizer. A flat or Gouraud colour is a few operations, so colouring
+            // the pixels that a later triangle overdraws (under 1% on a closed mesh) costs less
+            // than a visibility buffer's second pass over the tile.
             const TileColourTarget colourTarget{
                 buffers.depth,
                 {buffers.colour[0], buffers.colour[1], buffers.colour[2]},
@@ -500,8 +511,8 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                     colours.constant = true;
                     for (int c = 0; c < 3; ++c) colours.constantColour[c] = t.faceColour[c];
                 } else {
-                    // GouraudShader::pixel: the back colour (varyings 3-5) for a back face, else
-                    // the front one.
+                    // GouraudShader::pixel: the back colour (varyings 3-5) for a back face,
+                    // else the front one.
                     const float* varyings =
                         (t.clippedVaryings ? range.clippedVaryings.data()
                                            : workspace.vertices.varyings.data()) +
@@ -515,9 +526,9 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
             writer.writeColourPlanes(buffers.bytes, rect, buffers.depth, buffers.colour);
         } else {
             // Phong: the kernel appends each pixel that passes, with its interpolated position
-            // and normal, to a stream, lit kBatchLanes pixels at a time in the order they passed
-            // (so a pixel that a later triangle overdraws takes the later colour), whichever
-            // triangles of one object (one material) they belong to.
+            // and normal, to a stream, lit kBatchLanes pixels at a time in the order they
+            // passed (so a pixel that a later triangle overdraws takes the later colour),
+            // whichever triangles of one object (one material) they belong to.
             PixelStream stream{buffers.streamPixel, {}, 0};
             for (int v = 0; v < PixelStream::kVaryings; ++v)
                 stream.varyings[v] = buffers.streamVaryings[v];
