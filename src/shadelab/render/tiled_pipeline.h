@@ -469,7 +469,7 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                          i < end; ++i) {
                         // The triangles were written by the front end in mesh order and are
                         // read here in tile order, mostly from memory: ask for both cache lines
-                        // of the 112-byte record of a triangle a few ahead (coverage reads its
+                        // of the record of a triangle a few ahead (coverage reads its
                         // bounds last) and, once that record is in, for its vertices' varyings,
                         // which the kernel reads first.
                         constexpr std::uint32_t kRecordsAhead = 16, kVaryingsAhead = 8;
