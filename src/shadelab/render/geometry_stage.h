@@ -5,9 +5,13 @@
 // they rasterize starts from bit-identical triangles.
 #pragma once
 
+#include <emmintrin.h>
+#include <xmmintrin.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "shadelab/core/huge_page_allocator.h"
@@ -174,12 +178,26 @@ bool vertexStageFourLanes(const ShadingMesh& mesh, const Mat4& viewFromObject,
         return __builtin_convertvector(rounded, Int4);  // truncation, as the scalar cast
     };
     const Int4 fx = snap(sx), fy = snap(sy);
-    for (int l = 0; l < 4; ++l) {
-        if constexpr (!kPositionInVaryings<Shader>)
-            out.positionsView[first + l] = {p[0][l], p[1][l], p[2][l]};
-        out.outcodes[first + l] = static_cast<std::uint8_t>(codes[l]);
-        if (codes[l] == 0) out.screen[first + l] = {fx[l], fy[l], sz[l], invW[l]};
+    // Lanes to vertices by 4x4 transposes, stored whole: extracting each lane's values one by
+    // one took more shuffles than the arithmetic above. The screen position is stored for every
+    // lane, as it is read only where the outcode is 0.
+    static_assert(sizeof(FixedVertex) == 16 && sizeof(Vec3) == 12);
+    __m128 screen[4] = {reinterpret_cast<__m128>(fx), reinterpret_cast<__m128>(fy),
+                        reinterpret_cast<__m128>(sz), reinterpret_cast<__m128>(invW)};
+    _MM_TRANSPOSE4_PS(screen[0], screen[1], screen[2], screen[3]);
+    for (int l = 0; l < 4; ++l)
+        std::memcpy(static_cast<void*>(&out.screen[first + l]), &screen[l], 16);
+    if constexpr (!kPositionInVaryings<Shader>) {
+        __m128 view[4] = {reinterpret_cast<__m128>(p[0]), reinterpret_cast<__m128>(p[1]),
+                          reinterpret_cast<__m128>(p[2]), _mm_setzero_ps()};
+        _MM_TRANSPOSE4_PS(view[0], view[1], view[2], view[3]);
+        for (int l = 0; l < 4; ++l)
+            std::memcpy(static_cast<void*>(&out.positionsView[first + l]), &view[l], 12);
     }
+    const __m128i words = reinterpret_cast<__m128i>(codes);  // each under 256
+    const std::int32_t packed =
+        _mm_cvtsi128_si32(_mm_packus_epi16(_mm_packs_epi32(words, words), words));
+    std::memcpy(&out.outcodes[first], &packed, 4);
     return true;
 }
 
