@@ -21,13 +21,44 @@ template <>
 struct CoverageVectors<4> {
     typedef float Float __attribute__((vector_size(16)));
     typedef std::int32_t Int __attribute__((vector_size(16)));
-    typedef double Double __attribute__((vector_size(32)));
 };
 template <>
 struct CoverageVectors<8> {
     typedef float Float __attribute__((vector_size(32)));
     typedef std::int32_t Int __attribute__((vector_size(32)));
-    typedef double Double __attribute__((vector_size(64)));
+};
+
+// N exact edge values in doubles, for large triangles, in vectors of four: GCC splits an
+// eight-double vector through the stack on AVX2, which made the large-triangle loop slower with
+// eight lanes than with four.
+typedef double Double4 __attribute__((vector_size(32)));
+typedef float Float4 __attribute__((vector_size(16)));
+
+template <int N>
+struct EdgeDoubles {
+    static constexpr int kQuarters = N / 4;
+    Double4 part[kQuarters];
+
+    // {start, start + step, ..., start + (N - 1) step}: exact, integers under 2^53.
+    static EdgeDoubles ramp(double start, double step) {
+        EdgeDoubles r;
+        for (int q = 0; q < kQuarters; ++q)
+            r.part[q] = start + (Double4{0, 1, 2, 3} + 4.0 * q) * step;
+        return r;
+    }
+    void operator+=(double step) {
+        for (Double4& p : part) p += step;
+    }
+    // Rounded to floats, lane by lane.
+    typename CoverageVectors<N>::Float toFloat() const {
+        if constexpr (N == 4) {
+            return __builtin_convertvector(part[0], Float4);
+        } else {
+            const Float4 low = __builtin_convertvector(part[0], Float4),
+                         high = __builtin_convertvector(part[1], Float4);
+            return __builtin_shufflevector(low, high, 0, 1, 2, 3, 4, 5, 6, 7);
+        }
+    }
 };
 
 // {0, 1, ..., N - 1}: a constant. A triangle's ramps of edge values are start + lanes * step, one
@@ -175,7 +206,6 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
                                     const Target& target, const Write& write) {
     using FloatN = typename CoverageVectors<N>::Float;
     using IntN = typename CoverageVectors<N>::Int;
-    using DoubleN = typename CoverageVectors<N>::Double;
     const int x0 = std::max(t.bounds.x0, clipRect.x0), x1 = std::min(t.bounds.x1, clipRect.x1);
     const int y0 = std::max(t.bounds.y0, clipRect.y0), y1 = std::min(t.bounds.y1, clipRect.y1);
     if (x0 >= x1 || y0 >= y1) return 0;
@@ -273,24 +303,22 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
         return passed;
     }
 
-    DoubleN row[3], groupStep[3];
+    EdgeDoubles<N> row[3];
+    double groupStep[3];
     FloatN limitF[3];
     for (int k = 0; k < 3; ++k) {
-        // Exact: integers under 2^53.
-        row[k] = static_cast<double>(rowStart[k]) +
-                 laneIndices<DoubleN>(lanes) * static_cast<double>(stepX[k]);
-        groupStep[k] = DoubleN{} + static_cast<double>(N * stepX[k]);
+        row[k] =
+            EdgeDoubles<N>::ramp(static_cast<double>(rowStart[k]), static_cast<double>(stepX[k]));
+        groupStep[k] = static_cast<double>(N * stepX[k]);
         limitF[k] = FloatN{} + static_cast<float>(threshold[k]);
     }
     for (int y = y0; y < y1; ++y) {
         const std::ptrdiff_t rowPixel = rowPixelOf(y);
-        DoubleN e[3] = {row[0], row[1], row[2]};
+        EdgeDoubles<N> e[3] = {row[0], row[1], row[2]};
         for (int x = groupX0; x < x1; x += N) {
             // Rounding to float keeps an integer's order against 0 and 1 (the thresholds), so
             // the edge test can be made on the floats the depth needs anyway.
-            const FloatN f[3] = {__builtin_convertvector(e[0], FloatN),
-                                 __builtin_convertvector(e[1], FloatN),
-                                 __builtin_convertvector(e[2], FloatN)};
+            const FloatN f[3] = {e[0].toFloat(), e[1].toFloat(), e[2].toFloat()};
             IntN covered = (f[0] >= limitF[0]) & (f[1] >= limitF[1]) & (f[2] >= limitF[2]);
             if (laneBits(covered) != 0) shadeGroup(rowPixel, x, covered, f);
             for (int k = 0; k < 3; ++k) e[k] += groupStep[k];
