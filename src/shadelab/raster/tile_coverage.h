@@ -66,8 +66,12 @@ struct TriangleVaryings {
 // Whether every edge value t can reach within its bounding box, widened by eight pixels each way
 // for the lanes a group of pixels computes beyond it, fits 32 bits: |e| <= 2 spanX spanY.
 inline bool edgeValuesFit32Bits(const TriangleSetup& t) {
-    std::int64_t spanX = std::max({t.x[0], t.x[1], t.x[2]}) - std::min({t.x[0], t.x[1], t.x[2]});
-    std::int64_t spanY = std::max({t.y[0], t.y[1], t.y[2]}) - std::min({t.y[0], t.y[1], t.y[2]});
+    // Pairwise: the three-way forms compiled to branches, which random vertex orders mispredict.
+    auto span = [](const std::int32_t(&v)[3]) {
+        return std::int64_t{std::max(std::max(v[0], v[1]), v[2])} -
+               std::min(std::min(v[0], v[1]), v[2]);
+    };
+    const std::int64_t spanX = span(t.x), spanY = span(t.y);
     constexpr std::int64_t kMargin = 8 * kSubpixelScale;
     return (spanX + kMargin) * (spanY + kMargin) < (std::int64_t{1} << 29);
 }

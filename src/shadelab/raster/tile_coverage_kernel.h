@@ -212,28 +212,7 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
 
     // Groups of N pixels aligned to the tile's columns, so that no group leaves its row.
     const int groupX0 = target.x0 + ((x0 - target.x0) & ~(N - 1));
-    std::int64_t rowStart[3];
-    edgeValuesAt(t, groupX0, y0, rowStart);
-    std::int64_t stepX[3], stepY[3], threshold[3];
-    for (int k = 0; k < 3; ++k) {
-        const int a = (k + 1) % 3, b = (k + 2) % 3;
-        stepX[k] = edgeStepX(t, k);
-        stepY[k] = edgeStepY(t, k);
-        // e + bias >= 0 with bias 0 or -1: e >= threshold.
-        threshold[k] = -detail::fillRuleBias(t.x[b] - t.x[a], t.y[b] - t.y[a]);
-    }
     const bool fits32Bits = edgeValuesFit32Bits(t);
-    if (!fits32Bits) {
-        // A large triangle: skip it in one test where the pixels of this tile all lie outside
-        // one of its edges (half of a big quad's tiles for each of its two triangles). An edge
-        // function is affine, so its largest value over the rectangle is at a corner.
-        for (int k = 0; k < 3; ++k) {
-            const std::int64_t left = rowStart[k] + (x0 - groupX0) * stepX[k];
-            const std::int64_t right = rowStart[k] + (x1 - 1 - groupX0) * stepX[k];
-            const std::int64_t rows = (y1 - 1 - y0) * stepY[k];
-            if (std::max({left, right, left + rows, right + rows}) < threshold[k]) return 0;
-        }
-    }
     // The target in locals, as the writes' members (see ColourWrite).
     float* const depth = target.depth;
     const int tileX0 = target.x0, tileY0 = target.y0, stride = target.stride;
@@ -277,13 +256,25 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
     };
 
     if (fits32Bits) {
-        IntN row[3], groupStep[3], limit[3];
+        // Everything in 32 bits: the edge values at the first group (edgeValuesAt's, whose
+        // products stay under 2^29 here, see edgeValuesFit32Bits), their steps (edgeStepX and
+        // edgeStepY) and the top-left rule (fillRuleBias), with no 64-bit value kept live.
+        const std::int32_t px = groupX0 * static_cast<std::int32_t>(kSubpixelScale) +
+                                static_cast<std::int32_t>(kSubpixelScale / 2);
+        const std::int32_t py = y0 * static_cast<std::int32_t>(kSubpixelScale) +
+                                static_cast<std::int32_t>(kSubpixelScale / 2);
+        IntN row[3], groupStep[3], limit[3], rowStep[3];
         for (int k = 0; k < 3; ++k) {
-            const auto start = static_cast<std::int32_t>(rowStart[k]);
-            const auto step = static_cast<std::int32_t>(stepX[k]);
-            row[k] = start + lane * step;
-            groupStep[k] = IntN{} + static_cast<std::int32_t>(N * stepX[k]);
-            limit[k] = IntN{} + static_cast<std::int32_t>(threshold[k]);
+            const int a = (k + 1) % 3, b = (k + 2) % 3;
+            const std::int32_t dx = t.x[b] - t.x[a], dy = t.y[b] - t.y[a];
+            const std::int32_t start = dx * (py - t.y[a]) - dy * (px - t.x[a]);
+            const std::int32_t stepX = -dy * static_cast<std::int32_t>(kSubpixelScale);
+            // Inside where e >= 0 on a top or left edge, e >= 1 on the others.
+            const std::int32_t threshold = ((dy < 0) | ((dy == 0) & (dx > 0))) ? 0 : 1;
+            row[k] = start + lane * stepX;
+            groupStep[k] = IntN{} + N * stepX;
+            limit[k] = IntN{} + threshold;
+            rowStep[k] = IntN{} + dx * static_cast<std::int32_t>(kSubpixelScale);
         }
         for (int y = y0; y < y1; ++y) {
             const std::ptrdiff_t rowPixel = rowPixelOf(y);
@@ -298,11 +289,31 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
                 }
                 for (int k = 0; k < 3; ++k) e[k] += groupStep[k];
             }
-            for (int k = 0; k < 3; ++k) row[k] += static_cast<std::int32_t>(stepY[k]);
+            for (int k = 0; k < 3; ++k) row[k] += rowStep[k];
         }
         return passed;
     }
 
+    // A large triangle: exact edge values in 64 bits, stepped in doubles.
+    std::int64_t rowStart[3];
+    edgeValuesAt(t, groupX0, y0, rowStart);
+    std::int64_t stepX[3], stepY[3], threshold[3];
+    for (int k = 0; k < 3; ++k) {
+        const int a = (k + 1) % 3, b = (k + 2) % 3;
+        stepX[k] = edgeStepX(t, k);
+        stepY[k] = edgeStepY(t, k);
+        // e + bias >= 0 with bias 0 or -1: e >= threshold.
+        threshold[k] = -detail::fillRuleBias(t.x[b] - t.x[a], t.y[b] - t.y[a]);
+    }
+    // Skip it in one test where the pixels of this tile all lie outside one of its edges (half
+    // of a big quad's tiles for each of its two triangles). An edge function is affine, so its
+    // largest value over the rectangle is at a corner.
+    for (int k = 0; k < 3; ++k) {
+        const std::int64_t left = rowStart[k] + (x0 - groupX0) * stepX[k];
+        const std::int64_t right = rowStart[k] + (x1 - 1 - groupX0) * stepX[k];
+        const std::int64_t rows = (y1 - 1 - y0) * stepY[k];
+        if (std::max({left, right, left + rows, right + rows}) < threshold[k]) return 0;
+    }
     EdgeDoubles<N> row[3];
     double groupStep[3];
     FloatN limitF[3];
