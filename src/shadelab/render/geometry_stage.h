@@ -297,9 +297,9 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
                     std::size_t end, SetupCounters& counters, Emit&& emit) {
     constexpr int K = Shader::kVaryingCount;
     const PixelRect viewport{0, 0, params.width, params.height};
-    auto isCulled = [&](bool backFace) {
-        return (params.cull == CullMode::Back && backFace) ||
-               (params.cull == CullMode::Front && !backFace);
+    const CullMode cull = params.cull;
+    auto isCulled = [cull](bool backFace) {
+        return (cull == CullMode::Back && backFace) || (cull == CullMode::Front && !backFace);
     };
     auto faceColourOf = [&](std::size_t f, bool backFace) {
         if constexpr (!Shader::kUsesFaceColour || !kFaceColours) {
@@ -310,9 +310,16 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
         }
     };
 
+    // The arrays and the culling mode in locals, and each triangle's indices read once: emit's
+    // stores could alias them all, and the loop reloaded them for every triangle (most of the
+    // instructions of one that is culled).
+    const Triangle* const triangles = mesh.triangles.data();
+    const std::uint8_t* const outcodes = vs.outcodes.data();
+    const FixedVertex* const screen = vs.screen.data();
     for (std::size_t f = begin; f < end; ++f) {
-        const Triangle& tri = mesh.triangles[f];
-        unsigned codes[3] = {vs.outcodes[tri[0]], vs.outcodes[tri[1]], vs.outcodes[tri[2]]};
+        const Triangle& tri = triangles[f];
+        const std::uint32_t i0 = tri[0], i1 = tri[1], i2 = tri[2];
+        unsigned codes[3] = {outcodes[i0], outcodes[i1], outcodes[i2]};
         if ((codes[0] | codes[1] | codes[2]) & kNonFiniteOutcode) {
             ++counters.skipped;
             continue;
@@ -321,12 +328,10 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
             ++counters.outside;
             continue;
         }
-        TriangleSetup setup;
         if ((codes[0] | codes[1] | codes[2]) == 0) {
             // Wholly inside: the common case, straight from the vertex stage.
-            const FixedVertex &a = vs.screen[tri[0]], &b = vs.screen[tri[1]],
-                              &c = vs.screen[tri[2]];
-            if (params.cull != CullMode::None) {
+            const FixedVertex &a = screen[i0], &b = screen[i1], &c = screen[i2];
+            if (cull != CullMode::None) {
                 // Cull on the sign of the area before the rest of the set-up: with back faces
                 // culled, half of a closed mesh goes no further. (The set-up's own area test
                 // gives the same facing: frontFacing is area < 0.) Read in place: copying the
@@ -339,6 +344,7 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
                 }
             }
             const FixedVertex fixed[3] = {a, b, c};
+            TriangleSetup setup;
             if (!setupTriangle(fixed, viewport, setup)) continue;
             bool backFace = !setup.frontFacing;
             if (isCulled(backFace)) {
@@ -350,6 +356,7 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
             continue;
         }
 
+        TriangleSetup setup;
         ClipVertex in[3];
         for (int k = 0; k < 3; ++k) {
             // Recomputed rather than stored for every vertex: the same expression as in the
