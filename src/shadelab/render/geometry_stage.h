@@ -112,15 +112,41 @@ inline void gouraudVertexColours(const ShadingMesh& mesh, const Mat4& normalFrom
     }
 }
 
+// What the four-lane vertex stage multiplies by, splatted once per range of vertices: with
+// scalars, every group of four vertices broadcast each matrix element and plane coefficient
+// again (a shuffle apiece), as the stores to the output could alias them.
+struct FourLaneConstants {
+    lanes::Float4 view[3][4], clip[4][4], normal[3][4], plane[kClipPlaneCount][4];
+
+    FourLaneConstants(const Mat4& viewFromObject, const Mat4& clipFromView,
+                      const Mat4& normalFromObject, const ClipPlanes& planes) {
+        auto splat = [](float v) { return lanes::Float4{v, v, v, v}; };
+        for (int r = 0; r < 4; ++r)
+            for (int c = 0; c < 4; ++c) {
+                if (r < 3) view[r][c] = splat(viewFromObject.at(r, c));
+                if (r < 3) normal[r][c] = splat(normalFromObject.at(r, c));
+                clip[r][c] = splat(clipFromView.at(r, c));
+            }
+        for (int q = 0; q < kClipPlaneCount; ++q) {
+            const Vec4& pl = planes.planes[q];
+            plane[q][0] = splat(pl.x);
+            plane[q][1] = splat(pl.y);
+            plane[q][2] = splat(pl.z);
+            plane[q][3] = splat(pl.w);
+        }
+    }
+};
+
 // The vertex stage for vertices [first, first + 4), four lanes at a time: per lane the same
 // operations in the same order as the scalar loop of runVertexStage (Mat4 * Vec4 as written in
 // vec_math.h, outcode, project, snapVertex), so the same bits. Returns false, doing nothing,
 // when a lane is not finite in clip space: the scalar loop handles those vertices.
 template <class Shader>
-bool vertexStageFourLanes(const ShadingMesh& mesh, const Mat4& viewFromObject,
-                          const Mat4& clipFromView, const Mat4& normalFromObject,
-                          const Shader& shader, const ClipPlanes& planes, int width, int height,
-                          std::size_t first, VertexStageOutput& out) {
+__attribute__((always_inline)) inline bool vertexStageFourLanes(const ShadingMesh& mesh,
+                                                                const FourLaneConstants& m,
+                                                                const Shader& shader, int width,
+                                                                int height, std::size_t first,
+                                                                VertexStageOutput& out) {
     using lanes::Float4;
     using lanes::Int4;
     typedef double Double4 __attribute__((vector_size(32)));
@@ -134,13 +160,13 @@ bool vertexStageFourLanes(const ShadingMesh& mesh, const Mat4& viewFromObject,
                                 {nrm[0].y, nrm[1].y, nrm[2].y, nrm[3].y},
                                 {nrm[0].z, nrm[1].z, nrm[2].z, nrm[3].z}};
     // a * (v, w) as operator*(Mat4, Vec4) computes it, row by row.
-    auto transform = [](const Mat4& a, const Float4 v[3], float w, Float4 out4[4], int rows) {
+    auto transform = [](const Float4(*a)[4], const Float4 v[3], float w, Float4 out4[4], int rows) {
         for (int r = 0; r < rows; ++r)
-            out4[r] = a.at(r, 0) * v[0] + a.at(r, 1) * v[1] + a.at(r, 2) * v[2] + a.at(r, 3) * w;
+            out4[r] = a[r][0] * v[0] + a[r][1] * v[1] + a[r][2] * v[2] + a[r][3] * w;
     };
     Float4 p[4], clip[4], n[4];
-    transform(viewFromObject, in, 1.0f, p, 3);
-    transform(clipFromView, p, 1.0f, clip, 4);
+    transform(m.view, in, 1.0f, p, 3);
+    transform(m.clip, p, 1.0f, clip, 4);
     auto finite = [](Float4 v) {
         return (lanes::bitsOf(v) & 0x7fffffff) < 0x7f800000;  // not infinite, not NaN
     };
@@ -148,7 +174,7 @@ bool vertexStageFourLanes(const ShadingMesh& mesh, const Mat4& viewFromObject,
     if (!(allFinite[0] & allFinite[1] & allFinite[2] & allFinite[3])) return false;
 
     if constexpr (!std::is_same_v<Shader, GouraudShader> && K > 0) {
-        transform(normalFromObject, normalIn, 0.0f, n, 3);
+        transform(m.normal, normalIn, 0.0f, n, 3);
         Vec3Lanes<Float4> unit = normalizeOrZeroLanes(Vec3Lanes<Float4>{n[0], n[1], n[2]});
         for (int l = 0; l < 4; ++l)
             shader.vertex(Vec3{p[0][l], p[1][l], p[2][l]}, Vec3{unit.x[l], unit.y[l], unit.z[l]},
@@ -156,8 +182,9 @@ bool vertexStageFourLanes(const ShadingMesh& mesh, const Mat4& viewFromObject,
     }
     Int4 codes{};
     for (int q = 0; q < kClipPlaneCount; ++q) {
-        const Vec4& plane = planes.planes[q];
-        Float4 d = plane.x * clip[0] + plane.y * clip[1] + plane.z * clip[2] + plane.w * clip[3];
+        const Float4* plane = m.plane[q];
+        Float4 d =
+            plane[0] * clip[0] + plane[1] * clip[1] + plane[2] * clip[2] + plane[3] * clip[3];
         codes |= (d < 0.0f) & (1 << q);
     }
     // project(), then snapToSubpixels() in doubles; lanes outside the guard band get any
@@ -223,11 +250,13 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
     parallelFor(static_cast<int>((n + kRange - 1) / kRange), threads, [&](int task) {
         std::size_t begin = task * kRange, end = std::min(n, begin + kRange);
         std::size_t i = begin;
-        if constexpr (kBatched)
+        if constexpr (kBatched) {
+            const FourLaneConstants constants(viewFromObject, clipFromView, normalFromObject,
+                                              planes);
             for (; i + 4 <= end; i += 4)
-                if (!vertexStageFourLanes(mesh, viewFromObject, clipFromView, normalFromObject,
-                                          shader, planes, width, height, i, out))
+                if (!vertexStageFourLanes(mesh, constants, shader, width, height, i, out))
                     break;  // a vertex not finite: the rest of the range one by one
+        }
         for (; i < end; ++i) {
             Vec3 p = transformPoint(viewFromObject, mesh.positions[i]);
             Vec4 clip = clipFromView * Vec4(p, 1.0f);
