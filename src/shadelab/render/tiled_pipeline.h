@@ -130,23 +130,46 @@ struct TileGrid {
 };
 
 inline void binRange(BinnedRange& range, const TriangleStore& store, const TileGrid& grid) {
-    // Counting sort by tile keeps each tile's triangles in submission order.
+    // Counting sort by tile keeps each tile's triangles in submission order. Most triangles of
+    // a dense mesh lie in one tile: the first pass notes it (or kSeveralTiles), so that the
+    // second reads four bytes a triangle instead of its record again.
+    constexpr std::uint32_t kSeveralTiles = ~std::uint32_t{0};
     std::vector<std::uint32_t>& start = range.binStart;
     start.assign(grid.count() + 1, 0);
+    thread_local std::vector<std::uint32_t> tileOf;
+    tileOf.resize(range.triangles.size());
     auto forEachTile = [&](const TileTriangle& t, auto&& visit) {
-        const PixelRect& b = t.setup.bounds;
-        int tx0 = b.x0 / kTileSize, tx1 = (b.x1 - 1) / kTileSize;
-        int ty0 = b.y0 / kTileSize, ty1 = (b.y1 - 1) / kTileSize;
+        const PixelRect& b = t.setup.bounds;  // within the viewport: non-negative
+        const int tx0 = b.x0 / kTileSize, tx1 = (b.x1 - 1) / kTileSize;
+        const int ty0 = b.y0 / kTileSize, ty1 = (b.y1 - 1) / kTileSize;
         for (int ty = ty0; ty <= ty1; ++ty)
             for (int tx = tx0; tx <= tx1; ++tx) visit(ty * grid.columns + tx);
     };
-    for (std::uint32_t i : range.triangles)
-        forEachTile(store[i], [&](int tile) { ++start[tile + 1]; });
+    for (std::size_t n = 0; n < range.triangles.size(); ++n) {
+        const TileTriangle& t = store[range.triangles[n]];
+        const PixelRect& b = t.setup.bounds;
+        const int tx0 = b.x0 / kTileSize, ty0 = b.y0 / kTileSize;
+        if (tx0 == (b.x1 - 1) / kTileSize && ty0 == (b.y1 - 1) / kTileSize) {
+            const auto tile = static_cast<std::uint32_t>(ty0 * grid.columns + tx0);
+            tileOf[n] = tile;
+            ++start[tile + 1];
+            continue;
+        }
+        tileOf[n] = kSeveralTiles;
+        forEachTile(t, [&](int tile) { ++start[tile + 1]; });
+    }
     for (int i = 0; i < grid.count(); ++i) start[i + 1] += start[i];
     range.order.resize(start[grid.count()]);
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::uint32_t i : range.triangles)
-        forEachTile(store[i], [&](int tile) { range.order[fill[tile]++] = i; });
+    std::uint32_t* const order = range.order.data();
+    for (std::size_t n = 0; n < range.triangles.size(); ++n) {
+        const std::uint32_t i = range.triangles[n];
+        if (tileOf[n] != kSeveralTiles) {
+            order[fill[tileOf[n]]++] = i;
+            continue;
+        }
+        forEachTile(store[i], [&](int tile) { order[fill[tile]++] = i; });
+    }
 }
 
 // Per-object memory the tiled pipeline keeps from frame to frame, so that a second frame of the
