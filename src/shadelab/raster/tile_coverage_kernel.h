@@ -69,24 +69,32 @@ constexpr V laneIndices(std::integer_sequence<int, I...>) {
     return V{static_cast<decltype(V{}[0])>(I)...};
 }
 
-// interpolationWeights lane by lane: the weights w of the input vertices from screen
-// barycentrics b (set-up vertex order), divided by w and renormalised in perspective mode.
+// interpolationWeights lane by lane, for one triangle: the weights w of its input vertices from
+// screen barycentrics b (set-up vertex order), divided by w and renormalised in perspective mode.
 template <class FloatN>
-inline void weightsOfLanes(FloatN b0, FloatN b1, FloatN b2, bool perspective,
-                           const FloatN (&invW)[3], bool swapped, FloatN (&w)[3]) {
-    if (perspective) {
-        b0 *= invW[0];
-        b1 *= invW[1];
-        b2 *= invW[2];
-        const FloatN invSum = 1.0f / (b0 + b1 + b2);
-        b0 *= invSum;
-        b1 *= invSum;
-        b2 *= invSum;
+struct LaneWeights {
+    bool perspective, swapped;
+    FloatN invW[3];
+
+    LaneWeights(const TriangleSetup& t, WeightMode mode)
+        : perspective(mode == WeightMode::Perspective),
+          swapped(t.source[1] == 2),
+          invW{FloatN{} + t.invW[0], FloatN{} + t.invW[1], FloatN{} + t.invW[2]} {}
+    void operator()(FloatN b0, FloatN b1, FloatN b2, FloatN (&w)[3]) const {
+        if (perspective) {
+            b0 *= invW[0];
+            b1 *= invW[1];
+            b2 *= invW[2];
+            const FloatN invSum = 1.0f / (b0 + b1 + b2);
+            b0 *= invSum;
+            b1 *= invSum;
+            b2 *= invSum;
+        }
+        w[0] = b0;
+        w[1] = swapped ? b2 : b1;
+        w[2] = swapped ? b1 : b2;
     }
-    w[0] = b0;
-    w[1] = swapped ? b2 : b1;
-    w[2] = swapped ? b1 : b2;
-}
+};
 
 // What the colour kernel stores for the pixels that pass: the triangle's colour there, as
 // interpolationWeights and a weighted sum in input vertex order give it (as the reference
@@ -98,17 +106,15 @@ struct ColourWrite {
     // Everything is copied in: the vector stores (memcpy) may alias anything the caller holds,
     // which would have every group reload it.
     float* plane[3];
-    bool constant, perspective, swapped;
+    bool constant;
     float vertex[3][3];  // the constant colour in vertex[0]
-    FloatN invW[3];
+    LaneWeights<FloatN> weights;
 
     ColourWrite(const TriangleSetup& t, const TileColourTarget& target, const TriangleColours& c)
         : plane{target.colour[0], target.colour[1], target.colour[2]},
           constant(c.constant),
-          perspective(c.mode == WeightMode::Perspective),
-          swapped(t.source[1] == 2),
           vertex{},
-          invW{FloatN{} + t.invW[0], FloatN{} + t.invW[1], FloatN{} + t.invW[2]} {
+          weights(t, c.mode) {
         for (int k = 0; k < 3; ++k)
             for (int i = 0; i < 3; ++i)
                 vertex[i][k] = constant ? (i == 0 ? c.constantColour[k] : 0.0f) : c.vertex[i][k];
@@ -119,7 +125,7 @@ struct ColourWrite {
             for (int k = 0; k < 3; ++k) c[k] = FloatN{} + vertex[0][k];
         } else {
             FloatN w[3];
-            weightsOfLanes(b0, b1, b2, perspective, invW, swapped, w);
+            weights(b0, b1, b2, w);
             for (int k = 0; k < 3; ++k)
                 c[k] = w[0] * vertex[0][k] + w[1] * vertex[1][k] + w[2] * vertex[2][k];
         }
@@ -158,18 +164,16 @@ struct VaryingsWrite {
     float* plane[K];
     std::uint32_t* pixelOut;
     mutable std::uint32_t count;
-    bool perspective, swapped, negateNormal;
+    bool negateNormal;
     float vertex[3][K];
-    FloatN invW[3];
+    LaneWeights<FloatN> weights;
     IntN lane;
 
     VaryingsWrite(const TriangleSetup& t, const TileStreamTarget& target, const TriangleVaryings& v)
         : pixelOut(target.stream->pixel),
           count(target.stream->count),
-          perspective(v.mode == WeightMode::Perspective),
-          swapped(t.source[1] == 2),
           negateNormal(v.negateNormal),
-          invW{FloatN{} + t.invW[0], FloatN{} + t.invW[1], FloatN{} + t.invW[2]},
+          weights(t, v.mode),
           lane(laneIndices<IntN>(std::make_integer_sequence<int, N>{})) {
         for (int k = 0; k < K; ++k) {
             plane[k] = target.stream->varyings[k];
@@ -179,7 +183,7 @@ struct VaryingsWrite {
     void operator()(std::ptrdiff_t pixel, IntN, int passBits, FloatN b0, FloatN b1,
                     FloatN b2) const {
         FloatN w[3];
-        weightsOfLanes(b0, b1, b2, perspective, invW, swapped, w);
+        weights(b0, b1, b2, w);
         IntN pack;
         __builtin_memcpy(&pack, kPacking.lanes[passBits], sizeof pack);
         for (int k = 0; k < K; ++k) {
@@ -267,14 +271,14 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
         for (int k = 0; k < 3; ++k) {
             const int a = (k + 1) % 3, b = (k + 2) % 3;
             const std::int32_t dx = t.x[b] - t.x[a], dy = t.y[b] - t.y[a];
+            // edgeValuesAt's expression, in 32 bits.
             const std::int32_t start = dx * (py - t.y[a]) - dy * (px - t.x[a]);
-            const std::int32_t stepX = -dy * static_cast<std::int32_t>(kSubpixelScale);
-            // Inside where e >= 0 on a top or left edge, e >= 1 on the others.
-            const std::int32_t threshold = ((dy < 0) | ((dy == 0) & (dx > 0))) ? 0 : 1;
+            const auto stepX = static_cast<std::int32_t>(edgeStepX(t, k));
             row[k] = start + lane * stepX;
             groupStep[k] = IntN{} + N * stepX;
-            limit[k] = IntN{} + threshold;
-            rowStep[k] = IntN{} + dx * static_cast<std::int32_t>(kSubpixelScale);
+            // e + bias >= 0 with bias 0 or -1: e >= threshold.
+            limit[k] = IntN{} + static_cast<std::int32_t>(-detail::fillRuleBias(dx, dy));
+            rowStep[k] = IntN{} + static_cast<std::int32_t>(edgeStepY(t, k));
         }
         for (int y = y0; y < y1; ++y) {
             const std::ptrdiff_t rowPixel = rowPixelOf(y);

@@ -138,25 +138,28 @@ inline void binRange(BinnedRange& range, const TriangleStore& store, const TileG
     start.assign(grid.count() + 1, 0);
     thread_local std::vector<std::uint32_t> tileOf;
     tileOf.resize(range.triangles.size());
-    auto forEachTile = [&](const TileTriangle& t, auto&& visit) {
+    struct TileSpan {
+        int tx0, tx1, ty0, ty1;  // inclusive
+    };
+    auto spanOf = [](const TileTriangle& t) {
         const PixelRect& b = t.setup.bounds;  // within the viewport: non-negative
-        const int tx0 = b.x0 / kTileSize, tx1 = (b.x1 - 1) / kTileSize;
-        const int ty0 = b.y0 / kTileSize, ty1 = (b.y1 - 1) / kTileSize;
-        for (int ty = ty0; ty <= ty1; ++ty)
-            for (int tx = tx0; tx <= tx1; ++tx) visit(ty * grid.columns + tx);
+        return TileSpan{b.x0 / kTileSize, (b.x1 - 1) / kTileSize, b.y0 / kTileSize,
+                        (b.y1 - 1) / kTileSize};
+    };
+    auto forEachTile = [&](const TileSpan& span, auto&& visit) {
+        for (int ty = span.ty0; ty <= span.ty1; ++ty)
+            for (int tx = span.tx0; tx <= span.tx1; ++tx) visit(ty * grid.columns + tx);
     };
     for (std::size_t n = 0; n < range.triangles.size(); ++n) {
-        const TileTriangle& t = store[range.triangles[n]];
-        const PixelRect& b = t.setup.bounds;
-        const int tx0 = b.x0 / kTileSize, ty0 = b.y0 / kTileSize;
-        if (tx0 == (b.x1 - 1) / kTileSize && ty0 == (b.y1 - 1) / kTileSize) {
-            const auto tile = static_cast<std::uint32_t>(ty0 * grid.columns + tx0);
+        const TileSpan span = spanOf(store[range.triangles[n]]);
+        if (span.tx0 == span.tx1 && span.ty0 == span.ty1) {
+            const auto tile = static_cast<std::uint32_t>(span.ty0 * grid.columns + span.tx0);
             tileOf[n] = tile;
             ++start[tile + 1];
             continue;
         }
         tileOf[n] = kSeveralTiles;
-        forEachTile(t, [&](int tile) { ++start[tile + 1]; });
+        forEachTile(span, [&](int tile) { ++start[tile + 1]; });
     }
     for (int i = 0; i < grid.count(); ++i) start[i + 1] += start[i];
     range.order.resize(start[grid.count()]);
@@ -168,7 +171,7 @@ inline void binRange(BinnedRange& range, const TriangleStore& store, const TileG
             order[fill[tileOf[n]]++] = i;
             continue;
         }
-        forEachTile(store[i], [&](int tile) { order[fill[tile]++] = i; });
+        forEachTile(spanOf(store[i]), [&](int tile) { order[fill[tile]++] = i; });
     }
 }
 
@@ -462,7 +465,7 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
     StageTimer timer(target.stats.rasterMs);
     const TileGrid grid(target.width, target.height);
     const TileWriter writer(output, target);
-    std::vector<std::uint64_t> covered(grid.count(), 0), shaded(grid.count(), 0);
+    std::vector<std::uint64_t> covered(grid.count(), 0);
     parallelFor(grid.count(), target.threads, [&](int tile) {
         const int tx = (tile % grid.columns) * kTileSize, ty = (tile / grid.columns) * kTileSize;
         const PixelRect rect{tx, ty, std::min(tx + kTileSize, target.width),
@@ -492,9 +495,8 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                          i < end; ++i) {
                         // The triangles were written by the front end in mesh order and are
                         // read here in tile order, mostly from memory: ask for both cache lines
-                        // of the record of a triangle a few ahead (coverage reads its
-                        // bounds last) and, once that record is in, for its vertices' varyings,
-                        // which the kernel reads first.
+                        // of the record of a triangle a few ahead and, once that record is in, for
+                        // its vertices' varyings, which the kernel reads first.
                         constexpr std::uint32_t kRecordsAhead = 16, kVaryingsAhead = 8;
                         if (i + kRecordsAhead < end) {
                             const char* ahead = reinterpret_cast<const char*>(
@@ -517,7 +519,7 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         };
         // Counted in locals: an increment through covered[tile] in the pixel loop is a store
         // the compiler cannot keep in a register.
-        std::uint64_t coveredHere = 0, shadedHere = 0;
+        std::uint64_t coveredHere = 0;
         if constexpr (kShadedWhileCovered<Shader>) {
             // Each pixel that passes the depth test takes its colour at once, as in the
             // reference rasterizer. A flat or Gouraud colour is a few operations, so colouring
@@ -547,7 +549,6 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                 }
                 coveredHere += rasterizeColourInTile(t.setup, rect, colourTarget, colours);
             });
-            shadedHere = coveredHere;
             writer.writeColourPlanes(buffers.bytes, rect, buffers.depth, buffers.colour);
         } else {
             // Phong: the kernel appends each pixel that passes, with its interpolated position
@@ -598,16 +599,14 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                 coveredHere += rasterizeVaryingsInTile(t.setup, rect, streamTarget, v);
             });
             if (stream.count > 0) lightStream();
-            shadedHere = coveredHere;
             writer.writeColourPlanes(buffers.bytes, rect, buffers.depth, buffers.colour);
         }
         writer.finishTile(buffers.bytes, rect);
         covered[tile] = coveredHere;
-        shaded[tile] = shadedHere;
     });
     for (int tile = 0; tile < grid.count(); ++tile) {
         target.stats.pixelsCovered += covered[tile];
-        target.stats.pixelsShaded += shaded[tile];
+        target.stats.pixelsShaded += covered[tile];  // each pixel is shaded as it passes
     }
 }
 
