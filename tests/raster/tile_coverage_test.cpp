@@ -214,6 +214,50 @@ TEST(TileCoverage, ColourKernelGivesTheReferenceRasterizersColours) {
     }
 }
 
+// Triangles at most four pixels wide and two or more rows tall take 4x2 stamps (AVX2), which
+// are moved to stay inside the tile's buffers at its right and bottom edges: tiny triangles
+// along those edges, and across them into the next tile, in a whole tile and in one cut by the
+// viewport.
+TEST(TileCoverage, TinyTrianglesAlongTheTileEdgesMatchTheReferenceRasterizer) {
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<float> along(0.0f, 64.0f), across(-3.0f, 1.5f),
+        offset(-2.2f, 2.2f), depth(0.0f, 1.0f), invW(0.2f, 3.0f);
+    const PixelRect viewport{0, 0, 300, 200};
+    for (const auto& [tx, ty] : {std::pair{64, 64}, std::pair{256, 128}}) {
+        const PixelRect rect = tileRect(tx, ty, viewport);
+        std::vector<std::array<RasterVertex, 3>> triangles;
+        for (int i = 0; i < 600; ++i) {
+            // Near the right edge, the bottom edge (of the tile or of the viewport), or a corner.
+            float cx = tx + along(rng), cy = ty + along(rng);
+            if (i % 3 != 1) cx = static_cast<float>(rect.x1) + across(rng);
+            if (i % 3 != 0) cy = static_cast<float>(rect.y1) + across(rng);
+            std::array<RasterVertex, 3> v;
+            for (RasterVertex& p : v)
+                p = {cx + offset(rng), cy + offset(rng), depth(rng), invW(rng)};
+            triangles.push_back(v);
+        }
+        int stamped = 0;
+        for (const auto& v : triangles) {
+            TriangleSetup t;
+            if (!setupTriangle(v.data(), viewport, t)) continue;
+            const int x0 = std::max(t.bounds.x0, rect.x0), x1 = std::min(t.bounds.x1, rect.x1);
+            const int y0 = std::max(t.bounds.y0, rect.y0), y1 = std::min(t.bounds.y1, rect.y1);
+            if (x1 > x0 && x1 - x0 <= 4 && y1 - y0 >= 2 && y1 == ty + kTile) ++stamped;
+        }
+        if (rect.y1 == ty + kTile) {
+            EXPECT_GT(stamped, 20) << "stamps ending at the tile's bottom row";
+        }
+        expectSameAsReference(triangles, tx, ty, viewport);
+        for (WeightMode mode : {WeightMode::Perspective, WeightMode::Screen}) {
+            std::vector<TileColourFn> implementations{detail::rasterizeColourInTileSse2};
+            if (__builtin_cpu_supports("avx2"))
+                implementations.push_back(detail::rasterizeColourInTileAvx2);
+            for (TileColourFn kernel : implementations)
+                expectSameColoursAsReference(kernel, triangles, tx, ty, viewport, mode, false, rng);
+        }
+    }
+}
+
 // The Phong kernel against the reference rasterizer's weights: after each triangle, the stream
 // holds exactly the pixels that passed, in order, each with the varyings the reference pipeline
 // sums from the weights (the normal negated when asked), and the depth is the reference's.

@@ -21,7 +21,8 @@
 namespace shadelab {
 
 // A tile's depth and colour buffers (one float plane per channel), row-major with the given
-// stride, for pixels from (x0, y0).
+// stride, for the stride x stride pixels from (x0, y0): a kernel may read and write back
+// (unchanged) pixels of the tile outside clipRect, never outside the tile.
 struct TileColourTarget {
     float* depth;
     float* colour[3];
@@ -50,7 +51,7 @@ struct PixelStream {
 };
 
 struct TileStreamTarget {
-    float* depth;
+    float* depth;        // stride x stride pixels, as TileColourTarget's
     int x0, y0, stride;  // stride a multiple of 8
     PixelStream* stream;
 };

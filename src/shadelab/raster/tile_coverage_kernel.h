@@ -69,6 +69,45 @@ constexpr V laneIndices(std::integer_sequence<int, I...>) {
     return V{static_cast<decltype(V{}[0])>(I)...};
 }
 
+// Where a group's lanes lie in the tile's buffers, from its first pixel: N pixels of one row
+// (RowAccess), or four pixels of one row and the four below them (StampAccess, eight lanes), for
+// triangles at most four pixels wide, which would leave most of a row's lanes idle.
+template <int N>
+struct RowAccess {
+    using FloatN = typename CoverageVectors<N>::Float;
+    using IntN = typename CoverageVectors<N>::Int;
+    IntN offsets;  // of each lane's pixel from the first
+    RowAccess() : offsets(laneIndices<IntN>(std::make_integer_sequence<int, N>{})) {}
+    FloatN load(const float* p) const {
+        FloatN v;
+        __builtin_memcpy(&v, p, sizeof v);
+        return v;
+    }
+    void store(float* p, FloatN v) const { __builtin_memcpy(p, &v, sizeof v); }
+};
+
+struct StampAccess {
+    using FloatN = CoverageVectors<8>::Float;
+    using IntN = CoverageVectors<8>::Int;
+    std::ptrdiff_t stride;
+    IntN offsets;
+    explicit StampAccess(int rowStride)
+        : stride(rowStride),
+          offsets{0, 1, 2, 3, rowStride, rowStride + 1, rowStride + 2, rowStride + 3} {}
+    FloatN load(const float* p) const {
+        Float4 top, bottom;
+        __builtin_memcpy(&top, p, sizeof top);
+        __builtin_memcpy(&bottom, p + stride, sizeof bottom);
+        return __builtin_shufflevector(top, bottom, 0, 1, 2, 3, 4, 5, 6, 7);
+    }
+    void store(float* p, FloatN v) const {
+        const Float4 top = __builtin_shufflevector(v, v, 0, 1, 2, 3),
+                     bottom = __builtin_shufflevector(v, v, 4, 5, 6, 7);
+        __builtin_memcpy(p, &top, sizeof top);
+        __builtin_memcpy(p + stride, &bottom, sizeof bottom);
+    }
+};
+
 // interpolationWeights lane by lane, for one triangle: the weights w of its input vertices from
 // screen barycentrics b (set-up vertex order), divided by w and renormalised in perspective mode.
 template <class FloatN>
@@ -119,7 +158,9 @@ struct ColourWrite {
             for (int i = 0; i < 3; ++i)
                 vertex[i][k] = constant ? (i == 0 ? c.constantColour[k] : 0.0f) : c.vertex[i][k];
     }
-    void operator()(std::ptrdiff_t pixel, IntN pass, int, FloatN b0, FloatN b1, FloatN b2) const {
+    template <class Access>
+    void operator()(const Access& access, std::ptrdiff_t pixel, IntN pass, int, FloatN b0,
+                    FloatN b1, FloatN b2) const {
         FloatN c[3];
         if (constant) {
             for (int k = 0; k < 3; ++k) c[k] = FloatN{} + vertex[0][k];
@@ -130,10 +171,8 @@ struct ColourWrite {
                 c[k] = w[0] * vertex[0][k] + w[1] * vertex[1][k] + w[2] * vertex[2][k];
         }
         for (int k = 0; k < 3; ++k) {
-            FloatN old;
-            __builtin_memcpy(&old, plane[k] + pixel, sizeof old);
-            old = pass ? c[k] : old;
-            __builtin_memcpy(plane[k] + pixel, &old, sizeof old);
+            const FloatN old = access.load(plane[k] + pixel);
+            access.store(plane[k] + pixel, pass ? c[k] : old);
         }
     }
 };
@@ -167,21 +206,20 @@ struct VaryingsWrite {
     bool negateNormal;
     float vertex[3][K];
     LaneWeights<FloatN> weights;
-    IntN lane;
 
     VaryingsWrite(const TriangleSetup& t, const TileStreamTarget& target, const TriangleVaryings& v)
         : pixelOut(target.stream->pixel),
           count(target.stream->count),
           negateNormal(v.negateNormal),
-          weights(t, v.mode),
-          lane(laneIndices<IntN>(std::make_integer_sequence<int, N>{})) {
+          weights(t, v.mode) {
         for (int k = 0; k < K; ++k) {
             plane[k] = target.stream->varyings[k];
             for (int i = 0; i < 3; ++i) vertex[i][k] = v.vertex[i][k];
         }
     }
-    void operator()(std::ptrdiff_t pixel, IntN, int passBits, FloatN b0, FloatN b1,
-                    FloatN b2) const {
+    template <class Access>
+    void operator()(const Access& access, std::ptrdiff_t pixel, IntN, int passBits, FloatN b0,
+                    FloatN b1, FloatN b2) const {
         FloatN w[3];
         weights(b0, b1, b2, w);
         IntN pack;
@@ -193,7 +231,7 @@ struct VaryingsWrite {
             __builtin_memcpy(plane[k] + count, &value, sizeof value);
         }
         const IntN pixels =
-            __builtin_shuffle(IntN{} + static_cast<std::int32_t>(pixel) + lane, pack);
+            __builtin_shuffle(IntN{} + static_cast<std::int32_t>(pixel) + access.offsets, pack);
         __builtin_memcpy(pixelOut + count, &pixels, sizeof pixels);
         count += static_cast<std::uint32_t>(__builtin_popcount(passBits));
     }
@@ -238,27 +276,73 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
     // A triangle of a few groups of pixels (a dense mesh's) writes each of them without testing
     // whether any of its pixels passed: those tests are hard to predict.
     const bool fewGroups = (y1 - y0) * ((x1 - groupX0 + N - 1) / N) <= 4;
-    auto shadeGroup = [&](std::ptrdiff_t rowPixel, int x, IntN covered, const FloatN f[3]) {
-        const IntN column = IntN{} + x + lane;
-        covered &= (column >= x0) & (column < x1);
+    // (covered: inside the edges and the clipped bounds; pixel: the group's first.)
+    auto shade = [&](const auto& access, std::ptrdiff_t pixel, IntN covered, const FloatN f[3]) {
         FloatN b0 = f[0] * invArea, b1 = f[1] * invArea, b2 = f[2] * invArea;
         FloatN z = b0 * z0 + b1 * z1 + b2 * z2;
-        const std::ptrdiff_t pixel = rowPixel + x;
-        FloatN stored;
-        __builtin_memcpy(&stored, depth + pixel, sizeof stored);
+        const FloatN stored = access.load(depth + pixel);
         IntN pass = covered & (z < stored);
         const int passBits = laneBits(pass);
         if (passBits == 0 && !fewGroups) return;
-        FloatN newDepth = pass ? z : stored;
-        __builtin_memcpy(depth + pixel, &newDepth, sizeof newDepth);
-        write(pixel, pass, passBits, b0, b1, b2);
+        access.store(depth + pixel, pass ? z : stored);
+        write(access, pixel, pass, passBits, b0, b1, b2);
         passed += static_cast<std::uint64_t>(__builtin_popcount(passBits));
+    };
+    const RowAccess<N> rowAccess;
+    auto shadeGroup = [&](std::ptrdiff_t rowPixel, int x, IntN covered, const FloatN f[3]) {
+        const IntN column = IntN{} + x + lane;
+        covered &= (column >= x0) & (column < x1);
+        shade(rowAccess, rowPixel + x, covered, f);
     };
     // The index in the tile's buffers of pixel (0, y): buffers start at the tile's corner.
     auto rowPixelOf = [&](int y) {
         return static_cast<std::ptrdiff_t>(y - tileY0) * stride - tileX0;
     };
 
+    if constexpr (N == 8) {
+        if (fits32Bits && x1 - x0 <= 4 && y1 - y0 >= 2) {
+            // At most four pixels wide: 4x2 stamps, two rows per group (a dense mesh's triangles
+            // cover a few pixels over two or three rows, one or two lanes of each row's group).
+            // The stamps stay inside the tile's buffers (stride x stride pixels): moved left at
+            // its right edge, and up by a row when an odd number of rows ends at its bottom; the
+            // lanes outside the bounds are masked off. Edge values as below, in 32 bits: the
+            // stamps reach at most three pixels beyond the bounds, inside the margin of
+            // edgeValuesFit32Bits.
+            const int stampX = std::min(x0, tileX0 + stride - 4);
+            const int stampY = ((y1 - y0) & 1) != 0 && y1 == tileY0 + stride ? y0 - 1 : y0;
+            const IntN column = IntN{} + stampX + (lane & 3), rowOfLane = lane >> 2;
+            const IntN inColumns = (column >= x0) & (column < x1);
+            const std::int32_t px = stampX * static_cast<std::int32_t>(kSubpixelScale) +
+                                    static_cast<std::int32_t>(kSubpixelScale / 2);
+            const std::int32_t py = stampY * static_cast<std::int32_t>(kSubpixelScale) +
+                                    static_cast<std::int32_t>(kSubpixelScale / 2);
+            IntN e[3], limit[3], stampStep[3];
+            for (int k = 0; k < 3; ++k) {
+                const int a = (k + 1) % 3, b = (k + 2) % 3;
+                const std::int32_t dx = t.x[b] - t.x[a], dy = t.y[b] - t.y[a];
+                const std::int32_t start = dx * (py - t.y[a]) - dy * (px - t.x[a]);
+                const auto stepX = static_cast<std::int32_t>(edgeStepX(t, k));
+                const auto stepY = static_cast<std::int32_t>(edgeStepY(t, k));
+                e[k] = start + (lane & 3) * stepX + rowOfLane * stepY;
+                stampStep[k] = IntN{} + 2 * stepY;
+                limit[k] = IntN{} + static_cast<std::int32_t>(-detail::fillRuleBias(dx, dy));
+            }
+            const StampAccess stampAccess(stride);
+            for (int y = stampY; y < y1; y += 2) {
+                const IntN row = IntN{} + y + rowOfLane;
+                const IntN covered = (e[0] >= limit[0]) & (e[1] >= limit[1]) & (e[2] >= limit[2]) &
+                                     inColumns & (row >= y0) & (row < y1);
+                if (fewGroups || laneBits(covered) != 0) {
+                    const FloatN f[3] = {__builtin_convertvector(e[0], FloatN),
+                                         __builtin_convertvector(e[1], FloatN),
+                                         __builtin_convertvector(e[2], FloatN)};
+                    shade(stampAccess, rowPixelOf(y) + stampX, covered, f);
+                }
+                for (int k = 0; k < 3; ++k) e[k] += stampStep[k];
+            }
+            return passed;
+        }
+    }
     if (fits32Bits) {
         // Everything in 32 bits: the edge values at the first group (edgeValuesAt's, whose
         // products stay under 2^29 here, see edgeValuesFit32Bits), their steps (edgeStepX and
