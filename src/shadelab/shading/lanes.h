@@ -51,12 +51,17 @@ using IntOf = typename Traits<F>::Int;
 template <class F>
 using MaskOf = typename Traits<F>::Mask;
 
+// v in every lane, exactly as the scalar path has it: a broadcast (F{} + v was an addition the
+// compiler had to keep, one more instruction per splat of a value it cannot see, and it turned
+// -0 into +0).
 template <class F>
 inline F splat(float v) {
-    if constexpr (std::is_same_v<F, float>)
+    if constexpr (std::is_same_v<F, float>) {
         return v;
-    else
-        return F{} + v;
+    } else {
+        using I = typename Traits<F>::Int;
+        return __builtin_shuffle(F{v}, I{});
+    }
 }
 
 inline float select(bool m, float a, float b) { return m ? a : b; }
@@ -185,12 +190,11 @@ inline bool isSquaringExponent(float n) {
 // (One function: a vector-returning helper that GCC declines to inline is a -Wpsabi error in the
 // SSE2 kernel, which the pragma above cannot silence.)
 template <class F>
-__attribute__((always_inline)) inline F powOfExponent(F x, float n) {
-    if (!isSquaringExponent(n)) return powNonNegative(x, splat<F>(n));
+__attribute__((always_inline)) inline F powBySquaring(F x, unsigned n) {
     F result = splat<F>(1.0f);
     bool first = true;  // result is still 1: take the factor itself, with no multiplication
     F power = x;
-    for (auto bits = static_cast<unsigned>(n); bits != 0; bits >>= 1) {
+    for (auto bits = n; bits != 0; bits >>= 1) {
         if (bits & 1u) {
             result = first ? power : result * power;
             first = false;
@@ -198,6 +202,35 @@ __attribute__((always_inline)) inline F powOfExponent(F x, float n) {
         if (bits > 1u) power = power * power;
     }
     return result;
+}
+
+template <class F>
+__attribute__((always_inline)) inline F powOfExponent(F x, float n) {
+    if (!isSquaringExponent(n)) return powNonNegative(x, splat<F>(n));
+    // The usual shininesses with n known to the compiler, which unrolls the loop into just its
+    // multiplications: its tests and shifts, per light and per group of lanes, were a tenth of
+    // the illumination kernel's instructions. The same multiplications in the same order.
+    switch (static_cast<unsigned>(n)) {
+#define SHADELAB_FIXED_EXPONENT(k) \
+    case k:                        \
+        return powBySquaring(x, k##u);
+        SHADELAB_FIXED_EXPONENT(1)
+        SHADELAB_FIXED_EXPONENT(2)
+        SHADELAB_FIXED_EXPONENT(4)
+        SHADELAB_FIXED_EXPONENT(5)
+        SHADELAB_FIXED_EXPONENT(8)
+        SHADELAB_FIXED_EXPONENT(10)
+        SHADELAB_FIXED_EXPONENT(16)
+        SHADELAB_FIXED_EXPONENT(20)
+        SHADELAB_FIXED_EXPONENT(32)
+        SHADELAB_FIXED_EXPONENT(50)
+        SHADELAB_FIXED_EXPONENT(64)
+        SHADELAB_FIXED_EXPONENT(100)
+        SHADELAB_FIXED_EXPONENT(128)
+#undef SHADELAB_FIXED_EXPONENT
+        default:
+            return powBySquaring(x, static_cast<unsigned>(n));
+    }
 }
 
 }  // namespace shadelab::lanes
