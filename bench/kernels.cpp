@@ -42,11 +42,10 @@ IlluminationBatch planeBatch() {
 }
 
 void illuminate(benchmark::State& state, IlluminateBatchFn fn) {
-    const LightingSetup setup = fourPointLights();
-    const Material material;
+    const PreparedLighting lighting = prepareLighting(fourPointLights(), Material{});
     IlluminationBatch batch = planeBatch();
     for (auto _ : state) {
-        fn(setup, material, batch);
+        fn(lighting, batch);
         benchmark::DoNotOptimize(batch.colour);
         benchmark::ClobberMemory();
     }

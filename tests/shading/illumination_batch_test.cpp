@@ -50,7 +50,7 @@ void expectKernelEqualsScalar(IlluminateBatchFn kernel) {
                         batch.normalView[c][l] = (round % 8 == 0 && l == 3) ? 0.0f : u(rng);
                     }
                 IlluminationBatch copy = batch;
-                kernel(setup, m, batch);
+                kernel(prepareLighting(setup, m), batch);
                 for (int l = 0; l < kBatchLanes; ++l) {
                     Vec3 p{copy.positionView[0][l], copy.positionView[1][l],
                            copy.positionView[2][l]};

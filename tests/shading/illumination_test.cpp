@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace shadelab {
@@ -100,6 +101,19 @@ TEST(Illumination, AttenuationIsOneOverAPlusBdPlusCdSquaredCappedAtOne) {
     light.attenuation = {1, 0.5f, 0.25f};
     LightingSetup s = setupWith({light});
     expectColour(evaluateIllumination(s, matte(0, 0.9f), p, {0, 0, 1}), Vec3{0.9f / 3.0f});
+
+    // Each way the model evaluates it (constant, a >= 1, a < 1 capped at one, other signs), in
+    // the model itself: 1 / (a + 2b + 4c) at distance 2, at most one.
+    for (Vec3 abc : {Vec3{2, 0, 0}, Vec3{0.5f, 0, 0}, Vec3{1, 0.5f, 0.25f}, Vec3{0.25f, 0, 0.05f},
+                     Vec3{0.5f, 0.5f, 0.25f}, Vec3{-1, 1, 0.25f}, Vec3{0, 0, 0}}) {
+        SCOPED_TRACE(::testing::Message()
+                     << "attenuation " << abc.x << ", " << abc.y << ", " << abc.z);
+        light.attenuation = abc;
+        s = setupWith({light});
+        const float denom = abc.x + 2 * abc.y + 4 * abc.z;
+        const float expected = denom > 0 ? std::min(1.0f, 1.0f / denom) : 1.0f;
+        expectColour(evaluateIllumination(s, matte(0, 0.9f), p, {0, 0, 1}), Vec3{0.9f * expected});
+    }
 }
 
 TEST(Illumination, DiffuseAndSpecularIntensitiesOfOneLightAreIndependent) {

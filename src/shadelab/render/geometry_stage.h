@@ -98,8 +98,8 @@ inline void gouraudVertexColours(const ShadingMesh& mesh, const Mat4& normalFrom
                 flipped.normalView[c][l] = -n[c];
             }
         }
-        illuminate(*shader.lighting, *shader.material, front);
-        if (back) illuminate(*shader.lighting, *shader.material, flipped);
+        illuminate(*shader.lighting, front);
+        if (back) illuminate(*shader.lighting, flipped);
         const IlluminationBatch& backSource = back ? flipped : front;
         for (int l = 0; l < lanes; ++l) {
             float* v = out.varyings.data() +

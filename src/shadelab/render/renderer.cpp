@@ -72,7 +72,9 @@ void drawObjects(const Scene& scene, const std::vector<TriangleMesh>& meshes,
     const RenderOptions& options = scene.options;
     const std::size_t count = std::min(scene.objects.size(), meshes.size());
     std::vector<Shader> shaders;
+    std::vector<PreparedLighting> lightings;  // one per object: the lights with its material
     shaders.reserve(count);
+    lightings.reserve(count);
     std::vector<detail::TiledDraw<Shader>> tiled;
     for (std::size_t i = 0; i < count; ++i) {
         const SceneObject& object = scene.objects[i];
@@ -83,7 +85,8 @@ void drawObjects(const Scene& scene, const std::vector<TriangleMesh>& meshes,
         target.stats.trianglesIn += mesh.triangles.size();
         DrawParams draw{frame.viewFromWorld * object.worldFromObject, frame.clipFromView,
                         options.cull, options.interpolation == Interpolation::Screen};
-        shaders.push_back(Shader{ShaderInputs{frame.lighting, &object.material, options.twoSided}});
+        lightings.push_back(prepareLighting(*frame.lighting, object.material));
+        shaders.push_back(Shader{ShaderInputs{&lightings.back(), options.twoSided}});
         if (options.rasterizer == RasterizerKind::Reference) {
             detail::drawMeshReference(mesh, draw, shaders.back(), target);
         } else {

@@ -206,7 +206,7 @@ inline void lightFacesInBatches(const ShadingMesh& mesh, const VertexStageOutput
                 batch.normalView[c][l] = in.normalView[c];
             }
         }
-        illuminate(*shader.lighting, *shader.material, batch);
+        illuminate(*shader.lighting, batch);
         for (int l = 0; l < lanes; ++l)
             store[range.triangles[first + l]].faceColour = {batch.colour[0][l], batch.colour[1][l],
                                                             batch.colour[2][l]};
@@ -578,7 +578,7 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                             batch.normalView[c][l] = batch.normalView[c][0];
                         }
                     }
-                    illuminate(*shader.lighting, *shader.material, batch);
+                    illuminate(*shader.lighting, batch);
                     for (int l = 0; l < lanes; ++l) {
                         const std::uint32_t pixel = stream.pixel[first + l];
                         for (int c = 0; c < 3; ++c) buffers.colour[c][pixel] = batch.colour[c][l];

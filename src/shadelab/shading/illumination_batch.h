@@ -21,7 +21,7 @@ struct IlluminationBatch {
     alignas(64) float colour[3][kBatchLanes];    // out
 };
 
-using IlluminateBatchFn = void (*)(const LightingSetup&, const Material&, IlluminationBatch&);
+using IlluminateBatchFn = void (*)(const PreparedLighting&, IlluminationBatch&);
 
 // The implementation for this CPU.
 IlluminateBatchFn illuminateBatchForThisCpu();
@@ -29,9 +29,9 @@ IlluminateBatchFn illuminateBatchForThisCpu();
 const char* illuminationBatchIsa();
 
 namespace detail {
-void illuminateBatchSse2(const LightingSetup&, const Material&, IlluminationBatch&);
-void illuminateBatchAvx2(const LightingSetup&, const Material&, IlluminationBatch&);
-void illuminateBatchAvx512(const LightingSetup&, const Material&, IlluminationBatch&);
+void illuminateBatchSse2(const PreparedLighting&, IlluminationBatch&);
+void illuminateBatchAvx2(const PreparedLighting&, IlluminationBatch&);
+void illuminateBatchAvx512(const PreparedLighting&, IlluminationBatch&);
 }  // namespace detail
 
 }  // namespace shadelab

@@ -12,8 +12,7 @@ namespace shadelab::detail {
 // ILLUMINATE_BATCH_LANES: the vector width the file evaluates the model in: one register, 16
 // with AVX-512, 8 with AVX2, 4 with SSE2 (GCC lowers vectors wider than the unit badly, the
 // comparisons one lane at a time: an SSE2 build of 8 lanes was ten times slower than AVX2).
-__attribute__((flatten)) void ILLUMINATE_BATCH_NAME(const LightingSetup& setup,
-                                                    const Material& material,
+__attribute__((flatten)) void ILLUMINATE_BATCH_NAME(const PreparedLighting& lighting,
                                                     IlluminationBatch& batch) {
 #if ILLUMINATE_BATCH_LANES == 16
     using F = lanes::Float16;
@@ -33,7 +32,7 @@ __attribute__((flatten)) void ILLUMINATE_BATCH_NAME(const LightingSetup& setup,
                               load(batch.positionView[2])};
         Vec3Lanes<F> normal = normalizeOrZeroLanes(Vec3Lanes<F>{
             load(batch.normalView[0]), load(batch.normalView[1]), load(batch.normalView[2])});
-        Vec3Lanes<F> c = evaluateIlluminationLanes<F>(setup, material, position, normal);
+        Vec3Lanes<F> c = evaluateIlluminationLanes<F>(lighting, position, normal);
         std::memcpy(batch.colour[0] + first, &c.x, sizeof c.x);
         std::memcpy(batch.colour[1] + first, &c.y, sizeof c.y);
         std::memcpy(batch.colour[2] + first, &c.z, sizeof c.z);

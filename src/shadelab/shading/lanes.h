@@ -204,13 +204,13 @@ __attribute__((always_inline)) inline F powBySquaring(F x, unsigned n) {
     return result;
 }
 
+// x^n for a whole n in [0, kMaxSquaringExponent].
 template <class F>
-__attribute__((always_inline)) inline F powOfExponent(F x, float n) {
-    if (!isSquaringExponent(n)) return powNonNegative(x, splat<F>(n));
+__attribute__((always_inline)) inline F powOfWholeExponent(F x, unsigned n) {
     // The usual shininesses with n known to the compiler, which unrolls the loop into just its
     // multiplications: its tests and shifts, per light and per group of lanes, were a tenth of
     // the illumination kernel's instructions. The same multiplications in the same order.
-    switch (static_cast<unsigned>(n)) {
+    switch (n) {
 #define SHADELAB_FIXED_EXPONENT(k) \
     case k:                        \
         return powBySquaring(x, k##u);
@@ -229,8 +229,14 @@ __attribute__((always_inline)) inline F powOfExponent(F x, float n) {
         SHADELAB_FIXED_EXPONENT(128)
 #undef SHADELAB_FIXED_EXPONENT
         default:
-            return powBySquaring(x, static_cast<unsigned>(n));
+            return powBySquaring(x, n);
     }
+}
+
+template <class F>
+__attribute__((always_inline)) inline F powOfExponent(F x, float n) {
+    if (!isSquaringExponent(n)) return powNonNegative(x, splat<F>(n));
+    return powOfWholeExponent(x, static_cast<unsigned>(n));
 }
 
 }  // namespace shadelab::lanes

@@ -9,12 +9,11 @@
 namespace shadelab {
 
 struct ShaderInputs {
-    const LightingSetup* lighting = nullptr;
-    const Material* material = nullptr;
+    const PreparedLighting* lighting = nullptr;  // the frame's lights and the object's material
     bool twoSided = true;  // light back faces (clockwise on screen) with the flipped normal
 
     Vec3 shade(Vec3 positionView, Vec3 normalView) const {
-        return evaluateIllumination(*lighting, *material, positionView, normalView);
+        return evaluateIllumination(*lighting, positionView, normalView);
     }
 };
 
