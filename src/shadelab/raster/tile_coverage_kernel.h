@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <type_traits>
 #include <utility>
 
 #include "shadelab/raster/tile_coverage.h"
@@ -108,6 +109,14 @@ struct StampAccess {
     }
 };
 
+// v in every lane: a broadcast (FloatN{} + v is an addition the compiler must keep, as it turns
+// -0 into +0).
+template <class FloatN>
+inline FloatN splatFloat(float v) {
+    using IntN = decltype(FloatN{} < FloatN{});
+    return __builtin_shuffle(FloatN{v}, IntN{});
+}
+
 // interpolationWeights lane by lane, for one triangle: the weights w of its input vertices from
 // screen barycentrics b (set-up vertex order), divided by w and renormalised in perspective mode.
 template <class FloatN>
@@ -118,7 +127,8 @@ struct LaneWeights {
     LaneWeights(const TriangleSetup& t, WeightMode mode)
         : perspective(mode == WeightMode::Perspective),
           swapped(t.source[1] == 2),
-          invW{FloatN{} + t.invW[0], FloatN{} + t.invW[1], FloatN{} + t.invW[2]} {}
+          invW{splatFloat<FloatN>(t.invW[0]), splatFloat<FloatN>(t.invW[1]),
+               splatFloat<FloatN>(t.invW[2])} {}
     void operator()(FloatN b0, FloatN b1, FloatN b2, FloatN (&w)[3]) const {
         if (perspective) {
             b0 *= invW[0];
@@ -163,7 +173,7 @@ struct ColourWrite {
                     FloatN b1, FloatN b2) const {
         FloatN c[3];
         if (constant) {
-            for (int k = 0; k < 3; ++k) c[k] = FloatN{} + vertex[0][k];
+            for (int k = 0; k < 3; ++k) c[k] = splatFloat<FloatN>(vertex[0][k]);
         } else {
             FloatN w[3];
             weights(b0, b1, b2, w);
@@ -258,8 +268,9 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
     // The target in locals, as the writes' members (see ColourWrite).
     float* const depth = target.depth;
     const int tileX0 = target.x0, tileY0 = target.y0, stride = target.stride;
-    const FloatN invArea = FloatN{} + t.invDoubleArea;
-    const FloatN z0 = FloatN{} + t.z[0], z1 = FloatN{} + t.z[1], z2 = FloatN{} + t.z[2];
+    const FloatN invArea = splatFloat<FloatN>(t.invDoubleArea);
+    const FloatN z0 = splatFloat<FloatN>(t.z[0]), z1 = splatFloat<FloatN>(t.z[1]),
+                 z2 = splatFloat<FloatN>(t.z[2]);
     const auto lanes = std::make_integer_sequence<int, N>{};
     const IntN lane = laneIndices<IntN>(lanes);
     std::uint64_t passed = 0;
@@ -316,17 +327,42 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
                                     static_cast<std::int32_t>(kSubpixelScale / 2);
             const std::int32_t py = stampY * static_cast<std::int32_t>(kSubpixelScale) +
                                     static_cast<std::int32_t>(kSubpixelScale / 2);
+            // The three edges' set-up side by side in the lanes of one vector (edge k in lane
+            // k; its vertices a = k + 1 and b = k + 2, mod 3): edgeValuesAt's start, edgeStepX,
+            // edgeStepY and fillRuleBias, then each edge's values spread over the stamp.
+            using Int4 = CoverageVectors<4>::Int;
+            Int4 vx{}, vy{};
+            __builtin_memcpy(&vx, t.x, sizeof t.x);
+            __builtin_memcpy(&vy, t.y, sizeof t.y);
+            const Int4 ax = __builtin_shufflevector(vx, vx, 1, 2, 0, 3),
+                       bx = __builtin_shufflevector(vx, vx, 2, 0, 1, 3),
+                       ay = __builtin_shufflevector(vy, vy, 1, 2, 0, 3),
+                       by = __builtin_shufflevector(vy, vy, 2, 0, 1, 3);
+            const Int4 dx = bx - ax, dy = by - ay;
+            const Int4 starts = dx * (py - ay) - dy * (px - ax);
+            const Int4 stepsX = -(dy * static_cast<std::int32_t>(kSubpixelScale)),
+                       stepsY = dx * static_cast<std::int32_t>(kSubpixelScale);
+            // e + bias >= 0, that is e >= -bias: fillRuleBias is 0 where dy < 0, or dy == 0 and
+            // dx > 0, else -1, so the limit is one plus that test's mask (-1 or 0).
+            const Int4 limits = 1 + ((dy < 0) | ((dy == 0) & (dx > 0)));
+            const IntN columnOfLane = lane & 3;
+            // Lane k of a four-lane vector in all eight (one permute, not a trip through a
+            // general register).
+            auto lane8 = [](Int4 v, auto k) {
+                constexpr int i = decltype(k)::value;
+                return __builtin_shufflevector(v, v, i, i, i, i, i, i, i, i);
+            };
             IntN e[3], limit[3], stampStep[3];
-            for (int k = 0; k < 3; ++k) {
-                const int a = (k + 1) % 3, b = (k + 2) % 3;
-                const std::int32_t dx = t.x[b] - t.x[a], dy = t.y[b] - t.y[a];
-                const std::int32_t start = dx * (py - t.y[a]) - dy * (px - t.x[a]);
-                const auto stepX = static_cast<std::int32_t>(edgeStepX(t, k));
-                const auto stepY = static_cast<std::int32_t>(edgeStepY(t, k));
-                e[k] = start + (lane & 3) * stepX + rowOfLane * stepY;
-                stampStep[k] = IntN{} + 2 * stepY;
-                limit[k] = IntN{} + static_cast<std::int32_t>(-detail::fillRuleBias(dx, dy));
-            }
+            auto setUpEdge = [&](auto k) {
+                constexpr int i = decltype(k)::value;
+                e[i] = lane8(starts, k) + columnOfLane * lane8(stepsX, k) +
+                       rowOfLane * lane8(stepsY, k);
+                stampStep[i] = lane8(stepsY + stepsY, k);
+                limit[i] = lane8(limits, k);
+            };
+            setUpEdge(std::integral_constant<int, 0>{});
+            setUpEdge(std::integral_constant<int, 1>{});
+            setUpEdge(std::integral_constant<int, 2>{});
             const StampAccess stampAccess(stride);
             for (int y = stampY; y < y1; y += 2) {
                 const IntN row = IntN{} + y + rowOfLane;
@@ -409,7 +445,7 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
         row[k] =
             EdgeDoubles<N>::ramp(static_cast<double>(rowStart[k]), static_cast<double>(stepX[k]));
         groupStep[k] = static_cast<double>(N * stepX[k]);
-        limitF[k] = FloatN{} + static_cast<float>(threshold[k]);
+        limitF[k] = splatFloat<FloatN>(static_cast<float>(threshold[k]));
     }
     for (int y = y0; y < y1; ++y) {
         const std::ptrdiff_t rowPixel = rowPixelOf(y);
