@@ -579,7 +579,7 @@ int runComparison(const Options& o) {
         "one frame of every column in turn\n",
         o.width, o.height, o.warmup, o.frames);
     std::printf(
-        "- Shadelab: %d thread(s) (hardware threads: %d); illumination kernel %s, tile coverage "
+        "- Shadelab: %d thread(s) (hardware threads: %d); illumination kernel %s, tile kernels "
         "%s\n",
         o.threads, hardwareThreads(), illuminationBatchIsa(),
         tileColourForThisCpu() == detail::rasterizeColourInTileAvx2 ? "avx2" : "sse2");
