@@ -302,7 +302,7 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
     const RowAccess<N> rowAccess;
     auto shadeGroup = [&](std::ptrdiff_t rowPixel, int x, IntN covered, const FloatN f[3]) {
         const IntN column = IntN{} + x + lane;
-        covered &= (column >= x0) & (column < x1);
+        covered &= (column > x0 - 1) & (column < x1);
         shade(rowAccess, rowPixel + x, covered, f);
     };
     // The index in the tile's buffers of pixel (0, y): buffers start at the tile's corner.
@@ -322,7 +322,7 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
             const int stampX = std::min(x0, tileX0 + stride - 4);
             const int stampY = ((y1 - y0) & 1) != 0 && y1 == tileY0 + stride ? y0 - 1 : y0;
             const IntN column = IntN{} + stampX + (lane & 3), rowOfLane = lane >> 2;
-            const IntN inColumns = (column >= x0) & (column < x1);
+            const IntN inColumns = (column > x0 - 1) & (column < x1);
             const std::int32_t px = stampX * static_cast<std::int32_t>(kSubpixelScale) +
                                     static_cast<std::int32_t>(kSubpixelScale / 2);
             const std::int32_t py = stampY * static_cast<std::int32_t>(kSubpixelScale) +
@@ -342,9 +342,10 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
             const Int4 starts = dx * (py - ay) - dy * (px - ax);
             const Int4 stepsX = -(dy * static_cast<std::int32_t>(kSubpixelScale)),
                        stepsY = dx * static_cast<std::int32_t>(kSubpixelScale);
-            // e + bias >= 0, that is e >= -bias: fillRuleBias is 0 where dy < 0, or dy == 0 and
-            // dx > 0, else -1, so the limit is one plus that test's mask (-1 or 0).
-            const Int4 limits = 1 + ((dy < 0) | ((dy == 0) & (dx > 0)));
+            // e + bias >= 0, that is e > -bias - 1: fillRuleBias is 0 where dy < 0, or dy == 0
+            // and dx > 0, else -1, so -bias - 1 is that test's mask (-1 or 0). (A greater-than
+            // is one instruction; AVX2 has no greater-or-equal on integers.)
+            const Int4 belows = (dy < 0) | ((dy == 0) & (dx > 0));
             const IntN columnOfLane = lane & 3;
             // Lane k of a four-lane vector in all eight (one permute, not a trip through a
             // general register).
@@ -352,13 +353,13 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
                 constexpr int i = decltype(k)::value;
                 return __builtin_shufflevector(v, v, i, i, i, i, i, i, i, i);
             };
-            IntN e[3], limit[3], stampStep[3];
+            IntN e[3], below[3], stampStep[3];
             auto setUpEdge = [&](auto k) {
                 constexpr int i = decltype(k)::value;
                 e[i] = lane8(starts, k) + columnOfLane * lane8(stepsX, k) +
                        rowOfLane * lane8(stepsY, k);
                 stampStep[i] = lane8(stepsY + stepsY, k);
-                limit[i] = lane8(limits, k);
+                below[i] = lane8(belows, k);
             };
             setUpEdge(std::integral_constant<int, 0>{});
             setUpEdge(std::integral_constant<int, 1>{});
@@ -366,8 +367,8 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
             const StampAccess stampAccess(stride);
             for (int y = stampY; y < y1; y += 2) {
                 const IntN row = IntN{} + y + rowOfLane;
-                const IntN covered = (e[0] >= limit[0]) & (e[1] >= limit[1]) & (e[2] >= limit[2]) &
-                                     inColumns & (row >= y0) & (row < y1);
+                const IntN covered = (e[0] > below[0]) & (e[1] > below[1]) & (e[2] > below[2]) &
+                                     inColumns & (row > y0 - 1) & (row < y1);
                 if (fewGroups || laneBits(covered) != 0) {
                     const FloatN f[3] = {__builtin_convertvector(e[0], FloatN),
                                          __builtin_convertvector(e[1], FloatN),
@@ -387,7 +388,7 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
                                 static_cast<std::int32_t>(kSubpixelScale / 2);
         const std::int32_t py = y0 * static_cast<std::int32_t>(kSubpixelScale) +
                                 static_cast<std::int32_t>(kSubpixelScale / 2);
-        IntN row[3], groupStep[3], limit[3], rowStep[3];
+        IntN row[3], groupStep[3], below[3], rowStep[3];
         for (int k = 0; k < 3; ++k) {
             const int a = (k + 1) % 3, b = (k + 2) % 3;
             const std::int32_t dx = t.x[b] - t.x[a], dy = t.y[b] - t.y[a];
@@ -396,15 +397,15 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
             const auto stepX = static_cast<std::int32_t>(edgeStepX(t, k));
             row[k] = start + lane * stepX;
             groupStep[k] = IntN{} + N * stepX;
-            // e + bias >= 0 with bias 0 or -1: e >= threshold.
-            limit[k] = IntN{} + static_cast<std::int32_t>(-detail::fillRuleBias(dx, dy));
+            // e + bias >= 0 with bias 0 or -1: e > -bias - 1 (one instruction, see above).
+            below[k] = IntN{} + static_cast<std::int32_t>(-detail::fillRuleBias(dx, dy) - 1);
             rowStep[k] = IntN{} + static_cast<std::int32_t>(edgeStepY(t, k));
         }
         for (int y = y0; y < y1; ++y) {
             const std::ptrdiff_t rowPixel = rowPixelOf(y);
             IntN e[3] = {row[0], row[1], row[2]};
             for (int x = groupX0; x < x1; x += N) {
-                IntN covered = (e[0] >= limit[0]) & (e[1] >= limit[1]) & (e[2] >= limit[2]);
+                IntN covered = (e[0] > below[0]) & (e[1] > below[1]) & (e[2] > below[2]);
                 if (fewGroups || laneBits(covered) != 0) {
                     const FloatN f[3] = {__builtin_convertvector(e[0], FloatN),
                                          __builtin_convertvector(e[1], FloatN),
