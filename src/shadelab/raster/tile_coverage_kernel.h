@@ -145,40 +145,61 @@ struct LaneWeights {
     }
 };
 
+// The vertex values a write interpolates. kCopied: copied in, for triangles of many groups: the
+// vector stores (memcpy) may alias anything the caller holds, which would have every group reload
+// it, and the copy lets the compiler broadcast each value once, before the loop. Otherwise read
+// where they are, for the stamps of small triangles: one or two groups, for which broadcasting
+// and keeping every value first cost more than the groups themselves.
+template <bool kCopied, int K>
+struct VertexValues;
+template <int K>
+struct VertexValues<true, K> {
+    float value[3][K];
+    VertexValues(const float* a, const float* b, const float* c) {
+        const float* source[3] = {a, b, c};
+        for (int i = 0; i < 3; ++i)
+            for (int k = 0; k < K; ++k) value[i][k] = source[i][k];
+    }
+    float operator()(int i, int k) const { return value[i][k]; }
+};
+template <int K>
+struct VertexValues<false, K> {
+    const float* source[3];
+    VertexValues(const float* a, const float* b, const float* c) : source{a, b, c} {}
+    float operator()(int i, int k) const { return source[i][k]; }
+};
+
 // What the colour kernel stores for the pixels that pass: the triangle's colour there, as
 // interpolationWeights and a weighted sum in input vertex order give it (as the reference
 // pipeline sums varyings), or its one constant colour.
-template <int N>
+template <int N, bool kCopied = true>
 struct ColourWrite {
     using FloatN = typename CoverageVectors<N>::Float;
     using IntN = typename CoverageVectors<N>::Int;
-    // Everything is copied in: the vector stores (memcpy) may alias anything the caller holds,
-    // which would have every group reload it.
     float* plane[3];
     bool constant;
-    float vertex[3][3];  // the constant colour in vertex[0]
+    VertexValues<kCopied, 3> vertex;  // the constant colour as vertex 0's
     LaneWeights<FloatN> weights;
 
     ColourWrite(const TriangleSetup& t, const TileColourTarget& target, const TriangleColours& c)
         : plane{target.colour[0], target.colour[1], target.colour[2]},
           constant(c.constant),
-          vertex{},
-          weights(t, c.mode) {
-        for (int k = 0; k < 3; ++k)
-            for (int i = 0; i < 3; ++i)
-                vertex[i][k] = constant ? (i == 0 ? c.constantColour[k] : 0.0f) : c.vertex[i][k];
-    }
+          vertex(c.constant ? c.constantColour : c.vertex[0],
+                 c.constant ? c.constantColour : c.vertex[1],
+                 c.constant ? c.constantColour : c.vertex[2]),
+          weights(t, c.mode) {}
+    void finish() const {}
     template <class Access>
     void operator()(const Access& access, std::ptrdiff_t pixel, IntN pass, int, FloatN b0,
                     FloatN b1, FloatN b2) const {
         FloatN c[3];
         if (constant) {
-            for (int k = 0; k < 3; ++k) c[k] = splatFloat<FloatN>(vertex[0][k]);
+            for (int k = 0; k < 3; ++k) c[k] = splatFloat<FloatN>(vertex(0, k));
         } else {
             FloatN w[3];
             weights(b0, b1, b2, w);
             for (int k = 0; k < 3; ++k)
-                c[k] = w[0] * vertex[0][k] + w[1] * vertex[1][k] + w[2] * vertex[2][k];
+                c[k] = w[0] * vertex(0, k) + w[1] * vertex(1, k) + w[2] * vertex(2, k);
         }
         for (int k = 0; k < 3; ++k) {
             const FloatN old = access.load(plane[k] + pixel);
@@ -203,29 +224,29 @@ struct PackingShuffles {
 // and its six varyings (the weights of interpolationWeights, summed in input vertex order as the
 // reference pipeline does; the normal negated for a back face lit on both
 // sides, as PhongShader::pixel does) to the stream, in the order they pass.
-template <int N>
+template <int N, bool kCopied = true>
 struct VaryingsWrite {
     using FloatN = typename CoverageVectors<N>::Float;
     using IntN = typename CoverageVectors<N>::Int;
     static constexpr int K = PixelStream::kVaryings;
     static constexpr PackingShuffles<N> kPacking{};
-    // Copied in, as ColourWrite's; count is written back by finish().
+    // The stream in locals, as ColourWrite's planes; count is written back by finish().
     float* plane[K];
     std::uint32_t* pixelOut;
+    PixelStream* stream;
     mutable std::uint32_t count;
     bool negateNormal;
-    float vertex[3][K];
+    VertexValues<kCopied, K> vertex;
     LaneWeights<FloatN> weights;
 
     VaryingsWrite(const TriangleSetup& t, const TileStreamTarget& target, const TriangleVaryings& v)
         : pixelOut(target.stream->pixel),
+          stream(target.stream),
           count(target.stream->count),
           negateNormal(v.negateNormal),
+          vertex(v.vertex[0], v.vertex[1], v.vertex[2]),
           weights(t, v.mode) {
-        for (int k = 0; k < K; ++k) {
-            plane[k] = target.stream->varyings[k];
-            for (int i = 0; i < 3; ++i) vertex[i][k] = v.vertex[i][k];
-        }
+        for (int k = 0; k < K; ++k) plane[k] = target.stream->varyings[k];
     }
     template <class Access>
     void operator()(const Access& access, std::ptrdiff_t pixel, IntN, int passBits, FloatN b0,
@@ -235,7 +256,7 @@ struct VaryingsWrite {
         IntN pack;
         __builtin_memcpy(&pack, kPacking.lanes[passBits], sizeof pack);
         for (int k = 0; k < K; ++k) {
-            FloatN value = w[0] * vertex[0][k] + w[1] * vertex[1][k] + w[2] * vertex[2][k];
+            FloatN value = w[0] * vertex(0, k) + w[1] * vertex(1, k) + w[2] * vertex(2, k);
             if (k >= 3 && negateNormal) value = -value;
             value = __builtin_shuffle(value, pack);
             __builtin_memcpy(plane[k] + count, &value, sizeof value);
@@ -245,7 +266,7 @@ struct VaryingsWrite {
         __builtin_memcpy(pixelOut + count, &pixels, sizeof pixels);
         count += static_cast<std::uint32_t>(__builtin_popcount(passBits));
     }
-    void finish(PixelStream& stream) const { stream.count = count; }
+    void finish() const { stream->count = count; }
 };
 
 // Rasterizes t within clipRect (inside the target's tile): for each covered pixel whose depth
@@ -253,9 +274,9 @@ struct VaryingsWrite {
 // (write(pixel, pass, passBits, b0, b1, b2): the index of the group's first pixel in the tile's
 // buffers, which lanes passed as a mask and as bits, and their screen barycentrics). Returns how
 // many pixels passed, as rasterizeTriangle does.
-template <int N, class Target, class Write>
+template <int N, class Target, class MakeWrite>
 inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& clipRect,
-                                    const Target& target, const Write& write) {
+                                    const Target& target, const MakeWrite& makeWrite) {
     using FloatN = typename CoverageVectors<N>::Float;
     using IntN = typename CoverageVectors<N>::Int;
     const int x0 = std::max(t.bounds.x0, clipRect.x0), x1 = std::min(t.bounds.x1, clipRect.x1);
@@ -288,7 +309,8 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
     // whether any of its pixels passed: those tests are hard to predict.
     const bool fewGroups = (y1 - y0) * ((x1 - groupX0 + N - 1) / N) <= 4;
     // (covered: inside the edges and the clipped bounds; pixel: the group's first.)
-    auto shade = [&](const auto& access, std::ptrdiff_t pixel, IntN covered, const FloatN f[3]) {
+    auto shade = [&](const auto& write, const auto& access, std::ptrdiff_t pixel, IntN covered,
+                     const FloatN f[3]) {
         FloatN b0 = f[0] * invArea, b1 = f[1] * invArea, b2 = f[2] * invArea;
         FloatN z = b0 * z0 + b1 * z1 + b2 * z2;
         const FloatN stored = access.load(depth + pixel);
@@ -300,10 +322,11 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
         passed += static_cast<std::uint64_t>(__builtin_popcount(passBits));
     };
     const RowAccess<N> rowAccess;
-    auto shadeGroup = [&](std::ptrdiff_t rowPixel, int x, IntN covered, const FloatN f[3]) {
+    auto shadeGroup = [&](const auto& write, std::ptrdiff_t rowPixel, int x, IntN covered,
+                          const FloatN f[3]) {
         const IntN column = IntN{} + x + lane;
         covered &= (column > x0 - 1) & (column < x1);
-        shade(rowAccess, rowPixel + x, covered, f);
+        shade(write, rowAccess, rowPixel + x, covered, f);
     };
     // The index in the tile's buffers of pixel (0, y): buffers start at the tile's corner.
     auto rowPixelOf = [&](int y) {
@@ -365,6 +388,7 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
             setUpEdge(std::integral_constant<int, 1>{});
             setUpEdge(std::integral_constant<int, 2>{});
             const StampAccess stampAccess(stride);
+            const auto write = makeWrite(std::false_type{});
             for (int y = stampY; y < y1; y += 2) {
                 const IntN row = IntN{} + y + rowOfLane;
                 const IntN covered = (e[0] > below[0]) & (e[1] > below[1]) & (e[2] > below[2]) &
@@ -373,13 +397,15 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
                     const FloatN f[3] = {__builtin_convertvector(e[0], FloatN),
                                          __builtin_convertvector(e[1], FloatN),
                                          __builtin_convertvector(e[2], FloatN)};
-                    shade(stampAccess, rowPixelOf(y) + stampX, covered, f);
+                    shade(write, stampAccess, rowPixelOf(y) + stampX, covered, f);
                 }
                 for (int k = 0; k < 3; ++k) e[k] += stampStep[k];
             }
+            write.finish();
             return passed;
         }
     }
+    const auto write = makeWrite(std::true_type{});
     if (fits32Bits) {
         // Everything in 32 bits: the edge values at the first group (edgeValuesAt's, whose
         // products stay under 2^29 here, see edgeValuesFit32Bits), their steps (edgeStepX and
@@ -410,12 +436,13 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
                     const FloatN f[3] = {__builtin_convertvector(e[0], FloatN),
                                          __builtin_convertvector(e[1], FloatN),
                                          __builtin_convertvector(e[2], FloatN)};
-                    shadeGroup(rowPixel, x, covered, f);
+                    shadeGroup(write, rowPixel, x, covered, f);
                 }
                 for (int k = 0; k < 3; ++k) e[k] += groupStep[k];
             }
             for (int k = 0; k < 3; ++k) row[k] += rowStep[k];
         }
+        write.finish();
         return passed;
     }
 
@@ -456,11 +483,12 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
             // the edge test can be made on the floats the depth needs anyway.
             const FloatN f[3] = {e[0].toFloat(), e[1].toFloat(), e[2].toFloat()};
             IntN covered = (f[0] >= limitF[0]) & (f[1] >= limitF[1]) & (f[2] >= limitF[2]);
-            if (laneBits(covered) != 0) shadeGroup(rowPixel, x, covered, f);
+            if (laneBits(covered) != 0) shadeGroup(write, rowPixel, x, covered, f);
             for (int k = 0; k < 3; ++k) e[k] += groupStep[k];
         }
         for (int k = 0; k < 3; ++k) row[k] += static_cast<double>(stepY[k]);
     }
+    write.finish();
     return passed;
 }
 
@@ -468,17 +496,18 @@ template <int N>
 inline std::uint64_t rasterizeColourLanes(const TriangleSetup& t, const PixelRect& clipRect,
                                           const TileColourTarget& target,
                                           const TriangleColours& colours) {
-    return rasterizeLanes<N>(t, clipRect, target, ColourWrite<N>(t, target, colours));
+    return rasterizeLanes<N>(t, clipRect, target, [&](auto copied) {
+        return ColourWrite<N, decltype(copied)::value>(t, target, colours);
+    });
 }
 
 template <int N>
 inline std::uint64_t rasterizeVaryingsLanes(const TriangleSetup& t, const PixelRect& clipRect,
                                             const TileStreamTarget& target,
                                             const TriangleVaryings& varyings) {
-    const VaryingsWrite<N> write(t, target, varyings);
-    const std::uint64_t passed = rasterizeLanes<N>(t, clipRect, target, write);
-    write.finish(*target.stream);
-    return passed;
+    return rasterizeLanes<N>(t, clipRect, target, [&](auto copied) {
+        return VaryingsWrite<N, decltype(copied)::value>(t, target, varyings);
+    });
 }
 
 }  // namespace shadelab::detail
