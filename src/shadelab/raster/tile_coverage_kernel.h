@@ -270,10 +270,12 @@ struct VaryingsWrite {
 };
 
 // Rasterizes t within clipRect (inside the target's tile): for each covered pixel whose depth
-// is less than the stored one, stores the depth and has write store what else the pixel gets
-// (write(pixel, pass, passBits, b0, b1, b2): the index of the group's first pixel in the tile's
-// buffers, which lanes passed as a mask and as bits, and their screen barycentrics). Returns how
-// many pixels passed, as rasterizeTriangle does.
+// is less than the stored one, stores the depth and has a write store what else the pixel gets.
+// makeWrite(std::bool_constant<kCopied>) makes that write (kCopied: see VertexValues), called as
+// write(access, pixel, pass, passBits, b0, b1, b2) with where the group's lanes lie, the index of
+// its first pixel in the tile's buffers, which lanes passed as a mask and as bits, and their
+// screen barycentrics, then write.finish(). Returns how many pixels passed, as
+// rasterizeTriangle does.
 template <int N, class Target, class MakeWrite>
 inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& clipRect,
                                     const Target& target, const MakeWrite& makeWrite) {
@@ -286,7 +288,7 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
     // Groups of N pixels aligned to the tile's columns, so that no group leaves its row.
     const int groupX0 = target.x0 + ((x0 - target.x0) & ~(N - 1));
     const bool fits32Bits = edgeValuesFit32Bits(t);
-    // The target in locals, as the writes' members (see ColourWrite).
+    // The target in locals, as the writes keep theirs (see VertexValues).
     float* const depth = target.depth;
     const int tileX0 = target.x0, tileY0 = target.y0, stride = target.stride;
     const FloatN invArea = splatFloat<FloatN>(t.invDoubleArea);

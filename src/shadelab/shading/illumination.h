@@ -64,7 +64,7 @@ struct PreparedLight {
 // A LightingSetup and a Material as the model evaluates them: everything that does not depend on
 // the point, computed once per draw. Evaluating from it instead of from the setup and material
 // (their products, tests and conversions redone for every group of lanes and every light) cut the
-// batch kernel's instructions by a third.
+// batch kernel's instructions by a fifth.
 struct PreparedLighting {
     Vec3 base;  // E + I_a k_a O_d, as the terms ask
     float kd = 0, ks = 0, shininess = 0;
