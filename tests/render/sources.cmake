@@ -3,3 +3,11 @@ list(APPEND SHADELAB_TEST_SOURCES
   render/renderer_test.cpp
   render/tiled_pipeline_test.cpp
 )
+
+# The portable (SSE2) tile and illumination kernels end to end: the pipeline tests and the golden
+# images again with the run-time choice forced to them (the kernel tests compare both variants
+# directly, but a machine with AVX2 would otherwise never render a frame through the SSE2 ones).
+add_test(NAME PortableKernels.TiledPipelineRenderersAndGoldenImages
+  COMMAND shadelab_tests "--gtest_filter=TiledPipeline.*:Renderer*:Golden*")
+set_tests_properties(PortableKernels.TiledPipelineRenderersAndGoldenImages PROPERTIES
+  ENVIRONMENT SHADELAB_ISA=sse2 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
