@@ -74,14 +74,18 @@ void expectSameAsReferenceWith(TileColourFn kernel,
     }
 }
 
-// Both implementations: four lanes (SSE2) and, where the CPU has AVX2, eight.
+// The colour kernel's implementations: four lanes (SSE2) and, where the CPU has AVX2, eight.
+std::vector<TileColourFn> colourKernels() {
+    std::vector<TileColourFn> kernels{detail::rasterizeColourInTileSse2};
+    if (__builtin_cpu_supports("avx2")) kernels.push_back(detail::rasterizeColourInTileAvx2);
+    return kernels;
+}
+
+// Both implementations (colourKernels).
 void expectSameAsReference(const std::vector<std::array<RasterVertex, 3>>& triangles, int tx,
                            int ty, const PixelRect& viewport, int* fastPathCount = nullptr,
                            int* setUpCount = nullptr) {
-    std::vector<TileColourFn> implementations{detail::rasterizeColourInTileSse2};
-    if (__builtin_cpu_supports("avx2"))
-        implementations.push_back(detail::rasterizeColourInTileAvx2);
-    for (TileColourFn kernel : implementations) {
+    for (TileColourFn kernel : colourKernels()) {
         SCOPED_TRACE(kernel == detail::rasterizeColourInTileSse2 ? "sse2" : "avx2");
         int fast = 0, setUp = 0;
         expectSameAsReferenceWith(kernel, triangles, tx, ty, viewport, &fast, &setUp);
@@ -192,11 +196,8 @@ void expectSameColoursAsReference(TileColourFn kernel,
 }
 
 TEST(TileCoverage, ColourKernelGivesTheReferenceRasterizersColours) {
-    std::vector<TileColourFn> implementations{detail::rasterizeColourInTileSse2};
-    if (__builtin_cpu_supports("avx2"))
-        implementations.push_back(detail::rasterizeColourInTileAvx2);
     const PixelRect viewport{0, 0, 300, 200};
-    for (TileColourFn kernel : implementations) {
+    for (TileColourFn kernel : colourKernels()) {
         SCOPED_TRACE(kernel == detail::rasterizeColourInTileSse2 ? "sse2" : "avx2");
         std::mt19937 rng(11);
         for (int tile : {0, 4}) {  // an inner tile and an edge tile
@@ -249,10 +250,7 @@ TEST(TileCoverage, TinyTrianglesAlongTheTileEdgesMatchTheReferenceRasterizer) {
         }
         expectSameAsReference(triangles, tx, ty, viewport);
         for (WeightMode mode : {WeightMode::Perspective, WeightMode::Screen}) {
-            std::vector<TileColourFn> implementations{detail::rasterizeColourInTileSse2};
-            if (__builtin_cpu_supports("avx2"))
-                implementations.push_back(detail::rasterizeColourInTileAvx2);
-            for (TileColourFn kernel : implementations)
+            for (TileColourFn kernel : colourKernels())
                 expectSameColoursAsReference(kernel, triangles, tx, ty, viewport, mode, false, rng);
         }
     }

@@ -269,6 +269,52 @@ struct VaryingsWrite {
     void finish() const { stream->count = count; }
 };
 
+using Int4 = CoverageVectors<4>::Int;
+
+// The three edges' set-up in 32 bits, side by side in the lanes of one vector (edge k in lane k;
+// its vertices a = k + 1 and b = k + 2, mod 3), at the centre of pixel (x, y): edgeValuesAt's
+// values there (whose products stay under 2^29 near a triangle that edgeValuesFit32Bits admits),
+// edgeStepX, edgeStepY, and the limit each value must exceed: e + fillRuleBias >= 0 is
+// e > -bias - 1, a greater-than being one instruction where AVX2 has no integer
+// greater-or-equal. fillRuleBias is 0 where dy < 0, or dy == 0 and dx > 0, else -1, so that limit
+// is the test's mask (-1 or 0).
+struct EdgeSetup32 {
+    Int4 start, stepX, stepY, below;
+};
+
+inline EdgeSetup32 edgeSetup32(const TriangleSetup& t, int x, int y) {
+    constexpr auto kScale = static_cast<std::int32_t>(kSubpixelScale);
+    const std::int32_t px = x * kScale + kScale / 2, py = y * kScale + kScale / 2;
+    Int4 vx{}, vy{};
+    __builtin_memcpy(&vx, t.x, sizeof t.x);
+    __builtin_memcpy(&vy, t.y, sizeof t.y);
+    const Int4 ax = __builtin_shufflevector(vx, vx, 1, 2, 0, 3),
+               bx = __builtin_shufflevector(vx, vx, 2, 0, 1, 3),
+               ay = __builtin_shufflevector(vy, vy, 1, 2, 0, 3),
+               by = __builtin_shufflevector(vy, vy, 2, 0, 1, 3);
+    const Int4 dx = bx - ax, dy = by - ay;
+    return {dx * (py - ay) - dy * (px - ax), -(dy * kScale), dx * kScale,
+            (dy < 0) | ((dy == 0) & (dx > 0))};
+}
+
+// Lane K of a four-lane vector in all N lanes (a permute, not a trip through a general
+// register).
+template <int N, int K>
+inline typename CoverageVectors<N>::Int laneOf(Int4 v) {
+    if constexpr (N == 8)
+        return __builtin_shufflevector(v, v, K, K, K, K, K, K, K, K);
+    else
+        return __builtin_shufflevector(v, v, K, K, K, K);
+}
+
+// f(std::integral_constant<int, k>{}) for the edges k = 0, 1, 2.
+template <class F>
+inline void forEachEdge(F&& f) {
+    f(std::integral_constant<int, 0>{});
+    f(std::integral_constant<int, 1>{});
+    f(std::integral_constant<int, 2>{});
+}
+
 // Rasterizes t within clipRect (inside the target's tile): for each covered pixel whose depth
 // is less than the stored one, stores the depth and has a write store what else the pixel gets.
 // makeWrite(std::bool_constant<kCopied>) makes that write (kCopied: see VertexValues), called as
@@ -341,54 +387,24 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
             // cover a few pixels over two or three rows, one or two lanes of each row's group).
             // The stamps stay inside the tile's buffers (stride x stride pixels): moved left at
             // its right edge, and up by a row when an odd number of rows ends at its bottom; the
-            // lanes outside the bounds are masked off. Edge values as below, in 32 bits: the
+            // lanes outside the bounds are masked off. Edge values in 32 bits (edgeSetup32): the
             // stamps reach at most three pixels beyond the bounds, inside the margin of
             // edgeValuesFit32Bits.
             const int stampX = std::min(x0, tileX0 + stride - 4);
             const int stampY = ((y1 - y0) & 1) != 0 && y1 == tileY0 + stride ? y0 - 1 : y0;
-            const IntN column = IntN{} + stampX + (lane & 3), rowOfLane = lane >> 2;
+            const IntN columnOfLane = lane & 3, rowOfLane = lane >> 2;
+            const IntN column = IntN{} + stampX + columnOfLane;
             const IntN inColumns = (column > x0 - 1) & (column < x1);
-            const std::int32_t px = stampX * static_cast<std::int32_t>(kSubpixelScale) +
-                                    static_cast<std::int32_t>(kSubpixelScale / 2);
-            const std::int32_t py = stampY * static_cast<std::int32_t>(kSubpixelScale) +
-                                    static_cast<std::int32_t>(kSubpixelScale / 2);
-            // The three edges' set-up side by side in the lanes of one vector (edge k in lane
-            // k; its vertices a = k + 1 and b = k + 2, mod 3): edgeValuesAt's start, edgeStepX,
-            // edgeStepY and fillRuleBias, then each edge's values spread over the stamp.
-            using Int4 = CoverageVectors<4>::Int;
-            Int4 vx{}, vy{};
-            __builtin_memcpy(&vx, t.x, sizeof t.x);
-            __builtin_memcpy(&vy, t.y, sizeof t.y);
-            const Int4 ax = __builtin_shufflevector(vx, vx, 1, 2, 0, 3),
-                       bx = __builtin_shufflevector(vx, vx, 2, 0, 1, 3),
-                       ay = __builtin_shufflevector(vy, vy, 1, 2, 0, 3),
-                       by = __builtin_shufflevector(vy, vy, 2, 0, 1, 3);
-            const Int4 dx = bx - ax, dy = by - ay;
-            const Int4 starts = dx * (py - ay) - dy * (px - ax);
-            const Int4 stepsX = -(dy * static_cast<std::int32_t>(kSubpixelScale)),
-                       stepsY = dx * static_cast<std::int32_t>(kSubpixelScale);
-            // e + bias >= 0, that is e > -bias - 1: fillRuleBias is 0 where dy < 0, or dy == 0
-            // and dx > 0, else -1, so -bias - 1 is that test's mask (-1 or 0). (A greater-than
-            // is one instruction; AVX2 has no greater-or-equal on integers.)
-            const Int4 belows = (dy < 0) | ((dy == 0) & (dx > 0));
-            const IntN columnOfLane = lane & 3;
-            // Lane k of a four-lane vector in all eight (one permute, not a trip through a
-            // general register).
-            auto lane8 = [](Int4 v, auto k) {
-                constexpr int i = decltype(k)::value;
-                return __builtin_shufflevector(v, v, i, i, i, i, i, i, i, i);
-            };
+            // The edges' values spread over the stamp's columns and rows.
+            const EdgeSetup32 edges = edgeSetup32(t, stampX, stampY);
             IntN e[3], below[3], stampStep[3];
-            auto setUpEdge = [&](auto k) {
+            forEachEdge([&](auto k) {
                 constexpr int i = decltype(k)::value;
-                e[i] = lane8(starts, k) + columnOfLane * lane8(stepsX, k) +
-                       rowOfLane * lane8(stepsY, k);
-                stampStep[i] = lane8(stepsY + stepsY, k);
-                below[i] = lane8(belows, k);
-            };
-            setUpEdge(std::integral_constant<int, 0>{});
-            setUpEdge(std::integral_constant<int, 1>{});
-            setUpEdge(std::integral_constant<int, 2>{});
+                e[i] = laneOf<N, i>(edges.start) + columnOfLane * laneOf<N, i>(edges.stepX) +
+                       rowOfLane * laneOf<N, i>(edges.stepY);
+                stampStep[i] = laneOf<N, i>(edges.stepY + edges.stepY);
+                below[i] = laneOf<N, i>(edges.below);
+            });
             const StampAccess stampAccess(stride);
             const auto write = makeWrite(std::false_type{});
             for (int y = stampY; y < y1; y += 2) {
@@ -409,26 +425,17 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
     }
     const auto write = makeWrite(std::true_type{});
     if (fits32Bits) {
-        // Everything in 32 bits: the edge values at the first group (edgeValuesAt's, whose
-        // products stay under 2^29 here, see edgeValuesFit32Bits), their steps (edgeStepX and
-        // edgeStepY) and the top-left rule (fillRuleBias), with no 64-bit value kept live.
-        const std::int32_t px = groupX0 * static_cast<std::int32_t>(kSubpixelScale) +
-                                static_cast<std::int32_t>(kSubpixelScale / 2);
-        const std::int32_t py = y0 * static_cast<std::int32_t>(kSubpixelScale) +
-                                static_cast<std::int32_t>(kSubpixelScale / 2);
+        // Everything in 32 bits (edgeSetup32), with no 64-bit value kept live: the edge values
+        // at the first group, spread over its lanes.
+        const EdgeSetup32 edges = edgeSetup32(t, groupX0, y0);
         IntN row[3], groupStep[3], below[3], rowStep[3];
-        for (int k = 0; k < 3; ++k) {
-            const int a = (k + 1) % 3, b = (k + 2) % 3;
-            const std::int32_t dx = t.x[b] - t.x[a], dy = t.y[b] - t.y[a];
-            // edgeValuesAt's expression, in 32 bits.
-            const std::int32_t start = dx * (py - t.y[a]) - dy * (px - t.x[a]);
-            const auto stepX = static_cast<std::int32_t>(edgeStepX(t, k));
-            row[k] = start + lane * stepX;
-            groupStep[k] = IntN{} + N * stepX;
-            // e + bias >= 0 with bias 0 or -1: e > -bias - 1 (one instruction, see above).
-            below[k] = IntN{} + static_cast<std::int32_t>(-detail::fillRuleBias(dx, dy) - 1);
-            rowStep[k] = IntN{} + static_cast<std::int32_t>(edgeStepY(t, k));
-        }
+        forEachEdge([&](auto k) {
+            constexpr int i = decltype(k)::value;
+            row[i] = laneOf<N, i>(edges.start) + lane * laneOf<N, i>(edges.stepX);
+            groupStep[i] = laneOf<N, i>(edges.stepX * N);
+            below[i] = laneOf<N, i>(edges.below);
+            rowStep[i] = laneOf<N, i>(edges.stepY);
+        });
         for (int y = y0; y < y1; ++y) {
             const std::ptrdiff_t rowPixel = rowPixelOf(y);
             IntN e[3] = {row[0], row[1], row[2]};

@@ -120,7 +120,7 @@ struct FourLaneConstants {
 
     FourLaneConstants(const Mat4& viewFromObject, const Mat4& clipFromView,
                       const Mat4& normalFromObject, const ClipPlanes& planes) {
-        auto splat = [](float v) { return lanes::Float4{v, v, v, v}; };
+        auto splat = [](float v) { return lanes::splat<lanes::Float4>(v); };
         for (int r = 0; r < 4; ++r)
             for (int c = 0; c < 4; ++c) {
                 if (r < 3) view[r][c] = splat(viewFromObject.at(r, c));

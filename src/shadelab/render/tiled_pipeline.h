@@ -102,9 +102,8 @@ private:
 
 // One range of triangles after the front end: the store indices of its triangles in submission
 // order, and its tile bins in compressed rows: the triangles of tile t are
-// store[order[binStart[t] .. binStart[t + 1])]. Aligned to cache lines: neighbouring ranges are set
-// up by different threads, each writing its own counters and vector ends for every triangle.
-struct alignas(64) BinnedRange {
+// store[order[binStart[t] .. binStart[t + 1])].
+struct BinnedRange {
     std::vector<std::uint32_t> triangles;  // store indices
     std::vector<float> clippedVaryings;
     std::vector<std::uint32_t> binStart;

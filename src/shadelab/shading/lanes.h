@@ -186,9 +186,9 @@ inline bool isSquaringExponent(float n) {
     return n >= 0.0f && n <= kMaxSquaringExponent && n == static_cast<float>(static_cast<int>(n));
 }
 
-// x^n for x >= 0 and n >= 0: by squaring for a whole n (the usual shininess), else exp2(n log2 x).
-// (One function: a vector-returning helper that GCC declines to inline is a -Wpsabi error in the
-// SSE2 kernel, which the pragma above cannot silence.)
+// The squaring loop for a whole n. (Always inlined, as the two below: a vector-returning helper
+// that GCC declines to inline is a -Wpsabi error in the SSE2 kernel, which the pragma above
+// cannot silence.)
 template <class F>
 __attribute__((always_inline)) inline F powBySquaring(F x, unsigned n) {
     F result = splat<F>(1.0f);
@@ -233,6 +233,7 @@ __attribute__((always_inline)) inline F powOfWholeExponent(F x, unsigned n) {
     }
 }
 
+// x^n for x >= 0 and n >= 0: by squaring for a whole n (the usual shininess), else exp2(n log2 x).
 template <class F>
 __attribute__((always_inline)) inline F powOfExponent(F x, float n) {
     if (!isSquaringExponent(n)) return powNonNegative(x, splat<F>(n));
