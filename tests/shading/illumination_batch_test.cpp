@@ -1,4 +1,4 @@
-// The eight-lane illumination kernels against the scalar model: the same bits, on every
+// The illumination kernels (batch and stream) against the scalar model: the same bits, on every
 // instruction set this CPU has.
 #include "shadelab/shading/illumination_batch.h"
 
@@ -6,6 +6,7 @@
 
 #include <cstring>
 #include <random>
+#include <vector>
 
 namespace shadelab {
 namespace {
@@ -78,6 +79,64 @@ TEST(IlluminationBatch, Avx2KernelEqualsTheScalarModelBitForBit) {
 TEST(IlluminationBatch, Avx512KernelEqualsTheScalarModelBitForBit) {
     if (!__builtin_cpu_supports("avx512f")) GTEST_SKIP() << "this CPU has no AVX-512";
     expectKernelEqualsScalar(detail::illuminateBatchAvx512);
+}
+
+// The stream kernel: runs of every length up to three vectors of the widest unit (the last,
+// partial vector padded inside the kernel), each colour stored at its target, a later point for
+// the same target winning, and nothing else written.
+void expectStreamEqualsScalar(IlluminateStreamFn kernel) {
+    std::mt19937 rng(12);
+    std::uniform_real_distribution<float> u(-2, 2);
+    LightingSetup setup = randomLights(rng, SpecularModel::Phong);
+    Material m;
+    m.shininess = 20;
+    const PreparedLighting lighting = prepareLighting(setup, m);
+    constexpr std::uint32_t kTargets = 64;
+    for (std::uint32_t count = 0; count <= 48; ++count) {
+        std::vector<float> in[6];
+        for (std::vector<float>& plane : in) {
+            plane.resize(count);
+            for (float& v : plane) v = u(rng);
+        }
+        for (float& z : in[2]) z -= 4.0f;
+        std::vector<std::uint32_t> target(count);
+        for (std::uint32_t i = 0; i < count; ++i)
+            target[i] = i % 5 == 4 ? target[i - 2] : (i * 7) % kTargets;  // some repeated
+        std::vector<float> colour[3];
+        for (std::vector<float>& plane : colour) plane.assign(kTargets, -1.0f);
+        kernel(lighting,
+               IlluminationStream{{in[0].data(), in[1].data(), in[2].data()},
+                                  {in[3].data(), in[4].data(), in[5].data()},
+                                  target.data(),
+                                  count,
+                                  {colour[0].data(), colour[1].data(), colour[2].data()}});
+        std::vector<float> expected[3];
+        for (std::vector<float>& plane : expected) plane.assign(kTargets, -1.0f);
+        for (std::uint32_t i = 0; i < count; ++i) {
+            Vec3 n = normalizeForShading({in[3][i], in[4][i], in[5][i]});
+            Vec3 c = evaluateIllumination(lighting, {in[0][i], in[1][i], in[2][i]}, n);
+            for (int k = 0; k < 3; ++k) expected[k][target[i]] = c[k];
+        }
+        for (int k = 0; k < 3; ++k)
+            for (std::uint32_t t = 0; t < kTargets; ++t)
+                ASSERT_TRUE(sameBits(colour[k][t], expected[k][t]))
+                    << count << " points, target " << t << " channel " << k << ": " << colour[k][t]
+                    << " vs " << expected[k][t];
+    }
+}
+
+TEST(IlluminationStream, PortableKernelEqualsTheScalarModelBitForBit) {
+    expectStreamEqualsScalar(detail::illuminateStreamSse2);
+}
+
+TEST(IlluminationStream, Avx2KernelEqualsTheScalarModelBitForBit) {
+    if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this CPU has no AVX2";
+    expectStreamEqualsScalar(detail::illuminateStreamAvx2);
+}
+
+TEST(IlluminationStream, Avx512KernelEqualsTheScalarModelBitForBit) {
+    if (!__builtin_cpu_supports("avx512f")) GTEST_SKIP() << "this CPU has no AVX-512";
+    expectStreamEqualsScalar(detail::illuminateStreamAvx512);
 }
 
 TEST(IlluminationBatch, PowerIsCloseToStdPow) {

@@ -3,8 +3,11 @@ list(APPEND SHADELAB_SOURCES
   src/shadelab/raster/tile_coverage.cpp
   src/shadelab/raster/tile_coverage_avx2.cpp
   src/shadelab/raster/tile_coverage_sse2.cpp
+  src/shadelab/raster/tile_encode_avx2.cpp
+  src/shadelab/raster/tile_encode_sse2.cpp
   src/shadelab/raster/triangle_setup.cpp
 )
-# The tile coverage per instruction set, chosen at run time (as the illumination kernel).
+# The tile kernels per instruction set, chosen at run time (as the illumination kernel).
 set_source_files_properties(src/shadelab/raster/tile_coverage_avx2.cpp
+  src/shadelab/raster/tile_encode_avx2.cpp
   PROPERTIES COMPILE_OPTIONS "-mavx2")

@@ -1,8 +1,10 @@
-// Run-time choice of the tile coverage (see tile_coverage.h).
+// Run-time choice of the tile kernels: coverage (tile_coverage.h) and encoding (tile_encode.h).
 #include "shadelab/raster/tile_coverage.h"
 
 #include <cstdlib>
 #include <string_view>
+
+#include "shadelab/raster/tile_encode.h"
 
 namespace shadelab {
 
@@ -25,6 +27,10 @@ TileColourFn tileColourForThisCpu() {
 
 TileVaryingsFn tileVaryingsForThisCpu() {
     return useAvx2() ? detail::rasterizeVaryingsInTileAvx2 : detail::rasterizeVaryingsInTileSse2;
+}
+
+TileEncodeFn tileEncodeForThisCpu() {
+    return useAvx2() ? detail::encodeTileLinear8Avx2 : detail::encodeTileLinear8Sse2;
 }
 
 }  // namespace shadelab

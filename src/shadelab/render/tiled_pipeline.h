@@ -30,6 +30,7 @@
 #include "shadelab/core/colour.h"
 #include "shadelab/image/image.h"
 #include "shadelab/raster/tile_coverage.h"
+#include "shadelab/raster/tile_encode.h"
 #include "shadelab/render/frame_target.h"
 #include "shadelab/shading/illumination_batch.h"
 #include "shadelab/shading/shaders.h"
@@ -332,18 +333,9 @@ struct TileBuffers {
     // triangle adds at most a tile's pixels, and whole vectors are stored).
     alignas(64) std::uint32_t streamPixel[kStreamCapacity];
     alignas(64) float streamVaryings[PixelStream::kVaryings][kStreamCapacity];
-    // Encoded pixels (TileWriter), and a byte for writeColourPlanes' last 4-byte store.
-    alignas(64) std::uint8_t bytes[kTileSize * kTileSize * 3 + 1];
+    // Encoded pixels (TileWriter), and the 16 bytes the encoder may store after the last row.
+    alignas(64) std::uint8_t bytes[kTileSize * kTileSize * 3 + 16];
 };
-
-// quantize() of four floats at once: !(v > 0) -> 0 (NaN too), min(v, 1), then v * 255 + 0.5
-// truncated.
-inline lanes::Int4 quantizeFour(lanes::Float4 v) {
-    using lanes::Float4;
-    v = v > 0.0f ? v : Float4{};
-    v = v < 1.0f ? v : Float4{} + 1.0f;
-    return __builtin_convertvector(v * 255.0f + 0.5f, lanes::Int4);
-}
 
 // Writes a tile's finished colours where TileOutput says: encoded into a tile-sized byte buffer
 // that stays in L1 and is copied to the image row by row (byte stores straight into the image
@@ -381,43 +373,18 @@ struct TileWriter {
     // where a triangle was drawn (depth below its cleared 1), else the background.
     void writeColourPlanes(std::uint8_t* bytes, const PixelRect& rect, const float* depth,
                            const float (&colour)[3][kTileSize * kTileSize]) const {
-        const int tx = rect.x0, ty = rect.y0, width = rect.x1 - rect.x0;
+        const int tx = rect.x0, ty = rect.y0;
+        if (encodesLinearBytes()) {
+            static const TileEncodeFn encode = tileEncodeForThisCpu();
+            const std::uint32_t background =
+                backgroundRow[0] | (backgroundRow[1] << 8) | (backgroundRow[2] << 16);
+            encode(TilePlanes{depth, {colour[0], colour[1], colour[2]}, kTileSize},
+                   rect.x1 - rect.x0, rect.y1 - rect.y0, background, bytes, kTileSize * 3);
+            return;
+        }
         for (int y = rect.y0; y < rect.y1; ++y) {
             const int row = (y - ty) * kTileSize;
-            int x = 0;
-            if (encodesLinearBytes()) {
-                // Four pixels at a time: groups wholly background are copied, others quantised
-                // and packed as 0x00BBGGRR words (the background's where nothing was drawn),
-                // stored 4 bytes apiece 3 bytes apart, each overwriting the spare byte of the
-                // one before (the buffer has a byte of room after its last row).
-                std::uint8_t* out = bytes + 3 * row;
-                const lanes::Int4 background =
-                    lanes::Int4{} + static_cast<std::int32_t>(backgroundRow[0] |
-                                                              (backgroundRow[1] << 8) |
-                                                              (backgroundRow[2] << 16));
-                for (; x + 4 <= width; x += 4) {
-                    lanes::Float4 d;
-                    std::memcpy(&d, depth + row + x, sizeof d);
-                    const lanes::Int4 drawn = d < 1.0f;
-                    if (!(drawn[0] | drawn[1] | drawn[2] | drawn[3])) {
-                        std::memcpy(out + 3 * x, backgroundRow, 12);
-                        continue;
-                    }
-                    lanes::Int4 q[3];
-                    for (int c = 0; c < 3; ++c) {
-                        lanes::Float4 v;
-                        std::memcpy(&v, colour[c] + row + x, sizeof v);
-                        q[c] = quantizeFour(v);
-                    }
-                    lanes::Int4 packed = q[0] | (q[1] << 8) | (q[2] << 16);
-                    packed = drawn ? packed : background;
-                    for (int l = 0; l < 4; ++l) {
-                        const std::uint32_t word = static_cast<std::uint32_t>(packed[l]);
-                        std::memcpy(out + 3 * (x + l), &word, 4);
-                    }
-                }
-            }
-            for (; x < width; ++x) {
+            for (int x = 0; x < rect.x1 - rect.x0; ++x) {
                 const int i = row + x;
                 if (depth[i] < 1.0f)
                     write(bytes, tx, ty, tx + x, y, colour[0][i], colour[1][i], colour[2][i]);
@@ -552,37 +519,24 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
             writer.writeColourPlanes(buffers.bytes, rect, buffers.depth, buffers.colour);
         } else {
             // Phong: the kernel appends each pixel that passes, with its interpolated position
-            // and normal, to a stream, lit kBatchLanes pixels at a time in the order they
+            // and normal, to a stream, lit a vector of pixels at a time in the order they
             // passed (so a pixel that a later triangle overdraws takes the later colour),
             // whichever triangles of one object (one material) they belong to.
             PixelStream stream{buffers.streamPixel, {}, 0};
             for (int v = 0; v < PixelStream::kVaryings; ++v)
                 stream.varyings[v] = buffers.streamVaryings[v];
             const TileStreamTarget streamTarget{buffers.depth, tx, ty, kTileSize, &stream};
-            const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
-            IlluminationBatch batch;
+            const IlluminateStreamFn illuminate = illuminateStreamForThisCpu();
             std::size_t streamObject = 0;
+            // Lit where the stream lies, each colour stored at its pixel in the stream's order.
             auto lightStream = [&] {
-                const Shader& shader = *draws[streamObject].shader;
-                for (std::uint32_t first = 0; first < stream.count; first += kBatchLanes) {
-                    const int lanes = static_cast<int>(
-                        std::min<std::uint32_t>(kBatchLanes, stream.count - first));
-                    for (int c = 0; c < 3; ++c) {
-                        std::memcpy(batch.positionView[c], stream.varyings[c] + first,
-                                    kBatchLanes * sizeof(float));
-                        std::memcpy(batch.normalView[c], stream.varyings[3 + c] + first,
-                                    kBatchLanes * sizeof(float));
-                        for (int l = lanes; l < kBatchLanes; ++l) {  // idle lanes: a valid point
-                            batch.positionView[c][l] = batch.positionView[c][0];
-                            batch.normalView[c][l] = batch.normalView[c][0];
-                        }
-                    }
-                    illuminate(*shader.lighting, batch);
-                    for (int l = 0; l < lanes; ++l) {
-                        const std::uint32_t pixel = stream.pixel[first + l];
-                        for (int c = 0; c < 3; ++c) buffers.colour[c][pixel] = batch.colour[c][l];
-                    }
-                }
+                const IlluminationStream points{
+                    {stream.varyings[0], stream.varyings[1], stream.varyings[2]},
+                    {stream.varyings[3], stream.varyings[4], stream.varyings[5]},
+                    stream.pixel,
+                    stream.count,
+                    {buffers.colour[0], buffers.colour[1], buffers.colour[2]}};
+                illuminate(*draws[streamObject].shader->lighting, points);
                 stream.count = 0;
             };
             forEachBinnedTriangle([&](std::size_t object, const TiledWorkspace& workspace,

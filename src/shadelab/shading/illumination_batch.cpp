@@ -44,6 +44,18 @@ IlluminateBatchFn illuminateBatchForThisCpu() {
     return detail::illuminateBatchSse2;
 }
 
+IlluminateStreamFn illuminateStreamForThisCpu() {
+    switch (chosenIsa()) {
+        case Isa::Avx512:
+            return detail::illuminateStreamAvx512;
+        case Isa::Avx2:
+            return detail::illuminateStreamAvx2;
+        case Isa::Sse2:
+            break;
+    }
+    return detail::illuminateStreamSse2;
+}
+
 const char* illuminationBatchIsa() {
     switch (chosenIsa()) {
         case Isa::Avx512:

@@ -4,6 +4,8 @@
 // to evaluateIllumination on each point, since both are one template (illumination.h).
 #pragma once
 
+#include <cstdint>
+
 #include "shadelab/shading/illumination.h"
 
 namespace shadelab {
@@ -23,8 +25,22 @@ struct IlluminationBatch {
 
 using IlluminateBatchFn = void (*)(const PreparedLighting&, IlluminationBatch&);
 
-// The implementation for this CPU.
+// A run of points lit where they lie, in structure-of-arrays form (as IlluminationBatch, with no
+// copy into one), each colour stored at its own index: colour[c][target[i]] for i in [0, count),
+// in that order, so that a later point for the same target wins. Phong's per-tile pixel stream.
+struct IlluminationStream {
+    const float* positionView[3];
+    const float* normalView[3];  // unnormalised, as IlluminationBatch's
+    const std::uint32_t* target;
+    std::uint32_t count;
+    float* colour[3];
+};
+
+using IlluminateStreamFn = void (*)(const PreparedLighting&, const IlluminationStream&);
+
+// The implementations for this CPU.
 IlluminateBatchFn illuminateBatchForThisCpu();
+IlluminateStreamFn illuminateStreamForThisCpu();
 // The name of the instruction set it uses ("avx512", "avx2" or "sse2").
 const char* illuminationBatchIsa();
 
@@ -32,6 +48,9 @@ namespace detail {
 void illuminateBatchSse2(const PreparedLighting&, IlluminationBatch&);
 void illuminateBatchAvx2(const PreparedLighting&, IlluminationBatch&);
 void illuminateBatchAvx512(const PreparedLighting&, IlluminationBatch&);
+void illuminateStreamSse2(const PreparedLighting&, const IlluminationStream&);
+void illuminateStreamAvx2(const PreparedLighting&, const IlluminationStream&);
+void illuminateStreamAvx512(const PreparedLighting&, const IlluminationStream&);
 }  // namespace detail
 
 }  // namespace shadelab

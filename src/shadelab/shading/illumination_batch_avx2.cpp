@@ -2,4 +2,5 @@
 // without FMA, so that it rounds exactly like the scalar path).
 #define ILLUMINATE_BATCH_LANES 8
 #define ILLUMINATE_BATCH_NAME illuminateBatchAvx2
+#define ILLUMINATE_STREAM_NAME illuminateStreamAvx2
 #include "shadelab/shading/illumination_batch_kernel.h"
