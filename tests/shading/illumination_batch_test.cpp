@@ -28,6 +28,16 @@ LightingSetup randomLights(std::mt19937& rng, SpecularModel model) {
         l.spotExponent = kind == LightKind::Spot ? 3 : 0;
         s.lights.push_back(toEyeSpace(l, Mat4::identity()));
     }
+    // A point light of each other attenuation class (Falloff): none, a < 1 (capped at one), and
+    // a general one whose denominator can be negative.
+    for (Vec3 attenuation : {Vec3{1, 0, 0}, Vec3{0.5f, 0.1f, 0.02f}, Vec3{-0.2f, 0.3f, 0}}) {
+        Light l;
+        l.position = {u(rng), u(rng), u(rng)};
+        l.diffuse = {c(rng), c(rng), c(rng)};
+        l.specular = {c(rng), c(rng), c(rng)};
+        l.attenuation = attenuation;
+        s.lights.push_back(toEyeSpace(l, Mat4::identity()));
+    }
     return s;
 }
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "shadelab/core/vec_math.h"
@@ -136,112 +137,200 @@ inline Vec3 normalizeForShading(Vec3 a) {
     return {n.x, n.y, n.z};
 }
 
-// Radiance leaving positionView along -positionView, for one lane or eight. normalView must be
-// unit length, or zero for "no usable normal" (then only the emission and ambient terms
-// remain). Every lane computes every term; lanes a term does not reach add nothing.
+namespace detail {
+
+template <LightKind kKind>
+using LightKindTag = std::integral_constant<LightKind, kKind>;
+template <Falloff kFalloff>
+using FalloffTag = std::integral_constant<Falloff, kFalloff>;
+
+// body(kind, falloff) with the light's kind and attenuation class as compile-time tags (a
+// directional light has no attenuation: Constant, with f_att 1).
+template <class Body>
+__attribute__((always_inline)) inline void withLightClass(const PreparedLight& light, Body&& body) {
+    auto withFalloff = [&](auto kind) {
+        switch (light.falloff) {
+            case Falloff::Constant:
+                return body(kind, FalloffTag<Falloff::Constant>{});
+            case Falloff::Usual:
+                return body(kind, FalloffTag<Falloff::Usual>{});
+            case Falloff::ClampedUsual:
+                return body(kind, FalloffTag<Falloff::ClampedUsual>{});
+            case Falloff::General:
+                break;
+        }
+        return body(kind, FalloffTag<Falloff::General>{});
+    };
+    switch (light.kind) {
+        case LightKind::Directional:
+            return body(LightKindTag<LightKind::Directional>{}, FalloffTag<Falloff::Constant>{});
+        case LightKind::Spot:
+            return withFalloff(LightKindTag<LightKind::Spot>{});
+        case LightKind::Point:
+            break;
+    }
+    return withFalloff(LightKindTag<LightKind::Point>{});
+}
+
+// body(power) with power(x) = x^n for the shininess, the usual whole exponents known to the
+// compiler (lanes::powOfWholeExponent's list), so that the choice is made once per light, not
+// once per group of lanes.
+template <class F, class Body>
+__attribute__((always_inline)) inline void withSpecularPower(const PreparedLighting& prepared,
+                                                             Body&& body) {
+    const int n = prepared.wholeShininess;
+    switch (n) {
+#define SHADELAB_FIXED_EXPONENT(k) \
+    case k:                        \
+        return body([](F x) { return lanes::powBySquaring(x, k##u); });
+        SHADELAB_FIXED_EXPONENT(1)
+        SHADELAB_FIXED_EXPONENT(2)
+        SHADELAB_FIXED_EXPONENT(4)
+        SHADELAB_FIXED_EXPONENT(5)
+        SHADELAB_FIXED_EXPONENT(8)
+        SHADELAB_FIXED_EXPONENT(10)
+        SHADELAB_FIXED_EXPONENT(16)
+        SHADELAB_FIXED_EXPONENT(20)
+        SHADELAB_FIXED_EXPONENT(32)
+        SHADELAB_FIXED_EXPONENT(50)
+        SHADELAB_FIXED_EXPONENT(64)
+        SHADELAB_FIXED_EXPONENT(100)
+        SHADELAB_FIXED_EXPONENT(128)
+#undef SHADELAB_FIXED_EXPONENT
+        default:
+            break;
+    }
+    if (n >= 0) return body([n](F x) { return lanes::powBySquaring(x, static_cast<unsigned>(n)); });
+    const F exponent = lanes::splat<F>(prepared.shininess);
+    return body([exponent](F x) { return lanes::powNonNegative(x, exponent); });
+}
+
+}  // namespace detail
+
+// Radiance leaving each positionView[g] along -positionView[g], for G groups of one lane or
+// several. normalView must be unit length, or zero for "no usable normal" (then only the
+// emission and ambient terms remain). Every lane computes every term; lanes a term does not reach
+// add nothing.
+//
+// Light by light over all G groups: each light's kind, attenuation class and power are decided
+// once for the G groups (the group loops have no tests), its constants broadcast once, and the G
+// groups are independent chains of long-latency operations that the CPU overlaps. Each lane's
+// operations, and the order its lights are added in, are the same for every G, so every G gives
+// the same bits.
+template <class F, int G>
+inline void evaluateIlluminationGroups(const PreparedLighting& prepared,
+                                       const Vec3Lanes<F> (&positionView)[G],
+                                       const Vec3Lanes<F> (&normalView)[G],
+                                       Vec3Lanes<F> (&colour)[G]) {
+    using namespace lanes;
+    using detail::dotLanes;
+    using Mask = MaskOf<F>;
+    const F zero = splat<F>(0.0f);
+    const bool phongSpecular = prepared.phongSpecular;
+    Vec3Lanes<F> toViewer[G];
+    F nDotV[G];
+    for (int g = 0; g < G; ++g) {
+        colour[g] = detail::splat3<F>(prepared.base);
+        toViewer[g] = normalizeOrZeroLanes(
+            Vec3Lanes<F>{-positionView[g].x, -positionView[g].y, -positionView[g].z});
+        // R.V = (2 (N.L) N - L).V = 2 (N.L) (N.V) - L.V: N.V once per point instead of R per
+        // light.
+        nDotV[g] = phongSpecular ? dotLanes(normalView[g], toViewer[g]) : zero;
+    }
+    // One light's weights of its diffuse and specular colours, (k_d N.L f_att, k_s S f_att), zero
+    // in lanes the light does not reach; the specular's power is taken in a pass of its own.
+    F diffuseWeight[G], attenuation[G], cosAlpha[G];
+    Mask active[G];
+    for (const PreparedLight& light : prepared.lights) {
+        detail::withLightClass(light, [&](auto kindTag, auto falloffTag) {
+            constexpr LightKind kKind = decltype(kindTag)::value;
+            constexpr Falloff kFalloff = decltype(falloffTag)::value;
+            const Vec3Lanes<F> position = detail::splat3<F>(light.positionView);
+            const Vec3 abc = light.attenuation;
+            for (int g = 0; g < G; ++g) {
+                Vec3Lanes<F> toLight;
+                F fatt = splat<F>(1.0f);
+                Mask reached = zero == zero;
+                if constexpr (kKind == LightKind::Directional) {
+                    toLight = detail::splat3<F>(light.towardLightView);
+                } else {
+                    const Vec3Lanes<F> d{position.x - positionView[g].x,
+                                         position.y - positionView[g].y,
+                                         position.z - positionView[g].z};
+                    toLight = normalizeOrZeroLanes(d);
+                    if constexpr (kFalloff == Falloff::Constant) {
+                        fatt = splat<F>(light.constantFactor);
+                    } else if constexpr (kFalloff != Falloff::General) {
+                        // a > 0 and b, c >= 0: a positive denominator (see Falloff).
+                        F distance = squareRoot(dotLanes(d, d));
+                        F denom = splat<F>(abc.x) + splat<F>(abc.y) * distance +
+                                  splat<F>(abc.z) * distance * distance;
+                        fatt = splat<F>(1.0f) / denom;
+                        if constexpr (kFalloff == Falloff::ClampedUsual)
+                            fatt = minOf(splat<F>(1.0f), fatt);
+                    } else {
+                        fatt = attenuationFactorLanes(abc, squareRoot(dotLanes(d, d)));
+                    }
+                    if constexpr (kKind == LightKind::Spot) {
+                        // OpenGL's spot: full cone test on the angle, then a power falloff.
+                        F cosAngle = dotLanes(Vec3Lanes<F>{-toLight.x, -toLight.y, -toLight.z},
+                                              detail::splat3<F>(light.spotDirectionView));
+                        reached = cosAngle >= splat<F>(light.cosSpotCutoff);
+                        if (light.spotExponent != 0.0f)
+                            fatt = fatt * powOfExponent(maxOf(cosAngle, zero), light.spotExponent);
+                    }
+                }
+                const F nDotL = dotLanes(normalView[g], toLight);
+                // Light behind the surface: no diffuse, no specular.
+                active[g] = both(reached, nDotL > zero);
+                attenuation[g] = fatt;
+                diffuseWeight[g] =
+                    prepared.diffuse ? select(active[g], splat<F>(prepared.kd) * nDotL * fatt, zero)
+                                     : zero;
+                if (!prepared.specular) continue;
+                F c;
+                if (phongSpecular)
+                    c = splat<F>(2.0f) * nDotL * nDotV[g] - dotLanes(toLight, toViewer[g]);
+                else
+                    c = dotLanes(normalView[g],
+                                 normalizeOrZeroLanes(detail::addLanes(toLight, toViewer[g])));
+                cosAlpha[g] = maxOf(c, zero);
+            }
+        });
+        F specularWeight[G];
+        for (int g = 0; g < G; ++g) specularWeight[g] = zero;
+        if (prepared.specular)
+            detail::withSpecularPower<F>(prepared, [&](auto power) {
+                const F ks = splat<F>(prepared.ks);
+                for (int g = 0; g < G; ++g)
+                    specularWeight[g] =
+                        select(active[g], ks * power(cosAlpha[g]) * attenuation[g], zero);
+            });
+        const Vec3 d = light.diffuse, sp = light.specular;
+        const Vec3Lanes<F> diffuse = detail::splat3<F>(d), specular = detail::splat3<F>(sp);
+        for (int g = 0; g < G; ++g) {
+            Vec3Lanes<F>& c = colour[g];
+            c.x = c.x + diffuse.x * diffuseWeight[g] + specular.x * specularWeight[g];
+            c.y = c.y + diffuse.y * diffuseWeight[g] + specular.y * specularWeight[g];
+            c.z = c.z + diffuse.z * diffuseWeight[g] + specular.z * specularWeight[g];
+        }
+    }
+    auto clamp01 = [&](F v) {
+        return select(v < zero, zero, select(splat<F>(1.0f) < v, splat<F>(1.0f), v));
+    };
+    for (int g = 0; g < G; ++g)
+        colour[g] = {clamp01(colour[g].x), clamp01(colour[g].y), clamp01(colour[g].z)};
+}
+
+// The same for one group of one lane or several.
 template <class F>
 inline Vec3Lanes<F> evaluateIlluminationLanes(const PreparedLighting& prepared,
                                               const Vec3Lanes<F>& positionView,
                                               const Vec3Lanes<F>& normalView) {
-    using namespace lanes;
-    using detail::dotLanes;
-    const F zero = splat<F>(0.0f);
-    Vec3Lanes<F> result = detail::splat3<F>(prepared.base);
-    Vec3Lanes<F> toViewer =
-        normalizeOrZeroLanes(Vec3Lanes<F>{-positionView.x, -positionView.y, -positionView.z});
-    const bool phongSpecular = prepared.phongSpecular;
-    // R.V = (2 (N.L) N - L).V = 2 (N.L) (N.V) - L.V: N.V once per point instead of R per light.
-    const F nDotV = phongSpecular ? dotLanes(normalView, toViewer) : zero;
-    // One light's weights of its diffuse and specular colours: (k_d N.L f_att, k_s S f_att), zero
-    // in lanes the light does not reach.
-    struct Weights {
-        F diffuse, specular;
-    };
-    auto lightWeights = [&](const PreparedLight& light) {
-        Vec3Lanes<F> toLight;
-        F fatt = splat<F>(1.0f);
-        MaskOf<F> active = zero == zero;
-        if (light.kind == LightKind::Directional) {
-            toLight = detail::splat3<F>(light.towardLightView);
-        } else {
-            Vec3Lanes<F> d{splat<F>(light.positionView.x) - positionView.x,
-                           splat<F>(light.positionView.y) - positionView.y,
-                           splat<F>(light.positionView.z) - positionView.z};
-            const Vec3 abc = light.attenuation;
-            toLight = normalizeOrZeroLanes(d);
-            if (light.falloff == Falloff::Constant) {
-                fatt = splat<F>(light.constantFactor);
-            } else if (light.falloff != Falloff::General) {
-                F distance = squareRoot(dotLanes(d, d));
-                F denom = splat<F>(abc.x) + splat<F>(abc.y) * distance +
-                          splat<F>(abc.z) * distance * distance;
-                fatt = splat<F>(1.0f) / denom;
-                if (light.falloff == Falloff::ClampedUsual) fatt = minOf(splat<F>(1.0f), fatt);
-            } else {
-                fatt = attenuationFactorLanes(abc, squareRoot(dotLanes(d, d)));
-            }
-            if (light.kind == LightKind::Spot) {
-                // OpenGL's spot: full cone test on the angle, then a power falloff.
-                F cosAngle = dotLanes(Vec3Lanes<F>{-toLight.x, -toLight.y, -toLight.z},
-                                      detail::splat3<F>(light.spotDirectionView));
-                active = cosAngle >= splat<F>(light.cosSpotCutoff);
-                if (light.spotExponent != 0.0f)
-                    fatt = fatt * powOfExponent(maxOf(cosAngle, zero), light.spotExponent);
-            }
-        }
-        F nDotL = dotLanes(normalView, toLight);
-        active = both(active, nDotL > zero);  // light behind the surface: no diffuse, no specular
-        Weights w{zero, zero};
-        if (prepared.diffuse)
-            w.diffuse = select(active, splat<F>(prepared.kd) * nDotL * fatt, zero);
-        if (prepared.specular) {
-            F cosAlpha;
-            if (phongSpecular)
-                cosAlpha = splat<F>(2.0f) * nDotL * nDotV - dotLanes(toLight, toViewer);
-            else
-                cosAlpha =
-                    dotLanes(normalView, normalizeOrZeroLanes(detail::addLanes(toLight, toViewer)));
-            const F x = maxOf(cosAlpha, zero);
-            F s = prepared.wholeShininess >= 0
-                      ? powOfWholeExponent(x, static_cast<unsigned>(prepared.wholeShininess))
-                      : powNonNegative(x, splat<F>(prepared.shininess));
-            w.specular = select(active, splat<F>(prepared.ks) * s * fatt, zero);
-        }
-        return w;
-    };
-    auto addLight = [&](const PreparedLight& light, const Weights& w) {
-        const Vec3 d = light.diffuse, sp = light.specular;
-        result.x = result.x + splat<F>(d.x) * w.diffuse + splat<F>(sp.x) * w.specular;
-        result.y = result.y + splat<F>(d.y) * w.diffuse + splat<F>(sp.y) * w.specular;
-        result.z = result.z + splat<F>(d.z) * w.diffuse + splat<F>(sp.z) * w.specular;
-    };
-    // Four lights per step: their terms are independent chains of long-latency operations
-    // (square roots, divisions, the power's multiplications) that the CPU can then overlap. They
-    // are still added in the lights' order, so the sum rounds as one light at a time would.
-    const PreparedLight* lights = prepared.lights.data();
-    const std::size_t lightCount = prepared.lights.size();
-    std::size_t next = 0;
-    for (; next + 3 < lightCount; next += 4) {
-        Weights w0 = lightWeights(lights[next]);
-        Weights w1 = lightWeights(lights[next + 1]);
-        Weights w2 = lightWeights(lights[next + 2]);
-        Weights w3 = lightWeights(lights[next + 3]);
-        addLight(lights[next], w0);
-        addLight(lights[next + 1], w1);
-        addLight(lights[next + 2], w2);
-        addLight(lights[next + 3], w3);
-    }
-    for (; next + 1 < lightCount; next += 2) {
-        Weights first = lightWeights(lights[next]);
-        Weights second = lightWeights(lights[next + 1]);
-        addLight(lights[next], first);
-        addLight(lights[next + 1], second);
-    }
-    if (next < lightCount) addLight(lights[next], lightWeights(lights[next]));
-    auto clamp01 = [&](F v) {
-        return select(v < zero, zero, select(splat<F>(1.0f) < v, splat<F>(1.0f), v));
-    };
-    return {clamp01(result.x), clamp01(result.y), clamp01(result.z)};
+    const Vec3Lanes<F> position[1] = {positionView}, normal[1] = {normalView};
+    Vec3Lanes<F> colour[1];
+    evaluateIlluminationGroups<F, 1>(prepared, position, normal, colour);
+    return colour[0];
 }
 
 inline Vec3 evaluateIllumination(const PreparedLighting& prepared, Vec3 positionView,

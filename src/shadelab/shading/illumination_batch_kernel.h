@@ -3,6 +3,7 @@
 // ILLUMINATE_BATCH_NAME, the stream under ILLUMINATE_STREAM_NAME.
 #include <algorithm>
 #include <cstring>
+#include <type_traits>
 
 #include "shadelab/shading/illumination_batch.h"
 
@@ -23,69 +24,108 @@ using KernelLanes = lanes::Float4;
 #endif
 constexpr int kKernelWidth = sizeof(KernelLanes) / sizeof(float);
 
-// One vector of points: the model on normalizeOrZero of the normals, as PhongShader::pixel does.
-__attribute__((always_inline)) inline Vec3Lanes<KernelLanes> illuminateLanes(
-    const PreparedLighting& lighting, const KernelLanes (&position)[3],
-    const KernelLanes (&normal)[3]) {
-    return evaluateIlluminationLanes<KernelLanes>(
-        lighting, Vec3Lanes<KernelLanes>{position[0], position[1], position[2]},
-        normalizeOrZeroLanes(Vec3Lanes<KernelLanes>{normal[0], normal[1], normal[2]}));
+// G vectors of points, loaded by load(g, plane) (planes 0-2 the position, 3-5 the unnormalised
+// normal): the model on normalizeOrZero of the normals, as PhongShader::pixel does.
+template <int G, class Load>
+__attribute__((always_inline)) inline void illuminateGroups(const PreparedLighting& lighting,
+                                                            const Load& load,
+                                                            Vec3Lanes<KernelLanes> (&colour)[G]) {
+    Vec3Lanes<KernelLanes> position[G], normal[G];
+    for (int g = 0; g < G; ++g) {
+        position[g] = {load(g, 0), load(g, 1), load(g, 2)};
+        normal[g] =
+            normalizeOrZeroLanes(Vec3Lanes<KernelLanes>{load(g, 3), load(g, 4), load(g, 5)});
+    }
+    evaluateIlluminationGroups<KernelLanes, G>(lighting, position, normal, colour);
 }
 
 __attribute__((flatten)) void ILLUMINATE_BATCH_NAME(const PreparedLighting& lighting,
                                                     IlluminationBatch& batch) {
     using F = KernelLanes;
-    for (int first = 0; first < kBatchLanes; first += kKernelWidth) {
-        F position[3], normal[3];
-        for (int c = 0; c < 3; ++c) {
-            std::memcpy(&position[c], batch.positionView[c] + first, sizeof(F));
-            std::memcpy(&normal[c], batch.normalView[c] + first, sizeof(F));
-        }
-        const Vec3Lanes<F> colour = illuminateLanes(lighting, position, normal);
-        std::memcpy(batch.colour[0] + first, &colour.x, sizeof(F));
-        std::memcpy(batch.colour[1] + first, &colour.y, sizeof(F));
-        std::memcpy(batch.colour[2] + first, &colour.z, sizeof(F));
+    constexpr int G = kBatchLanes / kKernelWidth;
+    Vec3Lanes<F> colour[G];
+    illuminateGroups<G>(
+        lighting,
+        [&](int g, int plane) {
+            F v;
+            std::memcpy(&v,
+                        (plane < 3 ? batch.positionView[plane] : batch.normalView[plane - 3]) +
+                            g * kKernelWidth,
+                        sizeof v);
+            return v;
+        },
+        colour);
+    for (int g = 0; g < G; ++g) {
+        std::memcpy(batch.colour[0] + g * kKernelWidth, &colour[g].x, sizeof(F));
+        std::memcpy(batch.colour[1] + g * kKernelWidth, &colour[g].y, sizeof(F));
+        std::memcpy(batch.colour[2] + g * kKernelWidth, &colour[g].z, sizeof(F));
     }
 }
+
+// The stream in chunks of kStreamGroups vectors, then what remains a vector at a time (the last
+// one padded).
+constexpr int kStreamGroups = 8;
 
 __attribute__((flatten)) void ILLUMINATE_STREAM_NAME(const PreparedLighting& lighting,
                                                      const IlluminationStream& stream) {
     using F = KernelLanes;
+    using I = lanes::IntOf<F>;
     const std::uint32_t count = stream.count;
-    for (std::uint32_t first = 0; first < count; first += kKernelWidth) {
-        const int lanes = static_cast<int>(std::min<std::uint32_t>(kKernelWidth, count - first));
-        F position[3], normal[3];
-        for (int c = 0; c < 3; ++c) {
-            if (lanes == kKernelWidth) {
-                std::memcpy(&position[c], stream.positionView[c] + first, sizeof(F));
-                std::memcpy(&normal[c], stream.normalView[c] + first, sizeof(F));
-                continue;
+    const float* const planes[6] = {stream.positionView[0], stream.positionView[1],
+                                    stream.positionView[2], stream.normalView[0],
+                                    stream.normalView[1],   stream.normalView[2]};
+    float* const out[3] = {stream.colour[0], stream.colour[1], stream.colour[2]};
+    I laneIndex;
+    for (int l = 0; l < kKernelWidth; ++l) laneIndex[l] = l;
+    // Lights G vectors from first, of which the last has `lanes` points.
+    auto lightChunk = [&](auto groupCount, std::uint32_t first, int lanes) {
+        constexpr int G = decltype(groupCount)::value;
+        Vec3Lanes<F> colour[G];
+        illuminateGroups<G>(
+            lighting,
+            [&](int g, int plane) {
+                const std::uint32_t at = first + static_cast<std::uint32_t>(g * kKernelWidth);
+                F v;
+                if (g < G - 1 || lanes == kKernelWidth) {
+                    std::memcpy(&v, planes[plane] + at, sizeof v);
+                    return v;
+                }
+                // The last, partial vector: its idle lanes repeat its first point (a valid one).
+                for (int l = 0; l < kKernelWidth; ++l)
+                    v[l] = planes[plane][at + static_cast<std::uint32_t>(l < lanes ? l : 0)];
+                return v;
+            },
+            colour);
+        for (int g = 0; g < G; ++g) {
+            const std::uint32_t at = first + static_cast<std::uint32_t>(g * kKernelWidth);
+            const F channel[3] = {colour[g].x, colour[g].y, colour[g].z};
+            const int used = g < G - 1 ? kKernelWidth : lanes;
+            if (used == kKernelWidth) {
+                // A run of consecutive pixels (a row of a large triangle): stored whole.
+                I targets;
+                std::memcpy(&targets, stream.target + at, sizeof targets);
+                const I run = targets == (laneIndex + static_cast<std::int32_t>(targets[0]));
+                bool consecutive = true;
+                for (int l = 0; l < kKernelWidth; ++l) consecutive = consecutive && run[l] != 0;
+                if (consecutive) {
+                    for (int c = 0; c < 3; ++c)
+                        std::memcpy(out[c] + targets[0], &channel[c], sizeof(F));
+                    continue;
+                }
             }
-            // The last, partial vector: its idle lanes repeat the first point (a valid one).
-            float p[kKernelWidth], n[kKernelWidth];
-            for (int l = 0; l < kKernelWidth; ++l) {
-                const std::uint32_t i = first + static_cast<std::uint32_t>(l < lanes ? l : 0);
-                p[l] = stream.positionView[c][i];
-                n[l] = stream.normalView[c][i];
+            for (int l = 0; l < used; ++l) {
+                const std::uint32_t target = stream.target[at + static_cast<std::uint32_t>(l)];
+                for (int c = 0; c < 3; ++c) out[c][target] = channel[c][l];
             }
-            std::memcpy(&position[c], p, sizeof(F));
-            std::memcpy(&normal[c], n, sizeof(F));
         }
-        const Vec3Lanes<F> colour = illuminateLanes(lighting, position, normal);
-        float out[3][kKernelWidth];
-        std::memcpy(out[0], &colour.x, sizeof(F));
-        std::memcpy(out[1], &colour.y, sizeof(F));
-        std::memcpy(out[2], &colour.z, sizeof(F));
-        float* const r = stream.colour[0];
-        float* const g = stream.colour[1];
-        float* const b = stream.colour[2];
-        for (int l = 0; l < lanes; ++l) {
-            const std::uint32_t target = stream.target[first + static_cast<std::uint32_t>(l)];
-            r[target] = out[0][l];
-            g[target] = out[1][l];
-            b[target] = out[2][l];
-        }
-    }
+    };
+    constexpr std::uint32_t kChunk = kStreamGroups * kKernelWidth;
+    std::uint32_t first = 0;
+    for (; first + kChunk <= count; first += kChunk)
+        lightChunk(std::integral_constant<int, kStreamGroups>{}, first, kKernelWidth);
+    for (; first < count; first += kKernelWidth)
+        lightChunk(std::integral_constant<int, 1>{}, first,
+                   static_cast<int>(std::min<std::uint32_t>(kKernelWidth, count - first)));
 }
 
 }  // namespace shadelab::detail
