@@ -4,10 +4,17 @@ list(APPEND SHADELAB_TEST_SOURCES
   render/tiled_pipeline_test.cpp
 )
 
-# The portable (SSE2) tile and illumination kernels end to end: the pipeline tests and the golden
-# images again with the run-time choice forced to them (the kernel tests compare both variants
-# directly, but a machine with AVX2 would otherwise never render a frame through the SSE2 ones).
+# The portable (SSE2) kernels (vertex lanes, tiles, illumination) end to end: the pipeline tests
+# and the golden images again with the run-time choice forced to them (the kernel tests compare
+# both variants directly, but a machine with AVX2 would otherwise never render a frame through the
+# SSE2 ones).
 add_test(NAME PortableKernels.TiledPipelineRenderersAndGoldenImages
   COMMAND shadelab_tests "--gtest_filter=TiledPipeline.*:Renderer*:Golden*")
 set_tests_properties(PortableKernels.TiledPipelineRenderersAndGoldenImages PROPERTIES
   ENVIRONMENT SHADELAB_ISA=sse2 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# As for the other kernels: the AVX2 vertex-stage object must define no global symbol but its
+# entry point.
+add_test(NAME IsaKernel.Avx2VertexLanesObjectDefinesOnlyItsEntryPoint
+  COMMAND sh -c "! nm -C --defined-only \"$0\" | grep -E ' [TWVU] ' | grep -v -e 'vertexLanesAvx2' -e 'DW.ref.__gxx_personality_v0'"
+          "${PROJECT_BINARY_DIR}/CMakeFiles/shadelab_lib.dir/src/shadelab/render/vertex_lanes_avx2.cpp.o")

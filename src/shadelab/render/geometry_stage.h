@@ -5,9 +5,6 @@
 // they rasterize starts from bit-identical triangles.
 #pragma once
 
-#include <emmintrin.h>
-#include <xmmintrin.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -19,6 +16,7 @@
 #include "shadelab/mesh/normals.h"
 #include "shadelab/raster/clipper.h"
 #include "shadelab/raster/triangle_setup.h"
+#include "shadelab/render/vertex_lanes.h"
 #include "shadelab/scene/scene.h"
 #include "shadelab/shading/illumination_batch.h"
 #include "shadelab/shading/shaders.h"
@@ -112,124 +110,8 @@ inline void gouraudVertexColours(const ShadingMesh& mesh, const Mat4& normalFrom
     }
 }
 
-// What the four-lane vertex stage multiplies by, splatted once per range of vertices: with
-// scalars, every group of four vertices broadcast each matrix element and plane coefficient
-// again (a shuffle apiece), as the stores to the output could alias them.
-struct FourLaneConstants {
-    lanes::Float4 view[3][4], clip[4][4], normal[3][4], plane[kClipPlaneCount][4];
-
-    FourLaneConstants(const Mat4& viewFromObject, const Mat4& clipFromView,
-                      const Mat4& normalFromObject, const ClipPlanes& planes) {
-        auto splat = [](float v) { return lanes::splat<lanes::Float4>(v); };
-        for (int r = 0; r < 4; ++r)
-            for (int c = 0; c < 4; ++c) {
-                if (r < 3) view[r][c] = splat(viewFromObject.at(r, c));
-                if (r < 3) normal[r][c] = splat(normalFromObject.at(r, c));
-                clip[r][c] = splat(clipFromView.at(r, c));
-            }
-        for (int q = 0; q < kClipPlaneCount; ++q) {
-            const Vec4& pl = planes.planes[q];
-            plane[q][0] = splat(pl.x);
-            plane[q][1] = splat(pl.y);
-            plane[q][2] = splat(pl.z);
-            plane[q][3] = splat(pl.w);
-        }
-    }
-};
-
-// The vertex stage for vertices [first, first + 4), four lanes at a time: per lane the same
-// operations in the same order as the scalar loop of runVertexStage (Mat4 * Vec4 as written in
-// vec_math.h, outcode, project, snapVertex), so the same bits. Returns false, doing nothing,
-// when a lane is not finite in clip space: the scalar loop handles those vertices.
-template <class Shader>
-__attribute__((always_inline)) inline bool vertexStageFourLanes(const ShadingMesh& mesh,
-                                                                const FourLaneConstants& m,
-                                                                const Shader& shader, int width,
-                                                                int height, std::size_t first,
-                                                                VertexStageOutput& out) {
-    using lanes::Float4;
-    using lanes::Int4;
-    typedef double Double4 __attribute__((vector_size(32)));
-    constexpr int K = Shader::kVaryingCount;
-    const Vec3* pos = mesh.positions.data() + first;
-    const Vec3* nrm = mesh.normals.data() + first;
-    const Float4 in[3] = {{pos[0].x, pos[1].x, pos[2].x, pos[3].x},
-                          {pos[0].y, pos[1].y, pos[2].y, pos[3].y},
-                          {pos[0].z, pos[1].z, pos[2].z, pos[3].z}};
-    const Float4 normalIn[3] = {{nrm[0].x, nrm[1].x, nrm[2].x, nrm[3].x},
-                                {nrm[0].y, nrm[1].y, nrm[2].y, nrm[3].y},
-                                {nrm[0].z, nrm[1].z, nrm[2].z, nrm[3].z}};
-    // a * (v, w) as operator*(Mat4, Vec4) computes it, row by row.
-    auto transform = [](const Float4(*a)[4], const Float4 v[3], float w, Float4 out4[4], int rows) {
-        for (int r = 0; r < rows; ++r)
-            out4[r] = a[r][0] * v[0] + a[r][1] * v[1] + a[r][2] * v[2] + a[r][3] * w;
-    };
-    Float4 p[4], clip[4], n[4];
-    transform(m.view, in, 1.0f, p, 3);
-    transform(m.clip, p, 1.0f, clip, 4);
-    auto finite = [](Float4 v) {
-        return (lanes::bitsOf(v) & 0x7fffffff) < 0x7f800000;  // not infinite, not NaN
-    };
-    Int4 allFinite = finite(clip[0]) & finite(clip[1]) & finite(clip[2]) & finite(clip[3]);
-    if (!(allFinite[0] & allFinite[1] & allFinite[2] & allFinite[3])) return false;
-
-    if constexpr (!std::is_same_v<Shader, GouraudShader> && K > 0) {
-        transform(m.normal, normalIn, 0.0f, n, 3);
-        Vec3Lanes<Float4> unit = normalizeOrZeroLanes(Vec3Lanes<Float4>{n[0], n[1], n[2]});
-        for (int l = 0; l < 4; ++l)
-            shader.vertex(Vec3{p[0][l], p[1][l], p[2][l]}, Vec3{unit.x[l], unit.y[l], unit.z[l]},
-                          out.varyings.data() + (first + l) * K);
-    }
-    Int4 codes{};
-    for (int q = 0; q < kClipPlaneCount; ++q) {
-        const Float4* plane = m.plane[q];
-        Float4 d =
-            plane[0] * clip[0] + plane[1] * clip[1] + plane[2] * clip[2] + plane[3] * clip[3];
-        codes |= (d < 0.0f) & (1 << q);
-    }
-    // project(), then snapToSubpixels() in doubles; lanes outside the guard band get any
-    // position (only outcode-0 vertices are read), kept in range for the conversion.
-    const Float4 invW = 1.0f / clip[3];
-    const Float4 sx = (clip[0] * invW + 1.0f) * 0.5f * static_cast<float>(width);
-    const Float4 sy = (1.0f - clip[1] * invW) * 0.5f * static_cast<float>(height);
-    const Float4 sz = clip[2] * invW * 0.5f + 0.5f;
-    const Int4 inside = codes == 0;
-    auto snap = [&](Float4 pixels) {
-        pixels = inside ? pixels : Float4{};
-        Double4 scaled =
-            __builtin_convertvector(pixels, Double4) * static_cast<double>(kSubpixelScale);
-        // scaled < 0 exactly where pixels < 0; tested on the floats, since SSE2 compares a
-        // four-double vector one lane at a time.
-        const Float4 half = pixels < 0.0f ? Float4{} - 0.5f : Float4{} + 0.5f;
-        Double4 rounded = scaled + __builtin_convertvector(half, Double4);
-        return __builtin_convertvector(rounded, Int4);  // truncation, as the scalar cast
-    };
-    const Int4 fx = snap(sx), fy = snap(sy);
-    // Lanes to vertices by 4x4 transposes, stored whole: extracting each lane's values one by
-    // one took more shuffles than the arithmetic above. The screen position is stored for every
-    // lane, as it is read only where the outcode is 0.
-    static_assert(sizeof(FixedVertex) == 16 && sizeof(Vec3) == 12);
-    __m128 screen[4] = {reinterpret_cast<__m128>(fx), reinterpret_cast<__m128>(fy),
-                        reinterpret_cast<__m128>(sz), reinterpret_cast<__m128>(invW)};
-    _MM_TRANSPOSE4_PS(screen[0], screen[1], screen[2], screen[3]);
-    for (int l = 0; l < 4; ++l)
-        std::memcpy(static_cast<void*>(&out.screen[first + l]), &screen[l], 16);
-    if constexpr (!kPositionInVaryings<Shader>) {
-        __m128 view[4] = {reinterpret_cast<__m128>(p[0]), reinterpret_cast<__m128>(p[1]),
-                          reinterpret_cast<__m128>(p[2]), _mm_setzero_ps()};
-        _MM_TRANSPOSE4_PS(view[0], view[1], view[2], view[3]);
-        for (int l = 0; l < 4; ++l)
-            std::memcpy(static_cast<void*>(&out.positionsView[first + l]), &view[l], 12);
-    }
-    const __m128i words = reinterpret_cast<__m128i>(codes);  // each under 256
-    const std::int32_t packed =
-        _mm_cvtsi128_si32(_mm_packus_epi16(_mm_packs_epi32(words, words), words));
-    std::memcpy(&out.outcodes[first], &packed, 4);
-    return true;
-}
-
-// Fills out (reusing its memory from an earlier frame). kBatched: the tiled pipeline's, four
-// vertices at a time and with Gouraud's lighting left to it (varyingsDeferred: it lights only the
+// Fills out (reusing its memory from an earlier frame). kBatched: the tiled pipeline's, eight or
+// four vertices at a time (vertex_lanes.h) and with Gouraud's lighting left to it (varyingsDeferred: it lights only the
 // vertices of triangles that survive culling, through the SIMD kernel), or the reference's, one
 // vertex at a time with GouraudShader::vertex (the scalar path kept beside it).
 template <bool kBatched, class Shader>
@@ -251,11 +133,26 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
         std::size_t begin = task * kRange, end = std::min(n, begin + kRange);
         std::size_t i = begin;
         if constexpr (kBatched) {
-            const FourLaneConstants constants(viewFromObject, clipFromView, normalFromObject,
-                                              planes);
-            for (; i + 4 <= end; i += 4)
-                if (!vertexStageFourLanes(mesh, constants, shader, width, height, i, out))
-                    break;  // a vertex not finite: the rest of the range one by one
+            // A vector of vertices at a time, up to a vertex that is not finite: from there the
+            // rest of the range one by one.
+            static_assert(
+                kPositionInVaryings<Shader> || K == 0 || std::is_same_v<Shader, GouraudShader>,
+                "the lanes write no varyings but Phong's");
+            static const VertexLanesFn vertexLanes = vertexLanesForThisCpu();
+            const VertexLanesJob job{
+                mesh.positions.data(),
+                mesh.normals.data(),
+                viewFromObject,
+                clipFromView,
+                normalFromObject,
+                planes,
+                width,
+                height,
+                out.outcodes.data(),
+                out.screen.data(),
+                kPositionInVaryings<Shader> ? nullptr : out.positionsView.data(),
+                kPositionInVaryings<Shader> ? out.varyings.data() : nullptr};
+            i = vertexLanes(job, begin, end);
         }
         for (; i < end; ++i) {
             Vec3 p = transformPoint(viewFromObject, mesh.positions[i]);

@@ -7,7 +7,7 @@
 //              triangle of the tile in submission order (object by object, range by range) goes
 //              through coverage and the depth test against the tile's own depth buffer, and
 //              each pixel that passes is shaded then, as in the reference rasterizer (flat and
-//              Gouraud colours at once, Phong pixels through a stream lit sixteen at a time);
+//              Gouraud colours at once, Phong pixels through a stream lit in passes of up to 64);
 //              the finished tile is written out (as 8-bit pixels when there is no
 //              supersampling).
 //

@@ -1,0 +1,187 @@
+// The body of the vertex stage's lanes (vertex_lanes.h) for N = 4 or 8 lanes, included by one
+// source file per instruction set, each compiled with its own flags; everything it calls is
+// inlined into the entry point there (flatten), so that no function built for AVX2 can be picked
+// by the linker for other callers (the build checks the object's symbols).
+#pragma once
+
+#include <emmintrin.h>
+#include <xmmintrin.h>
+
+#include <cstring>
+#include <utility>
+
+#include "shadelab/render/vertex_lanes.h"
+#include "shadelab/shading/illumination.h"
+
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace shadelab::detail {
+
+template <int N>
+struct VertexVectors;
+template <>
+struct VertexVectors<4> {
+    using Float = lanes::Float4;
+    using Int = lanes::Int4;
+};
+template <>
+struct VertexVectors<8> {
+    using Float = lanes::Float8;
+    using Int = lanes::Int8;
+};
+
+// What the lanes multiply by, splatted once per call: with scalars, every vector of vertices
+// broadcast each matrix element and plane coefficient again, as the stores to the output could
+// alias them.
+template <int N>
+struct LaneConstants {
+    using F = typename VertexVectors<N>::Float;
+    F view[3][4], clip[4][4], normal[3][4], plane[kClipPlaneCount][4];
+
+    explicit LaneConstants(const VertexLanesJob& job) {
+        auto splat = [](float v) { return lanes::splat<F>(v); };
+        for (int r = 0; r < 4; ++r)
+            for (int c = 0; c < 4; ++c) {
+                if (r < 3) view[r][c] = splat(job.viewFromObject.at(r, c));
+                if (r < 3) normal[r][c] = splat(job.normalFromObject.at(r, c));
+                clip[r][c] = splat(job.clipFromView.at(r, c));
+            }
+        for (int q = 0; q < kClipPlaneCount; ++q) {
+            const Vec4& pl = job.planes.planes[q];
+            plane[q][0] = splat(pl.x);
+            plane[q][1] = splat(pl.y);
+            plane[q][2] = splat(pl.z);
+            plane[q][3] = splat(pl.w);
+        }
+    }
+};
+
+// Four lanes (the half h of an eight-lane vector, or the whole of a four-lane one) as SSE
+// registers, for the transposes that store them vertex by vertex.
+template <class V>
+inline __m128 quarter(V v, int h) {
+    if constexpr (sizeof(V) == 16) {
+        return reinterpret_cast<__m128>(v);
+    } else {
+        lanes::Float4 q;
+        std::memcpy(&q, reinterpret_cast<const char*>(&v) + 16 * h, 16);
+        return reinterpret_cast<__m128>(q);
+    }
+}
+
+// Component c of N consecutive vectors, as one vector (built from its elements, which the compiler
+// turns into loads and inserts).
+template <class F, std::size_t... L>
+inline F componentOf(const Vec3* v, int c, std::index_sequence<L...>) {
+    return F{v[L][c]...};
+}
+
+template <int N>
+inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std::size_t end) {
+    using F = typename VertexVectors<N>::Float;
+    using I = typename VertexVectors<N>::Int;
+    typedef double Double4 __attribute__((vector_size(32)));
+    static_assert(sizeof(FixedVertex) == 16 && sizeof(Vec3) == 12);
+    const LaneConstants<N> m(job);
+    const float width = static_cast<float>(job.width), height = static_cast<float>(job.height);
+    std::size_t i = first;
+    for (; i + N <= end; i += N) {
+        constexpr auto kLanes = std::make_index_sequence<N>{};
+        const Vec3* pos = job.positions + i;
+        const F in[3] = {componentOf<F>(pos, 0, kLanes), componentOf<F>(pos, 1, kLanes),
+                         componentOf<F>(pos, 2, kLanes)};
+        // a * (v, w) as operator*(Mat4, Vec4) computes it, row by row.
+        auto transform = [](const F(*a)[4], const F v[3], float w, F out4[4], int rows) {
+            for (int r = 0; r < rows; ++r)
+                out4[r] = a[r][0] * v[0] + a[r][1] * v[1] + a[r][2] * v[2] + a[r][3] * w;
+        };
+        F p[4], clip[4];
+        transform(m.view, in, 1.0f, p, 3);
+        transform(m.clip, p, 1.0f, clip, 4);
+        auto finite = [](F v) {
+            return (lanes::bitsOf(v) & 0x7fffffff) < 0x7f800000;  // not infinite, not NaN
+        };
+        const I allFinite = finite(clip[0]) & finite(clip[1]) & finite(clip[2]) & finite(clip[3]);
+        bool everyLaneFinite = true;
+        for (int l = 0; l < N; ++l) everyLaneFinite = everyLaneFinite && allFinite[l] != 0;
+        if (!everyLaneFinite) return i;
+
+        I codes{};
+        for (int q = 0; q < kClipPlaneCount; ++q) {
+            const F* plane = m.plane[q];
+            F d = plane[0] * clip[0] + plane[1] * clip[1] + plane[2] * clip[2] + plane[3] * clip[3];
+            codes |= (d < 0.0f) & (1 << q);
+        }
+        // project(), then snapToSubpixels() in doubles; lanes outside the guard band get any
+        // position (only outcode-0 vertices are read), kept in range for the conversion.
+        const F invW = 1.0f / clip[3];
+        const F sx = (clip[0] * invW + 1.0f) * 0.5f * width;
+        const F sy = (1.0f - clip[1] * invW) * 0.5f * height;
+        const F sz = clip[2] * invW * 0.5f + 0.5f;
+        const I inside = codes == 0;
+        auto snapQuarter = [&](F pixels, int h) {
+            pixels = inside ? pixels : F{};
+            lanes::Float4 q;
+            std::memcpy(&q, reinterpret_cast<const char*>(&pixels) + 16 * h, 16);
+            Double4 scaled =
+                __builtin_convertvector(q, Double4) * static_cast<double>(kSubpixelScale);
+            // scaled < 0 exactly where pixels < 0; tested on the floats, since SSE2 compares a
+            // four-double vector one lane at a time.
+            const lanes::Float4 half = q < 0.0f ? lanes::Float4{} - 0.5f : lanes::Float4{} + 0.5f;
+            Double4 rounded = scaled + __builtin_convertvector(half, Double4);
+            return __builtin_convertvector(rounded, lanes::Int4);  // truncation, as the cast
+        };
+
+        F unit[3] = {};
+        if (job.phongVaryings) {
+            const Vec3* nrm = job.normals + i;
+            const F normalIn[3] = {componentOf<F>(nrm, 0, kLanes), componentOf<F>(nrm, 1, kLanes),
+                                   componentOf<F>(nrm, 2, kLanes)};
+            F n[4];
+            transform(m.normal, normalIn, 0.0f, n, 3);
+            const Vec3Lanes<F> u = normalizeOrZeroLanes(Vec3Lanes<F>{n[0], n[1], n[2]});
+            unit[0] = u.x, unit[1] = u.y, unit[2] = u.z;
+        }
+        // Lanes to vertices by 4x4 transposes, stored whole, four vertices at a time: extracting
+        // each lane's values one by one took more shuffles than the arithmetic above.
+        for (int h = 0; h < N / 4; ++h) {
+            const std::size_t at = i + 4 * static_cast<std::size_t>(h);
+            const lanes::Int4 fx = snapQuarter(sx, h), fy = snapQuarter(sy, h);
+            __m128 screen[4] = {reinterpret_cast<__m128>(fx), reinterpret_cast<__m128>(fy),
+                                quarter(sz, h), quarter(invW, h)};
+            _MM_TRANSPOSE4_PS(screen[0], screen[1], screen[2], screen[3]);
+            for (int l = 0; l < 4; ++l)
+                std::memcpy(static_cast<void*>(job.screen + at + l), &screen[l], 16);
+            if (job.positionsView) {
+                __m128 view[4] = {quarter(p[0], h), quarter(p[1], h), quarter(p[2], h),
+                                  _mm_setzero_ps()};
+                _MM_TRANSPOSE4_PS(view[0], view[1], view[2], view[3]);
+                for (int l = 0; l < 4; ++l)
+                    std::memcpy(static_cast<void*>(job.positionsView + at + l), &view[l], 12);
+            }
+            if (job.phongVaryings) {
+                // Six floats a vertex: (px py pz nx), then (ny nz).
+                __m128 a[4] = {quarter(p[0], h), quarter(p[1], h), quarter(p[2], h),
+                               quarter(unit[0], h)};
+                __m128 b[4] = {quarter(unit[1], h), quarter(unit[2], h), _mm_setzero_ps(),
+                               _mm_setzero_ps()};
+                _MM_TRANSPOSE4_PS(a[0], a[1], a[2], a[3]);
+                _MM_TRANSPOSE4_PS(b[0], b[1], b[2], b[3]);
+                float* out = job.phongVaryings + at * 6;
+                for (int l = 0; l < 4; ++l) {
+                    std::memcpy(out + 6 * l, &a[l], 16);
+                    std::memcpy(out + 6 * l + 4, &b[l], 8);
+                }
+            }
+            lanes::Int4 words;  // each under 256
+            std::memcpy(&words, reinterpret_cast<const char*>(&codes) + 16 * h, 16);
+            const __m128i w = reinterpret_cast<__m128i>(words);
+            const std::int32_t packed =
+                _mm_cvtsi128_si32(_mm_packus_epi16(_mm_packs_epi32(w, w), w));
+            std::memcpy(job.outcodes + at, &packed, 4);
+        }
+    }
+    return i;
+}
+
+}  // namespace shadelab::detail
