@@ -253,28 +253,32 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
         constexpr bool kBatchedFaces = std::is_same_v<Shader, FlatShader>;
         thread_local std::vector<std::uint32_t> faces;  // of range.triangles, when batched
         faces.clear();
-        setUpTriangles<!kBatchedFaces>(
-            mesh, vs, shader, normalFromObject, params, begin, end, range.counters,
-            [&](const SetTriangle& s) {
-                if constexpr (kBatchedFaces) faces.push_back(s.face);
-                TileTriangle& t = range.append(store);
-                t.setup = *s.setup;
-                t.backFace = s.backFace;
-                t.faceColour = s.faceColour;
-                t.clippedVaryings = s.fan != nullptr;
+        // Inlined into the set-up loop: called out of line, its register saves and restores
+        // were a fifth of its instructions.
+        auto emit = [&](const SetTriangle& s) __attribute__((always_inline)) {
+            if constexpr (kBatchedFaces) faces.push_back(s.face);
+            TileTriangle& t = range.append(store);
+            t.setup = *s.setup;
+            t.backFace = s.backFace;
+            t.faceColour = s.faceColour;
+            t.clippedVaryings = s.fan != nullptr;
+            if (!s.fan) {
                 for (int k = 0; k < 3; ++k) {
-                    if (!s.fan) {
-                        t.varyingOffset[k] = s.vertexIds[k] * K;
-                        if constexpr (kLightsUsedVertices)  // ranges share vertices
-                            std::atomic_ref<std::uint8_t>(workspace.vertexUsed[s.vertexIds[k]])
-                                .store(1, std::memory_order_relaxed);
-                        continue;
-                    }
-                    t.varyingOffset[k] = static_cast<std::uint32_t>(range.clippedVaryings.size());
-                    range.clippedVaryings.insert(range.clippedVaryings.end(), s.fan[k]->varyings,
-                                                 s.fan[k]->varyings + K);
+                    t.varyingOffset[k] = s.vertexIds[k] * K;
+                    if constexpr (kLightsUsedVertices)  // ranges share vertices
+                        std::atomic_ref<std::uint8_t>(workspace.vertexUsed[s.vertexIds[k]])
+                            .store(1, std::memory_order_relaxed);
                 }
-            });
+                return;
+            }
+            for (int k = 0; k < 3; ++k) {
+                t.varyingOffset[k] = static_cast<std::uint32_t>(range.clippedVaryings.size());
+                range.clippedVaryings.insert(range.clippedVaryings.end(), s.fan[k]->varyings,
+                                             s.fan[k]->varyings + K);
+            }
+        };
+        setUpTriangles<!kBatchedFaces>(mesh, vs, shader, normalFromObject, params, begin, end,
+                                       range.counters, emit);
         if constexpr (kBatchedFaces)
             lightFacesInBatches(mesh, vs, shader, normalFromObject, faces, store, range);
         binRange(range, store, grid);
