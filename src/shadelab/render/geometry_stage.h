@@ -111,9 +111,10 @@ inline void gouraudVertexColours(const ShadingMesh& mesh, const Mat4& normalFrom
 }
 
 // Fills out (reusing its memory from an earlier frame). kBatched: the tiled pipeline's, eight or
-// four vertices at a time (vertex_lanes.h) and with Gouraud's lighting left to it (varyingsDeferred: it lights only the
-// vertices of triangles that survive culling, through the SIMD kernel), or the reference's, one
-// vertex at a time with GouraudShader::vertex (the scalar path kept beside it).
+// four vertices at a time (vertex_lanes.h) and with Gouraud's lighting left to it
+// (varyingsDeferred: it lights only the vertices of triangles that survive culling, through the
+// SIMD kernel), or the reference's, one vertex at a time with GouraudShader::vertex (the scalar
+// path kept beside it).
 template <bool kBatched, class Shader>
 void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const Mat4& clipFromView,
                     const Shader& shader, const ClipPlanes& planes, int width, int height,
