@@ -14,7 +14,7 @@ set_tests_properties(PortableKernels.TiledPipelineRenderersAndGoldenImages PROPE
   ENVIRONMENT SHADELAB_ISA=sse2 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # As for the other kernels: the AVX2 vertex-stage object must define no global symbol but its
-# entry point.
+# entry points.
 add_test(NAME IsaKernel.Avx2VertexLanesObjectDefinesOnlyItsEntryPoint
-  COMMAND sh -c "! nm -C --defined-only \"$0\" | grep -E ' [TWVU] ' | grep -v -e 'vertexLanesAvx2' -e 'DW.ref.__gxx_personality_v0'"
+  COMMAND sh -c "! nm -C --defined-only \"$0\" | grep -E ' [TWVU] ' | grep -v -e 'vertexLanesAvx2' -e 'gouraudLanesAvx2' -e 'DW.ref.__gxx_personality_v0'"
           "${PROJECT_BINARY_DIR}/CMakeFiles/shadelab_lib.dir/src/shadelab/render/vertex_lanes_avx2.cpp.o")

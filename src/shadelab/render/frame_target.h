@@ -58,7 +58,11 @@ class StageTimer {
 public:
     explicit StageTimer(double& milliseconds)
         : milliseconds_(milliseconds), start_(std::chrono::steady_clock::now()) {}
-    ~StageTimer() {
+    ~StageTimer() { stop(); }
+    // Adds the time so far, once (a stage that ends before its scope does).
+    void stop() {
+        if (stopped_) return;
+        stopped_ = true;
         milliseconds_ +=
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)
                 .count();
@@ -67,6 +71,7 @@ public:
 private:
     double& milliseconds_;
     std::chrono::steady_clock::time_point start_;
+    bool stopped_ = false;
 };
 
 // What a pipeline needs to draw one object.

@@ -73,43 +73,6 @@ struct VertexStageOutput {
 template <class Shader>
 constexpr bool kPositionInVaryings = std::is_same_v<Shader, PhongShader>;
 
-// Gouraud's lighting of vertices ids[0 .. count), kBatchLanes at a time through the SIMD kernel:
-// the same bits as GouraudShader::vertex, which lights normalizeForShading(n) and its negation
-// (normalising -n gives exactly the negated unit normal). needBackColours false (back faces
-// culled) leaves the back colour equal to the front one, as it is never used.
-inline void gouraudVertexColours(const ShadingMesh& mesh, const Mat4& normalFromObject,
-                                 const GouraudShader& shader, bool needBackColours,
-                                 const std::uint32_t* ids, std::size_t count,
-                                 VertexStageOutput& out) {
-    const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
-    const bool back = shader.twoSided && needBackColours;
-    IlluminationBatch front, flipped;
-    for (std::size_t first = 0; first < count; first += kBatchLanes) {
-        const int lanes = static_cast<int>(std::min<std::size_t>(kBatchLanes, count - first));
-        for (int l = 0; l < kBatchLanes; ++l) {
-            const std::size_t i = ids[first + static_cast<std::size_t>(std::min(l, lanes - 1))];
-            Vec3 p = out.positionsView[i];
-            Vec3 n = transformDirection(normalFromObject, mesh.normals[i]);
-            for (int c = 0; c < 3; ++c) {
-                front.positionView[c][l] = flipped.positionView[c][l] = p[c];
-                front.normalView[c][l] = n[c];
-                flipped.normalView[c][l] = -n[c];
-            }
-        }
-        illuminate(*shader.lighting, front);
-        if (back) illuminate(*shader.lighting, flipped);
-        const IlluminationBatch& backSource = back ? flipped : front;
-        for (int l = 0; l < lanes; ++l) {
-            float* v = out.varyings.data() +
-                       static_cast<std::size_t>(ids[first + l]) * GouraudShader::kVaryingCount;
-            for (int c = 0; c < 3; ++c) {
-                v[c] = front.colour[c][l];
-                v[3 + c] = backSource.colour[c][l];
-            }
-        }
-    }
-}
-
 // Fills out (reusing its memory from an earlier frame). kBatched: the tiled pipeline's, eight or
 // four vertices at a time (vertex_lanes.h) and with Gouraud's lighting left to it
 // (varyingsDeferred: it lights only the vertices of triangles that survive culling, through the

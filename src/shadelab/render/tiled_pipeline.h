@@ -24,7 +24,6 @@
 #include <array>
 #include <atomic>
 #include <cstring>
-#include <optional>
 #include <utility>
 
 #include "shadelab/core/colour.h"
@@ -235,7 +234,7 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
     const Mat4 normalFromObject = normalMatrix(draw.viewFromObject);
     const TileGrid grid(target.width, target.height);
 
-    std::optional<StageTimer> setUpTimer(target.stats.setupMs);
+    StageTimer setUpTimer(target.stats.setupMs);
     const std::size_t triangleCount = mesh.triangles.size();
     const int rangeCount =
         static_cast<int>((triangleCount + kRangeTriangles - 1) / kRangeTriangles);
@@ -288,19 +287,23 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
         target.stats.trianglesBinned += range.triangles.size();
         target.stats.binEntries += range.order.size();
     }
-    setUpTimer.reset();
+    setUpTimer.stop();
     if constexpr (kLightsUsedVertices) {
         StageTimer timer(target.stats.vertexMs);
         // About a third of a closed mesh's vertices, seen from outside with back faces culled.
         constexpr std::size_t kChunk = 4096;
         const std::size_t n = mesh.positions.size();
+        static const GouraudLanesFn lightVertices = gouraudLanesForThisCpu();
+        const GouraudLanesJob job{vs.positionsView.data(),
+                                  mesh.normals.data(),
+                                  normalFromObject,
+                                  shader.lighting,
+                                  shader.twoSided && draw.cull != CullMode::Back,
+                                  workspace.vertexUsed.data(),
+                                  vs.varyings.data()};
         parallelFor(static_cast<int>((n + kChunk - 1) / kChunk), target.threads, [&](int chunk) {
-            std::uint32_t ids[kChunk];
-            std::size_t count = 0;
-            for (std::size_t i = chunk * kChunk, end = std::min(n, i + kChunk); i < end; ++i)
-                if (workspace.vertexUsed[i]) ids[count++] = static_cast<std::uint32_t>(i);
-            gouraudVertexColours(mesh, normalFromObject, shader, draw.cull != CullMode::Back, ids,
-                                 count, vs);
+            const std::size_t first = chunk * kChunk;
+            lightVertices(job, first, std::min(n, first + kChunk));
         });
     }
 }

@@ -14,6 +14,8 @@
 
 namespace shadelab {
 
+struct PreparedLighting;
+
 // What the vertex stage reads and writes, one entry per vertex.
 struct VertexLanesJob {
     const Vec3* positions;
@@ -33,12 +35,33 @@ struct VertexLanesJob {
 using VertexLanesFn = std::size_t (*)(const VertexLanesJob& job, std::size_t first,
                                       std::size_t end);
 
-// The implementation for this CPU (AVX2 or SSE2; SHADELAB_ISA=sse2 forces the portable one).
+// Gouraud's vertex colours, lit after set-up for the vertices its surviving triangles use: two
+// vectors of vertices at a time, skipped where no vertex of them is used, else lit whole (the
+// colours of their unused vertices are never read). Per vertex the same bits as
+// GouraudShader::vertex: the model on normalizeForShading of the eye-space normal, and for the
+// back colour on that of its negation.
+struct GouraudLanesJob {
+    const Vec3* positionsView;  // from the vertex stage
+    const Vec3* normals;        // object space
+    Mat4 normalFromObject;
+    const PreparedLighting* lighting;
+    bool backColours;  // light the back colour (two-sided, back faces not culled), else copy
+    const std::uint8_t* used;
+    float* varyings;  // six a vertex: the front colour, then the back colour
+};
+
+// Lights the used vertices of [first, end).
+using GouraudLanesFn = void (*)(const GouraudLanesJob& job, std::size_t first, std::size_t end);
+
+// The implementations for this CPU (AVX2 or SSE2; SHADELAB_ISA=sse2 forces the portable ones).
 VertexLanesFn vertexLanesForThisCpu();
+GouraudLanesFn gouraudLanesForThisCpu();
 
 namespace detail {
 std::size_t vertexLanesSse2(const VertexLanesJob&, std::size_t, std::size_t);
 std::size_t vertexLanesAvx2(const VertexLanesJob&, std::size_t, std::size_t);
+void gouraudLanesSse2(const GouraudLanesJob&, std::size_t, std::size_t);
+void gouraudLanesAvx2(const GouraudLanesJob&, std::size_t, std::size_t);
 }  // namespace detail
 
 }  // namespace shadelab

@@ -10,4 +10,9 @@ __attribute__((flatten)) std::size_t vertexLanesAvx2(const VertexLanesJob& job, 
     return vertexLanes<8>(job, first, end);
 }
 
+__attribute__((flatten)) void gouraudLanesAvx2(const GouraudLanesJob& job, std::size_t first,
+                                               std::size_t end) {
+    gouraudLanes<8>(job, first, end);
+}
+
 }  // namespace shadelab::detail

@@ -7,6 +7,7 @@
 #include <emmintrin.h>
 #include <xmmintrin.h>
 
+#include <algorithm>
 #include <cstring>
 #include <utility>
 
@@ -66,6 +67,22 @@ inline __m128 quarter(V v, int h) {
         lanes::Float4 q;
         std::memcpy(&q, reinterpret_cast<const char*>(&v) + 16 * h, 16);
         return reinterpret_cast<__m128>(q);
+    }
+}
+
+// Six values of four vertices (quarter h of six vectors) stored vertex by vertex, six floats
+// apiece, by two 4x4 transposes: (c0 c1 c2 c3), then (c4 c5).
+template <class F>
+inline void storeSixPerVertex(const F (&c)[6], int h, float* out) {
+    __m128 a[4] = {quarter(c[0], h), quarter(c[1], h), quarter(c[2], h), quarter(c[3], h)};
+    // (The last two rows are never stored: any values do. Zeros had GCC emit register vmovq
+    // instructions, which Valgrind 3.19 cannot run.)
+    __m128 b[4] = {quarter(c[4], h), quarter(c[5], h), quarter(c[4], h), quarter(c[5], h)};
+    _MM_TRANSPOSE4_PS(a[0], a[1], a[2], a[3]);
+    _MM_TRANSPOSE4_PS(b[0], b[1], b[2], b[3]);
+    for (int l = 0; l < 4; ++l) {
+        _mm_storeu_ps(out + 6 * l, a[l]);
+        _mm_storel_pi(reinterpret_cast<__m64*>(out + 6 * l + 4), b[l]);
     }
 }
 
@@ -160,18 +177,8 @@ inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std
                     std::memcpy(static_cast<void*>(job.positionsView + at + l), &view[l], 12);
             }
             if (job.phongVaryings) {
-                // Six floats a vertex: (px py pz nx), then (ny nz).
-                __m128 a[4] = {quarter(p[0], h), quarter(p[1], h), quarter(p[2], h),
-                               quarter(unit[0], h)};
-                __m128 b[4] = {quarter(unit[1], h), quarter(unit[2], h), _mm_setzero_ps(),
-                               _mm_setzero_ps()};
-                _MM_TRANSPOSE4_PS(a[0], a[1], a[2], a[3]);
-                _MM_TRANSPOSE4_PS(b[0], b[1], b[2], b[3]);
-                float* out = job.phongVaryings + at * 6;
-                for (int l = 0; l < 4; ++l) {
-                    std::memcpy(out + 6 * l, &a[l], 16);
-                    std::memcpy(out + 6 * l + 4, &b[l], 8);
-                }
+                const F varyings[6] = {p[0], p[1], p[2], unit[0], unit[1], unit[2]};
+                storeSixPerVertex(varyings, h, job.phongVaryings + at * 6);
             }
             lanes::Int4 words;  // each under 256
             std::memcpy(&words, reinterpret_cast<const char*>(&codes) + 16 * h, 16);
@@ -182,6 +189,66 @@ inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std
         }
     }
     return i;
+}
+
+template <int N>
+inline void gouraudLanes(const GouraudLanesJob& job, std::size_t first, std::size_t end) {
+    using F = typename VertexVectors<N>::Float;
+    constexpr int G = 2;  // vectors lit together (each light's tests made once for both)
+    constexpr std::size_t kStep = G * N;
+    F normalMatrix[3][4];
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c)
+            normalMatrix[r][c] = lanes::splat<F>(job.normalFromObject.at(r, c));
+    for (std::size_t i = first; i < end; i += kStep) {
+        const int count = static_cast<int>(std::min<std::size_t>(kStep, end - i));
+        bool any = false;
+        for (int l = 0; l < count; ++l) any = any || job.used[i + static_cast<std::size_t>(l)] != 0;
+        if (!any) continue;
+        // Vertex i + l of the step, or its last vertex for the lanes past the end.
+        constexpr auto kLanes = std::make_index_sequence<N>{};
+        auto componentAt = [&](const Vec3* v, int g, int c) {
+            if (count == static_cast<int>(kStep))
+                return componentOf<F>(v + i + static_cast<std::size_t>(g * N), c, kLanes);
+            F out;
+            for (int l = 0; l < N; ++l)
+                out[l] = v[i + static_cast<std::size_t>(std::min(g * N + l, count - 1))][c];
+            return out;
+        };
+        Vec3Lanes<F> position[G], front[G], back[G], unit[G], flipped[G];
+        for (int g = 0; g < G; ++g) {
+            position[g] = {componentAt(job.positionsView, g, 0),
+                           componentAt(job.positionsView, g, 1),
+                           componentAt(job.positionsView, g, 2)};
+            const F in[3] = {componentAt(job.normals, g, 0), componentAt(job.normals, g, 1),
+                             componentAt(job.normals, g, 2)};
+            // transformDirection: a * (n, 0), row by row as operator*(Mat4, Vec4).
+            F n[3];
+            for (int r = 0; r < 3; ++r)
+                n[r] = normalMatrix[r][0] * in[0] + normalMatrix[r][1] * in[1] +
+                       normalMatrix[r][2] * in[2] + normalMatrix[r][3] * 0.0f;
+            unit[g] = normalizeOrZeroLanes(Vec3Lanes<F>{n[0], n[1], n[2]});
+            flipped[g] = normalizeOrZeroLanes(Vec3Lanes<F>{-n[0], -n[1], -n[2]});
+        }
+        evaluateIlluminationGroups<F, G>(*job.lighting, position, unit, front);
+        if (job.backColours)
+            evaluateIlluminationGroups<F, G>(*job.lighting, position, flipped, back);
+        for (int g = 0; g < G; ++g) {
+            const Vec3Lanes<F>& b = job.backColours ? back[g] : front[g];
+            const F channels[6] = {front[g].x, front[g].y, front[g].z, b.x, b.y, b.z};
+            if (count == static_cast<int>(kStep)) {
+                for (int h = 0; h < N / 4; ++h)
+                    storeSixPerVertex(
+                        channels, h,
+                        job.varyings + (i + static_cast<std::size_t>(g * N + 4 * h)) * 6);
+                continue;
+            }
+            for (int l = 0; l < N && g * N + l < count; ++l) {
+                float* v = job.varyings + (i + static_cast<std::size_t>(g * N + l)) * 6;
+                for (int k = 0; k < 6; ++k) v[k] = channels[k][l];
+            }
+        }
+    }
 }
 
 }  // namespace shadelab::detail

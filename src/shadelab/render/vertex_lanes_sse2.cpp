@@ -14,6 +14,11 @@ __attribute__((flatten)) std::size_t vertexLanesSse2(const VertexLanesJob& job, 
     return vertexLanes<4>(job, first, end);
 }
 
+__attribute__((flatten)) void gouraudLanesSse2(const GouraudLanesJob& job, std::size_t first,
+                                               std::size_t end) {
+    gouraudLanes<4>(job, first, end);
+}
+
 }  // namespace detail
 
 VertexLanesFn vertexLanesForThisCpu() {
@@ -23,6 +28,11 @@ VertexLanesFn vertexLanesForThisCpu() {
         return detail::vertexLanesAvx2;
 #endif
     return detail::vertexLanesSse2;
+}
+
+GouraudLanesFn gouraudLanesForThisCpu() {
+    return vertexLanesForThisCpu() == detail::vertexLanesAvx2 ? detail::gouraudLanesAvx2
+                                                              : detail::gouraudLanesSse2;
 }
 
 }  // namespace shadelab
