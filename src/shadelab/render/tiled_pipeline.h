@@ -100,27 +100,6 @@ private:
     std::atomic<std::uint32_t> nextBlock_{0};
 };
 
-// One range of triangles after the front end: the store indices of its triangles in submission
-// order, and its tile bins in compressed rows: the triangles of tile t are
-// store[order[binStart[t] .. binStart[t + 1])].
-struct BinnedRange {
-    std::vector<std::uint32_t> triangles;  // store indices
-    std::vector<float> clippedVaryings;
-    std::vector<std::uint32_t> binStart;
-    HugeVector<std::uint32_t> order;
-    SetupCounters counters;
-
-    // Appends a triangle to the range, taking a new block of the store when the last is full.
-    TileTriangle& append(TriangleStore& store) {
-        std::uint32_t index =
-            triangles.empty() || (triangles.back() + 1) % TriangleStore::kBlockTriangles == 0
-                ? store.takeBlock()
-                : triangles.back() + 1;
-        triangles.push_back(index);
-        return store[index];
-    }
-};
-
 struct TileGrid {
     int columns, rows;
     TileGrid(int width, int height)
@@ -129,49 +108,84 @@ struct TileGrid {
     int count() const { return columns * rows; }
 };
 
-inline void binRange(BinnedRange& range, const TriangleStore& store, const TileGrid& grid) {
-    // Counting sort by tile keeps each tile's triangles in submission order. Most triangles of
-    // a dense mesh lie in one tile: the first pass notes it (or kSeveralTiles), so that the
-    // second reads four bytes a triangle instead of its record again.
-    constexpr std::uint32_t kSeveralTiles = ~std::uint32_t{0};
-    std::vector<std::uint32_t>& start = range.binStart;
-    start.assign(grid.count() + 1, 0);
-    thread_local std::vector<std::uint32_t> tileOf;
-    tileOf.resize(range.triangles.size());
-    struct TileSpan {
-        int tx0, tx1, ty0, ty1;  // inclusive
+// One range of triangles after the front end: the store indices of its triangles in submission
+// order, and its tile bins in compressed rows: the triangles of tile t are
+// store[order[binStart[t] .. binStart[t + 1])].
+struct BinnedRange {
+    static constexpr std::uint32_t kSeveralTiles = ~std::uint32_t{0};
+
+    // A triangle of the range: its store index, and its one tile or kSeveralTiles. Most
+    // triangles of a dense mesh lie in one tile, and binRange then reads these eight bytes for
+    // it instead of its record again.
+    struct Entry {
+        std::uint32_t index, tile;
     };
-    auto spanOf = [](const TileTriangle& t) {
-        const PixelRect& b = t.setup.bounds;  // within the viewport: non-negative
-        return TileSpan{b.x0 / kTileSize, (b.x1 - 1) / kTileSize, b.y0 / kTileSize,
-                        (b.y1 - 1) / kTileSize};
-    };
-    auto forEachTile = [&](const TileSpan& span, auto&& visit) {
-        for (int ty = span.ty0; ty <= span.ty1; ++ty)
-            for (int tx = span.tx0; tx <= span.tx1; ++tx) visit(ty * grid.columns + tx);
-    };
-    for (std::size_t n = 0; n < range.triangles.size(); ++n) {
-        const TileSpan span = spanOf(store[range.triangles[n]]);
-        if (span.tx0 == span.tx1 && span.ty0 == span.ty1) {
-            const auto tile = static_cast<std::uint32_t>(span.ty0 * grid.columns + span.tx0);
-            tileOf[n] = tile;
-            ++start[tile + 1];
-            continue;
-        }
-        tileOf[n] = kSeveralTiles;
-        forEachTile(span, [&](int tile) { ++start[tile + 1]; });
+    std::vector<Entry> triangles;
+    std::vector<float> clippedVaryings;
+    // Counted as the triangles are appended (tilesOf), then prefix sums (binRange).
+    std::vector<std::uint32_t> binStart;
+    HugeVector<std::uint32_t> order;
+    SetupCounters counters;
+
+    // Empties the range for a new frame.
+    void clear(const TileGrid& grid) {
+        triangles.clear();
+        clippedVaryings.clear();
+        binStart.assign(grid.count() + 1, 0);
+        counters = {};
     }
+    // Counts the tiles that bounds (within the viewport, so non-negative: the divisions are
+    // shifts) touch, and returns the one tile or kSeveralTiles. Inlined into the set-up loop.
+    __attribute__((always_inline)) std::uint32_t countTiles(const PixelRect& bounds,
+                                                            const TileGrid& grid) {
+        constexpr unsigned kShift = 6;
+        static_assert(kTileSize == 1 << kShift);
+        const unsigned tx0 = static_cast<unsigned>(bounds.x0) >> kShift;
+        const unsigned tx1 = static_cast<unsigned>(bounds.x1 - 1) >> kShift;
+        const unsigned ty0 = static_cast<unsigned>(bounds.y0) >> kShift;
+        const unsigned ty1 = static_cast<unsigned>(bounds.y1 - 1) >> kShift;
+        const auto columns = static_cast<unsigned>(grid.columns);
+        if (tx0 == tx1 && ty0 == ty1) {
+            const std::uint32_t tile = ty0 * columns + tx0;
+            ++binStart[tile + 1];
+            return tile;
+        }
+        for (unsigned ty = ty0; ty <= ty1; ++ty)
+            for (unsigned tx = tx0; tx <= tx1; ++tx) ++binStart[ty * columns + tx + 1];
+        return kSeveralTiles;
+    }
+    // Appends a triangle in tile (countTiles') to the range, taking a new block of the store
+    // when the last is full.
+    TileTriangle& append(TriangleStore& store, std::uint32_t tile) {
+        std::uint32_t index =
+            triangles.empty() || (triangles.back().index + 1) % TriangleStore::kBlockTriangles == 0
+                ? store.takeBlock()
+                : triangles.back().index + 1;
+        triangles.push_back({index, tile});
+        return store[index];
+    }
+};
+
+// A counting sort by tile, which keeps each tile's triangles in submission order: the counts
+// made as the triangles were appended (countTiles) to bin starts, then the store indices into
+// their bins.
+inline void binRange(BinnedRange& range, const TriangleStore& store, const TileGrid& grid) {
+    std::vector<std::uint32_t>& start = range.binStart;
     for (int i = 0; i < grid.count(); ++i) start[i + 1] += start[i];
     range.order.resize(start[grid.count()]);
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    thread_local std::vector<std::uint32_t> fill;
+    fill.assign(start.begin(), start.end() - 1);
     std::uint32_t* const order = range.order.data();
-    for (std::size_t n = 0; n < range.triangles.size(); ++n) {
-        const std::uint32_t i = range.triangles[n];
-        if (tileOf[n] != kSeveralTiles) {
-            order[fill[tileOf[n]]++] = i;
+    for (const BinnedRange::Entry& entry : range.triangles) {
+        const std::uint32_t i = entry.index;
+        if (entry.tile != BinnedRange::kSeveralTiles) {
+            order[fill[entry.tile]++] = i;
             continue;
         }
-        forEachTile(spanOf(store[i]), [&](int tile) { order[fill[tile]++] = i; });
+        const PixelRect& b = store[i].setup.bounds;
+        for (int ty = b.y0 / kTileSize; ty <= (b.y1 - 1) / kTileSize; ++ty)
+            for (int tx = b.x0 / kTileSize; tx <= (b.x1 - 1) / kTileSize; ++tx)
+                order[fill[ty * grid.columns + tx]++] = i;
     }
 }
 
@@ -198,7 +212,7 @@ inline void lightFacesInBatches(const ShadingMesh& mesh, const VertexStageOutput
         const int lanes = static_cast<int>(std::min<std::size_t>(kBatchLanes, count - first));
         for (int l = 0; l < kBatchLanes; ++l) {
             std::size_t i = first + static_cast<std::size_t>(std::min(l, lanes - 1));
-            bool flip = store[range.triangles[i]].backFace && shader.twoSided;
+            bool flip = store[range.triangles[i].index].backFace && shader.twoSided;
             FaceLightingInput in = faceLightingInput(mesh, vs, normalFromObject, faces[i], flip);
             for (int c = 0; c < 3; ++c) {
                 batch.positionView[c][l] = in.centroidView[c];
@@ -207,8 +221,8 @@ inline void lightFacesInBatches(const ShadingMesh& mesh, const VertexStageOutput
         }
         illuminate(*shader.lighting, batch);
         for (int l = 0; l < lanes; ++l)
-            store[range.triangles[first + l]].faceColour = {batch.colour[0][l], batch.colour[1][l],
-                                                            batch.colour[2][l]};
+            store[range.triangles[first + l].index].faceColour = {
+                batch.colour[0][l], batch.colour[1][l], batch.colour[2][l]};
     }
 }
 
@@ -244,9 +258,7 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
     store.reset(triangleCount, static_cast<std::size_t>(rangeCount));
     parallelFor(rangeCount, target.threads, [&](int r) {
         BinnedRange& range = ranges[r];
-        range.triangles.clear();
-        range.clippedVaryings.clear();
-        range.counters = {};
+        range.clear(grid);
         std::size_t begin = r * kRangeTriangles;
         std::size_t end = std::min(triangleCount, begin + kRangeTriangles);
         constexpr bool kBatchedFaces = std::is_same_v<Shader, FlatShader>;
@@ -256,7 +268,7 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
         // were a fifth of its instructions.
         auto emit = [&](const SetTriangle& s) __attribute__((always_inline)) {
             if constexpr (kBatchedFaces) faces.push_back(s.face);
-            TileTriangle& t = range.append(store);
+            TileTriangle& t = range.append(store, range.countTiles(s.setup->bounds, grid));
             t.setup = *s.setup;
             t.backFace = s.backFace;
             t.faceColour = s.faceColour;
@@ -400,15 +412,25 @@ struct TileWriter {
             }
         }
     }
-    // A tile no triangle touches, written out directly.
+    // A tile no triangle touches, written out directly (with streaming stores, as finishTile's).
     void writeEmptyTile(const PixelRect& rect) const {
+        const std::size_t rowBytes = static_cast<std::size_t>(rect.x1 - rect.x0) * 3;
         for (int y = rect.y0; y < rect.y1; ++y) {
-            if (output.image)
-                std::memcpy(output.image->at(rect.x0, y), backgroundRow,
-                            static_cast<std::size_t>(rect.x1 - rect.x0) * 3);
-            else
+            if (!output.image) {
                 writeBackground(nullptr, rect.x0, rect.y0, rect.x0, y, rect.x1 - rect.x0);
+                continue;
+            }
+            std::uint8_t* out = output.image->at(rect.x0, y);
+            if (reinterpret_cast<std::uintptr_t>(out) % 16 != 0 || rowBytes % 16 != 0) {
+                std::memcpy(out, backgroundRow, rowBytes);
+                continue;
+            }
+            for (std::size_t i = 0; i < rowBytes; i += 16)
+                _mm_stream_si128(
+                    reinterpret_cast<__m128i*>(out + i),
+                    _mm_loadu_si128(reinterpret_cast<const __m128i*>(backgroundRow + i)));
         }
+        if (output.image) _mm_sfence();
     }
     // The image is written once per frame and not read back by the renderer: its rows go out
     // with streaming stores where they are 16-byte aligned (whole tiles of a width that is a
