@@ -268,7 +268,9 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
         // were a fifth of its instructions.
         auto emit = [&](const SetTriangle& s) __attribute__((always_inline)) {
             if constexpr (kBatchedFaces) faces.push_back(s.face);
-            TileTriangle& t = range.append(store, range.countTiles(s.setup->bounds, grid));
+            TileTriangle& slot = range.append(store, range.countTiles(s.setup->bounds, grid));
+            TileTriangle local{};  // whole lines are streamed: the padding too
+            TileTriangle& t = kBatchedFaces ? slot : local;
             t.setup = *s.setup;
             t.backFace = s.backFace;
             t.faceColour = s.faceColour;
@@ -280,16 +282,26 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
                         std::atomic_ref<std::uint8_t>(workspace.vertexUsed[s.vertexIds[k]])
                             .store(1, std::memory_order_relaxed);
                 }
-                return;
+            } else {
+                for (int k = 0; k < 3; ++k) {
+                    t.varyingOffset[k] = static_cast<std::uint32_t>(range.clippedVaryings.size());
+                    range.clippedVaryings.insert(range.clippedVaryings.end(), s.fan[k]->varyings,
+                                                 s.fan[k]->varyings + K);
+                }
             }
-            for (int k = 0; k < 3; ++k) {
-                t.varyingOffset[k] = static_cast<std::uint32_t>(range.clippedVaryings.size());
-                range.clippedVaryings.insert(range.clippedVaryings.end(), s.fan[k]->varyings,
-                                             s.fan[k]->varyings + K);
+            if constexpr (!kBatchedFaces) {
+                // Streamed to the store: written once here and read back only by the back end,
+                // so that the set-up does not wait for each line to be read in first.
+                static_assert(sizeof(TileTriangle) % 16 == 0 && alignof(TileTriangle) >= 16);
+                for (std::size_t b = 0; b < sizeof(TileTriangle); b += 16)
+                    _mm_stream_si128(reinterpret_cast<__m128i*>(reinterpret_cast<char*>(&slot) + b),
+                                     _mm_load_si128(reinterpret_cast<const __m128i*>(
+                                         reinterpret_cast<const char*>(&local) + b)));
             }
         };
         setUpTriangles<!kBatchedFaces>(mesh, vs, shader, normalFromObject, params, begin, end,
                                        range.counters, emit);
+        _mm_sfence();  // the streamed records are ordered before the range's task ends
         if constexpr (kBatchedFaces)
             lightFacesInBatches(mesh, vs, shader, normalFromObject, faces, store, range);
         binRange(range, store, grid);
