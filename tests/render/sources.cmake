@@ -2,6 +2,7 @@ list(APPEND SHADELAB_TEST_SOURCES
   render/golden_test.cpp
   render/renderer_test.cpp
   render/tiled_pipeline_test.cpp
+  render/vertex_lanes_test.cpp
 )
 
 # The portable (SSE2) kernels (vertex lanes, tiles, illumination) end to end: the pipeline tests

@@ -109,9 +109,13 @@ void expectStreamEqualsScalar(IlluminateStreamFn kernel) {
             for (float& v : plane) v = u(rng);
         }
         for (float& z : in[2]) z -= 4.0f;
+        // Some repeated; and for counts from 24 on, a run of consecutive pixels first (a large
+        // triangle's rows), which the kernel stores whole.
         std::vector<std::uint32_t> target(count);
         for (std::uint32_t i = 0; i < count; ++i)
-            target[i] = i % 5 == 4 ? target[i - 2] : (i * 7) % kTargets;  // some repeated
+            target[i] = count >= 24 && i < 20 ? i + 3
+                        : i % 5 == 4          ? target[i - 2]
+                                              : (i * 7) % kTargets;
         std::vector<float> colour[3];
         for (std::vector<float>& plane : colour) plane.assign(kTargets, -1.0f);
         kernel(lighting,
