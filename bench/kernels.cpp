@@ -1,14 +1,19 @@
-// Micro-benchmarks of the back end's inner kernels, each instruction set side by side in one run
-// (Google Benchmark): the illumination kernel (sixteen points, four point lights with distance
-// attenuation, Phong specular with the default shininess, as the quad-phong scene) and the tile
-// kernels of Gouraud and Phong (one small and one tile-filling triangle). They say which variant is
-// faster on this machine and what a kernel costs per pixel; bench/run.sh and shadelab_compare
-// decide the targets.
+// Micro-benchmarks of the inner kernels, each instruction set side by side in one run (Google
+// Benchmark): the illumination kernels (a batch of sixteen points, and a stream of a tile's 4096
+// pixels lit where they lie; four point lights with distance attenuation, Phong specular with the
+// default shininess, as the quad-phong scene), the tile kernels of Gouraud and Phong (one small
+// and one tile-filling triangle), the tile encoder and the vertex stage's lanes. They say which
+// variant is faster on this machine and what a kernel costs per pixel; bench/run.sh and
+// shadelab_compare decide the targets.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <vector>
 
 #include "shadelab/raster/tile_coverage.h"
+#include "shadelab/raster/tile_encode.h"
+#include "shadelab/render/geometry_stage.h"
+#include "shadelab/render/vertex_lanes.h"
 #include "shadelab/shading/illumination_batch.h"
 
 namespace shadelab {
@@ -50,6 +55,85 @@ void illuminate(benchmark::State& state, IlluminateBatchFn fn) {
         benchmark::ClobberMemory();
     }
     state.SetItemsProcessed(state.iterations() * kBatchLanes);  // pixels
+}
+
+// A tile's 4096 pixels of a plane facing the eye, in row order (a large triangle's stream), lit
+// where they lie and scattered to the tile's colour planes.
+void illuminateStream(benchmark::State& state, IlluminateStreamFn fn) {
+    const PreparedLighting lighting = prepareLighting(fourPointLights(), Material{});
+    constexpr std::uint32_t kPixels = 64 * 64;
+    std::vector<float> in(6 * kPixels, 0.0f), out(3 * kPixels);
+    std::vector<std::uint32_t> target(kPixels);
+    for (std::uint32_t i = 0; i < kPixels; ++i) {
+        in[i] = -0.5f + static_cast<float>(i % 64) / 64.0f;
+        in[kPixels + i] = -0.5f + static_cast<float>(i / 64) / 64.0f;
+        in[2 * kPixels + i] = -1.0f;
+        in[5 * kPixels + i] = 1.0f;
+        target[i] = i;
+    }
+    const IlluminationStream stream{
+        {in.data(), in.data() + kPixels, in.data() + 2 * kPixels},
+        {in.data() + 3 * kPixels, in.data() + 4 * kPixels, in.data() + 5 * kPixels},
+        target.data(),
+        kPixels,
+        {out.data(), out.data() + kPixels, out.data() + 2 * kPixels}};
+    for (auto _ : state) {
+        fn(lighting, stream);
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * kPixels);  // pixels
+}
+
+// A finished 64x64 tile, three quarters drawn, to 8-bit RGB.
+void encodeTile(benchmark::State& state, TileEncodeFn fn) {
+    std::vector<float> depth(64 * 64), colour(3 * 64 * 64);
+    for (std::size_t i = 0; i < depth.size(); ++i) {
+        depth[i] = i % 4 == 3 ? 1.0f : 0.5f;
+        for (int c = 0; c < 3; ++c)
+            colour[c * 4096 + i] = static_cast<float>((i * (c + 3)) % 97) / 90.0f;
+    }
+    std::vector<std::uint8_t> bytes(64 * 64 * 3 + 16);
+    const TilePlanes planes{
+        depth.data(), {colour.data(), colour.data() + 4096, colour.data() + 8192}, 64};
+    for (auto _ : state) {
+        fn(planes, 64, 64, 0x102030, bytes.data(), 64 * 3);
+        benchmark::DoNotOptimize(bytes.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * 64 * 64);  // pixels
+}
+
+// The vertex stage of 4096 vertices of a sphere in front of the eye, with Phong's varyings.
+void vertexStage(benchmark::State& state, VertexLanesFn fn) {
+    constexpr std::size_t kVertices = 4096;
+    std::vector<Vec3> positions(kVertices), normals(kVertices);
+    for (std::size_t i = 0; i < kVertices; ++i) {
+        const float a = static_cast<float>(i) * 0.37f, b = static_cast<float>(i) * 0.011f;
+        normals[i] = {std::cos(a) * std::sin(b), std::cos(b), std::sin(a) * std::sin(b)};
+        positions[i] = normals[i];
+    }
+    std::vector<std::uint8_t> outcodes(kVertices);
+    std::vector<FixedVertex> screen(kVertices);
+    std::vector<float> varyings(6 * kVertices);
+    const Mat4 view = lookAt({0, 0, 3}, {0, 0, 0}, {0, 1, 0});
+    const VertexLanesJob job{positions.data(),
+                             normals.data(),
+                             view,
+                             perspective(45.0f, 16.0f / 9.0f, 1.5f, 4.5f),
+                             normalMatrix(view),
+                             detail::guardBandPlanes(1920, 1080),
+                             1920,
+                             1080,
+                             outcodes.data(),
+                             screen.data(),
+                             nullptr,
+                             varyings.data()};
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(fn(job, 0, kVertices));
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * kVertices);  // vertices
 }
 
 // A triangle of the given size in pixels at the corner of a 64x64 tile at the origin.
@@ -109,6 +193,13 @@ void varyings(benchmark::State& state, TileVaryingsFn fn, float size) {
 BENCHMARK_CAPTURE(illuminate, sse2, detail::illuminateBatchSse2);
 BENCHMARK_CAPTURE(illuminate, avx2, detail::illuminateBatchAvx2);
 BENCHMARK_CAPTURE(illuminate, avx512, detail::illuminateBatchAvx512);
+BENCHMARK_CAPTURE(illuminateStream, sse2, detail::illuminateStreamSse2);
+BENCHMARK_CAPTURE(illuminateStream, avx2, detail::illuminateStreamAvx2);
+BENCHMARK_CAPTURE(illuminateStream, avx512, detail::illuminateStreamAvx512);
+BENCHMARK_CAPTURE(encodeTile, sse2, detail::encodeTileLinear8Sse2);
+BENCHMARK_CAPTURE(encodeTile, avx2, detail::encodeTileLinear8Avx2);
+BENCHMARK_CAPTURE(vertexStage, sse2, detail::vertexLanesSse2);
+BENCHMARK_CAPTURE(vertexStage, avx2, detail::vertexLanesAvx2);
 BENCHMARK_CAPTURE(colour, sse2_small, detail::rasterizeColourInTileSse2, 3.0f);
 BENCHMARK_CAPTURE(colour, avx2_small, detail::rasterizeColourInTileAvx2, 3.0f);
 BENCHMARK_CAPTURE(colour, sse2_tile, detail::rasterizeColourInTileSse2, 200.0f);
