@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
 #include "shadelab/core/huge_page_allocator.h"
@@ -18,7 +17,7 @@
 #include "shadelab/raster/triangle_setup.h"
 #include "shadelab/render/vertex_lanes.h"
 #include "shadelab/scene/scene.h"
-#include "shadelab/shading/illumination_batch.h"
+#include "shadelab/shading/illumination.h"
 #include "shadelab/shading/shaders.h"
 
 namespace shadelab::detail {

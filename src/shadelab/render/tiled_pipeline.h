@@ -122,7 +122,7 @@ struct BinnedRange {
     };
     std::vector<Entry> triangles;
     std::vector<float> clippedVaryings;
-    // Counted as the triangles are appended (tilesOf), then prefix sums (binRange).
+    // Counted as the triangles are appended (countTiles), then prefix sums (binRange).
     std::vector<std::uint32_t> binStart;
     HugeVector<std::uint32_t> order;
     SetupCounters counters;
