@@ -172,35 +172,13 @@ __attribute__((always_inline)) inline void withLightClass(const PreparedLight& l
     return withFalloff(LightKindTag<LightKind::Point>{});
 }
 
-// body(power) with power(x) = x^n for the shininess, the usual whole exponents known to the
-// compiler (lanes::powOfWholeExponent's list), so that the choice is made once per light, not
-// once per group of lanes.
+// body(power) with power(x) = x^n for the shininess, chosen once per light rather than once per
+// group of lanes (lanes::withWholeExponent for a whole shininess).
 template <class F, class Body>
 __attribute__((always_inline)) inline void withSpecularPower(const PreparedLighting& prepared,
                                                              Body&& body) {
-    const int n = prepared.wholeShininess;
-    switch (n) {
-#define SHADELAB_FIXED_EXPONENT(k) \
-    case k:                        \
-        return body([](F x) { return lanes::powBySquaring(x, k##u); });
-        SHADELAB_FIXED_EXPONENT(1)
-        SHADELAB_FIXED_EXPONENT(2)
-        SHADELAB_FIXED_EXPONENT(4)
-        SHADELAB_FIXED_EXPONENT(5)
-        SHADELAB_FIXED_EXPONENT(8)
-        SHADELAB_FIXED_EXPONENT(10)
-        SHADELAB_FIXED_EXPONENT(16)
-        SHADELAB_FIXED_EXPONENT(20)
-        SHADELAB_FIXED_EXPONENT(32)
-        SHADELAB_FIXED_EXPONENT(50)
-        SHADELAB_FIXED_EXPONENT(64)
-        SHADELAB_FIXED_EXPONENT(100)
-        SHADELAB_FIXED_EXPONENT(128)
-#undef SHADELAB_FIXED_EXPONENT
-        default:
-            break;
-    }
-    if (n >= 0) return body([n](F x) { return lanes::powBySquaring(x, static_cast<unsigned>(n)); });
+    if (prepared.wholeShininess >= 0)
+        return lanes::withWholeExponent<F>(static_cast<unsigned>(prepared.wholeShininess), body);
     const F exponent = lanes::splat<F>(prepared.shininess);
     return body([exponent](F x) { return lanes::powNonNegative(x, exponent); });
 }

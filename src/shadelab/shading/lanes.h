@@ -204,16 +204,17 @@ __attribute__((always_inline)) inline F powBySquaring(F x, unsigned n) {
     return result;
 }
 
-// x^n for a whole n in [0, kMaxSquaringExponent].
-template <class F>
-__attribute__((always_inline)) inline F powOfWholeExponent(F x, unsigned n) {
-    // The usual shininesses with n known to the compiler, which unrolls the loop into just its
-    // multiplications: its tests and shifts, per light and per group of lanes, were a tenth of
-    // the illumination kernel's instructions. The same multiplications in the same order.
+// body(power) with power(x) = x^n for a whole n in [0, kMaxSquaringExponent]: for the usual
+// shininesses with n known to the compiler, which unrolls the loop into just its
+// multiplications (its tests and shifts, per light and per group of lanes, were a tenth of the
+// illumination kernel's instructions); the same multiplications in the same order either way.
+// A caller that takes many powers with one n chooses once, outside its loops.
+template <class F, class Body>
+__attribute__((always_inline)) inline decltype(auto) withWholeExponent(unsigned n, Body&& body) {
     switch (n) {
 #define SHADELAB_FIXED_EXPONENT(k) \
     case k:                        \
-        return powBySquaring(x, k##u);
+        return body([](F x) { return powBySquaring(x, k##u); });
         SHADELAB_FIXED_EXPONENT(1)
         SHADELAB_FIXED_EXPONENT(2)
         SHADELAB_FIXED_EXPONENT(4)
@@ -229,8 +230,15 @@ __attribute__((always_inline)) inline F powOfWholeExponent(F x, unsigned n) {
         SHADELAB_FIXED_EXPONENT(128)
 #undef SHADELAB_FIXED_EXPONENT
         default:
-            return powBySquaring(x, n);
+            break;
     }
+    return body([n](F x) { return powBySquaring(x, n); });
+}
+
+// x^n for a whole n in [0, kMaxSquaringExponent].
+template <class F>
+__attribute__((always_inline)) inline F powOfWholeExponent(F x, unsigned n) {
+    return withWholeExponent<F>(n, [x](auto power) { return power(x); });
 }
 
 // x^n for x >= 0 and n >= 0: by squaring for a whole n (the usual shininess), else exp2(n log2 x).
