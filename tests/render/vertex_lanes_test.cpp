@@ -142,9 +142,14 @@ void expectGouraudLanesEqualShader(GouraudLanesFn lanes) {
             std::vector<std::uint8_t> used(n + 3);
             for (std::size_t i = 0; i < n + 3; ++i) used[i] = i % 3 != 1 && i < 20 + n / 2;
             std::vector<float> varyings((n + 3) * 6, -7.0f);
-            const GouraudLanesJob job{
-                positionsView.data(), cloud.normals.data(), m.normalFromObject, &lighting,
-                backColours,          used.data(),          varyings.data()};
+            const GouraudLanesJob job{cloud.positions.data(),
+                                      cloud.normals.data(),
+                                      m.viewFromObject,
+                                      m.normalFromObject,
+                                      &lighting,
+                                      backColours,
+                                      used.data(),
+                                      varyings.data()};
             lanes(job, 0, n);
             for (std::size_t i = 0; i < n + 3; ++i) {
                 if (i >= n) {  // past the end: untouched

@@ -58,12 +58,19 @@ struct VertexStageOutput {
     // that survive culling, after set-up): set-up lights the vertices of the triangles it clips
     // itself, with GouraudShader::vertex.
     bool varyingsDeferred = false;
+    // Gouraud in the tiled pipeline: eye-space positions not stored but recomputed from the
+    // mesh's where they are read (by the lighting after set-up and the few clipped triangles),
+    // with the vertex stage's own operations (transformPoint), so the same bits. Storing them
+    // was a sixth of the vertex stage's memory traffic.
+    const Vec3* objectPositions = nullptr;
+    Mat4 viewFromObject;
 
     Vec3 positionView(std::size_t i) const {
         if (positionsInVaryings) {
             const float* v = varyings.data() + i * static_cast<std::size_t>(varyingCount);
             return {v[0], v[1], v[2]};
         }
+        if (objectPositions) return transformPoint(viewFromObject, objectPositions[i]);
         return positionsView[i];
     }
 };
@@ -87,7 +94,11 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
     out.varyingCount = K;
     out.positionsInVaryings = kPositionInVaryings<Shader>;
     out.varyingsDeferred = kBatched && std::is_same_v<Shader, GouraudShader>;
-    out.positionsView.resize(kPositionInVaryings<Shader> ? 0 : n);
+    constexpr bool kPositionsFromMesh = kBatched && std::is_same_v<Shader, GouraudShader>;
+    constexpr bool kStoresPositions = !kPositionInVaryings<Shader> && !kPositionsFromMesh;
+    out.objectPositions = kPositionsFromMesh ? mesh.positions.data() : nullptr;
+    out.viewFromObject = viewFromObject;
+    out.positionsView.resize(kStoresPositions ? n : 0);
     out.varyings.resize(n * K);
     out.outcodes.resize(n);
     out.screen.resize(n);
@@ -102,25 +113,24 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
                 kPositionInVaryings<Shader> || K == 0 || std::is_same_v<Shader, GouraudShader>,
                 "the lanes write no varyings but Phong's");
             static const VertexLanesFn vertexLanes = vertexLanesForThisCpu();
-            const VertexLanesJob job{
-                mesh.positions.data(),
-                mesh.normals.data(),
-                viewFromObject,
-                clipFromView,
-                normalFromObject,
-                planes,
-                width,
-                height,
-                out.outcodes.data(),
-                out.screen.data(),
-                kPositionInVaryings<Shader> ? nullptr : out.positionsView.data(),
-                kPositionInVaryings<Shader> ? out.varyings.data() : nullptr};
+            const VertexLanesJob job{mesh.positions.data(),
+                                     mesh.normals.data(),
+                                     viewFromObject,
+                                     clipFromView,
+                                     normalFromObject,
+                                     planes,
+                                     width,
+                                     height,
+                                     out.outcodes.data(),
+                                     out.screen.data(),
+                                     kStoresPositions ? out.positionsView.data() : nullptr,
+                                     kPositionInVaryings<Shader> ? out.varyings.data() : nullptr};
             i = vertexLanes(job, begin, end);
         }
         for (; i < end; ++i) {
             Vec3 p = transformPoint(viewFromObject, mesh.positions[i]);
             Vec4 clip = clipFromView * Vec4(p, 1.0f);
-            if constexpr (!kPositionInVaryings<Shader>) out.positionsView[i] = p;
+            if constexpr (kStoresPositions) out.positionsView[i] = p;
             if constexpr (!kBatched || !std::is_same_v<Shader, GouraudShader>) {
                 Vec3 normal =
                     normalizeForShading(transformDirection(normalFromObject, mesh.normals[i]));

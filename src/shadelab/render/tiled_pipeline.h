@@ -318,8 +318,9 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
         constexpr std::size_t kChunk = 4096;
         const std::size_t n = mesh.positions.size();
         static const GouraudLanesFn lightVertices = gouraudLanesForThisCpu();
-        const GouraudLanesJob job{vs.positionsView.data(),
+        const GouraudLanesJob job{mesh.positions.data(),
                                   mesh.normals.data(),
+                                  draw.viewFromObject,
                                   normalFromObject,
                                   shader.lighting,
                                   shader.twoSided && draw.cull != CullMode::Back,

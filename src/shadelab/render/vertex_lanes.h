@@ -39,11 +39,11 @@ using VertexLanesFn = std::size_t (*)(const VertexLanesJob& job, std::size_t fir
 // vectors of vertices at a time, skipped where no vertex of them is used, else lit whole (the
 // colours of their unused vertices are never read). Per vertex the same bits as
 // GouraudShader::vertex: the model on normalizeForShading of the eye-space normal, and for the
-// back colour on that of its negation.
+// back colour on that of its negation, at the eye-space position transformPoint gives.
 struct GouraudLanesJob {
-    const Vec3* positionsView;  // from the vertex stage
-    const Vec3* normals;        // object space
-    Mat4 normalFromObject;
+    const Vec3* positions;  // object space, as the normals
+    const Vec3* normals;
+    Mat4 viewFromObject, normalFromObject;
     const PreparedLighting* lighting;
     bool backColours;  // light the back colour (two-sided, back faces not culled), else copy
     const std::uint8_t* used;

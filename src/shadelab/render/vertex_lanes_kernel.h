@@ -196,10 +196,12 @@ inline void gouraudLanes(const GouraudLanesJob& job, std::size_t first, std::siz
     using F = typename VertexVectors<N>::Float;
     constexpr int G = 2;  // vectors lit together (each light's tests made once for both)
     constexpr std::size_t kStep = G * N;
-    F normalMatrix[3][4];
+    F viewMatrix[3][4], normalMatrix[3][4];
     for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 4; ++c)
+        for (int c = 0; c < 4; ++c) {
+            viewMatrix[r][c] = lanes::splat<F>(job.viewFromObject.at(r, c));
             normalMatrix[r][c] = lanes::splat<F>(job.normalFromObject.at(r, c));
+        }
     for (std::size_t i = first; i < end; i += kStep) {
         const int count = static_cast<int>(std::min<std::size_t>(kStep, end - i));
         bool any = false;
@@ -217,16 +219,20 @@ inline void gouraudLanes(const GouraudLanesJob& job, std::size_t first, std::siz
         };
         Vec3Lanes<F> position[G], front[G], back[G], unit[G], flipped[G];
         for (int g = 0; g < G; ++g) {
-            position[g] = {componentAt(job.positionsView, g, 0),
-                           componentAt(job.positionsView, g, 1),
-                           componentAt(job.positionsView, g, 2)};
+            const F object[3] = {componentAt(job.positions, g, 0), componentAt(job.positions, g, 1),
+                                 componentAt(job.positions, g, 2)};
             const F in[3] = {componentAt(job.normals, g, 0), componentAt(job.normals, g, 1),
                              componentAt(job.normals, g, 2)};
-            // transformDirection: a * (n, 0), row by row as operator*(Mat4, Vec4).
-            F n[3];
-            for (int r = 0; r < 3; ++r)
+            // transformPoint, a * (p, 1), and transformDirection, a * (n, 0), row by row as
+            // operator*(Mat4, Vec4).
+            F p[3], n[3];
+            for (int r = 0; r < 3; ++r) {
+                p[r] = viewMatrix[r][0] * object[0] + viewMatrix[r][1] * object[1] +
+                       viewMatrix[r][2] * object[2] + viewMatrix[r][3] * 1.0f;
                 n[r] = normalMatrix[r][0] * in[0] + normalMatrix[r][1] * in[1] +
                        normalMatrix[r][2] * in[2] + normalMatrix[r][3] * 0.0f;
+            }
+            position[g] = {p[0], p[1], p[2]};
             unit[g] = normalizeOrZeroLanes(Vec3Lanes<F>{n[0], n[1], n[2]});
             flipped[g] = normalizeOrZeroLanes(Vec3Lanes<F>{-n[0], -n[1], -n[2]});
         }
