@@ -1,7 +1,9 @@
-// The illumination model for sixteen points at once, on the widest vector unit the CPU has
-// (chosen once at start-up: AVX-512, AVX2, or the portable SSE2 build of the same code).
-// AVX2 and SSE2 evaluate the sixteen as two halves of eight. Bit for bit equal
-// to evaluateIllumination on each point, since both are one template (illumination.h).
+// The illumination model for many points at once, on the widest vector unit the CPU has
+// (chosen once at start-up: AVX-512, AVX2 as the default, or the portable SSE2 build of the same
+// code): a batch of sixteen points (flat shading's faces), or a stream of any length lit where it
+// lies (Phong's pixels), both evaluated several vectors at a time (evaluateIlluminationGroups).
+// Bit for bit equal to evaluateIllumination on each point, since both are one template
+// (illumination.h).
 #pragma once
 
 #include <cstdint>
