@@ -1,4 +1,5 @@
 list(APPEND SHADELAB_SOURCES
+  src/shadelab/core/cpu_features.cpp
   src/shadelab/core/error.cpp
   src/shadelab/core/parallel.cpp
   src/shadelab/core/text_parse.cpp

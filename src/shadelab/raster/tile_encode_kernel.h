@@ -29,7 +29,7 @@ inline __m256i quantizeLanes(__m256 v) {
 }
 #endif
 
-// One row of the tile: x from `from` on, in groups of eight (AVX2) or four, then one by one.
+// One row of the tile: in groups of eight (AVX2) or four, then one by one.
 inline void encodeRowLinear8(const TilePlanes& p, int row, int width, std::uint32_t background,
                              std::uint8_t* out) {
     const float* depth = p.depth + row;

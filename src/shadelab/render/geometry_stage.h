@@ -93,10 +93,11 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
     const Mat4 normalFromObject = normalMatrix(viewFromObject);
     out.varyingCount = K;
     out.positionsInVaryings = kPositionInVaryings<Shader>;
-    out.varyingsDeferred = kBatched && std::is_same_v<Shader, GouraudShader>;
-    constexpr bool kPositionsFromMesh = kBatched && std::is_same_v<Shader, GouraudShader>;
-    constexpr bool kStoresPositions = !kPositionInVaryings<Shader> && !kPositionsFromMesh;
-    out.objectPositions = kPositionsFromMesh ? mesh.positions.data() : nullptr;
+    // Gouraud in the tiled pipeline: lit after set-up, at positions recomputed from the mesh's.
+    constexpr bool kDeferredGouraud = kBatched && std::is_same_v<Shader, GouraudShader>;
+    out.varyingsDeferred = kDeferredGouraud;
+    constexpr bool kStoresPositions = !kPositionInVaryings<Shader> && !kDeferredGouraud;
+    out.objectPositions = kDeferredGouraud ? mesh.positions.data() : nullptr;
     out.viewFromObject = viewFromObject;
     out.positionsView.resize(kStoresPositions ? n : 0);
     out.varyings.resize(n * K);
@@ -131,7 +132,7 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
             Vec3 p = transformPoint(viewFromObject, mesh.positions[i]);
             Vec4 clip = clipFromView * Vec4(p, 1.0f);
             if constexpr (kStoresPositions) out.positionsView[i] = p;
-            if constexpr (!kBatched || !std::is_same_v<Shader, GouraudShader>) {
+            if constexpr (!kDeferredGouraud) {
                 Vec3 normal =
                     normalizeForShading(transformDirection(normalFromObject, mesh.normals[i]));
                 shader.vertex(p, normal, out.varyings.data() + i * K);

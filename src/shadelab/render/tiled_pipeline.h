@@ -38,6 +38,27 @@ namespace shadelab::detail {
 
 constexpr int kTileSize = 64;
 
+// Copies n bytes (a multiple of 16) to dst (16-byte aligned) with streaming stores, which skip
+// reading each destination cache line first: for what the renderer writes once and does not read
+// back soon (the image's rows, the triangle records, which only the back end reads). The caller
+// fences (_mm_sfence) before another thread may read dst.
+__attribute__((always_inline)) inline void streamAligned(void* dst, const void* src,
+                                                         std::size_t n) {
+    auto* out = static_cast<char*>(dst);
+    const auto* in = static_cast<const char*>(src);
+    for (std::size_t i = 0; i < n; i += 16)
+        _mm_stream_si128(reinterpret_cast<__m128i*>(out + i),
+                         _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + i)));
+}
+
+// The same where dst or n may not be a multiple of 16 (then an ordinary copy).
+inline void streamCopy(void* dst, const void* src, std::size_t n) {
+    if (reinterpret_cast<std::uintptr_t>(dst) % 16 != 0 || n % 16 != 0)
+        std::memcpy(dst, src, n);
+    else
+        streamAligned(dst, src, n);
+}
+
 // A set-up triangle as the back end needs it. Varyings stay where they are: in the vertex stage
 // output for whole triangles, or in the range's own store for pieces of clipped ones. Aligned to
 // a cache line, the 106 bytes take exactly two, the two the back end prefetches (unaligned, a
@@ -290,13 +311,10 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
                 }
             }
             if constexpr (!kBatchedFaces) {
-                // Streamed to the store: written once here and read back only by the back end,
-                // so that the set-up does not wait for each line to be read in first.
+                // Streamed to the store, so that the set-up does not wait for each line to be
+                // read in first.
                 static_assert(sizeof(TileTriangle) % 16 == 0 && alignof(TileTriangle) >= 16);
-                for (std::size_t b = 0; b < sizeof(TileTriangle); b += 16)
-                    _mm_stream_si128(reinterpret_cast<__m128i*>(reinterpret_cast<char*>(&slot) + b),
-                                     _mm_load_si128(reinterpret_cast<const __m128i*>(
-                                         reinterpret_cast<const char*>(&local) + b)));
+                streamAligned(&slot, &local, sizeof local);
             }
         };
         setUpTriangles<!kBatchedFaces>(mesh, vs, shader, normalFromObject, params, begin, end,
@@ -425,43 +443,26 @@ struct TileWriter {
             }
         }
     }
-    // A tile no triangle touches, written out directly (with streaming stores, as finishTile's).
+    // A tile no triangle touches, written out directly.
     void writeEmptyTile(const PixelRect& rect) const {
         const std::size_t rowBytes = static_cast<std::size_t>(rect.x1 - rect.x0) * 3;
         for (int y = rect.y0; y < rect.y1; ++y) {
-            if (!output.image) {
+            if (output.image)
+                streamCopy(output.image->at(rect.x0, y), backgroundRow, rowBytes);
+            else
                 writeBackground(nullptr, rect.x0, rect.y0, rect.x0, y, rect.x1 - rect.x0);
-                continue;
-            }
-            std::uint8_t* out = output.image->at(rect.x0, y);
-            if (reinterpret_cast<std::uintptr_t>(out) % 16 != 0 || rowBytes % 16 != 0) {
-                std::memcpy(out, backgroundRow, rowBytes);
-                continue;
-            }
-            for (std::size_t i = 0; i < rowBytes; i += 16)
-                _mm_stream_si128(
-                    reinterpret_cast<__m128i*>(out + i),
-                    _mm_loadu_si128(reinterpret_cast<const __m128i*>(backgroundRow + i)));
         }
-        if (output.image) _mm_sfence();
+        if (output.image) _mm_sfence();  // ordered before the tile's task ends
     }
     // The image is written once per frame and not read back by the renderer: its rows go out
     // with streaming stores where they are 16-byte aligned (whole tiles of a width that is a
-    // multiple of 16, as 1920), which skips reading each destination cache line first.
+    // multiple of 16, as 1920).
     void finishTile(const std::uint8_t* bytes, const PixelRect& rect) const {
         if (!output.image) return;
         const std::size_t rowBytes = static_cast<std::size_t>(rect.x1 - rect.x0) * 3;
-        for (int y = rect.y0; y < rect.y1; ++y) {
-            std::uint8_t* out = output.image->at(rect.x0, y);
-            const std::uint8_t* in = bytes + (y - rect.y0) * kTileSize * 3;
-            if (reinterpret_cast<std::uintptr_t>(out) % 16 != 0 || rowBytes % 16 != 0) {
-                std::memcpy(out, in, rowBytes);
-                continue;
-            }
-            for (std::size_t i = 0; i < rowBytes; i += 16)
-                _mm_stream_si128(reinterpret_cast<__m128i*>(out + i),
-                                 _mm_load_si128(reinterpret_cast<const __m128i*>(in + i)));
-        }
+        for (int y = rect.y0; y < rect.y1; ++y)
+            streamCopy(output.image->at(rect.x0, y), bytes + (y - rect.y0) * kTileSize * 3,
+                       rowBytes);
         _mm_sfence();  // the streaming stores are ordered before the tile's task ends
     }
 };
@@ -561,7 +562,7 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
             writer.writeColourPlanes(buffers.bytes, rect, buffers.depth, buffers.colour);
         } else {
             // Phong: the kernel appends each pixel that passes, with its interpolated position
-            // and normal, to a stream, lit a vector of pixels at a time in the order they
+            // and normal, to a stream, lit where it lies in the order the pixels
             // passed (so a pixel that a later triangle overdraws takes the later colour),
             // whichever triangles of one object (one material) they belong to.
             PixelStream stream{buffers.streamPixel, {}, 0};

@@ -31,6 +31,21 @@ struct VertexVectors<8> {
     using Int = lanes::Int8;
 };
 
+// Rows [0, rows) of a with each element in every lane.
+template <class F>
+inline void splatRows(const Mat4& a, int rows, F (*out)[4]) {
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < 4; ++c) out[r][c] = lanes::splat<F>(a.at(r, c));
+}
+
+// Rows [0, rows) of a * (v, w), as operator*(Mat4, Vec4) computes them (transformPoint for
+// w = 1, transformDirection for w = 0), a splatted by splatRows.
+template <class F>
+inline void transformRows(const F (*a)[4], const F (&v)[3], float w, F* out, int rows) {
+    for (int r = 0; r < rows; ++r)
+        out[r] = a[r][0] * v[0] + a[r][1] * v[1] + a[r][2] * v[2] + a[r][3] * w;
+}
+
 // What the lanes multiply by, splatted once per call: with scalars, every vector of vertices
 // broadcast each matrix element and plane coefficient again, as the stores to the output could
 // alias them.
@@ -40,19 +55,15 @@ struct LaneConstants {
     F view[3][4], clip[4][4], normal[3][4], plane[kClipPlaneCount][4];
 
     explicit LaneConstants(const VertexLanesJob& job) {
-        auto splat = [](float v) { return lanes::splat<F>(v); };
-        for (int r = 0; r < 4; ++r)
-            for (int c = 0; c < 4; ++c) {
-                if (r < 3) view[r][c] = splat(job.viewFromObject.at(r, c));
-                if (r < 3) normal[r][c] = splat(job.normalFromObject.at(r, c));
-                clip[r][c] = splat(job.clipFromView.at(r, c));
-            }
+        splatRows(job.viewFromObject, 3, view);
+        splatRows(job.normalFromObject, 3, normal);
+        splatRows(job.clipFromView, 4, clip);
         for (int q = 0; q < kClipPlaneCount; ++q) {
             const Vec4& pl = job.planes.planes[q];
-            plane[q][0] = splat(pl.x);
-            plane[q][1] = splat(pl.y);
-            plane[q][2] = splat(pl.z);
-            plane[q][3] = splat(pl.w);
+            plane[q][0] = lanes::splat<F>(pl.x);
+            plane[q][1] = lanes::splat<F>(pl.y);
+            plane[q][2] = lanes::splat<F>(pl.z);
+            plane[q][3] = lanes::splat<F>(pl.w);
         }
     }
 };
@@ -107,14 +118,9 @@ inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std
         const Vec3* pos = job.positions + i;
         const F in[3] = {componentOf<F>(pos, 0, kLanes), componentOf<F>(pos, 1, kLanes),
                          componentOf<F>(pos, 2, kLanes)};
-        // a * (v, w) as operator*(Mat4, Vec4) computes it, row by row.
-        auto transform = [](const F(*a)[4], const F v[3], float w, F out4[4], int rows) {
-            for (int r = 0; r < rows; ++r)
-                out4[r] = a[r][0] * v[0] + a[r][1] * v[1] + a[r][2] * v[2] + a[r][3] * w;
-        };
-        F p[4], clip[4];
-        transform(m.view, in, 1.0f, p, 3);
-        transform(m.clip, p, 1.0f, clip, 4);
+        F p[3], clip[4];
+        transformRows(m.view, in, 1.0f, p, 3);
+        transformRows(m.clip, p, 1.0f, clip, 4);
         auto finite = [](F v) {
             return (lanes::bitsOf(v) & 0x7fffffff) < 0x7f800000;  // not infinite, not NaN
         };
@@ -154,8 +160,8 @@ inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std
             const Vec3* nrm = job.normals + i;
             const F normalIn[3] = {componentOf<F>(nrm, 0, kLanes), componentOf<F>(nrm, 1, kLanes),
                                    componentOf<F>(nrm, 2, kLanes)};
-            F n[4];
-            transform(m.normal, normalIn, 0.0f, n, 3);
+            F n[3];
+            transformRows(m.normal, normalIn, 0.0f, n, 3);
             const Vec3Lanes<F> u = normalizeOrZeroLanes(Vec3Lanes<F>{n[0], n[1], n[2]});
             unit[0] = u.x, unit[1] = u.y, unit[2] = u.z;
         }
@@ -197,11 +203,8 @@ inline void gouraudLanes(const GouraudLanesJob& job, std::size_t first, std::siz
     constexpr int G = 2;  // vectors lit together (each light's tests made once for both)
     constexpr std::size_t kStep = G * N;
     F viewMatrix[3][4], normalMatrix[3][4];
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 4; ++c) {
-            viewMatrix[r][c] = lanes::splat<F>(job.viewFromObject.at(r, c));
-            normalMatrix[r][c] = lanes::splat<F>(job.normalFromObject.at(r, c));
-        }
+    splatRows(job.viewFromObject, 3, viewMatrix);
+    splatRows(job.normalFromObject, 3, normalMatrix);
     for (std::size_t i = first; i < end; i += kStep) {
         const int count = static_cast<int>(std::min<std::size_t>(kStep, end - i));
         bool any = false;
@@ -223,18 +226,13 @@ inline void gouraudLanes(const GouraudLanesJob& job, std::size_t first, std::siz
                                  componentAt(job.positions, g, 2)};
             const F in[3] = {componentAt(job.normals, g, 0), componentAt(job.normals, g, 1),
                              componentAt(job.normals, g, 2)};
-            // transformPoint, a * (p, 1), and transformDirection, a * (n, 0), row by row as
-            // operator*(Mat4, Vec4).
             F p[3], n[3];
-            for (int r = 0; r < 3; ++r) {
-                p[r] = viewMatrix[r][0] * object[0] + viewMatrix[r][1] * object[1] +
-                       viewMatrix[r][2] * object[2] + viewMatrix[r][3] * 1.0f;
-                n[r] = normalMatrix[r][0] * in[0] + normalMatrix[r][1] * in[1] +
-                       normalMatrix[r][2] * in[2] + normalMatrix[r][3] * 0.0f;
-            }
+            transformRows(viewMatrix, object, 1.0f, p, 3);
+            transformRows(normalMatrix, in, 0.0f, n, 3);
             position[g] = {p[0], p[1], p[2]};
             unit[g] = normalizeOrZeroLanes(Vec3Lanes<F>{n[0], n[1], n[2]});
-            flipped[g] = normalizeOrZeroLanes(Vec3Lanes<F>{-n[0], -n[1], -n[2]});
+            if (job.backColours)
+                flipped[g] = normalizeOrZeroLanes(Vec3Lanes<F>{-n[0], -n[1], -n[2]});
         }
         evaluateIlluminationGroups<F, G>(*job.lighting, position, unit, front);
         if (job.backColours)

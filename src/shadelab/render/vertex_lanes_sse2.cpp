@@ -1,8 +1,6 @@
 // The vertex stage four vertices at a time, for any x86-64 CPU (see vertex_lanes_kernel.h); and
 // the run-time choice between it and the AVX2 one.
-#include <cstdlib>
-#include <string_view>
-
+#include "shadelab/core/cpu_features.h"
 #include "shadelab/render/vertex_lanes_kernel.h"
 
 namespace shadelab {
@@ -22,17 +20,11 @@ __attribute__((flatten)) void gouraudLanesSse2(const GouraudLanesJob& job, std::
 }  // namespace detail
 
 VertexLanesFn vertexLanesForThisCpu() {
-#if defined(__x86_64__) || defined(__i386__)
-    const char* forced = std::getenv("SHADELAB_ISA");
-    if (std::string_view(forced ? forced : "") != "sse2" && __builtin_cpu_supports("avx2"))
-        return detail::vertexLanesAvx2;
-#endif
-    return detail::vertexLanesSse2;
+    return useAvx2Kernels() ? detail::vertexLanesAvx2 : detail::vertexLanesSse2;
 }
 
 GouraudLanesFn gouraudLanesForThisCpu() {
-    return vertexLanesForThisCpu() == detail::vertexLanesAvx2 ? detail::gouraudLanesAvx2
-                                                              : detail::gouraudLanesSse2;
+    return useAvx2Kernels() ? detail::gouraudLanesAvx2 : detail::gouraudLanesSse2;
 }
 
 }  // namespace shadelab

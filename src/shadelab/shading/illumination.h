@@ -300,23 +300,15 @@ inline void evaluateIlluminationGroups(const PreparedLighting& prepared,
         colour[g] = {clamp01(colour[g].x), clamp01(colour[g].y), clamp01(colour[g].z)};
 }
 
-// The same for one group of one lane or several.
-template <class F>
-inline Vec3Lanes<F> evaluateIlluminationLanes(const PreparedLighting& prepared,
-                                              const Vec3Lanes<F>& positionView,
-                                              const Vec3Lanes<F>& normalView) {
-    const Vec3Lanes<F> position[1] = {positionView}, normal[1] = {normalView};
-    Vec3Lanes<F> colour[1];
-    evaluateIlluminationGroups<F, 1>(prepared, position, normal, colour);
-    return colour[0];
-}
-
+// The model at one point: evaluateIlluminationGroups' one-group, one-lane case (the scalar path
+// the reference pipeline and the shaders' own stages use).
 inline Vec3 evaluateIllumination(const PreparedLighting& prepared, Vec3 positionView,
                                  Vec3 normalView) {
-    Vec3Lanes<float> c =
-        evaluateIlluminationLanes<float>(prepared, {positionView.x, positionView.y, positionView.z},
-                                         {normalView.x, normalView.y, normalView.z});
-    return {c.x, c.y, c.z};
+    const Vec3Lanes<float> position[1] = {{positionView.x, positionView.y, positionView.z}};
+    const Vec3Lanes<float> normal[1] = {{normalView.x, normalView.y, normalView.z}};
+    Vec3Lanes<float> colour[1];
+    evaluateIlluminationGroups<float, 1>(prepared, position, normal, colour);
+    return {colour[0].x, colour[0].y, colour[0].z};
 }
 
 // The same from the setup and material themselves (prepared for this one point).

@@ -1,8 +1,7 @@
 // Run-time choice of the illumination kernel (see illumination_batch.h).
 #include "shadelab/shading/illumination_batch.h"
 
-#include <cstdlib>
-#include <string_view>
+#include "shadelab/core/cpu_features.h"
 
 namespace shadelab {
 
@@ -20,12 +19,9 @@ enum class Isa { Sse2, Avx2, Avx512 };
 Isa chosenIsa() {
     static const Isa chosen = [] {
 #if defined(__x86_64__) || defined(__i386__)
-        const char* forced = std::getenv("SHADELAB_ISA");
-        const std::string_view want = forced ? forced : "";
-        if (want == "avx512" && __builtin_cpu_supports("avx512f")) return Isa::Avx512;
-        if (want != "sse2" && __builtin_cpu_supports("avx2")) return Isa::Avx2;
+        if (forcedIsa() == "avx512" && __builtin_cpu_supports("avx512f")) return Isa::Avx512;
 #endif
-        return Isa::Sse2;
+        return useAvx2Kernels() ? Isa::Avx2 : Isa::Sse2;
     }();
     return chosen;
 }

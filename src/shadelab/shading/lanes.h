@@ -186,7 +186,7 @@ inline bool isSquaringExponent(float n) {
     return n >= 0.0f && n <= kMaxSquaringExponent && n == static_cast<float>(static_cast<int>(n));
 }
 
-// The squaring loop for a whole n. (Always inlined, as the two below: a vector-returning helper
+// The squaring loop for a whole n. (Always inlined, as the helpers below: a vector-returning helper
 // that GCC declines to inline is a -Wpsabi error in the SSE2 kernel, which the pragma above
 // cannot silence.)
 template <class F>

@@ -1,0 +1,21 @@
+// The CPU's features and SHADELAB_ISA (see cpu_features.h).
+#include "shadelab/core/cpu_features.h"
+
+#include <cstdlib>
+
+namespace shadelab {
+
+std::string_view forcedIsa() {
+    const char* forced = std::getenv("SHADELAB_ISA");
+    return forced ? forced : "";
+}
+
+bool useAvx2Kernels() {
+#if defined(__x86_64__) || defined(__i386__)
+    return forcedIsa() != "sse2" && __builtin_cpu_supports("avx2");
+#else
+    return false;
+#endif
+}
+
+}  // namespace shadelab

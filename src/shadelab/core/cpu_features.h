@@ -1,0 +1,16 @@
+// Which of the vector kernels (built once per instruction set, chosen at run time) this process
+// runs: the one place that reads the CPU's features and SHADELAB_ISA for them.
+#pragma once
+
+#include <string_view>
+
+namespace shadelab {
+
+// SHADELAB_ISA, or "" where it is not set: "sse2" forces the portable kernels, "avx512" the
+// AVX-512 lighting (shading/illumination_batch.cpp), to compare them on one machine.
+std::string_view forcedIsa();
+
+// Whether the AVX2 kernels run: the CPU has AVX2 and SHADELAB_ISA is not "sse2".
+bool useAvx2Kernels();
+
+}  // namespace shadelab
