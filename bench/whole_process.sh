@@ -78,8 +78,11 @@ row() {
   echo "| $name | $median | $min-$max | $target_text | $met |"
 }
 
-timer="hyperfine $(hyperfine --version 2>/dev/null | awk '{print $2}') (--shell=none)"
-command -v hyperfine >/dev/null || timer="bash loop of date +%s%N"
+# Asked only when installed: under `set -e -o pipefail` a missing hyperfine would end the script.
+timer="bash loop of date +%s%N"
+if command -v hyperfine >/dev/null; then
+  timer="hyperfine $(hyperfine --version | awk '{print $2}') (--shell=none)"
+fi
 
 echo "## Whole process"
 echo
