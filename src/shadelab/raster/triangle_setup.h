@@ -2,6 +2,7 @@
 // facing), and the pixel bounding box.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 namespace shadelab {
@@ -51,6 +52,53 @@ inline std::int64_t snapToSubpixels(float pixels) {
 inline FixedVertex snapVertex(const RasterVertex& v) {
     return {static_cast<std::int32_t>(snapToSubpixels(v.x)),
             static_cast<std::int32_t>(snapToSubpixels(v.y)), v.z, v.invW};
+}
+
+// The doubled signed area (B - A) x (C - A) in y-down pixel coordinates: negative when the
+// vertices run counter-clockwise as the viewer sees them (y up), that is for a front face.
+inline std::int64_t doubledSignedArea(const FixedVertex& a, const FixedVertex& b,
+                                      const FixedVertex& c) {
+    return std::int64_t{b.x - a.x} * (c.y - a.y) - std::int64_t{b.y - a.y} * (c.x - a.x);
+}
+
+// setupTriangle of (a, b, c) given their doubledSignedArea: inline, for the tiled set-up loop,
+// which has the area from its facing test.
+inline bool setupTriangleWithArea(const FixedVertex& a, const FixedVertex& b, const FixedVertex& c,
+                                  std::int64_t area, const PixelRect& viewport,
+                                  TriangleSetup& out) {
+    if (area == 0) return false;
+    // The edge functions want a positive area: swap vertices 1 and 2 of a front face,
+    // remembering where each setup vertex came from.
+    const bool front = area < 0;
+    const FixedVertex& second = front ? c : b;
+    const FixedVertex& third = front ? b : c;
+    out.frontFacing = front;
+    out.x[0] = a.x, out.x[1] = second.x, out.x[2] = third.x;
+    out.y[0] = a.y, out.y[1] = second.y, out.y[2] = third.y;
+    out.z[0] = a.z, out.z[1] = second.z, out.z[2] = third.z;
+    out.invW[0] = a.invW, out.invW[1] = second.invW, out.invW[2] = third.invW;
+    out.source[0] = 0;
+    out.source[1] = front ? 2 : 1;
+    out.source[2] = front ? 1 : 2;
+    out.doubleArea = front ? -area : area;
+    out.invDoubleArea = 1.0f / static_cast<float>(out.doubleArea);
+
+    // Pixel (px, py) has its centre at ((px + 0.5), (py + 0.5)) pixels; it can be covered only
+    // if that centre lies within the fixed-point bounding box. In 32 bits: the coordinates stay
+    // below 2^23 in magnitude (TriangleSetup). Pairwise min and max: the three-way forms
+    // compiled to branches, which random vertex orders mispredict. Floor division by the
+    // sub-pixel scale is an arithmetic shift, which C++20 defines for negative numbers too.
+    static_assert(kSubpixelScale == 1 << kSubpixelBits);
+    constexpr std::int32_t kScale = kSubpixelScale, kHalf = kScale / 2;
+    const std::int32_t minX = std::min(std::min(a.x, b.x), c.x);
+    const std::int32_t maxX = std::max(std::max(a.x, b.x), c.x);
+    const std::int32_t minY = std::min(std::min(a.y, b.y), c.y);
+    const std::int32_t maxY = std::max(std::max(a.y, b.y), c.y);
+    out.bounds.x0 = std::max((minX - kHalf + kScale - 1) >> kSubpixelBits, viewport.x0);
+    out.bounds.x1 = std::min(((maxX - kHalf) >> kSubpixelBits) + 1, viewport.x1);
+    out.bounds.y0 = std::max((minY - kHalf + kScale - 1) >> kSubpixelBits, viewport.y0);
+    out.bounds.y1 = std::min(((maxY - kHalf) >> kSubpixelBits) + 1, viewport.y1);
+    return out.bounds.x0 < out.bounds.x1 && out.bounds.y0 < out.bounds.y1;
 }
 
 // Returns false (nothing to draw) for a triangle with zero area after snapping or one whose

@@ -231,26 +231,18 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
         if ((codes[0] | codes[1] | codes[2]) == 0) {
             // Wholly inside: the common case, straight from the vertex stage.
             const FixedVertex &a = screen[i0], &b = screen[i1], &c = screen[i2];
-            if (cull != CullMode::None) {
-                // Cull on the sign of the area before the rest of the set-up: with back faces
-                // culled, half of a closed mesh goes no further. (The set-up's own area test
-                // gives the same facing: frontFacing is area < 0.) Read in place: copying the
-                // vertices first and reading them back costs more than the test.
-                std::int64_t area =
-                    std::int64_t{b.x - a.x} * (c.y - a.y) - std::int64_t{b.y - a.y} * (c.x - a.x);
-                if (area != 0 && isCulled(area > 0)) {
-                    ++counters.culled;
-                    continue;
-                }
-            }
-            const FixedVertex fixed[3] = {a, b, c};
-            TriangleSetup setup;
-            if (!setupTriangle(fixed, viewport, setup)) continue;
-            bool backFace = !setup.frontFacing;
-            if (isCulled(backFace)) {
+            // Cull on the sign of the area before the rest of the set-up: with back faces
+            // culled, half of a closed mesh goes no further. (The set-up gives the same facing:
+            // frontFacing is area < 0.) Read in place: copying the vertices first and reading
+            // them back costs more than the test.
+            const std::int64_t area = doubledSignedArea(a, b, c);
+            if (cull != CullMode::None && area != 0 && isCulled(area > 0)) {
                 ++counters.culled;
                 continue;
             }
+            TriangleSetup setup;
+            if (!setupTriangleWithArea(a, b, c, area, viewport, setup)) continue;
+            const bool backFace = !setup.frontFacing;  // not culled: the test above
             emit(SetTriangle{&setup, backFace, faceColourOf(f, backFace), tri.data(), nullptr,
                              static_cast<std::uint32_t>(f)});
             continue;
