@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <type_traits>
 #include <utility>
@@ -285,9 +286,18 @@ struct EdgeSetup32 {
 inline EdgeSetup32 edgeSetup32(const TriangleSetup& t, int x, int y) {
     constexpr auto kScale = static_cast<std::int32_t>(kSubpixelScale);
     const std::int32_t px = x * kScale + kScale / 2, py = y * kScale + kScale / 2;
-    Int4 vx{}, vy{};
-    __builtin_memcpy(&vx, t.x, sizeof t.x);
-    __builtin_memcpy(&vy, t.y, sizeof t.y);
+    // Sixteen bytes from each array, then lane 3 cleared: copying twelve into a vector went
+    // through the stack, two narrow stores read back by one wide load, which stalls store
+    // forwarding for every triangle (a tenth of a dense mesh's frame). The fourth int lies
+    // inside the set-up: y[0] after x, the area after y.
+    static_assert(offsetof(TriangleSetup, x) + 16 <= sizeof(TriangleSetup) &&
+                  offsetof(TriangleSetup, y) + 16 <= sizeof(TriangleSetup));
+    const char* setupBytes = reinterpret_cast<const char*>(&t);
+    Int4 vx, vy;
+    __builtin_memcpy(&vx, setupBytes + offsetof(TriangleSetup, x), sizeof vx);
+    __builtin_memcpy(&vy, setupBytes + offsetof(TriangleSetup, y), sizeof vy);
+    vx = __builtin_shufflevector(vx, Int4{}, 0, 1, 2, 4);
+    vy = __builtin_shufflevector(vy, Int4{}, 0, 1, 2, 4);
     const Int4 ax = __builtin_shufflevector(vx, vx, 1, 2, 0, 3),
                bx = __builtin_shufflevector(vx, vx, 2, 0, 1, 3),
                ay = __builtin_shufflevector(vy, vy, 1, 2, 0, 3),
