@@ -219,16 +219,21 @@ TEST(TileCoverage, ColourKernelGivesTheReferenceRasterizersColours) {
 // are moved to stay inside the tile's buffers at its right and bottom edges: tiny triangles
 // along those edges, and across them into the next tile, in a whole tile and in one cut by the
 // viewport.
-TEST(TileCoverage, TinyTrianglesAlongTheTileEdgesMatchTheReferenceRasterizer) {
-    std::mt19937 rng(17);
+// Triangles of vertices within `spread` pixels of a point near the right or bottom edge (of the
+// tile or of the viewport) or a corner of two tiles, against the reference; isCase(x0, x1, y0,
+// y1, tile) counts the triangles (bounds within the tile) of the case under test, which must occur
+// more than 20 times in each tile that ends at a full tile's bottom row.
+template <class IsCase>
+std::vector<int> expectTrianglesAlongTileEdgesMatch(float spread, unsigned seed, IsCase&& isCase) {
+    std::vector<int> casesPerTile;
+    std::mt19937 rng(seed);
     std::uniform_real_distribution<float> along(0.0f, 64.0f), across(-3.0f, 1.5f),
-        offset(-2.2f, 2.2f), depth(0.0f, 1.0f), invW(0.2f, 3.0f);
+        offset(-spread, spread), depth(0.0f, 1.0f), invW(0.2f, 3.0f);
     const PixelRect viewport{0, 0, 300, 200};
     for (const auto& [tx, ty] : {std::pair{64, 64}, std::pair{256, 128}}) {
         const PixelRect rect = tileRect(tx, ty, viewport);
         std::vector<std::array<RasterVertex, 3>> triangles;
         for (int i = 0; i < 600; ++i) {
-            // Near the right edge, the bottom edge (of the tile or of the viewport), or a corner.
             float cx = tx + along(rng), cy = ty + along(rng);
             if (i % 3 != 1) cx = static_cast<float>(rect.x1) + across(rng);
             if (i % 3 != 0) cy = static_cast<float>(rect.y1) + across(rng);
@@ -237,23 +242,44 @@ TEST(TileCoverage, TinyTrianglesAlongTheTileEdgesMatchTheReferenceRasterizer) {
                 p = {cx + offset(rng), cy + offset(rng), depth(rng), invW(rng)};
             triangles.push_back(v);
         }
-        int stamped = 0;
+        int cases = 0;
         for (const auto& v : triangles) {
             TriangleSetup t;
             if (!setupTriangle(v.data(), viewport, t)) continue;
             const int x0 = std::max(t.bounds.x0, rect.x0), x1 = std::min(t.bounds.x1, rect.x1);
             const int y0 = std::max(t.bounds.y0, rect.y0), y1 = std::min(t.bounds.y1, rect.y1);
-            if (x1 > x0 && x1 - x0 <= 4 && y1 - y0 >= 2 && y1 == ty + kTile) ++stamped;
+            if (x1 > x0 && y1 > y0 &&
+                isCase(x0, x1, y0, y1, PixelRect{tx, ty, tx + kTile, ty + kTile}))
+                ++cases;
         }
-        if (rect.y1 == ty + kTile) {
-            EXPECT_GT(stamped, 20) << "stamps ending at the tile's bottom row";
-        }
+        casesPerTile.push_back(cases);
         expectSameAsReference(triangles, tx, ty, viewport);
         for (WeightMode mode : {WeightMode::Perspective, WeightMode::Screen}) {
             for (TileColourFn kernel : colourKernels())
                 expectSameColoursAsReference(kernel, triangles, tx, ty, viewport, mode, false, rng);
         }
     }
+    return casesPerTile;
+}
+
+TEST(TileCoverage, TinyTrianglesAlongTheTileEdgesMatchTheReferenceRasterizer) {
+    // Stamps (at most four pixels wide, two rows or more) that end at the tile's bottom row:
+    // moved up by a row when their rows are odd.
+    const std::vector<int> cases = expectTrianglesAlongTileEdgesMatch(
+        2.2f, 17, [](int x0, int x1, int y0, int y1, const PixelRect& tile) {
+            return x1 - x0 <= 4 && y1 - y0 >= 2 && y1 == tile.y1;
+        });
+    for (int n : cases) EXPECT_GT(n, 20);  // both tiles end at a full tile's bottom row
+}
+
+TEST(TileCoverage, TwoStampsWideTrianglesAlongTheTileEdgesMatchTheReferenceRasterizer) {
+    // Five to eight pixels wide, two stamps side by side, the second moved left over the first
+    // at the tile's right edge (its lanes over the first stamp masked off).
+    const std::vector<int> cases = expectTrianglesAlongTileEdgesMatch(
+        4.5f, 23, [](int x0, int x1, int y0, int y1, const PixelRect& tile) {
+            return x1 - x0 >= 5 && x1 - x0 <= 8 && y1 - y0 >= 2 && x0 + 4 > tile.x1 - 4;
+        });
+    EXPECT_GT(cases[0], 20);  // the tile at (64, 64); the other ends at the viewport's edge
 }
 
 // The Phong kernel against the reference rasterizer's weights: after each triangle, the stream
@@ -296,7 +322,7 @@ TEST(TileCoverage, VaryingsKernelStreamsThePixelsThatPassWithTheReferencesVaryin
                         for (int i = 0; i < 3; ++i) varyings.vertex[i] = vertexVaryings[i];
                         varyings.mode = mode;
                         varyings.negateNormal = number % 3 == 0;
-                        // The reference's pixels, in its order (row by row, as the kernel's).
+                        // The reference's pixels, row by row.
                         std::vector<std::uint32_t> expectedPixels;
                         std::vector<std::array<float, K>> expectedVaryings;
                         ReferenceTileDepth ref{depthRef.data(), tx, ty};
@@ -317,13 +343,30 @@ TEST(TileCoverage, VaryingsKernelStreamsThePixelsThatPassWithTheReferencesVaryin
                         ASSERT_EQ(kernel(t, rect, target, varyings), expected)
                             << "triangle " << number;
                         ASSERT_EQ(stream.count, expected) << "triangle " << number;
-                        for (std::uint32_t i = 0; i < stream.count; ++i) {
-                            ASSERT_EQ(pixels[i], expectedPixels[i]) << "triangle " << number;
+                        // A triangle's pixels may come in an order of the kernel's own (two
+                        // stamps side by side give each pair of rows stamp by stamp): each
+                        // once, matched to the reference's by index.
+                        auto byPixel = [](const std::vector<std::uint32_t>& ids,
+                                          std::size_t count) {
+                            std::vector<std::uint32_t> order(count);
+                            for (std::uint32_t i = 0; i < count; ++i) order[i] = i;
+                            std::sort(
+                                order.begin(), order.end(),
+                                [&](std::uint32_t a, std::uint32_t b) { return ids[a] < ids[b]; });
+                            return order;
+                        };
+                        const std::vector<std::uint32_t> order = byPixel(pixels, stream.count),
+                                                         expectedOrder = byPixel(
+                                                             expectedPixels, expectedPixels.size());
+                        for (std::uint32_t n = 0; n < stream.count; ++n) {
+                            const std::uint32_t i = order[n], j = expectedOrder[n];
+                            ASSERT_EQ(pixels[i], expectedPixels[j]) << "triangle " << number;
                             for (int k = 0; k < K; ++k)
-                                ASSERT_EQ(std::memcmp(&planes[k][i], &expectedVaryings[i][k],
+                                ASSERT_EQ(std::memcmp(&planes[k][i], &expectedVaryings[j][k],
                                                       sizeof(float)),
                                           0)
-                                    << "triangle " << number << " pixel " << i << " varying " << k;
+                                    << "triangle " << number << " pixel " << pixels[i]
+                                    << " varying " << k;
                         }
                         ASSERT_EQ(std::memcmp(depthFast.data(), depthRef.data(),
                                               depthRef.size() * sizeof(float)),

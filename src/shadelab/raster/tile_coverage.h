@@ -40,9 +40,10 @@ struct TriangleColours {
     WeightMode mode = WeightMode::Perspective;
 };
 
-// Where the Phong kernel appends the pixels that pass, in the order they pass: each one's index
-// in the tile (y - y0) * stride + (x - x0) and its six varyings, one plane each. Whole vectors are
-// stored, so the planes need room for count + the pixels of clipRect + 8 entries.
+// Where the Phong kernel appends the pixels that pass: each one's index in the tile
+// (y - y0) * stride + (x - x0) and its six varyings, one plane each, triangle after triangle (a
+// triangle's own pixels, each once, in an order of the kernel's). Whole vectors are stored, so
+// the planes need room for count + the pixels of clipRect + 8 entries.
 struct PixelStream {
     static constexpr int kVaryings = 6;
     std::uint32_t* pixel;

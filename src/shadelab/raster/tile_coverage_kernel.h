@@ -224,7 +224,7 @@ struct PackingShuffles {
 // What the Phong kernel stores for the pixels that pass: appends each one's index in the tile
 // and its six varyings (the weights of interpolationWeights, summed in input vertex order as the
 // reference pipeline does; the normal negated for a back face lit on both
-// sides, as PhongShader::pixel does) to the stream, in the order they pass.
+// sides, as PhongShader::pixel does) to the stream, group by group.
 template <int N, bool kCopied = true>
 struct VaryingsWrite {
     using FloatN = typename CoverageVectors<N>::Float;
@@ -392,45 +392,62 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
     };
 
     if constexpr (N == 8) {
-        if (fits32Bits && x1 - x0 <= 4 && y1 - y0 >= 2) {
-            // At most four pixels wide: 4x2 stamps, two rows per group (a dense mesh's triangles
-            // cover a few pixels over two or three rows, one or two lanes of each row's group).
-            // The stamps stay inside the tile's buffers (stride x stride pixels): moved left at
-            // its right edge, and up by a row when an odd number of rows ends at its bottom; the
-            // lanes outside the bounds are masked off. Edge values in 32 bits (edgeSetup32): the
-            // stamps reach at most three pixels beyond the bounds, inside the margin of
-            // edgeValuesFit32Bits.
-            const int stampX = std::min(x0, tileX0 + stride - 4);
+        // At most eight pixels wide: 4x2 stamps, two rows per group, one or two stamps side by
+        // side (a dense mesh's triangles cover a few pixels over two to five rows, a few lanes
+        // of each row's group). The stamps stay inside the tile's buffers (stride x stride
+        // pixels): moved left at its right edge, and up by a row when an odd number of rows ends
+        // at its bottom; the lanes outside the bounds, and those of a second stamp moved over the
+        // first, are masked off. Edge values in 32 bits (edgeSetup32): the stamps reach at most
+        // three pixels beyond the bounds, inside the margin of edgeValuesFit32Bits.
+        auto stamps = [&](auto columnsTag) {
+            constexpr int kColumns = decltype(columnsTag)::value;
             const int stampY = ((y1 - y0) & 1) != 0 && y1 == tileY0 + stride ? y0 - 1 : y0;
             const IntN columnOfLane = lane & 3, rowOfLane = lane >> 2;
-            const IntN column = IntN{} + stampX + columnOfLane;
-            const IntN inColumns = (column > x0 - 1) & (column < x1);
-            // The edges' values spread over the stamp's columns and rows.
-            const EdgeSetup32 edges = edgeSetup32(t, stampX, stampY);
-            IntN e[3], below[3], stampStep[3];
+            int stampX[kColumns];
+            IntN inColumns[kColumns];
+            for (int c = 0; c < kColumns; ++c) {
+                stampX[c] = std::min(x0 + 4 * c, tileX0 + stride - 4);
+                const IntN column = IntN{} + stampX[c] + columnOfLane;
+                inColumns[c] = (column > x0 + 4 * c - 1) & (column < x1);
+            }
+            // The edges' values spread over the first stamp's columns and rows.
+            const EdgeSetup32 edges = edgeSetup32(t, stampX[0], stampY);
+            IntN e[3], below[3], stampStep[3], nextColumns[3];
             forEachEdge([&](auto k) {
                 constexpr int i = decltype(k)::value;
-                e[i] = laneOf<N, i>(edges.start) + columnOfLane * laneOf<N, i>(edges.stepX) +
+                const IntN stepX = laneOf<N, i>(edges.stepX);
+                e[i] = laneOf<N, i>(edges.start) + columnOfLane * stepX +
                        rowOfLane * laneOf<N, i>(edges.stepY);
                 stampStep[i] = laneOf<N, i>(edges.stepY + edges.stepY);
                 below[i] = laneOf<N, i>(edges.below);
+                if constexpr (kColumns == 2) nextColumns[i] = stepX * (stampX[1] - stampX[0]);
             });
             const StampAccess stampAccess(stride);
             const auto write = makeWrite(std::false_type{});
             for (int y = stampY; y < y1; y += 2) {
                 const IntN row = IntN{} + y + rowOfLane;
-                const IntN covered = (e[0] > below[0]) & (e[1] > below[1]) & (e[2] > below[2]) &
-                                     inColumns & (row > y0 - 1) & (row < y1);
-                if (fewGroups || laneBits(covered) != 0) {
-                    const FloatN f[3] = {__builtin_convertvector(e[0], FloatN),
-                                         __builtin_convertvector(e[1], FloatN),
-                                         __builtin_convertvector(e[2], FloatN)};
-                    shade(write, stampAccess, rowPixelOf(y) + stampX, covered, f);
+                const IntN inRows = (row > y0 - 1) & (row < y1);
+                for (int c = 0; c < kColumns; ++c) {
+                    IntN ec[3] = {e[0], e[1], e[2]};
+                    if (c == 1)
+                        for (int k = 0; k < 3; ++k) ec[k] += nextColumns[k];
+                    const IntN covered = (ec[0] > below[0]) & (ec[1] > below[1]) &
+                                         (ec[2] > below[2]) & inColumns[c] & inRows;
+                    if (fewGroups || laneBits(covered) != 0) {
+                        const FloatN f[3] = {__builtin_convertvector(ec[0], FloatN),
+                                             __builtin_convertvector(ec[1], FloatN),
+                                             __builtin_convertvector(ec[2], FloatN)};
+                        shade(write, stampAccess, rowPixelOf(y) + stampX[c], covered, f);
+                    }
                 }
                 for (int k = 0; k < 3; ++k) e[k] += stampStep[k];
             }
             write.finish();
             return passed;
+        };
+        if (fits32Bits && y1 - y0 >= 2) {
+            if (x1 - x0 <= 4) return stamps(std::integral_constant<int, 1>{});
+            if (x1 - x0 <= 8) return stamps(std::integral_constant<int, 2>{});
         }
     }
     const auto write = makeWrite(std::true_type{});
