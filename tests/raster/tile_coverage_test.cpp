@@ -215,14 +215,12 @@ TEST(TileCoverage, ColourKernelGivesTheReferenceRasterizersColours) {
     }
 }
 
-// Triangles at most four pixels wide and two or more rows tall take 4x2 stamps (AVX2), which
-// are moved to stay inside the tile's buffers at its right and bottom edges: tiny triangles
-// along those edges, and across them into the next tile, in a whole tile and in one cut by the
-// viewport.
-// Triangles of vertices within `spread` pixels of a point near the right or bottom edge (of the
-// tile or of the viewport) or a corner of two tiles, against the reference; isCase(x0, x1, y0,
-// y1, tile) counts the triangles (bounds within the tile) of the case under test, which must occur
-// more than 20 times in each tile that ends at a full tile's bottom row.
+// Triangles up to eight pixels wide and two or more rows tall take 4x2 stamps (AVX2), which are
+// moved to stay inside the tile's buffers at its right and bottom edges. This draws triangles of
+// vertices within `spread` pixels of a point near the right or bottom edge (of the tile or of the
+// viewport) or a corner of two tiles, in a whole tile and in one cut by the viewport, against the
+// reference; it returns, per tile, how many of them (bounds within the tile) isCase(x0, x1, y0,
+// y1, tile) counts as the case under test.
 template <class IsCase>
 std::vector<int> expectTrianglesAlongTileEdgesMatch(float spread, unsigned seed, IsCase&& isCase) {
     std::vector<int> casesPerTile;
@@ -280,6 +278,15 @@ TEST(TileCoverage, TwoStampsWideTrianglesAlongTheTileEdgesMatchTheReferenceRaste
             return x1 - x0 >= 5 && x1 - x0 <= 8 && y1 - y0 >= 2 && x0 + 4 > tile.x1 - 4;
         });
     EXPECT_GT(cases[0], 20);  // the tile at (64, 64); the other ends at the viewport's edge
+}
+
+// The positions 0 .. count - 1 of ids, sorted by their ids.
+std::vector<std::uint32_t> orderOfIds(const std::vector<std::uint32_t>& ids, std::size_t count) {
+    std::vector<std::uint32_t> order(count);
+    for (std::uint32_t i = 0; i < count; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return ids[a] < ids[b]; });
+    return order;
 }
 
 // The Phong kernel against the reference rasterizer's weights: after each triangle, the stream
@@ -346,17 +353,8 @@ TEST(TileCoverage, VaryingsKernelStreamsThePixelsThatPassWithTheReferencesVaryin
                         // A triangle's pixels may come in an order of the kernel's own (two
                         // stamps side by side give each pair of rows stamp by stamp): each
                         // once, matched to the reference's by index.
-                        auto byPixel = [](const std::vector<std::uint32_t>& ids,
-                                          std::size_t count) {
-                            std::vector<std::uint32_t> order(count);
-                            for (std::uint32_t i = 0; i < count; ++i) order[i] = i;
-                            std::sort(
-                                order.begin(), order.end(),
-                                [&](std::uint32_t a, std::uint32_t b) { return ids[a] < ids[b]; });
-                            return order;
-                        };
-                        const std::vector<std::uint32_t> order = byPixel(pixels, stream.count),
-                                                         expectedOrder = byPixel(
+                        const std::vector<std::uint32_t> order = orderOfIds(pixels, stream.count),
+                                                         expectedOrder = orderOfIds(
                                                              expectedPixels, expectedPixels.size());
                         for (std::uint32_t n = 0; n < stream.count; ++n) {
                             const std::uint32_t i = order[n], j = expectedOrder[n];
