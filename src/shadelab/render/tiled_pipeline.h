@@ -495,36 +495,50 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         for (int y = rect.y0; y < rect.y1; ++y)
             std::fill_n(buffers.depth + index(rect.x0, y), rectWidth, 1.0f);
         // Calls visit(object, workspace, range, triangle) for the tile's triangles in draw
-        // order.
+        // order. They are listed first, object by object and range by range, so that the
+        // prefetches below run ahead across the bins: a dense mesh's tile gathers its triangles
+        // from many short bins (the bunny's about 40 a bin), and prefetching within each bin
+        // left the first records of every one to miss.
+        struct BinnedTriangle {
+            const TileTriangle* triangle;
+            const BinnedRange* range;
+            std::size_t object;
+        };
+        thread_local std::vector<BinnedTriangle> listed;
         auto forEachBinnedTriangle = [&](auto&& visit) {
+            listed.clear();
             for (std::size_t object = 0; object < draws.size(); ++object) {
-                const TiledWorkspace& workspace = *draws[object].workspace;
-                const TriangleStore& store = workspace.triangles;
-                for (const BinnedRange& range : workspace.ranges)
+                const TriangleStore& store = draws[object].workspace->triangles;
+                for (const BinnedRange& range : draws[object].workspace->ranges)
                     for (std::uint32_t i = range.binStart[tile], end = range.binStart[tile + 1];
-                         i < end; ++i) {
-                        // The triangles were written by the front end in mesh order and are
-                        // read here in tile order, mostly from memory: ask for both cache lines
-                        // of the record of a triangle a few ahead and, once that record is in, for
-                        // its vertices' varyings, which the kernel reads first.
-                        constexpr std::uint32_t kRecordsAhead = 16, kVaryingsAhead = 8;
-                        if (i + kRecordsAhead < end) {
-                            const char* ahead = reinterpret_cast<const char*>(
-                                &store[range.order[i + kRecordsAhead]]);
-                            __builtin_prefetch(ahead);
-                            __builtin_prefetch(ahead + sizeof(TileTriangle) - 1);
-                        }
-                        if constexpr (K > 0)
-                            if (i + kVaryingsAhead < end) {
-                                const TileTriangle& soon = store[range.order[i + kVaryingsAhead]];
-                                const float* varyings = soon.clippedVaryings
-                                                            ? range.clippedVaryings.data()
-                                                            : workspace.vertices.varyings.data();
-                                for (int k = 0; k < 3; ++k)
-                                    __builtin_prefetch(varyings + soon.varyingOffset[k]);
-                            }
-                        visit(object, workspace, range, store[range.order[i]]);
+                         i < end; ++i)
+                        listed.push_back({&store[range.order[i]], &range, object});
+            }
+            const std::size_t count = listed.size();
+            for (std::size_t i = 0; i < count; ++i) {
+                // The triangles were written by the front end in mesh order and are read here
+                // in tile order, mostly from memory: ask for both cache lines of the record of a
+                // triangle a few ahead and, once that record is in, for its vertices' varyings,
+                // which the kernel reads first.
+                constexpr std::size_t kRecordsAhead = 16, kVaryingsAhead = 8;
+                if (i + kRecordsAhead < count) {
+                    const char* ahead =
+                        reinterpret_cast<const char*>(listed[i + kRecordsAhead].triangle);
+                    __builtin_prefetch(ahead);
+                    __builtin_prefetch(ahead + sizeof(TileTriangle) - 1);
+                }
+                if constexpr (K > 0)
+                    if (i + kVaryingsAhead < count) {
+                        const BinnedTriangle& soon = listed[i + kVaryingsAhead];
+                        const float* varyings =
+                            soon.triangle->clippedVaryings
+                                ? soon.range->clippedVaryings.data()
+                                : draws[soon.object].workspace->vertices.varyings.data();
+                        for (int k = 0; k < 3; ++k)
+                            __builtin_prefetch(varyings + soon.triangle->varyingOffset[k]);
                     }
+                const BinnedTriangle& b = listed[i];
+                visit(b.object, *draws[b.object].workspace, *b.range, *b.triangle);
             }
         };
         // Counted in locals: an increment through covered[tile] in the pixel loop is a store
