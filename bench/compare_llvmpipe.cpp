@@ -579,10 +579,9 @@ int runComparison(const Options& o) {
         "one frame of every column in turn\n",
         o.width, o.height, o.warmup, o.frames);
     std::printf(
-        "- Shadelab: %d thread(s) (hardware threads: %d); illumination kernel %s, tile kernels "
-        "%s\n",
-        o.threads, hardwareThreads(), illuminationBatchIsa(),
-        tileColourForThisCpu() == detail::rasterizeColourInTileAvx2 ? "avx2" : "sse2");
+        "- Shadelab: %d thread(s) (hardware threads: %d); illumination kernel %s, tile coverage "
+        "kernels %s\n",
+        o.threads, hardwareThreads(), illuminationBatchIsa(), tileCoverageIsa());
     std::printf(
         "- llvmpipe: %s, LP_NUM_THREADS=%s (%d rasterizer threads running), %s colour buffer + "
         "DEPTH32F\n",

@@ -202,20 +202,26 @@ BENCHMARK_CAPTURE(vertexStage, sse2, detail::vertexLanesSse2);
 BENCHMARK_CAPTURE(vertexStage, avx2, detail::vertexLanesAvx2);
 BENCHMARK_CAPTURE(colour, sse2_small, detail::rasterizeColourInTileSse2, 3.0f);
 BENCHMARK_CAPTURE(colour, avx2_small, detail::rasterizeColourInTileAvx2, 3.0f);
+BENCHMARK_CAPTURE(colour, avx512_small, detail::rasterizeColourInTileAvx512, 3.0f);
 BENCHMARK_CAPTURE(colour, sse2_tile, detail::rasterizeColourInTileSse2, 200.0f);
 BENCHMARK_CAPTURE(colour, avx2_tile, detail::rasterizeColourInTileAvx2, 200.0f);
+BENCHMARK_CAPTURE(colour, avx512_tile, detail::rasterizeColourInTileAvx512, 200.0f);
 BENCHMARK_CAPTURE(varyings, sse2_small, detail::rasterizeVaryingsInTileSse2, 3.0f);
 BENCHMARK_CAPTURE(varyings, avx2_small, detail::rasterizeVaryingsInTileAvx2, 3.0f);
+BENCHMARK_CAPTURE(varyings, avx512_small, detail::rasterizeVaryingsInTileAvx512, 3.0f);
 BENCHMARK_CAPTURE(varyings, sse2_tile, detail::rasterizeVaryingsInTileSse2, 200.0f);
 BENCHMARK_CAPTURE(varyings, avx2_tile, detail::rasterizeVaryingsInTileAvx2, 200.0f);
+BENCHMARK_CAPTURE(varyings, avx512_tile, detail::rasterizeVaryingsInTileAvx512, 200.0f);
 
 }  // namespace
 }  // namespace shadelab
 
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
-    // Skip the variants this CPU cannot run.
-    if (!__builtin_cpu_supports("avx512f")) benchmark::SetBenchmarkFilter("-.*avx512.*");
+    // Skip the variants this CPU cannot run (the coverage kernels need AVX-512 BW, DQ and VL too).
+    if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("avx512bw") ||
+        !__builtin_cpu_supports("avx512dq") || !__builtin_cpu_supports("avx512vl"))
+        benchmark::SetBenchmarkFilter("-.*avx512.*");
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
 }

@@ -5,10 +5,13 @@
 #include "shadelab/raster/tile_coverage.h"
 
 #include <gtest/gtest.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <new>
 #include <random>
 #include <vector>
 
@@ -23,14 +26,43 @@ struct ReferenceTileDepth {
     float& at(int x, int y) { return data[(y - y0) * kTile + (x - x0)]; }
 };
 
+// n floats (a multiple of a page) between two pages that may not be touched, so that a kernel
+// reading or writing outside a tile's buffers crashes the test instead of passing unseen: the
+// kernels write back what they read wherever their lanes are masked off, so values alone would
+// not show it.
+class GuardedFloats {
+public:
+    GuardedFloats(std::size_t n, float value) : n_(n) {
+        const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+        bytes_ = n * sizeof(float) + 2 * page;
+        void* p = mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        if (p == MAP_FAILED) throw std::bad_alloc();
+        base_ = static_cast<char*>(p);
+        mprotect(base_, page, PROT_NONE);
+        mprotect(base_ + page + n * sizeof(float), page, PROT_NONE);
+        data_ = reinterpret_cast<float*>(base_ + page);
+        std::fill_n(data_, n, value);
+    }
+    GuardedFloats(const GuardedFloats&) = delete;
+    GuardedFloats& operator=(const GuardedFloats&) = delete;
+    ~GuardedFloats() { munmap(base_, bytes_); }
+    float* data() { return data_; }
+    float* begin() { return data_; }
+    std::size_t size() const { return n_; }
+
+private:
+    std::size_t n_, bytes_;
+    char* base_;
+    float* data_;
+};
+
 // The tile at (tx, ty), clipped to the viewport.
 PixelRect tileRect(int tx, int ty, const PixelRect& viewport) {
     return {tx, ty, std::min(tx + kTile, viewport.x1), std::min(ty + kTile, viewport.y1)};
 }
 
 // A tile's colour target over depth and three planes in colour (3 kTile x kTile floats).
-TileColourTarget colourTarget(std::vector<float>& depth, std::vector<float>& colour, int tx,
-                              int ty) {
+TileColourTarget colourTarget(GuardedFloats& depth, GuardedFloats& colour, int tx, int ty) {
     return {depth.data(),
             {colour.data(), colour.data() + kTile * kTile, colour.data() + 2 * kTile * kTile},
             tx,
@@ -45,8 +77,8 @@ void expectSameAsReferenceWith(TileColourFn kernel,
                                const std::vector<std::array<RasterVertex, 3>>& triangles, int tx,
                                int ty, const PixelRect& viewport, int* fastPathCount,
                                int* setUpCount) {
-    std::vector<float> depthRef(kTile * kTile, 1.0f), depthFast(kTile * kTile, 1.0f);
-    std::vector<float> ownerRef(kTile * kTile, 0), colourFast(3 * kTile * kTile, 0);
+    std::vector<float> depthRef(kTile * kTile, 1.0f), ownerRef(kTile * kTile, 0);
+    GuardedFloats depthFast(kTile * kTile, 1.0f), colourFast(3 * kTile * kTile, 0);
     const PixelRect rect = tileRect(tx, ty, viewport);
     const TileColourTarget target = colourTarget(depthFast, colourFast, tx, ty);
     int number = 0;
@@ -74,11 +106,24 @@ void expectSameAsReferenceWith(TileColourFn kernel,
     }
 }
 
-// The colour kernel's implementations: four lanes (SSE2) and, where the CPU has AVX2, eight.
+// Whether this CPU can run the sixteen-lane kernels (what useAvx512CoverageKernels asks of it).
+bool cpuHasAvx512Coverage() {
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+           __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
+}
+
+// The colour kernel's implementations: four lanes (SSE2) and, where the CPU has them, eight
+// (AVX2) and sixteen (AVX-512).
 std::vector<TileColourFn> colourKernels() {
     std::vector<TileColourFn> kernels{detail::rasterizeColourInTileSse2};
     if (__builtin_cpu_supports("avx2")) kernels.push_back(detail::rasterizeColourInTileAvx2);
+    if (cpuHasAvx512Coverage()) kernels.push_back(detail::rasterizeColourInTileAvx512);
     return kernels;
+}
+
+const char* nameOf(TileColourFn kernel) {
+    if (kernel == detail::rasterizeColourInTileSse2) return "sse2";
+    return kernel == detail::rasterizeColourInTileAvx2 ? "avx2" : "avx512";
 }
 
 // Both implementations (colourKernels).
@@ -86,7 +131,7 @@ void expectSameAsReference(const std::vector<std::array<RasterVertex, 3>>& trian
                            int ty, const PixelRect& viewport, int* fastPathCount = nullptr,
                            int* setUpCount = nullptr) {
     for (TileColourFn kernel : colourKernels()) {
-        SCOPED_TRACE(kernel == detail::rasterizeColourInTileSse2 ? "sse2" : "avx2");
+        SCOPED_TRACE(nameOf(kernel));
         int fast = 0, setUp = 0;
         expectSameAsReferenceWith(kernel, triangles, tx, ty, viewport, &fast, &setUp);
         if (fastPathCount) *fastPathCount = fast;
@@ -154,8 +199,8 @@ void expectSameColoursAsReference(TileColourFn kernel,
                                   const std::vector<std::array<RasterVertex, 3>>& triangles, int tx,
                                   int ty, const PixelRect& viewport, WeightMode mode, bool constant,
                                   std::mt19937& rng) {
-    std::vector<float> depthRef(kTile * kTile, 1.0f), depthFast(kTile * kTile, 1.0f);
-    std::vector<float> colourRef(3 * kTile * kTile, -1.0f), colourFast(3 * kTile * kTile, -1.0f);
+    std::vector<float> depthRef(kTile * kTile, 1.0f), colourRef(3 * kTile * kTile, -1.0f);
+    GuardedFloats depthFast(kTile * kTile, 1.0f), colourFast(3 * kTile * kTile, -1.0f);
     const PixelRect rect = tileRect(tx, ty, viewport);
     std::uniform_real_distribution<float> channel(0.0f, 1.5f);
     const TileColourTarget target = colourTarget(depthFast, colourFast, tx, ty);
@@ -198,7 +243,7 @@ void expectSameColoursAsReference(TileColourFn kernel,
 TEST(TileCoverage, ColourKernelGivesTheReferenceRasterizersColours) {
     const PixelRect viewport{0, 0, 300, 200};
     for (TileColourFn kernel : colourKernels()) {
-        SCOPED_TRACE(kernel == detail::rasterizeColourInTileSse2 ? "sse2" : "avx2");
+        SCOPED_TRACE(nameOf(kernel));
         std::mt19937 rng(11);
         for (int tile : {0, 4}) {  // an inner tile and an edge tile
             const int tx = (tile % 3) * kTile * 2, ty = (tile / 3) * kTile * 2;
@@ -215,12 +260,12 @@ TEST(TileCoverage, ColourKernelGivesTheReferenceRasterizersColours) {
     }
 }
 
-// Triangles up to eight pixels wide and two or more rows tall take 4x2 stamps (AVX2), which are
-// moved to stay inside the tile's buffers at its right and bottom edges. This draws triangles of
-// vertices within `spread` pixels of a point near the right or bottom edge (of the tile or of the
-// viewport) or a corner of two tiles, in a whole tile and in one cut by the viewport, against the
-// reference; it returns, per tile, how many of them (bounds within the tile) isCase(x0, x1, y0,
-// y1, tile) counts as the case under test.
+// Triangles up to eight pixels wide and two or more rows tall take 4x2 stamps (AVX2) or 4x4
+// (AVX-512), which are moved to stay inside the tile's buffers at its right and bottom edges. This
+// draws triangles of vertices within `spread` pixels of a point near the right or bottom edge (of
+// the tile or of the viewport) or a corner of two tiles, in a whole tile and in one cut by the
+// viewport, against the reference; it returns, per tile, how many of them (bounds within the tile)
+// isCase(x0, x1, y0, y1, tile) counts as the case under test.
 template <class IsCase>
 std::vector<int> expectTrianglesAlongTileEdgesMatch(float spread, unsigned seed, IsCase&& isCase) {
     std::vector<int> casesPerTile;
@@ -280,6 +325,17 @@ TEST(TileCoverage, TwoStampsWideTrianglesAlongTheTileEdgesMatchTheReferenceRaste
     EXPECT_GT(cases[0], 20);  // the tile at (64, 64); the other ends at the viewport's edge
 }
 
+TEST(TileCoverage, TallStampsAlongTheTileBottomMatchTheReferenceRasterizer) {
+    // 4x4 stamps (AVX-512) whose last would reach below the tile's bottom row: all of them moved
+    // up by one to three rows, the rows above the bounds masked off.
+    const std::vector<int> cases = expectTrianglesAlongTileEdgesMatch(
+        4.5f, 29, [](int x0, int x1, int y0, int y1, const PixelRect& tile) {
+            const int rows = y1 - y0;
+            return x1 - x0 <= 8 && rows >= 2 && rows % 4 != 0 && y0 + (rows + 3) / 4 * 4 > tile.y1;
+        });
+    for (int n : cases) EXPECT_GT(n, 20);
+}
+
 // The positions 0 .. count - 1 of ids, sorted by their ids.
 std::vector<std::uint32_t> orderOfIds(const std::vector<std::uint32_t>& ids, std::size_t count) {
     std::vector<std::uint32_t> order(count);
@@ -296,11 +352,14 @@ TEST(TileCoverage, VaryingsKernelStreamsThePixelsThatPassWithTheReferencesVaryin
     std::vector<TileVaryingsFn> implementations{detail::rasterizeVaryingsInTileSse2};
     if (__builtin_cpu_supports("avx2"))
         implementations.push_back(detail::rasterizeVaryingsInTileAvx2);
+    if (cpuHasAvx512Coverage()) implementations.push_back(detail::rasterizeVaryingsInTileAvx512);
     const PixelRect viewport{0, 0, 300, 200};
     constexpr int K = PixelStream::kVaryings;
     constexpr std::size_t kRoom = kTile * kTile + 16;
     for (TileVaryingsFn kernel : implementations) {
-        SCOPED_TRACE(kernel == detail::rasterizeVaryingsInTileSse2 ? "sse2" : "avx2");
+        SCOPED_TRACE(kernel == detail::rasterizeVaryingsInTileSse2   ? "sse2"
+                     : kernel == detail::rasterizeVaryingsInTileAvx2 ? "avx2"
+                                                                     : "avx512");
         std::mt19937 rng(13);
         std::uniform_real_distribution<float> value(-2.0f, 2.0f);
         for (int tile : {0, 4}) {
@@ -310,8 +369,8 @@ TEST(TileCoverage, VaryingsKernelStreamsThePixelsThatPassWithTheReferencesVaryin
                 for (WeightMode mode : {WeightMode::Perspective, WeightMode::Screen}) {
                     SCOPED_TRACE(::testing::Message()
                                  << "size " << size << " mode " << static_cast<int>(mode));
-                    std::vector<float> depthRef(kTile * kTile, 1.0f),
-                        depthFast(kTile * kTile, 1.0f);
+                    std::vector<float> depthRef(kTile * kTile, 1.0f);
+                    GuardedFloats depthFast(kTile * kTile, 1.0f);
                     std::vector<std::uint32_t> pixels(kRoom);
                     std::vector<std::vector<float>> planes(K, std::vector<float>(kRoom));
                     PixelStream stream{pixels.data(), {}, 0};

@@ -18,4 +18,15 @@ bool useAvx2Kernels() {
 #endif
 }
 
+bool useAvx512CoverageKernels() {
+#if defined(__x86_64__) || defined(__i386__)
+    const std::string_view forced = forcedIsa();
+    return forced != "sse2" && forced != "avx2" && __builtin_cpu_supports("avx512f") &&
+           __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq") &&
+           __builtin_cpu_supports("avx512vl");
+#else
+    return false;
+#endif
+}
+
 }  // namespace shadelab

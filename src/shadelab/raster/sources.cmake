@@ -2,6 +2,7 @@ list(APPEND SHADELAB_SOURCES
   src/shadelab/raster/clipper.cpp
   src/shadelab/raster/tile_coverage.cpp
   src/shadelab/raster/tile_coverage_avx2.cpp
+  src/shadelab/raster/tile_coverage_avx512.cpp
   src/shadelab/raster/tile_coverage_sse2.cpp
   src/shadelab/raster/tile_encode_avx2.cpp
   src/shadelab/raster/tile_encode_sse2.cpp
@@ -11,3 +12,5 @@ list(APPEND SHADELAB_SOURCES
 set_source_files_properties(src/shadelab/raster/tile_coverage_avx2.cpp
   src/shadelab/raster/tile_encode_avx2.cpp
   PROPERTIES COMPILE_OPTIONS "-mavx2")
+set_source_files_properties(src/shadelab/raster/tile_coverage_avx512.cpp
+  PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl")

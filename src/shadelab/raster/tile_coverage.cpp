@@ -7,12 +7,19 @@
 namespace shadelab {
 
 TileColourFn tileColourForThisCpu() {
+    if (useAvx512CoverageKernels()) return detail::rasterizeColourInTileAvx512;
     return useAvx2Kernels() ? detail::rasterizeColourInTileAvx2 : detail::rasterizeColourInTileSse2;
 }
 
 TileVaryingsFn tileVaryingsForThisCpu() {
+    if (useAvx512CoverageKernels()) return detail::rasterizeVaryingsInTileAvx512;
     return useAvx2Kernels() ? detail::rasterizeVaryingsInTileAvx2
                             : detail::rasterizeVaryingsInTileSse2;
+}
+
+const char* tileCoverageIsa() {
+    if (useAvx512CoverageKernels()) return "avx512";
+    return useAvx2Kernels() ? "avx2" : "sse2";
 }
 
 TileEncodeFn tileEncodeForThisCpu() {

@@ -4,8 +4,9 @@
 // appended with their interpolated varyings to a stream that is lit in batches. Bit for bit what
 // rasterizeTriangle does pixel by pixel: the same exact edge values, the same fill
 // rule, the same float barycentrics and depth, the same depth test; only the arithmetic is laid out
-// in vectors (GCC vector extensions): four lanes with SSE2, the baseline of every x86-64, or eight
-// with AVX2, chosen at run time (tile_coverage_kernel.h, compiled once per instruction set).
+// in vectors (GCC vector extensions): four lanes with SSE2, the baseline of every x86-64, eight
+// with AVX2 or sixteen with AVX-512, chosen at run time (tile_coverage_kernel.h, compiled once per
+// instruction set).
 //
 // Edge values are integers. A triangle whose vertices span little (most of a dense mesh's) keeps
 // every edge value of its bounding box within 32 bits, and steps them in 32-bit lanes; larger
@@ -43,7 +44,7 @@ struct TriangleColours {
 // Where the Phong kernel appends the pixels that pass: each one's index in the tile
 // (y - y0) * stride + (x - x0) and its six varyings, one plane each, triangle after triangle (a
 // triangle's own pixels, each once, in an order of the kernel's). Whole vectors are stored, so
-// the planes need room for count + the pixels of clipRect + 8 entries.
+// the planes need room for count + the pixels of clipRect + 16 entries.
 struct PixelStream {
     static constexpr int kVaryings = 6;
     std::uint32_t* pixel;
@@ -65,8 +66,9 @@ struct TriangleVaryings {
     bool negateNormal = false;
 };
 
-// Whether every edge value t can reach within its bounding box, widened by eight pixels each way
-// for the lanes a group of pixels computes beyond it, fits 32 bits: |e| <= 2 spanX spanY.
+// Whether every edge value t can reach within its bounding box, widened by sixteen pixels each
+// way for the lanes a group of pixels computes beyond it (a row group of sixteen lanes starts up
+// to fifteen pixels left of the box), fits 32 bits: |e| <= 2 spanX spanY.
 inline bool edgeValuesFit32Bits(const TriangleSetup& t) {
     // Pairwise: the three-way forms compiled to branches, which random vertex orders mispredict.
     auto span = [](const std::int32_t(&v)[3]) {
@@ -74,7 +76,7 @@ inline bool edgeValuesFit32Bits(const TriangleSetup& t) {
                std::min(std::min(v[0], v[1]), v[2]);
     };
     const std::int64_t spanX = span(t.x), spanY = span(t.y);
-    constexpr std::int64_t kMargin = 8 * kSubpixelScale;
+    constexpr std::int64_t kMargin = 16 * kSubpixelScale;
     return (spanX + kMargin) * (spanY + kMargin) < (std::int64_t{1} << 29);
 }
 
@@ -91,9 +93,11 @@ using TileVaryingsFn = std::uint64_t (*)(const TriangleSetup& t, const PixelRect
                                          const TileStreamTarget& target,
                                          const TriangleVaryings& varyings);
 
-// The implementations for this CPU (AVX2 or SSE2; SHADELAB_ISA=sse2 forces the portable ones).
+// The implementations for this CPU (AVX-512, AVX2 or SSE2: see useAvx512CoverageKernels and
+// useAvx2Kernels), and the name of their instruction set.
 TileColourFn tileColourForThisCpu();
 TileVaryingsFn tileVaryingsForThisCpu();
+const char* tileCoverageIsa();
 
 inline std::uint64_t rasterizeColourInTile(const TriangleSetup& t, const PixelRect& clipRect,
                                            const TileColourTarget& target,
@@ -118,6 +122,10 @@ std::uint64_t rasterizeVaryingsInTileSse2(const TriangleSetup&, const PixelRect&
                                           const TileStreamTarget&, const TriangleVaryings&);
 std::uint64_t rasterizeVaryingsInTileAvx2(const TriangleSetup&, const PixelRect&,
                                           const TileStreamTarget&, const TriangleVaryings&);
+std::uint64_t rasterizeColourInTileAvx512(const TriangleSetup&, const PixelRect&,
+                                          const TileColourTarget&, const TriangleColours&);
+std::uint64_t rasterizeVaryingsInTileAvx512(const TriangleSetup&, const PixelRect&,
+                                            const TileStreamTarget&, const TriangleVaryings&);
 }  // namespace detail
 
 }  // namespace shadelab

@@ -1,7 +1,5 @@
-// Tile coverage eight lanes at a time, for CPUs with AVX2 (this file is compiled with -mavx2 and
-// without FMA; see tile_coverage_kernel.h). Eight, not sixteen, even where AVX-512 exists: the
-// dense meshes' triangles are a few pixels wide, so wider groups would mostly compute lanes
-// outside them.
+// Tile coverage eight lanes at a time, for CPUs with AVX2 but not AVX-512 (this file is compiled
+// with -mavx2 and without FMA; see tile_coverage_kernel.h).
 #include "shadelab/raster/tile_coverage_kernel.h"
 
 namespace shadelab::detail {

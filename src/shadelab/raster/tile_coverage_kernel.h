@@ -4,6 +4,8 @@
 // for other callers (the build checks the object's symbols, tests/raster/sources.cmake).
 #pragma once
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -28,6 +30,11 @@ template <>
 struct CoverageVectors<8> {
     typedef float Float __attribute__((vector_size(32)));
     typedef std::int32_t Int __attribute__((vector_size(32)));
+};
+template <>
+struct CoverageVectors<16> {
+    typedef float Float __attribute__((vector_size(64)));
+    typedef std::int32_t Int __attribute__((vector_size(64)));
 };
 
 // N exact edge values in doubles, for large triangles, in vectors of four: GCC splits an
@@ -56,9 +63,19 @@ struct EdgeDoubles {
         if constexpr (N == 4) {
             return __builtin_convertvector(part[0], Float4);
         } else {
-            const Float4 low = __builtin_convertvector(part[0], Float4),
-                         high = __builtin_convertvector(part[1], Float4);
-            return __builtin_shufflevector(low, high, 0, 1, 2, 3, 4, 5, 6, 7);
+            using Float8 = CoverageVectors<8>::Float;
+            auto eight = [&](int q) {
+                const Float4 low = __builtin_convertvector(part[q], Float4),
+                             high = __builtin_convertvector(part[q + 1], Float4);
+                return __builtin_shufflevector(low, high, 0, 1, 2, 3, 4, 5, 6, 7);
+            };
+            if constexpr (N == 8) {
+                return eight(0);
+            } else {
+                const Float8 low = eight(0), high = eight(2);
+                return __builtin_shufflevector(low, high, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12,
+                                               13, 14, 15);
+            }
         }
     }
 };
@@ -72,8 +89,8 @@ constexpr V laneIndices(std::integer_sequence<int, I...>) {
 }
 
 // Where a group's lanes lie in the tile's buffers, from its first pixel: N pixels of one row
-// (RowAccess), or four pixels of one row and the four below them (StampAccess, eight lanes), for
-// triangles at most four pixels wide, which would leave most of a row's lanes idle.
+// (RowAccess), or four pixels of each of N / 4 rows (StampAccess, eight or sixteen lanes), for
+// triangles at most eight pixels wide, which would leave most of a row's lanes idle.
 template <int N>
 struct RowAccess {
     using FloatN = typename CoverageVectors<N>::Float;
@@ -88,25 +105,53 @@ struct RowAccess {
     void store(float* p, FloatN v) const { __builtin_memcpy(p, &v, sizeof v); }
 };
 
+template <int N>
 struct StampAccess {
-    using FloatN = CoverageVectors<8>::Float;
-    using IntN = CoverageVectors<8>::Int;
+    static constexpr int kRows = N / 4;
+    using FloatN = typename CoverageVectors<N>::Float;
+    using IntN = typename CoverageVectors<N>::Int;
     std::ptrdiff_t stride;
     IntN offsets;
-    explicit StampAccess(int rowStride)
-        : stride(rowStride),
-          offsets{0, 1, 2, 3, rowStride, rowStride + 1, rowStride + 2, rowStride + 3} {}
+    explicit StampAccess(int rowStride) : stride(rowStride) {
+        const IntN lane = laneIndices<IntN>(std::make_integer_sequence<int, N>{});
+        offsets = (lane & 3) + (lane >> 2) * rowStride;
+    }
     FloatN load(const float* p) const {
-        Float4 top, bottom;
-        __builtin_memcpy(&top, p, sizeof top);
-        __builtin_memcpy(&bottom, p + stride, sizeof bottom);
-        return __builtin_shufflevector(top, bottom, 0, 1, 2, 3, 4, 5, 6, 7);
+        Float4 row[kRows];
+        for (int r = 0; r < kRows; ++r) __builtin_memcpy(&row[r], p + r * stride, sizeof row[r]);
+        const auto top = __builtin_shufflevector(row[0], row[1], 0, 1, 2, 3, 4, 5, 6, 7);
+        if constexpr (kRows == 2) {
+            return top;
+        } else {
+            const auto bottom = __builtin_shufflevector(row[2], row[3], 0, 1, 2, 3, 4, 5, 6, 7);
+            return __builtin_shufflevector(top, bottom, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12,
+                                           13, 14, 15);
+        }
     }
     void store(float* p, FloatN v) const {
-        const Float4 top = __builtin_shufflevector(v, v, 0, 1, 2, 3),
-                     bottom = __builtin_shufflevector(v, v, 4, 5, 6, 7);
-        __builtin_memcpy(p, &top, sizeof top);
-        __builtin_memcpy(p + stride, &bottom, sizeof bottom);
+        for (int r = 0; r < kRows; ++r) {
+            Float4 row;
+            if constexpr (kRows == 2) {
+                row = r == 0 ? __builtin_shufflevector(v, v, 0, 1, 2, 3)
+                             : __builtin_shufflevector(v, v, 4, 5, 6, 7);
+            } else {
+                switch (r) {
+                    case 0:
+                        row = __builtin_shufflevector(v, v, 0, 1, 2, 3);
+                        break;
+                    case 1:
+                        row = __builtin_shufflevector(v, v, 4, 5, 6, 7);
+                        break;
+                    case 2:
+                        row = __builtin_shufflevector(v, v, 8, 9, 10, 11);
+                        break;
+                    default:
+                        row = __builtin_shufflevector(v, v, 12, 13, 14, 15);
+                        break;
+                }
+            }
+            __builtin_memcpy(p + r * stride, &row, sizeof row);
+        }
     }
 };
 
@@ -230,7 +275,8 @@ struct VaryingsWrite {
     using FloatN = typename CoverageVectors<N>::Float;
     using IntN = typename CoverageVectors<N>::Int;
     static constexpr int K = PixelStream::kVaryings;
-    static constexpr PackingShuffles<N> kPacking{};
+    // Sixteen lanes pack with AVX-512's compress (a table of shuffles would take 4 MB).
+    static constexpr PackingShuffles<(N <= 8 ? N : 1)> kPacking{};
     // The stream in locals, as ColourWrite's planes; count is written back by finish().
     float* plane[K];
     std::uint32_t* pixelOut;
@@ -254,16 +300,27 @@ struct VaryingsWrite {
                     FloatN b1, FloatN b2) const {
         FloatN w[3];
         weights(b0, b1, b2, w);
-        IntN pack;
-        __builtin_memcpy(&pack, kPacking.lanes[passBits], sizeof pack);
+        // The lanes that passed, moved to the front.
+        IntN pack{};
+        if constexpr (N <= 8) __builtin_memcpy(&pack, kPacking.lanes[passBits], sizeof pack);
+        auto packed = [&](auto v) {
+            if constexpr (N <= 8) {
+                return __builtin_shuffle(v, pack);
+            } else if constexpr (std::is_same_v<decltype(v), FloatN>) {
+                return reinterpret_cast<FloatN>(
+                    _mm512_maskz_compress_ps(static_cast<__mmask16>(passBits), v));
+            } else {
+                return reinterpret_cast<IntN>(_mm512_maskz_compress_epi32(
+                    static_cast<__mmask16>(passBits), reinterpret_cast<__m512i>(v)));
+            }
+        };
         for (int k = 0; k < K; ++k) {
             FloatN value = w[0] * vertex(0, k) + w[1] * vertex(1, k) + w[2] * vertex(2, k);
             if (k >= 3 && negateNormal) value = -value;
-            value = __builtin_shuffle(value, pack);
+            value = packed(value);
             __builtin_memcpy(plane[k] + count, &value, sizeof value);
         }
-        const IntN pixels =
-            __builtin_shuffle(IntN{} + static_cast<std::int32_t>(pixel) + access.offsets, pack);
+        const IntN pixels = packed(IntN{} + static_cast<std::int32_t>(pixel) + access.offsets);
         __builtin_memcpy(pixelOut + count, &pixels, sizeof pixels);
         count += static_cast<std::uint32_t>(__builtin_popcount(passBits));
     }
@@ -311,7 +368,11 @@ inline EdgeSetup32 edgeSetup32(const TriangleSetup& t, int x, int y) {
 // register).
 template <int N, int K>
 inline typename CoverageVectors<N>::Int laneOf(Int4 v) {
-    if constexpr (N == 8)
+    if constexpr (N == 16)
+        // (GCC builds the sixteen-lane shuffle through the stack: a store and a load that stall.)
+        return reinterpret_cast<typename CoverageVectors<N>::Int>(_mm512_maskz_broadcastd_epi32(
+            0xffff, reinterpret_cast<__m128i>(__builtin_shufflevector(v, v, K, K, K, K))));
+    else if constexpr (N == 8)
         return __builtin_shufflevector(v, v, K, K, K, K, K, K, K, K);
     else
         return __builtin_shufflevector(v, v, K, K, K, K);
@@ -355,7 +416,9 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
     std::uint64_t passed = 0;
     // One bit per lane (movmskps): a horizontal test in one instruction.
     auto laneBits = [](IntN mask) {
-        if constexpr (N == 8)
+        if constexpr (N == 16)
+            return static_cast<int>(_mm512_movepi32_mask(reinterpret_cast<__m512i>(mask)));
+        else if constexpr (N == 8)
             return __builtin_ia32_movmskps256(reinterpret_cast<FloatN>(mask));
         else
             return __builtin_ia32_movmskps(reinterpret_cast<FloatN>(mask));
@@ -391,17 +454,20 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
         return static_cast<std::ptrdiff_t>(y - tileY0) * stride - tileX0;
     };
 
-    if constexpr (N == 8) {
-        // At most eight pixels wide: 4x2 stamps, two rows per group, one or two stamps side by
-        // side (a dense mesh's triangles cover a few pixels over two to five rows, a few lanes
-        // of each row's group). The stamps stay inside the tile's buffers (stride x stride
-        // pixels): moved left at its right edge, and up by a row when an odd number of rows ends
-        // at its bottom; the lanes outside the bounds, and those of a second stamp moved over the
-        // first, are masked off. Edge values in 32 bits (edgeSetup32): the stamps reach at most
-        // three pixels beyond the bounds, inside the margin of edgeValuesFit32Bits.
+    if constexpr (N >= 8) {
+        // At most eight pixels wide: stamps four pixels wide and N / 4 rows tall (4x2 with eight
+        // lanes, 4x4 with sixteen), one or two side by side (a dense mesh's triangles cover a
+        // few pixels over two to eight rows, a few lanes of each row's group). The stamps stay
+        // inside the tile's buffers (stride x stride pixels): moved left at its right edge, and
+        // up, all of them, by the rows the last would reach below its bottom; the lanes outside
+        // the bounds, and those of a second stamp moved over the first, are masked off. Edge
+        // values in 32 bits (edgeSetup32): the stamps reach at most three pixels beyond the
+        // bounds, inside the margin of edgeValuesFit32Bits.
         auto stamps = [&](auto columnsTag) {
             constexpr int kColumns = decltype(columnsTag)::value;
-            const int stampY = ((y1 - y0) & 1) != 0 && y1 == tileY0 + stride ? y0 - 1 : y0;
+            constexpr int kStampRows = StampAccess<N>::kRows;
+            const int stampedRows = (y1 - y0 + kStampRows - 1) / kStampRows * kStampRows;
+            const int stampY = std::min(y0, tileY0 + stride - stampedRows);
             const IntN columnOfLane = lane & 3, rowOfLane = lane >> 2;
             int stampX[kColumns];
             IntN inColumns[kColumns];
@@ -418,13 +484,13 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
                 const IntN stepX = laneOf<N, i>(edges.stepX);
                 e[i] = laneOf<N, i>(edges.start) + columnOfLane * stepX +
                        rowOfLane * laneOf<N, i>(edges.stepY);
-                stampStep[i] = laneOf<N, i>(edges.stepY + edges.stepY);
+                stampStep[i] = laneOf<N, i>(edges.stepY * kStampRows);
                 below[i] = laneOf<N, i>(edges.below);
                 if constexpr (kColumns == 2) nextColumns[i] = stepX * (stampX[1] - stampX[0]);
             });
-            const StampAccess stampAccess(stride);
+            const StampAccess<N> stampAccess(stride);
             const auto write = makeWrite(std::false_type{});
-            for (int y = stampY; y < y1; y += 2) {
+            for (int y = stampY; y < y1; y += kStampRows) {
                 const IntN row = IntN{} + y + rowOfLane;
                 const IntN inRows = (row > y0 - 1) & (row < y1);
                 for (int c = 0; c < kColumns; ++c) {
