@@ -1,3 +1,4 @@
 list(APPEND SHADELAB_TEST_SOURCES
+  core/parallel_test.cpp
   core/text_parse_test.cpp
 )

@@ -11,9 +11,18 @@
 // thread that runs out of work, and a caller waiting for its helpers, first spin for a short
 // while (kSpin) on an atomic before sleeping: a call that follows soon finds its helpers awake.
 //
-// The caller always runs tasks itself, claiming indices from the same atomic counter as the
-// helpers, so a call completes even when every pool thread is busy elsewhere (concurrent callers,
-// or a task that itself calls parallelFor): helpers only ever speed it up.
+// Tasks are dealt in contiguous blocks, one per thread (the caller takes the first), each taken
+// from its front by its owner, and from its back by a thread that has finished its own block.
+// A frame's stages share their partition that way: the vertex stage's chunk i, the set-up's range
+// i and the back end's tile i fall to the same thread whenever their indices run in the same
+// order (a mesh's triangles near its vertices, their tiles near each other), so each thread
+// mostly reads what it wrote itself, from its own cache. Handing tasks out from one shared
+// counter interleaved them between the threads: every stage then read half its input from the
+// other core's cache, and the 1M-triangle sphere's frames were 12-15% slower.
+//
+// The caller always runs tasks itself, and steals from every block, so a call completes even when
+// every pool thread is busy elsewhere (concurrent callers, or a task that itself calls
+// parallelFor): helpers only ever speed it up.
 #include "shadelab/core/parallel.h"
 
 #include <immintrin.h>
@@ -22,8 +31,10 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <deque>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <system_error>
 #include <thread>
@@ -35,25 +46,66 @@ int hardwareThreads() { return std::max(1u, std::thread::hardware_concurrency())
 
 namespace {
 
-// One parallelFor call: its tasks, handed out by an atomic counter.
+// A block of task indices [front, back), taken from either end: both ends in one atomic word,
+// so that the owner and a thief never take the same index.
+class alignas(64) TaskBlock {
+public:
+    void assign(int front, int back) { ends_.store(pack(front, back), std::memory_order_relaxed); }
+    // The next index from the front (the owner's) or the back (a thief's); false once empty.
+    bool take(bool fromFront, int& index) {
+        std::uint64_t ends = ends_.load(std::memory_order_relaxed);
+        for (;;) {
+            const int front = static_cast<int>(ends & 0xffffffffu),
+                      back = static_cast<int>(ends >> 32);
+            if (front >= back) return false;
+            const std::uint64_t next = fromFront ? pack(front + 1, back) : pack(front, back - 1);
+            if (ends_.compare_exchange_weak(ends, next, std::memory_order_relaxed)) {
+                index = fromFront ? front : back - 1;
+                return true;
+            }
+        }
+    }
+
+private:
+    static std::uint64_t pack(int front, int back) {
+        return static_cast<std::uint32_t>(front) | std::uint64_t{static_cast<std::uint32_t>(back)}
+                                                       << 32;
+    }
+    std::atomic<std::uint64_t> ends_{0};
+};
+
+// One parallelFor call: its tasks, in one block per thread that may run them.
 struct Job {
     const std::function<void(int)>* task;
     int taskCount;
-    int helpersWanted;  // pool threads that may join (the caller is the other one)
-    std::atomic<int> next{0};
+    int helpersWanted;      // pool threads that may join (the caller is the other one)
     int helpersJoined = 0;  // under the pool's mutex
     // Changed under the pool's mutex, read without it by the caller's spin.
     std::atomic<int> helpersActive{0};
+    std::unique_ptr<TaskBlock[]> blocks;  // helpersWanted + 1 of them
     std::exception_ptr failure;
     std::mutex failureMutex;
 
-    void runTasks() {
-        for (int i; (i = next.fetch_add(1, std::memory_order_relaxed)) < taskCount;) {
-            try {
-                (*task)(i);
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(failureMutex);
-                if (!failure) failure = std::current_exception();
+    void dealBlocks() {
+        const int parts = helpersWanted + 1;
+        blocks.reset(new TaskBlock[parts]);
+        for (int b = 0; b < parts; ++b)
+            blocks[b].assign(static_cast<int>(std::int64_t{b} * taskCount / parts),
+                             static_cast<int>(std::int64_t{b + 1} * taskCount / parts));
+    }
+    // The tasks of block `slot` (the caller's 0, the helpers' 1, 2, ... in the order they
+    // joined), then those left at the back of the others.
+    void runTasks(int slot) {
+        const int parts = helpersWanted + 1;
+        for (int k = 0; k < parts; ++k) {
+            TaskBlock& block = blocks[(slot + k) % parts];
+            for (int i; block.take(k == 0, i);) {
+                try {
+                    (*task)(i);
+                } catch (...) {
+                    std::lock_guard<std::mutex> lock(failureMutex);
+                    if (!failure) failure = std::current_exception();
+                }
             }
         }
     }
@@ -105,7 +157,7 @@ public:
             queued_.store(static_cast<int>(queue_.size()), std::memory_order_release);
         }
         workAvailable_.notify_all();
-        job.runTasks();
+        job.runTasks(0);
         // Every index is claimed: take the job off the queue so that no helper joins late, and
         // wait for the helpers still running its last tasks.
         std::unique_lock<std::mutex> lock(mutex_);
@@ -133,12 +185,13 @@ private:
             if (stopping_) return;
             Job* job = queue_.front();
             ++job->helpersActive;
-            if (++job->helpersJoined >= job->helpersWanted) {
+            const int slot = ++job->helpersJoined;
+            if (slot >= job->helpersWanted) {
                 queue_.pop_front();
                 queued_.store(static_cast<int>(queue_.size()), std::memory_order_release);
             }
             lock.unlock();
-            job->runTasks();
+            job->runTasks(slot);
             lock.lock();
             if (--job->helpersActive == 0) helperFinished_.notify_all();
         }
@@ -171,6 +224,7 @@ void parallelFor(int taskCount, int threadCount, const std::function<void(int)>&
     job.task = &task;
     job.taskCount = taskCount;
     job.helpersWanted = threadCount - 1;
+    job.dealBlocks();
     pool().run(job);
     if (job.failure) std::rethrow_exception(job.failure);
 }
