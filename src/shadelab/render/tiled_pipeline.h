@@ -141,7 +141,15 @@ struct BinnedRange {
     struct Entry {
         std::uint32_t index, tile;
     };
+    // The tiles of a triangle in several, first to last column and row, one for each entry of
+    // kSeveralTiles in order: binRange reading them from the triangles' records instead, which
+    // the set-up has just streamed out to memory, missed the cache for every one (a tenth of the
+    // bunny's triangles).
+    struct TileSpan {
+        std::uint16_t column0, row0, column1, row1;
+    };
     std::vector<Entry> triangles;
+    std::vector<TileSpan> spans;
     std::vector<float> clippedVaryings;
     // Counted as the triangles are appended (countTiles), then prefix sums (binRange).
     std::vector<std::uint32_t> binStart;
@@ -151,6 +159,7 @@ struct BinnedRange {
     // Empties the range for a new frame.
     void clear(const TileGrid& grid) {
         triangles.clear();
+        spans.clear();
         clippedVaryings.clear();
         binStart.assign(grid.count() + 1, 0);
         counters = {};
@@ -173,6 +182,10 @@ struct BinnedRange {
         }
         for (unsigned ty = ty0; ty <= ty1; ++ty)
             for (unsigned tx = tx0; tx <= tx1; ++tx) ++binStart[ty * columns + tx + 1];
+        // Under 2^16: kMaxImageSide samples times SSAA 16 at most is 4096 tiles a side.
+        static_assert(kMaxImageSide * 16 / kTileSize < 0x10000);
+        spans.push_back({static_cast<std::uint16_t>(tx0), static_cast<std::uint16_t>(ty0),
+                         static_cast<std::uint16_t>(tx1), static_cast<std::uint16_t>(ty1)});
         return kSeveralTiles;
     }
     // Appends a triangle in tile (countTiles') to the range, taking a new block of the store
@@ -190,22 +203,23 @@ struct BinnedRange {
 // A counting sort by tile, which keeps each tile's triangles in submission order: the counts
 // made as the triangles were appended (countTiles) to bin starts, then the store indices into
 // their bins.
-inline void binRange(BinnedRange& range, const TriangleStore& store, const TileGrid& grid) {
+inline void binRange(BinnedRange& range, const TileGrid& grid) {
     std::vector<std::uint32_t>& start = range.binStart;
     for (int i = 0; i < grid.count(); ++i) start[i + 1] += start[i];
     range.order.resize(start[grid.count()]);
     thread_local std::vector<std::uint32_t> fill;
     fill.assign(start.begin(), start.end() - 1);
     std::uint32_t* const order = range.order.data();
+    const BinnedRange::TileSpan* span = range.spans.data();
     for (const BinnedRange::Entry& entry : range.triangles) {
         const std::uint32_t i = entry.index;
         if (entry.tile != BinnedRange::kSeveralTiles) {
             order[fill[entry.tile]++] = i;
             continue;
         }
-        const PixelRect& b = store[i].setup.bounds;
-        for (int ty = b.y0 / kTileSize; ty <= (b.y1 - 1) / kTileSize; ++ty)
-            for (int tx = b.x0 / kTileSize; tx <= (b.x1 - 1) / kTileSize; ++tx)
+        const BinnedRange::TileSpan& tiles = *span++;
+        for (int ty = tiles.row0; ty <= tiles.row1; ++ty)
+            for (int tx = tiles.column0; tx <= tiles.column1; ++tx)
                 order[fill[ty * grid.columns + tx]++] = i;
     }
 }
@@ -322,7 +336,7 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
         _mm_sfence();  // the streamed records are ordered before the range's task ends
         if constexpr (kBatchedFaces)
             lightFacesInBatches(mesh, vs, shader, normalFromObject, faces, store, range);
-        binRange(range, store, grid);
+        binRange(range, grid);
     });
     for (const BinnedRange& range : ranges) {
         target.addCounters(range.counters);
