@@ -143,8 +143,8 @@ struct BinnedRange {
     };
     // The tiles of a triangle in several, first to last column and row, one for each entry of
     // kSeveralTiles in order: binRange reading them from the triangles' records instead, which
-    // the set-up has just streamed out to memory, missed the cache for every one (a tenth of the
-    // bunny's triangles).
+    // the set-up has just streamed out to memory, missed the cache for every one (several
+    // thousand of the bunny's 31,000 drawn triangles).
     struct TileSpan {
         std::uint16_t column0, row0, column1, row1;
     };
