@@ -13,6 +13,12 @@ add_test(NAME PortableKernels.TiledPipelineRenderersAndGoldenImages
   COMMAND shadelab_tests "--gtest_filter=TiledPipeline.*:Renderer*:Golden*")
 set_tests_properties(PortableKernels.TiledPipelineRenderersAndGoldenImages PROPERTIES
   ENVIRONMENT SHADELAB_ISA=sse2 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# The same through the AVX2 kernels, which a CPU with AVX-512 would otherwise never render a frame
+# with either: it takes the AVX-512 tile coverage by default.
+add_test(NAME Avx2Kernels.TiledPipelineRenderersAndGoldenImages
+  COMMAND shadelab_tests "--gtest_filter=TiledPipeline.*:Renderer*:Golden*")
+set_tests_properties(Avx2Kernels.TiledPipelineRenderersAndGoldenImages PROPERTIES
+  ENVIRONMENT SHADELAB_ISA=avx2 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # As for the other kernels: the AVX2 vertex-stage object must define no global symbol but its
 # entry points.
