@@ -1,7 +1,9 @@
-// The body of the tile coverage (tile_coverage.h) for N lanes, included by one source file per
-// instruction set, each compiled with its own flags; everything it calls is inlined into the
-// entry point there (flatten), so that no function built for AVX2 can be picked by the linker
-// for other callers (the build checks the object's symbols, tests/raster/sources.cmake).
+// The body of the tile coverage (tile_coverage.h) for N = 4, 8 or 16 lanes, included by one
+// source file per instruction set, each compiled with its own flags; everything it calls is
+// inlined into the entry point there (flatten), so that no function built for AVX2 or AVX-512 can
+// be picked by the linker for other callers (the build checks the objects' symbols,
+// tests/raster/sources.cmake). The few AVX-512 intrinsics sit in branches that only N = 16
+// instantiates.
 #pragma once
 
 #include <immintrin.h>
