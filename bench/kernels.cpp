@@ -10,6 +10,7 @@
 #include <cmath>
 #include <vector>
 
+#include "shadelab/core/cpu_features.h"
 #include "shadelab/raster/tile_coverage.h"
 #include "shadelab/raster/tile_encode.h"
 #include "shadelab/render/geometry_stage.h"
@@ -219,9 +220,7 @@ BENCHMARK_CAPTURE(varyings, avx512_tile, detail::rasterizeVaryingsInTileAvx512, 
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     // Skip the variants this CPU cannot run (the coverage kernels need AVX-512 BW, DQ and VL too).
-    if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("avx512bw") ||
-        !__builtin_cpu_supports("avx512dq") || !__builtin_cpu_supports("avx512vl"))
-        benchmark::SetBenchmarkFilter("-.*avx512.*");
+    if (!shadelab::cpuHasAvx512Coverage()) benchmark::SetBenchmarkFilter("-.*avx512.*");
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
 }

@@ -15,6 +15,8 @@
 #include <random>
 #include <vector>
 
+#include "shadelab/core/cpu_features.h"
+
 namespace shadelab {
 namespace {
 
@@ -104,12 +106,6 @@ void expectSameAsReferenceWith(TileColourFn kernel,
                   0)
             << "triangle " << number;
     }
-}
-
-// Whether this CPU can run the sixteen-lane kernels (what useAvx512CoverageKernels asks of it).
-bool cpuHasAvx512Coverage() {
-    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-           __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
 }
 
 // The colour kernel's implementations: four lanes (SSE2) and, where the CPU has them, eight

@@ -18,15 +18,18 @@ bool useAvx2Kernels() {
 #endif
 }
 
-bool useAvx512CoverageKernels() {
+bool cpuHasAvx512Coverage() {
 #if defined(__x86_64__) || defined(__i386__)
-    const std::string_view forced = forcedIsa();
-    return forced != "sse2" && forced != "avx2" && __builtin_cpu_supports("avx512f") &&
-           __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq") &&
-           __builtin_cpu_supports("avx512vl");
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+           __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
 #else
     return false;
 #endif
+}
+
+bool useAvx512CoverageKernels() {
+    const std::string_view forced = forcedIsa();
+    return forced != "sse2" && forced != "avx2" && cpuHasAvx512Coverage();
 }
 
 }  // namespace shadelab

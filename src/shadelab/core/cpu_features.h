@@ -14,6 +14,10 @@ std::string_view forcedIsa();
 // Whether the AVX2 kernels run: the CPU has AVX2 and SHADELAB_ISA is not "sse2".
 bool useAvx2Kernels();
 
+// Whether the CPU has what the AVX-512 tile coverage needs: AVX-512 F, BW, DQ and VL (whatever
+// SHADELAB_ISA says; the tests and the kernel benchmark run every variant the CPU can).
+bool cpuHasAvx512Coverage();
+
 // Whether the AVX-512 tile coverage runs (raster/tile_coverage.h): the CPU has AVX-512 F, BW, DQ
 // and VL, and SHADELAB_ISA is neither "sse2" nor "avx2". It is the default where it exists, as
 // it was the faster on the benchmarks' machine (bench/README.md), unlike the AVX-512 lighting.

@@ -131,30 +131,16 @@ struct StampAccess {
         }
     }
     void store(float* p, FloatN v) const {
-        for (int r = 0; r < kRows; ++r) {
-            Float4 row;
-            if constexpr (kRows == 2) {
-                row = r == 0 ? __builtin_shufflevector(v, v, 0, 1, 2, 3)
-                             : __builtin_shufflevector(v, v, 4, 5, 6, 7);
-            } else {
-                switch (r) {
-                    case 0:
-                        row = __builtin_shufflevector(v, v, 0, 1, 2, 3);
-                        break;
-                    case 1:
-                        row = __builtin_shufflevector(v, v, 4, 5, 6, 7);
-                        break;
-                    case 2:
-                        row = __builtin_shufflevector(v, v, 8, 9, 10, 11);
-                        break;
-                    default:
-                        row = __builtin_shufflevector(v, v, 12, 13, 14, 15);
-                        break;
-                }
-            }
-            __builtin_memcpy(p + r * stride, &row, sizeof row);
+        [&]<int... R>(std::integer_sequence<int, R...>) {
+            (storeRow(p + R * stride,
+                      __builtin_shufflevector(v, v, 4 * R, 4 * R + 1, 4 * R + 2, 4 * R + 3)),
+             ...);
         }
+        (std::make_integer_sequence<int, kRows>{});
     }
+
+private:
+    static void storeRow(float* p, Float4 row) { __builtin_memcpy(p, &row, sizeof row); }
 };
 
 // v in every lane: a broadcast (FloatN{} + v is an addition the compiler must keep, as it turns

@@ -200,6 +200,13 @@ struct BinnedRange {
     }
 };
 
+// Where a record's vertices' varyings lie (at varyingOffset from there): in the range's own store
+// for the pieces of a clipped triangle, else in the vertex stage's output.
+inline const float* varyingsOf(const TileTriangle& t, const BinnedRange& range,
+                               const VertexStageOutput& vertices) {
+    return t.clippedVaryings ? range.clippedVaryings.data() : vertices.varyings.data();
+}
+
 // A counting sort by tile, which keeps each tile's triangles in submission order: the counts
 // made as the triangles were appended (countTiles) to bin starts, then the store indices into
 // their bins.
@@ -544,10 +551,8 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                 if constexpr (K > 0)
                     if (i + kVaryingsAhead < count) {
                         const BinnedTriangle& soon = listed[i + kVaryingsAhead];
-                        const float* varyings =
-                            soon.triangle->clippedVaryings
-                                ? soon.range->clippedVaryings.data()
-                                : draws[soon.object].workspace->vertices.varyings.data();
+                        const float* varyings = varyingsOf(*soon.triangle, *soon.range,
+                                                           draws[soon.object].workspace->vertices);
                         for (int k = 0; k < 3; ++k)
                             __builtin_prefetch(varyings + soon.triangle->varyingOffset[k]);
                     }
@@ -579,9 +584,7 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                     // GouraudShader::pixel: the back colour (varyings 3-5) for a back face,
                     // else the front one.
                     const float* varyings =
-                        (t.clippedVaryings ? range.clippedVaryings.data()
-                                           : workspace.vertices.varyings.data()) +
-                        (t.backFace ? 3 : 0);
+                        varyingsOf(t, range, workspace.vertices) + (t.backFace ? 3 : 0);
                     for (int k = 0; k < 3; ++k) colours.vertex[k] = varyings + t.varyingOffset[k];
                     colours.mode = target.weights;
                 }
@@ -615,8 +618,7 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                 if (stream.count > 0 && (object != streamObject || stream.count > kStreamFlush))
                     lightStream();
                 streamObject = object;
-                const float* varyings = t.clippedVaryings ? range.clippedVaryings.data()
-                                                          : workspace.vertices.varyings.data();
+                const float* varyings = varyingsOf(t, range, workspace.vertices);
                 TriangleVaryings v;
                 for (int k = 0; k < 3; ++k) v.vertex[k] = varyings + t.varyingOffset[k];
                 v.mode = target.weights;
