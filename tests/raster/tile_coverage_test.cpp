@@ -121,6 +121,10 @@ const char* nameOf(TileColourFn kernel) {
     if (kernel == detail::rasterizeColourInTileSse2) return "sse2";
     return kernel == detail::rasterizeColourInTileAvx2 ? "avx2" : "avx512";
 }
+const char* nameOf(TileVaryingsFn kernel) {
+    if (kernel == detail::rasterizeVaryingsInTileSse2) return "sse2";
+    return kernel == detail::rasterizeVaryingsInTileAvx2 ? "avx2" : "avx512";
+}
 
 // Both implementations (colourKernels).
 void expectSameAsReference(const std::vector<std::array<RasterVertex, 3>>& triangles, int tx,
@@ -353,9 +357,7 @@ TEST(TileCoverage, VaryingsKernelStreamsThePixelsThatPassWithTheReferencesVaryin
     constexpr int K = PixelStream::kVaryings;
     constexpr std::size_t kRoom = kTile * kTile + 16;
     for (TileVaryingsFn kernel : implementations) {
-        SCOPED_TRACE(kernel == detail::rasterizeVaryingsInTileSse2   ? "sse2"
-                     : kernel == detail::rasterizeVaryingsInTileAvx2 ? "avx2"
-                                                                     : "avx512");
+        SCOPED_TRACE(nameOf(kernel));
         std::mt19937 rng(13);
         std::uniform_real_distribution<float> value(-2.0f, 2.0f);
         for (int tile : {0, 4}) {

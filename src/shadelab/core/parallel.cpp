@@ -82,12 +82,14 @@ struct Job {
     int helpersJoined = 0;  // under the pool's mutex
     // Changed under the pool's mutex, read without it by the caller's spin.
     std::atomic<int> helpersActive{0};
-    std::unique_ptr<TaskBlock[]> blocks;  // helpersWanted + 1 of them
+    std::unique_ptr<TaskBlock[]> blocks;  // blockCount() of them
     std::exception_ptr failure;
     std::mutex failureMutex;
 
+    // One block for the caller and one for each helper that may join.
+    int blockCount() const { return helpersWanted + 1; }
     void dealBlocks() {
-        const int parts = helpersWanted + 1;
+        const int parts = blockCount();
         blocks.reset(new TaskBlock[parts]);
         for (int b = 0; b < parts; ++b)
             blocks[b].assign(static_cast<int>(std::int64_t{b} * taskCount / parts),
@@ -96,7 +98,7 @@ struct Job {
     // The tasks of block `slot` (the caller's 0, the helpers' 1, 2, ... in the order they
     // joined), then those left at the back of the others.
     void runTasks(int slot) {
-        const int parts = helpersWanted + 1;
+        const int parts = blockCount();
         for (int k = 0; k < parts; ++k) {
             TaskBlock& block = blocks[(slot + k) % parts];
             for (int i; block.take(k == 0, i);) {
