@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <random>
 
 namespace shadelab {
 namespace {
@@ -205,6 +207,45 @@ TEST(Illumination, ZeroNormalGivesAmbientOnlyAndNeverNaN) {
     // Light exactly at the surface point: no direction to it, still finite.
     c = evaluateIllumination(s, m, {0, 0, 0}, {0, 0, 1});
     EXPECT_TRUE(isFinite(c));
+}
+
+// The model normalises with Newton steps (inverseLengthOrZeroLanes), not a square root and a
+// division: it must be as accurate as they are, within 2^-22 of each component of the unit
+// vector (they reach 3.1 units of 2^-24 on these vectors), and exact on the easy ones.
+TEST(Illumination, NormalisationIsAsAccurateAsASquareRootAndADivision) {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<float> component(-1.0f, 1.0f);
+    std::uniform_int_distribution<int> exponent(-55, 55);
+    double worst = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const float scale = std::ldexp(1.0f, exponent(random));
+        const Vec3 a{component(random) * scale, component(random) * scale,
+                     component(random) * scale};
+        const Vec3 n = normalizeForShading(a);
+        const double in[3] = {a.x, a.y, a.z};
+        const double length = std::sqrt(in[0] * in[0] + in[1] * in[1] + in[2] * in[2]);
+        const float got[3] = {n.x, n.y, n.z};
+        for (int k = 0; k < 3; ++k) {
+            const double exact = in[k] / length;
+            if (exact != 0) worst = std::max(worst, std::fabs(double{got[k]} / exact - 1));
+        }
+    }
+    EXPECT_LE(worst, 0x1p-22) << "worst relative error " << worst;
+    EXPECT_EQ(normalizeForShading({0, 0, 2}), (Vec3{0, 0, 1}));
+    EXPECT_EQ(normalizeForShading({0, -0.25f, 0}), (Vec3{0, -1, 0}));
+    EXPECT_EQ(normalizeForShading({3, 4, 0}), (Vec3{0.6f, 0.8f, 0}));
+}
+
+// Vectors that have no direction in floats give the zero normal (ambient only), never NaN.
+TEST(Illumination, VectorsTooSmallOrTooLargeToNormaliseGiveZero) {
+    const float inf = std::numeric_limits<float>::infinity();
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    for (Vec3 a : {Vec3{0, 0, 0}, Vec3{0x1p-64f, 0, 0}, Vec3{0, 1e-30f, 1e-30f}, Vec3{1e30f, 0, 0},
+                   Vec3{inf, 0, 0}, Vec3{0, nan, 1}})
+        EXPECT_EQ(normalizeForShading(a), (Vec3{0, 0, 0})) << a.x << " " << a.y << " " << a.z;
+    // The smallest and largest lengths that do normalise.
+    EXPECT_EQ(normalizeForShading({0x1p-63f, 0, 0}), (Vec3{1, 0, 0}));
+    EXPECT_EQ(normalizeForShading({0, 0, -1e19f}), (Vec3{0, 0, -1}));
 }
 
 }  // namespace

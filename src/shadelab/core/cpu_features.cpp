@@ -27,9 +27,21 @@ bool cpuHasAvx512Coverage() {
 #endif
 }
 
-bool useAvx512CoverageKernels() {
+namespace {
+bool avx512NotRefused() {
     const std::string_view forced = forcedIsa();
-    return forced != "sse2" && forced != "avx2" && cpuHasAvx512Coverage();
+    return forced != "sse2" && forced != "avx2";
+}
+}  // namespace
+
+bool useAvx512CoverageKernels() { return avx512NotRefused() && cpuHasAvx512Coverage(); }
+
+bool useAvx512Lighting() {
+#if defined(__x86_64__) || defined(__i386__)
+    return avx512NotRefused() && __builtin_cpu_supports("avx512f");
+#else
+    return false;
+#endif
 }
 
 }  // namespace shadelab

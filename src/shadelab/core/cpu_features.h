@@ -7,8 +7,7 @@
 namespace shadelab {
 
 // SHADELAB_ISA, or "" where it is not set: "sse2" forces the portable kernels, "avx2" the AVX2
-// ones, "avx512" adds the AVX-512 lighting (shading/illumination_batch.cpp), to compare them on
-// one machine.
+// ones, to compare them on one machine; any other value (such as "avx512") changes nothing.
 std::string_view forcedIsa();
 
 // Whether the AVX2 kernels run: the CPU has AVX2 and SHADELAB_ISA is not "sse2".
@@ -20,7 +19,11 @@ bool cpuHasAvx512Coverage();
 
 // Whether the AVX-512 tile coverage runs (raster/tile_coverage.h): the CPU has AVX-512 F, BW, DQ
 // and VL, and SHADELAB_ISA is neither "sse2" nor "avx2". It is the default where it exists, as
-// it was the faster on the benchmarks' machine (bench/README.md), unlike the AVX-512 lighting.
+// it was the faster on the benchmarks' machine (bench/README.md).
 bool useAvx512CoverageKernels();
+
+// Whether the AVX-512 lighting runs (shading/illumination_batch.cpp): the CPU has AVX-512 F and
+// SHADELAB_ISA is neither "sse2" nor "avx2". The default where it exists, for the same reason.
+bool useAvx512Lighting();
 
 }  // namespace shadelab

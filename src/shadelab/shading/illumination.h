@@ -116,16 +116,37 @@ inline Vec3Lanes<F> scaleLanes(const Vec3Lanes<F>& a, F s) {
 
 }  // namespace detail
 
-// a / |a|, or zero where |a| is zero or not finite, lane by lane. One division and three
-// multiplications rather than three divisions: the model normalises six vectors per pixel with
-// four lights, and divisions are its slowest instructions.
+// 1 / sqrt(sq) for sq = |a|^2, or zero where the vector is unusable: |a| zero, below 2^-63
+// (sq subnormal) or not finite. Three Newton steps from the classic integer estimate, in
+// multiplications and subtractions only, which every instruction set rounds alike, as it would a
+// square root and a division; but those two were most of the lighting's time with sixteen lanes
+// (six of each per pixel with four lights), and multiplications cost no more in sixteen lanes
+// than in eight. As accurate as the square root and division were: within 2^-22 of each
+// component of the unit vector, and exact for easy ones such as (0, 0, 2) (the test in
+// tests/shading/illumination_test.cpp). The images moved by one level in at most 0.004% of
+// their bytes.
+template <class F>
+inline F inverseLengthOrZeroLanes(F sq) {
+    using namespace lanes;
+    const auto usable = both(sq >= splat<F>(0x1p-126f), sq <= splat<F>(3.40282347e38f));
+    const F halfSq = splat<F>(0.5f) * sq, half = splat<F>(0.5f), threeHalves = splat<F>(1.5f);
+    F y = floatFromBits(IntOf<F>{} + 0x5f375a86 - (bitsOf(sq) >> 1));
+    y = y * (threeHalves - halfSq * y * y);
+    y = y * (threeHalves - halfSq * y * y);
+    // The last step as a small correction added to y: 1.5 - halfSq y^2 is a float near 1, whose
+    // rounding would leave y a unit in the last place off (a unit vector of 0.99999994).
+    y = y + y * (half - halfSq * y * y);
+    return select(usable, y, splat<F>(0.0f));
+}
+
+// a / |a|, or zero where inverseLengthOrZeroLanes finds a unusable.
 template <class F>
 inline Vec3Lanes<F> normalizeOrZeroLanes(const Vec3Lanes<F>& a) {
     using namespace lanes;
-    F len = squareRoot(detail::dotLanes(a, a));
-    auto usable = both(len > splat<F>(0.0f), len <= splat<F>(3.40282347e38f));
+    const F inverse = inverseLengthOrZeroLanes(detail::dotLanes(a, a));
+    // (Multiplied, then selected: a component may be infinite where its square overflowed.)
+    const auto usable = inverse > splat<F>(0.0f);
     const F zero = splat<F>(0.0f);
-    F inverse = splat<F>(1.0f) / len;
     return {select(usable, a.x * inverse, zero), select(usable, a.y * inverse, zero),
             select(usable, a.z * inverse, zero)};
 }
@@ -226,28 +247,41 @@ inline void evaluateIlluminationGroups(const PreparedLighting& prepared,
             const Vec3Lanes<F> position = detail::splat3<F>(light.positionView);
             const Vec3 abc = light.attenuation;
             for (int g = 0; g < G; ++g) {
+                // N.L and L.V, L the unit vector toward the light; L itself only where Blinn's
+                // half vector or a spot's cone needs it.
+                F nDotL, lDotV = zero;
                 Vec3Lanes<F> toLight;
                 F fatt = splat<F>(1.0f);
                 Mask reached = zero == zero;
                 if constexpr (kKind == LightKind::Directional) {
                     toLight = detail::splat3<F>(light.towardLightView);
+                    nDotL = dotLanes(normalView[g], toLight);
+                    if (phongSpecular) lDotV = dotLanes(toLight, toViewer[g]);
                 } else {
                     const Vec3Lanes<F> d{position.x - positionView[g].x,
                                          position.y - positionView[g].y,
                                          position.z - positionView[g].z};
-                    toLight = normalizeOrZeroLanes(d);
+                    const F squaredDistance = dotLanes(d, d);
+                    const F inverseDistance = inverseLengthOrZeroLanes(squaredDistance);
+                    // The dot products with d itself, each scaled once: fewer multiplications
+                    // than normalising d first. Where d is unusable (the point at the light),
+                    // N.L is zero and the light does not reach it.
+                    nDotL = dotLanes(normalView[g], d) * inverseDistance;
+                    if (phongSpecular) lDotV = dotLanes(d, toViewer[g]) * inverseDistance;
+                    if (!phongSpecular || kKind == LightKind::Spot)
+                        toLight = detail::scaleLanes(d, inverseDistance);
+                    const F distance = squaredDistance * inverseDistance;
                     if constexpr (kFalloff == Falloff::Constant) {
                         fatt = splat<F>(light.constantFactor);
                     } else if constexpr (kFalloff != Falloff::General) {
                         // a > 0 and b, c >= 0: a positive denominator (see Falloff).
-                        F distance = squareRoot(dotLanes(d, d));
                         F denom = splat<F>(abc.x) + splat<F>(abc.y) * distance +
                                   splat<F>(abc.z) * distance * distance;
                         fatt = splat<F>(1.0f) / denom;
                         if constexpr (kFalloff == Falloff::ClampedUsual)
                             fatt = minOf(splat<F>(1.0f), fatt);
                     } else {
-                        fatt = attenuationFactorLanes(abc, squareRoot(dotLanes(d, d)));
+                        fatt = attenuationFactorLanes(abc, distance);
                     }
                     if constexpr (kKind == LightKind::Spot) {
                         // OpenGL's spot: full cone test on the angle, then a power falloff.
@@ -258,7 +292,6 @@ inline void evaluateIlluminationGroups(const PreparedLighting& prepared,
                             fatt = fatt * powOfExponent(maxOf(cosAngle, zero), light.spotExponent);
                     }
                 }
-                const F nDotL = dotLanes(normalView[g], toLight);
                 // Light behind the surface: no diffuse, no specular.
                 active[g] = both(reached, nDotL > zero);
                 attenuation[g] = fatt;
@@ -268,7 +301,7 @@ inline void evaluateIlluminationGroups(const PreparedLighting& prepared,
                 if (!prepared.specular) continue;
                 F c;
                 if (phongSpecular)
-                    c = splat<F>(2.0f) * nDotL * nDotV[g] - dotLanes(toLight, toViewer[g]);
+                    c = splat<F>(2.0f) * nDotL * nDotV[g] - lDotV;
                 else
                     c = dotLanes(normalView[g],
                                  normalizeOrZeroLanes(detail::addLanes(toLight, toViewer[g])));

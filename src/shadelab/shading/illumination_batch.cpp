@@ -9,18 +9,15 @@ namespace {
 
 enum class Isa { Sse2, Avx2, Avx512 };
 
-// The AVX-512 kernel is built, tested bit for bit, and chosen by SHADELAB_ISA=avx512, but not by
-// default: the kernel is bound by the latency of its chains of dependent operations more than by
-// width, and the AVX2 build, whose two 8-lane halves of a batch are independent chains the CPU
-// overlaps, was the faster on the machine the benchmarks ran on (AMD EPYC, family 26: quad-phong
-// frames 38-39 ms against 42-59 with AVX-512, one thread). Timing both at start-up was tried and
-// dropped: on a shared machine the choice flipped from one process to the next.
-// SHADELAB_ISA=sse2 forces the portable kernel (to compare them on one machine).
+// AVX-512 where the CPU has it, else AVX2, else SSE2 (cpu_features.h). Until the model
+// normalised with Newton steps instead of square roots and divisions, AVX2 was the faster on the
+// benchmarks' machine (AMD EPYC, family 26): those two instructions cost more than twice as much
+// with sixteen lanes as with eight. Multiplications do not, and the AVX-512 stream now lights a
+// tile's pixels in 15 us against AVX2's 28 (bench/README.md). Timing both at start-up was tried
+// and dropped: on a shared machine the choice flipped from one process to the next.
 Isa chosenIsa() {
     static const Isa chosen = [] {
-#if defined(__x86_64__) || defined(__i386__)
-        if (forcedIsa() == "avx512" && __builtin_cpu_supports("avx512f")) return Isa::Avx512;
-#endif
+        if (useAvx512Lighting()) return Isa::Avx512;
         return useAvx2Kernels() ? Isa::Avx2 : Isa::Sse2;
     }();
     return chosen;

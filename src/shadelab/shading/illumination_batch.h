@@ -1,9 +1,9 @@
 // The illumination model for many points at once, on the widest vector unit the CPU has
-// (chosen once at start-up: AVX-512, AVX2 as the default, or the portable SSE2 build of the same
-// code): a batch of sixteen points (flat shading's faces), or a stream of any length lit where it
-// lies (Phong's pixels), both evaluated several vectors at a time (evaluateIlluminationGroups).
-// Bit for bit equal to evaluateIllumination on each point, since both are one template
-// (illumination.h).
+// (chosen once at start-up: AVX-512 where the CPU has it, else AVX2, else the portable SSE2 build
+// of the same code): a batch of sixteen points (flat shading's faces), or a stream of any length
+// lit where it lies (Phong's pixels), both evaluated several vectors at a time
+// (evaluateIlluminationGroups). Bit for bit equal to evaluateIllumination on each point, since both
+// are one template (illumination.h).
 #pragma once
 
 #include <cstdint>
