@@ -61,6 +61,31 @@ inline std::int64_t doubledSignedArea(const FixedVertex& a, const FixedVertex& b
     return std::int64_t{b.x - a.x} * (c.y - a.y) - std::int64_t{b.y - a.y} * (c.x - a.x);
 }
 
+// The pixels whose centres a triangle of vertices a, b, c may cover, clipped to the viewport
+// (empty where it covers none).
+__attribute__((always_inline)) inline PixelRect triangleBounds(const FixedVertex& a,
+                                                               const FixedVertex& b,
+                                                               const FixedVertex& c,
+                                                               const PixelRect& viewport) {
+    // Pixel (px, py) has its centre at ((px + 0.5), (py + 0.5)) pixels; it can be covered only
+    // if that centre lies within the fixed-point bounding box. In 32 bits: the coordinates stay
+    // below 2^23 in magnitude (TriangleSetup). Pairwise min and max: the three-way forms
+    // compiled to branches, which random vertex orders mispredict. Floor division by the
+    // sub-pixel scale is an arithmetic shift, which C++20 defines for negative numbers too.
+    static_assert(kSubpixelScale == 1 << kSubpixelBits);
+    constexpr std::int32_t kScale = kSubpixelScale, kHalf = kScale / 2;
+    const std::int32_t minX = std::min(std::min(a.x, b.x), c.x);
+    const std::int32_t maxX = std::max(std::max(a.x, b.x), c.x);
+    const std::int32_t minY = std::min(std::min(a.y, b.y), c.y);
+    const std::int32_t maxY = std::max(std::max(a.y, b.y), c.y);
+    return {std::max((minX - kHalf + kScale - 1) >> kSubpixelBits, viewport.x0),
+            std::max((minY - kHalf + kScale - 1) >> kSubpixelBits, viewport.y0),
+            std::min(((maxX - kHalf) >> kSubpixelBits) + 1, viewport.x1),
+            std::min(((maxY - kHalf) >> kSubpixelBits) + 1, viewport.y1)};
+}
+
+inline bool isEmpty(const PixelRect& r) { return r.x0 >= r.x1 || r.y0 >= r.y1; }
+
 // setupTriangle of (a, b, c) given their doubledSignedArea: inline, for the tiled set-up loop,
 // which has the area from its facing test.
 inline bool setupTriangleWithArea(const FixedVertex& a, const FixedVertex& b, const FixedVertex& c,
@@ -82,23 +107,8 @@ inline bool setupTriangleWithArea(const FixedVertex& a, const FixedVertex& b, co
     out.source[2] = front ? 1 : 2;
     out.doubleArea = front ? -area : area;
     out.invDoubleArea = 1.0f / static_cast<float>(out.doubleArea);
-
-    // Pixel (px, py) has its centre at ((px + 0.5), (py + 0.5)) pixels; it can be covered only
-    // if that centre lies within the fixed-point bounding box. In 32 bits: the coordinates stay
-    // below 2^23 in magnitude (TriangleSetup). Pairwise min and max: the three-way forms
-    // compiled to branches, which random vertex orders mispredict. Floor division by the
-    // sub-pixel scale is an arithmetic shift, which C++20 defines for negative numbers too.
-    static_assert(kSubpixelScale == 1 << kSubpixelBits);
-    constexpr std::int32_t kScale = kSubpixelScale, kHalf = kScale / 2;
-    const std::int32_t minX = std::min(std::min(a.x, b.x), c.x);
-    const std::int32_t maxX = std::max(std::max(a.x, b.x), c.x);
-    const std::int32_t minY = std::min(std::min(a.y, b.y), c.y);
-    const std::int32_t maxY = std::max(std::max(a.y, b.y), c.y);
-    out.bounds.x0 = std::max((minX - kHalf + kScale - 1) >> kSubpixelBits, viewport.x0);
-    out.bounds.x1 = std::min(((maxX - kHalf) >> kSubpixelBits) + 1, viewport.x1);
-    out.bounds.y0 = std::max((minY - kHalf + kScale - 1) >> kSubpixelBits, viewport.y0);
-    out.bounds.y1 = std::min(((maxY - kHalf) >> kSubpixelBits) + 1, viewport.y1);
-    return out.bounds.x0 < out.bounds.x1 && out.bounds.y0 < out.bounds.y1;
+    out.bounds = triangleBounds(a, b, c, viewport);
+    return !isEmpty(out.bounds);
 }
 
 // Returns false (nothing to draw) for a triangle with zero area after snapping or one whose

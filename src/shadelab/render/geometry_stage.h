@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "shadelab/core/huge_page_allocator.h"
@@ -164,6 +165,18 @@ struct SetTriangle {
     std::uint32_t face;  // the mesh triangle it comes from
 };
 
+// A triangle wholly inside the clip volume, not culled and covering some pixel centre, as it
+// comes from the vertex stage: for an emitter that sets it up itself (the tiled pipeline writes
+// its record straight from the vertices, in registers). area is doubledSignedArea(a, b, c),
+// never zero; bounds are triangleBounds'.
+struct InsideTriangle {
+    const FixedVertex *a, *b, *c;
+    std::int64_t area;
+    PixelRect bounds;
+    const std::uint32_t* vertexIds;
+    std::uint32_t face;
+};
+
 // The flat shader's lighting of face f, from what runs it: the centroid and the unnormalised
 // eye-space face normal (normalised as normalizeForShading does, and negated for a back face
 // lit two-sided). setUpTriangles lights faces through FlatShader::face; the tiled pipeline
@@ -189,8 +202,9 @@ struct FrontEndParams {
 };
 
 // Sets up triangles [begin, end) in order, calling emit(const SetTriangle&) for each piece
-// that survives clipping and culling. kFaceColours false leaves the flat shader's face colours
-// to the caller (see FaceLightingInput).
+// that survives clipping and culling; or emit(const InsideTriangle&) for a triangle wholly
+// inside where emit takes one (then without its face colour). kFaceColours false leaves the flat
+// shader's face colours to the caller (see FaceLightingInput).
 template <bool kFaceColours = true, class Shader, class Emit>
 void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const Shader& shader,
                     const Mat4& normalFromObject, const FrontEndParams& params, std::size_t begin,
@@ -238,6 +252,15 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
             const std::int64_t area = doubledSignedArea(a, b, c);
             if (cull != CullMode::None && area != 0 && isCulled(area > 0)) {
                 ++counters.culled;
+                continue;
+            }
+            if constexpr (requires { emit(std::declval<const InsideTriangle&>()); }) {
+                static_assert(!Shader::kUsesFaceColour || !kFaceColours);
+                if (area == 0) continue;
+                const PixelRect bounds = triangleBounds(a, b, c, viewport);
+                if (isEmpty(bounds)) continue;
+                emit(InsideTriangle{&a, &b, &c, area, bounds, tri.data(),
+                                    static_cast<std::uint32_t>(f)});
                 continue;
             }
             TriangleSetup setup;

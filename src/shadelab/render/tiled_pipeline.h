@@ -71,6 +71,71 @@ struct alignas(64) TileTriangle {
     Vec3 faceColour;
 };
 
+// Writes the record of a triangle wholly inside (InsideTriangle) into slot, as
+// setupTriangleWithArea and the emitters of prepareMeshTiled would fill it field by field: its
+// eight 16-byte pieces built in registers from the three vertices (each a FixedVertex of x, y,
+// z, invW, so the set-up is mostly their transpose), and stored whole, streamed where kStream.
+// Filled field by field on the stack, then copied, the record was read back in pieces its
+// narrower stores could not forward to: a stall for every triangle, a third of the set-up
+// loop's time.
+template <int K, bool kStream>
+__attribute__((always_inline)) inline void writeInsideRecord(TileTriangle& slot,
+                                                             const InsideTriangle& t) {
+    static_assert(sizeof(FixedVertex) == 16 && offsetof(FixedVertex, y) == 4 &&
+                  offsetof(FixedVertex, z) == 8 && offsetof(FixedVertex, invW) == 12);
+    static_assert(offsetof(TriangleSetup, y) == 12 && offsetof(TriangleSetup, doubleArea) == 24 &&
+                  offsetof(TriangleSetup, invDoubleArea) == 32 &&
+                  offsetof(TriangleSetup, z) == 36 && offsetof(TriangleSetup, invW) == 48 &&
+                  offsetof(TriangleSetup, source) == 60 &&
+                  offsetof(TriangleSetup, frontFacing) == 63 &&
+                  offsetof(TriangleSetup, bounds) == 64 && sizeof(TriangleSetup) == 80);
+    static_assert(offsetof(TileTriangle, varyingOffset) == 80 &&
+                  offsetof(TileTriangle, clippedVaryings) == 92 &&
+                  offsetof(TileTriangle, backFace) == 93 &&
+                  offsetof(TileTriangle, faceColour) == 96 && sizeof(TileTriangle) == 128);
+    auto load = [](const FixedVertex* v) {
+        return _mm_loadu_si128(reinterpret_cast<const __m128i*>(v));
+    };
+    const __m128i a = load(t.a), b = load(t.b), c = load(t.c);
+    // A front face (negative area) swaps its second and third vertices, as the set-up does.
+    const bool front = t.area < 0;
+    const __m128i swap = _mm_set1_epi32(-static_cast<int>(front));
+    const __m128i second = _mm_or_si128(_mm_and_si128(swap, c), _mm_andnot_si128(swap, b));
+    const __m128i third = _mm_or_si128(_mm_and_si128(swap, b), _mm_andnot_si128(swap, c));
+    const std::int64_t doubleArea = front ? -t.area : t.area;
+    const float invDoubleArea = 1.0f / static_cast<float>(doubleArea);
+    // source {0, 1, 2} or {0, 2, 1}, then frontFacing: the bytes 60-63, little-endian.
+    const std::int32_t sourceAndFacing = front ? 0x01010200 : 0x00020100;
+
+    const __m128i xyAS = _mm_unpacklo_epi32(a, second);  // a.x s.x a.y s.y
+    const __m128i zwAS = _mm_unpackhi_epi32(a, second);  // a.z s.z a.w s.w
+    __m128i piece[8];
+    // x0 x1 x2 y0
+    piece[0] = _mm_unpacklo_epi64(xyAS, _mm_unpacklo_epi32(third, _mm_shuffle_epi32(a, 0x55)));
+    // y1 y2, doubleArea
+    piece[1] = _mm_unpackhi_epi64(_mm_unpacklo_epi32(second, third),
+                                  _mm_slli_si128(_mm_cvtsi64_si128(doubleArea), 8));
+    // invDoubleArea z0 z1 z2
+    const __m128i zAST = _mm_unpacklo_epi64(zwAS, _mm_unpackhi_epi32(third, _mm_setzero_si128()));
+    piece[2] = _mm_or_si128(_mm_slli_si128(zAST, 4), _mm_castps_si128(_mm_set_ss(invDoubleArea)));
+    // invW0 invW1 invW2, source and frontFacing
+    piece[3] = _mm_unpackhi_epi64(
+        zwAS, _mm_unpackhi_epi32(third, _mm_set_epi32(sourceAndFacing, 0, 0, 0)));
+    piece[4] = _mm_set_epi32(t.bounds.y1, t.bounds.x1, t.bounds.y0, t.bounds.x0);
+    // varyingOffset, clippedVaryings false, backFace (byte 93)
+    piece[5] = _mm_set_epi32(front ? 0 : 0x100, static_cast<std::int32_t>(t.vertexIds[2] * K),
+                             static_cast<std::int32_t>(t.vertexIds[1] * K),
+                             static_cast<std::int32_t>(t.vertexIds[0] * K));
+    piece[6] = piece[7] = _mm_setzero_si128();  // faceColour zero, and the padding
+    auto* out = reinterpret_cast<__m128i*>(&slot);
+    for (int i = 0; i < 8; ++i) {
+        if constexpr (kStream)
+            _mm_stream_si128(out + i, piece[i]);
+        else
+            _mm_store_si128(out + i, piece[i]);
+    }
+}
+
 // The set-up triangles of one object, shared by its ranges: each range fills blocks of
 // kBlockTriangles that it takes in turn from a shared counter. Storage is reserved for the worst
 // case (every triangle survives) but only the blocks in use are ever touched, so a frame that
@@ -231,6 +296,12 @@ inline void binRange(BinnedRange& range, const TileGrid& grid) {
     }
 }
 
+// The call operators of several lambdas in one object (the set-up's two kinds of triangle).
+template <class... F>
+struct Overloaded : F... {
+    using F::operator()...;
+};
+
 // Per-object memory the tiled pipeline keeps from frame to frame, so that a second frame of the
 // same scene touches no new pages.
 struct TiledWorkspace {
@@ -338,8 +409,17 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
                 streamAligned(&slot, &local, sizeof local);
             }
         };
+        auto emitInside = [&](const InsideTriangle& s) __attribute__((always_inline)) {
+            if constexpr (kBatchedFaces) faces.push_back(s.face);
+            TileTriangle& slot = range.append(store, range.countTiles(s.bounds, grid));
+            if constexpr (kLightsUsedVertices)
+                for (int k = 0; k < 3; ++k)
+                    std::atomic_ref<std::uint8_t>(workspace.vertexUsed[s.vertexIds[k]])
+                        .store(1, std::memory_order_relaxed);
+            writeInsideRecord<K, !kBatchedFaces>(slot, s);
+        };
         setUpTriangles<!kBatchedFaces>(mesh, vs, shader, normalFromObject, params, begin, end,
-                                       range.counters, emit);
+                                       range.counters, Overloaded{emit, emitInside});
         _mm_sfence();  // the streamed records are ordered before the range's task ends
         if constexpr (kBatchedFaces)
             lightFacesInBatches(mesh, vs, shader, normalFromObject, faces, store, range);
