@@ -102,7 +102,8 @@ void expectStreamEqualsScalar(IlluminateStreamFn kernel) {
     m.shininess = 20;
     const PreparedLighting lighting = prepareLighting(setup, m);
     constexpr std::uint32_t kTargets = 64;
-    for (std::uint32_t count = 0; count <= 48; ++count) {
+    // Up to three chunks of the widest kernel (4 vectors of 16), and each kind of rest.
+    for (std::uint32_t count = 0; count <= 200; ++count) {
         std::vector<float> in[6];
         for (std::vector<float>& plane : in) {
             plane.resize(count);

@@ -62,9 +62,10 @@ __attribute__((flatten)) void ILLUMINATE_BATCH_NAME(const PreparedLighting& ligh
     }
 }
 
-// The stream in chunks of kStreamGroups vectors, then what remains a vector at a time (the last
-// one padded).
-constexpr int kStreamGroups = 8;
+// The stream in chunks of kStreamGroups vectors, then what remains in one chunk of half as many
+// and a vector at a time (the last one padded). Four vectors of sixteen lanes, as many points as
+// eight of eight, were the faster (the lighting of a tile's pixels 7% faster than with eight).
+constexpr int kStreamGroups = ILLUMINATE_BATCH_LANES == 16 ? 4 : 8;
 
 __attribute__((flatten)) void ILLUMINATE_STREAM_NAME(const PreparedLighting& lighting,
                                                      const IlluminationStream& stream) {
@@ -123,6 +124,16 @@ __attribute__((flatten)) void ILLUMINATE_STREAM_NAME(const PreparedLighting& lig
     std::uint32_t first = 0;
     for (; first + kChunk <= count; first += kChunk)
         lightChunk(std::integral_constant<int, kStreamGroups>{}, first, kKernelWidth);
+    // A single vector's chain of dependent operations leaves the CPU idle most of the time.
+    if constexpr (kStreamGroups >= 4) {
+        constexpr int kHalf = kStreamGroups / 2;
+        if (count - first > (kHalf - 1) * kKernelWidth) {
+            lightChunk(std::integral_constant<int, kHalf>{}, first,
+                       static_cast<int>(std::min<std::uint32_t>(
+                           kKernelWidth, count - first - (kHalf - 1) * kKernelWidth)));
+            first += kHalf * kKernelWidth;
+        }
+    }
     for (; first < count; first += kKernelWidth)
         lightChunk(std::integral_constant<int, 1>{}, first,
                    static_cast<int>(std::min<std::uint32_t>(kKernelWidth, count - first)));
