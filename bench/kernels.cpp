@@ -201,6 +201,7 @@ BENCHMARK_CAPTURE(encodeTile, sse2, detail::encodeTileLinear8Sse2);
 BENCHMARK_CAPTURE(encodeTile, avx2, detail::encodeTileLinear8Avx2);
 BENCHMARK_CAPTURE(vertexStage, sse2, detail::vertexLanesSse2);
 BENCHMARK_CAPTURE(vertexStage, avx2, detail::vertexLanesAvx2);
+BENCHMARK_CAPTURE(vertexStage, avx512, detail::vertexLanesAvx512);
 BENCHMARK_CAPTURE(colour, sse2_small, detail::rasterizeColourInTileSse2, 3.0f);
 BENCHMARK_CAPTURE(colour, avx2_small, detail::rasterizeColourInTileAvx2, 3.0f);
 BENCHMARK_CAPTURE(colour, avx512_small, detail::rasterizeColourInTileAvx512, 3.0f);

@@ -25,3 +25,6 @@ set_tests_properties(Avx2Kernels.TiledPipelineRenderersAndGoldenImages PROPERTIE
 add_test(NAME IsaKernel.Avx2VertexLanesObjectDefinesOnlyItsEntryPoint
   COMMAND sh -c "! nm -C --defined-only \"$0\" | grep -E ' [TWVU] ' | grep -v -e 'vertexLanesAvx2' -e 'gouraudLanesAvx2' -e 'DW.ref.__gxx_personality_v0'"
           "${PROJECT_BINARY_DIR}/CMakeFiles/shadelab_lib.dir/src/shadelab/render/vertex_lanes_avx2.cpp.o")
+add_test(NAME IsaKernel.Avx512VertexLanesObjectDefinesOnlyItsEntryPoint
+  COMMAND sh -c "! nm -C --defined-only \"$0\" | grep -E ' [TWVU] ' | grep -v -e 'vertexLanesAvx512' -e 'gouraudLanesAvx512' -e 'DW.ref.__gxx_personality_v0'"
+          "${PROJECT_BINARY_DIR}/CMakeFiles/shadelab_lib.dir/src/shadelab/render/vertex_lanes_avx512.cpp.o")

@@ -72,7 +72,9 @@ void expectVertexLanesEqualScalar(VertexLanesFn lanes, bool phong) {
     EXPECT_LE(done, nonFinite);
     EXPECT_GT(done + 8, nonFinite);
     // From after it, every whole vector: the rest, less a last partial one.
-    const std::size_t width = lanes == detail::vertexLanesAvx2 ? 8 : 4;
+    const std::size_t width = lanes == detail::vertexLanesAvx512 ? 16
+                              : lanes == detail::vertexLanesAvx2 ? 8
+                                                                 : 4;
     const std::size_t from = nonFinite + 1;
     EXPECT_EQ(lanes(job, from, n), from + (n - from) / width * width);
     int outside = 0;
@@ -113,6 +115,12 @@ TEST(VertexLanes, Avx2LanesEqualTheScalarVertexStage) {
     if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this CPU has no AVX2";
     expectVertexLanesEqualScalar(detail::vertexLanesAvx2, false);
     expectVertexLanesEqualScalar(detail::vertexLanesAvx2, true);
+}
+
+TEST(VertexLanes, Avx512LanesEqualTheScalarVertexStage) {
+    if (!__builtin_cpu_supports("avx512f")) GTEST_SKIP() << "this CPU has no AVX-512";
+    expectVertexLanesEqualScalar(detail::vertexLanesAvx512, false);
+    expectVertexLanesEqualScalar(detail::vertexLanesAvx512, true);
 }
 
 void expectGouraudLanesEqualShader(GouraudLanesFn lanes) {
@@ -178,6 +186,11 @@ TEST(GouraudLanes, PortableLanesEqualGouraudShaderVertex) {
 TEST(GouraudLanes, Avx2LanesEqualGouraudShaderVertex) {
     if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this CPU has no AVX2";
     expectGouraudLanesEqualShader(detail::gouraudLanesAvx2);
+}
+
+TEST(GouraudLanes, Avx512LanesEqualGouraudShaderVertex) {
+    if (!__builtin_cpu_supports("avx512f")) GTEST_SKIP() << "this CPU has no AVX-512";
+    expectGouraudLanesEqualShader(detail::gouraudLanesAvx512);
 }
 
 }  // namespace

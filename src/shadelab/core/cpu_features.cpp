@@ -36,7 +36,7 @@ bool avx512NotRefused() {
 
 bool useAvx512CoverageKernels() { return avx512NotRefused() && cpuHasAvx512Coverage(); }
 
-bool useAvx512Lighting() {
+bool useAvx512Kernels() {
 #if defined(__x86_64__) || defined(__i386__)
     return avx512NotRefused() && __builtin_cpu_supports("avx512f");
 #else

@@ -22,8 +22,9 @@ bool cpuHasAvx512Coverage();
 // it was the faster on the benchmarks' machine (bench/README.md).
 bool useAvx512CoverageKernels();
 
-// Whether the AVX-512 lighting runs (shading/illumination_batch.cpp): the CPU has AVX-512 F and
-// SHADELAB_ISA is neither "sse2" nor "avx2". The default where it exists, for the same reason.
-bool useAvx512Lighting();
+// Whether the AVX-512 lighting and vertex stage run (shading/illumination_batch.cpp,
+// render/vertex_lanes.h): the CPU has AVX-512 F and SHADELAB_ISA is neither "sse2" nor "avx2".
+// The default where it exists, for the same reason.
+bool useAvx512Kernels();
 
 }  // namespace shadelab

@@ -1,8 +1,11 @@
 list(APPEND SHADELAB_SOURCES
   src/shadelab/render/renderer.cpp
   src/shadelab/render/vertex_lanes_avx2.cpp
+  src/shadelab/render/vertex_lanes_avx512.cpp
   src/shadelab/render/vertex_lanes_sse2.cpp
 )
 # The vertex stage's lanes per instruction set, chosen at run time (as the tile kernels).
 set_source_files_properties(src/shadelab/render/vertex_lanes_avx2.cpp
   PROPERTIES COMPILE_OPTIONS "-mavx2")
+set_source_files_properties(src/shadelab/render/vertex_lanes_avx512.cpp
+  PROPERTIES COMPILE_OPTIONS "-mavx512f")

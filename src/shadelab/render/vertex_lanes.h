@@ -1,8 +1,8 @@
 // The tiled pipeline's vertex stage, several vertices at a time: four with SSE2, the baseline of
-// every x86-64, or eight with AVX2, chosen at run time (vertex_lanes_kernel.h, compiled once per
-// instruction set). Per lane the same operations in the same order as the scalar vertex stage of
-// geometry_stage.h (Mat4 * Vec4 as vec_math.h writes it, outcode, project, snapVertex, and for
-// Phong normalizeForShading of the normal), so the same bits.
+// every x86-64, eight with AVX2 or sixteen with AVX-512, chosen at run time (vertex_lanes_kernel.h,
+// compiled once per instruction set). Per lane the same operations in the same order as the scalar
+// vertex stage of geometry_stage.h (Mat4 * Vec4 as vec_math.h writes it, outcode, project,
+// snapVertex, and for Phong normalizeForShading of the normal), so the same bits.
 #pragma once
 
 #include <cstddef>
@@ -53,7 +53,7 @@ struct GouraudLanesJob {
 // Lights the used vertices of [first, end).
 using GouraudLanesFn = void (*)(const GouraudLanesJob& job, std::size_t first, std::size_t end);
 
-// The implementations for this CPU (AVX2 or SSE2; SHADELAB_ISA=sse2 forces the portable ones).
+// The implementations for this CPU (AVX-512, AVX2 or SSE2; see core/cpu_features.h).
 VertexLanesFn vertexLanesForThisCpu();
 GouraudLanesFn gouraudLanesForThisCpu();
 
@@ -62,6 +62,8 @@ std::size_t vertexLanesSse2(const VertexLanesJob&, std::size_t, std::size_t);
 std::size_t vertexLanesAvx2(const VertexLanesJob&, std::size_t, std::size_t);
 void gouraudLanesSse2(const GouraudLanesJob&, std::size_t, std::size_t);
 void gouraudLanesAvx2(const GouraudLanesJob&, std::size_t, std::size_t);
+std::size_t vertexLanesAvx512(const VertexLanesJob&, std::size_t, std::size_t);
+void gouraudLanesAvx512(const GouraudLanesJob&, std::size_t, std::size_t);
 }  // namespace detail
 
 }  // namespace shadelab

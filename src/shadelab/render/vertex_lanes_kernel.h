@@ -1,7 +1,7 @@
-// The body of the vertex stage's lanes (vertex_lanes.h) for N = 4 or 8 lanes, included by one
+// The body of the vertex stage's lanes (vertex_lanes.h) for N = 4, 8 or 16 lanes, included by one
 // source file per instruction set, each compiled with its own flags; everything it calls is
-// inlined into the entry point there (flatten), so that no function built for AVX2 can be picked
-// by the linker for other callers (the build checks the object's symbols).
+// inlined into the entry point there (flatten), so that no function built for AVX2 or AVX-512 can
+// be picked by the linker for other callers (the build checks the objects' symbols).
 #pragma once
 
 #include <emmintrin.h>
@@ -29,6 +29,11 @@ template <>
 struct VertexVectors<8> {
     using Float = lanes::Float8;
     using Int = lanes::Int8;
+};
+template <>
+struct VertexVectors<16> {
+    using Float = lanes::Float16;
+    using Int = lanes::Int16;
 };
 
 // Rows [0, rows) of a with each element in every lane.
@@ -68,7 +73,7 @@ struct LaneConstants {
     }
 };
 
-// Four lanes (the half h of an eight-lane vector, or the whole of a four-lane one) as SSE
+// Four lanes (the quarter h of a wider vector, or the whole of a four-lane one) as SSE
 // registers, for the transposes that store them vertex by vertex.
 template <class V>
 inline __m128 quarter(V v, int h) {

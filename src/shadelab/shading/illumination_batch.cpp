@@ -17,7 +17,7 @@ enum class Isa { Sse2, Avx2, Avx512 };
 // and dropped: on a shared machine the choice flipped from one process to the next.
 Isa chosenIsa() {
     static const Isa chosen = [] {
-        if (useAvx512Lighting()) return Isa::Avx512;
+        if (useAvx512Kernels()) return Isa::Avx512;
         return useAvx2Kernels() ? Isa::Avx2 : Isa::Sse2;
     }();
     return chosen;
