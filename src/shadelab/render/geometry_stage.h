@@ -231,6 +231,15 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
     const std::uint8_t* const outcodes = vs.outcodes.data();
     const FixedVertex* const screen = vs.screen.data();
     for (std::size_t f = begin; f < end; ++f) {
+        // The screen positions of a triangle 32 ahead: a mesh whose triangles take their
+        // vertices from all over it (the bunny's lie 658 vertices apart at the median) missed
+        // the caches on every one, and the second thread, sharing them, made it worse. Bunny
+        // frames 3-5% faster, the 1M-triangle sphere's (in order already) unchanged.
+        constexpr std::size_t kPrefetchAhead = 32;
+        if (f + kPrefetchAhead < end) {
+            const Triangle& soon = triangles[f + kPrefetchAhead];
+            for (int k = 0; k < 3; ++k) __builtin_prefetch(screen + soon[k]);
+        }
         const Triangle& tri = triangles[f];
         const std::uint32_t i0 = tri[0], i1 = tri[1], i2 = tri[2];
         unsigned codes[3] = {outcodes[i0], outcodes[i1], outcodes[i2]};
