@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "shadelab/core/cpu_features.h"
@@ -167,6 +168,74 @@ void colour(benchmark::State& state, TileColourFn fn, float size) {
     state.SetItemsProcessed(static_cast<std::int64_t>(pixels));
 }
 
+// A 64x64 tile of a dense mesh: a grid of cells `size` pixels wide, each split into two
+// triangles, the vertices jittered; the triangles in row order, as a bin holds them.
+std::vector<TriangleSetup> denseTile(float size) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> jitter(-0.3f * size, 0.3f * size);
+    const int cells = static_cast<int>(64.0f / size);
+    std::vector<RasterVertex> grid((cells + 1) * (cells + 1));
+    for (int j = 0; j <= cells; ++j)
+        for (int i = 0; i <= cells; ++i) {
+            const float x = static_cast<float>(i) * size, y = static_cast<float>(j) * size;
+            const bool edge = i == 0 || j == 0 || i == cells || j == cells;
+            grid[j * (cells + 1) + i] = {edge ? x : x + jitter(rng), edge ? y : y + jitter(rng),
+                                         0.5f + 0.001f * static_cast<float>(i + j), 0.5f};
+        }
+    std::vector<TriangleSetup> out;
+    for (int j = 0; j < cells; ++j)
+        for (int i = 0; i < cells; ++i) {
+            const RasterVertex& a = grid[j * (cells + 1) + i];
+            const RasterVertex& b = grid[j * (cells + 1) + i + 1];
+            const RasterVertex& c = grid[(j + 1) * (cells + 1) + i];
+            const RasterVertex& d = grid[(j + 1) * (cells + 1) + i + 1];
+            RasterVertex first[3] = {a, c, b}, second[3] = {b, c, d};
+            TriangleSetup t;
+            if (setupTriangle(first, PixelRect{0, 0, 64, 64}, t)) out.push_back(t);
+            if (setupTriangle(second, PixelRect{0, 0, 64, 64}, t)) out.push_back(t);
+        }
+    return out;
+}
+
+// Gouraud's kernel over a dense tile's triangles (denseTile), the depth reset once per tile.
+void colourDense(benchmark::State& state, TileColourFn fn, float size) {
+    const std::vector<TriangleSetup> triangles = denseTile(size);
+    std::vector<float> depth(64 * 64), planes(3 * 64 * 64);
+    const float vertexColour[3][3] = {{0.1f, 0.2f, 0.3f}, {0.4f, 0.5f, 0.6f}, {0.7f, 0.8f, 0.9f}};
+    TriangleColours colours;
+    for (int i = 0; i < 3; ++i) colours.vertex[i] = vertexColour[i];
+    const TileColourTarget target{
+        depth.data(), {planes.data(), planes.data() + 4096, planes.data() + 8192}, 0, 0, 64};
+    for (auto _ : state) {
+        std::fill(depth.begin(), depth.end(), 1.0f);
+        for (const TriangleSetup& t : triangles) fn(t, PixelRect{0, 0, 64, 64}, target, colours);
+        benchmark::DoNotOptimize(planes.data());
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(triangles.size()));
+}
+
+// Phong's kernel over a dense tile's triangles.
+void varyingsDense(benchmark::State& state, TileVaryingsFn fn, float size) {
+    const std::vector<TriangleSetup> triangles = denseTile(size);
+    std::vector<float> depth(64 * 64), planes(6 * 4112);
+    std::vector<std::uint32_t> pixelIds(4112);
+    const float vertexVaryings[3][6] = {{0.1f, 0.2f, -1.0f, 0.0f, 0.0f, 1.0f},
+                                        {0.15f, 0.2f, -1.1f, 0.1f, 0.0f, 1.0f},
+                                        {0.1f, 0.25f, -1.0f, 0.0f, 0.1f, 1.0f}};
+    TriangleVaryings v;
+    for (int i = 0; i < 3; ++i) v.vertex[i] = vertexVaryings[i];
+    PixelStream stream{pixelIds.data(), {}, 0};
+    for (int k = 0; k < 6; ++k) stream.varyings[k] = planes.data() + k * 4112;
+    const TileStreamTarget target{depth.data(), 0, 0, 64, &stream};
+    for (auto _ : state) {
+        std::fill(depth.begin(), depth.end(), 1.0f);
+        stream.count = 0;
+        for (const TriangleSetup& t : triangles) fn(t, PixelRect{0, 0, 64, 64}, target, v);
+        benchmark::DoNotOptimize(planes.data());
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(triangles.size()));
+}
+
 // Phong's kernel: coverage, depth and each passing pixel streamed with its six varyings.
 void varyings(benchmark::State& state, TileVaryingsFn fn, float size) {
     const TriangleSetup t = cornerTriangle(size);
@@ -208,6 +277,18 @@ BENCHMARK_CAPTURE(colour, avx512_small, detail::rasterizeColourInTileAvx512, 3.0
 BENCHMARK_CAPTURE(colour, sse2_tile, detail::rasterizeColourInTileSse2, 200.0f);
 BENCHMARK_CAPTURE(colour, avx2_tile, detail::rasterizeColourInTileAvx2, 200.0f);
 BENCHMARK_CAPTURE(colour, avx512_tile, detail::rasterizeColourInTileAvx512, 200.0f);
+BENCHMARK_CAPTURE(colourDense, sse2_4px, detail::rasterizeColourInTileSse2, 4.0f);
+BENCHMARK_CAPTURE(colourDense, avx2_4px, detail::rasterizeColourInTileAvx2, 4.0f);
+BENCHMARK_CAPTURE(colourDense, avx512_4px, detail::rasterizeColourInTileAvx512, 4.0f);
+BENCHMARK_CAPTURE(colourDense, sse2_2px, detail::rasterizeColourInTileSse2, 2.0f);
+BENCHMARK_CAPTURE(colourDense, avx2_2px, detail::rasterizeColourInTileAvx2, 2.0f);
+BENCHMARK_CAPTURE(colourDense, avx512_2px, detail::rasterizeColourInTileAvx512, 2.0f);
+BENCHMARK_CAPTURE(varyingsDense, sse2_4px, detail::rasterizeVaryingsInTileSse2, 4.0f);
+BENCHMARK_CAPTURE(varyingsDense, avx2_4px, detail::rasterizeVaryingsInTileAvx2, 4.0f);
+BENCHMARK_CAPTURE(varyingsDense, avx512_4px, detail::rasterizeVaryingsInTileAvx512, 4.0f);
+BENCHMARK_CAPTURE(varyingsDense, sse2_2px, detail::rasterizeVaryingsInTileSse2, 2.0f);
+BENCHMARK_CAPTURE(varyingsDense, avx2_2px, detail::rasterizeVaryingsInTileAvx2, 2.0f);
+BENCHMARK_CAPTURE(varyingsDense, avx512_2px, detail::rasterizeVaryingsInTileAvx512, 2.0f);
 BENCHMARK_CAPTURE(varyings, sse2_small, detail::rasterizeVaryingsInTileSse2, 3.0f);
 BENCHMARK_CAPTURE(varyings, avx2_small, detail::rasterizeVaryingsInTileAvx2, 3.0f);
 BENCHMARK_CAPTURE(varyings, avx512_small, detail::rasterizeVaryingsInTileAvx512, 3.0f);
