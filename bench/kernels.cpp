@@ -61,7 +61,7 @@ void illuminate(benchmark::State& state, IlluminateBatchFn fn) {
 
 // A tile's 4096 pixels of a plane facing the eye, in row order (a large triangle's stream), lit
 // where they lie and scattered to the tile's colour planes.
-void illuminateStream(benchmark::State& state, IlluminateStreamFn fn) {
+void illuminateStream(benchmark::State& state, IlluminateStreamFn fn, bool scattered) {
     const PreparedLighting lighting = prepareLighting(fourPointLights(), Material{});
     constexpr std::uint32_t kPixels = 64 * 64;
     std::vector<float> in(6 * kPixels, 0.0f), out(3 * kPixels);
@@ -71,7 +71,8 @@ void illuminateStream(benchmark::State& state, IlluminateStreamFn fn) {
         in[kPixels + i] = -0.5f + static_cast<float>(i / 64) / 64.0f;
         in[2 * kPixels + i] = -1.0f;
         in[5 * kPixels + i] = 1.0f;
-        target[i] = i;
+        // Scattered: a dense mesh's stream, a few pixels of each small triangle in turn.
+        target[i] = scattered ? (i * 67) % kPixels : i;
     }
     const IlluminationStream stream{
         {in.data(), in.data() + kPixels, in.data() + 2 * kPixels},
@@ -263,9 +264,12 @@ void varyings(benchmark::State& state, TileVaryingsFn fn, float size) {
 BENCHMARK_CAPTURE(illuminate, sse2, detail::illuminateBatchSse2);
 BENCHMARK_CAPTURE(illuminate, avx2, detail::illuminateBatchAvx2);
 BENCHMARK_CAPTURE(illuminate, avx512, detail::illuminateBatchAvx512);
-BENCHMARK_CAPTURE(illuminateStream, sse2, detail::illuminateStreamSse2);
-BENCHMARK_CAPTURE(illuminateStream, avx2, detail::illuminateStreamAvx2);
-BENCHMARK_CAPTURE(illuminateStream, avx512, detail::illuminateStreamAvx512);
+BENCHMARK_CAPTURE(illuminateStream, sse2, detail::illuminateStreamSse2, false);
+BENCHMARK_CAPTURE(illuminateStream, avx2, detail::illuminateStreamAvx2, false);
+BENCHMARK_CAPTURE(illuminateStream, avx512, detail::illuminateStreamAvx512, false);
+BENCHMARK_CAPTURE(illuminateStream, sse2_scattered, detail::illuminateStreamSse2, true);
+BENCHMARK_CAPTURE(illuminateStream, avx2_scattered, detail::illuminateStreamAvx2, true);
+BENCHMARK_CAPTURE(illuminateStream, avx512_scattered, detail::illuminateStreamAvx512, true);
 BENCHMARK_CAPTURE(encodeTile, sse2, detail::encodeTileLinear8Sse2);
 BENCHMARK_CAPTURE(encodeTile, avx2, detail::encodeTileLinear8Avx2);
 BENCHMARK_CAPTURE(vertexStage, sse2, detail::vertexLanesSse2);
