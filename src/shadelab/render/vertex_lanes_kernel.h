@@ -4,8 +4,7 @@
 // be picked by the linker for other callers (the build checks the objects' symbols).
 #pragma once
 
-#include <emmintrin.h>
-#include <xmmintrin.h>
+#include <immintrin.h>
 
 #include <algorithm>
 #include <cstring>
@@ -102,11 +101,97 @@ inline void storeSixPerVertex(const F (&c)[6], int h, float* out) {
     }
 }
 
+// Sixteen vertices' values stored vertex by vertex with AVX-512's two-source permutes (the
+// four-lane transposes below took several times as many instructions with sixteen lanes).
+// Permute indices: element e of output k takes lane lane(g) of source source(g), g = 16k + e,
+// from among two sources (the second's lanes numbered from 16).
+struct Permute16 {
+    alignas(64) std::int32_t index[16];
+};
+
+// A then B, element by element: {a0, b0, a1, b1, ...}, in two halves.
+inline void interleave16(__m512 a, __m512 b, __m512 (&out)[2]) {
+    static constexpr Permute16 kHalves[2] = {
+        {{0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23}},
+        {{8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31}}};
+    for (int h = 0; h < 2; ++h)
+        out[h] = _mm512_permutex2var_ps(a, _mm512_load_si512(kHalves[h].index), b);
+}
+
+// The permutes that store three sources of L lanes (16 floats, or 8 pairs of floats as 64-bit
+// lanes) three to a group, vertex by vertex: element g of the output is lane g / 3 of source
+// g % 3; each output vector takes two permutes (sources 0 and 1, then 2).
+template <class Index, int L>
+struct ThreeWay {
+    alignas(64) Index first[3][L] = {}, second[3][L] = {};
+    constexpr ThreeWay() {
+        for (int k = 0; k < 3; ++k)
+            for (int e = 0; e < L; ++e) {
+                const int g = L * k + e, lane = g / 3, source = g % 3;
+                first[k][e] = source == 0 ? lane : source == 1 ? L + lane : 0;
+                second[k][e] = source == 2 ? L + lane : e;
+            }
+    }
+};
+
+inline void interleaveThree(const __m512 (&src)[3], __m512 (&out)[3]) {
+    static constexpr ThreeWay<std::int32_t, 16> kIndex{};
+    for (int k = 0; k < 3; ++k) {
+        const __m512 t = _mm512_permutex2var_ps(src[0], _mm512_load_si512(kIndex.first[k]), src[1]);
+        out[k] = _mm512_permutex2var_ps(t, _mm512_load_si512(kIndex.second[k]), src[2]);
+    }
+}
+
+inline void interleaveThreePairs(const __m512 (&src)[3], __m512 (&out)[3]) {
+    static constexpr ThreeWay<std::int64_t, 8> kIndex{};
+    auto pd = [](__m512 v) { return _mm512_castps_pd(v); };
+    for (int k = 0; k < 3; ++k) {
+        const __m512d t =
+            _mm512_permutex2var_pd(pd(src[0]), _mm512_load_si512(kIndex.first[k]), pd(src[1]));
+        out[k] = _mm512_castpd_ps(
+            _mm512_permutex2var_pd(t, _mm512_load_si512(kIndex.second[k]), pd(src[2])));
+    }
+}
+
+// Six values of sixteen vertices stored vertex by vertex (AVX-512 only): as pairs, (c0, c1),
+// (c2, c3), (c4, c5), three pairs a vertex.
+inline void storeSixPerVertex16(const lanes::Float16 (&c)[6], float* out) {
+    auto ps = [](lanes::Float16 v) { return reinterpret_cast<__m512>(v); };
+    __m512 pairs[3][2];
+    for (int q = 0; q < 3; ++q) interleave16(ps(c[2 * q]), ps(c[2 * q + 1]), pairs[q]);
+    for (int h = 0; h < 2; ++h) {
+        const __m512 src[3] = {pairs[0][h], pairs[1][h], pairs[2][h]};
+        __m512 vertices[3];
+        interleaveThreePairs(src, vertices);
+        for (int k = 0; k < 3; ++k) _mm512_storeu_ps(out + 48 * h + 16 * k, vertices[k]);
+    }
+}
+
 // Component c of N consecutive vectors, as one vector (built from its elements, which the compiler
 // turns into loads and inserts).
 template <class F, std::size_t... L>
 inline F componentOf(const Vec3* v, int c, std::index_sequence<L...>) {
     return F{v[L][c]...};
+}
+
+// The three components of sixteen consecutive vectors (AVX-512 only): three loads and two
+// permutes a component, where building each component from its sixteen elements took about
+// twenty instructions.
+inline void componentsOf16(const Vec3* v, lanes::Float16 (&out)[3]) {
+    const float* f = &v[0].x;
+    const __m512 a = _mm512_loadu_ps(f), b = _mm512_loadu_ps(f + 16), c = _mm512_loadu_ps(f + 32);
+    for (int k = 0; k < 3; ++k) {
+        // Element j of component k is float 3j + k of the 48: in a or b below 32, else in c.
+        alignas(64) std::int32_t first[16], second[16];
+        for (int j = 0; j < 16; ++j) {
+            const int at = 3 * j + k;
+            first[j] = at < 32 ? at : 0;
+            second[j] = at < 32 ? j : 16 + (at - 32);
+        }
+        const __m512 ab = _mm512_permutex2var_ps(a, _mm512_load_si512(first), b);
+        out[k] = reinterpret_cast<lanes::Float16>(
+            _mm512_permutex2var_ps(ab, _mm512_load_si512(second), c));
+    }
 }
 
 template <int N>
@@ -121,8 +206,12 @@ inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std
     for (; i + N <= end; i += N) {
         constexpr auto kLanes = std::make_index_sequence<N>{};
         const Vec3* pos = job.positions + i;
-        const F in[3] = {componentOf<F>(pos, 0, kLanes), componentOf<F>(pos, 1, kLanes),
-                         componentOf<F>(pos, 2, kLanes)};
+        F in[3];
+        if constexpr (N == 16) {
+            componentsOf16(pos, in);
+        } else {
+            for (int c = 0; c < 3; ++c) in[c] = componentOf<F>(pos, c, kLanes);
+        }
         F p[3], clip[4];
         transformRows(m.view, in, 1.0f, p, 3);
         transformRows(m.clip, p, 1.0f, clip, 4);
@@ -163,12 +252,52 @@ inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std
         F unit[3] = {};
         if (job.phongVaryings) {
             const Vec3* nrm = job.normals + i;
-            const F normalIn[3] = {componentOf<F>(nrm, 0, kLanes), componentOf<F>(nrm, 1, kLanes),
-                                   componentOf<F>(nrm, 2, kLanes)};
+            F normalIn[3];
+            if constexpr (N == 16) {
+                componentsOf16(nrm, normalIn);
+            } else {
+                for (int c = 0; c < 3; ++c) normalIn[c] = componentOf<F>(nrm, c, kLanes);
+            }
             F n[3];
             transformRows(m.normal, normalIn, 0.0f, n, 3);
             const Vec3Lanes<F> u = normalizeOrZeroLanes(Vec3Lanes<F>{n[0], n[1], n[2]});
             unit[0] = u.x, unit[1] = u.y, unit[2] = u.z;
+        }
+        if constexpr (N == 16) {
+            auto ps = [](auto v) { return reinterpret_cast<__m512>(v); };
+            lanes::Int16 fx, fy;
+            for (int h = 0; h < 4; ++h) {
+                const lanes::Int4 qx = snapQuarter(sx, h), qy = snapQuarter(sy, h);
+                std::memcpy(reinterpret_cast<char*>(&fx) + 16 * h, &qx, 16);
+                std::memcpy(reinterpret_cast<char*>(&fy) + 16 * h, &qy, 16);
+            }
+            // (x, y) and (z, 1/w) pairs, then the two pairs of each vertex side by side.
+            __m512 xy[2], zw[2];
+            interleave16(ps(fx), ps(fy), xy);
+            interleave16(ps(sz), ps(invW), zw);
+            for (int h = 0; h < 2; ++h) {
+                const __m512d a = _mm512_castps_pd(xy[h]), b = _mm512_castps_pd(zw[h]);
+                const __m512d low =
+                    _mm512_permutex2var_pd(a, _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11), b);
+                const __m512d high =
+                    _mm512_permutex2var_pd(a, _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15), b);
+                _mm512_storeu_pd(reinterpret_cast<double*>(job.screen + i + 8 * h), low);
+                _mm512_storeu_pd(reinterpret_cast<double*>(job.screen + i + 8 * h + 4), high);
+            }
+            if (job.positionsView) {
+                const __m512 src[3] = {ps(p[0]), ps(p[1]), ps(p[2])};
+                __m512 out[3];
+                interleaveThree(src, out);
+                float* to = &job.positionsView[i].x;
+                for (int k = 0; k < 3; ++k) _mm512_storeu_ps(to + 16 * k, out[k]);
+            }
+            if (job.phongVaryings) {
+                const F varyings[6] = {p[0], p[1], p[2], unit[0], unit[1], unit[2]};
+                storeSixPerVertex16(varyings, job.phongVaryings + i * 6);
+            }
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(job.outcodes + i),
+                             _mm512_maskz_cvtepi32_epi8(0xffff, reinterpret_cast<__m512i>(codes)));
+            continue;
         }
         // Lanes to vertices by 4x4 transposes, stored whole, four vertices at a time: extracting
         // each lane's values one by one took more shuffles than the arithmetic above.
@@ -215,22 +344,28 @@ inline void gouraudLanes(const GouraudLanesJob& job, std::size_t first, std::siz
         bool any = false;
         for (int l = 0; l < count; ++l) any = any || job.used[i + static_cast<std::size_t>(l)] != 0;
         if (!any) continue;
-        // Vertex i + l of the step, or its last vertex for the lanes past the end.
-        constexpr auto kLanes = std::make_index_sequence<N>{};
-        auto componentAt = [&](const Vec3* v, int g, int c) {
-            if (count == static_cast<int>(kStep))
-                return componentOf<F>(v + i + static_cast<std::size_t>(g * N), c, kLanes);
-            F out;
-            for (int l = 0; l < N; ++l)
-                out[l] = v[i + static_cast<std::size_t>(std::min(g * N + l, count - 1))][c];
-            return out;
+        [[maybe_unused]] constexpr auto kLanes = std::make_index_sequence<N>{};
+        // The three components of vertices i + g N ...: the step's last vertex for the lanes
+        // past the end.
+        auto componentsAt = [&](const Vec3* v, int g, F(&out)[3]) {
+            const Vec3* step = v + i + static_cast<std::size_t>(g * N);
+            if (count == static_cast<int>(kStep)) {
+                if constexpr (N == 16) {
+                    componentsOf16(step, out);
+                } else {
+                    for (int c = 0; c < 3; ++c) out[c] = componentOf<F>(step, c, kLanes);
+                }
+                return;
+            }
+            for (int c = 0; c < 3; ++c)
+                for (int l = 0; l < N; ++l)
+                    out[c][l] = v[i + static_cast<std::size_t>(std::min(g * N + l, count - 1))][c];
         };
         Vec3Lanes<F> position[G], front[G], back[G], unit[G], flipped[G];
         for (int g = 0; g < G; ++g) {
-            const F object[3] = {componentAt(job.positions, g, 0), componentAt(job.positions, g, 1),
-                                 componentAt(job.positions, g, 2)};
-            const F in[3] = {componentAt(job.normals, g, 0), componentAt(job.normals, g, 1),
-                             componentAt(job.normals, g, 2)};
+            F object[3] = {}, in[3] = {};  // (initialised for the compiler: every lane is set)
+            componentsAt(job.positions, g, object);
+            componentsAt(job.normals, g, in);
             F p[3], n[3];
             transformRows(viewMatrix, object, 1.0f, p, 3);
             transformRows(normalMatrix, in, 0.0f, n, 3);
@@ -245,6 +380,12 @@ inline void gouraudLanes(const GouraudLanesJob& job, std::size_t first, std::siz
         for (int g = 0; g < G; ++g) {
             const Vec3Lanes<F>& b = job.backColours ? back[g] : front[g];
             const F channels[6] = {front[g].x, front[g].y, front[g].z, b.x, b.y, b.z};
+            if (count == static_cast<int>(kStep) && N == 16) {
+                if constexpr (N == 16)
+                    storeSixPerVertex16(channels,
+                                        job.varyings + (i + static_cast<std::size_t>(g * N)) * 6);
+                continue;
+            }
             if (count == static_cast<int>(kStep)) {
                 for (int h = 0; h < N / 4; ++h)
                     storeSixPerVertex(
