@@ -15,6 +15,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 
 #include "shadelab/raster/rasterizer.h"
@@ -70,12 +71,24 @@ struct TriangleVaryings {
 // way for the lanes a group of pixels computes beyond it (a row group of sixteen lanes starts up
 // to fifteen pixels left of the box), fits 32 bits: |e| <= 2 spanX spanY.
 inline bool edgeValuesFit32Bits(const TriangleSetup& t) {
-    // Pairwise: the three-way forms compiled to branches, which random vertex orders mispredict.
-    auto span = [](const std::int32_t(&v)[3]) {
-        return std::int64_t{std::max(std::max(v[0], v[1]), v[2])} -
-               std::min(std::min(v[0], v[1]), v[2]);
+    // In vector lanes, with no branch: GCC compiled the scalar three-way min and max to
+    // branches on the vertices' order, which a mesh's triangles mispredict.
+    typedef std::int32_t Lanes4 __attribute__((vector_size(16)));
+    static_assert(offsetof(TriangleSetup, x) + 16 <= sizeof(TriangleSetup) &&
+                  offsetof(TriangleSetup, y) + 16 <= sizeof(TriangleSetup));
+    auto span = [&](std::size_t offset) {
+        Lanes4 v;
+        __builtin_memcpy(&v, reinterpret_cast<const char*>(&t) + offset, sizeof v);
+        v = __builtin_shufflevector(v, v, 0, 1, 2, 0);  // the three coordinates, the first again
+        const Lanes4 b = __builtin_shufflevector(v, v, 1, 2, 0, 1),
+                     c = __builtin_shufflevector(v, v, 2, 0, 1, 2);
+        auto maxOf = [](Lanes4 p, Lanes4 q) { return p > q ? p : q; };
+        auto minOf = [](Lanes4 p, Lanes4 q) { return p < q ? p : q; };
+        const Lanes4 spans = maxOf(maxOf(v, b), c) - minOf(minOf(v, b), c);
+        return std::int64_t{spans[0]};  // under 2^24: the coordinates stay below 2^23
     };
-    const std::int64_t spanX = span(t.x), spanY = span(t.y);
+    const std::int64_t spanX = span(offsetof(TriangleSetup, x)),
+                       spanY = span(offsetof(TriangleSetup, y));
     constexpr std::int64_t kMargin = 16 * kSubpixelScale;
     return (spanX + kMargin) * (spanY + kMargin) < (std::int64_t{1} << 29);
 }
