@@ -149,26 +149,6 @@ TriangleSetup cornerTriangle(float size) {
     return t;
 }
 
-// Gouraud's kernel: coverage, depth and the interpolated colour of each pixel that passes.
-void colour(benchmark::State& state, TileColourFn fn, float size) {
-    const TriangleSetup t = cornerTriangle(size);
-    std::vector<float> depth(64 * 64), planes(3 * 64 * 64);
-    const float vertexColour[3][3] = {{0.1f, 0.2f, 0.3f}, {0.4f, 0.5f, 0.6f}, {0.7f, 0.8f, 0.9f}};
-    TriangleColours colours;
-    for (int i = 0; i < 3; ++i) colours.vertex[i] = vertexColour[i];
-    const TileColourTarget target{
-        depth.data(), {planes.data(), planes.data() + 4096, planes.data() + 8192}, 0, 0, 64};
-    std::uint64_t pixels = 0;
-    // Only the rows the triangle can reach are reset between iterations.
-    const auto resetEnd = depth.begin() + 64 * std::min(64, t.bounds.y1);
-    for (auto _ : state) {
-        std::fill(depth.begin(), resetEnd, 1.0f);
-        pixels += fn(t, PixelRect{0, 0, 64, 64}, target, colours);
-        benchmark::DoNotOptimize(planes.data());
-    }
-    state.SetItemsProcessed(static_cast<std::int64_t>(pixels));
-}
-
 // A 64x64 tile of a dense mesh: a grid of cells `size` pixels wide, each split into two
 // triangles, the vertices jittered; the triangles in row order, as a bin holds them.
 std::vector<TriangleSetup> denseTile(float size) {
@@ -198,67 +178,88 @@ std::vector<TriangleSetup> denseTile(float size) {
     return out;
 }
 
-// Gouraud's kernel over a dense tile's triangles (denseTile), the depth reset once per tile.
-void colourDense(benchmark::State& state, TileColourFn fn, float size) {
-    const std::vector<TriangleSetup> triangles = denseTile(size);
-    std::vector<float> depth(64 * 64), planes(3 * 64 * 64);
+// A tile's depth and colour planes and a triangle's vertex colours, for Gouraud's kernel.
+struct ColourTile {
+    std::vector<float> depth = std::vector<float>(64 * 64), planes = std::vector<float>(3 * 4096);
     const float vertexColour[3][3] = {{0.1f, 0.2f, 0.3f}, {0.4f, 0.5f, 0.6f}, {0.7f, 0.8f, 0.9f}};
     TriangleColours colours;
-    for (int i = 0; i < 3; ++i) colours.vertex[i] = vertexColour[i];
-    const TileColourTarget target{
+    TileColourTarget target{
         depth.data(), {planes.data(), planes.data() + 4096, planes.data() + 8192}, 0, 0, 64};
+    ColourTile() {
+        for (int i = 0; i < 3; ++i) colours.vertex[i] = vertexColour[i];
+    }
+    void restart() {}
+    std::uint64_t draw(TileColourFn fn, const TriangleSetup& t) const {
+        return fn(t, PixelRect{0, 0, 64, 64}, target, colours);
+    }
+};
+
+// A tile's depth and stream and a triangle's vertex varyings, for Phong's kernel.
+struct VaryingsTile {
+    std::vector<float> depth = std::vector<float>(64 * 64), planes = std::vector<float>(6 * 4112);
+    std::vector<std::uint32_t> pixelIds = std::vector<std::uint32_t>(4112);
+    const float vertexVaryings[3][6] = {{0.1f, 0.2f, -1.0f, 0.0f, 0.0f, 1.0f},
+                                        {0.15f, 0.2f, -1.1f, 0.1f, 0.0f, 1.0f},
+                                        {0.1f, 0.25f, -1.0f, 0.0f, 0.1f, 1.0f}};
+    TriangleVaryings varyings;
+    PixelStream stream{pixelIds.data(), {}, 0};
+    TileStreamTarget target{depth.data(), 0, 0, 64, &stream};
+    VaryingsTile() {
+        for (int i = 0; i < 3; ++i) varyings.vertex[i] = vertexVaryings[i];
+        for (int k = 0; k < 6; ++k) stream.varyings[k] = planes.data() + k * 4112;
+    }
+    void restart() { stream.count = 0; }  // the stream's room is for one tile
+    std::uint64_t draw(TileVaryingsFn fn, const TriangleSetup& t) const {
+        return fn(t, PixelRect{0, 0, 64, 64}, target, varyings);
+    }
+};
+
+// A tile kernel on one triangle of the given size (Tile: ColourTile or VaryingsTile), pixels
+// per second; only the depth rows the triangle can reach are reset between iterations.
+template <class Tile, class Fn>
+void oneTriangle(benchmark::State& state, Fn fn, float size) {
+    const TriangleSetup t = cornerTriangle(size);
+    Tile tile;
+    std::uint64_t pixels = 0;
+    const auto resetEnd = tile.depth.begin() + 64 * std::min(64, t.bounds.y1);
     for (auto _ : state) {
-        std::fill(depth.begin(), depth.end(), 1.0f);
-        for (const TriangleSetup& t : triangles) fn(t, PixelRect{0, 0, 64, 64}, target, colours);
-        benchmark::DoNotOptimize(planes.data());
+        std::fill(tile.depth.begin(), resetEnd, 1.0f);
+        tile.restart();
+        pixels += tile.draw(fn, t);
+        benchmark::DoNotOptimize(tile.planes.data());
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(pixels));
+}
+
+// A tile kernel over a dense tile's triangles (denseTile), triangles per second; the depth reset
+// once per tile.
+template <class Tile, class Fn>
+void denseTriangles(benchmark::State& state, Fn fn, float size) {
+    const std::vector<TriangleSetup> triangles = denseTile(size);
+    Tile tile;
+    for (auto _ : state) {
+        std::fill(tile.depth.begin(), tile.depth.end(), 1.0f);
+        tile.restart();
+        for (const TriangleSetup& t : triangles) tile.draw(fn, t);
+        benchmark::DoNotOptimize(tile.planes.data());
     }
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(triangles.size()));
 }
 
-// Phong's kernel over a dense tile's triangles.
-void varyingsDense(benchmark::State& state, TileVaryingsFn fn, float size) {
-    const std::vector<TriangleSetup> triangles = denseTile(size);
-    std::vector<float> depth(64 * 64), planes(6 * 4112);
-    std::vector<std::uint32_t> pixelIds(4112);
-    const float vertexVaryings[3][6] = {{0.1f, 0.2f, -1.0f, 0.0f, 0.0f, 1.0f},
-                                        {0.15f, 0.2f, -1.1f, 0.1f, 0.0f, 1.0f},
-                                        {0.1f, 0.25f, -1.0f, 0.0f, 0.1f, 1.0f}};
-    TriangleVaryings v;
-    for (int i = 0; i < 3; ++i) v.vertex[i] = vertexVaryings[i];
-    PixelStream stream{pixelIds.data(), {}, 0};
-    for (int k = 0; k < 6; ++k) stream.varyings[k] = planes.data() + k * 4112;
-    const TileStreamTarget target{depth.data(), 0, 0, 64, &stream};
-    for (auto _ : state) {
-        std::fill(depth.begin(), depth.end(), 1.0f);
-        stream.count = 0;
-        for (const TriangleSetup& t : triangles) fn(t, PixelRect{0, 0, 64, 64}, target, v);
-        benchmark::DoNotOptimize(planes.data());
-    }
-    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(triangles.size()));
+// Gouraud's kernel: coverage, depth and the interpolated colour of each pixel that passes.
+void colour(benchmark::State& state, TileColourFn fn, float size) {
+    oneTriangle<ColourTile>(state, fn, size);
+}
+void colourDense(benchmark::State& state, TileColourFn fn, float size) {
+    denseTriangles<ColourTile>(state, fn, size);
 }
 
 // Phong's kernel: coverage, depth and each passing pixel streamed with its six varyings.
 void varyings(benchmark::State& state, TileVaryingsFn fn, float size) {
-    const TriangleSetup t = cornerTriangle(size);
-    std::vector<float> depth(64 * 64), planes(6 * 4112);
-    std::vector<std::uint32_t> pixelIds(4112);
-    const float vertexVaryings[3][6] = {{0.1f, 0.2f, -1.0f, 0.0f, 0.0f, 1.0f},
-                                        {0.15f, 0.2f, -1.1f, 0.1f, 0.0f, 1.0f},
-                                        {0.1f, 0.25f, -1.0f, 0.0f, 0.1f, 1.0f}};
-    TriangleVaryings v;
-    for (int i = 0; i < 3; ++i) v.vertex[i] = vertexVaryings[i];
-    PixelStream stream{pixelIds.data(), {}, 0};
-    for (int k = 0; k < 6; ++k) stream.varyings[k] = planes.data() + k * 4112;
-    const TileStreamTarget target{depth.data(), 0, 0, 64, &stream};
-    std::uint64_t pixels = 0;
-    const auto resetEnd = depth.begin() + 64 * std::min(64, t.bounds.y1);
-    for (auto _ : state) {
-        std::fill(depth.begin(), resetEnd, 1.0f);
-        stream.count = 0;
-        pixels += fn(t, PixelRect{0, 0, 64, 64}, target, v);
-        benchmark::DoNotOptimize(planes.data());
-    }
-    state.SetItemsProcessed(static_cast<std::int64_t>(pixels));
+    oneTriangle<VaryingsTile>(state, fn, size);
+}
+void varyingsDense(benchmark::State& state, TileVaryingsFn fn, float size) {
+    denseTriangles<VaryingsTile>(state, fn, size);
 }
 
 BENCHMARK_CAPTURE(illuminate, sse2, detail::illuminateBatchSse2);
