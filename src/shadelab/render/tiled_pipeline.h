@@ -76,8 +76,8 @@ struct alignas(64) TileTriangle {
 // eight 16-byte pieces built in registers from the three vertices (each a FixedVertex of x, y,
 // z, invW, so the set-up is mostly their transpose), and stored whole, streamed where kStream.
 // Filled field by field on the stack, then copied, the record was read back in pieces its
-// narrower stores could not forward to: a stall for every triangle, a third of the set-up
-// loop's time.
+// narrower stores could not forward to: a stall for every triangle (sphere frames were 2-3%
+// slower).
 template <int K, bool kStream>
 __attribute__((always_inline)) inline void writeInsideRecord(TileTriangle& slot,
                                                              const InsideTriangle& t) {
