@@ -377,9 +377,9 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
         constexpr bool kBatchedFaces = std::is_same_v<Shader, FlatShader>;
         thread_local std::vector<std::uint32_t> faces;  // of range.triangles, when batched
         faces.clear();
-        // Inlined into the set-up loop: called out of line, its register saves and restores
-        // were a fifth of its instructions.
-        auto emit = [&](const SetTriangle& s) __attribute__((always_inline)) {
+        // A piece of a clipped triangle (setUpTriangles gives every triangle wholly inside to
+        // emitInside): its varyings go to the range's own store.
+        auto emitClipped = [&](const SetTriangle& s) {
             if constexpr (kBatchedFaces) faces.push_back(s.face);
             TileTriangle& slot = range.append(store, range.countTiles(s.setup->bounds, grid));
             TileTriangle local{};  // whole lines are streamed: the padding too
@@ -387,20 +387,11 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
             t.setup = *s.setup;
             t.backFace = s.backFace;
             t.faceColour = s.faceColour;
-            t.clippedVaryings = s.fan != nullptr;
-            if (!s.fan) {
-                for (int k = 0; k < 3; ++k) {
-                    t.varyingOffset[k] = s.vertexIds[k] * K;
-                    if constexpr (kLightsUsedVertices)  // ranges share vertices
-                        std::atomic_ref<std::uint8_t>(workspace.vertexUsed[s.vertexIds[k]])
-                            .store(1, std::memory_order_relaxed);
-                }
-            } else {
-                for (int k = 0; k < 3; ++k) {
-                    t.varyingOffset[k] = static_cast<std::uint32_t>(range.clippedVaryings.size());
-                    range.clippedVaryings.insert(range.clippedVaryings.end(), s.fan[k]->varyings,
-                                                 s.fan[k]->varyings + K);
-                }
+            t.clippedVaryings = true;
+            for (int k = 0; k < 3; ++k) {
+                t.varyingOffset[k] = static_cast<std::uint32_t>(range.clippedVaryings.size());
+                range.clippedVaryings.insert(range.clippedVaryings.end(), s.fan[k]->varyings,
+                                             s.fan[k]->varyings + K);
             }
             if constexpr (!kBatchedFaces) {
                 // Streamed to the store, so that the set-up does not wait for each line to be
@@ -409,17 +400,19 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
                 streamAligned(&slot, &local, sizeof local);
             }
         };
+        // Inlined into the set-up loop: called out of line, its register saves and restores
+        // were a fifth of its instructions.
         auto emitInside = [&](const InsideTriangle& s) __attribute__((always_inline)) {
             if constexpr (kBatchedFaces) faces.push_back(s.face);
             TileTriangle& slot = range.append(store, range.countTiles(s.bounds, grid));
-            if constexpr (kLightsUsedVertices)
+            if constexpr (kLightsUsedVertices)  // ranges share vertices
                 for (int k = 0; k < 3; ++k)
                     std::atomic_ref<std::uint8_t>(workspace.vertexUsed[s.vertexIds[k]])
                         .store(1, std::memory_order_relaxed);
             writeInsideRecord<K, !kBatchedFaces>(slot, s);
         };
         setUpTriangles<!kBatchedFaces>(mesh, vs, shader, normalFromObject, params, begin, end,
-                                       range.counters, Overloaded{emit, emitInside});
+                                       range.counters, Overloaded{emitClipped, emitInside});
         _mm_sfence();  // the streamed records are ordered before the range's task ends
         if constexpr (kBatchedFaces)
             lightFacesInBatches(mesh, vs, shader, normalFromObject, faces, store, range);

@@ -101,10 +101,9 @@ inline void storeSixPerVertex(const F (&c)[6], int h, float* out) {
     }
 }
 
-// Sixteen vertices' values stored vertex by vertex with AVX-512's two-source permutes (the
-// four-lane transposes below took several times as many instructions with sixteen lanes).
-// Permute indices: element e of output k takes lane lane(g) of source source(g), g = 16k + e,
-// from among two sources (the second's lanes numbered from 16).
+// AVX-512 only, below: sixteen vertices' values read and stored vertex by vertex with two-source
+// permutes (element inserts and four-lane transposes took several times as many instructions
+// with sixteen lanes). A permute's indices number the second source's lanes from 16.
 struct Permute16 {
     alignas(64) std::int32_t index[16];
 };
@@ -174,23 +173,37 @@ inline F componentOf(const Vec3* v, int c, std::index_sequence<L...>) {
     return F{v[L][c]...};
 }
 
-// The three components of sixteen consecutive vectors (AVX-512 only): three loads and two
-// permutes a component, where building each component from its sixteen elements took about
-// twenty instructions.
-inline void componentsOf16(const Vec3* v, lanes::Float16 (&out)[3]) {
-    const float* f = &v[0].x;
-    const __m512 a = _mm512_loadu_ps(f), b = _mm512_loadu_ps(f + 16), c = _mm512_loadu_ps(f + 32);
-    for (int k = 0; k < 3; ++k) {
-        // Element j of component k is float 3j + k of the 48: in a or b below 32, else in c.
-        alignas(64) std::int32_t first[16], second[16];
-        for (int j = 0; j < 16; ++j) {
-            const int at = 3 * j + k;
-            first[j] = at < 32 ? at : 0;
-            second[j] = at < 32 ? j : 16 + (at - 32);
+// The permutes that gather component k of sixteen Vec3 from their 48 floats in three vectors:
+// element j is float 3j + k, in the first two below 32, else in the third.
+struct ThreeWaySplit {
+    alignas(64) std::int32_t first[3][16] = {}, second[3][16] = {};
+    constexpr ThreeWaySplit() {
+        for (int k = 0; k < 3; ++k)
+            for (int j = 0; j < 16; ++j) {
+                const int at = 3 * j + k;
+                first[k][j] = at < 32 ? at : 0;
+                second[k][j] = at < 32 ? j : 16 + (at - 32);
+            }
+    }
+};
+
+// The three components of N consecutive vectors: with sixteen lanes three loads and two
+// permutes a component, where building each from its sixteen elements took about twenty
+// instructions.
+template <int N, class F>
+inline void componentsOf(const Vec3* v, F (&out)[3]) {
+    if constexpr (N == 16) {
+        static constexpr ThreeWaySplit kIndex{};
+        const float* f = &v[0].x;
+        const __m512 a = _mm512_loadu_ps(f), b = _mm512_loadu_ps(f + 16),
+                     c = _mm512_loadu_ps(f + 32);
+        for (int k = 0; k < 3; ++k) {
+            const __m512 ab = _mm512_permutex2var_ps(a, _mm512_load_si512(kIndex.first[k]), b);
+            out[k] = reinterpret_cast<F>(
+                _mm512_permutex2var_ps(ab, _mm512_load_si512(kIndex.second[k]), c));
         }
-        const __m512 ab = _mm512_permutex2var_ps(a, _mm512_load_si512(first), b);
-        out[k] = reinterpret_cast<lanes::Float16>(
-            _mm512_permutex2var_ps(ab, _mm512_load_si512(second), c));
+    } else {
+        for (int c = 0; c < 3; ++c) out[c] = componentOf<F>(v, c, std::make_index_sequence<N>{});
     }
 }
 
@@ -204,14 +217,8 @@ inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std
     const float width = static_cast<float>(job.width), height = static_cast<float>(job.height);
     std::size_t i = first;
     for (; i + N <= end; i += N) {
-        constexpr auto kLanes = std::make_index_sequence<N>{};
-        const Vec3* pos = job.positions + i;
         F in[3];
-        if constexpr (N == 16) {
-            componentsOf16(pos, in);
-        } else {
-            for (int c = 0; c < 3; ++c) in[c] = componentOf<F>(pos, c, kLanes);
-        }
+        componentsOf<N>(job.positions + i, in);
         F p[3], clip[4];
         transformRows(m.view, in, 1.0f, p, 3);
         transformRows(m.clip, p, 1.0f, clip, 4);
@@ -251,13 +258,8 @@ inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std
 
         F unit[3] = {};
         if (job.phongVaryings) {
-            const Vec3* nrm = job.normals + i;
             F normalIn[3];
-            if constexpr (N == 16) {
-                componentsOf16(nrm, normalIn);
-            } else {
-                for (int c = 0; c < 3; ++c) normalIn[c] = componentOf<F>(nrm, c, kLanes);
-            }
+            componentsOf<N>(job.normals + i, normalIn);
             F n[3];
             transformRows(m.normal, normalIn, 0.0f, n, 3);
             const Vec3Lanes<F> u = normalizeOrZeroLanes(Vec3Lanes<F>{n[0], n[1], n[2]});
@@ -344,17 +346,11 @@ inline void gouraudLanes(const GouraudLanesJob& job, std::size_t first, std::siz
         bool any = false;
         for (int l = 0; l < count; ++l) any = any || job.used[i + static_cast<std::size_t>(l)] != 0;
         if (!any) continue;
-        [[maybe_unused]] constexpr auto kLanes = std::make_index_sequence<N>{};
         // The three components of vertices i + g N ...: the step's last vertex for the lanes
         // past the end.
         auto componentsAt = [&](const Vec3* v, int g, F(&out)[3]) {
-            const Vec3* step = v + i + static_cast<std::size_t>(g * N);
             if (count == static_cast<int>(kStep)) {
-                if constexpr (N == 16) {
-                    componentsOf16(step, out);
-                } else {
-                    for (int c = 0; c < 3; ++c) out[c] = componentOf<F>(step, c, kLanes);
-                }
+                componentsOf<N>(v + i + static_cast<std::size_t>(g * N), out);
                 return;
             }
             for (int c = 0; c < 3; ++c)
@@ -380,17 +376,13 @@ inline void gouraudLanes(const GouraudLanesJob& job, std::size_t first, std::siz
         for (int g = 0; g < G; ++g) {
             const Vec3Lanes<F>& b = job.backColours ? back[g] : front[g];
             const F channels[6] = {front[g].x, front[g].y, front[g].z, b.x, b.y, b.z};
-            if (count == static_cast<int>(kStep) && N == 16) {
-                if constexpr (N == 16)
-                    storeSixPerVertex16(channels,
-                                        job.varyings + (i + static_cast<std::size_t>(g * N)) * 6);
-                continue;
-            }
             if (count == static_cast<int>(kStep)) {
-                for (int h = 0; h < N / 4; ++h)
-                    storeSixPerVertex(
-                        channels, h,
-                        job.varyings + (i + static_cast<std::size_t>(g * N + 4 * h)) * 6);
+                float* out = job.varyings + (i + static_cast<std::size_t>(g * N)) * 6;
+                if constexpr (N == 16) {
+                    storeSixPerVertex16(channels, out);
+                } else {
+                    for (int h = 0; h < N / 4; ++h) storeSixPerVertex(channels, h, out + 24 * h);
+                }
                 continue;
             }
             for (int l = 0; l < N && g * N + l < count; ++l) {

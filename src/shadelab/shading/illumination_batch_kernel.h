@@ -125,14 +125,12 @@ __attribute__((flatten)) void ILLUMINATE_STREAM_NAME(const PreparedLighting& lig
     for (; first + kChunk <= count; first += kChunk)
         lightChunk(std::integral_constant<int, kStreamGroups>{}, first, kKernelWidth);
     // A single vector's chain of dependent operations leaves the CPU idle most of the time.
-    if constexpr (kStreamGroups >= 4) {
-        constexpr int kHalf = kStreamGroups / 2;
-        if (count - first > (kHalf - 1) * kKernelWidth) {
-            lightChunk(std::integral_constant<int, kHalf>{}, first,
-                       static_cast<int>(std::min<std::uint32_t>(
-                           kKernelWidth, count - first - (kHalf - 1) * kKernelWidth)));
-            first += kHalf * kKernelWidth;
-        }
+    constexpr int kHalf = kStreamGroups / 2;
+    if (count - first > (kHalf - 1) * kKernelWidth) {
+        lightChunk(std::integral_constant<int, kHalf>{}, first,
+                   static_cast<int>(std::min<std::uint32_t>(
+                       kKernelWidth, count - first - (kHalf - 1) * kKernelWidth)));
+        first += kHalf * kKernelWidth;
     }
     for (; first < count; first += kKernelWidth)
         lightChunk(std::integral_constant<int, 1>{}, first,
