@@ -609,18 +609,20 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                         listed.push_back({&store[range.order[i]], &range, object});
             }
             const std::size_t count = listed.size();
+            // The triangles were written by the front end in mesh order and are read here in
+            // tile order, mostly from memory: ask for both cache lines of the record of a
+            // triangle a few ahead and, once that record is in, for its vertices' varyings,
+            // which the kernel reads first. The first records are asked for all at once, so
+            // that their misses overlap (waited for one by one, they made bunny frames 2% slower).
+            constexpr std::size_t kRecordsAhead = 16, kVaryingsAhead = 8;
+            auto prefetchRecord = [&](std::size_t i) {
+                const char* record = reinterpret_cast<const char*>(listed[i].triangle);
+                __builtin_prefetch(record);
+                __builtin_prefetch(record + sizeof(TileTriangle) - 1);
+            };
+            for (std::size_t i = 0; i < std::min(count, kRecordsAhead); ++i) prefetchRecord(i);
             for (std::size_t i = 0; i < count; ++i) {
-                // The triangles were written by the front end in mesh order and are read here
-                // in tile order, mostly from memory: ask for both cache lines of the record of a
-                // triangle a few ahead and, once that record is in, for its vertices' varyings,
-                // which the kernel reads first.
-                constexpr std::size_t kRecordsAhead = 16, kVaryingsAhead = 8;
-                if (i + kRecordsAhead < count) {
-                    const char* ahead =
-                        reinterpret_cast<const char*>(listed[i + kRecordsAhead].triangle);
-                    __builtin_prefetch(ahead);
-                    __builtin_prefetch(ahead + sizeof(TileTriangle) - 1);
-                }
+                if (i + kRecordsAhead < count) prefetchRecord(i + kRecordsAhead);
                 if constexpr (K > 0)
                     if (i + kVaryingsAhead < count) {
                         const BinnedTriangle& soon = listed[i + kVaryingsAhead];
