@@ -80,7 +80,8 @@ struct alignas(64) TileTriangle {
 // slower).
 template <int K, bool kStream>
 __attribute__((always_inline)) inline void writeInsideRecord(TileTriangle& slot,
-                                                             const InsideTriangle& t) {
+                                                             const InsideTriangle& t,
+                                                             __m128 faceColour = _mm_setzero_ps()) {
     static_assert(sizeof(FixedVertex) == 16 && offsetof(FixedVertex, y) == 4 &&
                   offsetof(FixedVertex, z) == 8 && offsetof(FixedVertex, invW) == 12);
     static_assert(offsetof(TriangleSetup, y) == 12 && offsetof(TriangleSetup, doubleArea) == 24 &&
@@ -126,7 +127,8 @@ __attribute__((always_inline)) inline void writeInsideRecord(TileTriangle& slot,
     piece[5] = _mm_set_epi32(front ? 0 : 0x100, static_cast<std::int32_t>(t.vertexIds[2] * K),
                              static_cast<std::int32_t>(t.vertexIds[1] * K),
                              static_cast<std::int32_t>(t.vertexIds[0] * K));
-    piece[6] = piece[7] = _mm_setzero_si128();  // faceColour zero, and the padding
+    piece[6] = _mm_castps_si128(faceColour);  // faceColour, then 4 bytes of padding
+    piece[7] = _mm_setzero_si128();           // the padding
     auto* out = reinterpret_cast<__m128i*>(&slot);
     for (int i = 0; i < 8; ++i) {
         if constexpr (kStream)
@@ -311,33 +313,73 @@ struct TiledWorkspace {
     std::vector<BinnedRange> ranges;
 };
 
-// Flat shading's face colours, kBatchLanes faces at a time through the SIMD kernel: the same
-// bits as FlatShader::face in setUpTriangles (faceLightingInput, normalised in the kernel as
-// normalizeForShading does; negating before normalising gives the negated unit normal).
-inline void lightFacesInBatches(const ShadingMesh& mesh, const VertexStageOutput& vs,
-                                const FlatShader& shader, const Mat4& normalFromObject,
-                                const std::vector<std::uint32_t>& faces, TriangleStore& store,
-                                const BinnedRange& range) {
-    const IlluminateBatchFn illuminate = illuminateBatchForThisCpu();
-    IlluminationBatch batch;
-    const std::size_t count = range.triangles.size();
-    for (std::size_t first = 0; first < count; first += kBatchLanes) {
-        const int lanes = static_cast<int>(std::min<std::size_t>(kBatchLanes, count - first));
+// Flat shading's face colours, kBatchLanes faces at a time through the SIMD kernel, as the
+// set-up appends them: the same bits as FlatShader::face in setUpTriangles (faceLightingInput,
+// normalised in the kernel as normalizeForShading does; negating before normalising gives the
+// negated unit normal). A triangle wholly inside waits here for its colour and then has its
+// record streamed out whole, like the other shaders'. (Lit after the set-up of its range instead,
+// each colour stored into a record written a megabyte earlier, flat frames of the bunny and the
+// sphere were 7% slower on 2 threads, 3% faster on 1.) A piece of a clipped triangle has its
+// record written at once and takes its colour into it.
+class FaceBatch {
+public:
+    FaceBatch(const ShadingMesh& mesh, const VertexStageOutput& vs, const FlatShader& shader,
+              const Mat4& normalFromObject)
+        : mesh_(mesh), vs_(vs), shader_(shader), normalFromObject_(normalFromObject) {}
+
+    template <int K>
+    void addInside(TileTriangle& slot, const InsideTriangle& t) {
+        waiting_[count_] = {&slot, t, true};
+        if (++count_ == kBatchLanes) flush<K>();
+    }
+    template <int K>
+    void addClipped(TileTriangle& slot, std::uint32_t face) {
+        waiting_[count_] = {&slot, InsideTriangle{}, false};
+        waiting_[count_].triangle.face = face;
+        if (++count_ == kBatchLanes) flush<K>();
+    }
+    // Lights the faces waiting and writes their records.
+    template <int K>
+    void flush() {
+        if (count_ == 0) return;
         for (int l = 0; l < kBatchLanes; ++l) {
-            std::size_t i = first + static_cast<std::size_t>(std::min(l, lanes - 1));
-            bool flip = store[range.triangles[i].index].backFace && shader.twoSided;
-            FaceLightingInput in = faceLightingInput(mesh, vs, normalFromObject, faces[i], flip);
+            const Waiting& w = waiting_[std::min(l, count_ - 1)];
+            const bool backFace = w.inside ? w.triangle.area > 0 : w.slot->backFace;
+            const FaceLightingInput in = faceLightingInput(
+                mesh_, vs_, normalFromObject_, w.triangle.face, backFace && shader_.twoSided);
             for (int c = 0; c < 3; ++c) {
-                batch.positionView[c][l] = in.centroidView[c];
-                batch.normalView[c][l] = in.normalView[c];
+                batch_.positionView[c][l] = in.centroidView[c];
+                batch_.normalView[c][l] = in.normalView[c];
             }
         }
-        illuminate(*shader.lighting, batch);
-        for (int l = 0; l < lanes; ++l)
-            store[range.triangles[first + l].index].faceColour = {
-                batch.colour[0][l], batch.colour[1][l], batch.colour[2][l]};
+        illuminate_(*shader_.lighting, batch_);
+        for (int l = 0; l < count_; ++l) {
+            const Waiting& w = waiting_[l];
+            const Vec3 colour{batch_.colour[0][l], batch_.colour[1][l], batch_.colour[2][l]};
+            if (w.inside)
+                writeInsideRecord<K, true>(*w.slot, w.triangle,
+                                           _mm_setr_ps(colour.x, colour.y, colour.z, 0.0f));
+            else
+                w.slot->faceColour = colour;
+        }
+        count_ = 0;
     }
-}
+
+private:
+    struct Waiting {
+        TileTriangle* slot;
+        InsideTriangle triangle;  // only its face, for a clipped piece
+        bool inside;
+    };
+    const ShadingMesh& mesh_;
+    const VertexStageOutput& vs_;
+    const FlatShader& shader_;
+    const Mat4& normalFromObject_;
+    const IlluminateBatchFn illuminate_ = illuminateBatchForThisCpu();
+    IlluminationBatch batch_;
+    Waiting waiting_[kBatchLanes];
+    int count_ = 0;
+};
 
 // The front end of one object: its vertex stage, set-up and bins, into workspace.
 template <class Shader>
@@ -375,12 +417,16 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
         std::size_t begin = r * kRangeTriangles;
         std::size_t end = std::min(triangleCount, begin + kRangeTriangles);
         constexpr bool kBatchedFaces = std::is_same_v<Shader, FlatShader>;
-        thread_local std::vector<std::uint32_t> faces;  // of range.triangles, when batched
-        faces.clear();
+        struct NoFaceBatch {};
+        auto faceBatch = [&] {
+            if constexpr (kBatchedFaces)
+                return FaceBatch(mesh, vs, shader, normalFromObject);
+            else
+                return NoFaceBatch{};
+        }();
         // A piece of a clipped triangle (setUpTriangles gives every triangle wholly inside to
         // emitInside): its varyings go to the range's own store.
         auto emitClipped = [&](const SetTriangle& s) {
-            if constexpr (kBatchedFaces) faces.push_back(s.face);
             TileTriangle& slot = range.append(store, range.countTiles(s.setup->bounds, grid));
             TileTriangle local{};  // whole lines are streamed: the padding too
             TileTriangle& t = kBatchedFaces ? slot : local;
@@ -393,7 +439,9 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
                 range.clippedVaryings.insert(range.clippedVaryings.end(), s.fan[k]->varyings,
                                              s.fan[k]->varyings + K);
             }
-            if constexpr (!kBatchedFaces) {
+            if constexpr (kBatchedFaces) {
+                faceBatch.template addClipped<K>(slot, s.face);
+            } else {
                 // Streamed to the store, so that the set-up does not wait for each line to be
                 // read in first.
                 static_assert(sizeof(TileTriangle) % 16 == 0 && alignof(TileTriangle) >= 16);
@@ -403,19 +451,20 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
         // Inlined into the set-up loop: called out of line, its register saves and restores
         // were a fifth of its instructions.
         auto emitInside = [&](const InsideTriangle& s) __attribute__((always_inline)) {
-            if constexpr (kBatchedFaces) faces.push_back(s.face);
             TileTriangle& slot = range.append(store, range.countTiles(s.bounds, grid));
             if constexpr (kLightsUsedVertices)  // ranges share vertices
                 for (int k = 0; k < 3; ++k)
                     std::atomic_ref<std::uint8_t>(workspace.vertexUsed[s.vertexIds[k]])
                         .store(1, std::memory_order_relaxed);
-            writeInsideRecord<K, !kBatchedFaces>(slot, s);
+            if constexpr (kBatchedFaces)
+                faceBatch.template addInside<K>(slot, s);
+            else
+                writeInsideRecord<K, true>(slot, s);
         };
         setUpTriangles<!kBatchedFaces>(mesh, vs, shader, normalFromObject, params, begin, end,
                                        range.counters, Overloaded{emitClipped, emitInside});
+        if constexpr (kBatchedFaces) faceBatch.template flush<K>();
         _mm_sfence();  // the streamed records are ordered before the range's task ends
-        if constexpr (kBatchedFaces)
-            lightFacesInBatches(mesh, vs, shader, normalFromObject, faces, store, range);
         binRange(range, grid);
     });
     for (const BinnedRange& range : ranges) {
