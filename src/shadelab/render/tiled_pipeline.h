@@ -381,12 +381,14 @@ private:
     int count_ = 0;
 };
 
+inline int roundUpToMultiple(int n, int m) { return (n + m - 1) / m * m; }
+
 // The front end of one object: its vertex stage, set-up and bins, into workspace.
 template <class Shader>
 void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Shader& shader,
                       FrameTarget& target, TiledWorkspace& workspace) {
     constexpr int K = Shader::kVaryingCount;
-    constexpr std::size_t kRangeTriangles = 1 << 13;  // the bunny: 9 ranges for 2 threads
+    constexpr std::size_t kRangeTriangles = 1 << 13;  // at most, in a range of the set-up
 
     const FrontEndParams params{
         draw.clipFromView, draw.cull,     draw.screenSpaceVaryings,
@@ -405,8 +407,19 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
 
     StageTimer setUpTimer(target.stats.setupMs);
     const std::size_t triangleCount = mesh.triangles.size();
-    const int rangeCount =
-        static_cast<int>((triangleCount + kRangeTriangles - 1) / kRangeTriangles);
+    const int workers = target.threads > 0 ? target.threads : hardwareThreads();
+    auto rangesOf = [&](std::size_t size) {
+        return static_cast<int>((triangleCount + size - 1) / size);
+    };
+    // Ranges of at most kRangeTriangles, as many for each worker and at least two, in equal
+    // parts: the bunny's 69,666 triangles made 8 ranges of 8192 and a half one, and one worker
+    // waited for the other's last (Phong frames of the bunny were 2-2.5% slower, flat 1-2.5%;
+    // Gouraud's are within 1.5%, and the sphere's 122 ranges unchanged). Not below a thousand
+    // triangles a range, where a range costs more than it shares. Each tile still takes its
+    // triangles in submission order, so the image does not depend on the split.
+    const int rangeCount = std::max(
+        1, std::min(roundUpToMultiple(rangesOf(kRangeTriangles), 2 * workers), rangesOf(1024)));
+    const std::size_t rangeTriangles = (triangleCount + rangeCount - 1) / rangeCount;
     std::vector<BinnedRange>& ranges = workspace.ranges;
     ranges.resize(rangeCount);
     TriangleStore& store = workspace.triangles;
@@ -414,8 +427,8 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
     parallelFor(rangeCount, target.threads, [&](int r) {
         BinnedRange& range = ranges[r];
         range.clear(grid);
-        std::size_t begin = r * kRangeTriangles;
-        std::size_t end = std::min(triangleCount, begin + kRangeTriangles);
+        const std::size_t begin = std::min(triangleCount, r * rangeTriangles);
+        const std::size_t end = std::min(triangleCount, begin + rangeTriangles);
         constexpr bool kBatchedFaces = std::is_same_v<Shader, FlatShader>;
         struct NoFaceBatch {};
         auto faceBatch = [&] {
