@@ -150,9 +150,10 @@ TriangleSetup cornerTriangle(float size) {
 }
 
 // A 64x64 tile of a dense mesh: a grid of cells `size` pixels wide, each split into two
-// triangles, the vertices jittered; the triangles in row order, as a bin holds them.
-std::vector<TriangleSetup> denseTile(float size) {
-    std::mt19937 rng(5);
+// triangles, the vertices jittered (by a generator seeded with seed); the triangles in row
+// order, as a bin holds them.
+std::vector<TriangleSetup> denseTile(float size, unsigned seed) {
+    std::mt19937 rng(seed);
     std::uniform_real_distribution<float> jitter(-0.3f * size, 0.3f * size);
     const int cells = static_cast<int>(64.0f / size);
     std::vector<RasterVertex> grid((cells + 1) * (cells + 1));
@@ -231,35 +232,45 @@ void oneTriangle(benchmark::State& state, Fn fn, float size) {
     state.SetItemsProcessed(static_cast<std::int64_t>(pixels));
 }
 
-// A tile kernel over a dense tile's triangles (denseTile), triangles per second; the depth reset
-// once per tile.
+// A tile kernel over the triangles of `tiles` dense tiles (denseTile) in turn, triangles per
+// second; the depth reset once per tile. One tile drawn again and again lets the branch
+// predictor learn its triangles' sequence, which no frame's tiles repeat: with 64 different
+// ones it cannot, as in a frame (the kernel took 39 ns a triangle of 4-pixel cells where it
+// took 30 with one tile, until its tests for small triangles were made fewer).
 template <class Tile, class Fn>
-void denseTriangles(benchmark::State& state, Fn fn, float size) {
-    const std::vector<TriangleSetup> triangles = denseTile(size);
+void denseTriangles(benchmark::State& state, Fn fn, float size, unsigned tiles) {
+    std::vector<std::vector<TriangleSetup>> triangles;
+    std::size_t perPass = 0;
+    for (unsigned seed = 0; seed < tiles; ++seed) {
+        triangles.push_back(denseTile(size, 5 + seed));
+        perPass += triangles.back().size();
+    }
     Tile tile;
     for (auto _ : state) {
-        std::fill(tile.depth.begin(), tile.depth.end(), 1.0f);
-        tile.restart();
-        for (const TriangleSetup& t : triangles) tile.draw(fn, t);
+        for (const std::vector<TriangleSetup>& inTile : triangles) {
+            std::fill(tile.depth.begin(), tile.depth.end(), 1.0f);
+            tile.restart();
+            for (const TriangleSetup& t : inTile) tile.draw(fn, t);
+        }
         benchmark::DoNotOptimize(tile.planes.data());
     }
-    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(triangles.size()));
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(perPass));
 }
 
 // Gouraud's kernel: coverage, depth and the interpolated colour of each pixel that passes.
 void colour(benchmark::State& state, TileColourFn fn, float size) {
     oneTriangle<ColourTile>(state, fn, size);
 }
-void colourDense(benchmark::State& state, TileColourFn fn, float size) {
-    denseTriangles<ColourTile>(state, fn, size);
+void colourDense(benchmark::State& state, TileColourFn fn, float size, unsigned tiles) {
+    denseTriangles<ColourTile>(state, fn, size, tiles);
 }
 
 // Phong's kernel: coverage, depth and each passing pixel streamed with its six varyings.
 void varyings(benchmark::State& state, TileVaryingsFn fn, float size) {
     oneTriangle<VaryingsTile>(state, fn, size);
 }
-void varyingsDense(benchmark::State& state, TileVaryingsFn fn, float size) {
-    denseTriangles<VaryingsTile>(state, fn, size);
+void varyingsDense(benchmark::State& state, TileVaryingsFn fn, float size, unsigned tiles) {
+    denseTriangles<VaryingsTile>(state, fn, size, tiles);
 }
 
 BENCHMARK_CAPTURE(illuminate, sse2, detail::illuminateBatchSse2);
@@ -282,18 +293,25 @@ BENCHMARK_CAPTURE(colour, avx512_small, detail::rasterizeColourInTileAvx512, 3.0
 BENCHMARK_CAPTURE(colour, sse2_tile, detail::rasterizeColourInTileSse2, 200.0f);
 BENCHMARK_CAPTURE(colour, avx2_tile, detail::rasterizeColourInTileAvx2, 200.0f);
 BENCHMARK_CAPTURE(colour, avx512_tile, detail::rasterizeColourInTileAvx512, 200.0f);
-BENCHMARK_CAPTURE(colourDense, sse2_4px, detail::rasterizeColourInTileSse2, 4.0f);
-BENCHMARK_CAPTURE(colourDense, avx2_4px, detail::rasterizeColourInTileAvx2, 4.0f);
-BENCHMARK_CAPTURE(colourDense, avx512_4px, detail::rasterizeColourInTileAvx512, 4.0f);
-BENCHMARK_CAPTURE(colourDense, sse2_2px, detail::rasterizeColourInTileSse2, 2.0f);
-BENCHMARK_CAPTURE(colourDense, avx2_2px, detail::rasterizeColourInTileAvx2, 2.0f);
-BENCHMARK_CAPTURE(colourDense, avx512_2px, detail::rasterizeColourInTileAvx512, 2.0f);
-BENCHMARK_CAPTURE(varyingsDense, sse2_4px, detail::rasterizeVaryingsInTileSse2, 4.0f);
-BENCHMARK_CAPTURE(varyingsDense, avx2_4px, detail::rasterizeVaryingsInTileAvx2, 4.0f);
-BENCHMARK_CAPTURE(varyingsDense, avx512_4px, detail::rasterizeVaryingsInTileAvx512, 4.0f);
-BENCHMARK_CAPTURE(varyingsDense, sse2_2px, detail::rasterizeVaryingsInTileSse2, 2.0f);
-BENCHMARK_CAPTURE(varyingsDense, avx2_2px, detail::rasterizeVaryingsInTileAvx2, 2.0f);
-BENCHMARK_CAPTURE(varyingsDense, avx512_2px, detail::rasterizeVaryingsInTileAvx512, 2.0f);
+BENCHMARK_CAPTURE(colourDense, sse2_4px, detail::rasterizeColourInTileSse2, 4.0f, 1);
+BENCHMARK_CAPTURE(colourDense, sse2_4px_64tiles, detail::rasterizeColourInTileSse2, 4.0f, 64);
+BENCHMARK_CAPTURE(colourDense, avx2_4px, detail::rasterizeColourInTileAvx2, 4.0f, 1);
+BENCHMARK_CAPTURE(colourDense, avx2_4px_64tiles, detail::rasterizeColourInTileAvx2, 4.0f, 64);
+BENCHMARK_CAPTURE(colourDense, avx512_4px, detail::rasterizeColourInTileAvx512, 4.0f, 1);
+BENCHMARK_CAPTURE(colourDense, avx512_4px_64tiles, detail::rasterizeColourInTileAvx512, 4.0f, 64);
+BENCHMARK_CAPTURE(colourDense, sse2_2px, detail::rasterizeColourInTileSse2, 2.0f, 1);
+BENCHMARK_CAPTURE(colourDense, avx2_2px, detail::rasterizeColourInTileAvx2, 2.0f, 1);
+BENCHMARK_CAPTURE(colourDense, avx512_2px, detail::rasterizeColourInTileAvx512, 2.0f, 1);
+BENCHMARK_CAPTURE(varyingsDense, sse2_4px, detail::rasterizeVaryingsInTileSse2, 4.0f, 1);
+BENCHMARK_CAPTURE(varyingsDense, sse2_4px_64tiles, detail::rasterizeVaryingsInTileSse2, 4.0f, 64);
+BENCHMARK_CAPTURE(varyingsDense, avx2_4px, detail::rasterizeVaryingsInTileAvx2, 4.0f, 1);
+BENCHMARK_CAPTURE(varyingsDense, avx2_4px_64tiles, detail::rasterizeVaryingsInTileAvx2, 4.0f, 64);
+BENCHMARK_CAPTURE(varyingsDense, avx512_4px, detail::rasterizeVaryingsInTileAvx512, 4.0f, 1);
+BENCHMARK_CAPTURE(varyingsDense, avx512_4px_64tiles, detail::rasterizeVaryingsInTileAvx512, 4.0f,
+                  64);
+BENCHMARK_CAPTURE(varyingsDense, sse2_2px, detail::rasterizeVaryingsInTileSse2, 2.0f, 1);
+BENCHMARK_CAPTURE(varyingsDense, avx2_2px, detail::rasterizeVaryingsInTileAvx2, 2.0f, 1);
+BENCHMARK_CAPTURE(varyingsDense, avx512_2px, detail::rasterizeVaryingsInTileAvx512, 2.0f, 1);
 BENCHMARK_CAPTURE(varyings, sse2_small, detail::rasterizeVaryingsInTileSse2, 3.0f);
 BENCHMARK_CAPTURE(varyings, avx2_small, detail::rasterizeVaryingsInTileAvx2, 3.0f);
 BENCHMARK_CAPTURE(varyings, avx512_small, detail::rasterizeVaryingsInTileAvx512, 3.0f);

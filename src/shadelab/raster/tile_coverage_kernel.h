@@ -415,8 +415,14 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
     // The depth test of one group of N pixels at x, given which are inside the edges and
     // their edge values as floats.
     // A triangle of a few groups of pixels (a dense mesh's) writes each of them without testing
-    // whether any of its pixels passed: those tests are hard to predict.
-    const bool fewGroups = (y1 - y0) * ((x1 - groupX0 + N - 1) / N) <= 4;
+    // whether any of its pixels passed: those tests are hard to predict. Counted in the groups
+    // it is drawn in: stamps (below) for one at most eight pixels wide, N / 4 rows a group, else
+    // rows. (Counted in rows for stamps as well, a bunny's triangle five to eight rows tall took
+    // the tests with sixteen lanes, and mispredicted them.)
+    const bool stamped = N >= 8 && fits32Bits && y1 - y0 >= 2 && x1 - x0 <= 8;
+    const int groupRows = stamped ? (y1 - y0 + N / 4 - 1) / (N / 4) : y1 - y0;
+    const int groupColumns = stamped ? (x1 - x0 <= 4 ? 1 : 2) : (x1 - groupX0 + N - 1) / N;
+    const bool fewGroups = groupRows * groupColumns <= 4;
     // (covered: inside the edges and the clipped bounds; pixel: the group's first.)
     auto shade = [&](const auto& write, const auto& access, std::ptrdiff_t pixel, IntN covered,
                      const FloatN f[3]) {
@@ -499,9 +505,9 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
             write.finish();
             return passed;
         };
-        if (fits32Bits && y1 - y0 >= 2) {
+        if (stamped) {
             if (x1 - x0 <= 4) return stamps(std::integral_constant<int, 1>{});
-            if (x1 - x0 <= 8) return stamps(std::integral_constant<int, 2>{});
+            return stamps(std::integral_constant<int, 2>{});
         }
     }
     const auto write = makeWrite(std::true_type{});
