@@ -105,6 +105,11 @@ struct RowAccess {
         return v;
     }
     void store(float* p, FloatN v) const { __builtin_memcpy(p, &v, sizeof v); }
+    // Stores the lanes whose bit is set in passBits, with sixteen lanes only (a masked store).
+    void storePassed(float* p, FloatN v, int passBits) const {
+        if constexpr (N == 16)
+            _mm512_mask_storeu_ps(p, static_cast<__mmask16>(passBits), reinterpret_cast<__m512>(v));
+    }
 };
 
 template <int N>
@@ -137,6 +142,22 @@ struct StampAccess {
              ...);
         }
         (std::make_integer_sequence<int, kRows>{});
+    }
+
+    // Stores the lanes whose bit is set in passBits, with sixteen lanes only: each row's four
+    // with a masked store, where store() and a blend with load() took four loads, a blend, and
+    // shuffles both ways.
+    void storePassed(float* p, FloatN v, int passBits) const {
+        if constexpr (N == 16) {
+            [&]<int... R>(std::integer_sequence<int, R...>) {
+                (_mm_mask_storeu_ps(p + R * stride,
+                                    static_cast<__mmask8>((passBits >> (4 * R)) & 15),
+                                    reinterpret_cast<__m128>(__builtin_shufflevector(
+                                        v, v, 4 * R, 4 * R + 1, 4 * R + 2, 4 * R + 3))),
+                 ...);
+            }
+            (std::make_integer_sequence<int, kRows>{});
+        }
     }
 
 private:
@@ -224,7 +245,7 @@ struct ColourWrite {
           weights(t, c.mode) {}
     void finish() const {}
     template <class Access>
-    void operator()(const Access& access, std::ptrdiff_t pixel, IntN pass, int, FloatN b0,
+    void operator()(const Access& access, std::ptrdiff_t pixel, IntN pass, int passBits, FloatN b0,
                     FloatN b1, FloatN b2) const {
         FloatN c[3];
         if (constant) {
@@ -235,9 +256,16 @@ struct ColourWrite {
             for (int k = 0; k < 3; ++k)
                 c[k] = w[0] * vertex(0, k) + w[1] * vertex(1, k) + w[2] * vertex(2, k);
         }
+        // The kernel never reads the colour planes: with sixteen lanes the passing lanes are
+        // stored alone (bunny Gouraud frames 2-2.6% faster). (AVX2's masked stores are slow on
+        // AMD's CPUs, and SSE2 has none.)
         for (int k = 0; k < 3; ++k) {
-            const FloatN old = access.load(plane[k] + pixel);
-            access.store(plane[k] + pixel, pass ? c[k] : old);
+            if constexpr (N == 16) {
+                access.storePassed(plane[k] + pixel, c[k], passBits);
+            } else {
+                const FloatN old = access.load(plane[k] + pixel);
+                access.store(plane[k] + pixel, pass ? c[k] : old);
+            }
         }
     }
 };
@@ -432,6 +460,8 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
         IntN pass = covered & (z < stored);
         const int passBits = laneBits(pass);
         if (passBits == 0 && !fewGroups) return;
+        // (Blended and stored whole, not a masked store: the next triangle's load of the same
+        // pixels is then forwarded from the store.)
         access.store(depth + pixel, pass ? z : stored);
         write(access, pixel, pass, passBits, b0, b1, b2);
         passed += static_cast<std::uint64_t>(__builtin_popcount(passBits));
