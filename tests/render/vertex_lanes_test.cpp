@@ -142,13 +142,16 @@ void expectGouraudLanesEqualShader(GouraudLanesFn lanes) {
         GouraudShader shader;
         shader.lighting = &lighting;
         shader.twoSided = backColours;
-        for (std::size_t n : {1u, 7u, 16u, 37u, 64u}) {
+        for (std::size_t n : {1u, 7u, 16u, 37u, 64u, 100u}) {
             const Cloud cloud = randomCloud(static_cast<unsigned>(n), n + 3);
             std::vector<Vec3> positionsView(n + 3);
             for (std::size_t i = 0; i < n + 3; ++i)
                 positionsView[i] = transformPoint(m.viewFromObject, cloud.positions[i]);
-            std::vector<std::uint8_t> used(n + 3);
-            for (std::size_t i = 0; i < n + 3; ++i) used[i] = i % 3 != 1 && i < 20 + n / 2;
+            // Every other block used, from the second on (64 vertices: the first skipped, the
+            // second lit).
+            std::vector<std::uint8_t> usedBlocks((n + 3 + kGouraudBlock - 1) / kGouraudBlock);
+            for (std::size_t b = 0; b < usedBlocks.size(); ++b)
+                usedBlocks[b] = n < 64 || b % 2 == 1;
             std::vector<float> varyings((n + 3) * 6, -7.0f);
             const GouraudLanesJob job{cloud.positions.data(),
                                       cloud.normals.data(),
@@ -156,7 +159,7 @@ void expectGouraudLanesEqualShader(GouraudLanesFn lanes) {
                                       m.normalFromObject,
                                       &lighting,
                                       backColours,
-                                      used.data(),
+                                      usedBlocks.data(),
                                       varyings.data()};
             lanes(job, 0, n);
             for (std::size_t i = 0; i < n + 3; ++i) {
@@ -164,7 +167,10 @@ void expectGouraudLanesEqualShader(GouraudLanesFn lanes) {
                     for (int k = 0; k < 6; ++k) ASSERT_EQ(varyings[i * 6 + k], -7.0f);
                     continue;
                 }
-                if (!used[i]) continue;
+                if (!usedBlocks[i / kGouraudBlock]) {  // skipped: untouched
+                    for (int k = 0; k < 6; ++k) ASSERT_EQ(varyings[i * 6 + k], -7.0f);
+                    continue;
+                }
                 float expected[6];
                 shader.vertex(
                     positionsView[i],

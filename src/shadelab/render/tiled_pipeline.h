@@ -308,7 +308,8 @@ struct Overloaded : F... {
 // same scene touches no new pages.
 struct TiledWorkspace {
     VertexStageOutput vertices;
-    HugeVector<std::uint8_t> vertexUsed;  // Gouraud: by a triangle that survived set-up
+    // Gouraud: blocks of kGouraudBlock vertices of which a triangle that survived set-up uses one
+    HugeVector<std::uint8_t> usedBlocks;
     TriangleStore triangles;
     std::vector<BinnedRange> ranges;
 };
@@ -401,7 +402,8 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
     }
     // Gouraud: which vertices the triangles that survive set-up use, lit afterwards.
     constexpr bool kLightsUsedVertices = std::is_same_v<Shader, GouraudShader>;
-    if constexpr (kLightsUsedVertices) workspace.vertexUsed.assign(mesh.positions.size(), 0);
+    if constexpr (kLightsUsedVertices)
+        workspace.usedBlocks.assign((mesh.positions.size() + kGouraudBlock - 1) / kGouraudBlock, 0);
     const Mat4 normalFromObject = normalMatrix(draw.viewFromObject);
     const TileGrid grid(target.width, target.height);
 
@@ -465,10 +467,18 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
         // were a fifth of its instructions.
         auto emitInside = [&](const InsideTriangle& s) __attribute__((always_inline)) {
             TileTriangle& slot = range.append(store, range.countTiles(s.bounds, grid));
-            if constexpr (kLightsUsedVertices)  // ranges share vertices
-                for (int k = 0; k < 3; ++k)
-                    std::atomic_ref<std::uint8_t>(workspace.vertexUsed[s.vertexIds[k]])
-                        .store(1, std::memory_order_relaxed);
+            if constexpr (kLightsUsedVertices)
+                for (int k = 0; k < 3; ++k) {
+                    // Ranges share vertices. Read first, so that a block's flag is written once:
+                    // a store for each vertex of each triangle, to flags a vertex each, had the
+                    // two cores take the same cache lines from each other all through the
+                    // bunny's set-up (lighting every vertex made its frames 5.6% faster, and the
+                    // sphere's, a third of whose vertices are used, 13% slower).
+                    std::atomic_ref<std::uint8_t> block(
+                        workspace.usedBlocks[s.vertexIds[k] / kGouraudBlock]);
+                    if (!block.load(std::memory_order_relaxed))
+                        block.store(1, std::memory_order_relaxed);
+                }
             if constexpr (kBatchedFaces)
                 faceBatch.template addInside<K>(slot, s);
             else
@@ -498,7 +508,7 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
                                   normalFromObject,
                                   shader.lighting,
                                   shader.twoSided && draw.cull != CullMode::Back,
-                                  workspace.vertexUsed.data(),
+                                  workspace.usedBlocks.data(),
                                   vs.varyings.data()};
         parallelFor(static_cast<int>((n + kChunk - 1) / kChunk), target.threads, [&](int chunk) {
             const std::size_t first = chunk * kChunk;

@@ -35,9 +35,13 @@ struct VertexLanesJob {
 using VertexLanesFn = std::size_t (*)(const VertexLanesJob& job, std::size_t first,
                                       std::size_t end);
 
-// Gouraud's vertex colours, lit after set-up for the vertices its surviving triangles use: two
-// vectors of vertices at a time, skipped where no vertex of them is used, else lit whole (the
-// colours of their unused vertices are never read). Per vertex the same bits as
+// The vertices of one flag of GouraudLanesJob::usedBlocks: a whole number of steps of
+// gouraudLanes with any number of lanes.
+constexpr std::size_t kGouraudBlock = 32;
+
+// Gouraud's vertex colours, lit after set-up for the vertices its surviving triangles use: in
+// blocks of kGouraudBlock vertices, skipped where no vertex of the block is used, else lit whole
+// (the colours of their unused vertices are never read). Per vertex the same bits as
 // GouraudShader::vertex: the model on normalizeForShading of the eye-space normal, and for the
 // back colour on that of its negation, at the eye-space position transformPoint gives.
 struct GouraudLanesJob {
@@ -46,11 +50,11 @@ struct GouraudLanesJob {
     Mat4 viewFromObject, normalFromObject;
     const PreparedLighting* lighting;
     bool backColours;  // light the back colour (two-sided, back faces not culled), else copy
-    const std::uint8_t* used;
-    float* varyings;  // six a vertex: the front colour, then the back colour
+    const std::uint8_t* usedBlocks;  // non-zero where a vertex of the block is used
+    float* varyings;                 // six a vertex: the front colour, then the back colour
 };
 
-// Lights the used vertices of [first, end).
+// Lights the used blocks of [first, end) (first a multiple of kGouraudBlock).
 using GouraudLanesFn = void (*)(const GouraudLanesJob& job, std::size_t first, std::size_t end);
 
 // The implementations for this CPU (AVX-512, AVX2 or SSE2; see core/cpu_features.h).

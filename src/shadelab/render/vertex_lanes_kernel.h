@@ -342,10 +342,9 @@ inline void gouraudLanes(const GouraudLanesJob& job, std::size_t first, std::siz
     splatRows(job.viewFromObject, 3, viewMatrix);
     splatRows(job.normalFromObject, 3, normalMatrix);
     for (std::size_t i = first; i < end; i += kStep) {
+        static_assert(kGouraudBlock % kStep == 0);
+        if (!job.usedBlocks[i / kGouraudBlock]) continue;
         const int count = static_cast<int>(std::min<std::size_t>(kStep, end - i));
-        bool any = false;
-        for (int l = 0; l < count; ++l) any = any || job.used[i + static_cast<std::size_t>(l)] != 0;
-        if (!any) continue;
         // The three components of vertices i + g N ...: the step's last vertex for the lanes
         // past the end.
         auto componentsAt = [&](const Vec3* v, int g, F(&out)[3]) {
