@@ -328,19 +328,16 @@ public:
               const Mat4& normalFromObject)
         : mesh_(mesh), vs_(vs), shader_(shader), normalFromObject_(normalFromObject) {}
 
-    template <int K>
     void addInside(TileTriangle& slot, const InsideTriangle& t) {
         waiting_[count_] = {&slot, t, true};
-        if (++count_ == kBatchLanes) flush<K>();
+        if (++count_ == kBatchLanes) flush();
     }
-    template <int K>
     void addClipped(TileTriangle& slot, std::uint32_t face) {
         waiting_[count_] = {&slot, InsideTriangle{}, false};
         waiting_[count_].triangle.face = face;
-        if (++count_ == kBatchLanes) flush<K>();
+        if (++count_ == kBatchLanes) flush();
     }
     // Lights the faces waiting and writes their records.
-    template <int K>
     void flush() {
         if (count_ == 0) return;
         for (int l = 0; l < kBatchLanes; ++l) {
@@ -358,8 +355,8 @@ public:
             const Waiting& w = waiting_[l];
             const Vec3 colour{batch_.colour[0][l], batch_.colour[1][l], batch_.colour[2][l]};
             if (w.inside)
-                writeInsideRecord<K, true>(*w.slot, w.triangle,
-                                           _mm_setr_ps(colour.x, colour.y, colour.z, 0.0f));
+                writeInsideRecord<FlatShader::kVaryingCount, true>(
+                    *w.slot, w.triangle, _mm_setr_ps(colour.x, colour.y, colour.z, 0.0f));
             else
                 w.slot->faceColour = colour;
         }
@@ -455,7 +452,7 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
                                              s.fan[k]->varyings + K);
             }
             if constexpr (kBatchedFaces) {
-                faceBatch.template addClipped<K>(slot, s.face);
+                faceBatch.addClipped(slot, s.face);
             } else {
                 // Streamed to the store, so that the set-up does not wait for each line to be
                 // read in first.
@@ -480,13 +477,13 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
                         block.store(1, std::memory_order_relaxed);
                 }
             if constexpr (kBatchedFaces)
-                faceBatch.template addInside<K>(slot, s);
+                faceBatch.addInside(slot, s);
             else
                 writeInsideRecord<K, true>(slot, s);
         };
         setUpTriangles<!kBatchedFaces>(mesh, vs, shader, normalFromObject, params, begin, end,
                                        range.counters, Overloaded{emitClipped, emitInside});
-        if constexpr (kBatchedFaces) faceBatch.template flush<K>();
+        if constexpr (kBatchedFaces) faceBatch.flush();
         _mm_sfence();  // the streamed records are ordered before the range's task ends
         binRange(range, grid);
     });
