@@ -84,7 +84,8 @@ TEST(Renderer, OutputRowZeroIsTheTopOfTheImage) {
 }
 
 TEST(Renderer, ImageIsIdenticalWhateverTheThreadCount) {
-    Scene s = sceneWith(160, 120, lookingDownZ(3, 45));
+    // Four by three of the tiled rasterizer's 128-pixel tiles, the last column and row partial.
+    Scene s = sceneWith(420, 300, lookingDownZ(3, 45));
     Light a, b;
     a.position = {2, 2, 3};
     b.position = {-3, 0, 1};

@@ -86,7 +86,8 @@ void expectSameAsReference(Scene s, const std::vector<TriangleMesh>& meshes, con
 }
 
 TEST(TiledPipeline, EqualsTheReferenceOnATriangleSoupOfSliversAndHugeTriangles) {
-    expectSameAsReference(baseScene(203, 157), {triangleSoup(1, 600)}, "soup");
+    // Four by three tiles of 128 pixels, the last column and row partial.
+    expectSameAsReference(baseScene(403, 317), {triangleSoup(1, 600)}, "soup");
 }
 
 TEST(TiledPipeline, EqualsTheReferenceWithNonFiniteAndFarAwayVertices) {
@@ -143,7 +144,8 @@ TEST(TiledPipeline, EqualsTheReferenceWithSeveralObjectsAndSupersampling) {
 }
 
 TEST(TiledPipeline, GivesIdenticalBytesForOneTwoThreeAndEightThreads) {
-    Scene s = baseScene(300, 200);
+    // Six by four tiles of 128 pixels, the last column and row partial: more tiles than threads.
+    Scene s = baseScene(700, 500);
     std::vector<TriangleMesh> meshes = {triangleSoup(3, 2000)};
     for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
         s.options.shading = mode;

@@ -1,7 +1,7 @@
 // The tiled pipeline: the fast path, pixel for pixel equal to the reference pipeline.
 //
 //   front end  per object: the vertex stage, then triangle ranges set up in parallel
-//              (geometry_stage.h), each range binning its triangles into 64x64 tiles with
+//              (geometry_stage.h), each range binning its triangles into 128x128 tiles with
 //              compact per-tile index lists;
 //   back end   once for the whole frame, tiles in parallel, each owned by one thread: every
 //              triangle of the tile in submission order (object by object, range by range) goes
@@ -36,7 +36,12 @@
 
 namespace shadelab::detail {
 
-constexpr int kTileSize = 64;
+// 128 pixels a side: a thread's depth, colour and stream buffers (about 800 KB) stay in its L2
+// cache, and against 64 there are a quarter as many tiles to set up and write out and fewer
+// triangles that straddle two (frames 1-4% faster, the bunny's the most; 256 was 12% slower).
+constexpr int kTileSize = 128;
+constexpr unsigned kTileShift = 7;
+static_assert(kTileSize == 1 << kTileShift);
 
 // Copies n bytes (a multiple of 16) to dst (16-byte aligned) with streaming stores, which skip
 // reading each destination cache line first: for what the renderer writes once and does not read
@@ -235,8 +240,7 @@ struct BinnedRange {
     // shifts) touch, and returns the one tile or kSeveralTiles. Inlined into the set-up loop.
     __attribute__((always_inline)) std::uint32_t countTiles(const PixelRect& bounds,
                                                             const TileGrid& grid) {
-        constexpr unsigned kShift = 6;
-        static_assert(kTileSize == 1 << kShift);
+        constexpr unsigned kShift = kTileShift;
         const unsigned tx0 = static_cast<unsigned>(bounds.x0) >> kShift;
         const unsigned tx1 = static_cast<unsigned>(bounds.x1 - 1) >> kShift;
         const unsigned ty0 = static_cast<unsigned>(bounds.y0) >> kShift;
@@ -249,7 +253,7 @@ struct BinnedRange {
         }
         for (unsigned ty = ty0; ty <= ty1; ++ty)
             for (unsigned tx = tx0; tx <= tx1; ++tx) ++binStart[ty * columns + tx + 1];
-        // Under 2^16: kMaxImageSide samples times SSAA 16 at most is 4096 tiles a side.
+        // Under 2^16: kMaxImageSide samples times SSAA 16 at most is 2048 tiles a side.
         static_assert(kMaxImageSide * 16 / kTileSize < 0x10000);
         spans.push_back({static_cast<std::uint16_t>(tx0), static_cast<std::uint16_t>(ty0),
                          static_cast<std::uint16_t>(tx1), static_cast<std::uint16_t>(ty1)});
@@ -660,7 +664,7 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         // Calls visit(object, workspace, range, triangle) for the tile's triangles in draw
         // order. They are listed first, object by object and range by range, so that the
         // prefetches below run ahead across the bins: a dense mesh's tile gathers its triangles
-        // from many short bins (the bunny's about 40 a bin), and prefetching within each bin
+        // from many short bins (the bunny's from 12 ranges), and prefetching within each bin
         // left the first records of every one to miss.
         struct BinnedTriangle {
             const TileTriangle* triangle;
