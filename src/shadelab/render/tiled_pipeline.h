@@ -24,6 +24,7 @@
 #include <array>
 #include <atomic>
 #include <cstring>
+#include <memory>
 #include <utility>
 
 #include "shadelab/core/colour.h"
@@ -656,7 +657,13 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
             writer.writeEmptyTile(rect);
             return;
         }
-        thread_local TileBuffers buffers;
+        // On the heap, made on a thread's first tile and left uninitialised: as a thread_local
+        // object it was part of every thread's static TLS block, which the C library clears
+        // when it starts a thread, 800 KB of page faults for each (the whole `shadelab render`
+        // process took 44 ms instead of 35).
+        thread_local std::unique_ptr<TileBuffers> ownBuffers;
+        if (!ownBuffers) ownBuffers.reset(new TileBuffers);
+        TileBuffers& buffers = *ownBuffers;
         auto index = [&](int x, int y) { return (y - ty) * kTileSize + (x - tx); };
         // Only the rows of this tile are cleared: edge tiles are smaller.
         for (int y = rect.y0; y < rect.y1; ++y)
