@@ -147,8 +147,8 @@ void expectGouraudLanesEqualShader(GouraudLanesFn lanes) {
             std::vector<Vec3> positionsView(n + 3);
             for (std::size_t i = 0; i < n + 3; ++i)
                 positionsView[i] = transformPoint(m.viewFromObject, cloud.positions[i]);
-            // Every other block used, from the second on (64 vertices: the first skipped, the
-            // second lit).
+            // Under 64 vertices every block used; from 64 on every other one, from the second,
+            // so that a skipped block is checked too.
             std::vector<std::uint8_t> usedBlocks((n + 3 + kGouraudBlock - 1) / kGouraudBlock);
             for (std::size_t b = 0; b < usedBlocks.size(); ++b)
                 usedBlocks[b] = n < 64 || b % 2 == 1;

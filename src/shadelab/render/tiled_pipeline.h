@@ -80,11 +80,10 @@ struct alignas(64) TileTriangle {
 // Writes the record of a triangle wholly inside (InsideTriangle) into slot, as
 // setupTriangleWithArea and the emitters of prepareMeshTiled would fill it field by field: its
 // eight 16-byte pieces built in registers from the three vertices (each a FixedVertex of x, y,
-// z, invW, so the set-up is mostly their transpose), and stored whole, streamed where kStream.
-// Filled field by field on the stack, then copied, the record was read back in pieces its
-// narrower stores could not forward to: a stall for every triangle (sphere frames were 2-3%
-// slower).
-template <int K, bool kStream>
+// z, invW, so the set-up is mostly their transpose), and streamed out whole. Filled field by
+// field on the stack, then copied, the record was read back in pieces its narrower stores could
+// not forward to: a stall for every triangle (sphere frames were 2-3% slower).
+template <int K>
 __attribute__((always_inline)) inline void writeInsideRecord(TileTriangle& slot,
                                                              const InsideTriangle& t,
                                                              __m128 faceColour = _mm_setzero_ps()) {
@@ -136,12 +135,7 @@ __attribute__((always_inline)) inline void writeInsideRecord(TileTriangle& slot,
     piece[6] = _mm_castps_si128(faceColour);  // faceColour, then 4 bytes of padding
     piece[7] = _mm_setzero_si128();           // the padding
     auto* out = reinterpret_cast<__m128i*>(&slot);
-    for (int i = 0; i < 8; ++i) {
-        if constexpr (kStream)
-            _mm_stream_si128(out + i, piece[i]);
-        else
-            _mm_store_si128(out + i, piece[i]);
-    }
+    for (int i = 0; i < 8; ++i) _mm_stream_si128(out + i, piece[i]);
 }
 
 // The set-up triangles of one object, shared by its ranges: each range fills blocks of
@@ -241,11 +235,10 @@ struct BinnedRange {
     // shifts) touch, and returns the one tile or kSeveralTiles. Inlined into the set-up loop.
     __attribute__((always_inline)) std::uint32_t countTiles(const PixelRect& bounds,
                                                             const TileGrid& grid) {
-        constexpr unsigned kShift = kTileShift;
-        const unsigned tx0 = static_cast<unsigned>(bounds.x0) >> kShift;
-        const unsigned tx1 = static_cast<unsigned>(bounds.x1 - 1) >> kShift;
-        const unsigned ty0 = static_cast<unsigned>(bounds.y0) >> kShift;
-        const unsigned ty1 = static_cast<unsigned>(bounds.y1 - 1) >> kShift;
+        const unsigned tx0 = static_cast<unsigned>(bounds.x0) >> kTileShift;
+        const unsigned tx1 = static_cast<unsigned>(bounds.x1 - 1) >> kTileShift;
+        const unsigned ty0 = static_cast<unsigned>(bounds.y0) >> kTileShift;
+        const unsigned ty1 = static_cast<unsigned>(bounds.y1 - 1) >> kTileShift;
         const auto columns = static_cast<unsigned>(grid.columns);
         if (tx0 == tx1 && ty0 == ty1) {
             const std::uint32_t tile = ty0 * columns + tx0;
@@ -360,7 +353,7 @@ public:
             const Waiting& w = waiting_[l];
             const Vec3 colour{batch_.colour[0][l], batch_.colour[1][l], batch_.colour[2][l]};
             if (w.inside)
-                writeInsideRecord<FlatShader::kVaryingCount, true>(
+                writeInsideRecord<FlatShader::kVaryingCount>(
                     *w.slot, w.triangle, _mm_setr_ps(colour.x, colour.y, colour.z, 0.0f));
             else
                 w.slot->faceColour = colour;
@@ -484,7 +477,7 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
             if constexpr (kBatchedFaces)
                 faceBatch.addInside(slot, s);
             else
-                writeInsideRecord<K, true>(slot, s);
+                writeInsideRecord<K>(slot, s);
         };
         setUpTriangles<!kBatchedFaces>(mesh, vs, shader, normalFromObject, params, begin, end,
                                        range.counters, Overloaded{emitClipped, emitInside});
