@@ -14,6 +14,9 @@ option(SHADELAB_BUILD_TESTS "Build the test suite" ON)
 option(SHADELAB_BUILD_BENCH "Build the benchmarks (bench/)" ON)
 option(SHADELAB_SANITIZE "Sanitizers to build with, e.g. address,undefined or thread" "")
 option(SHADELAB_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+# bench/floor.sh's measuring build only: the tile kernels return at once, so a frame does all
+# its work but the pixels' (coverage, depth test, shading) and its images are background only.
+option(SHADELAB_FLOOR_NO_PIXEL_WORK "Measuring build: skip the tiled pipeline's pixel work" OFF)
 
 set(SHADELAB_WARNINGS -Wall -Wextra -Wshadow -Wdouble-promotion)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -22,6 +25,10 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 # No fused multiply-add contraction: the scalar reference and the SIMD paths must round alike.
 add_compile_options(-ffp-contract=off)
+if(SHADELAB_FLOOR_NO_PIXEL_WORK)
+  message(WARNING "SHADELAB_FLOOR_NO_PIXEL_WORK: a measuring build that draws no triangle")
+  add_compile_definitions(SHADELAB_FLOOR_NO_PIXEL_WORK)
+endif()
 if(SHADELAB_WERROR)
   list(APPEND SHADELAB_WARNINGS -Werror)
 endif()

@@ -112,18 +112,30 @@ TileColourFn tileColourForThisCpu();
 TileVaryingsFn tileVaryingsForThisCpu();
 const char* tileCoverageIsa();
 
+// (Built with SHADELAB_FLOOR_NO_PIXEL_WORK, for bench/floor.sh only, they draw nothing: what a
+// frame costs without its pixels.)
 inline std::uint64_t rasterizeColourInTile(const TriangleSetup& t, const PixelRect& clipRect,
                                            const TileColourTarget& target,
                                            const TriangleColours& colours) {
+#ifdef SHADELAB_FLOOR_NO_PIXEL_WORK
+    (void)t, (void)clipRect, (void)target, (void)colours;
+    return 0;
+#else
     static const TileColourFn chosen = tileColourForThisCpu();
     return chosen(t, clipRect, target, colours);
+#endif
 }
 
 inline std::uint64_t rasterizeVaryingsInTile(const TriangleSetup& t, const PixelRect& clipRect,
                                              const TileStreamTarget& target,
                                              const TriangleVaryings& varyings) {
+#ifdef SHADELAB_FLOOR_NO_PIXEL_WORK
+    (void)t, (void)clipRect, (void)target, (void)varyings;
+    return 0;
+#else
     static const TileVaryingsFn chosen = tileVaryingsForThisCpu();
     return chosen(t, clipRect, target, varyings);
+#endif
 }
 
 namespace detail {
