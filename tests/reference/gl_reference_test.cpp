@@ -194,7 +194,7 @@ std::vector<TriangleMesh> loadMeshes(const Scene& scene) {
 // The sphere with every triangle whose centroid has z > maxZ removed: an open bowl whose inside
 // (the back faces) shows through the opening toward +z.
 TriangleMesh cutOpen(TriangleMesh mesh, float maxZ) {
-    std::vector<Triangle> kept;
+    HugeVector<Triangle> kept;
     for (const Triangle& t : mesh.triangles) {
         float z = (mesh.positions[t[0]].z + mesh.positions[t[1]].z + mesh.positions[t[2]].z) / 3;
         if (z <= maxZ) kept.push_back(t);

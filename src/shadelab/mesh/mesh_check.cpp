@@ -56,7 +56,7 @@ bool isDegenerate(const TriangleMesh& mesh, const Triangle& t, float tolerance) 
     return !(twiceArea > tolerance * longest) || !(longest > tolerance);
 }
 
-VertexGrid::VertexGrid(const std::vector<Vec3>& positions, const std::vector<bool>& include,
+VertexGrid::VertexGrid(std::span<const Vec3> positions, const std::vector<bool>& include,
                        float cellSize)
     : inverseCell_(1.0f / cellSize) {
     std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;

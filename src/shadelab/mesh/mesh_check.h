@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -93,8 +94,7 @@ bool isDegenerate(const TriangleMesh& mesh, const Triangle& t, float tolerance);
 // vertices within the radius) that the caller tests exactly.
 class VertexGrid {
 public:
-    VertexGrid(const std::vector<Vec3>& positions, const std::vector<bool>& include,
-               float cellSize);
+    VertexGrid(std::span<const Vec3> positions, const std::vector<bool>& include, float cellSize);
     void collectNearPoint(Vec3 p, float radius, std::vector<std::uint32_t>& out) const;
     // Candidates within radius of the segment a-b; each listed once.
     void collectNearSegment(Vec3 a, Vec3 b, float radius, std::vector<std::uint32_t>& out) const;

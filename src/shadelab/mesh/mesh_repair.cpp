@@ -60,7 +60,7 @@ std::size_t splitTJunctions(TriangleMesh& mesh, float tolerance, RepairReport& r
     // Points on each undirected edge (a < b), in order of t along a -> b.
     std::map<std::uint64_t, std::vector<std::uint32_t>> onEdge;
     for (const TJunction& j : junctions) onEdge[std::uint64_t(j.a) << 32 | j.b].push_back(j.vertex);
-    std::vector<Triangle> out;
+    HugeVector<Triangle> out;
     out.reserve(mesh.triangles.size() + junctions.size() * 2);
     for (const Triangle& t : mesh.triangles) {
         std::vector<std::uint32_t> polygon;
@@ -170,7 +170,7 @@ std::size_t orient(TriangleMesh& mesh) {
 std::size_t compact(TriangleMesh& mesh) {
     std::vector<bool> referenced = referencedVertices(mesh);
     std::vector<std::uint32_t> newIndex(mesh.positions.size(), 0);
-    std::vector<Vec3> positions;
+    HugeVector<Vec3> positions;
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
         if (!referenced[v]) continue;
         newIndex[v] = static_cast<std::uint32_t>(positions.size());

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "shadelab/core/huge_page_allocator.h"
+
 namespace shadelab::detail {
 
 // The token as it may appear inside a one-line message: quoted, cut to a few dozen characters,
@@ -147,11 +149,13 @@ inline bool isTokenDelimiter(char c) {
 // PLY faults in 37 MB, which took twice as long as parsing it.
 void adviseHugePages(const void* data, std::size_t bytes);
 
-// v.reserve(count), then adviseHugePages on the new storage.
-template <typename T>
-void reserveLarge(std::vector<T>& v, std::size_t count) {
+// v.reserve(count), then adviseHugePages on the new storage (a HugeVector's allocator has
+// advised it already, aligned to whole huge pages).
+template <typename T, typename Allocator>
+void reserveLarge(std::vector<T, Allocator>& v, std::size_t count) {
     v.reserve(count);
-    adviseHugePages(v.data(), v.capacity() * sizeof(T));
+    if constexpr (!std::is_same_v<Allocator, HugePageAllocator<T>>)
+        adviseHugePages(v.data(), v.capacity() * sizeof(T));
 }
 
 // Walks a text token by token, one line at a time, counting lines for error messages. Blanks

@@ -28,7 +28,7 @@ constexpr std::size_t kBinaryFacetBytes = 50;   // normal, 3 corners (12 floats)
 // the load time for a million-facet file.
 class VertexWelder {
 public:
-    VertexWelder(std::vector<Vec3>& positions, std::size_t expectedVertices)
+    VertexWelder(HugeVector<Vec3>& positions, std::size_t expectedVertices)
         : positions_(positions) {
         std::size_t capacity = 64;
         while (capacity < 2 * expectedVertices) capacity *= 2;
@@ -92,7 +92,7 @@ private:
         }
     }
 
-    std::vector<Vec3>& positions_;
+    HugeVector<Vec3>& positions_;
     std::vector<std::uint32_t> slots_;
 };
 

@@ -8,22 +8,27 @@
 #include <string>
 #include <vector>
 
+#include "shadelab/core/huge_page_allocator.h"
 #include "shadelab/core/vec_math.h"
 
 namespace shadelab {
 
 using Triangle = std::array<std::uint32_t, 3>;
 
+// The arrays are HugeVectors: a reader fills them in fresh memory, where each 4 KiB page costs a
+// fault of several microseconds on a virtual machine. In whole 2 MiB pages the bunny's OBJ loaded
+// in 5.5 ms instead of 7.7 within a whole `shadelab render`, the 1M-triangle PLY in 6.7 instead
+// of 17.5 (advising the inner huge pages of an unaligned std::vector covered only part of them).
 struct TriangleMesh {
     // Object-space positions, indexed by triangles. Triangles are counter-clockwise seen from
     // the side their normal points to (the OBJ / PLY / OFF / STL convention).
-    std::vector<Vec3> positions;
-    std::vector<Triangle> triangles;
+    HugeVector<Vec3> positions;
+    HugeVector<Triangle> triangles;
 
     // Normals stored in the file, if any: normalTriangles[t][k] indexes normals for corner k of
     // triangle t. Either both are empty or normalTriangles.size() == triangles.size().
-    std::vector<Vec3> normals;
-    std::vector<Triangle> normalTriangles;
+    HugeVector<Vec3> normals;
+    HugeVector<Triangle> normalTriangles;
 
     bool hasFileNormals() const { return !normalTriangles.empty(); }
 };
