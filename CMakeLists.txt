@@ -41,6 +41,8 @@ find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+# ISA-L's igzip compresses the PNG encoder's strips (src/shadelab/image/png_io.cpp).
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 
 # Each layer lists its own sources (src/shadelab/<layer>/sources.cmake), so the tree shows the
 # pipeline and a change to one layer touches one list.
@@ -53,6 +55,7 @@ add_library(shadelab_lib STATIC ${SHADELAB_SOURCES})
 target_include_directories(shadelab_lib PUBLIC src)
 target_compile_options(shadelab_lib PRIVATE ${SHADELAB_WARNINGS})
 target_link_libraries(shadelab_lib PUBLIC PNG::PNG Threads::Threads PkgConfig::TOMLPP)
+target_link_libraries(shadelab_lib PRIVATE PkgConfig::ISAL)
 
 # The interactive viewer's window (`shadelab view`, apps/viewer/): SDL2 and Dear ImGui from
 # Debian's packages (libsdl2-dev, libimgui-dev; scripts/setup.sh installs them). Debian's

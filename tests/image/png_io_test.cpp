@@ -66,6 +66,22 @@ TEST(PngIo, WhatIsWrittenReadsBackToTheSamePixels) {
     std::filesystem::remove(path);
 }
 
+// Noise alone does not compress: the deflate data is then larger than the filtered rows, and must
+// still fit the room each strip has.
+TEST(PngIo, AnIncompressibleImageReadsBackToTheSamePixels) {
+    const std::string path = tempPath("noise.png");
+    for (auto [width, height] : {std::pair{7, 5}, std::pair{1920, 1080}}) {
+        Image image(width, height);
+        std::mt19937 random(static_cast<unsigned>(width));
+        for (std::uint8_t& byte : image.pixels) byte = static_cast<std::uint8_t>(random());
+        writePng(image, path);
+        Image back = readPng(path);
+        EXPECT_TRUE(back.pixels == image.pixels) << width << "x" << height;
+        EXPECT_GT(std::filesystem::file_size(path), image.pixels.size()) << width << "x" << height;
+    }
+    std::filesystem::remove(path);
+}
+
 TEST(PngIo, TheFileIsTheSameOnAnyNumberOfThreads) {
     Image image = testImage(1280, 720, 7);
     std::vector<std::vector<char>> files;

@@ -1,7 +1,8 @@
-// The PNG encoder (zlib, in parallel strips) and the libpng decoder behind png_io.h, with atomic
-// file replacement.
+// The PNG encoder (ISA-L's igzip, in parallel strips) and the libpng decoder behind png_io.h, with
+// atomic file replacement.
 #include "shadelab/image/png_io.h"
 
+#include <isa-l/igzip_lib.h>
 #include <png.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -28,20 +29,25 @@ namespace {
     throw Error(ErrorKind::Output, path + ": cannot write: " + why);
 }
 
-// The encoder writes the PNG itself (signature, IHDR, IDAT, IEND) around zlib's deflate, rather
-// than through libpng, so that the image can be compressed in strips on every core: libpng
-// compresses one row after another on one thread, and at 1920x1080 that took 18 ms, a fifth of
-// a whole `shadelab render` of the bunny. The choices, and what they cost in size (bytes, the
-// libpng encoder's level 2 with Sub -> this one):
-//   bunny, 1920x1080       277,074 -> 252,534    demo scene, 1920x1080   417,915 -> 439,312
-//   gallery 04, 792x634    135,049 -> 131,822    gallery 12, 938x648     183,426 -> 210,989
+// The encoder writes the PNG itself (signature, IHDR, IDAT, IEND) around a deflate of its own
+// choosing, rather than through libpng, so that the image can be compressed in strips on every
+// core: libpng compresses one row after another on one thread, and at 1920x1080 that took 18 ms,
+// a fifth of a whole `shadelab render` of the bunny. The choices, and what they cost in size
+// (bytes: the libpng encoder's level 2 with Sub -> zlib's Z_RLE with Up -> this one):
+//   bunny, 1920x1080     277,074 -> 252,534 -> 261,253
+//   gallery 04, 792x634  135,049 -> 131,822 -> 118,314
+//   gallery 12, 938x648  183,426 -> 210,989 -> 177,974
+//   the demo scene (800x600), Z_RLE -> this one: 166,513 -> 154,086; the whole gallery: 965 KB
+//   -> 753 KB
 // - Up on every row: one subtraction per byte, vectorised. Paeth would give the smallest files
 //   of the fixed filters here, but cost 6 ms per 1920x1080 image in plain C++, and adaptive
 //   filtering would try every filter on every row. Sub, the filter before, gave larger files
 //   than Up with run-length matching on two of the three images.
-// - Z_RLE (matches at distance 1 only) instead of a compression level: zlib's time is mostly
-//   per input byte whatever the level, Z_RLE was the quickest, and with Up it compressed the
-//   bunny and the demo better than level 1 (a figure with fine texture, 15% worse).
+// - ISA-L's igzip at level 1 (Debian's libisal), with its SIMD Adler-32: one thread deflated the
+//   bunny's 6.2 MB of filtered rows in 2.2 ms against zlib's 30 ms with Z_RLE, zlib's quickest
+//   (its time is mostly per input byte whatever the level), and its files are smaller but for
+//   the bunny's, 3.5% larger. A whole `shadelab render` of the bunny spends 3.9 ms encoding and
+//   writing instead of 9.
 // - Strips of about kStripBytes, each deflated alone and joined into one zlib stream (as pigz
 //   does): each strip starts with an empty history, which costs well under 1% of the size.
 //   The strips depend on the image size alone, so the file is the same on any number of
@@ -62,33 +68,46 @@ void filterRowUp(const std::uint8_t* __restrict row, const std::uint8_t* __restr
 // slice of a shared output buffer.
 struct Strip {
     int firstRow = 0, rowCount = 0;
-    unsigned char* out = nullptr;  // the slice: room for deflateBound of the strip
+    unsigned char* out = nullptr;  // the slice: room for stripCapacity of the strip
     std::size_t capacity = 0;
-    std::size_t size = 0;  // bytes written
-    uLong adler = 1;       // Adler-32 of the strip's filtered bytes
+    std::size_t size = 0;     // bytes written
+    std::uint32_t adler = 1;  // Adler-32 of the strip's filtered bytes
     std::size_t filteredBytes = 0;
 };
 
-// deflateBound without a stream: deflateBound of an unconfigured stream gives zlib's most
-// conservative bound, and a sync flush adds at most an empty stored block.
+// Room for a strip's deflate data: zlib's bound, which allows for stored blocks (igzip's worst
+// case, incompressible input, is the input plus stored-block headers), and igzip's largest block
+// header.
 std::size_t stripCapacity(std::size_t filteredBytes) {
-    return compressBound(static_cast<uLong>(filteredBytes)) + 64;
+    return compressBound(static_cast<uLong>(filteredBytes)) + ISAL_DEF_MAX_HDR_SIZE + 64;
 }
+
+// igzip's stream and its level-1 buffer, per thread and reused strip after strip: fresh, their
+// pages fault in (several microseconds each on our machines). The small buffer size: larger ones
+// were no faster on a 1920x1080 render and touch more memory.
+struct IgzipState {
+    isal_zstream stream;
+    std::uint8_t levelBuffer[ISAL_DEF_LVL1_SMALL];
+};
 
 void deflateStrip(const Image& image, bool last, Strip& strip, const std::string& path) {
     const std::size_t rowBytes = static_cast<std::size_t>(image.width) * 3;
     const std::size_t filteredRowBytes = rowBytes + 1;
-    z_stream z{};
-    if (deflateInit2(&z, 1, Z_DEFLATED, -15, 8, Z_RLE) != Z_OK) {
-        failOutput(path, "out of memory in the PNG encoder");
-    }
+    thread_local std::unique_ptr<IgzipState> state;
+    if (!state) state.reset(new IgzipState);  // left uninitialised: isal_deflate_init sets it up
+    isal_zstream& z = state->stream;
+    isal_deflate_init(&z);
+    z.level = 1;
+    z.level_buf = state->levelBuffer;
+    z.level_buf_size = sizeof state->levelBuffer;
+    z.gzip_flag = IGZIP_DEFLATE;
     // A few rows at a time through a small buffer that stays in cache, rather than the whole
     // strip filtered first: that would be as large as the image, in fresh memory.
     constexpr int kRowsPerBatch = 8;
     std::vector<std::uint8_t> filtered(filteredRowBytes * kRowsPerBatch);
     std::vector<std::uint8_t> zeroRow(strip.firstRow == 0 ? rowBytes : 0, 0);
     z.next_out = strip.out;
-    z.avail_out = static_cast<uInt>(strip.capacity);
+    z.avail_out = static_cast<std::uint32_t>(strip.capacity);  // strips are about kStripBytes
     bool ok = true;
     const int endRow = strip.firstRow + strip.rowCount;
     for (int y = strip.firstRow; ok && y < endRow; y += kRowsPerBatch) {
@@ -97,17 +116,20 @@ void deflateStrip(const Image& image, bool last, Strip& strip, const std::string
             const std::uint8_t* above = y + k == 0 ? zeroRow.data() : image.at(0, y + k - 1);
             filterRowUp(image.at(0, y + k), above, rowBytes, &filtered[k * filteredRowBytes]);
         }
-        const auto batchBytes = static_cast<uInt>(filteredRowBytes * batch);
-        strip.adler = adler32(strip.adler, filtered.data(), batchBytes);
+        const auto batchBytes = static_cast<std::uint32_t>(filteredRowBytes * batch);
+        strip.adler = isal_adler32(strip.adler, filtered.data(), batchBytes);
         strip.filteredBytes += batchBytes;
         z.next_in = filtered.data();
         z.avail_in = batchBytes;
-        int flush = y + batch < endRow ? Z_NO_FLUSH : (last ? Z_FINISH : Z_SYNC_FLUSH);
-        int result = deflate(&z, flush);
-        ok = z.avail_in == 0 && (result == Z_OK || result == Z_STREAM_END);
+        // The last strip ends the deflate stream; the others end byte-aligned with a full flush
+        // (no final block), so that the next strip's data follows on (as pigz joins its pieces).
+        const bool lastBatch = y + batch >= endRow;
+        z.end_of_stream = last && lastBatch;
+        z.flush = lastBatch && !last ? FULL_FLUSH : NO_FLUSH;
+        ok = isal_deflate(&z) == COMP_OK && z.avail_in == 0;
     }
-    strip.size = strip.capacity - z.avail_out;
-    deflateEnd(&z);
+    ok = ok && z.internal_state.state == (last ? ZSTATE_END : ZSTATE_NEW_HDR);
+    strip.size = z.total_out;
     if (!ok) failOutput(path, "the PNG encoder failed");
 }
 
