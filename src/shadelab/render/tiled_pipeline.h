@@ -427,8 +427,8 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
         const std::size_t begin = std::min(triangleCount, r * rangeTriangles);
         const std::size_t end = std::min(triangleCount, begin + rangeTriangles);
         // Room for every triangle of the range at once: grown by doubling, a first frame's
-        // vectors were copied into fresh memory again and again (page faults, a tenth of those
-        // of a whole `shadelab render`).
+        // vectors were copied into fresh memory again and again (about 50 of the 920 page
+        // faults of a whole `shadelab render` of the bunny).
         range.triangles.reserve(end - begin);
         constexpr bool kBatchedFaces = std::is_same_v<Shader, FlatShader>;
         struct NoFaceBatch {};
