@@ -13,6 +13,8 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace shadelab {
@@ -55,5 +57,29 @@ private:
 
 template <class T>
 using HugeVector = std::vector<T, HugePageAllocator<T>>;
+
+// The same allocator, but resize(n) default-initialises the new elements, which for plain bytes
+// leaves them as they are: for a buffer the caller overwrites whole (the rendered image), the
+// kernel's zeroed pages are not cleared a second time, in one thread, before the work that
+// writes them in parallel. (A 1920x1080 image is 6 MB; a 16384x4096 one 201 MB.)
+template <class T>
+struct DefaultInitHugePageAllocator : HugePageAllocator<T> {
+    template <class U>
+    struct rebind {
+        using other = DefaultInitHugePageAllocator<U>;
+    };
+    DefaultInitHugePageAllocator() = default;
+    template <class U>
+    DefaultInitHugePageAllocator(const DefaultInitHugePageAllocator<U>&) {}
+
+    template <class U>
+    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
 
 }  // namespace shadelab

@@ -10,7 +10,9 @@ namespace shadelab {
 
 struct Image {
     int width = 0, height = 0;
-    HugeVector<std::uint8_t> pixels;  // width * height * 3 bytes, R G B
+    // width * height * 3 bytes, R G B. (Image(w, h) zeroes them; pixels.resize(n) leaves new ones
+    // uninitialised, for the renderer, which writes every pixel.)
+    std::vector<std::uint8_t, DefaultInitHugePageAllocator<std::uint8_t>> pixels;
 
     Image() = default;
     Image(int w, int h) : width(w), height(h), pixels(static_cast<std::size_t>(w) * h * 3, 0) {}
