@@ -154,7 +154,19 @@ void appendChunk(std::vector<unsigned char>& png, const char* type, std::size_t 
                    static_cast<std::uint32_t>(crc32(0, chunk + 4, static_cast<uInt>(size + 4))));
 }
 
-std::vector<unsigned char> encodePng(const Image& image, const std::string& path, int threads) {
+// A PNG file in the pieces it is written in: the strips' deflate data stays where the threads
+// put it, between a head (signature, IHDR, the IDAT chunk's length and type, the zlib header)
+// and a tail (the Adler-32, the IDAT chunk's CRC-32, IEND). (Copied into one buffer, the
+// bunny's 261 KB of deflate data first had its fresh pages cleared and faulted in, in one
+// thread.)
+struct EncodedPng {
+    std::vector<unsigned char> head;
+    std::unique_ptr<unsigned char[]> output;  // the strips' slices
+    std::vector<Strip> strips;
+    unsigned char tail[4 + 4 + 12];
+};
+
+EncodedPng encodePng(const Image& image, const std::string& path, int threads) {
     if (image.width <= 0 || image.height <= 0 || image.width > (1 << 24) ||
         image.height > (1 << 24)) {
         failOutput(path, "no PNG can hold an image of " + std::to_string(image.width) + "x" +
@@ -164,7 +176,9 @@ std::vector<unsigned char> encodePng(const Image& image, const std::string& path
     const int stripRows = static_cast<int>(std::clamp<std::size_t>(
         kStripBytes / filteredRowBytes, 1, static_cast<std::size_t>(image.height)));
     const int stripCount = (image.height + stripRows - 1) / stripRows;
-    std::vector<Strip> strips(static_cast<std::size_t>(stripCount));
+    EncodedPng png;
+    std::vector<Strip>& strips = png.strips;
+    strips.resize(static_cast<std::size_t>(stripCount));
     std::size_t totalCapacity = 0;
     for (int s = 0; s < stripCount; ++s) {
         Strip& strip = strips[static_cast<std::size_t>(s)];
@@ -176,10 +190,11 @@ std::vector<unsigned char> encodePng(const Image& image, const std::string& path
     // One allocation for every strip's output, not value-initialised: only the pages that
     // compressed bytes land in are touched, faulting in fresh memory being costly on our
     // machines (one buffer per strip, each a fresh mapping, cost 2 ms more per image).
-    std::unique_ptr<unsigned char[]> output(new unsigned char[totalCapacity]);
+    png.output.reset(new unsigned char[totalCapacity]);
+    unsigned char* const output = png.output.get();
     std::size_t offset = 0;
     for (Strip& strip : strips) {
-        strip.out = output.get() + offset;
+        strip.out = output + offset;
         offset += strip.capacity;
     }
     parallelFor(stripCount, threads, [&](int s) {
@@ -194,50 +209,61 @@ std::vector<unsigned char> encodePng(const Image& image, const std::string& path
         adler = adler32_combine(adler, strip.adler, static_cast<z_off_t>(strip.filteredBytes));
     }
     static constexpr unsigned char kSignature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    std::vector<unsigned char> png(std::begin(kSignature), std::end(kSignature));
-    png.reserve(sizeof kSignature + (12 + 13) + (12 + zlibBytes) + 12);
-    appendChunk(png, "IHDR", 13, [&](unsigned char* p) {
+    png.head.assign(std::begin(kSignature), std::end(kSignature));
+    appendChunk(png.head, "IHDR", 13, [&](unsigned char* p) {
         storeBigEndian(p, static_cast<std::uint32_t>(image.width));
         storeBigEndian(p + 4, static_cast<std::uint32_t>(image.height));
         // 8 bits per sample, RGB, deflate, adaptive filtering (the only method), no interlace.
         const unsigned char rest[] = {8, 2, 0, 0, 0};
         std::memcpy(p + 8, rest, sizeof rest);
     });
-    appendChunk(png, "IDAT", zlibBytes, [&](unsigned char* p) {
-        *p++ = 0x78;  // deflate, 32 KiB window
-        *p++ = 0x01;  // fastest compression, no dictionary; makes the pair a multiple of 31
-        for (const Strip& strip : strips) {
-            std::memcpy(p, strip.out, strip.size);
-            p += strip.size;
-        }
-        storeBigEndian(p, static_cast<std::uint32_t>(adler));
-    });
-    appendChunk(png, "IEND", 0, [](unsigned char*) {});
+    // IDAT: its length and type, then the zlib header: deflate with a 32 KiB window, "fastest
+    // compression", no dictionary (the pair a multiple of 31).
+    const unsigned char idatStart[] = {0, 0, 0, 0, 'I', 'D', 'A', 'T', 0x78, 0x01};
+    const std::size_t at = png.head.size();
+    png.head.insert(png.head.end(), std::begin(idatStart), std::end(idatStart));
+    storeBigEndian(png.head.data() + at, static_cast<std::uint32_t>(zlibBytes));
+    // The chunk's CRC-32 runs over its type and data: the zlib header, the strips, the Adler-32.
+    uLong crc = crc32(0, png.head.data() + at + 4, 4 + 2);
+    for (const Strip& strip : strips) crc = crc32(crc, strip.out, static_cast<uInt>(strip.size));
+    storeBigEndian(png.tail, static_cast<std::uint32_t>(adler));
+    crc = crc32(crc, png.tail, 4);
+    storeBigEndian(png.tail + 4, static_cast<std::uint32_t>(crc));
+    static constexpr unsigned char kEnd[] = {0,   0,   0,    0,    'I',  'E',
+                                             'N', 'D', 0xae, 0x42, 0x60, 0x82};
+    std::memcpy(png.tail + 8, kEnd, sizeof kEnd);
     return png;
 }
 
-}  // namespace
+struct FilePiece {
+    const void* data;
+    std::size_t size;
+};
 
-void writeFileAtomically(const std::string& path, const void* data, std::size_t size) {
+// Writes the pieces in order to a temporary file beside path, then renames it over path.
+void writePiecesAtomically(const std::string& path, const std::vector<FilePiece>& pieces) {
     std::string temp = path + ".tmp.XXXXXX";
     std::vector<char> name(temp.begin(), temp.end());
     name.push_back('\0');
     int fd = mkstemp(name.data());
     if (fd < 0) failOutput(path, std::strerror(errno));
-    const char* p = static_cast<const char*>(data);
-    std::size_t left = size;
-    while (left > 0) {
-        ssize_t n = ::write(fd, p, left);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            int err = errno;
-            ::close(fd);
-            std::remove(name.data());
-            failOutput(path, std::strerror(err));
+    auto writePiece = [&](const FilePiece& piece) {
+        const char* p = static_cast<const char*>(piece.data);
+        std::size_t left = piece.size;
+        while (left > 0) {
+            ssize_t n = ::write(fd, p, left);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) {
+                int err = errno;
+                ::close(fd);
+                std::remove(name.data());
+                failOutput(path, std::strerror(err));
+            }
+            p += n;
+            left -= static_cast<std::size_t>(n);
         }
-        p += n;
-        left -= static_cast<std::size_t>(n);
-    }
+    };
+    for (const FilePiece& piece : pieces) writePiece(piece);
     // mkstemp creates the file 0600; give it the usual permissions of a new file.
     mode_t mask = umask(0);
     umask(mask);
@@ -254,9 +280,18 @@ void writeFileAtomically(const std::string& path, const void* data, std::size_t 
     }
 }
 
+}  // namespace
+
+void writeFileAtomically(const std::string& path, const void* data, std::size_t size) {
+    writePiecesAtomically(path, {{data, size}});
+}
+
 void writePng(const Image& image, const std::string& path, int threads) {
-    std::vector<unsigned char> bytes = encodePng(image, path, threads);
-    writeFileAtomically(path, bytes.data(), bytes.size());
+    const EncodedPng png = encodePng(image, path, threads);
+    std::vector<FilePiece> pieces = {{png.head.data(), png.head.size()}};
+    for (const Strip& strip : png.strips) pieces.push_back({strip.out, strip.size});
+    pieces.push_back({png.tail, sizeof png.tail});
+    writePiecesAtomically(path, pieces);
 }
 
 Image readPng(const std::string& path) {
