@@ -657,9 +657,16 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         // On the heap, made on a thread's first tile and left uninitialised: as a thread_local
         // object it was part of every thread's static TLS block, which the C library clears
         // when it starts a thread, 800 KB of page faults for each (the whole `shadelab render`
-        // process took 44 ms instead of 35).
-        thread_local std::unique_ptr<TileBuffers> ownBuffers;
-        if (!ownBuffers) ownBuffers.reset(new TileBuffers);
+        // process took 44 ms instead of 35). On one huge page (HugePageAllocator) rather than
+        // some 150 pages of 4 KiB a thread: a whole render of the bunny makes 690 page faults
+        // instead of 839 and takes 0.7 ms less.
+        struct FreeBuffers {
+            void operator()(TileBuffers* b) const {
+                HugePageAllocator<TileBuffers>().deallocate(b, 1);
+            }
+        };
+        thread_local std::unique_ptr<TileBuffers, FreeBuffers> ownBuffers;
+        if (!ownBuffers) ownBuffers.reset(HugePageAllocator<TileBuffers>().allocate(1));
         TileBuffers& buffers = *ownBuffers;
         auto index = [&](int x, int y) { return (y - ty) * kTileSize + (x - tx); };
         // Only the rows of this tile are cleared: edge tiles are smaller.
