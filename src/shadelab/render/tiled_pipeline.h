@@ -685,6 +685,13 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         thread_local std::vector<BinnedTriangle> listed;
         auto forEachBinnedTriangle = [&](auto&& visit) {
             listed.clear();
+            // Room for them all at once: grown by doubling, a first frame's list was copied into
+            // fresh pages again and again.
+            std::size_t entries = 0;
+            for (const TiledDraw<Shader>& draw : draws)
+                for (const BinnedRange& range : draw.workspace->ranges)
+                    entries += range.binStart[tile + 1] - range.binStart[tile];
+            listed.reserve(entries);
             for (std::size_t object = 0; object < draws.size(); ++object) {
                 const TriangleStore& store = draws[object].workspace->triangles;
                 for (const BinnedRange& range : draws[object].workspace->ranges)
