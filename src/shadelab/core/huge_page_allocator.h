@@ -14,7 +14,6 @@
 #include <cstdlib>
 #include <new>
 #include <type_traits>
-#include <utility>
 #include <vector>
 
 namespace shadelab {
@@ -62,12 +61,9 @@ using HugeVector = std::vector<T, HugePageAllocator<T>>;
 // leaves them as they are: for a buffer the caller overwrites whole (the rendered image), the
 // kernel's zeroed pages are not cleared a second time, in one thread, before the work that
 // writes them in parallel. (A 1920x1080 image is 6 MB; a 16384x4096 one 201 MB.)
+// (Construction with values, as Image(w, h)'s zeros, is std::allocator_traits' own.)
 template <class T>
 struct DefaultInitHugePageAllocator : HugePageAllocator<T> {
-    template <class U>
-    struct rebind {
-        using other = DefaultInitHugePageAllocator<U>;
-    };
     DefaultInitHugePageAllocator() = default;
     template <class U>
     DefaultInitHugePageAllocator(const DefaultInitHugePageAllocator<U>&) {}
@@ -75,10 +71,6 @@ struct DefaultInitHugePageAllocator : HugePageAllocator<T> {
     template <class U>
     void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
         ::new (static_cast<void*>(p)) U;
-    }
-    template <class U, class... Args>
-    void construct(U* p, Args&&... args) {
-        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
     }
 };
 

@@ -163,7 +163,7 @@ struct EncodedPng {
     std::vector<unsigned char> head;
     std::unique_ptr<unsigned char[]> output;  // the strips' slices
     std::vector<Strip> strips;
-    unsigned char tail[4 + 4 + 12];
+    std::vector<unsigned char> tail;
 };
 
 EncodedPng encodePng(const Image& image, const std::string& path, int threads) {
@@ -226,12 +226,11 @@ EncodedPng encodePng(const Image& image, const std::string& path, int threads) {
     // The chunk's CRC-32 runs over its type and data: the zlib header, the strips, the Adler-32.
     uLong crc = crc32(0, png.head.data() + at + 4, 4 + 2);
     for (const Strip& strip : strips) crc = crc32(crc, strip.out, static_cast<uInt>(strip.size));
-    storeBigEndian(png.tail, static_cast<std::uint32_t>(adler));
-    crc = crc32(crc, png.tail, 4);
-    storeBigEndian(png.tail + 4, static_cast<std::uint32_t>(crc));
-    static constexpr unsigned char kEnd[] = {0,   0,   0,    0,    'I',  'E',
-                                             'N', 'D', 0xae, 0x42, 0x60, 0x82};
-    std::memcpy(png.tail + 8, kEnd, sizeof kEnd);
+    png.tail.resize(8);
+    storeBigEndian(png.tail.data(), static_cast<std::uint32_t>(adler));
+    crc = crc32(crc, png.tail.data(), 4);
+    storeBigEndian(png.tail.data() + 4, static_cast<std::uint32_t>(crc));
+    appendChunk(png.tail, "IEND", 0, [](unsigned char*) {});
     return png;
 }
 
@@ -290,7 +289,7 @@ void writePng(const Image& image, const std::string& path, int threads) {
     const EncodedPng png = encodePng(image, path, threads);
     std::vector<FilePiece> pieces = {{png.head.data(), png.head.size()}};
     for (const Strip& strip : png.strips) pieces.push_back({strip.out, strip.size});
-    pieces.push_back({png.tail, sizeof png.tail});
+    pieces.push_back({png.tail.data(), png.tail.size()});
     writePiecesAtomically(path, pieces);
 }
 

@@ -336,10 +336,10 @@ bool ObjParser::tryFastFace(const char* p) {
 TriangleMesh ObjParser::parse() {
     Counts counts = countStatements(text_);
     // The counts come from the text itself, so they are bounded by its size.
-    detail::reserveLarge(mesh_.positions, counts.positions);
-    detail::reserveLarge(mesh_.normals, counts.normals);
-    detail::reserveLarge(mesh_.triangles, counts.faces);
-    if (counts.normals > 0) detail::reserveLarge(mesh_.normalTriangles, counts.faces);
+    mesh_.positions.reserve(counts.positions);
+    mesh_.normals.reserve(counts.normals);
+    mesh_.triangles.reserve(counts.faces);
+    if (counts.normals > 0) mesh_.normalTriangles.reserve(counts.faces);
 
     while (!scanner_.atEnd()) {
         const char* line = scanner_.cursor();

@@ -183,9 +183,9 @@ TriangleMesh OffParser::parse() {
     }
     scanner_.skipLine();
 
-    detail::reserveLarge(mesh_.positions, vertexCount_);
+    mesh_.positions.reserve(vertexCount_);
     mesh_.positions.resize(vertexCount_);
-    detail::reserveLarge(mesh_.triangles, faceCount_);
+    mesh_.triangles.reserve(faceCount_);
     for (std::uint64_t v = 0; v < vertexCount_; ++v) readVertex(v);
     for (std::uint64_t f = 0; f < faceCount_; ++f) readFace(f);
     // Anything after the faces (edges, some writers' trailers) is not needed.

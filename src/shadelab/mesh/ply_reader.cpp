@@ -632,13 +632,13 @@ TriangleMesh PlyParser::parse() {
     assignRoles();
     checkCounts();
 
-    detail::reserveLarge(mesh_.positions, vertexElement_->count);
+    mesh_.positions.reserve(vertexElement_->count);
     mesh_.positions.resize(vertexElement_->count);
     if (hasNormals_) {
-        detail::reserveLarge(mesh_.normals, vertexElement_->count);
+        mesh_.normals.reserve(vertexElement_->count);
         mesh_.normals.resize(vertexElement_->count);
     }
-    if (faceElement_ != nullptr) detail::reserveLarge(mesh_.triangles, faceElement_->count);
+    if (faceElement_ != nullptr) mesh_.triangles.reserve(faceElement_->count);
 
     for (const Element& element : elements_) {
         if (format_ == Format::Ascii) {

@@ -7,10 +7,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
-#include <type_traits>
 #include <vector>
-
-#include "shadelab/core/huge_page_allocator.h"
 
 namespace shadelab::detail {
 
@@ -149,15 +146,6 @@ inline bool isTokenDelimiter(char c) {
 // mesh on virtual machines, where each 4 KiB fault was measured at 6-11 us: a million-triangle
 // PLY faults in 37 MB, which took twice as long as parsing it.
 void adviseHugePages(const void* data, std::size_t bytes);
-
-// v.reserve(count), then adviseHugePages on the new storage (a HugeVector's allocator has
-// advised it already, aligned to whole huge pages).
-template <typename T, typename Allocator>
-void reserveLarge(std::vector<T, Allocator>& v, std::size_t count) {
-    v.reserve(count);
-    if constexpr (!std::is_same_v<Allocator, HugePageAllocator<T>>)
-        adviseHugePages(v.data(), v.capacity() * sizeof(T));
-}
 
 // Walks a text token by token, one line at a time, counting lines for error messages. Blanks
 // are space, tab, CR, VT and FF; a line ends at '\n'. The text must outlive the scanner.

@@ -32,7 +32,6 @@ public:
         : positions_(positions) {
         std::size_t capacity = 64;
         while (capacity < 2 * expectedVertices) capacity *= 2;
-        detail::reserveLarge(slots_, capacity);
         slots_.assign(capacity, kEmpty);
     }
 
@@ -79,9 +78,7 @@ private:
     }
 
     void grow() {
-        std::vector<std::uint32_t> old;
-        detail::reserveLarge(old, slots_.size() * 2);
-        old.assign(slots_.size() * 2, kEmpty);
+        HugeVector<std::uint32_t> old(slots_.size() * 2, kEmpty);
         old.swap(slots_);
         std::size_t mask = slots_.size() - 1;
         for (std::uint32_t index : old) {
@@ -93,7 +90,7 @@ private:
     }
 
     HugeVector<Vec3>& positions_;
-    std::vector<std::uint32_t> slots_;
+    HugeVector<std::uint32_t> slots_;
 };
 
 // Keywords compare case-insensitively: some CAD exporters write "FACET NORMAL".
@@ -136,12 +133,12 @@ TriangleMesh readBinaryStl(std::string_view bytes, const std::string& path) {
     }
     // Bytes past the last facet are ignored, as other readers do: some writers pad the file.
     TriangleMesh mesh;
-    detail::reserveLarge(mesh.triangles, count);
+    mesh.triangles.reserve(count);
     mesh.triangles.resize(count);
     // A closed mesh has about half as many vertices as triangles, an open one some more along
     // its boundary: reserve so that the vector rarely has to grow.
     const std::size_t expectedVertices = std::size_t(count) / 2 + count / 8 + 16;
-    detail::reserveLarge(mesh.positions, expectedVertices);
+    mesh.positions.reserve(expectedVertices);
     VertexWelder welder(mesh.positions, expectedVertices);
     const unsigned char* facet = data + kBinaryHeaderBytes;
     for (std::uint32_t t = 0; t < count; ++t, facet += kBinaryFacetBytes) {
@@ -230,9 +227,9 @@ void AsciiStlParser::readFacet(VertexWelder& welder) {
 TriangleMesh AsciiStlParser::parse() {
     // A facet takes at least ~100 bytes of text; guess from that to allocate once or twice.
     std::size_t expectedTriangles = text_.size() / 200;
-    detail::reserveLarge(mesh_.triangles, expectedTriangles);
+    mesh_.triangles.reserve(expectedTriangles);
     const std::size_t expectedVertices = expectedTriangles / 2 + expectedTriangles / 8 + 16;
-    detail::reserveLarge(mesh_.positions, expectedVertices);
+    mesh_.positions.reserve(expectedVertices);
     VertexWelder welder(mesh_.positions, expectedVertices);
 
     expect("solid");
