@@ -646,11 +646,12 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         const PixelRect rect{tx, ty, std::min(tx + kTileSize, target.width),
                              std::min(ty + kTileSize, target.height)};
         const int rectWidth = rect.x1 - rect.x0;
-        bool touched = false;  // by any triangle's bounding box
+        // The tile's entries over every bin: the triangles whose bounding boxes touch it.
+        std::size_t entries = 0;
         for (const TiledDraw<Shader>& draw : draws)
             for (const BinnedRange& range : draw.workspace->ranges)
-                touched = touched || range.binStart[tile] != range.binStart[tile + 1];
-        if (!touched) {
+                entries += range.binStart[tile + 1] - range.binStart[tile];
+        if (entries == 0) {
             writer.writeEmptyTile(rect);
             return;
         }
@@ -687,10 +688,6 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
             listed.clear();
             // Room for them all at once: grown by doubling, a first frame's list was copied into
             // fresh pages again and again.
-            std::size_t entries = 0;
-            for (const TiledDraw<Shader>& draw : draws)
-                for (const BinnedRange& range : draw.workspace->ranges)
-                    entries += range.binStart[tile + 1] - range.binStart[tile];
             listed.reserve(entries);
             for (std::size_t object = 0; object < draws.size(); ++object) {
                 const TriangleStore& store = draws[object].workspace->triangles;
