@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Byte-for-byte image identity between two builds of `shadelab`:
+#   bench/identity/compare.sh OLD_SHADELAB NEW_SHADELAB
+# Renders every line of cases.txt once with OLD, and with NEW under SHADELAB_ISA=sse2, avx2 and
+# the CPU's best, on 1 and 3 threads; renders `shadelab gallery` with both. Prints one line per
+# difference and exits 1 if there is any. A refactoring that "changes no pixel" passes this.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+old=$(realpath "$1")
+new=$(realpath "$2")
+BUNNY=/usr/share/glmark2/models/bunny.obj
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+differences=0
+compared=0
+while read -r name args; do
+    [[ -z "$name" || "$name" == \#* ]] && continue
+    args=${args//\$BUNNY/$BUNNY}
+    eval "set -- $args"
+    "$old" render "$@" -o "$work/$name.old.png"
+    for isa in sse2 avx2 best; do
+        for threads in 1 3; do
+            out="$work/$name.$isa.$threads.png"
+            if [ "$isa" = best ]; then
+                env -u SHADELAB_ISA "$new" render "$@" --threads "$threads" -o "$out"
+            else
+                SHADELAB_ISA=$isa "$new" render "$@" --threads "$threads" -o "$out"
+            fi
+            compared=$((compared + 1))
+            if ! cmp -s "$work/$name.old.png" "$out"; then
+                echo "DIFFERENT: $name (SHADELAB_ISA=$isa, $threads threads)"
+                differences=$((differences + 1))
+            fi
+        done
+    done
+done < bench/identity/cases.txt
+
+"$old" gallery -o "$work/gallery.old" >/dev/null
+"$new" gallery -o "$work/gallery.new" >/dev/null
+for f in "$work"/gallery.old/*; do
+    compared=$((compared + 1))
+    if ! cmp -s "$f" "$work/gallery.new/$(basename "$f")"; then
+        echo "DIFFERENT: gallery/$(basename "$f")"
+        differences=$((differences + 1))
+    fi
+done
+
+echo "$compared images compared, $differences different"
+[ "$differences" -eq 0 ]
