@@ -36,8 +36,8 @@ while read -r name args; do
     done
 done < bench/identity/cases.txt
 
-"$old" gallery -o "$work/gallery.old" >/dev/null
-"$new" gallery -o "$work/gallery.new" >/dev/null
+"$old" gallery -o "$work/gallery.old" >"$work/gallery.log" 2>&1 || { cat "$work/gallery.log"; exit 1; }
+"$new" gallery -o "$work/gallery.new" >"$work/gallery.log" 2>&1 || { cat "$work/gallery.log"; exit 1; }
 for f in "$work"/gallery.old/*; do
     compared=$((compared + 1))
     if ! cmp -s "$f" "$work/gallery.new/$(basename "$f")"; then
