@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Frame times of two builds of `shadelab`, interleaved in one run, so that a shared, noisy
+# machine slows both alike:
+#   bench/ab.sh OLD_SHADELAB NEW_SHADELAB [ROUNDS]
+# Each round runs `shadelab bench` once with each binary on every scene below (old and new in
+# turn, alternating which goes first); the table gives the median over rounds of each run's median
+# frame time and new/old. Issue 19 asks for frames within 2% of 915890b.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+old=$(realpath "$1")
+new=$(realpath "$2")
+rounds=${3:-7}
+bunny=/usr/share/glmark2/models/bunny.obj
+scenes=(
+  "bunny-phong|$bunny --size 1920x1080 --cull back --shading phong"
+  "bunny-gouraud|$bunny --size 1920x1080 --cull back --shading gouraud"
+  "bunny-flat|$bunny --size 1920x1080 --cull back --shading flat"
+  "sphere-phong|sphere:500:1000 --size 1920x1080 --cull back --shading phong --light position=3,4,5 --light position=-4,2,3 --light position=0,-3,4 --light position=2,0,-5"
+  "sphere-gouraud|sphere:500:1000 --size 1920x1080 --cull back --shading gouraud --light position=3,4,5 --light position=-4,2,3 --light position=0,-3,4 --light position=2,0,-5"
+  "sphere-flat|sphere:500:1000 --size 1920x1080 --cull back --shading flat --light position=3,4,5 --light position=-4,2,3 --light position=0,-3,4 --light position=2,0,-5"
+)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+median_ms() { sed -n 's/.*"median_ms": \([0-9.]*\).*/\1/p'; }
+median_of() {
+  sort -g "$1" | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'
+}
+for ((round = 0; round < rounds; ++round)); do
+  for entry in "${scenes[@]}"; do
+    name=${entry%%|*}
+    read -ra args <<<"${entry#*|}"
+    order=(old new)
+    ((round % 2)) && order=(new old)
+    for which in "${order[@]}"; do
+      bin=$old
+      [ "$which" = new ] && bin=$new
+      "$bin" bench "${args[@]}" --frames 30 2>&1 | median_ms >>"$work/$name.$which"
+    done
+  done
+done
+
+echo "| scene | old ms | new ms | new/old |"
+echo "|---|---|---|---|"
+for entry in "${scenes[@]}"; do
+  name=${entry%%|*}
+  o=$(median_of "$work/$name.old")
+  n=$(median_of "$work/$name.new")
+  awk -v s="$name" -v o="$o" -v n="$n" 'BEGIN { printf "| %s | %.3f | %.3f | %.3f |\n", s, o, n, n / o }'
+done
+echo
+echo "$rounds rounds of 30 frames each, medians of medians."
