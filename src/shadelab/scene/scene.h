@@ -28,6 +28,8 @@ struct TermMask {
     bool ambient = true;
     bool diffuse = true;
     bool specular = true;
+
+    bool operator==(const TermMask&) const = default;
 };
 
 struct SceneObject {

@@ -69,8 +69,8 @@ std::string_view nameOf(const std::array<NamedValue<E>, N>& table, E value) {
 }
 
 template <class E, std::size_t N>
-std::array<std::string_view, N> namesOf(const std::array<NamedValue<E>, N>& table) {
-    std::array<std::string_view, N> names;
+constexpr std::array<std::string_view, N> namesOf(const std::array<NamedValue<E>, N>& table) {
+    std::array<std::string_view, N> names{};
     for (std::size_t i = 0; i < N; ++i) names[i] = table[i].name;
     return names;
 }

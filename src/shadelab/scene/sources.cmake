@@ -1,6 +1,11 @@
 list(APPEND SHADELAB_SOURCES
   src/shadelab/scene/camera.cpp
   src/shadelab/scene/demo_scene.cpp
-  src/shadelab/scene/scene_file.cpp
+  src/shadelab/scene/light_settings.cpp
+  src/shadelab/scene/parameter_table.cpp
+  src/shadelab/scene/parameter_value.cpp
+  src/shadelab/scene/scene_prescan.cpp
+  src/shadelab/scene/scene_reader.cpp
   src/shadelab/scene/scene_schema.cpp
+  src/shadelab/scene/scene_writer.cpp
 )

@@ -1,0 +1,411 @@
+// The rows of the parameter table (parameter_table.h).
+#include "shadelab/scene/parameter_table.h"
+
+#include <array>
+
+namespace shadelab {
+
+namespace {
+
+inline constexpr auto kShadingChoices = namesOf(kShadingNames);
+inline constexpr auto kInterpolationChoices = namesOf(kInterpolationNames);
+inline constexpr auto kNormalMethodChoices = namesOf(kNormalMethodNames);
+inline constexpr auto kSpecularModelChoices = namesOf(kSpecularModelNames);
+inline constexpr auto kCullModeChoices = namesOf(kCullModeNames);
+inline constexpr auto kRasterizerChoices = namesOf(kRasterizerNames);
+inline constexpr auto kLightKindChoices = namesOf(kLightKindNames);
+
+constexpr ParamAccess imageSize() {
+    return {ParamOwner::Scene,
+            [](const void* scene) -> ParamValue {
+                const RenderOptions& o = static_cast<const Scene*>(scene)->options;
+                return ParamValue(ImageSize{o.width, o.height});
+            },
+            [](void* scene, const ParamValue& value) {
+                RenderOptions& o = static_cast<Scene*>(scene)->options;
+                o.width = std::get<ImageSize>(value).width;
+                o.height = std::get<ImageSize>(value).height;
+            }};
+}
+
+// fov is the explicit camera's when there is one, else the field of view of the framing.
+constexpr ParamAccess fieldOfView() {
+    return {ParamOwner::Scene,
+            [](const void* owner) -> ParamValue {
+                const Scene& scene = *static_cast<const Scene*>(owner);
+                return ParamValue(scene.camera ? scene.camera->fovYDeg : scene.fovYDeg);
+            },
+            [](void* owner, const ParamValue& value) {
+                Scene& scene = *static_cast<Scene*>(owner);
+                scene.fovYDeg = std::get<float>(value);
+                if (scene.camera) scene.camera->fovYDeg = scene.fovYDeg;
+            }};
+}
+
+constexpr ParamAccess lightIntensity() {
+    return {ParamOwner::Light,
+            [](const void* light) -> ParamValue {
+                return ParamValue(static_cast<const Light*>(light)->diffuse);
+            },
+            [](void* light, const ParamValue& value) {
+                Light& l = *static_cast<Light*>(light);
+                l.diffuse = l.specular = std::get<Vec3>(value);
+            }};
+}
+
+using T = ParamType;
+
+// The order is the help text's and the writer's; within [[light]] intensity comes before
+// diffuse and specular, so that applying a light's keys in table order lets them win over it.
+constexpr std::array kParameters{
+    Parameter{.table = "",
+              .key = "ambient",
+              .flag = "--ambient",
+              .type = T::Colour,
+              .hint = "R,G,B",
+              .help = "ambient intensity I_a",
+              .access = field<&Scene::ambient>()},
+    Parameter{.table = "",
+              .key = "light",
+              .flag = "--light",
+              .type = T::Light,
+              .hint = "\"position=X,Y,Z ...\"",
+              .help = "a light; repeatable, the first replaces the scene's lights",
+              .access = {ParamOwner::Scene, nullptr, nullptr}},
+
+    Parameter{.table = "output",
+              .key = "size",
+              .flag = "--size",
+              .type = T::Size,
+              .hint = "WxH",
+              .help = "image size in pixels",
+              .rule = kImageSideRule,
+              .access = imageSize()},
+    Parameter{.table = "output",
+              .key = "width",
+              .type = T::WholeNumber,
+              .hint = "W",
+              .help = "image width in pixels (instead of size)",
+              .rule = kImageSideRule,
+              .access = option<&RenderOptions::width>(),
+              .shorthand = true,
+              .viewer = false},
+    Parameter{.table = "output",
+              .key = "height",
+              .type = T::WholeNumber,
+              .hint = "H",
+              .help = "image height in pixels (instead of size)",
+              .rule = kImageSideRule,
+              .access = option<&RenderOptions::height>(),
+              .shorthand = true,
+              .viewer = false},
+    Parameter{.table = "output",
+              .key = "ssaa",
+              .flag = "--ssaa",
+              .type = T::WholeNumber,
+              .hint = "N",
+              .help = "N x N samples per pixel, box filtered",
+              .rule = kSsaaRule,
+              .slider = {1, 4, 1},
+              .access = option<&RenderOptions::ssaa>()},
+    Parameter{.table = "output",
+              .key = "srgb",
+              .flag = "--srgb",
+              .type = T::OnOff,
+              .hint = "on|off",
+              .help = "encode the image as sRGB instead of linear values",
+              .access = option<&RenderOptions::srgb>(),
+              .bareFlag = true},
+    Parameter{.table = "output",
+              .key = "background",
+              .flag = "--background",
+              .type = T::Colour,
+              .hint = "R,G,B",
+              .help = "background colour",
+              .access = option<&RenderOptions::background>()},
+
+    Parameter{.table = "render",
+              .key = "shading",
+              .flag = "--shading",
+              .type = T::Choice,
+              .hint = "flat|gouraud|phong",
+              .help = "shading per face, vertex or pixel",
+              .choices = kShadingChoices,
+              .access = choiceOption<&RenderOptions::shading, kShadingNames>()},
+    Parameter{.table = "render",
+              .key = "interpolation",
+              .flag = "--interpolation",
+              .type = T::Choice,
+              .hint = "perspective|screen",
+              .help = "interpolation of vertex attributes",
+              .choices = kInterpolationChoices,
+              .access = choiceOption<&RenderOptions::interpolation, kInterpolationNames>()},
+    Parameter{.table = "render",
+              .key = "normals",
+              .flag = "--normals",
+              .type = T::Choice,
+              .hint = "auto|mean|area|angle",
+              .help = "vertex normals; auto = the file's if it has them, else mean",
+              .choices = kNormalMethodChoices,
+              .access = choiceOption<&RenderOptions::normals, kNormalMethodNames>()},
+    Parameter{.table = "render",
+              .key = "crease",
+              .flag = "--crease",
+              .type = T::Number,
+              .hint = "DEG",
+              .help = "split normals across edges sharper than DEG (180 = never)",
+              .rule = kCreaseRule,
+              .slider = {0, 180, 1},
+              .access = option<&RenderOptions::creaseDeg>()},
+    Parameter{.table = "render",
+              .key = "specular",
+              .flag = "--specular",
+              .type = T::Choice,
+              .hint = "phong|blinn",
+              .help = "specular term (R.V)^n or (N.H)^n",
+              .choices = kSpecularModelChoices,
+              .access = choiceOption<&RenderOptions::specular, kSpecularModelNames>()},
+    Parameter{.table = "render",
+              .key = "two_sided",
+              .flag = "--two-sided",
+              .type = T::OnOff,
+              .hint = "on|off",
+              .help = "light back faces by the flipped normal",
+              .access = option<&RenderOptions::twoSided>()},
+    Parameter{.table = "render",
+              .key = "cull",
+              .flag = "--cull",
+              .type = T::Choice,
+              .hint = "none|back|front",
+              .help = "face culling",
+              .choices = kCullModeChoices,
+              .access = choiceOption<&RenderOptions::cull, kCullModeNames>()},
+    Parameter{.table = "render",
+              .key = "rasterizer",
+              .flag = "--rasterizer",
+              .type = T::Choice,
+              .hint = "tiled|reference",
+              .help = "the fast tiled rasterizer, or the reference it is tested against",
+              .choices = kRasterizerChoices,
+              .access = choiceOption<&RenderOptions::rasterizer, kRasterizerNames>()},
+    Parameter{.table = "render",
+              .key = "terms",
+              .flag = "--terms",
+              .type = T::Terms,
+              .hint = "LIST",
+              .help = "the illumination terms that reach the image",
+              .access = option<&RenderOptions::terms>()},
+    Parameter{.table = "render",
+              .key = "threads",
+              .flag = "--threads",
+              .type = T::WholeNumber,
+              .hint = "N",
+              .help = "worker threads, 0 = all cores",
+              .rule = kThreadsRule,
+              .access = option<&RenderOptions::threads>()},
+
+    Parameter{.table = "camera",
+              .key = "eye",
+              .flag = "--eye",
+              .type = T::Vector,
+              .hint = "X,Y,Z",
+              .help = "camera position; with target, replaces the framing",
+              .defaultNote = "framed",
+              .access = field<&Camera::eye>(),
+              .viewer = false},
+    Parameter{.table = "camera",
+              .key = "target",
+              .flag = "--target",
+              .type = T::Vector,
+              .hint = "X,Y,Z",
+              .help = "the point the camera looks at",
+              .defaultNote = "framed",
+              .access = field<&Camera::target>(),
+              .viewer = false},
+    Parameter{.table = "camera",
+              .key = "up",
+              .flag = "--up",
+              .type = T::Vector,
+              .hint = "X,Y,Z",
+              .help = "the camera's up direction",
+              .access = field<&Camera::up>(),
+              .viewer = false},
+    Parameter{.table = "camera",
+              .key = "fov",
+              .flag = "--fov",
+              .type = T::Number,
+              .hint = "DEG",
+              .help = "vertical field of view",
+              .rule = kFovRule,
+              .access = fieldOfView(),
+              .viewer = false},
+    Parameter{.table = "camera",
+              .key = "near",
+              .flag = "--near",
+              .type = T::Number,
+              .hint = "N",
+              .help = "near clip plane distance",
+              .rule = kNearRule,
+              .access = field<&Camera::nearPlane>(),
+              .viewer = false},
+    Parameter{.table = "camera",
+              .key = "far",
+              .flag = "--far",
+              .type = T::Number,
+              .hint = "F",
+              .help = "far clip plane distance, beyond near",
+              .access = field<&Camera::farPlane>(),
+              .viewer = false},
+
+    Parameter{.table = "light",
+              .key = "type",
+              .type = T::Choice,
+              .hint = "point|directional|spot",
+              .help = "the kind of light",
+              .choices = kLightKindChoices,
+              .access = choiceField<&Light::kind, kLightKindNames>()},
+    Parameter{.table = "light",
+              .key = "position",
+              .type = T::Vector,
+              .hint = "X,Y,Z",
+              .help = "where a point or spot light is",
+              .defaultNote = "required",
+              .access = field<&Light::position>()},
+    Parameter{.table = "light",
+              .key = "direction",
+              .type = T::Direction,
+              .hint = "X,Y,Z",
+              .help = "the way a directional or spot light travels",
+              .defaultNote = "required",
+              .access = field<&Light::direction>()},
+    Parameter{.table = "light",
+              .key = "intensity",
+              .type = T::Colour,
+              .hint = "R,G,B",
+              .help = "sets diffuse and specular together",
+              .access = lightIntensity(),
+              .shorthand = true},
+    Parameter{.table = "light",
+              .key = "diffuse",
+              .type = T::Colour,
+              .hint = "R,G,B",
+              .help = "diffuse intensity I_d",
+              .access = field<&Light::diffuse>()},
+    Parameter{.table = "light",
+              .key = "specular",
+              .type = T::Colour,
+              .hint = "R,G,B",
+              .help = "specular intensity I_s",
+              .access = field<&Light::specular>()},
+    Parameter{.table = "light",
+              .key = "attenuation",
+              .type = T::Attenuation,
+              .hint = "A,B,C",
+              .help = "f_att = min(1, 1 / (A + B d + C d^2)); point and spot lights",
+              .slider = {0, 1000, 0.005f},
+              .access = field<&Light::attenuation>()},
+    Parameter{.table = "light",
+              .key = "cutoff",
+              .type = T::Number,
+              .hint = "DEG",
+              .help = "spot cone half-angle",
+              .rule = kSpotCutoffRule,
+              .slider = {0, 90, 0},
+              .access = field<&Light::spotCutoffDeg>()},
+    Parameter{.table = "light",
+              .key = "exponent",
+              .type = T::Number,
+              .hint = "E",
+              .help = "spot falloff exponent",
+              .rule = kSpotExponentRule,
+              .slider = {0, 128, 0},
+              .access = field<&Light::spotExponent>()},
+
+    Parameter{.table = "material",
+              .key = "ka",
+              .flag = "--ka",
+              .type = T::Number,
+              .hint = "K",
+              .help = "ambient reflection coefficient k_a",
+              .rule = kCoefficientRule,
+              .slider = {0, 1, 0},
+              .access = field<&Material::ka>()},
+    Parameter{.table = "material",
+              .key = "kd",
+              .flag = "--kd",
+              .type = T::Number,
+              .hint = "K",
+              .help = "diffuse reflection coefficient k_d",
+              .rule = kCoefficientRule,
+              .slider = {0, 1, 0},
+              .access = field<&Material::kd>()},
+    Parameter{.table = "material",
+              .key = "ks",
+              .flag = "--ks",
+              .type = T::Number,
+              .hint = "K",
+              .help = "specular reflection coefficient k_s",
+              .rule = kCoefficientRule,
+              .slider = {0, 1, 0},
+              .access = field<&Material::ks>()},
+    Parameter{.table = "material",
+              .key = "shininess",
+              .flag = "--shininess",
+              .type = T::Number,
+              .hint = "N",
+              .help = "specular exponent n",
+              .rule = kShininessRule,
+              .slider = {1, 512, 0, true},
+              .access = field<&Material::shininess>()},
+    Parameter{.table = "material",
+              .key = "color",
+              .flag = "--color",
+              .type = T::Colour,
+              .hint = "R,G,B",
+              .help = "object colour O_d",
+              .access = field<&Material::color>()},
+    Parameter{.table = "material",
+              .key = "specular_color",
+              .flag = "--specular-color",
+              .type = T::Colour,
+              .hint = "R,G,B",
+              .help = "specular colour O_s",
+              .access = field<&Material::specularColor>()},
+    Parameter{.table = "material",
+              .key = "emission",
+              .flag = "--emission",
+              .type = T::Colour,
+              .hint = "R,G,B",
+              .help = "emitted colour, added unlit",
+              .access = field<&Material::emission>()},
+};
+
+}  // namespace
+
+std::span<const Parameter> parameterTable() { return kParameters; }
+
+const Parameter* findParameter(std::string_view table, std::string_view key) {
+    for (const Parameter& parameter : kParameters)
+        if (parameter.table == table && parameter.key == key) return &parameter;
+    return nullptr;
+}
+
+const Parameter* findParameterByFlag(std::string_view flag) {
+    if (flag.empty()) return nullptr;
+    for (const Parameter& parameter : kParameters)
+        if (parameter.flag == flag) return &parameter;
+    return nullptr;
+}
+
+std::vector<const Parameter*> parametersOfTable(std::string_view table) {
+    std::vector<const Parameter*> rows;
+    for (const Parameter& parameter : kParameters)
+        if (parameter.table == table) rows.push_back(&parameter);
+    return rows;
+}
+
+std::string_view scriptName(const Parameter& parameter) {
+    return parameter.flag.empty() ? parameter.key : parameter.flag.substr(2);
+}
+
+}  // namespace shadelab
