@@ -171,6 +171,11 @@ int run(int argc, char** argv) {
     }
     std::string sub = args.front();
     args.erase(args.begin());
+    // Hidden: docs/cli.md is this output, and a test checks that the committed file matches.
+    if (sub == "help" && args.size() == 1 && args[0] == "--markdown") {
+        std::cout << cliMarkdown();
+        return 0;
+    }
     if (sub == "--help" || sub == "-h" || sub == "help") {
         std::cout << kUsage;
         return 0;

@@ -44,4 +44,9 @@ inline RenderCommand parseRenderArgs(const std::vector<std::string>& args, bool 
 // and an example.
 std::string renderHelpText();
 
+// docs/cli.md: every parameter of the table with its flag, scene-file key, viewer script name,
+// value, default and help, generated so that the page cannot drift from the code
+// (`shadelab help --markdown`).
+std::string cliMarkdown();
+
 }  // namespace shadelab

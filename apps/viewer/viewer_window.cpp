@@ -24,6 +24,7 @@
 #include "imgui_stdlib.h"
 #include "shadelab/core/error.h"
 #include "shadelab/image/png_io.h"
+#include "shadelab/scene/parameter_table.h"
 #include "shadelab/scene/scene_file.h"
 #include "shadelab/scene/scene_schema.h"
 #include "shadelab/viewer/render_worker.h"
@@ -78,25 +79,92 @@ struct ImageTexture {
     }
 };
 
-template <class E, std::size_t N>
-bool nameCombo(const char* label, E& value, const std::array<NamedValue<E>, N>& names) {
-    bool changed = false;
-    std::string current(nameOf(names, value));
-    if (ImGui::BeginCombo(label, current.c_str())) {
-        for (const NamedValue<E>& entry : names) {
-            std::string name(entry.name);
-            if (ImGui::Selectable(name.c_str(), entry.value == value)) {
-                value = entry.value;
-                changed = true;
-            }
-        }
-        ImGui::EndCombo();
-    }
-    return changed;
-}
-
 bool colourEdit(const char* label, Vec3& colour) {
     return ImGui::ColorEdit3(label, &colour.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+}
+
+// The widget of a parameter, made from its row: a combo for a choice, a slider with the row's
+// range and step for a number, a colour editor for a colour, a checkbox for on/off, a drag for a
+// vector (by dragStep when the row has no step). A value that breaks the row's rule is not
+// taken. Returns whether owner changed.
+template <class Owner>
+bool parameterWidget(const Parameter& parameter, Owner& owner, float dragStep = 0.01f) {
+    ParamValue value = getParam(parameter, owner);
+    std::string label(scriptName(parameter));
+    const Slider& slider = parameter.slider;
+    bool changed = false;
+    switch (parameter.type) {
+        case ParamType::Choice: {
+            auto current = std::get<std::string_view>(value);
+            if (ImGui::BeginCombo(label.c_str(), std::string(current).c_str())) {
+                for (std::string_view choice : parameter.choices)
+                    if (ImGui::Selectable(std::string(choice).c_str(), choice == current)) {
+                        value = choice;
+                        changed = true;
+                    }
+                ImGui::EndCombo();
+            }
+            break;
+        }
+        case ParamType::Number: {
+            auto& v = std::get<float>(value);
+            if (slider.max > slider.min)
+                changed = ImGui::SliderFloat(label.c_str(), &v, slider.min, slider.max,
+                                             slider.step >= 1 ? "%.0f" : "%.3f",
+                                             slider.logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
+            else
+                changed = ImGui::DragFloat(label.c_str(), &v, dragStep);
+            break;
+        }
+        case ParamType::WholeNumber: {
+            if (!(slider.max > slider.min)) break;
+            changed = ImGui::SliderInt(label.c_str(), &std::get<int>(value),
+                                       static_cast<int>(slider.min), static_cast<int>(slider.max));
+            break;
+        }
+        case ParamType::OnOff:
+            changed = ImGui::Checkbox(label.c_str(), &std::get<bool>(value));
+            break;
+        case ParamType::Colour:
+            changed = colourEdit(label.c_str(), std::get<Vec3>(value));
+            break;
+        case ParamType::Vector:
+        case ParamType::Direction:
+        case ParamType::Attenuation: {
+            float step = slider.step > 0 ? slider.step : dragStep;
+            changed = ImGui::DragFloat3(label.c_str(), &std::get<Vec3>(value).x, step, slider.min,
+                                        slider.max, "%.3f");
+            break;
+        }
+        case ParamType::Terms: {
+            auto& terms = std::get<TermMask>(value);
+            ImGui::Text("terms");
+            const std::pair<const char*, bool*> boxes[] = {{"ambient##term", &terms.ambient},
+                                                           {"diffuse##term", &terms.diffuse},
+                                                           {"specular##term", &terms.specular},
+                                                           {"emission##term", &terms.emission}};
+            for (const auto& [name, flag] : boxes) {
+                ImGui::SameLine();
+                changed |= ImGui::Checkbox(name, flag);
+            }
+            break;
+        }
+        case ParamType::Size:
+        case ParamType::Light:
+            break;  // the window's size is the image size; lights have their own section
+    }
+    if (!changed || !paramViolation(parameter, value).empty()) return false;
+    setParam(parameter, owner, value);
+    return true;
+}
+
+// The widgets of every viewer row of table whose owner is kind.
+template <class Owner>
+void parameterWidgets(std::string_view table, Owner& owner, ParamOwner kind) {
+    for (const Parameter* parameter : parametersOfTable(table))
+        if (parameter->viewer && !parameter->shorthand && parameter->type != ParamType::Light &&
+            parameter->access.owner == kind)
+            parameterWidget(*parameter, owner);
 }
 
 // Frame-time figures for the panel.
@@ -625,22 +693,8 @@ private:
 
     void drawShadingSection() {
         if (!ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) return;
+        parameterWidgets("render", state_.scene, ParamOwner::Scene);
         RenderOptions& o = state_.scene.options;
-        nameCombo("shading", o.shading, kShadingNames);
-        nameCombo("interpolation", o.interpolation, kInterpolationNames);
-        nameCombo("normals", o.normals, kNormalMethodNames);
-        ImGui::SliderFloat("crease (deg)", &o.creaseDeg, 0.0f, 180.0f, "%.0f");
-        nameCombo("specular", o.specular, kSpecularModelNames);
-        ImGui::Checkbox("two-sided", &o.twoSided);
-        ImGui::SameLine();
-        nameCombo("cull", o.cull, kCullModeNames);
-        ImGui::Text("terms");
-        ImGui::SameLine();
-        ImGui::Checkbox("ambient", &o.terms.ambient);
-        ImGui::SameLine();
-        ImGui::Checkbox("diffuse", &o.terms.diffuse);
-        ImGui::SameLine();
-        ImGui::Checkbox("specular##term", &o.terms.specular);
         ImGui::Text("alone:");
         const char* alone[] = {"ambient##alone", "diffuse##alone", "specular##alone", "all"};
         for (int i = 0; i < 4; ++i) {
@@ -666,15 +720,8 @@ private:
         }
         state_.selectedObject = std::min(state_.selectedObject, state_.scene.objects.size() - 1);
         Material& m = state_.scene.objects[state_.selectedObject].material;
-        ImGui::SliderFloat("k_a", &m.ka, 0.0f, 1.0f);
-        ImGui::SliderFloat("k_d", &m.kd, 0.0f, 1.0f);
-        ImGui::SliderFloat("k_s", &m.ks, 0.0f, 1.0f);
-        ImGui::SliderFloat("shininess n", &m.shininess, 1.0f, 512.0f, "%.1f",
-                           ImGuiSliderFlags_Logarithmic);
-        colourEdit("colour O_d", m.color);
-        colourEdit("specular O_s", m.specularColor);
-        colourEdit("emission", m.emission);
-        colourEdit("ambient I_a", state_.scene.ambient);
+        parameterWidgets("material", m, ParamOwner::Material);
+        parameterWidgets("", state_.scene, ParamOwner::Scene);  // ambient
     }
 
     void drawLightsSection() {
@@ -707,27 +754,12 @@ private:
             std::string title = "light " + std::to_string(i) + " (" +
                                 std::string(nameOf(kLightKindNames, light.kind)) + ")";
             if (ImGui::TreeNodeEx(title.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
-                nameCombo("type", light.kind, kLightKindNames);
+                // The keys its kind uses; positions drag by a hundredth of the scene's size.
                 float positionStep = state_.sceneRadius() * 0.01f;
-                if (light.kind != LightKind::Directional)
-                    ImGui::DragFloat3("position", &light.position.x, positionStep);
-                if (light.kind != LightKind::Point) {
-                    if (ImGui::DragFloat3("direction", &light.direction.x, 0.01f) &&
-                        !(length(light.direction) > 0))
-                        light.direction = {0, 0, -1};
-                }
-                colourEdit("diffuse I_d", light.diffuse);
-                colourEdit("specular I_s", light.specular);
-                if (light.kind != LightKind::Directional) {
-                    Vec3 a = light.attenuation;
-                    if (ImGui::DragFloat3("atten. a b c", &a.x, 0.005f, 0.0f, 1000.0f, "%.3f") &&
-                        attenuationViolation(a).empty())
-                        light.attenuation = a;
-                }
-                if (light.kind == LightKind::Spot) {
-                    ImGui::SliderFloat("cutoff (deg)", &light.spotCutoffDeg, 0.0f, 90.0f);
-                    ImGui::SliderFloat("exponent", &light.spotExponent, 0.0f, 128.0f);
-                }
+                for (const Parameter* parameter : parametersOfTable("light"))
+                    if (!parameter->shorthand && lightKindUsesKey(light.kind, parameter->key))
+                        parameterWidget(*parameter, light,
+                                        parameter->key == "position" ? positionStep : 0.01f);
                 if (ImGui::SmallButton("remove")) remove = static_cast<int>(i);
                 ImGui::TreePop();
             }
@@ -745,7 +777,7 @@ private:
         ImGui::Checkbox("face normals", &o.faceNormals);
         ImGui::SameLine();
         ImGui::Checkbox("vertex normals", &o.vertexNormals);
-        colourEdit("background", state_.scene.options.background);
+        parameterWidgets("output", state_.scene, ParamOwner::Scene);
         ImGui::SliderFloat("fov (deg)", &state_.orbit.fovYDeg, 5.0f, 120.0f, "%.0f");
         if (ImGui::Button("Reframe (r)")) state_.reframe();
         ImGui::TextWrapped(

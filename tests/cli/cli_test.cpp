@@ -208,5 +208,17 @@ TEST_F(Cli, SceneFileErrorNamesFileLineAndKey) {
     EXPECT_NE(r.err.find("shininess"), std::string::npos) << r.err;
 }
 
+// docs/cli.md is `shadelab help --markdown`: the page lists the parameter table as it is.
+TEST_F(Cli, CommittedCliPageIsCurrent) {
+    RunResult r = run("help --markdown");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::string committed = slurp(fs::path(SHADELAB_SOURCE_DIR) / "docs" / "cli.md");
+    EXPECT_EQ(committed, r.out)
+        << "docs/cli.md is stale: regenerate it with 'shadelab help --markdown > docs/cli.md'";
+    for (const char* row : {"`--shininess`", "`object.material.shininess`",
+                            "`set material shininess`", "`render.two_sided`", "`cutoff`"})
+        EXPECT_NE(r.out.find(row), std::string::npos) << row;
+}
+
 }  // namespace
 }  // namespace shadelab

@@ -2,6 +2,7 @@ list(APPEND SHADELAB_SOURCES
   src/shadelab/scene/camera.cpp
   src/shadelab/scene/demo_scene.cpp
   src/shadelab/scene/light_settings.cpp
+  src/shadelab/scene/parameter_docs.cpp
   src/shadelab/scene/parameter_table.cpp
   src/shadelab/scene/parameter_value.cpp
   src/shadelab/scene/scene_prescan.cpp

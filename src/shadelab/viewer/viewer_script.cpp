@@ -9,6 +9,7 @@
 #include "shadelab/core/error.h"
 #include "shadelab/core/text_parse.h"
 #include "shadelab/image/png_io.h"
+#include "shadelab/scene/parameter_table.h"
 #include "shadelab/scene/scene_schema.h"
 
 namespace shadelab {
@@ -56,27 +57,22 @@ public:
         if (!violation.empty()) fail(command() + ": " + what + " " + violation);
         return static_cast<int>(*value);
     }
-    // Three numbers as "X Y Z", "X,Y,Z", or (grey = true) one number.
-    Vec3 vector(const char* what, bool grey) {
-        std::string w = word(what);
-        if (std::optional<Vec3> v = grey ? parseVec3OrGrey(w) : parseVec3(w)) return *v;
-        std::optional<float> x = parseFloat(w);
-        if (x && !done()) {
-            std::optional<float> y = parseFloat(step_.words[next_]);
-            std::optional<float> z =
-                next_ + 1 < step_.words.size() ? parseFloat(step_.words[next_ + 1]) : std::nullopt;
-            if (y && z) {
-                next_ += 2;
-                return {*x, *y, *z};
-            }
+    // The value of parameter: one word as on the command line, or for a vector or colour also
+    // three words "X Y Z".
+    ParamValue value(const Parameter& parameter) {
+        std::string w =
+            word(parameter.hint.empty() ? "the value" : std::string(parameter.hint).c_str());
+        bool vector = parameter.type == ParamType::Colour || parameter.type == ParamType::Vector ||
+                      parameter.type == ParamType::Direction ||
+                      parameter.type == ParamType::Attenuation;
+        if (vector && parseFloat(w) && next_ + 1 < step_.words.size() &&
+            parseFloat(step_.words[next_]) && parseFloat(step_.words[next_ + 1])) {
+            w += "," + step_.words[next_] + "," + step_.words[next_ + 1];
+            next_ += 2;
         }
-        fail(command() + ": expected " + what + " as three numbers" + (grey ? " or one" : ""));
-    }
-    Vec3 colour(const char* what) {
-        Vec3 c = vector(what, true);
-        std::string violation = colourViolation(c);
-        if (!violation.empty()) fail(command() + ": " + violation);
-        return c;
+        ParsedValue parsed = parseParamValue(parameter, w);
+        if (!parsed.value) fail(command() + ": " + parsed.problem);
+        return *parsed.value;
     }
     // "DX,DY" in pixels.
     Vec2 pixels() {
@@ -97,12 +93,6 @@ public:
         fail(command() + ": expected " + choiceList(names) + ", got '" + w + "'" +
              suggestion(w, namesOf(names)));
     }
-    bool onOff(const char* what) {
-        std::string w = word(what);
-        if (w == "on" || w == "true") return true;
-        if (w == "off" || w == "false") return false;
-        fail(command() + ": expected on or off, got '" + w + "'");
-    }
 
 private:
     const ScriptStep& step_;
@@ -122,108 +112,50 @@ constexpr const char* kViewerKeys = "rwfnl123";
 constexpr NumberRule kLightIndexRule{0, 1e6};
 constexpr NumberRule kFramesRule{1, 100000};
 
+// The rows that `set WHAT` offers for table: "material" and "light" are under `set material`
+// and `set light N`, every other viewer row directly.
+std::vector<const Parameter*> settableRows(std::string_view table) {
+    std::vector<const Parameter*> rows;
+    for (const Parameter& parameter : parameterTable()) {
+        if (!parameter.viewer || parameter.type == ParamType::Light) continue;
+        bool nested = parameter.table == "material" || parameter.table == "light";
+        if (table.empty() ? !nested : parameter.table == table) rows.push_back(&parameter);
+    }
+    return rows;
+}
+
+const Parameter* settableRow(Words& words, std::string_view table, const std::string& name,
+                             std::string_view extra = "") {
+    std::vector<std::string_view> names;
+    for (const Parameter* parameter : settableRows(table)) {
+        if (scriptName(*parameter) == name) return parameter;
+        names.push_back(scriptName(*parameter));
+    }
+    if (!extra.empty()) {
+        names.push_back(extra);
+        names.push_back("light");
+    }
+    words.fail(words.command() + ": expected " + choiceList(names) + suggestion(name, names));
+}
+
 void setOption(ViewerState* state, Words& words) {
     std::string what = words.word("what to set");
-    RenderOptions scratchOptions;
-    RenderOptions& options = state ? state->scene.options : scratchOptions;
-    if (what == "shading") {
-        options.shading = words.name("the shading", kShadingNames);
-    } else if (what == "interpolation") {
-        options.interpolation = words.name("the interpolation", kInterpolationNames);
-    } else if (what == "normals") {
-        options.normals = words.name("the normals", kNormalMethodNames);
-    } else if (what == "crease") {
-        options.creaseDeg = words.number("the crease angle", kCreaseRule);
-    } else if (what == "specular") {
-        options.specular = words.name("the specular model", kSpecularModelNames);
-    } else if (what == "two-sided") {
-        options.twoSided = words.onOff("two-sided");
-    } else if (what == "cull") {
-        options.cull = words.name("the culling", kCullModeNames);
-    } else if (what == "terms") {
-        TermMask terms{false, false, false, false};
-        std::string list = words.word("the terms");
-        for (std::string_view term : splitList(list, ','))
-            if (!enableTerm(terms, term))
-                words.fail(words.command() + ": unknown term '" + std::string(term) + "'" +
-                           suggestion(term, kTermNames));
-        options.terms = terms;
-    } else if (what == "background") {
-        options.background = words.colour("the background");
-    } else if (what == "ambient") {
-        Vec3 ambient = words.colour("the ambient intensity");
-        if (state) state->scene.ambient = ambient;
-    } else if (what == "size") {
-        std::string size = words.word("WxH");
-        std::size_t x = size.find_first_of("xX");
-        std::optional<long long> w, h;
-        if (x != std::string::npos) {
-            w = parseInteger(std::string_view(size).substr(0, x));
-            h = parseInteger(std::string_view(size).substr(x + 1));
-        }
-        if (!w || !h || *w < 1 || *h < 1 || *w > kMaxImageSide || *h > kMaxImageSide)
-            words.fail(words.command() + ": expected WxH with sides from 1 to " +
-                       std::to_string(kMaxImageSide));
-        if (state) state->setImageSize(static_cast<int>(*w), static_cast<int>(*h));
-    } else if (what == "material") {
-        std::string key = words.word("the material key");
-        Material scratch;
-        Material* material = &scratch;
+    if (what == "material") {
+        const Parameter& parameter =
+            *settableRow(words, "material", words.word("the material key"));
+        ParamValue value = words.value(parameter);
         if (state && state->selectedObject < state->scene.objects.size())
-            material = &state->scene.objects[state->selectedObject].material;
-        if (key == "ka")
-            material->ka = words.number("ka", kCoefficientRule);
-        else if (key == "kd")
-            material->kd = words.number("kd", kCoefficientRule);
-        else if (key == "ks")
-            material->ks = words.number("ks", kCoefficientRule);
-        else if (key == "shininess")
-            material->shininess = words.number("the shininess", kShininessRule);
-        else if (key == "color")
-            material->color = words.colour("the colour");
-        else if (key == "specular-color")
-            material->specularColor = words.colour("the specular colour");
-        else if (key == "emission")
-            material->emission = words.colour("the emission");
-        else
-            words.fail(words.command() +
-                       ": expected ka, kd, ks, shininess, color, specular-color or emission");
+            setParam(parameter, state->scene.objects[state->selectedObject].material, value);
     } else if (what == "light") {
         int index = words.integer("the light number", kLightIndexRule);
         Light scratch;
         Light& light = state ? lightAt(*state, words, index) : scratch;
-        std::string key = words.word("the light key");
-        if (key == "position") {
-            light.position = words.vector("the position", false);
-        } else if (key == "direction") {
-            Vec3 d = words.vector("the direction", false);
-            std::string violation = directionViolation(d);
-            if (!violation.empty()) words.fail(words.command() + ": " + violation);
-            light.direction = d;
-        } else if (key == "diffuse") {
-            light.diffuse = words.colour("the diffuse intensity");
-        } else if (key == "specular") {
-            light.specular = words.colour("the specular intensity");
-        } else if (key == "attenuation") {
-            Vec3 a = words.vector("the attenuation", false);
-            std::string violation = attenuationViolation(a);
-            if (!violation.empty()) words.fail(words.command() + ": " + violation);
-            light.attenuation = a;
-        } else if (key == "type") {
-            light.kind = words.name("the light type", kLightKindNames);
-        } else if (key == "cutoff") {
-            light.spotCutoffDeg = words.number("the cutoff", kSpotCutoffRule);
-        } else if (key == "exponent") {
-            light.spotExponent = words.number("the exponent", kSpotExponentRule);
-        } else {
-            words.fail(words.command() +
-                       ": expected position, direction, diffuse, specular, attenuation, type, "
-                       "cutoff or exponent");
-        }
+        const Parameter& parameter = *settableRow(words, "light", words.word("the light key"));
+        setParam(parameter, light, words.value(parameter));
     } else {
-        words.fail("'set " + what +
-                   "': expected shading, interpolation, normals, crease, specular, two-sided, "
-                   "cull, terms, background, ambient, size, material or light");
+        const Parameter& parameter = *settableRow(words, "", what, "material");
+        ParamValue value = words.value(parameter);
+        if (state) setParam(parameter, state->scene, value);
     }
 }
 

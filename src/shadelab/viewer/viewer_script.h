@@ -2,14 +2,12 @@
 // comment. Every line is checked when the script is read, so a typo stops the viewer before its
 // window opens, with FILE:LINE. The steps:
 //
-//   set shading flat|gouraud|phong        set interpolation perspective|screen
-//   set normals auto|mean|area|angle      set crease DEG
-//   set specular phong|blinn              set two-sided on|off       set cull none|back|front
-//   set terms ambient,diffuse,...         set background R G B       set ambient R G B
-//   set size WxH                          the full-resolution image (and the window's image area)
-//   set material ka|kd|ks|shininess V     set material color|specular-color|emission R G B
-//   set light N position|direction|diffuse|specular|attenuation X Y Z
-//   set light N type point|directional|spot          set light N cutoff|exponent V
+//   set NAME VALUE                        every parameter of the table that the viewer offers,
+//                                         by its flag's name: set shading gouraud, set size 64x48,
+//                                         set two-sided off, set background 0.2 0.2 0.2
+//   set material KEY VALUE                the selected object's: set material specular-color 1 1 0
+//   set light N KEY VALUE                 a [[light]] key: set light 0 position 1 2 3
+//                                         (docs/cli.md lists every name)
 //   add light point|directional|spot      remove light N
 //   drag light N by DX,DY                 mouse drags in pixels: in the window they become SDL
 //   orbit by DX,DY      pan by DX,DY      mouse events (the real input path), else they go to
