@@ -89,7 +89,7 @@ target_link_libraries(shadelab PRIVATE shadelab_lib)
 # `shadelab view` execs shadelab-view from the same folder: only the viewer links SDL2 and its
 # chain of libraries, which would add about 15 ms to the start of every `shadelab render`.
 add_executable(shadelab-view apps/viewer/view_main.cpp apps/viewer/view_command.cpp
-  apps/viewer/viewer_window.cpp apps/cli/render_options.cpp apps/cli/error_exit.cpp)
+  apps/viewer/viewer_window.cpp apps/viewer/viewer_panel.cpp apps/viewer/script_player.cpp apps/cli/render_options.cpp apps/cli/error_exit.cpp)
 target_compile_options(shadelab-view PRIVATE ${SHADELAB_WARNINGS})
 target_include_directories(shadelab-view PRIVATE apps)
 target_link_libraries(shadelab-view PRIVATE shadelab_lib shadelab_imgui_backends)

@@ -1,6 +1,7 @@
-// The viewer's window: the one file that touches SDL2 and Dear ImGui. It shows the CPU
-// renderer's image as a streaming texture beside a panel that edits every parameter, feeds
-// mouse and keys to the ViewerState, and plays a script when one is given.
+// The viewer's window: with viewer_panel.h and script_player.h, the only code that touches
+// SDL2 and Dear ImGui. It shows the CPU renderer's image as a streaming texture beside a panel
+// that edits every parameter, feeds mouse and keys to the ViewerState, and plays a script when
+// one is given.
 #pragma once
 
 #include "shadelab/viewer/viewer_script.h"

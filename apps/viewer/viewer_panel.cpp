@@ -1,0 +1,267 @@
+// The viewer's panel (viewer_panel.h).
+#include "viewer/viewer_panel.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "imgui.h"
+#include "imgui_stdlib.h"
+#include "shadelab/core/error.h"
+#include "shadelab/image/png_io.h"
+#include "shadelab/scene/parameter_table.h"
+#include "shadelab/scene/scene_schema.h"
+
+namespace shadelab {
+
+namespace {
+
+bool colourEdit(const char* label, Vec3& colour) {
+    return ImGui::ColorEdit3(label, &colour.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+}
+
+// The widget of a parameter, made from its row: a combo for a choice, a slider with the row's
+// range and step for a number, a colour editor for a colour, a checkbox for on/off, a drag for a
+// vector (by dragStep when the row has no step). A value that breaks the row's rule is not
+// taken. Returns whether owner changed.
+template <class Owner>
+bool parameterWidget(const Parameter& parameter, Owner& owner, float dragStep = 0.01f) {
+    ParamValue value = getParam(parameter, owner);
+    std::string label(scriptName(parameter));
+    const Slider& slider = parameter.slider;
+    bool changed = false;
+    switch (parameter.type) {
+        case ParamType::Choice: {
+            auto current = std::get<std::string_view>(value);
+            if (ImGui::BeginCombo(label.c_str(), std::string(current).c_str())) {
+                for (std::string_view choice : parameter.choices)
+                    if (ImGui::Selectable(std::string(choice).c_str(), choice == current)) {
+                        value = choice;
+                        changed = true;
+                    }
+                ImGui::EndCombo();
+            }
+            break;
+        }
+        case ParamType::Number: {
+            auto& v = std::get<float>(value);
+            if (slider.max > slider.min)
+                changed = ImGui::SliderFloat(label.c_str(), &v, slider.min, slider.max,
+                                             slider.step >= 1 ? "%.0f" : "%.3f",
+                                             slider.logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
+            else
+                changed = ImGui::DragFloat(label.c_str(), &v, dragStep);
+            break;
+        }
+        case ParamType::WholeNumber: {
+            if (!(slider.max > slider.min)) break;
+            changed = ImGui::SliderInt(label.c_str(), &std::get<int>(value),
+                                       static_cast<int>(slider.min), static_cast<int>(slider.max));
+            break;
+        }
+        case ParamType::OnOff:
+            changed = ImGui::Checkbox(label.c_str(), &std::get<bool>(value));
+            break;
+        case ParamType::Colour:
+            changed = colourEdit(label.c_str(), std::get<Vec3>(value));
+            break;
+        case ParamType::Vector:
+        case ParamType::Direction:
+        case ParamType::Attenuation: {
+            float step = slider.step > 0 ? slider.step : dragStep;
+            changed = ImGui::DragFloat3(label.c_str(), &std::get<Vec3>(value).x, step, slider.min,
+                                        slider.max, "%.3f");
+            break;
+        }
+        case ParamType::Terms: {
+            auto& terms = std::get<TermMask>(value);
+            ImGui::Text("terms");
+            const std::pair<const char*, bool*> boxes[] = {{"ambient##term", &terms.ambient},
+                                                           {"diffuse##term", &terms.diffuse},
+                                                           {"specular##term", &terms.specular},
+                                                           {"emission##term", &terms.emission}};
+            for (const auto& [name, flag] : boxes) {
+                ImGui::SameLine();
+                changed |= ImGui::Checkbox(name, flag);
+            }
+            break;
+        }
+        case ParamType::Size:
+        case ParamType::Light:
+            break;  // the window's size is the image size; lights have their own section
+    }
+    if (!changed || !paramViolation(parameter, value).empty()) return false;
+    setParam(parameter, owner, value);
+    return true;
+}
+
+// The widgets of every viewer row of table whose owner is kind.
+template <class Owner>
+void parameterWidgets(std::string_view table, Owner& owner, ParamOwner kind) {
+    for (const Parameter* parameter : parametersOfTable(table))
+        if (parameter->viewer && !parameter->shorthand && parameter->type != ParamType::Light &&
+            parameter->access.owner == kind)
+            parameterWidget(*parameter, owner);
+}
+
+}  // namespace
+
+void ViewerPanel::draw(int windowWidth, int windowHeight) {
+    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(windowWidth - kPanelWidth), 0));
+    ImGui::SetNextWindowSize(
+        ImVec2(static_cast<float>(kPanelWidth), static_cast<float>(windowHeight)));
+    ImGui::Begin("Shadelab", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    ImGui::PushItemWidth(200);
+    drawStatsSection();
+    drawFileSection();
+    drawShadingSection();
+    drawMaterialSection();
+    drawLightsSection();
+    drawViewSection();
+    ImGui::PopItemWidth();
+    ImGui::End();
+}
+
+void ViewerPanel::drawStatsSection() {
+    ImGui::Text("render %.1f ms   window %.1f ms   %.0f fps", times_.renderMs + times_.overlayMs,
+                times_.uploadMs + times_.windowMs, times_.framesPerSecond());
+    ImGui::Text("%llu triangles   %dx%d%s", static_cast<unsigned long long>(times_.triangles),
+                times_.renderedWidth, times_.renderedHeight,
+                times_.renderedWidth < state_.imageWidth() ? " (dragging: half size)" : "");
+    if (!state_.status.empty()) {
+        ImVec4 colour =
+            state_.statusIsError ? ImVec4(1.0f, 0.35f, 0.3f, 1.0f) : ImVec4(0.6f, 0.9f, 0.6f, 1.0f);
+        ImGui::PushStyleColor(ImGuiCol_Text, colour);
+        ImGui::TextWrapped("%s", state_.status.c_str());
+        ImGui::PopStyleColor();
+    }
+}
+
+void ViewerPanel::drawFileSection() {
+    if (!ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::InputTextWithHint("##open", "mesh or scene file", &openPath_);
+    ImGui::SameLine();
+    if (ImGui::Button("Open")) openFile_(openPath_);
+    ImGui::InputText("##scene", &scenePath_);
+    ImGui::SameLine();
+    if (ImGui::Button("Save scene")) {
+        try {
+            state_.saveScene(scenePath_);
+            state_.status = "saved " + scenePath_;
+            state_.statusIsError = false;
+        } catch (const Error& e) {
+            state_.status = e.what();
+            state_.statusIsError = true;
+        }
+    }
+    ImGui::InputText("##png", &screenshotPath_);
+    ImGui::SameLine();
+    if (ImGui::Button("Save PNG")) {
+        try {
+            writePng(state_.render(renderer_), screenshotPath_);
+            state_.status = "saved " + screenshotPath_ + " (the full-size render)";
+            state_.statusIsError = false;
+        } catch (const Error& e) {
+            state_.status = e.what();
+            state_.statusIsError = true;
+        }
+    }
+}
+
+void ViewerPanel::drawShadingSection() {
+    if (!ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    parameterWidgets("render", state_.scene, ParamOwner::Scene);
+    RenderOptions& o = state_.scene.options;
+    ImGui::Text("alone:");
+    const char* alone[] = {"ambient##alone", "diffuse##alone", "specular##alone", "all"};
+    for (int i = 0; i < 4; ++i) {
+        ImGui::SameLine();
+        if (ImGui::SmallButton(alone[i])) {
+            bool all = i == 3;
+            o.terms = TermMask{o.terms.emission, all || i == 0, all || i == 1, all || i == 2};
+        }
+    }
+}
+
+void ViewerPanel::drawMaterialSection() {
+    if (!ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    if (state_.scene.objects.empty()) {
+        ImGui::TextDisabled("no object: open a mesh or a scene");
+        return;
+    }
+    if (state_.scene.objects.size() > 1) {
+        int selected = static_cast<int>(state_.selectedObject);
+        if (ImGui::SliderInt("object", &selected, 0,
+                             static_cast<int>(state_.scene.objects.size()) - 1))
+            state_.selectedObject = static_cast<std::size_t>(selected);
+    }
+    state_.selectedObject = std::min(state_.selectedObject, state_.scene.objects.size() - 1);
+    Material& m = state_.scene.objects[state_.selectedObject].material;
+    parameterWidgets("material", m, ParamOwner::Material);
+    parameterWidgets("", state_.scene, ParamOwner::Scene);  // ambient
+}
+
+void ViewerPanel::drawLightsSection() {
+    if (!ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    std::vector<Light>& lights = state_.scene.lights;
+    if (ImGui::SmallButton("+ point")) state_.addLight(LightKind::Point);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("+ directional")) state_.addLight(LightKind::Directional);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("+ spot")) state_.addLight(LightKind::Spot);
+    if (lights.empty()) ImGui::TextDisabled("none: the renderer adds one near the camera");
+    // Left drag on the image: orbit (or the light whose marker is under the mouse), or
+    // always one light (for a light without a marker on screen).
+    std::string current = leftDragsLight_ < 0 ? std::string("orbit / marker")
+                                              : "light " + std::to_string(leftDragsLight_);
+    if (leftDragsLight_ >= static_cast<int>(lights.size())) leftDragsLight_ = -1;
+    if (ImGui::BeginCombo("left drag", current.c_str())) {
+        if (ImGui::Selectable("orbit / marker", leftDragsLight_ < 0)) leftDragsLight_ = -1;
+        for (std::size_t i = 0; i < lights.size(); ++i) {
+            std::string label = "light " + std::to_string(i);
+            if (ImGui::Selectable(label.c_str(), leftDragsLight_ == static_cast<int>(i)))
+                leftDragsLight_ = static_cast<int>(i);
+        }
+        ImGui::EndCombo();
+    }
+    int remove = -1;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        Light& light = lights[i];
+        ImGui::PushID(static_cast<int>(i));
+        std::string title = "light " + std::to_string(i) + " (" +
+                            std::string(nameOf(kLightKindNames, light.kind)) + ")";
+        if (ImGui::TreeNodeEx(title.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+            // The keys its kind uses; positions drag by a hundredth of the scene's size.
+            float positionStep = state_.sceneRadius() * 0.01f;
+            for (const Parameter* parameter : parametersOfTable("light"))
+                if (!parameter->shorthand && lightKindUsesKey(light.kind, parameter->key))
+                    parameterWidget(*parameter, light,
+                                    parameter->key == "position" ? positionStep : 0.01f);
+            if (ImGui::SmallButton("remove")) remove = static_cast<int>(i);
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    }
+    if (remove >= 0) state_.removeLight(static_cast<std::size_t>(remove));
+}
+
+void ViewerPanel::drawViewSection() {
+    if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    OverlayFlags& o = state_.overlays;
+    ImGui::Checkbox("wireframe", &o.wireframe);
+    ImGui::SameLine();
+    ImGui::Checkbox("light markers", &o.lightMarkers);
+    ImGui::Checkbox("face normals", &o.faceNormals);
+    ImGui::SameLine();
+    ImGui::Checkbox("vertex normals", &o.vertexNormals);
+    parameterWidgets("output", state_.scene, ParamOwner::Scene);
+    ImGui::SliderFloat("fov (deg)", &state_.orbit.fovYDeg, 5.0f, 120.0f, "%.0f");
+    if (ImGui::Button("Reframe (r)")) state_.reframe();
+    ImGui::TextWrapped(
+        "Left drag: orbit, or move the light under the mouse. Right / middle / shift-drag: "
+        "pan. Wheel: zoom. Keys: r reframe, w wireframe, f n normals, l markers, 1 2 3 "
+        "shading. Drop a mesh or a .toml scene on the window.");
+}
+
+}  // namespace shadelab
