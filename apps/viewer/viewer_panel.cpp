@@ -97,11 +97,13 @@ bool parameterWidget(const Parameter& parameter, Owner& owner, float dragStep = 
 
 // The widgets of every viewer row of table whose owner is kind.
 template <class Owner>
-void parameterWidgets(std::string_view table, Owner& owner, ParamOwner kind) {
+bool parameterWidgets(std::string_view table, Owner& owner, ParamOwner kind) {
+    bool changed = false;
     for (const Parameter* parameter : parametersOfTable(table))
         if (parameter->viewer && !parameter->shorthand && parameter->type != ParamType::Light &&
             parameter->access.owner == kind)
-            parameterWidget(*parameter, owner);
+            changed |= parameterWidget(*parameter, owner);
+    return changed;
 }
 
 }  // namespace
@@ -121,6 +123,9 @@ void ViewerPanel::draw(int windowWidth, int windowHeight) {
     drawViewSection();
     ImGui::PopItemWidth();
     ImGui::End();
+    // The widgets edit the state's fields directly: one count for all of this frame's edits.
+    if (changed_) state_.touch();
+    changed_ = false;
 }
 
 void ViewerPanel::drawStatsSection() {
@@ -171,7 +176,7 @@ void ViewerPanel::drawFileSection() {
 
 void ViewerPanel::drawShadingSection() {
     if (!ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) return;
-    parameterWidgets("render", state_.scene, ParamOwner::Scene);
+    changed_ |= parameterWidgets("render", state_.scene, ParamOwner::Scene);
     RenderOptions& o = state_.scene.options;
     ImGui::Text("alone:");
     const char* alone[] = {"ambient##alone", "diffuse##alone", "specular##alone", "all"};
@@ -180,6 +185,7 @@ void ViewerPanel::drawShadingSection() {
         if (ImGui::SmallButton(alone[i])) {
             bool all = i == 3;
             o.terms = TermMask{o.terms.emission, all || i == 0, all || i == 1, all || i == 2};
+            changed_ = true;
         }
     }
 }
@@ -198,8 +204,8 @@ void ViewerPanel::drawMaterialSection() {
     }
     state_.selectedObject = std::min(state_.selectedObject, state_.scene.objects.size() - 1);
     Material& m = state_.scene.objects[state_.selectedObject].material;
-    parameterWidgets("material", m, ParamOwner::Material);
-    parameterWidgets("", state_.scene, ParamOwner::Scene);  // ambient
+    changed_ |= parameterWidgets("material", m, ParamOwner::Material);
+    changed_ |= parameterWidgets("", state_.scene, ParamOwner::Scene);  // ambient
 }
 
 void ViewerPanel::drawLightsSection() {
@@ -236,8 +242,8 @@ void ViewerPanel::drawLightsSection() {
             float positionStep = state_.sceneRadius() * 0.01f;
             for (const Parameter* parameter : parametersOfTable("light"))
                 if (!parameter->shorthand && lightKindUsesKey(light.kind, parameter->key))
-                    parameterWidget(*parameter, light,
-                                    parameter->key == "position" ? positionStep : 0.01f);
+                    changed_ |= parameterWidget(
+                        *parameter, light, parameter->key == "position" ? positionStep : 0.01f);
             if (ImGui::SmallButton("remove")) remove = static_cast<int>(i);
             ImGui::TreePop();
         }
@@ -249,14 +255,14 @@ void ViewerPanel::drawLightsSection() {
 void ViewerPanel::drawViewSection() {
     if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
     OverlayFlags& o = state_.overlays;
-    ImGui::Checkbox("wireframe", &o.wireframe);
+    changed_ |= ImGui::Checkbox("wireframe", &o.wireframe);
     ImGui::SameLine();
-    ImGui::Checkbox("light markers", &o.lightMarkers);
-    ImGui::Checkbox("face normals", &o.faceNormals);
+    changed_ |= ImGui::Checkbox("light markers", &o.lightMarkers);
+    changed_ |= ImGui::Checkbox("face normals", &o.faceNormals);
     ImGui::SameLine();
-    ImGui::Checkbox("vertex normals", &o.vertexNormals);
-    parameterWidgets("output", state_.scene, ParamOwner::Scene);
-    ImGui::SliderFloat("fov (deg)", &state_.orbit.fovYDeg, 5.0f, 120.0f, "%.0f");
+    changed_ |= ImGui::Checkbox("vertex normals", &o.vertexNormals);
+    changed_ |= parameterWidgets("output", state_.scene, ParamOwner::Scene);
+    changed_ |= ImGui::SliderFloat("fov (deg)", &state_.orbit.fovYDeg, 5.0f, 120.0f, "%.0f");
     if (ImGui::Button("Reframe (r)")) state_.reframe();
     ImGui::TextWrapped(
         "Left drag: orbit, or move the light under the mouse. Right / middle / shift-drag: "

@@ -62,6 +62,7 @@ private:
     Renderer& renderer_;  // the window thread's, for "Save PNG"
     const FrameTimes& times_;
     std::function<bool(const std::string&)> openFile_;
+    bool changed_ = false;  // a widget of this frame edited the state
     int leftDragsLight_ = -1;
     std::string openPath_, scenePath_ = "view.toml", screenshotPath_ = "screenshot.png";
 };

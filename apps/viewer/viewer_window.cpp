@@ -24,7 +24,6 @@
 #include "imgui_impl_sdlrenderer.h"
 #include "shadelab/core/error.h"
 #include "shadelab/image/png_io.h"
-#include "shadelab/scene/scene_file.h"
 #include "shadelab/viewer/render_worker.h"
 #include "viewer/script_player.h"
 #include "viewer/viewer_panel.h"
@@ -234,14 +233,10 @@ private:
 
     // --- rendering ---------------------------------------------------------------------------
 
-    // What the image depends on: the scene's text (exact: floats are written to round trip,
-    // and it holds the resolution), the meshes' generation, and the overlays.
+    // What the image depends on: the state's revision (which every change to the scene, the
+    // camera, the meshes or the overlays counts) and the size it is rendered at.
     std::string renderKey(int divisor) const {
-        const OverlayFlags& o = state_.overlays;
-        return sceneToToml(state_.toScene(divisor)) + "\n#" +
-               std::to_string(state_.meshGeneration) + " " + std::to_string(o.wireframe) +
-               std::to_string(o.faceNormals) + std::to_string(o.vertexNormals) +
-               std::to_string(o.lightMarkers) + " " + std::to_string(state_.draggedLight());
+        return std::to_string(state_.revision()) + "/" + std::to_string(divisor);
     }
 
     int divisorFor(bool interacting) const {

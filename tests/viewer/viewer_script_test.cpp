@@ -191,5 +191,16 @@ TEST(ViewerScript, ScreenshotImageWritesTheFullSizeRenderAndWindowStepsAreHanded
               WindowRequest::Kind::Quit);
 }
 
+TEST(ViewerScript, EveryStepOnTheStateMovesItsRevision) {
+    ViewerState state = sphereState();
+    Renderer renderer;
+    for (const char* text : {"set material ks 0.9\n", "set light 0 diffuse 1 0.5 0\n",
+                             "toggle wireframe\n", "set size 64x48\n"}) {
+        std::uint64_t before = state.revision();
+        run(state, renderer, text);
+        EXPECT_GT(state.revision(), before) << text;
+    }
+}
+
 }  // namespace
 }  // namespace shadelab

@@ -228,5 +228,33 @@ TEST_F(ViewerStateTest, OverlaysChangeTheShownImageButNotTheRender) {
     EXPECT_TRUE(sameBytes(state.render(renderer), image));
 }
 
+// The window re-renders exactly when the revision moves, so every change that can alter the
+// image must move it.
+TEST_F(ViewerStateTest, EveryChangeThatAltersTheImageMovesTheRevision) {
+    ViewerState state = sphereState();
+    auto moves = [&](const char* what, auto&& change) {
+        std::uint64_t before = state.revision();
+        change();
+        EXPECT_GT(state.revision(), before) << what;
+    };
+    moves("setImageSize", [&] { state.setImageSize(100, 80); });
+    moves("reframe", [&] { state.reframe(); });
+    moves("addLight", [&] { state.addLight(LightKind::Spot); });
+    moves("removeLight", [&] { state.removeLight(0); });
+    moves("wheel", [&] { state.wheel(1); });
+    moves("key", [&] { state.key('w'); });
+    moves("pointerDown", [&] { state.pointerDown(PointerButton::Left, 1, 1); });
+    moves("pointerMove", [&] { state.pointerMove(20, 10); });
+    moves("pointerUp", [&] { state.pointerUp(); });
+    moves("open", [&] { EXPECT_TRUE(state.open("sphere:6:12")); });
+    moves("touch", [&] { state.touch(); });
+    std::uint64_t before = state.revision();
+    state.pointerMove(30, 30);  // no button held: nothing moves
+    EXPECT_EQ(state.revision(), before);
+    std::string path = file("s.toml");
+    state.saveScene(path);
+    moves("open a scene file", [&] { EXPECT_TRUE(state.open(path)); });
+}
+
 }  // namespace
 }  // namespace shadelab

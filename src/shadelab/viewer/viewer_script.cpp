@@ -363,7 +363,9 @@ void performGesture(ViewerState& state, const PointerGesture& gesture) {
 
 WindowRequest applyScriptStep(ViewerState& state, Renderer& renderer, const ScriptStep& step,
                               const std::string& scriptPath, InputDelivery input) {
-    return interpret(&state, &renderer, step, scriptPath, input);
+    WindowRequest request = interpret(&state, &renderer, step, scriptPath, input);
+    state.touch();  // a step may have edited the scene or the overlays directly
+    return request;
 }
 
 }  // namespace shadelab

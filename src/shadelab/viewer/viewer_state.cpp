@@ -131,10 +131,12 @@ Image ViewerState::withOverlays(const Image& image) const {
 void ViewerState::setImageSize(int width, int height) {
     scene.options.width = std::clamp(width, 1, kMaxImageSide);
     scene.options.height = std::clamp(height, 1, kMaxImageSide);
+    touch();
 }
 
 void ViewerState::reframe() {
     orbit = frameOrbit(center_, radius_, scene.fovYDeg, aspectOf(scene.options));
+    touch();
 }
 
 bool ViewerState::open(const std::string& path) {
@@ -146,10 +148,11 @@ bool ViewerState::open(const std::string& path) {
             loaded.options.width = scene.options.width;
             loaded.options.height = scene.options.height;
             OverlayFlags keptOverlays = overlays;
-            std::uint64_t generation = meshGeneration;
+            std::uint64_t generation = meshGeneration, revision = revision_;
             *this = ViewerState(std::move(loaded), std::move(loadedMeshes));
             overlays = keptOverlays;
             meshGeneration = generation + 1;
+            revision_ = revision;
         } else {
             TriangleMesh mesh = loadMesh(path);
             SceneObject object;
@@ -172,6 +175,7 @@ bool ViewerState::open(const std::string& path) {
         }
         status = "opened " + path;
         statusIsError = false;
+        touch();
         return true;
     } catch (const std::exception& e) {
         status = e.what();
@@ -195,12 +199,14 @@ void ViewerState::addLight(LightKind kind) {
         light.direction = normalizeOrZero(center_ - light.position);
     }
     scene.lights.push_back(light);
+    touch();
 }
 
 bool ViewerState::removeLight(std::size_t index) {
     if (index >= scene.lights.size()) return false;
     scene.lights.erase(scene.lights.begin() + static_cast<std::ptrdiff_t>(index));
     if (drag_ == DragMode::Light) pointerUp();
+    touch();
     return true;
 }
 
@@ -243,6 +249,7 @@ void ViewerState::pointerDown(PointerButton button, float x, float y, bool shift
     } else {
         drag_ = DragMode::Pan;
     }
+    touch();  // a grabbed light's marker is drawn highlighted
 }
 
 void ViewerState::pointerDownOnLight(std::size_t index, float x, float y) {
@@ -251,12 +258,14 @@ void ViewerState::pointerDownOnLight(std::size_t index, float x, float y) {
     lastY_ = y;
     drag_ = DragMode::Light;
     dragLightIndex_ = static_cast<int>(index);
+    touch();
 }
 
 void ViewerState::pointerMove(float x, float y) {
     float dx = x - lastX_, dy = y - lastY_;
     lastX_ = x;
     lastY_ = y;
+    if (drag_ != DragMode::None) touch();
     switch (drag_) {
         case DragMode::None:
             break;
@@ -276,13 +285,18 @@ void ViewerState::pointerMove(float x, float y) {
 }
 
 void ViewerState::pointerUp() {
+    if (drag_ != DragMode::None) touch();
     drag_ = DragMode::None;
     dragLightIndex_ = -1;
 }
 
-void ViewerState::wheel(float steps) { orbit.zoom(steps); }
+void ViewerState::wheel(float steps) {
+    orbit.zoom(steps);
+    touch();
+}
 
 bool ViewerState::key(char key) {
+    touch();
     switch (key) {
         case 'r':
             reframe();

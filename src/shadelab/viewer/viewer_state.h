@@ -39,9 +39,14 @@ public:
     std::size_t selectedObject = 0;  // whose material the panel edits
     std::string status;              // the last message for the panel (an error or what was done)
     bool statusIsError = false;
-    // Counts every change of meshes (open()): the window re-renders when it changes, since a
-    // file opened again under the same name gives the same scene text.
+    // Counts every change of meshes (open()), for the caches of what is built from them.
     std::uint64_t meshGeneration = 0;
+
+    // Counts every change that can alter the image, so that the window re-renders exactly when
+    // it moves. The functions below count their own changes; code that edits scene, orbit or
+    // overlays directly (the panel's widgets, the script's steps) calls touch().
+    std::uint64_t revision() const { return revision_; }
+    void touch() { ++revision_; }
 
     // The scene that is rendered and saved: scene with the orbit's camera, at the full image
     // size divided by `divisor` (1 = full resolution; 2 while the mouse drags), with the
@@ -113,6 +118,7 @@ private:
     OverlayGeometry overlayGeometry() const;
     Light defaultLight() const;
 
+    std::uint64_t revision_ = 0;
     Vec3 center_{0, 0, 0};
     float radius_ = 1;
     DragMode drag_ = DragMode::None;
