@@ -70,10 +70,6 @@ ParsedValue termsValue(std::string_view text) {
     return {ParamValue(terms), "", ErrorKind::Usage};
 }
 
-void checkOwner([[maybe_unused]] const Parameter& parameter, [[maybe_unused]] ParamOwner owner) {
-    assert(parameter.access.owner == owner);
-}
-
 }  // namespace
 
 std::string paramViolation(const Parameter& parameter, const ParamValue& value) {
@@ -178,38 +174,31 @@ std::string formatParamValue(const ParamValue& value) {
     return std::visit(Formatter{}, value);
 }
 
-ParamValue getParam(const Parameter& parameter, const Scene& scene) {
-    checkOwner(parameter, ParamOwner::Scene);
-    return parameter.access.get(&scene);
+namespace {
+
+// The row's accessor on owner, whose type must be the row's owner.
+template <class Owner>
+ParamValue getOn(const Parameter& parameter, const Owner& owner) {
+    assert(parameter.access.owner == detail::ownerOf<Owner>() && parameter.access.get);
+    return parameter.access.get(&owner);
 }
-ParamValue getParam(const Parameter& parameter, const Camera& camera) {
-    checkOwner(parameter, ParamOwner::Camera);
-    return parameter.access.get(&camera);
+
+template <class Owner>
+void setOn(const Parameter& parameter, Owner& owner, const ParamValue& value) {
+    assert(parameter.access.owner == detail::ownerOf<Owner>() && parameter.access.set);
+    parameter.access.set(&owner, value);
 }
-ParamValue getParam(const Parameter& parameter, const Material& material) {
-    checkOwner(parameter, ParamOwner::Material);
-    return parameter.access.get(&material);
-}
-ParamValue getParam(const Parameter& parameter, const Light& light) {
-    checkOwner(parameter, ParamOwner::Light);
-    return parameter.access.get(&light);
-}
-void setParam(const Parameter& parameter, Scene& scene, const ParamValue& value) {
-    checkOwner(parameter, ParamOwner::Scene);
-    parameter.access.set(&scene, value);
-}
-void setParam(const Parameter& parameter, Camera& camera, const ParamValue& value) {
-    checkOwner(parameter, ParamOwner::Camera);
-    parameter.access.set(&camera, value);
-}
-void setParam(const Parameter& parameter, Material& material, const ParamValue& value) {
-    checkOwner(parameter, ParamOwner::Material);
-    parameter.access.set(&material, value);
-}
-void setParam(const Parameter& parameter, Light& light, const ParamValue& value) {
-    checkOwner(parameter, ParamOwner::Light);
-    parameter.access.set(&light, value);
-}
+
+}  // namespace
+
+ParamValue getParam(const Parameter& p, const Scene& owner) { return getOn(p, owner); }
+ParamValue getParam(const Parameter& p, const Camera& owner) { return getOn(p, owner); }
+ParamValue getParam(const Parameter& p, const Material& owner) { return getOn(p, owner); }
+ParamValue getParam(const Parameter& p, const Light& owner) { return getOn(p, owner); }
+void setParam(const Parameter& p, Scene& owner, const ParamValue& v) { setOn(p, owner, v); }
+void setParam(const Parameter& p, Camera& owner, const ParamValue& v) { setOn(p, owner, v); }
+void setParam(const Parameter& p, Material& owner, const ParamValue& v) { setOn(p, owner, v); }
+void setParam(const Parameter& p, Light& owner, const ParamValue& v) { setOn(p, owner, v); }
 
 ParamValue defaultParamValue(const Parameter& parameter) {
     switch (parameter.access.owner) {

@@ -1,45 +1,21 @@
 // The TOML scene file: reading one into a Scene, and writing a Scene back out so that reading
 // the text again gives the same Scene. Every key is optional except object.mesh; a missing key
-// keeps the Scene default (the same defaults as the command line). The schema:
-//
-//   ambient = [1, 1, 1]            # I_a; a colour or intensity is [r, g, b] or one grey number
+// keeps the Scene default (the same defaults as the command line). The keys of [output],
+// [render], [camera], [[light]] and [object.material] and the top-level ambient are the rows of
+// the parameter table (parameter_table.h; docs/cli.md lists them). A colour is [r, g, b] or one
+// grey number, a vector [x, y, z], on|off true|false, a size [W, H] (or width and height).
+// Beyond the table:
 //
 //   [output]
 //   file = "out.png"               # relative to the working directory, as with -o
-//   size = [800, 600]              # or width = 800, height = 600; 1..16384 per side
-//   ssaa = 1                       # 1..16 samples per side of each pixel
-//   srgb = false
-//   background = [0, 0, 0]
 //
-//   [render]
-//   shading = "phong"              # flat | gouraud | phong
-//   interpolation = "perspective"  # perspective | screen
-//   normals = "auto"               # auto | mean | area | angle
-//   crease = 180.0                 # degrees, 0..180; 180 never splits
-//   specular = "phong"             # phong | blinn
-//   two_sided = true
-//   cull = "none"                  # none | back | front
-//   terms = ["ambient", "diffuse", "specular", "emission"]   # the terms that reach the image
-//   threads = 0                    # 0 = all cores
+//   [camera]                       # without eye or target the camera is framed on the objects;
+//                                  # fov alone sets the framed camera's field of view, and up,
+//                                  # near and far need eye or target
 //
-//   [camera]                       # without eye or target the camera is framed on the objects
-//   eye = [0, 0, 3]
-//   target = [0, 0, 0]
-//   up = [0, 1, 0]
-//   fov = 45                       # vertical, degrees; alone it sets the framed camera's fov
-//   near = 0.1                     # up, near and far need eye or target
-//   far = 100
-//
-//   [[light]]                      # none: the renderer adds its default light
-//   type = "point"                 # point | directional | spot
-//   position = [2, 2, 2]           # required for point and spot lights
-//   direction = [0, -1, 0]         # the way the light travels; directional and spot lights
-//   intensity = 1                  # sets diffuse and specular; either given as well wins
-//   diffuse = [1, 1, 1]            # I_d
-//   specular = [1, 1, 1]           # I_s
-//   attenuation = [1, 0, 0]        # a, b, c of 1 / (a + b d + c d^2); point and spot lights
-//   cutoff = 30                    # spot half-angle, degrees, 0..90
-//   exponent = 0                   # spot falloff exponent, >= 0
+//   [[light]]                      # none: the renderer adds its default light; position is
+//                                  # required for point and spot lights, direction for
+//                                  # directional and spot lights
 //
 //   [[object]]                     # at least one
 //   mesh = "bunny.obj"             # relative to this file's folder, or a primitive "sphere:32:64"
@@ -48,14 +24,7 @@
 //                                  # or [[ax, ay, az, deg], ...] applied in the listed order
 //   scale = 1                      # or [sx, sy, sz]; non-zero
 //   # matrix = [[1,0,0,0], [0,1,0,0], [0,0,1,0], [0,0,0,1]]  # rows; instead of the three above
-//   [object.material]
-//   ka = 0.1
-//   kd = 0.7
-//   ks = 0.5
-//   shininess = 32
-//   color = [1, 1, 1]              # O_d
-//   specular_color = [1, 1, 1]     # O_s
-//   emission = [0, 0, 0]
+//   [object.material]              # the material rows
 //
 // worldFromObject = translate * rotate * scale (scale first). A key that has no effect on a
 // light's type (direction on a point light, cutoff on a directional one) is an error rather than

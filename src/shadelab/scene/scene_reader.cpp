@@ -143,16 +143,11 @@ private:
         for (const Parameter* parameter : parametersOfTable(parameterTable)) {
             const toml::node* node = table.get(parameter->key);
             if (!node || parameter->type == ParamType::Light ||
-                parameter->access.owner != ownerOf(owner))
+                parameter->access.owner != detail::ownerOf<Owner>())
                 continue;
             setParam(*parameter, owner, readValue(*node, *parameter, {parameter->key, tableName}));
         }
     }
-
-    static ParamOwner ownerOf(const Scene&) { return ParamOwner::Scene; }
-    static ParamOwner ownerOf(const Camera&) { return ParamOwner::Camera; }
-    static ParamOwner ownerOf(const Material&) { return ParamOwner::Material; }
-    static ParamOwner ownerOf(const Light&) { return ParamOwner::Light; }
 
     void readOutput(const toml::table& table, Scene& scene) const {
         constexpr std::string_view kName = "[output]";

@@ -92,12 +92,6 @@ bool enableTerm(TermMask& mask, std::string_view name);
 // The names of the terms that mask switches on, in kTermNames order.
 std::vector<std::string_view> enabledTerms(const TermMask& mask);
 
-// The keys of a light, as written in [[light]] tables and in `--light "key=value ..."`.
-// intensity sets diffuse and specular together; diffuse or specular given as well win over it.
-inline constexpr std::array<std::string_view, 9> kLightKeys{"type",        "diffuse",  "specular",
-                                                            "intensity",   "position", "direction",
-                                                            "attenuation", "cutoff",   "exponent"};
-
 // Whether key has any effect on a light of this kind: position on point and spot lights,
 // direction on directional and spot lights, attenuation on point and spot lights (a directional
 // light has no distance), cutoff and exponent on spot lights; the other keys on every light.
