@@ -191,6 +191,12 @@ TEST(ParameterWalk, EveryParameterReadsTheSameInEveryFrontEnd) {
         }
         if (parameter.viewer) {
             EXPECT_EQ(valueIn(parameter, fromScript(parameter, text)), expected) << "script";
+            // A script gives a colour or a vector as R G B as well as R,G,B.
+            std::string spaced = text;
+            std::replace(spaced.begin(), spaced.end(), ',', ' ');
+            if (text.find(',') != std::string::npos && parameter.type != ParamType::Terms) {
+                EXPECT_EQ(valueIn(parameter, fromScript(parameter, spaced)), expected) << spaced;
+            }
         }
         ++walked;
     }

@@ -30,8 +30,8 @@ public:
         return "'" + text + "'";
     }
     bool done() const { return next_ >= step_.words.size(); }
-    std::string word(const char* what) {
-        if (done()) fail(command() + ": missing " + what);
+    std::string word(std::string_view what) {
+        if (done()) fail(command() + ": missing " + std::string(what));
         return step_.words[next_++];
     }
     void expect(const char* keyword) {
@@ -60,8 +60,7 @@ public:
     // The value of parameter: one word as on the command line, or for a vector or colour also
     // three words "X Y Z".
     ParamValue value(const Parameter& parameter) {
-        std::string w =
-            word(parameter.hint.empty() ? "the value" : std::string(parameter.hint).c_str());
+        std::string w = word(parameter.hint.empty() ? "the value" : parameter.hint);
         bool vector = parameter.type == ParamType::Colour || parameter.type == ParamType::Vector ||
                       parameter.type == ParamType::Direction ||
                       parameter.type == ParamType::Attenuation;
