@@ -75,13 +75,12 @@ bool parameterWidget(const Parameter& parameter, Owner& owner, float dragStep = 
         }
         case ParamType::Terms: {
             auto& terms = std::get<TermMask>(value);
-            ImGui::Text("terms");
             const std::pair<const char*, bool*> boxes[] = {{"ambient##term", &terms.ambient},
                                                            {"diffuse##term", &terms.diffuse},
                                                            {"specular##term", &terms.specular},
                                                            {"emission##term", &terms.emission}};
             for (const auto& [name, flag] : boxes) {
-                ImGui::SameLine();
+                if (flag != &terms.ambient) ImGui::SameLine();
                 changed |= ImGui::Checkbox(name, flag);
             }
             break;

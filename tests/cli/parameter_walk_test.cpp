@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cli/render_options.h"
+#include "shadelab/core/error.h"
 #include "shadelab/core/text_parse.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/scene/parameter_table.h"
@@ -201,6 +202,29 @@ TEST(ParameterWalk, EveryParameterReadsTheSameInEveryFrontEnd) {
         ++walked;
     }
     EXPECT_GT(walked, 30);
+}
+
+// The front ends offer exactly the table's parameters: every flag is in --help and parses, a
+// name that is no row is refused by the flag parser, the scene file and the script alike.
+TEST(ParameterWalk, FrontEndsOfferTheTableAndRefuseWhatIsNotInIt) {
+    std::string help = renderHelpText();
+    for (const Parameter& parameter : parameterTable()) {
+        if (parameter.flag.empty()) continue;
+        // At the start of a line, then its value: "  --ssaa N", "  --srgb[=on|off]".
+        std::string line = "\n  " + std::string(parameter.flag);
+        std::size_t at = help.find(line);
+        ASSERT_NE(at, std::string::npos) << parameter.flag;
+        EXPECT_NE(std::string_view(" [").find(help[at + line.size()]), std::string_view::npos)
+            << parameter.flag;
+    }
+    EXPECT_THROW(parseRenderArgs({"cube", "-o", "x.png", "--glossiness", "3"}, false), Error);
+    EXPECT_THROW(parseSceneToml("[render]\nglossiness = 3\n[[object]]\nmesh = \"cube\"\n", "a"),
+                 Error);
+    EXPECT_THROW(parseScript("set glossiness 3\n", "s.txt"), Error);
+    EXPECT_THROW(parseScript("set material glossiness 3\n", "s.txt"), Error);
+    EXPECT_THROW(parseScript("set light 0 glossiness 3\n", "s.txt"), Error);
+    // The camera is the viewer's orbit: its rows are not script steps.
+    EXPECT_THROW(parseScript("set eye 1,2,3\n", "s.txt"), Error);
 }
 
 }  // namespace
