@@ -69,8 +69,8 @@ std::string_view nameOf(const std::array<NamedValue<E>, N>& table, E value) {
 }
 
 template <class E, std::size_t N>
-std::array<std::string_view, N> namesOf(const std::array<NamedValue<E>, N>& table) {
-    std::array<std::string_view, N> names;
+constexpr std::array<std::string_view, N> namesOf(const std::array<NamedValue<E>, N>& table) {
+    std::array<std::string_view, N> names{};
     for (std::size_t i = 0; i < N; ++i) names[i] = table[i].name;
     return names;
 }
@@ -91,12 +91,6 @@ inline constexpr std::array<std::string_view, 4> kTermNames{"ambient", "diffuse"
 bool enableTerm(TermMask& mask, std::string_view name);
 // The names of the terms that mask switches on, in kTermNames order.
 std::vector<std::string_view> enabledTerms(const TermMask& mask);
-
-// The keys of a light, as written in [[light]] tables and in `--light "key=value ..."`.
-// intensity sets diffuse and specular together; diffuse or specular given as well win over it.
-inline constexpr std::array<std::string_view, 9> kLightKeys{"type",        "diffuse",  "specular",
-                                                            "intensity",   "position", "direction",
-                                                            "attenuation", "cutoff",   "exponent"};
 
 // Whether key has any effect on a light of this kind: position on point and spot lights,
 // direction on directional and spot lights, attenuation on point and spot lights (a directional
