@@ -25,6 +25,7 @@
 #include "shadelab/image/png_io.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/render/renderer.h"
+#include "shadelab/scene/scene_schema.h"
 
 namespace shadelab {
 namespace {
@@ -136,16 +137,14 @@ int runBench(const std::vector<std::string>& args) {
         n, median, sorted.front(), sorted.back(),
         static_cast<unsigned long long>(stats.trianglesIn), command.scene.options.width,
         command.scene.options.height,
-        command.scene.options.shading == ShadingMode::Flat      ? "flat"
-        : command.scene.options.shading == ShadingMode::Gouraud ? "gouraud"
-                                                                : "phong");
+        std::string(nameOf(kShadingNames, command.scene.options.shading)).c_str());
     if (command.stats) printStats(stats, 0, median, 0);
     return 0;
 }
 
-// `shadelab view` is the program shadelab-view beside this one: the window's libraries (SDL2,
-// X11, Wayland, D-Bus: 57 shared libraries) cost every process that links them about 15 ms to
-// load, a seventh of a whole `shadelab render`, so only the viewer links them.
+// `shadelab view` is the program shadelab-view beside this one: the window's libraries (SDL2 and
+// its chain of X11, Wayland and D-Bus libraries) would add their loading time to the start of
+// every `shadelab render`, so only the viewer links them.
 int execViewer(const char* argv0, const std::vector<std::string>& args) {
     namespace fs = std::filesystem;
     std::error_code ec;
