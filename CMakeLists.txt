@@ -12,7 +12,6 @@ endif()
 option(SHADELAB_WERROR "Treat warnings as errors" OFF)
 option(SHADELAB_BUILD_TESTS "Build the test suite" ON)
 option(SHADELAB_BUILD_BENCH "Build the benchmarks (bench/)" ON)
-option(SHADELAB_SANITIZE "Sanitizers to build with, e.g. address,undefined or thread" "")
 option(SHADELAB_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 # bench/floor.sh's measuring build only: the tile kernels return at once, so a frame does all
 # its work but the pixels' (coverage, depth test, shading) and its images are background only.
@@ -31,6 +30,26 @@ if(SHADELAB_FLOOR_NO_PIXEL_WORK)
 endif()
 if(SHADELAB_WERROR)
   list(APPEND SHADELAB_WARNINGS -Werror)
+endif()
+# The sanitizers as -fsanitize takes them: a comma-separated list, empty for none.
+set(SHADELAB_SANITIZE "" CACHE STRING
+  "Sanitizers to build with (-fsanitize=LIST), e.g. address,undefined or thread; empty for none")
+# A build folder configured when this was an option() holds it as a BOOL, OFF.
+set_property(CACHE SHADELAB_SANITIZE PROPERTY TYPE STRING)
+if(NOT SHADELAB_SANITIZE)
+  set_property(CACHE SHADELAB_SANITIZE PROPERTY VALUE "")
+endif()
+set_property(CACHE SHADELAB_SANITIZE PROPERTY STRINGS "" "address,undefined" "thread")
+string(REPLACE "," ";" SHADELAB_SANITIZERS "${SHADELAB_SANITIZE}")
+foreach(sanitizer ${SHADELAB_SANITIZERS})
+  if(NOT sanitizer MATCHES "^(address|undefined|thread|leak)$")
+    message(FATAL_ERROR "SHADELAB_SANITIZE: unknown sanitizer '${sanitizer}' in "
+      "'${SHADELAB_SANITIZE}' (expected a comma-separated list of address, undefined, thread "
+      "and leak)")
+  endif()
+endforeach()
+if("thread" IN_LIST SHADELAB_SANITIZERS AND "address" IN_LIST SHADELAB_SANITIZERS)
+  message(FATAL_ERROR "SHADELAB_SANITIZE: thread and address cannot be combined")
 endif()
 if(SHADELAB_SANITIZE)
   add_compile_options(-fsanitize=${SHADELAB_SANITIZE} -fno-omit-frame-pointer)
