@@ -12,6 +12,7 @@ endif()
 option(SHADELAB_WERROR "Treat warnings as errors" OFF)
 option(SHADELAB_BUILD_TESTS "Build the test suite" ON)
 option(SHADELAB_BUILD_BENCH "Build the benchmarks (bench/)" ON)
+option(SHADELAB_VIEWER "Build the interactive viewer (shadelab view; needs SDL2 and Dear ImGui)" ON)
 option(SHADELAB_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 # bench/floor.sh's measuring build only: the tile kernels return at once, so a frame does all
 # its work but the pixels' (coverage, depth test, shading) and its images are background only.
@@ -64,9 +65,10 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 
 # Each layer lists its own sources (src/shadelab/<layer>/sources.cmake), so the tree shows the
-# pipeline and a change to one layer touches one list.
+# pipeline and a change to one layer touches one list. The core library is the pipeline from
+# mesh to image; it has no window or figure code.
 set(SHADELAB_SOURCES "")
-foreach(layer core mesh scene shading raster render image gallery viewer)
+foreach(layer core mesh scene shading raster render image)
   include(src/shadelab/${layer}/sources.cmake)
 endforeach()
 
@@ -76,43 +78,63 @@ target_compile_options(shadelab_lib PRIVATE ${SHADELAB_WARNINGS})
 target_link_libraries(shadelab_lib PUBLIC PNG::PNG Threads::Threads PkgConfig::TOMLPP)
 target_link_libraries(shadelab_lib PRIVATE PkgConfig::ISAL)
 
-# The interactive viewer's window (`shadelab view`, apps/viewer/): SDL2 and Dear ImGui from
-# Debian's packages (libsdl2-dev, libimgui-dev; scripts/setup.sh installs them). Debian's
-# libimgui.a holds the core only; the SDL2 and SDL_Renderer backends ship as sources with the
-# package's examples and are compiled here, without our warnings (they are not our code).
-pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-set(SHADELAB_IMGUI_BACKENDS_DIR "/usr/share/doc/libimgui-dev/examples/backends" CACHE PATH
-  "Folder holding Dear ImGui's imgui_impl_sdl.cpp and imgui_impl_sdlrenderer.cpp")
-foreach(backend imgui_impl_sdl.cpp imgui_impl_sdlrenderer.cpp)
-  if(NOT EXISTS "${SHADELAB_IMGUI_BACKENDS_DIR}/${backend}")
-    message(FATAL_ERROR "${SHADELAB_IMGUI_BACKENDS_DIR}/${backend} not found: the viewer needs "
-      "the Dear ImGui backend sources of Debian's libimgui-dev (run scripts/setup.sh, or set "
-      "SHADELAB_IMGUI_BACKENDS_DIR to the folder that holds them)")
-  endif()
-endforeach()
-add_library(shadelab_imgui_backends STATIC
-  ${SHADELAB_IMGUI_BACKENDS_DIR}/imgui_impl_sdl.cpp
-  ${SHADELAB_IMGUI_BACKENDS_DIR}/imgui_impl_sdlrenderer.cpp)
-target_include_directories(shadelab_imgui_backends PUBLIC /usr/include/imgui/backends)
-target_link_libraries(shadelab_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::SDL2)
+# Applications of the library, each a library of its own on top of shadelab_lib: the lecture's
+# figures (`shadelab gallery`, and the overlays `shadelab render` draws), and the viewer's state,
+# script and render thread (no window code: that is apps/viewer/).
+include(src/shadelab/gallery/sources.cmake)
+add_library(shadelab_gallery STATIC ${SHADELAB_GALLERY_SOURCES})
+target_compile_options(shadelab_gallery PRIVATE ${SHADELAB_WARNINGS})
+target_link_libraries(shadelab_gallery PUBLIC shadelab_lib)
 
+if(SHADELAB_VIEWER)
+  include(src/shadelab/viewer/sources.cmake)
+  add_library(shadelab_viewer STATIC ${SHADELAB_VIEWER_SOURCES})
+  target_compile_options(shadelab_viewer PRIVATE ${SHADELAB_WARNINGS})
+  target_link_libraries(shadelab_viewer PUBLIC shadelab_gallery shadelab_lib)
+
+  # The viewer's window (apps/viewer/): SDL2 and Dear ImGui from Debian's packages (libsdl2-dev,
+  # libimgui-dev; scripts/setup.sh installs them). Debian's libimgui.a holds the core only; the
+  # SDL2 and SDL_Renderer backends ship as sources with the package's examples and are compiled
+  # here, without our warnings (they are not our code).
+  pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  set(SHADELAB_IMGUI_BACKENDS_DIR "/usr/share/doc/libimgui-dev/examples/backends" CACHE PATH
+    "Folder holding Dear ImGui's imgui_impl_sdl.cpp and imgui_impl_sdlrenderer.cpp")
+  foreach(backend imgui_impl_sdl.cpp imgui_impl_sdlrenderer.cpp)
+    if(NOT EXISTS "${SHADELAB_IMGUI_BACKENDS_DIR}/${backend}")
+      message(FATAL_ERROR "${SHADELAB_IMGUI_BACKENDS_DIR}/${backend} not found: the viewer needs "
+        "the Dear ImGui backend sources of Debian's libimgui-dev (run scripts/setup.sh, set "
+        "SHADELAB_IMGUI_BACKENDS_DIR to the folder that holds them, or configure with "
+        "-DSHADELAB_VIEWER=OFF for a build without the viewer)")
+    endif()
+  endforeach()
+  add_library(shadelab_imgui_backends STATIC
+    ${SHADELAB_IMGUI_BACKENDS_DIR}/imgui_impl_sdl.cpp
+    ${SHADELAB_IMGUI_BACKENDS_DIR}/imgui_impl_sdlrenderer.cpp)
+  target_include_directories(shadelab_imgui_backends PUBLIC /usr/include/imgui/backends)
+  target_link_libraries(shadelab_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::SDL2)
+endif()
+
+# The executables. A source file added under apps/ is listed in its program's add_executable.
 add_executable(shadelab apps/cli/main.cpp apps/cli/render_options.cpp apps/cli/error_exit.cpp
   apps/cli/gallery_command.cpp apps/cli/mesh_command.cpp)
 target_compile_options(shadelab PRIVATE ${SHADELAB_WARNINGS})
 target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}"
-  SHADELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes/gallery")
+  SHADELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes/gallery"
+  SHADELAB_HAS_VIEWER=$<BOOL:${SHADELAB_VIEWER}>)
 target_include_directories(shadelab PRIVATE apps)
-target_link_libraries(shadelab PRIVATE shadelab_lib)
+target_link_libraries(shadelab PRIVATE shadelab_gallery shadelab_lib)
 
-# `shadelab view` execs shadelab-view from the same folder: only the viewer links SDL2 and its
-# chain of libraries, which would add about 15 ms to the start of every `shadelab render`.
-add_executable(shadelab-view apps/viewer/view_main.cpp apps/viewer/view_command.cpp
-  apps/viewer/viewer_window.cpp apps/cli/render_options.cpp apps/cli/error_exit.cpp)
-target_compile_options(shadelab-view PRIVATE ${SHADELAB_WARNINGS})
-target_include_directories(shadelab-view PRIVATE apps)
-target_link_libraries(shadelab-view PRIVATE shadelab_lib shadelab_imgui_backends)
-add_dependencies(shadelab shadelab-view)
+if(SHADELAB_VIEWER)
+  # `shadelab view` execs shadelab-view from the same folder: only the viewer links SDL2 and its
+  # chain of shared libraries, so that the other commands do not pay for loading them.
+  add_executable(shadelab-view apps/viewer/view_main.cpp apps/viewer/view_command.cpp
+    apps/viewer/viewer_window.cpp apps/cli/render_options.cpp apps/cli/error_exit.cpp)
+  target_compile_options(shadelab-view PRIVATE ${SHADELAB_WARNINGS})
+  target_include_directories(shadelab-view PRIVATE apps)
+  target_link_libraries(shadelab-view PRIVATE shadelab_viewer shadelab_imgui_backends)
+  add_dependencies(shadelab shadelab-view)
+endif()
 
 # The OpenGL reference renderer, which the Mesa tests and the llvmpipe benchmark both link.
 if(SHADELAB_BUILD_TESTS OR SHADELAB_BUILD_BENCH)

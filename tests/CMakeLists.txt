@@ -2,8 +2,15 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Test sources mirror src/shadelab/: each folder lists its own files in sources.cmake.
+# A build without the viewer leaves out the viewer's tests (robustness/ checks instead that
+# `shadelab view` says the build has none).
 set(SHADELAB_TEST_SOURCES "")
-foreach(layer core mesh scene shading raster render image gallery viewer cli reference robustness)
+set(SHADELAB_TEST_LAYERS core mesh scene shading raster render image gallery cli reference
+  robustness)
+if(SHADELAB_VIEWER)
+  list(APPEND SHADELAB_TEST_LAYERS viewer)
+endif()
+foreach(layer ${SHADELAB_TEST_LAYERS})
   include(${layer}/sources.cmake)
 endforeach()
 
@@ -14,8 +21,11 @@ target_include_directories(shadelab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/apps)
 # The Mesa reference tests (reference/) draw through EGL without a display, with the OpenGL
 # reference renderer of tools/gl_reference/.
-target_link_libraries(shadelab_tests PRIVATE shadelab_lib shadelab_gl_reference GTest::gtest
-  GTest::gtest_main)
+target_link_libraries(shadelab_tests PRIVATE shadelab_gallery shadelab_lib shadelab_gl_reference
+  GTest::gtest GTest::gtest_main)
+if(SHADELAB_VIEWER)
+  target_link_libraries(shadelab_tests PRIVATE shadelab_viewer)
+endif()
 target_compile_definitions(shadelab_tests PRIVATE
   SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -24,12 +34,15 @@ add_dependencies(shadelab_tests shadelab)
 
 # The viewer's end-to-end test starts the real window on a virtual X server (Debian's xvfb, which
 # scripts/setup.sh installs). Without xvfb-run the test fails and says so rather than passing.
-find_program(SHADELAB_XVFB_RUN xvfb-run)
-if(NOT SHADELAB_XVFB_RUN)
-  message(WARNING "xvfb-run not found (Debian package xvfb): the viewer's end-to-end test will fail")
-  set(SHADELAB_XVFB_RUN "")
+if(SHADELAB_VIEWER)
+  find_program(SHADELAB_XVFB_RUN xvfb-run)
+  if(NOT SHADELAB_XVFB_RUN)
+    message(WARNING
+      "xvfb-run not found (Debian package xvfb): the viewer's end-to-end test will fail")
+    set(SHADELAB_XVFB_RUN "")
+  endif()
+  target_compile_definitions(shadelab_tests PRIVATE SHADELAB_XVFB_RUN="${SHADELAB_XVFB_RUN}")
 endif()
-target_compile_definitions(shadelab_tests PRIVATE SHADELAB_XVFB_RUN="${SHADELAB_XVFB_RUN}")
 
 gtest_discover_tests(shadelab_tests DISCOVERY_TIMEOUT 60
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -147,6 +147,12 @@ int runBench(const std::vector<std::string>& args) {
 // X11, Wayland, D-Bus: 57 shared libraries) cost every process that links them about 15 ms to
 // load, a seventh of a whole `shadelab render`, so only the viewer links them.
 int execViewer(const char* argv0, const std::vector<std::string>& args) {
+    // A usage error (exit 2), in one line: the usual hint to read `render --help` would not help.
+    if (!SHADELAB_HAS_VIEWER) {
+        std::cerr << "shadelab: error: view: this build of shadelab has no viewer (it was "
+                     "configured with -DSHADELAB_VIEWER=OFF)\n";
+        return 2;
+    }
     namespace fs = std::filesystem;
     std::error_code ec;
     fs::path self = fs::read_symlink("/proc/self/exe", ec);

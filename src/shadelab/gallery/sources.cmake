@@ -1,4 +1,4 @@
-list(APPEND SHADELAB_SOURCES
+list(APPEND SHADELAB_GALLERY_SOURCES
   src/shadelab/gallery/bitmap_font.cpp
   src/shadelab/gallery/canvas.cpp
   src/shadelab/gallery/figure.cpp

@@ -1,4 +1,4 @@
-list(APPEND SHADELAB_SOURCES
+list(APPEND SHADELAB_VIEWER_SOURCES
   src/shadelab/viewer/light_drag.cpp
   src/shadelab/viewer/orbit_camera.cpp
   src/shadelab/viewer/overlay_drawing.cpp
