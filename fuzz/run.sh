@@ -19,8 +19,8 @@ cd "$(dirname "$0")/.."
 targets=(fuzz_obj fuzz_ply fuzz_stl fuzz_off fuzz_scene fuzz_cli)
 
 usage() {
-    echo "usage: $0 TARGET|all SECONDS [libFuzzer options...]   (targets: ${targets[*]})" >&2
-    exit 2
+  echo "usage: $0 TARGET|all SECONDS [libFuzzer options...]   (targets: ${targets[*]})" >&2
+  exit 2
 }
 
 [ "${1:-}" = "list" ] && { printf '%s\n' "${targets[@]}"; exit 0; }
@@ -30,10 +30,10 @@ seconds=$2
 shift 2
 [[ "$seconds" =~ ^[0-9]+$ ]] || usage
 if [ "$which" = all ]; then
-    selected=("${targets[@]}")
+  selected=("${targets[@]}")
 else
-    [[ " ${targets[*]} " == *" $which "* ]] || usage
-    selected=("$which")
+  [[ " ${targets[*]} " == *" $which "* ]] || usage
+  selected=("$which")
 fi
 
 cmake --preset fuzz >/dev/null
@@ -46,21 +46,21 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}"
 
 status=0
 for target in "${selected[@]}"; do
-    work=build/fuzz/corpus/$target
-    artifacts=build/fuzz/artifacts/$target
-    mkdir -p "$work" "$artifacts"
-    options=(-rss_limit_mb=256 -timeout=1 -max_len=65536 -print_final_stats=1
-             "-artifact_prefix=$artifacts/")
-    [ -f "fuzz/dict/$target.dict" ] && options+=("-dict=fuzz/dict/$target.dict")
-    if [ "$seconds" -eq 0 ]; then
-        options+=(-runs=0)
-    else
-        options+=("-max_total_time=$seconds")
-    fi
-    echo "== $target: ${seconds}s"
-    if ! "build/fuzz/fuzz/$target" "${options[@]}" "$@" "$work" "fuzz/corpus/$target"; then
-        echo "== $target FAILED: see the input saved in $artifacts/" >&2
-        status=1
-    fi
+  work=build/fuzz/corpus/$target
+  artifacts=build/fuzz/artifacts/$target
+  mkdir -p "$work" "$artifacts"
+  options=(-rss_limit_mb=256 -timeout=1 -max_len=65536 -print_final_stats=1
+           "-artifact_prefix=$artifacts/")
+  [ -f "fuzz/dict/$target.dict" ] && options+=("-dict=fuzz/dict/$target.dict")
+  if [ "$seconds" -eq 0 ]; then
+    options+=(-runs=0)
+  else
+    options+=("-max_total_time=$seconds")
+  fi
+  echo "== $target: ${seconds}s"
+  if ! "build/fuzz/fuzz/$target" "${options[@]}" "$@" "$work" "fuzz/corpus/$target"; then
+    echo "== $target FAILED: see the input saved in $artifacts/" >&2
+    status=1
+  fi
 done
 exit $status

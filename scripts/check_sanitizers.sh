@@ -18,12 +18,12 @@ steps=("$@")
 jobs=2
 
 timed() {
-    local name=$1
-    shift
-    local start=$SECONDS
-    echo "== $name"
-    "$@"
-    echo "== $name: $((SECONDS - start)) s"
+  local name=$1
+  shift
+  local start=$SECONDS
+  echo "== $name"
+  "$@"
+  echo "== $name: $((SECONDS - start)) s"
 }
 
 # Sanitizer reports must fail the run: UBSan only prints by default, and every report should
@@ -39,43 +39,43 @@ export TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}"
 not_mesa='MesaReference'
 
 build() {
-    cmake --preset "$1" -DSHADELAB_BUILD_BENCH=OFF >/dev/null
-    cmake --build --preset "$1" -j "$jobs"
+  cmake --preset "$1" -DSHADELAB_BUILD_BENCH=OFF >/dev/null
+  cmake --build --preset "$1" -j "$jobs"
 }
 
 for step in "${steps[@]}"; do
-    case $step in
-        asan)
-            timed "asan: build" build asan
-            timed "asan: whole test suite but the Mesa reference" \
-                ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900 \
-                -E "$not_mesa"
-            # LeakSanitizer's tracer now and then crashes stopping llvmpipe's threads, which are
-            # still running at exit ("Tracer caught signal 11"): the Mesa tests run without it.
-            ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" timed "asan: the Mesa reference tests" \
-                ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900 \
-                -R "$not_mesa"
-            ;;
-        tsan)
-            timed "tsan: build" build tsan
-            # The threaded code: the renderer (parallelFor, bands and tiles on every thread
-            # count), the viewer's render thread, the thread-count determinism tests, and the
-            # command line end to end
-            # (its child processes are built with TSan too). The whole suite takes about a
-            # minute under TSan too, but its tests with time bounds (a mesh checked in under a
-            # second) fail at TSan's speed.
-            timed "tsan: threaded tests" \
-                ctest --test-dir build/tsan -j "$jobs" --output-on-failure --timeout 900 \
-                -R 'Renderer|RenderWorker|Thread|Parallel|Tiled|Golden|Cli|ExitCodes|NastyGeometry' \
-                -E "$not_mesa"
-            ;;
-        fuzz)
-            timed "fuzz: every target for ${FUZZ_SECONDS:-30} s" \
-                ./fuzz/run.sh all "${FUZZ_SECONDS:-30}"
-            ;;
-        *)
-            echo "usage: $0 [asan|tsan|fuzz]..." >&2
-            exit 2
-            ;;
-    esac
+  case $step in
+    asan)
+      timed "asan: build" build asan
+      timed "asan: whole test suite but the Mesa reference" \
+        ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900 \
+        -E "$not_mesa"
+      # LeakSanitizer's tracer now and then crashes stopping llvmpipe's threads, which are
+      # still running at exit ("Tracer caught signal 11"): the Mesa tests run without it.
+      ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" timed "asan: the Mesa reference tests" \
+        ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900 \
+        -R "$not_mesa"
+      ;;
+    tsan)
+      timed "tsan: build" build tsan
+      # The threaded code: the renderer (parallelFor, bands and tiles on every thread
+      # count), the viewer's render thread, the thread-count determinism tests, and the
+      # command line end to end
+      # (its child processes are built with TSan too). The whole suite takes about a
+      # minute under TSan too, but its tests with time bounds (a mesh checked in under a
+      # second) fail at TSan's speed.
+      timed "tsan: threaded tests" \
+        ctest --test-dir build/tsan -j "$jobs" --output-on-failure --timeout 900 \
+        -R 'Renderer|RenderWorker|Thread|Parallel|Tiled|Golden|Cli|ExitCodes|NastyGeometry' \
+        -E "$not_mesa"
+      ;;
+    fuzz)
+      timed "fuzz: every target for ${FUZZ_SECONDS:-30} s" \
+        ./fuzz/run.sh all "${FUZZ_SECONDS:-30}"
+      ;;
+    *)
+      echo "usage: $0 [asan|tsan|fuzz]..." >&2
+      exit 2
+      ;;
+  esac
 done

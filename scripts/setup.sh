@@ -6,11 +6,12 @@ cd "$(dirname "$0")/.."
 
 # Build tools and libraries, then the data the tests read: Mesa's llvmpipe for the reference
 # renderer, the Stanford bunny (glmark2-data), and the broken mesh files of two test suites.
-# clang and its runtime libraries (libFuzzer, ASan, UBSan, TSan) build the fuzz targets.
+# clang and its runtime libraries (libFuzzer, ASan, UBSan, TSan) build the fuzz targets;
+# clang-format checks the C++ formatting (the format test).
 # SDL2 and Dear ImGui are the viewer's window (`shadelab view`); xvfb and xauth give its
 # end-to-end test a virtual X server (xvfb-run). ISA-L (libisal-dev) is the PNG encoder's deflate.
 packages=(
-  build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
+  build-essential cmake ninja-build pkg-config clang clang-format libclang-rt-14-dev
   libpng-dev libisal-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev
   libsdl2-dev libimgui-dev xvfb xauth
   libegl-dev libgl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0

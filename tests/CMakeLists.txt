@@ -46,3 +46,13 @@ endif()
 
 gtest_discover_tests(shadelab_tests DISCOVERY_TIMEOUT 60
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# Every tracked .cpp and .h formatted as .clang-format says (scripts/check_format.sh names the
+# files that are not). Without clang-format the test fails and says so rather than passing.
+find_program(SHADELAB_CLANG_FORMAT clang-format)
+if(NOT SHADELAB_CLANG_FORMAT)
+  message(WARNING "clang-format not found (Debian package clang-format): the format test will fail")
+  set(SHADELAB_CLANG_FORMAT clang-format)
+endif()
+add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+set_tests_properties(format PROPERTIES ENVIRONMENT "CLANG_FORMAT=${SHADELAB_CLANG_FORMAT}")
