@@ -16,3 +16,9 @@ find_package(benchmark REQUIRED)
 add_executable(shadelab_kernels kernels.cpp)
 target_compile_options(shadelab_kernels PRIVATE ${SHADELAB_WARNINGS})
 target_link_libraries(shadelab_kernels PRIVATE shadelab_lib benchmark::benchmark)
+
+# The mesh work the unit tests once timed (check, repair, the shading-mesh builds that were once
+# quadratic) and the scene file's size limit (Google Benchmark).
+add_executable(shadelab_mesh_bench mesh_ops.cpp)
+target_compile_options(shadelab_mesh_bench PRIVATE ${SHADELAB_WARNINGS})
+target_link_libraries(shadelab_mesh_bench PRIVATE shadelab_lib benchmark::benchmark)

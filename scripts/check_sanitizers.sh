@@ -60,10 +60,8 @@ for step in "${steps[@]}"; do
       timed "tsan: build" build tsan
       # The threaded code: the renderer (parallelFor, bands and tiles on every thread
       # count), the viewer's render thread, the thread-count determinism tests, and the
-      # command line end to end
-      # (its child processes are built with TSan too). The whole suite takes about a
-      # minute under TSan too, but its tests with time bounds (a mesh checked in under a
-      # second) fail at TSan's speed.
+      # command line end to end (its child processes are built with TSan too). The rest of
+      # the suite runs on one thread, and under ASan above.
       timed "tsan: threaded tests" \
         ctest --test-dir build/tsan -j "$jobs" --output-on-failure --timeout 900 \
         -R 'Renderer|RenderWorker|Thread|Parallel|Tiled|Golden|Cli|ExitCodes|NastyGeometry' \

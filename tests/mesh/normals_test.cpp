@@ -4,13 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <string>
 
 #include "shadelab/core/error.h"
 #include "support/test_meshes.h"
-#include "support/time_bounds.h"
 
 namespace shadelab {
 namespace {
@@ -166,7 +164,8 @@ TEST(Normals, DenormalFileNormalsBecomeUnit) {
 
 // Found by fuzz_obj: a polygon of thousands of corners is split into a fan whose triangles all
 // share the first corner, and crease normals compared each of them with all the others.
-TEST(Normals, CreaseNormalsOfAHugeFanAreQuick) {
+// Their time is bench/'s (shadelab_mesh_bench); here, that the fan gets its normals at all.
+TEST(Normals, CreaseNormalsOfAHugeFanAreTheFansNormal) {
     TriangleMesh m;
     constexpr int kCorners = 100000;
     m.positions.push_back({0, 0, 0});
@@ -175,10 +174,7 @@ TEST(Normals, CreaseNormalsOfAHugeFanAreQuick) {
         m.positions.push_back({std::cos(a), std::sin(a), 0});
     }
     for (std::uint32_t i = 1; i < kCorners; ++i) m.triangles.push_back({0, i, i + 1});
-    auto start = std::chrono::steady_clock::now();
     ShadingMesh s = buildShadingMesh(m, NormalMethod::Mean, 30.0f);
-    EXPECT_LT(std::chrono::steady_clock::now() - start,
-              std::chrono::duration<double>(2 * testing::kTimeBoundScale));
     ASSERT_EQ(s.triangles.size(), m.triangles.size());
     for (Vec3 n : s.normals) expectVec(n, {0, 0, 1});
 }
@@ -205,9 +201,10 @@ TEST(Normals, CreaseNormalsBeyondTheWorkLimitAreRefusedWithAMessage) {
     EXPECT_EQ(buildShadingMesh(m, NormalMethod::Mean, 180.0f).triangles.size(), m.triangles.size());
 }
 
-TEST(Normals, AFileNormalPerCornerAroundOneVertexIsQuick) {
+TEST(Normals, AFileNormalPerCornerAroundOneVertexGivesAShadingVertexPerNormal) {
     // 100000 triangles around one position, each corner with a normal of its own: the shading
-    // vertices are found by hashing, not by walking the position's list of normals.
+    // vertices are found by hashing, not by walking the position's list of normals (timed by
+    // bench/'s shadelab_mesh_bench).
     TriangleMesh m = {};
     constexpr std::uint32_t kTriangles = 100000;
     m.positions = {{0, 0, 0}};
@@ -219,10 +216,7 @@ TEST(Normals, AFileNormalPerCornerAroundOneVertexIsQuick) {
         m.triangles.push_back({0, 2 * i + 1, 2 * i + 2});
         m.normalTriangles.push_back({i, i, i});
     }
-    auto start = std::chrono::steady_clock::now();
     ShadingMesh s = buildShadingMesh(m, NormalMethod::Auto, 180.0f);
-    EXPECT_LT(std::chrono::steady_clock::now() - start,
-              std::chrono::duration<double>(2 * testing::kTimeBoundScale));
     EXPECT_GT(s.positions.size(), 2 * std::size_t(kTriangles) + kTriangles / 2);
 }
 

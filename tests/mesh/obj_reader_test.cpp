@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -422,18 +421,11 @@ TEST(ObjReader, TheFastPathAndTheGeneralPathReadTheSameMesh) {
 TEST(ObjReader, BunnyLoadsWithTheExpectedCounts) {
     const std::string bunny = "/usr/share/glmark2/models/bunny.obj";
     if (!std::filesystem::exists(bunny)) GTEST_SKIP() << bunny << " not installed (glmark2-data)";
-    double bestMs = 1e9;
-    for (int run = 0; run < 3; ++run) {
-        auto start = std::chrono::steady_clock::now();
-        TriangleMesh mesh = loadMesh(bunny);
-        auto stop = std::chrono::steady_clock::now();
-        bestMs = std::min(bestMs, std::chrono::duration<double, std::milli>(stop - start).count());
-        ASSERT_EQ(mesh.positions.size(), 34835u);
-        ASSERT_EQ(mesh.triangles.size(), 69666u);
-        EXPECT_FALSE(mesh.hasFileNormals());
-    }
-    std::printf("bunny.obj: best of 3 loads %.2f ms\n", bestMs);
-    // Speed is measured by bench/, not asserted here: a loaded CI machine must not fail it.
+    TriangleMesh mesh = loadMesh(bunny);
+    EXPECT_EQ(mesh.positions.size(), 34835u);
+    EXPECT_EQ(mesh.triangles.size(), 69666u);
+    EXPECT_FALSE(mesh.hasFileNormals());
+    // Its speed is bench/'s (shadelab_read_bench), not asserted here.
 }
 
 }  // namespace

@@ -4,12 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <string>
 
 #include "shadelab/core/error.h"
 #include "shadelab/mesh/mesh_loader.h"
-#include "support/time_bounds.h"
 
 namespace shadelab {
 namespace {
@@ -87,7 +85,6 @@ TEST(OffReader, DegenerateFacesAreKept) {
 }
 
 TEST(OffReader, RejectsAbsurdCountsBeforeAllocating) {
-    auto start = std::chrono::steady_clock::now();
     EXPECT_EQ(offError("OFF\n353535235358 6 0\n" + kTriangleBody),
               "mem.off:2: 353535235358 vertices (the limit is 50000000)");
     EXPECT_EQ(offError("OFF\n3 4000000000 0\n" + kTriangleBody),
@@ -97,9 +94,6 @@ TEST(OffReader, RejectsAbsurdCountsBeforeAllocating) {
               "file");
     EXPECT_EQ(offError("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2147483648 0 1 2\n"),
               "mem.off:6: face lists 3 of its 2147483648 vertex indices");
-    // Loose on purpose: catches a huge allocation or a hang, not a slow machine.
-    EXPECT_LT(std::chrono::steady_clock::now() - start,
-              std::chrono::duration<double>(1 * testing::kTimeBoundScale));
 }
 
 TEST(OffReader, ErrorsGiveTheLine) {

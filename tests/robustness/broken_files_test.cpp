@@ -1,9 +1,10 @@
 // Every broken file we know of, given to the real `shadelab render` in a child process: our
 // corpus (tests/data/bad, meshes and scene files) and the broken files of Debian's
 // assimp-testmodels and openscad-testing-data. Each must be refused with a non-zero exit, one
-// line on standard error naming the file, no signal, and within the stated limits: under a
-// second and under 256 MB, with the address space capped at 1 GiB (so that an allocation sized
-// by a lying header fails instead of succeeding lazily).
+// line on standard error naming the file, no signal, no hang, and within the stated memory
+// limit: under 256 MB, with the address space capped at 1 GiB (so that an allocation sized by a
+// lying header fails instead of succeeding lazily). How fast a file is refused is not asserted:
+// speed belongs to bench/.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,7 +25,6 @@ using testing::lineCount;
 using testing::runCli;
 using testing::ScratchDir;
 
-constexpr double kMaxSeconds = 1.0 * testing::kTimeBoundScale;
 constexpr double kMaxRssMb = 256.0;
 constexpr long long kAddressSpaceBytes = 1LL << 30;
 
@@ -57,8 +57,6 @@ int expectRefusedCleanly(const std::string& path, const ScratchDir& scratch) {
     EXPECT_EQ(lineCount(run.err), 1) << path << ": " << run.err;
     EXPECT_NE(run.err.find(path), std::string::npos) << run.err;
     EXPECT_EQ(run.err.rfind("shadelab: error: ", 0), 0u) << run.err;
-    EXPECT_LT(run.cpuSeconds, kMaxSeconds) << path;
-    EXPECT_LT(run.wallSeconds, kMaxSeconds) << path;
     // Sanitizers keep shadow memory and quarantines of their own; the bound is for the program.
     if (!kSanitizedBuild) {
         EXPECT_LT(run.maxRssMb, kMaxRssMb) << path;

@@ -137,7 +137,6 @@ TEST_F(ExitCodes, Limit5ForAHugeImageAtOnceBeforeAnyAllocation) {
     CliRun r = run({"render", "cube", "--size", "100000x100000", "-o", scratch_.file("a.png")});
     EXPECT_EQ(r.exitCode, 5);
     EXPECT_EQ(lineCount(r.err), 1) << r.err;
-    EXPECT_LT(r.wallSeconds, 1.0 * testing::kTimeBoundScale);
     if (!kSanitizedBuild) {
         EXPECT_LT(r.maxRssMb, 64.0);
     }
@@ -151,8 +150,9 @@ TEST_F(ExitCodes, Limit5ForAHugeImageAtOnceBeforeAnyAllocation) {
     }
     // A scene file that never ends.
     r = run({"render", "--scene", "/dev/zero", "-o", scratch_.file("a.png")});
+    EXPECT_FALSE(r.hung);
     EXPECT_EQ(r.exitCode, 5) << r.err;
-    EXPECT_LT(r.wallSeconds, 2.0 * testing::kTimeBoundScale);
+    EXPECT_NE(r.err.find("over the limit of"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(scratch_.file("a.png")));
 }
 

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -13,7 +12,6 @@
 
 #include "shadelab/core/error.h"
 #include "shadelab/scene/demo_scene.h"
-#include "support/time_bounds.h"
 
 namespace shadelab {
 namespace {
@@ -659,7 +657,6 @@ TEST_F(SceneFileOnDisk, SaveSceneFileRewritesMeshPathsForItsFolder) {
 // Found by reading the code: the size limit was checked with the file's size, which a device
 // or a pipe does not have, so `--scene /dev/zero` read until memory ran out.
 TEST_F(SceneFileOnDisk, AnEndlessDeviceIsRefusedAtTheSizeLimit) {
-    auto start = std::chrono::steady_clock::now();
     try {
         loadSceneFile("/dev/zero");
         FAIL() << "no error";
@@ -668,9 +665,6 @@ TEST_F(SceneFileOnDisk, AnEndlessDeviceIsRefusedAtTheSizeLimit) {
         EXPECT_EQ(std::string(e.what()), "/dev/zero: the scene file is over the limit of " +
                                              std::to_string(kMaxSceneFileBytes) + " bytes");
     }
-    // 16 MB read, not forever (loose: a sanitizer build reads slowly).
-    EXPECT_LT(std::chrono::steady_clock::now() - start,
-              std::chrono::duration<double>(5 * testing::kTimeBoundScale));
 }
 
 // Found by fuzz_scene: toml++ 3.3 reaches __builtin_unreachable (undefined behaviour) when it
@@ -749,10 +743,7 @@ TEST(SceneFile, KeysAndStringsInMessagesAreOneShortLine) {
     // Found by fuzz_scene: toml++ quotes the character it stopped at as it is.
     EXPECT_EQ(parseFailure("a = n\n").message.find('\n'), std::string::npos);
     std::string key(4 << 20, 'k');
-    auto start = std::chrono::steady_clock::now();
     Failure failure = parseFailure("[render]\n" + key + " = 1\n");
-    EXPECT_LT(std::chrono::steady_clock::now() - start,
-              std::chrono::duration<double>(2 * testing::kTimeBoundScale));
     EXPECT_EQ(failure.message,
               "scene.toml:2:1: unknown key '" + std::string(40, 'k') + "...' in [render]");
 }

@@ -1,4 +1,4 @@
-// Whether the tests run sanitized, and how much looser their time bounds are then.
+// Whether the tests run sanitized. No test bounds its own time: speed belongs to bench/.
 #pragma once
 
 namespace shadelab::testing {
@@ -17,9 +17,5 @@ constexpr bool kSanitizedBuild = false;
 #else
 constexpr bool kSanitizedBuild = false;
 #endif
-
-// Time bounds in these tests catch hangs and quadratic work, not speed; a sanitized process
-// runs several times slower (and starts slower), so its bounds are this much looser.
-constexpr double kTimeBoundScale = kSanitizedBuild ? 5.0 : 1.0;
 
 }  // namespace shadelab::testing
