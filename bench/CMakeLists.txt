@@ -1,8 +1,9 @@
 # Benchmarks (see bench/README.md). Built by default, never part of the test suite: speed is
 # decided by running these, not by timed tests.
 
-# Shadelab against Mesa's llvmpipe on the scenes of issue 3, with image agreement.
-add_executable(shadelab_compare compare_llvmpipe.cpp)
+# Shadelab against Mesa's llvmpipe on the scenes of issue 3 (llvmpipe_scenes.cpp), with image
+# agreement.
+add_executable(shadelab_compare compare_llvmpipe.cpp llvmpipe_scenes.cpp)
 target_compile_options(shadelab_compare PRIVATE ${SHADELAB_WARNINGS})
 target_link_libraries(shadelab_compare PRIVATE shadelab_lib shadelab_gl_reference)
 
