@@ -8,4 +8,5 @@ list(APPEND SHADELAB_GALLERY_SOURCES
   src/shadelab/gallery/overlay.cpp
   src/shadelab/gallery/plot.cpp
   src/shadelab/gallery/projection.cpp
+  src/shadelab/gallery/shading_figures.cpp
 )

@@ -1,0 +1,80 @@
+// What the gallery's figure functions share: labels of parameter values, the renderer of a
+// figure's panels (scene files read from the scenes folder, each mesh loaded once per figure),
+// and a figure's name, scene file and title. Internal to gallery/.
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "shadelab/gallery/figure.h"
+#include "shadelab/gallery/figures.h"
+#include "shadelab/image/image.h"
+#include "shadelab/mesh/mesh_loader.h"
+#include "shadelab/mesh/triangle_mesh.h"
+#include "shadelab/render/renderer.h"
+#include "shadelab/scene/scene.h"
+#include "shadelab/scene/scene_file.h"
+
+namespace shadelab::detail {
+
+// "%g" of a value, as labels show parameters.
+inline std::string num(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", v);
+    return buffer;
+}
+
+// Reads scene files and renders them, loading each mesh once per figure.
+class PanelRenderer {
+public:
+    explicit PanelRenderer(const GalleryOptions& options) : options_(options) {}
+
+    Scene load(const std::string& file) const {
+        std::string path = (std::filesystem::path(options_.scenesDir) / file).string();
+        Scene scene = loadSceneFile(path);
+        scene.options.threads = options_.threads;
+        return scene;
+    }
+
+    // Makes mesh the one used for objects whose mesh is `name` (a name that is not a file).
+    void provideMesh(const std::string& name, TriangleMesh mesh) { cache_[name] = std::move(mesh); }
+
+    const TriangleMesh& mesh(const std::string& name) {
+        auto it = cache_.find(name);
+        if (it == cache_.end()) it = cache_.emplace(name, loadMesh(name)).first;
+        return it->second;
+    }
+
+    Image render(const Scene& scene) {
+        std::vector<TriangleMesh> meshes;
+        for (const SceneObject& object : scene.objects) meshes.push_back(mesh(object.mesh));
+        return shadelab::render(scene, meshes);
+    }
+
+private:
+    GalleryOptions options_;
+    std::map<std::string, TriangleMesh> cache_;
+};
+
+inline Figure figureBase(const std::string& name, const std::string& sceneFile,
+                         const std::string& title) {
+    Figure f;
+    f.name = name;
+    f.sceneFile = sceneFile;
+    f.title = title;
+    return f;
+}
+
+// The figures of shading_figures.cpp: the three shading methods and their artefacts (7-12).
+Figure shadingFigure(const GalleryOptions& options);
+Figure highlightFigure(const GalleryOptions& options);
+Figure interpolationFigure(const GalleryOptions& options);
+Figure machFigure(const GalleryOptions& options);
+Figure tjunctionFigure(const GalleryOptions& options);
+Figure vertexNormalsFigure(const GalleryOptions& options);
+
+}  // namespace shadelab::detail
