@@ -1,11 +1,9 @@
 // An allocator for the large per-frame buffers (sample buffers, vertex and triangle arrays).
-// On the virtual machines Shadelab runs on, a first touch of a 4 KiB page costs microseconds,
-// so a 100 MB frame spent more time in page faults than in rendering. Allocations of 256 KiB and
-// more are aligned to 2 MiB and marked for transparent huge pages, which cuts the faults 512-fold.
-// The threshold is low because even the bunny's arrays (a few hundred KiB each) cost 64 faults
-// of ~10 us per 256 KiB against ~0.1 ms for one huge page: 9 ms of its 12 ms of normals, a tenth
-// of a whole `shadelab render`; the price is up to 2 MiB of memory per array (the bunny's render
-// peaks at 38 MB instead of 26).
+// The first touch of each fresh 4 KiB page is a page fault, dear on a virtual machine, and a
+// large frame's buffers would spend more time faulting than being written. Allocations of 256
+// KiB and more are aligned to 2 MiB and marked for transparent huge pages: one fault where there
+// would be 512. The threshold is low because arrays of a few hundred KiB (the bunny's) are
+// already dominated by their faults; the price is up to 2 MiB of memory per array.
 #pragma once
 
 #include <sys/mman.h>

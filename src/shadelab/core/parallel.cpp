@@ -1,13 +1,13 @@
 // Fork-join on a pool of threads kept for the life of the process (see parallel.h).
 //
 // A frame calls parallelFor several times (vertex stage, set-up, tiles, PNG strips); starting and
-// joining threads for each call cost tens of microseconds apiece and gave every call cold
-// thread-local buffers, a few percent of a small frame. The pool's threads are started on demand
+// joining threads for each call would cost a thread start per call and give every call cold
+// thread-local buffers. The pool's threads are started on demand
 // (up to the largest thread count asked for) and wait on a condition variable between calls.
 //
-// Waking a thread that sleeps on a condition variable takes 25-50 microseconds on the machines
-// of bench/results (a futex wake through the hypervisor), a tenth of a small frame's set-up, and
-// a frame makes three or four calls in a row with short serial gaps between them. So a pool
+// Waking a thread that sleeps on a condition variable (a futex wake, through the hypervisor on
+// a virtual machine) is slow next to a small frame's stages, and a frame makes three or four
+// calls in a row with short serial gaps between them. So a pool
 // thread that runs out of work, and a caller waiting for its helpers, first spin for a short
 // while (kSpin) on an atomic before sleeping: a call that follows soon finds its helpers awake.
 //
@@ -17,8 +17,8 @@
 // i and the back end's tile i fall to the same thread whenever their indices run in the same
 // order (a mesh's triangles near its vertices, their tiles near each other), so each thread
 // mostly reads what it wrote itself, from its own cache. Handing tasks out from one shared
-// counter interleaved them between the threads: every stage then read half its input from the
-// other core's cache, and the 1M-triangle sphere's frames were 12-15% slower.
+// counter would interleave them between the threads, and every stage would read half its input
+// from the other core's cache.
 //
 // The caller always runs tasks itself, and steals from every block, so a call completes even when
 // every pool thread is busy elsewhere (concurrent callers, or a task that itself calls

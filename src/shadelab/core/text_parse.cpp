@@ -133,7 +133,7 @@ std::string nearestName(std::string_view name, std::span<const std::string_view>
     for (std::string_view candidate : candidates) {
         std::size_t allowed = std::max<std::size_t>(1, std::max(name.size(), candidate.size()) / 3);
         // The distance is at least the difference in length: a key of megabytes is no typo,
-        // and comparing it character by character would take seconds.
+        // and the edit distance's work grows with the product of the two lengths.
         std::size_t longer = std::max(name.size(), candidate.size());
         std::size_t shorter = std::min(name.size(), candidate.size());
         if (longer - shorter > allowed) continue;

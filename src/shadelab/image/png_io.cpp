@@ -31,25 +31,15 @@ namespace {
 
 // The encoder writes the PNG itself (signature, IHDR, IDAT, IEND) around a deflate of its own
 // choosing, rather than through libpng, so that the image can be compressed in strips on every
-// core: libpng compresses one row after another on one thread, and at 1920x1080 that took 18 ms,
-// a fifth of a whole `shadelab render` of the bunny. The choices, and what they cost in size
-// (bytes: the libpng encoder's level 2 with Sub -> zlib's Z_RLE with Up -> this one):
-//   bunny, 1920x1080     277,074 -> 252,534 -> 261,253
-//   gallery 04, 792x634  135,049 -> 131,822 -> 118,314
-//   gallery 12, 938x648  183,426 -> 210,989 -> 177,974
-//   the demo scene (800x600), Z_RLE -> this one: 166,513 -> 154,086; the whole gallery: 965 KB
-//   -> 753 KB
-// - Up on every row: one subtraction per byte, vectorised. Paeth would give the smallest files
-//   of the fixed filters here, but cost 6 ms per 1920x1080 image in plain C++, and adaptive
-//   filtering would try every filter on every row. Sub, the filter before, gave larger files
-//   than Up with run-length matching on two of the three images.
-// - ISA-L's igzip at level 1 (Debian's libisal), with its SIMD Adler-32: one thread deflated the
-//   bunny's 6.2 MB of filtered rows in 2.2 ms against zlib's 30 ms with Z_RLE, zlib's quickest
-//   (its time is mostly per input byte whatever the level), and its files are smaller but for
-//   the bunny's, 3.5% larger. A whole `shadelab render` of the bunny spends 3.9 ms encoding and
-//   writing instead of 9.
+// core: libpng compresses one row after another on one thread. The choices:
+// - Up on every row: one subtraction per byte, vectorised. Paeth gives smaller files but costs
+//   several operations and branches per byte in plain C++, and adaptive filtering would try
+//   every filter on every row.
+// - ISA-L's igzip at level 1 (Debian's libisal), with its SIMD Adler-32: far quicker than zlib's
+//   quickest, Z_RLE (whose time is mostly per input byte whatever the level), for files of about
+//   the same size.
 // - Strips of about kStripBytes, each deflated alone and joined into one zlib stream (as pigz
-//   does): each strip starts with an empty history, which costs well under 1% of the size.
+//   does): each strip starts with an empty history, which costs little of the size.
 //   The strips depend on the image size alone, so the file is the same on any number of
 //   threads.
 constexpr std::size_t kStripBytes = std::size_t(1) << 20;
@@ -83,8 +73,8 @@ std::size_t stripCapacity(std::size_t filteredBytes) {
 }
 
 // igzip's stream and its level-1 buffer, per thread and reused strip after strip: fresh, their
-// pages fault in (several microseconds each on our machines). The small buffer size: larger ones
-// were no faster on a 1920x1080 render and touch more memory.
+// pages would fault in for every strip. The small buffer size: a larger one touches more memory
+// and gains nothing at a strip's size.
 struct IgzipState {
     isal_zstream stream;
     std::uint8_t levelBuffer[ISAL_DEF_LVL1_SMALL];
@@ -156,9 +146,8 @@ void appendChunk(std::vector<unsigned char>& png, const char* type, std::size_t 
 
 // A PNG file in the pieces it is written in: the strips' deflate data stays where the threads
 // put it, between a head (signature, IHDR, the IDAT chunk's length and type, the zlib header)
-// and a tail (the Adler-32, the IDAT chunk's CRC-32, IEND). (Copied into one buffer, the
-// bunny's 261 KB of deflate data first had its fresh pages cleared and faulted in, in one
-// thread.)
+// and a tail (the Adler-32, the IDAT chunk's CRC-32, IEND). (Copying them into one buffer would
+// clear and fault in fresh pages on one thread.)
 struct EncodedPng {
     std::vector<unsigned char> head;
     std::unique_ptr<unsigned char[]> output;  // the strips' slices
@@ -188,8 +177,8 @@ EncodedPng encodePng(const Image& image, const std::string& path, int threads) {
         totalCapacity += strip.capacity;
     }
     // One allocation for every strip's output, not value-initialised: only the pages that
-    // compressed bytes land in are touched, faulting in fresh memory being costly on our
-    // machines (one buffer per strip, each a fresh mapping, cost 2 ms more per image).
+    // compressed bytes land in are touched, faulting in fresh memory being costly (one buffer
+    // per strip would make each a fresh mapping).
     png.output.reset(new unsigned char[totalCapacity]);
     unsigned char* const output = png.output.get();
     std::size_t offset = 0;

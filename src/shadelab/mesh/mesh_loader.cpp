@@ -54,9 +54,9 @@ std::string extensionOf(const std::string& path) {
     return extension;
 }
 
-// Memory for a file's bytes: an anonymous mapping, not zero-filled byte by byte as a std::string
-// would be, and faulted in cheaply; or the file itself mapped read-only. On our (virtual)
-// machines this made reading the bunny about three times, and a 19 MB PLY seven times, faster.
+// Memory for a file's bytes: the file itself mapped read-only, or an anonymous mapping, not
+// zero-filled byte by byte as a std::string would be, and faulted in cheaply. Page faults, not
+// parsing, dominate reading a large mesh on a virtual machine.
 class FileBuffer {
 public:
     explicit FileBuffer(std::size_t capacity) { allocate(capacity); }
@@ -68,10 +68,9 @@ public:
     // it (the caller then reads it).
     static std::unique_ptr<FileBuffer> map(int fd, std::size_t size) {
         // Preferred to read() for a regular file because the bytes are then the page cache's
-        // own pages: reading copies them into fresh anonymous memory, and on our virtual
-        // machines the first touch of fresh memory costs 6-11 us per 4 KiB page, which made
-        // copying the bunny's 2.4 MB take 3-5 ms against 0.2 ms to map it. MAP_POPULATE maps
-        // every page now, in one call, instead of one fault per page as the parser reaches it.
+        // own pages: reading copies them into fresh anonymous memory, whose first touch costs a
+        // fault per 4 KiB page. MAP_POPULATE maps every page now, in one call, instead of one
+        // fault per page as the parser reaches it.
         // Known and accepted: a file truncated by another process while it is read ends the
         // process with SIGBUS, as it does for every program that maps its input.
         void* p = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);

@@ -54,9 +54,8 @@ TriangleMesh makeSphere(int stacks, int slices) {
         return 1 + (r - 1) * ringSize + s % ringSize;
     };
     // Triangles band by band, in the order of the vertices they use: consecutive triangles share
-    // cache lines of vertex data. (Slice by slice, each quad's vertices were a ring, 16 KB of
-    // screen positions for the 1M-triangle sphere, away from the last quad's, and set-up waited
-    // on memory for every one.)
+    // cache lines of vertex data (slice by slice, each quad's vertices would be a whole ring away
+    // from the last quad's).
     for (std::uint32_t s = 0; s < ringSize; ++s)
         mesh.triangles.push_back({0, ring(1, s), ring(1, s + 1)});
     for (std::uint32_t r = 1; r < ringCount; ++r)

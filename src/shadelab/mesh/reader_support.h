@@ -33,7 +33,7 @@ bool parseInteger(std::string_view token, std::int64_t& value);
 // The in-place forms: parse a number starting at first, return the end of what was parsed, or
 // nullptr if no number starts there. The caller decides what may follow. Inline, with the
 // common spellings handled here and the rest by the general forms below: a large mesh file is
-// mostly numbers, and these two calls were 40% of the time to read the bunny.
+// mostly numbers, so these two calls are the readers' hot path.
 inline const char* scanFloat(const char* first, const char* last, float& value);
 inline const char* scanInteger(const char* first, const char* last, std::int64_t& value);
 
@@ -142,9 +142,8 @@ inline bool isTokenDelimiter(char c) {
 }
 
 // Asks the kernel to back a large buffer with 2 MiB pages (a hint; a no-op for small buffers and
-// where unsupported; the contents are unaffected). Page faults dominate the time to load a big
-// mesh on virtual machines, where each 4 KiB fault was measured at 6-11 us: a million-triangle
-// PLY faults in 37 MB, which took twice as long as parsing it.
+// where unsupported; the contents are unaffected). Page faults, not parsing, dominate the time
+// to load a big mesh on a virtual machine.
 void adviseHugePages(const void* data, std::size_t bytes);
 
 // Walks a text token by token, one line at a time, counting lines for error messages. Blanks

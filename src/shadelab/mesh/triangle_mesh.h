@@ -16,9 +16,8 @@ namespace shadelab {
 using Triangle = std::array<std::uint32_t, 3>;
 
 // The arrays are HugeVectors: a reader fills them in fresh memory, where each 4 KiB page costs a
-// fault of several microseconds on a virtual machine. In whole 2 MiB pages the bunny's OBJ loaded
-// in 5.5 ms instead of 7.7 within a whole `shadelab render`, the 1M-triangle PLY in 6.7 instead
-// of 17.5 (advising the inner huge pages of an unaligned std::vector covered only part of them).
+// fault, dear on a virtual machine; in whole, aligned 2 MiB pages there is one fault for 512
+// (advising huge pages for an unaligned std::vector covers only the whole pages inside it).
 struct TriangleMesh {
     // Object-space positions, indexed by triangles. Triangles are counter-clockwise seen from
     // the side their normal points to (the OBJ / PLY / OFF / STL convention).
