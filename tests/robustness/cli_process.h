@@ -18,7 +18,7 @@
 #include <thread>
 #include <vector>
 
-#include "support/time_bounds.h"
+#include "support/sanitized_build.h"
 
 namespace shadelab::testing {
 
