@@ -1,8 +1,9 @@
 # Benchmarks (see bench/README.md). Built by default, never part of the test suite: speed is
 # decided by running these, not by timed tests.
 
-# Shadelab against Mesa's llvmpipe on the scenes of issue 3, with image agreement.
-add_executable(shadelab_compare compare_llvmpipe.cpp)
+# Shadelab against Mesa's llvmpipe on the scenes of issue 3 (llvmpipe_scenes.cpp), with image
+# agreement.
+add_executable(shadelab_compare compare_llvmpipe.cpp llvmpipe_scenes.cpp)
 target_compile_options(shadelab_compare PRIVATE ${SHADELAB_WARNINGS})
 target_link_libraries(shadelab_compare PRIVATE shadelab_lib shadelab_gl_reference)
 
@@ -16,3 +17,9 @@ find_package(benchmark REQUIRED)
 add_executable(shadelab_kernels kernels.cpp)
 target_compile_options(shadelab_kernels PRIVATE ${SHADELAB_WARNINGS})
 target_link_libraries(shadelab_kernels PRIVATE shadelab_lib benchmark::benchmark)
+
+# The mesh work the unit tests once timed (check, repair, the shading-mesh builds that were once
+# quadratic) and the scene file's size limit (Google Benchmark).
+add_executable(shadelab_mesh_bench mesh_ops.cpp)
+target_compile_options(shadelab_mesh_bench PRIVATE ${SHADELAB_WARNINGS})
+target_link_libraries(shadelab_mesh_bench PRIVATE shadelab_lib benchmark::benchmark)

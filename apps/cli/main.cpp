@@ -146,6 +146,12 @@ int runBench(const std::vector<std::string>& args) {
 // its chain of X11, Wayland and D-Bus libraries) would add their loading time to the start of
 // every `shadelab render`, so only the viewer links them.
 int execViewer(const char* argv0, const std::vector<std::string>& args) {
+    // A usage error (exit 2), in one line: the usual hint to read `render --help` would not help.
+    if (!SHADELAB_HAS_VIEWER) {
+        std::cerr << "shadelab: error: view: this build of shadelab has no viewer (it was "
+                     "configured with -DSHADELAB_VIEWER=OFF)\n";
+        return 2;
+    }
     namespace fs = std::filesystem;
     std::error_code ec;
     fs::path self = fs::read_symlink("/proc/self/exe", ec);

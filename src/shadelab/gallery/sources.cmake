@@ -1,4 +1,4 @@
-list(APPEND SHADELAB_SOURCES
+list(APPEND SHADELAB_GALLERY_SOURCES
   src/shadelab/gallery/bitmap_font.cpp
   src/shadelab/gallery/canvas.cpp
   src/shadelab/gallery/figure.cpp
@@ -8,4 +8,5 @@ list(APPEND SHADELAB_SOURCES
   src/shadelab/gallery/overlay.cpp
   src/shadelab/gallery/plot.cpp
   src/shadelab/gallery/projection.cpp
+  src/shadelab/gallery/shading_figures.cpp
 )
