@@ -86,12 +86,14 @@ add_library(shadelab_gallery STATIC ${SHADELAB_GALLERY_SOURCES})
 target_compile_options(shadelab_gallery PRIVATE ${SHADELAB_WARNINGS})
 target_link_libraries(shadelab_gallery PUBLIC shadelab_lib)
 
-if(SHADELAB_VIEWER)
-  include(src/shadelab/viewer/sources.cmake)
-  add_library(shadelab_viewer STATIC ${SHADELAB_VIEWER_SOURCES})
-  target_compile_options(shadelab_viewer PRIVATE ${SHADELAB_WARNINGS})
-  target_link_libraries(shadelab_viewer PUBLIC shadelab_gallery shadelab_lib)
+# The viewer's state, script and render thread need no window library, so they are built (and
+# tested) without the viewer's window too.
+include(src/shadelab/viewer/sources.cmake)
+add_library(shadelab_viewer STATIC ${SHADELAB_VIEWER_SOURCES})
+target_compile_options(shadelab_viewer PRIVATE ${SHADELAB_WARNINGS})
+target_link_libraries(shadelab_viewer PUBLIC shadelab_gallery shadelab_lib)
 
+if(SHADELAB_VIEWER)
   # The viewer's window (apps/viewer/): SDL2 and Dear ImGui from Debian's packages (libsdl2-dev,
   # libimgui-dev; scripts/setup.sh installs them). Debian's libimgui.a holds the core only; the
   # SDL2 and SDL_Renderer backends ship as sources with the package's examples and are compiled

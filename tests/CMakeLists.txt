@@ -2,14 +2,11 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Test sources mirror src/shadelab/: each folder lists its own files in sources.cmake.
-# A build without the viewer leaves out the viewer's tests (robustness/ checks instead that
-# `shadelab view` says the build has none).
+# A build without the viewer leaves out the test of its window (viewer/sources.cmake), and
+# robustness/ checks instead that `shadelab view` says the build has none.
 set(SHADELAB_TEST_SOURCES "")
-set(SHADELAB_TEST_LAYERS core mesh scene shading raster render image gallery cli reference
+set(SHADELAB_TEST_LAYERS core mesh scene shading raster render image gallery viewer cli reference
   robustness)
-if(SHADELAB_VIEWER)
-  list(APPEND SHADELAB_TEST_LAYERS viewer)
-endif()
 foreach(layer ${SHADELAB_TEST_LAYERS})
   include(${layer}/sources.cmake)
 endforeach()
@@ -21,11 +18,8 @@ target_include_directories(shadelab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/apps)
 # The Mesa reference tests (reference/) draw through EGL without a display, with the OpenGL
 # reference renderer of tools/gl_reference/.
-target_link_libraries(shadelab_tests PRIVATE shadelab_gallery shadelab_lib shadelab_gl_reference
-  GTest::gtest GTest::gtest_main)
-if(SHADELAB_VIEWER)
-  target_link_libraries(shadelab_tests PRIVATE shadelab_viewer)
-endif()
+target_link_libraries(shadelab_tests PRIVATE shadelab_viewer shadelab_gallery shadelab_lib
+  shadelab_gl_reference GTest::gtest GTest::gtest_main)
 target_compile_definitions(shadelab_tests PRIVATE
   SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -5,5 +5,8 @@ list(APPEND SHADELAB_TEST_SOURCES
   viewer/render_worker_test.cpp
   viewer/viewer_script_test.cpp
   viewer/viewer_state_test.cpp
-  viewer/viewer_window_test.cpp
 )
+# The real window under Xvfb, only where the viewer's window is built.
+if(SHADELAB_VIEWER)
+  list(APPEND SHADELAB_TEST_SOURCES viewer/viewer_window_test.cpp)
+endif()
