@@ -11,6 +11,41 @@ old=$(realpath "$1")
 new=$(realpath "$2")
 rounds=${3:-7}
 bunny=/usr/share/glmark2/models/bunny.obj
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+# shadelab_compare's full-screen quad (bench/llvmpipe_scenes.cpp): every pixel Phong-shaded once.
+cat >"$work/quad.toml" <<'TOML'
+[render]
+cull = "back"
+two_sided = false
+[camera]
+eye = [0, 0, 1]
+target = [0, 0, 0]
+fov = 90
+near = 0.1
+far = 10
+[[light]]
+position = [-0.8889, 0.5, 0.4]
+intensity = [0.6, 0.3, 0.2]
+attenuation = [1, 0.3, 0.3]
+[[light]]
+position = [0.8889, 0.5, 0.4]
+intensity = [0.2, 0.5, 0.3]
+attenuation = [1, 0.3, 0.3]
+[[light]]
+position = [-0.8889, -0.5, 0.4]
+intensity = [0.2, 0.3, 0.6]
+attenuation = [1, 0.3, 0.3]
+[[light]]
+position = [0.8889, -0.5, 0.4]
+intensity = [0.5, 0.5, 0.5]
+attenuation = [1, 0.3, 0.3]
+[[object]]
+mesh = "plane"
+scale = [1.8667, 1.05, 1]
+[object.material]
+color = [0.7, 0.75, 0.8]
+TOML
 scenes=(
   "bunny-phong|$bunny --size 1920x1080 --cull back --shading phong"
   "bunny-gouraud|$bunny --size 1920x1080 --cull back --shading gouraud"
@@ -18,9 +53,9 @@ scenes=(
   "sphere-phong|sphere:500:1000 --size 1920x1080 --cull back --shading phong --light position=3,4,5 --light position=-4,2,3 --light position=0,-3,4 --light position=2,0,-5"
   "sphere-gouraud|sphere:500:1000 --size 1920x1080 --cull back --shading gouraud --light position=3,4,5 --light position=-4,2,3 --light position=0,-3,4 --light position=2,0,-5"
   "sphere-flat|sphere:500:1000 --size 1920x1080 --cull back --shading flat --light position=3,4,5 --light position=-4,2,3 --light position=0,-3,4 --light position=2,0,-5"
+  "sphere-phong-1-thread|sphere:500:1000 --size 1920x1080 --cull back --shading phong --threads 1 --light position=3,4,5 --light position=-4,2,3 --light position=0,-3,4 --light position=2,0,-5"
+  "quad-phong|--scene $work/quad.toml --size 1920x1080"
 )
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 
 median_ms() { sed -n 's/.*"median_ms": \([0-9.]*\).*/\1/p'; }
 median_of() {
