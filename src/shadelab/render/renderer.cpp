@@ -15,7 +15,8 @@
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/normals.h"
 #include "shadelab/render/reference_pipeline.h"
-#include "shadelab/render/tiled_pipeline.h"
+#include "shadelab/render/tiled/back_end.h"
+#include "shadelab/render/tiled/front_end.h"
 #include "shadelab/shading/shaders.h"
 
 namespace shadelab {

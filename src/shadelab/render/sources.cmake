@@ -1,5 +1,11 @@
 list(APPEND SHADELAB_SOURCES
   src/shadelab/render/renderer.cpp
+  src/shadelab/render/tiled/back_end.cpp
+  src/shadelab/render/tiled/bins.cpp
+  src/shadelab/render/tiled/face_batch.cpp
+  src/shadelab/render/tiled/front_end.cpp
+  src/shadelab/render/tiled/tile_writer.cpp
+  src/shadelab/render/tiled/triangle_store.cpp
   src/shadelab/render/vertex_lanes_avx2.cpp
   src/shadelab/render/vertex_lanes_avx512.cpp
   src/shadelab/render/vertex_lanes_sse2.cpp
