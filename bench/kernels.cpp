@@ -203,14 +203,14 @@ struct VaryingsTile {
                                         {0.15f, 0.2f, -1.1f, 0.1f, 0.0f, 1.0f},
                                         {0.1f, 0.25f, -1.0f, 0.0f, 0.1f, 1.0f}};
     TriangleVaryings varyings;
-    PixelStream stream{pixelIds.data(), {}, 0};
-    TileStreamTarget target{depth.data(), 0, 0, 64, &stream};
+    PixelStream<6> stream{pixelIds.data(), {}, 0};
+    TileStreamTarget<6> target{depth.data(), 0, 0, 64, &stream};
     VaryingsTile() {
         for (int i = 0; i < 3; ++i) varyings.vertex[i] = vertexVaryings[i];
         for (int k = 0; k < 6; ++k) stream.varyings[k] = planes.data() + k * 4112;
     }
     void restart() { stream.count = 0; }  // the stream's room is for one tile
-    std::uint64_t draw(TileVaryingsFn fn, const TriangleSetup& t) const {
+    std::uint64_t draw(TileVaryingsFn<6, 3> fn, const TriangleSetup& t) const {
         return fn(t, PixelRect{0, 0, 64, 64}, target, varyings);
     }
 };
@@ -266,10 +266,10 @@ void colourDense(benchmark::State& state, TileColourFn fn, float size, unsigned 
 }
 
 // Phong's kernel: coverage, depth and each passing pixel streamed with its six varyings.
-void varyings(benchmark::State& state, TileVaryingsFn fn, float size) {
+void varyings(benchmark::State& state, TileVaryingsFn<6, 3> fn, float size) {
     oneTriangle<VaryingsTile>(state, fn, size);
 }
-void varyingsDense(benchmark::State& state, TileVaryingsFn fn, float size, unsigned tiles) {
+void varyingsDense(benchmark::State& state, TileVaryingsFn<6, 3> fn, float size, unsigned tiles) {
     denseTriangles<VaryingsTile>(state, fn, size, tiles);
 }
 
@@ -302,22 +302,24 @@ BENCHMARK_CAPTURE(colourDense, avx512_4px_64tiles, detail::rasterizeColourInTile
 BENCHMARK_CAPTURE(colourDense, sse2_2px, detail::rasterizeColourInTileSse2, 2.0f, 1);
 BENCHMARK_CAPTURE(colourDense, avx2_2px, detail::rasterizeColourInTileAvx2, 2.0f, 1);
 BENCHMARK_CAPTURE(colourDense, avx512_2px, detail::rasterizeColourInTileAvx512, 2.0f, 1);
-BENCHMARK_CAPTURE(varyingsDense, sse2_4px, detail::rasterizeVaryingsInTileSse2, 4.0f, 1);
-BENCHMARK_CAPTURE(varyingsDense, sse2_4px_64tiles, detail::rasterizeVaryingsInTileSse2, 4.0f, 64);
-BENCHMARK_CAPTURE(varyingsDense, avx2_4px, detail::rasterizeVaryingsInTileAvx2, 4.0f, 1);
-BENCHMARK_CAPTURE(varyingsDense, avx2_4px_64tiles, detail::rasterizeVaryingsInTileAvx2, 4.0f, 64);
-BENCHMARK_CAPTURE(varyingsDense, avx512_4px, detail::rasterizeVaryingsInTileAvx512, 4.0f, 1);
-BENCHMARK_CAPTURE(varyingsDense, avx512_4px_64tiles, detail::rasterizeVaryingsInTileAvx512, 4.0f,
+BENCHMARK_CAPTURE(varyingsDense, sse2_4px, detail::rasterizeVaryingsInTileSse2<6, 3>, 4.0f, 1);
+BENCHMARK_CAPTURE(varyingsDense, sse2_4px_64tiles, detail::rasterizeVaryingsInTileSse2<6, 3>, 4.0f,
                   64);
-BENCHMARK_CAPTURE(varyingsDense, sse2_2px, detail::rasterizeVaryingsInTileSse2, 2.0f, 1);
-BENCHMARK_CAPTURE(varyingsDense, avx2_2px, detail::rasterizeVaryingsInTileAvx2, 2.0f, 1);
-BENCHMARK_CAPTURE(varyingsDense, avx512_2px, detail::rasterizeVaryingsInTileAvx512, 2.0f, 1);
-BENCHMARK_CAPTURE(varyings, sse2_small, detail::rasterizeVaryingsInTileSse2, 3.0f);
-BENCHMARK_CAPTURE(varyings, avx2_small, detail::rasterizeVaryingsInTileAvx2, 3.0f);
-BENCHMARK_CAPTURE(varyings, avx512_small, detail::rasterizeVaryingsInTileAvx512, 3.0f);
-BENCHMARK_CAPTURE(varyings, sse2_tile, detail::rasterizeVaryingsInTileSse2, 200.0f);
-BENCHMARK_CAPTURE(varyings, avx2_tile, detail::rasterizeVaryingsInTileAvx2, 200.0f);
-BENCHMARK_CAPTURE(varyings, avx512_tile, detail::rasterizeVaryingsInTileAvx512, 200.0f);
+BENCHMARK_CAPTURE(varyingsDense, avx2_4px, detail::rasterizeVaryingsInTileAvx2<6, 3>, 4.0f, 1);
+BENCHMARK_CAPTURE(varyingsDense, avx2_4px_64tiles, detail::rasterizeVaryingsInTileAvx2<6, 3>, 4.0f,
+                  64);
+BENCHMARK_CAPTURE(varyingsDense, avx512_4px, detail::rasterizeVaryingsInTileAvx512<6, 3>, 4.0f, 1);
+BENCHMARK_CAPTURE(varyingsDense, avx512_4px_64tiles, detail::rasterizeVaryingsInTileAvx512<6, 3>,
+                  4.0f, 64);
+BENCHMARK_CAPTURE(varyingsDense, sse2_2px, detail::rasterizeVaryingsInTileSse2<6, 3>, 2.0f, 1);
+BENCHMARK_CAPTURE(varyingsDense, avx2_2px, detail::rasterizeVaryingsInTileAvx2<6, 3>, 2.0f, 1);
+BENCHMARK_CAPTURE(varyingsDense, avx512_2px, detail::rasterizeVaryingsInTileAvx512<6, 3>, 2.0f, 1);
+BENCHMARK_CAPTURE(varyings, sse2_small, detail::rasterizeVaryingsInTileSse2<6, 3>, 3.0f);
+BENCHMARK_CAPTURE(varyings, avx2_small, detail::rasterizeVaryingsInTileAvx2<6, 3>, 3.0f);
+BENCHMARK_CAPTURE(varyings, avx512_small, detail::rasterizeVaryingsInTileAvx512<6, 3>, 3.0f);
+BENCHMARK_CAPTURE(varyings, sse2_tile, detail::rasterizeVaryingsInTileSse2<6, 3>, 200.0f);
+BENCHMARK_CAPTURE(varyings, avx2_tile, detail::rasterizeVaryingsInTileAvx2<6, 3>, 200.0f);
+BENCHMARK_CAPTURE(varyings, avx512_tile, detail::rasterizeVaryingsInTileAvx512<6, 3>, 200.0f);
 
 }  // namespace
 }  // namespace shadelab

@@ -121,9 +121,9 @@ const char* nameOf(TileColourFn kernel) {
     if (kernel == detail::rasterizeColourInTileSse2) return "sse2";
     return kernel == detail::rasterizeColourInTileAvx2 ? "avx2" : "avx512";
 }
-const char* nameOf(TileVaryingsFn kernel) {
-    if (kernel == detail::rasterizeVaryingsInTileSse2) return "sse2";
-    return kernel == detail::rasterizeVaryingsInTileAvx2 ? "avx2" : "avx512";
+const char* nameOf(TileVaryingsFn<6, 3> kernel) {
+    if (kernel == detail::rasterizeVaryingsInTileSse2<6, 3>) return "sse2";
+    return kernel == detail::rasterizeVaryingsInTileAvx2<6, 3> ? "avx2" : "avx512";
 }
 
 // Both implementations (colourKernels).
@@ -349,14 +349,15 @@ std::vector<std::uint32_t> orderOfIds(const std::vector<std::uint32_t>& ids, std
 // holds exactly the pixels that passed, in order, each with the varyings the reference pipeline
 // sums from the weights (the normal negated when asked), and the depth is the reference's.
 TEST(TileCoverage, VaryingsKernelStreamsThePixelsThatPassWithTheReferencesVaryings) {
-    std::vector<TileVaryingsFn> implementations{detail::rasterizeVaryingsInTileSse2};
+    std::vector<TileVaryingsFn<6, 3>> implementations{detail::rasterizeVaryingsInTileSse2<6, 3>};
     if (__builtin_cpu_supports("avx2"))
-        implementations.push_back(detail::rasterizeVaryingsInTileAvx2);
-    if (cpuHasAvx512Coverage()) implementations.push_back(detail::rasterizeVaryingsInTileAvx512);
+        implementations.push_back(detail::rasterizeVaryingsInTileAvx2<6, 3>);
+    if (cpuHasAvx512Coverage())
+        implementations.push_back(detail::rasterizeVaryingsInTileAvx512<6, 3>);
     const PixelRect viewport{0, 0, 300, 200};
-    constexpr int K = PixelStream::kVaryings;
+    constexpr int K = 6;  // Phong's, the count the kernels are built for
     constexpr std::size_t kRoom = kTile * kTile + 16;
-    for (TileVaryingsFn kernel : implementations) {
+    for (TileVaryingsFn<K, 3> kernel : implementations) {
         SCOPED_TRACE(nameOf(kernel));
         std::mt19937 rng(13);
         std::uniform_real_distribution<float> value(-2.0f, 2.0f);
@@ -371,9 +372,9 @@ TEST(TileCoverage, VaryingsKernelStreamsThePixelsThatPassWithTheReferencesVaryin
                     GuardedFloats depthFast(kTile * kTile, 1.0f);
                     std::vector<std::uint32_t> pixels(kRoom);
                     std::vector<std::vector<float>> planes(K, std::vector<float>(kRoom));
-                    PixelStream stream{pixels.data(), {}, 0};
+                    PixelStream<K> stream{pixels.data(), {}, 0};
                     for (int k = 0; k < K; ++k) stream.varyings[k] = planes[k].data();
-                    const TileStreamTarget target{depthFast.data(), tx, ty, kTile, &stream};
+                    const TileStreamTarget<K> target{depthFast.data(), tx, ty, kTile, &stream};
                     int number = 0;
                     for (const auto& v : randomTriangles(rng, size, tx, ty)) {
                         TriangleSetup t;
@@ -385,7 +386,7 @@ TEST(TileCoverage, VaryingsKernelStreamsThePixelsThatPassWithTheReferencesVaryin
                         TriangleVaryings varyings;
                         for (int i = 0; i < 3; ++i) varyings.vertex[i] = vertexVaryings[i];
                         varyings.mode = mode;
-                        varyings.negateNormal = number % 3 == 0;
+                        varyings.negate = number % 3 == 0;
                         // The reference's pixels, row by row.
                         std::vector<std::uint32_t> expectedPixels;
                         std::vector<std::array<float, K>> expectedVaryings;
@@ -399,7 +400,7 @@ TEST(TileCoverage, VaryingsKernelStreamsThePixelsThatPassWithTheReferencesVaryin
                                     out[k] = w[0] * vertexVaryings[0][k] +
                                              w[1] * vertexVaryings[1][k] +
                                              w[2] * vertexVaryings[2][k];
-                                    if (k >= 3 && varyings.negateNormal) out[k] = -out[k];
+                                    if (k >= 3 && varyings.negate) out[k] = -out[k];
                                 }
                                 expectedVaryings.push_back(out);
                             });

@@ -11,11 +11,13 @@ TileColourFn tileColourForThisCpu() {
     return useAvx2Kernels() ? detail::rasterizeColourInTileAvx2 : detail::rasterizeColourInTileSse2;
 }
 
-TileVaryingsFn tileVaryingsForThisCpu() {
-    if (useAvx512CoverageKernels()) return detail::rasterizeVaryingsInTileAvx512;
-    return useAvx2Kernels() ? detail::rasterizeVaryingsInTileAvx2
-                            : detail::rasterizeVaryingsInTileSse2;
+template <int K, int kNegatedFrom>
+TileVaryingsFn<K, kNegatedFrom> tileVaryingsForThisCpu() {
+    if (useAvx512CoverageKernels()) return detail::rasterizeVaryingsInTileAvx512<K, kNegatedFrom>;
+    return useAvx2Kernels() ? detail::rasterizeVaryingsInTileAvx2<K, kNegatedFrom>
+                            : detail::rasterizeVaryingsInTileSse2<K, kNegatedFrom>;
 }
+template TileVaryingsFn<6, 3> tileVaryingsForThisCpu<6, 3>();
 
 const char* tileCoverageIsa() {
     if (useAvx512CoverageKernels()) return "avx512";

@@ -1,7 +1,8 @@
 // Coverage and depth of one triangle within one tile, several pixels at a time, for the tiled
 // pipeline, which shades each pixel as it passes the depth test, as the reference rasterizer
-// does: flat and Gouraud pixels get their colour in the tile's colour planes, Phong pixels are
-// appended with their interpolated varyings to a stream that is lit in batches. Bit for bit what
+// does: a pixel whose colour is known then (flat, Gouraud) gets it in the tile's colour planes,
+// any other (Phong) is appended with its interpolated varyings to a stream that is lit in
+// batches. Bit for bit what
 // rasterizeTriangle does pixel by pixel: the same exact edge values, the same fill
 // rule, the same float barycentrics and depth, the same depth test; only the arithmetic is laid out
 // in vectors (GCC vector extensions): four lanes with SSE2, the baseline of every x86-64, eight
@@ -42,29 +43,31 @@ struct TriangleColours {
     WeightMode mode = WeightMode::Perspective;
 };
 
-// Where the Phong kernel appends the pixels that pass: each one's index in the tile
-// (y - y0) * stride + (x - x0) and its six varyings, one plane each, triangle after triangle (a
+// Where the varyings kernel appends the pixels that pass: each one's index in the tile
+// (y - y0) * stride + (x - x0) and its K varyings, one plane each, triangle after triangle (a
 // triangle's own pixels, each once, in an order of the kernel's). Whole vectors are stored, so
 // the planes need room for count + the pixels of clipRect + 16 entries.
+template <int K>
 struct PixelStream {
-    static constexpr int kVaryings = 6;
     std::uint32_t* pixel;
-    float* varyings[kVaryings];
+    float* varyings[K];
     std::uint32_t count = 0;
 };
 
+template <int K>
 struct TileStreamTarget {
     float* depth;        // stride x stride pixels, as TileColourTarget's
     int x0, y0, stride;  // stride a multiple of 8
-    PixelStream* stream;
+    PixelStream<K>* stream;
 };
 
-// The varyings a Phong triangle interpolates: its input vertices' six each (eye-space position
-// and normal), with weights in mode; negateNormal: a back face lit on both sides.
+// The varyings a triangle interpolates: its input vertices' K each, with weights in mode;
+// negate: those from the kernel's kNegatedFrom on are negated (Phong's normal, for a back face
+// lit on both sides).
 struct TriangleVaryings {
     const float* vertex[3] = {nullptr, nullptr, nullptr};
     WeightMode mode = WeightMode::Perspective;
-    bool negateNormal = false;
+    bool negate = false;
 };
 
 // Whether every edge value t can reach within its bounding box, widened by sixteen pixels each
@@ -101,15 +104,24 @@ using TileColourFn = std::uint64_t (*)(const TriangleSetup& t, const PixelRect& 
                                        const TriangleColours& colours);
 
 // Rasterizes t within clipRect as TileColourFn does, appending the pixels that pass and their
-// interpolated varyings to target.stream.
+// K interpolated varyings to target.stream, those from kNegatedFrom on negated where the
+// triangle asks. (A compile-time kNegatedFrom keeps the test out of the kernel's inner loop.)
+template <int K, int kNegatedFrom>
 using TileVaryingsFn = std::uint64_t (*)(const TriangleSetup& t, const PixelRect& clipRect,
-                                         const TileStreamTarget& target,
+                                         const TileStreamTarget<K>& target,
                                          const TriangleVaryings& varyings);
+
+// The varyings layouts the varyings kernels are built for (tile_coverage_{sse2,avx2,avx512}.cpp
+// instantiate them): those of the shaders whose pixel stage is LitInStream (Phong's: six, the
+// last three a normal).
+template <int K, int kNegatedFrom>
+constexpr bool kStreamKernelBuilt = K == 6 && kNegatedFrom == 3;
 
 // The implementations for this CPU (AVX-512, AVX2 or SSE2: see useAvx512CoverageKernels and
 // useAvx2Kernels), and the name of their instruction set.
 TileColourFn tileColourForThisCpu();
-TileVaryingsFn tileVaryingsForThisCpu();
+template <int K, int kNegatedFrom>
+TileVaryingsFn<K, kNegatedFrom> tileVaryingsForThisCpu();
 const char* tileCoverageIsa();
 
 // (Built with SHADELAB_FLOOR_NO_PIXEL_WORK, for bench/floor.sh only, they draw nothing: what a
@@ -126,14 +138,15 @@ inline std::uint64_t rasterizeColourInTile(const TriangleSetup& t, const PixelRe
 #endif
 }
 
+template <int K, int kNegatedFrom>
 inline std::uint64_t rasterizeVaryingsInTile(const TriangleSetup& t, const PixelRect& clipRect,
-                                             const TileStreamTarget& target,
+                                             const TileStreamTarget<K>& target,
                                              const TriangleVaryings& varyings) {
 #ifdef SHADELAB_FLOOR_NO_PIXEL_WORK
     (void)t, (void)clipRect, (void)target, (void)varyings;
     return 0;
 #else
-    static const TileVaryingsFn chosen = tileVaryingsForThisCpu();
+    static const TileVaryingsFn<K, kNegatedFrom> chosen = tileVaryingsForThisCpu<K, kNegatedFrom>();
     return chosen(t, clipRect, target, varyings);
 #endif
 }
@@ -143,14 +156,17 @@ std::uint64_t rasterizeColourInTileSse2(const TriangleSetup&, const PixelRect&,
                                         const TileColourTarget&, const TriangleColours&);
 std::uint64_t rasterizeColourInTileAvx2(const TriangleSetup&, const PixelRect&,
                                         const TileColourTarget&, const TriangleColours&);
-std::uint64_t rasterizeVaryingsInTileSse2(const TriangleSetup&, const PixelRect&,
-                                          const TileStreamTarget&, const TriangleVaryings&);
-std::uint64_t rasterizeVaryingsInTileAvx2(const TriangleSetup&, const PixelRect&,
-                                          const TileStreamTarget&, const TriangleVaryings&);
 std::uint64_t rasterizeColourInTileAvx512(const TriangleSetup&, const PixelRect&,
                                           const TileColourTarget&, const TriangleColours&);
+template <int K, int kNegatedFrom>
+std::uint64_t rasterizeVaryingsInTileSse2(const TriangleSetup&, const PixelRect&,
+                                          const TileStreamTarget<K>&, const TriangleVaryings&);
+template <int K, int kNegatedFrom>
+std::uint64_t rasterizeVaryingsInTileAvx2(const TriangleSetup&, const PixelRect&,
+                                          const TileStreamTarget<K>&, const TriangleVaryings&);
+template <int K, int kNegatedFrom>
 std::uint64_t rasterizeVaryingsInTileAvx512(const TriangleSetup&, const PixelRect&,
-                                            const TileStreamTarget&, const TriangleVaryings&);
+                                            const TileStreamTarget<K>&, const TriangleVaryings&);
 }  // namespace detail
 
 }  // namespace shadelab

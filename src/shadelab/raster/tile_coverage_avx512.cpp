@@ -14,10 +14,16 @@ __attribute__((flatten)) std::uint64_t rasterizeColourInTileAvx512(const Triangl
     return rasterizeColourLanes<16>(t, clipRect, target, colours);
 }
 
+template <int K, int kNegatedFrom>
 __attribute__((flatten)) std::uint64_t rasterizeVaryingsInTileAvx512(
-    const TriangleSetup& t, const PixelRect& clipRect, const TileStreamTarget& target,
+    const TriangleSetup& t, const PixelRect& clipRect, const TileStreamTarget<K>& target,
     const TriangleVaryings& varyings) {
-    return rasterizeVaryingsLanes<16>(t, clipRect, target, varyings);
+    return rasterizeVaryingsLanes<16, K, kNegatedFrom>(t, clipRect, target, varyings);
 }
+
+// For each layout of kStreamKernelBuilt.
+template std::uint64_t rasterizeVaryingsInTileAvx512<6, 3>(const TriangleSetup&, const PixelRect&,
+                                                           const TileStreamTarget<6>&,
+                                                           const TriangleVaryings&);
 
 }  // namespace shadelab::detail

@@ -285,12 +285,12 @@ inline std::uint64_t rasterizeColourLanes(const TriangleSetup& t, const PixelRec
     });
 }
 
-template <int N>
+template <int N, int K, int kNegatedFrom>
 inline std::uint64_t rasterizeVaryingsLanes(const TriangleSetup& t, const PixelRect& clipRect,
-                                            const TileStreamTarget& target,
+                                            const TileStreamTarget<K>& target,
                                             const TriangleVaryings& varyings) {
     return rasterizeLanes<N>(t, clipRect, target, [&](auto copied) {
-        return VaryingsWrite<N, decltype(copied)::value>(t, target, varyings);
+        return VaryingsWrite<N, K, kNegatedFrom, decltype(copied)::value>(t, target, varyings);
     });
 }
 

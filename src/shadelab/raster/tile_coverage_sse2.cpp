@@ -10,10 +10,16 @@ __attribute__((flatten)) std::uint64_t rasterizeColourInTileSse2(const TriangleS
     return rasterizeColourLanes<4>(t, clipRect, target, colours);
 }
 
+template <int K, int kNegatedFrom>
 __attribute__((flatten)) std::uint64_t rasterizeVaryingsInTileSse2(
-    const TriangleSetup& t, const PixelRect& clipRect, const TileStreamTarget& target,
+    const TriangleSetup& t, const PixelRect& clipRect, const TileStreamTarget<K>& target,
     const TriangleVaryings& varyings) {
-    return rasterizeVaryingsLanes<4>(t, clipRect, target, varyings);
+    return rasterizeVaryingsLanes<4, K, kNegatedFrom>(t, clipRect, target, varyings);
 }
+
+// For each layout of kStreamKernelBuilt.
+template std::uint64_t rasterizeVaryingsInTileSse2<6, 3>(const TriangleSetup&, const PixelRect&,
+                                                         const TileStreamTarget<6>&,
+                                                         const TriangleVaryings&);
 
 }  // namespace shadelab::detail

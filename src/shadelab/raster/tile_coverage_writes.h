@@ -1,6 +1,6 @@
 // What the tile kernels store for the pixels that pass the depth test, for N = 4, 8 or 16
 // lanes: a colour (ColourWrite: flat and Gouraud) or the interpolated varyings appended to a
-// stream (VaryingsWrite: Phong). Included only by tile_coverage_kernel.h.
+// stream (VaryingsWrite: Phong, any count K). Included only by tile_coverage_kernel.h.
 #pragma once
 
 #include <immintrin.h>
@@ -128,31 +128,31 @@ struct PackingShuffles {
     }
 };
 
-// What the Phong kernel stores for the pixels that pass: appends each one's index in the tile
-// and its six varyings (the weights of interpolationWeights, summed in input vertex order as the
-// reference pipeline does; the normal negated for a back face lit on both
-// sides, as PhongShader::pixel does) to the stream, group by group.
-template <int N, bool kCopied = true>
+// What the varyings kernel stores for the pixels that pass: appends each one's index in the tile
+// and its K varyings (the weights of interpolationWeights, summed in input vertex order as the
+// reference pipeline does; those from kNegatedFrom on negated where the triangle asks) to the
+// stream, group by group.
+template <int N, int K, int kNegatedFrom, bool kCopied = true>
 struct VaryingsWrite {
     using FloatN = typename CoverageVectors<N>::Float;
     using IntN = typename CoverageVectors<N>::Int;
-    static constexpr int K = PixelStream::kVaryings;
     // Sixteen lanes pack with AVX-512's compress (a table of shuffles would take 4 MB).
     static constexpr PackingShuffles<(N <= 8 ? N : 1)> kPacking{};
     // The stream in locals, as ColourWrite's planes; count is written back by finish().
     float* plane[K];
     std::uint32_t* pixelOut;
-    PixelStream* stream;
+    PixelStream<K>* stream;
     mutable std::uint32_t count;
-    bool negateNormal;
+    bool negate;
     VertexValues<kCopied, K> vertex;
     LaneWeights<FloatN> weights;
 
-    VaryingsWrite(const TriangleSetup& t, const TileStreamTarget& target, const TriangleVaryings& v)
+    VaryingsWrite(const TriangleSetup& t, const TileStreamTarget<K>& target,
+                  const TriangleVaryings& v)
         : pixelOut(target.stream->pixel),
           stream(target.stream),
           count(target.stream->count),
-          negateNormal(v.negateNormal),
+          negate(v.negate),
           vertex(v.vertex[0], v.vertex[1], v.vertex[2]),
           weights(t, v.mode) {
         for (int k = 0; k < K; ++k) plane[k] = target.stream->varyings[k];
@@ -178,7 +178,7 @@ struct VaryingsWrite {
         };
         for (int k = 0; k < K; ++k) {
             FloatN value = w[0] * vertex(0, k) + w[1] * vertex(1, k) + w[2] * vertex(2, k);
-            if (k >= 3 && negateNormal) value = -value;
+            if (k >= kNegatedFrom && negate) value = -value;
             value = packed(value);
             __builtin_memcpy(plane[k] + count, &value, sizeof value);
         }

@@ -78,13 +78,13 @@ struct VertexStageOutput {
 
 // Shaders whose varyings begin with the eye-space position (PhongShader::vertex).
 template <class Shader>
-constexpr bool kPositionInVaryings = std::is_same_v<Shader, PhongShader>;
+constexpr bool kPositionInVaryings = Shader::kVertexStage == VertexStage::PositionAndNormal;
 
-// Fills out (reusing its memory from an earlier frame). kBatched: the tiled pipeline's, eight or
-// four vertices at a time (vertex_lanes.h) and with Gouraud's lighting left to it
-// (varyingsDeferred: it lights only the vertices of triangles that survive culling, through the
-// SIMD kernel), or the reference's, one vertex at a time with GouraudShader::vertex (the scalar
-// path kept beside it).
+// Fills out (reusing its memory from an earlier frame). kBatched: the tiled pipeline's, several
+// vertices at a time (vertex_lanes.h) unless the shader's vertex stage is PerVertex, and with
+// LitColours left to it (varyingsDeferred: it lights only the vertices of triangles that survive
+// culling, through the SIMD kernel); or the reference's, one vertex at a time with
+// Shader::vertex (the scalar path kept beside it).
 template <bool kBatched, class Shader>
 void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const Mat4& clipFromView,
                     const Shader& shader, const ClipPlanes& planes, int width, int height,
@@ -95,7 +95,9 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
     out.varyingCount = K;
     out.positionsInVaryings = kPositionInVaryings<Shader>;
     // Gouraud in the tiled pipeline: lit after set-up, at positions recomputed from the mesh's.
-    constexpr bool kDeferredGouraud = kBatched && std::is_same_v<Shader, GouraudShader>;
+    constexpr bool kDeferredGouraud = kBatched && Shader::kVertexStage == VertexStage::LitColours;
+    // The vertex lanes write positions and Phong's varyings, nothing else.
+    constexpr bool kLanes = kBatched && Shader::kVertexStage != VertexStage::PerVertex;
     out.varyingsDeferred = kDeferredGouraud;
     constexpr bool kStoresPositions = !kPositionInVaryings<Shader> && !kDeferredGouraud;
     out.objectPositions = kDeferredGouraud ? mesh.positions.data() : nullptr;
@@ -108,12 +110,11 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
     parallelFor(static_cast<int>((n + kRange - 1) / kRange), threads, [&](int task) {
         std::size_t begin = task * kRange, end = std::min(n, begin + kRange);
         std::size_t i = begin;
-        if constexpr (kBatched) {
+        if constexpr (kLanes) {
             // A vector of vertices at a time, up to a vertex that is not finite: from there the
             // rest of the range one by one.
-            static_assert(
-                kPositionInVaryings<Shader> || K == 0 || std::is_same_v<Shader, GouraudShader>,
-                "the lanes write no varyings but Phong's");
+            static_assert(Shader::kVertexStage != VertexStage::PositionOnly || K == 0,
+                          "a PositionOnly vertex stage has no varyings");
             static const VertexLanesFn vertexLanes = vertexLanesForThisCpu();
             const VertexLanesJob job{mesh.positions.data(),
                                      mesh.normals.data(),
@@ -193,6 +194,15 @@ inline FaceLightingInput faceLightingInput(const ShadingMesh& mesh, const Vertex
     return {(a + b + c) / 3.0f, flip ? -n : n};
 }
 
+// Shader::face for mesh triangle f, from what setUpTriangles gives it: the centroid and the
+// unit face normal in eye space (not negated: face() negates it for a back face itself).
+template <class Shader>
+Vec3 faceColour(const ShadingMesh& mesh, const VertexStageOutput& vs, const Shader& shader,
+                const Mat4& normalFromObject, std::size_t f, bool backFace) {
+    const FaceLightingInput in = faceLightingInput(mesh, vs, normalFromObject, f, false);
+    return shader.face(in.centroidView, normalizeForShading(in.normalView), backFace);
+}
+
 struct FrontEndParams {
     Mat4 clipFromView;
     CullMode cull = CullMode::None;
@@ -203,8 +213,8 @@ struct FrontEndParams {
 
 // Sets up triangles [begin, end) in order, calling emit(const SetTriangle&) for each piece
 // that survives clipping and culling; or emit(const InsideTriangle&) for a triangle wholly
-// inside where emit takes one (then without its face colour). kFaceColours false leaves the flat
-// shader's face colours to the caller (see FaceLightingInput).
+// inside where emit takes one (then without its face colour, which the caller makes).
+// kFaceColours false leaves every face colour to the caller (see FaceLightingInput).
 template <bool kFaceColours = true, class Shader, class Emit>
 void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const Shader& shader,
                     const Mat4& normalFromObject, const FrontEndParams& params, std::size_t begin,
@@ -216,12 +226,10 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
         return (cull == CullMode::Back && backFace) || (cull == CullMode::Front && !backFace);
     };
     auto faceColourOf = [&](std::size_t f, bool backFace) {
-        if constexpr (!Shader::kUsesFaceColour || !kFaceColours) {
+        if constexpr (Shader::kFaceStage == FaceStage::None || !kFaceColours)
             return Vec3{};
-        } else {
-            FaceLightingInput in = faceLightingInput(mesh, vs, normalFromObject, f, false);
-            return shader.face(in.centroidView, normalizeForShading(in.normalView), backFace);
-        }
+        else
+            return faceColour(mesh, vs, shader, normalFromObject, f, backFace);
     };
 
     // The arrays and the culling mode in locals, and each triangle's indices read once: emit's
@@ -264,7 +272,6 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
                 continue;
             }
             if constexpr (requires { emit(std::declval<const InsideTriangle&>()); }) {
-                static_assert(!Shader::kUsesFaceColour || !kFaceColours);
                 if (area == 0) continue;
                 const PixelRect bounds = triangleBounds(a, b, c, viewport);
                 if (isEmpty(bounds)) continue;

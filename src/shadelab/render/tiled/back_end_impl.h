@@ -19,23 +19,32 @@
 
 namespace shadelab::detail {
 
-// Shaders whose pixels take their colour as the tile's coverage finds them (TileColourFn): a flat
-// or Gouraud colour costs less to compute than to defer. Phong lights each visible pixel once.
+// Shaders whose pixels take their colour as the tile's coverage finds them (TileColourFn): a face
+// colour or interpolated colour costs less to compute than to defer. The others light each
+// visible pixel once, from a stream.
 template <class Shader>
-constexpr bool kShadedWhileCovered =
-    std::is_same_v<Shader, FlatShader> || std::is_same_v<Shader, GouraudShader>;
+constexpr bool kShadedWhileCovered = Shader::kPixelStage != PixelStage::LitInStream;
 
 constexpr std::uint32_t kStreamFlush = 1024;
 constexpr std::uint32_t kStreamCapacity = kStreamFlush + kTileSize * kTileSize + 16;
 
+// A LitInStream shader's pixels that passed and their K varyings, lit once more than
+// kStreamFlush wait (a triangle adds at most a tile's pixels, and whole vectors are stored).
+template <int K>
+struct TileStreamBuffers {
+    alignas(64) std::uint32_t pixel[kStreamCapacity];
+    alignas(64) float varyings[K][kStreamCapacity];
+};
+template <>
+struct TileStreamBuffers<0> {};
+
 // One tile's depth, visibility and colours: per thread, reused for every tile it draws.
+// kStreamVaryings: the varyings of a LitInStream shader's stream, else 0.
+template <int kStreamVaryings>
 struct TileBuffers {
     alignas(64) float depth[kTileSize * kTileSize];
     alignas(64) float colour[3][kTileSize * kTileSize];  // one plane a channel
-    // Phong: the pixels that passed and their varyings, lit once more than kStreamFlush wait (a
-    // triangle adds at most a tile's pixels, and whole vectors are stored).
-    alignas(64) std::uint32_t streamPixel[kStreamCapacity];
-    alignas(64) float streamVaryings[PixelStream::kVaryings][kStreamCapacity];
+    TileStreamBuffers<kStreamVaryings> stream;
     // Encoded pixels (TileWriter), and the 16 bytes the encoder may store after the last row.
     alignas(64) std::uint8_t bytes[kTileSize * kTileSize * 3 + 16];
 };
@@ -44,6 +53,7 @@ template <class Shader>
 void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                const TileOutput& output) {
     constexpr int K = Shader::kVaryingCount;
+    using Buffers = TileBuffers<kShadedWhileCovered<Shader> ? 0 : K>;
     StageTimer timer(target.stats.rasterMs);
     const TileGrid grid(target.width, target.height);
     const TileWriter writer(output, target);
@@ -67,13 +77,11 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         // (and faults in) when it starts a thread. On one huge page (HugePageAllocator), not
         // some 150 pages of 4 KiB a thread.
         struct FreeBuffers {
-            void operator()(TileBuffers* b) const {
-                HugePageAllocator<TileBuffers>().deallocate(b, 1);
-            }
+            void operator()(Buffers* b) const { HugePageAllocator<Buffers>().deallocate(b, 1); }
         };
-        thread_local std::unique_ptr<TileBuffers, FreeBuffers> ownBuffers;
-        if (!ownBuffers) ownBuffers.reset(HugePageAllocator<TileBuffers>().allocate(1));
-        TileBuffers& buffers = *ownBuffers;
+        thread_local std::unique_ptr<Buffers, FreeBuffers> ownBuffers;
+        if (!ownBuffers) ownBuffers.reset(HugePageAllocator<Buffers>().allocate(1));
+        Buffers& buffers = *ownBuffers;
         auto index = [&](int x, int y) { return (y - ty) * kTileSize + (x - tx); };
         // Only the rows of this tile are cleared: edge tiles are smaller.
         for (int y = rect.y0; y < rect.y1; ++y)
@@ -133,26 +141,26 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
         std::uint64_t coveredHere = 0;
         if constexpr (kShadedWhileCovered<Shader>) {
             // Each pixel that passes the depth test takes its colour at once, as in the
-            // reference rasterizer. A flat or Gouraud colour is a few operations, so colouring
-            // the pixels that a later triangle overdraws (under 1% on a closed mesh) costs less
-            // than a visibility buffer's second pass over the tile.
+            // reference rasterizer. A face colour or interpolated colour is a few operations, so
+            // colouring the pixels that a later triangle overdraws (few, on a closed mesh) costs
+            // less than a visibility buffer's second pass over the tile.
             const TileColourTarget colourTarget{
                 buffers.depth,
                 {buffers.colour[0], buffers.colour[1], buffers.colour[2]},
                 tx,
                 ty,
                 kTileSize};
-            forEachBinnedTriangle([&](std::size_t, const TiledWorkspace& workspace,
+            forEachBinnedTriangle([&](std::size_t object, const TiledWorkspace& workspace,
                                       const BinnedRange& range, const TileTriangle& t) {
                 TriangleColours colours;
-                if constexpr (std::is_same_v<Shader, FlatShader>) {
+                if constexpr (Shader::kPixelStage == PixelStage::FaceColour) {
                     colours.constant = true;
                     for (int c = 0; c < 3; ++c) colours.constantColour[c] = t.faceColour[c];
                 } else {
-                    // GouraudShader::pixel: the back colour (varyings 3-5) for a back face,
-                    // else the front one.
-                    const float* varyings =
-                        varyingsOf(t, range, workspace.vertices) + (t.backFace ? 3 : 0);
+                    static_assert(Shader::kPixelStage == PixelStage::ColourVaryings);
+                    // Shader::pixel: three of the varyings, chosen by the facing.
+                    const float* varyings = varyingsOf(t, range, workspace.vertices) +
+                                            draws[object].shader->colourVaryingOffset(t.backFace);
                     for (int k = 0; k < 3; ++k) colours.vertex[k] = varyings + t.varyingOffset[k];
                     colours.mode = target.weights;
                 }
@@ -160,25 +168,25 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
             });
             writer.writeColourPlanes(buffers.bytes, rect, buffers.depth, buffers.colour);
         } else {
-            // Phong: the kernel appends each pixel that passes, with its interpolated position
-            // and normal, to a stream, lit where it lies in the order the pixels
+            // LitInStream (Phong): the kernel appends each pixel that passes, with its
+            // interpolated varyings, to a stream, lit where it lies in the order the pixels
             // passed (so a pixel that a later triangle overdraws takes the later colour),
-            // whichever triangles of one object (one material) they belong to.
-            PixelStream stream{buffers.streamPixel, {}, 0};
-            for (int v = 0; v < PixelStream::kVaryings; ++v)
-                stream.varyings[v] = buffers.streamVaryings[v];
-            const TileStreamTarget streamTarget{buffers.depth, tx, ty, kTileSize, &stream};
-            const IlluminateStreamFn illuminate = illuminateStreamForThisCpu();
+            // whichever triangles of one object (one shader) they belong to.
+            constexpr int kNegatedFrom = Shader::kNegatedVaryingsFrom;
+            static_assert(kStreamKernelBuilt<K, kNegatedFrom>,
+                          "instantiate the varyings kernels for this layout");
+            PixelStream<K> stream{buffers.stream.pixel, {}, 0};
+            for (int v = 0; v < K; ++v) stream.varyings[v] = buffers.stream.varyings[v];
+            const TileStreamTarget<K> streamTarget{buffers.depth, tx, ty, kTileSize, &stream};
             std::size_t streamObject = 0;
             // Lit where the stream lies, each colour stored at its pixel in the stream's order.
             auto lightStream = [&] {
-                const IlluminationStream points{
-                    {stream.varyings[0], stream.varyings[1], stream.varyings[2]},
-                    {stream.varyings[3], stream.varyings[4], stream.varyings[5]},
-                    stream.pixel,
-                    stream.count,
-                    {buffers.colour[0], buffers.colour[1], buffers.colour[2]}};
-                illuminate(*draws[streamObject].shader->lighting, points);
+                VaryingStream<K> points{{},
+                                        stream.pixel,
+                                        stream.count,
+                                        {buffers.colour[0], buffers.colour[1], buffers.colour[2]}};
+                for (int v = 0; v < K; ++v) points.varyings[v] = stream.varyings[v];
+                draws[streamObject].shader->lightStream(points);
                 stream.count = 0;
             };
             forEachBinnedTriangle([&](std::size_t object, const TiledWorkspace& workspace,
@@ -190,8 +198,9 @@ void drawTiles(const std::vector<TiledDraw<Shader>>& draws, FrameTarget& target,
                 TriangleVaryings v;
                 for (int k = 0; k < 3; ++k) v.vertex[k] = varyings + t.varyingOffset[k];
                 v.mode = target.weights;
-                v.negateNormal = t.backFace && draws[object].shader->twoSided;
-                coveredHere += rasterizeVaryingsInTile(t.setup, rect, streamTarget, v);
+                v.negate = draws[object].shader->negatesVaryings(t.backFace);
+                coveredHere +=
+                    rasterizeVaryingsInTile<K, kNegatedFrom>(t.setup, rect, streamTarget, v);
             });
             if (stream.count > 0) lightStream();
             writer.writeColourPlanes(buffers.bytes, rect, buffers.depth, buffers.colour);

@@ -22,8 +22,8 @@ void FaceBatch::flush() {
         const Waiting& w = waiting_[l];
         const Vec3 colour{batch_.colour[0][l], batch_.colour[1][l], batch_.colour[2][l]};
         if (w.inside)
-            writeInsideRecord<FlatShader::kVaryingCount>(
-                *w.slot, w.triangle, _mm_setr_ps(colour.x, colour.y, colour.z, 0.0f));
+            writeInsideRecord<0>(*w.slot, w.triangle,
+                                 _mm_setr_ps(colour.x, colour.y, colour.z, 0.0f));
         else
             w.slot->faceColour = colour;
     }

@@ -1,5 +1,6 @@
-// The face batch: flat shading's face colours, lit kBatchLanes faces at a time through the SIMD
-// illumination kernel as the set-up appends the faces' records.
+// The face batch: the face colours of a shader whose face stage is LitAtCentroid (flat
+// shading's), lit kBatchLanes faces at a time through the SIMD illumination kernel as the set-up
+// appends the faces' records, which have no varyings.
 #pragma once
 
 #include "shadelab/render/geometry_stage.h"
@@ -17,7 +18,8 @@ namespace shadelab::detail {
 // takes its colour into it.
 class FaceBatch {
 public:
-    FaceBatch(const ShadingMesh& mesh, const VertexStageOutput& vs, const FlatShader& shader,
+    // shader: the lighting and sidedness of a shader whose face stage is LitAtCentroid.
+    FaceBatch(const ShadingMesh& mesh, const VertexStageOutput& vs, const ShaderInputs& shader,
               const Mat4& normalFromObject)
         : mesh_(mesh), vs_(vs), shader_(shader), normalFromObject_(normalFromObject) {}
 
@@ -41,7 +43,7 @@ private:
     };
     const ShadingMesh& mesh_;
     const VertexStageOutput& vs_;
-    const FlatShader& shader_;
+    const ShaderInputs& shader_;
     const Mat4& normalFromObject_;
     const IlluminateBatchFn illuminate_ = illuminateBatchForThisCpu();
     IlluminationBatch batch_;

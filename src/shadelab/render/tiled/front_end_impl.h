@@ -41,7 +41,9 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
                              target.width, target.height, target.threads, vs);
     }
     // Gouraud: which vertices the triangles that survive set-up use, lit afterwards.
-    constexpr bool kLightsUsedVertices = std::is_same_v<Shader, GouraudShader>;
+    constexpr bool kLightsUsedVertices = Shader::kVertexStage == VertexStage::LitColours;
+    static_assert(!kLightsUsedVertices || std::is_base_of_v<ShaderInputs, Shader>,
+                  "the Gouraud lanes light with ShaderInputs' lighting and twoSided");
     if constexpr (kLightsUsedVertices)
         workspace.usedBlocks.assign((mesh.positions.size() + kGouraudBlock - 1) / kGouraudBlock, 0);
     const Mat4 normalFromObject = normalMatrix(draw.viewFromObject);
@@ -72,7 +74,12 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
         // Room for every triangle of the range at once: grown by doubling, a first frame's
         // vectors would be copied into fresh memory again and again.
         range.triangles.reserve(end - begin);
-        constexpr bool kBatchedFaces = std::is_same_v<Shader, FlatShader>;
+        // Face colours lit by FaceBatch, or made here by face() (kFaceColours: in set-up for
+        // the clipped pieces, in emitInside for the others).
+        constexpr bool kBatchedFaces = Shader::kFaceStage == FaceStage::LitAtCentroid;
+        constexpr bool kFaceColours = Shader::kFaceStage == FaceStage::PerTriangle;
+        static_assert(!kBatchedFaces || (K == 0 && std::is_base_of_v<ShaderInputs, Shader>),
+                      "FaceBatch lights with ShaderInputs and writes records without varyings");
         struct NoFaceBatch {};
         auto faceBatch = [&] {
             if constexpr (kBatchedFaces)
@@ -118,13 +125,17 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
                     if (!block.load(std::memory_order_relaxed))
                         block.store(1, std::memory_order_relaxed);
                 }
-            if constexpr (kBatchedFaces)
+            if constexpr (kBatchedFaces) {
                 faceBatch.addInside(slot, s);
-            else
+            } else if constexpr (kFaceColours) {
+                const Vec3 c = faceColour(mesh, vs, shader, normalFromObject, s.face, s.area > 0);
+                writeInsideRecord<K>(slot, s, _mm_setr_ps(c.x, c.y, c.z, 0.0f));
+            } else {
                 writeInsideRecord<K>(slot, s);
+            }
         };
-        setUpTriangles<!kBatchedFaces>(mesh, vs, shader, normalFromObject, params, begin, end,
-                                       range.counters, Overloaded{emitClipped, emitInside});
+        setUpTriangles<kFaceColours>(mesh, vs, shader, normalFromObject, params, begin, end,
+                                     range.counters, Overloaded{emitClipped, emitInside});
         if constexpr (kBatchedFaces) faceBatch.flush();
         _mm_sfence();  // the streamed records are ordered before the range's task ends
         binRange(range, grid);
