@@ -1,5 +1,6 @@
 list(APPEND SHADELAB_TEST_SOURCES
   render/golden_test.cpp
+  render/kernel_table_test.cpp
   render/renderer_test.cpp
   render/shader_contract_test.cpp
   render/tiled_pipeline_test.cpp
@@ -11,13 +12,13 @@ list(APPEND SHADELAB_TEST_SOURCES
 # both variants directly, but a machine with AVX2 would otherwise never render a frame through the
 # SSE2 ones).
 add_test(NAME PortableKernels.TiledPipelineRenderersAndGoldenImages
-  COMMAND shadelab_tests "--gtest_filter=TiledPipeline.*:ShaderContract.*:Renderer*:Golden*")
+  COMMAND shadelab_tests "--gtest_filter=TiledPipeline.*:ShaderContract.*:KernelTable.*:Renderer*:Golden*")
 set_tests_properties(PortableKernels.TiledPipelineRenderersAndGoldenImages PROPERTIES
   ENVIRONMENT SHADELAB_ISA=sse2 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # The same through the AVX2 kernels, which a CPU with AVX-512 would otherwise never render a frame
 # with either: it takes the AVX-512 tile coverage by default.
 add_test(NAME Avx2Kernels.TiledPipelineRenderersAndGoldenImages
-  COMMAND shadelab_tests "--gtest_filter=TiledPipeline.*:ShaderContract.*:Renderer*:Golden*")
+  COMMAND shadelab_tests "--gtest_filter=TiledPipeline.*:ShaderContract.*:KernelTable.*:Renderer*:Golden*")
 set_tests_properties(Avx2Kernels.TiledPipelineRenderersAndGoldenImages PROPERTIES
   ENVIRONMENT SHADELAB_ISA=avx2 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 

@@ -1,6 +1,5 @@
 list(APPEND SHADELAB_SOURCES
   src/shadelab/raster/clipper.cpp
-  src/shadelab/raster/tile_coverage.cpp
   src/shadelab/raster/tile_coverage_avx2.cpp
   src/shadelab/raster/tile_coverage_avx512.cpp
   src/shadelab/raster/tile_coverage_sse2.cpp

@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "shadelab/core/kernels.h"
 #include "shadelab/raster/rasterizer.h"
 
 namespace shadelab {
@@ -96,20 +97,12 @@ inline bool edgeValuesFit32Bits(const TriangleSetup& t) {
     return (spanX + kMargin) * (spanY + kMargin) < (std::int64_t{1} << 29);
 }
 
-// Rasterizes t within clipRect (inside the target's tile): for each covered pixel whose depth is
-// less than the stored one, stores the depth and the colour that colours gives it. Returns how
-// many pixels passed, as rasterizeTriangle does.
-using TileColourFn = std::uint64_t (*)(const TriangleSetup& t, const PixelRect& clipRect,
-                                       const TileColourTarget& target,
-                                       const TriangleColours& colours);
-
-// Rasterizes t within clipRect as TileColourFn does, appending the pixels that pass and their
-// K interpolated varyings to target.stream, those from kNegatedFrom on negated where the
-// triangle asks. (A compile-time kNegatedFrom keeps the test out of the kernel's inner loop.)
-template <int K, int kNegatedFrom>
-using TileVaryingsFn = std::uint64_t (*)(const TriangleSetup& t, const PixelRect& clipRect,
-                                         const TileStreamTarget<K>& target,
-                                         const TriangleVaryings& varyings);
+// The kernels (their types in core/kernels.h). TileColourFn: rasterizes t within clipRect
+// (inside the target's tile): for each covered pixel whose depth is less than the stored one,
+// stores the depth and the colour that colours gives it. Returns how many pixels passed, as
+// rasterizeTriangle does. TileVaryingsFn<K, kNegatedFrom>: the same, appending the pixels that
+// pass and their K interpolated varyings to target.stream, those from kNegatedFrom on negated
+// where the triangle asks (a compile-time kNegatedFrom keeps the test out of the inner loop).
 
 // The varyings layouts the varyings kernels are built for (tile_coverage_{sse2,avx2,avx512}.cpp
 // instantiate them): those of the shaders whose pixel stage is LitInStream (Phong's: six, the
@@ -117,15 +110,11 @@ using TileVaryingsFn = std::uint64_t (*)(const TriangleSetup& t, const PixelRect
 template <int K, int kNegatedFrom>
 constexpr bool kStreamKernelBuilt = K == 6 && kNegatedFrom == 3;
 
-// The implementations for this CPU (AVX-512, AVX2 or SSE2: see useAvx512CoverageKernels and
-// useAvx2Kernels), and the name of their instruction set.
-TileColourFn tileColourForThisCpu();
-template <int K, int kNegatedFrom>
-TileVaryingsFn<K, kNegatedFrom> tileVaryingsForThisCpu();
+// The name of the coverage kernels' instruction set (kernels.coverageIsa).
 const char* tileCoverageIsa();
 
-// (Built with SHADELAB_FLOOR_NO_PIXEL_WORK, for bench/floor.sh only, they draw nothing: what a
-// frame costs without its pixels.)
+// The kernels for this CPU, from the kernel table. (Built with SHADELAB_FLOOR_NO_PIXEL_WORK, for
+// bench/floor.sh only, they draw nothing: what a frame costs without its pixels.)
 inline std::uint64_t rasterizeColourInTile(const TriangleSetup& t, const PixelRect& clipRect,
                                            const TileColourTarget& target,
                                            const TriangleColours& colours) {
@@ -133,8 +122,7 @@ inline std::uint64_t rasterizeColourInTile(const TriangleSetup& t, const PixelRe
     (void)t, (void)clipRect, (void)target, (void)colours;
     return 0;
 #else
-    static const TileColourFn chosen = tileColourForThisCpu();
-    return chosen(t, clipRect, target, colours);
+    return kernels.tileColour(t, clipRect, target, colours);
 #endif
 }
 
@@ -146,8 +134,8 @@ inline std::uint64_t rasterizeVaryingsInTile(const TriangleSetup& t, const Pixel
     (void)t, (void)clipRect, (void)target, (void)varyings;
     return 0;
 #else
-    static const TileVaryingsFn<K, kNegatedFrom> chosen = tileVaryingsForThisCpu<K, kNegatedFrom>();
-    return chosen(t, clipRect, target, varyings);
+    static_assert(kStreamKernelBuilt<K, kNegatedFrom>, "a layout the kernel table has");
+    return kernels.tileVaryingsPositionNormal(t, clipRect, target, varyings);
 #endif
 }
 

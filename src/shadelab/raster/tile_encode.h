@@ -7,6 +7,8 @@
 
 #include <cstdint>
 
+#include "shadelab/core/kernels.h"
+
 namespace shadelab {
 
 // A tile's planes as the tile kernels leave them (tile_coverage.h): depth and one float plane a
@@ -21,11 +23,7 @@ struct TilePlanes {
 // background: the background's bytes as the word r | g << 8 | b << 16. Whole vectors are
 // stored: up to 16 bytes after each row's last pixel may be overwritten, so the buffer needs 16
 // bytes of room after its last row.
-using TileEncodeFn = void (*)(const TilePlanes& planes, int width, int height,
-                              std::uint32_t background, std::uint8_t* bytes, int bytesStride);
-
-// The implementation for this CPU (AVX2 or SSE2; SHADELAB_ISA=sse2 forces the portable one).
-TileEncodeFn tileEncodeForThisCpu();
+// (TileEncodeFn, core/kernels.h; kernels.tileEncode is the one for this CPU: AVX2 or SSE2.)
 
 namespace detail {
 void encodeTileLinear8Sse2(const TilePlanes&, int, int, std::uint32_t, std::uint8_t*, int);

@@ -115,7 +115,6 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
             // rest of the range one by one.
             static_assert(Shader::kVertexStage != VertexStage::PositionOnly || K == 0,
                           "a PositionOnly vertex stage has no varyings");
-            static const VertexLanesFn vertexLanes = vertexLanesForThisCpu();
             const VertexLanesJob job{mesh.positions.data(),
                                      mesh.normals.data(),
                                      viewFromObject,
@@ -128,7 +127,7 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
                                      out.screen.data(),
                                      kStoresPositions ? out.positionsView.data() : nullptr,
                                      kPositionInVaryings<Shader> ? out.varyings.data() : nullptr};
-            i = vertexLanes(job, begin, end);
+            i = kernels.vertexLanes(job, begin, end);
         }
         for (; i < end; ++i) {
             Vec3 p = transformPoint(viewFromObject, mesh.positions[i]);

@@ -1,4 +1,5 @@
 list(APPEND SHADELAB_SOURCES
+  src/shadelab/render/kernels.cpp
   src/shadelab/render/renderer.cpp
   src/shadelab/render/tiled/back_end.cpp
   src/shadelab/render/tiled/bins.cpp

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "shadelab/core/kernels.h"
 #include "shadelab/core/vec_math.h"
 #include "shadelab/raster/clipper.h"
 #include "shadelab/raster/triangle_setup.h"
@@ -29,11 +30,9 @@ struct VertexLanesJob {
     float* phongVaryings;  // PhongShader::vertex's six floats (eye position, unit normal), or null
 };
 
-// Runs vertices [first, end) a vector at a time and returns the first it did not run: end less
-// the vertices of a last, partial vector, or the first vector with a lane not finite in clip
-// space (the scalar loop handles those).
-using VertexLanesFn = std::size_t (*)(const VertexLanesJob& job, std::size_t first,
-                                      std::size_t end);
+// VertexLanesFn (core/kernels.h): runs vertices [first, end) a vector at a time and returns the
+// first it did not run: end less the vertices of a last, partial vector, or the first vector
+// with a lane not finite in clip space (the scalar loop handles those).
 
 // The vertices of one flag of GouraudLanesJob::usedBlocks: a whole number of steps of
 // gouraudLanes with any number of lanes.
@@ -54,12 +53,8 @@ struct GouraudLanesJob {
     float* varyings;                 // six a vertex: the front colour, then the back colour
 };
 
-// Lights the used blocks of [first, end) (first a multiple of kGouraudBlock).
-using GouraudLanesFn = void (*)(const GouraudLanesJob& job, std::size_t first, std::size_t end);
-
-// The implementations for this CPU (AVX-512, AVX2 or SSE2; see core/cpu_features.h).
-VertexLanesFn vertexLanesForThisCpu();
-GouraudLanesFn gouraudLanesForThisCpu();
+// GouraudLanesFn (core/kernels.h): lights the used blocks of [first, end) (first a multiple of
+// kGouraudBlock). kernels.vertexLanes and kernels.gouraudLanes are those for this CPU.
 
 namespace detail {
 std::size_t vertexLanesSse2(const VertexLanesJob&, std::size_t, std::size_t);

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 
+#include "shadelab/core/kernels.h"
 #include "shadelab/shading/illumination.h"
 
 namespace shadelab {
@@ -25,8 +26,6 @@ struct IlluminationBatch {
     alignas(64) float colour[3][kBatchLanes];    // out
 };
 
-using IlluminateBatchFn = void (*)(const PreparedLighting&, IlluminationBatch&);
-
 // A run of points lit where they lie, in structure-of-arrays form (as IlluminationBatch, with no
 // copy into one), each colour stored at its own index: colour[c][target[i]] for i in [0, count),
 // in that order, so that a later point for the same target wins. Phong's per-tile pixel stream.
@@ -38,12 +37,9 @@ struct IlluminationStream {
     float* colour[3];
 };
 
-using IlluminateStreamFn = void (*)(const PreparedLighting&, const IlluminationStream&);
-
-// The implementations for this CPU.
-IlluminateBatchFn illuminateBatchForThisCpu();
-IlluminateStreamFn illuminateStreamForThisCpu();
-// The name of the instruction set it uses ("avx512", "avx2" or "sse2").
+// The kernels' types are IlluminateBatchFn and IlluminateStreamFn (core/kernels.h); those for this
+// CPU are kernels.illuminateBatch and kernels.illuminateStream, and the name of their
+// instruction set ("avx512", "avx2" or "sse2") is:
 const char* illuminationBatchIsa();
 
 namespace detail {

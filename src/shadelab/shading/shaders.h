@@ -130,12 +130,12 @@ struct PhongShader : ShaderInputs {
     static constexpr int kNegatedVaryingsFrom = 3;
     bool negatesVaryings(bool backFace) const { return backFace && twoSided; }
     void lightStream(const VaryingStream<kVaryingCount>& s) const {
-        static const IlluminateStreamFn illuminate = illuminateStreamForThisCpu();
-        illuminate(*lighting, IlluminationStream{{s.varyings[0], s.varyings[1], s.varyings[2]},
-                                                 {s.varyings[3], s.varyings[4], s.varyings[5]},
-                                                 s.pixel,
-                                                 s.count,
-                                                 {s.colour[0], s.colour[1], s.colour[2]}});
+        kernels.illuminateStream(*lighting,
+                                 IlluminationStream{{s.varyings[0], s.varyings[1], s.varyings[2]},
+                                                    {s.varyings[3], s.varyings[4], s.varyings[5]},
+                                                    s.pixel,
+                                                    s.count,
+                                                    {s.colour[0], s.colour[1], s.colour[2]}});
     }
 };
 

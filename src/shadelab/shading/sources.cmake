@@ -1,6 +1,5 @@
 list(APPEND SHADELAB_SOURCES
   src/shadelab/shading/illumination.cpp
-  src/shadelab/shading/illumination_batch.cpp
   src/shadelab/shading/illumination_batch_avx2.cpp
   src/shadelab/shading/illumination_batch_avx512.cpp
   src/shadelab/shading/illumination_batch_sse2.cpp

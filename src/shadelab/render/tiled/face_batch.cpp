@@ -17,7 +17,7 @@ void FaceBatch::flush() {
             batch_.normalView[c][l] = in.normalView[c];
         }
     }
-    illuminate_(*shader_.lighting, batch_);
+    kernels.illuminateBatch(*shader_.lighting, batch_);
     for (int l = 0; l < count_; ++l) {
         const Waiting& w = waiting_[l];
         const Vec3 colour{batch_.colour[0][l], batch_.colour[1][l], batch_.colour[2][l]};

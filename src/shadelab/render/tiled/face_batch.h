@@ -45,7 +45,6 @@ private:
     const VertexStageOutput& vs_;
     const ShaderInputs& shader_;
     const Mat4& normalFromObject_;
-    const IlluminateBatchFn illuminate_ = illuminateBatchForThisCpu();
     IlluminationBatch batch_;
     Waiting waiting_[kBatchLanes];
     int count_ = 0;

@@ -151,7 +151,6 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
         // About a third of a closed mesh's vertices, seen from outside with back faces culled.
         constexpr std::size_t kChunk = 4096;
         const std::size_t n = mesh.positions.size();
-        static const GouraudLanesFn lightVertices = gouraudLanesForThisCpu();
         const GouraudLanesJob job{mesh.positions.data(),
                                   mesh.normals.data(),
                                   draw.viewFromObject,
@@ -162,7 +161,7 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
                                   vs.varyings.data()};
         parallelFor(static_cast<int>((n + kChunk - 1) / kChunk), target.threads, [&](int chunk) {
             const std::size_t first = chunk * kChunk;
-            lightVertices(job, first, std::min(n, first + kChunk));
+            kernels.gouraudLanes(job, first, std::min(n, first + kChunk));
         });
     }
 }

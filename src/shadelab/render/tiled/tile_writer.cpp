@@ -41,11 +41,10 @@ void TileWriter::writeColourPlanes(std::uint8_t* bytes, const PixelRect& rect, c
                                    const float (&colour)[3][kTileSize * kTileSize]) const {
     const int tx = rect.x0, ty = rect.y0;
     if (encodesLinearBytes()) {
-        static const TileEncodeFn encode = tileEncodeForThisCpu();
         const std::uint32_t background =
             backgroundRow_[0] | (backgroundRow_[1] << 8) | (backgroundRow_[2] << 16);
-        encode(TilePlanes{depth, {colour[0], colour[1], colour[2]}, kTileSize}, rect.x1 - rect.x0,
-               rect.y1 - rect.y0, background, bytes, kTileSize * 3);
+        kernels.tileEncode(TilePlanes{depth, {colour[0], colour[1], colour[2]}, kTileSize},
+                           rect.x1 - rect.x0, rect.y1 - rect.y0, background, bytes, kTileSize * 3);
         return;
     }
     for (int y = rect.y0; y < rect.y1; ++y) {

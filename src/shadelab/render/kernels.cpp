@@ -1,0 +1,58 @@
+// Fills the kernel table (core/kernels.h) once, from the CPU's features and SHADELAB_ISA.
+#include "shadelab/core/kernels.h"
+
+#include "shadelab/core/cpu_features.h"
+#include "shadelab/raster/tile_coverage.h"
+#include "shadelab/raster/tile_encode.h"
+#include "shadelab/render/vertex_lanes.h"
+#include "shadelab/shading/illumination_batch.h"
+
+namespace shadelab {
+namespace {
+
+// AVX-512 where it exists: the faster on the benchmarks' machine (bench/README.md). Timing the
+// variants at start-up was tried and dropped: on a shared machine the choice flipped from one
+// process to the next.
+Kernels chooseKernels() {
+    // The table is filled before other constructors run, possibly before the one that reads the
+    // CPU's features for __builtin_cpu_supports.
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_cpu_init();
+#endif
+    Kernels k;
+    const bool avx2 = useAvx2Kernels();
+    if (useAvx512CoverageKernels()) {
+        k.tileColour = detail::rasterizeColourInTileAvx512;
+        k.tileVaryingsPositionNormal = detail::rasterizeVaryingsInTileAvx512<6, 3>;
+        k.coverageIsa = "avx512";
+    } else {
+        k.tileColour = avx2 ? detail::rasterizeColourInTileAvx2 : detail::rasterizeColourInTileSse2;
+        k.tileVaryingsPositionNormal = avx2 ? detail::rasterizeVaryingsInTileAvx2<6, 3>
+                                            : detail::rasterizeVaryingsInTileSse2<6, 3>;
+        k.coverageIsa = avx2 ? "avx2" : "sse2";
+    }
+    k.tileEncode = avx2 ? detail::encodeTileLinear8Avx2 : detail::encodeTileLinear8Sse2;
+    if (useAvx512Kernels()) {
+        k.illuminateBatch = detail::illuminateBatchAvx512;
+        k.illuminateStream = detail::illuminateStreamAvx512;
+        k.illuminationIsa = "avx512";
+        k.vertexLanes = detail::vertexLanesAvx512;
+        k.gouraudLanes = detail::gouraudLanesAvx512;
+    } else {
+        k.illuminateBatch = avx2 ? detail::illuminateBatchAvx2 : detail::illuminateBatchSse2;
+        k.illuminateStream = avx2 ? detail::illuminateStreamAvx2 : detail::illuminateStreamSse2;
+        k.illuminationIsa = avx2 ? "avx2" : "sse2";
+        k.vertexLanes = avx2 ? detail::vertexLanesAvx2 : detail::vertexLanesSse2;
+        k.gouraudLanes = avx2 ? detail::gouraudLanesAvx2 : detail::gouraudLanesSse2;
+    }
+    return k;
+}
+
+}  // namespace
+
+__attribute__((init_priority(101))) const Kernels kernels = chooseKernels();
+
+const char* tileCoverageIsa() { return kernels.coverageIsa; }
+const char* illuminationBatchIsa() { return kernels.illuminationIsa; }
+
+}  // namespace shadelab
