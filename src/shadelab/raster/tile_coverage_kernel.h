@@ -22,115 +22,47 @@
 
 namespace shadelab::detail {
 
-// One triangle within one tile, N lanes at a time: what the three ways of stepping its edge
-// values (drawStamps, drawRows32, drawRowsExact) share, and the depth test of a group of lanes.
-template <int N>
-struct LaneRaster {
-    using FloatN = typename CoverageVectors<N>::Float;
-    using IntN = typename CoverageVectors<N>::Int;
-
-    const TriangleSetup& t;
-    int x0, x1, y0, y1;  // the triangle's bounds within clipRect, not empty
-    // Groups of N pixels aligned to the tile's columns, so that no group leaves its row.
-    int groupX0;
-    bool fits32Bits;
-    // The target in locals, as the writes keep theirs (see VertexValues).
-    float* depth;
+// Where one triangle is drawn within one tile: its bounds within clipRect (not empty), the first
+// column of its groups of N pixels (aligned to the tile's columns, so that no group leaves its
+// row) and the tile's buffers (stride x stride pixels from (tileX0, tileY0)).
+struct LaneSpan {
+    int x0, x1, y0, y1, groupX0;
     int tileX0, tileY0, stride;
-    FloatN invArea, z0, z1, z2;
-    IntN lane;
-    // A triangle of a few groups of pixels (a dense mesh's) writes each of them without testing
-    // whether any of its pixels passed: those tests are hard to predict. Counted in the groups
-    // it is drawn in: stamps for one at most eight pixels wide (N / 4 rows a group), else rows;
-    // counted in rows for stamps as well, a triangle five to eight rows tall would take the
-    // tests, and mispredict them.
-    bool stamped, fewGroups;
-    std::uint64_t passed = 0;
-    RowAccess<N> rowAccess;
-
-    template <class Target>
-    LaneRaster(const TriangleSetup& triangle, int left, int right, int top, int bottom,
-               const Target& target)
-        : t(triangle),
-          x0(left),
-          x1(right),
-          y0(top),
-          y1(bottom),
-          groupX0(target.x0 + ((left - target.x0) & ~(N - 1))),
-          fits32Bits(edgeValuesFit32Bits(triangle)),
-          depth(target.depth),
-          tileX0(target.x0),
-          tileY0(target.y0),
-          stride(target.stride),
-          invArea(splatFloat<FloatN>(triangle.invDoubleArea)),
-          z0(splatFloat<FloatN>(triangle.z[0])),
-          z1(splatFloat<FloatN>(triangle.z[1])),
-          z2(splatFloat<FloatN>(triangle.z[2])),
-          lane(laneIndices<IntN>(std::make_integer_sequence<int, N>{})) {
-        stamped = N >= 8 && fits32Bits && y1 - y0 >= 2 && x1 - x0 <= 8;
-        const int groupRows = stamped ? (y1 - y0 + N / 4 - 1) / (N / 4) : y1 - y0;
-        const int groupColumns = stamped ? (x1 - x0 <= 4 ? 1 : 2) : (x1 - groupX0 + N - 1) / N;
-        fewGroups = groupRows * groupColumns <= 4;
-    }
-
-    // The depth test of one group of N pixels from pixel (the group's first), given which are
-    // covered (inside the edges and the clipped bounds) and their edge values as floats; the
-    // write stores what else the pixels that pass get.
-    template <class Write, class Access>
-    void shade(const Write& write, const Access& access, std::ptrdiff_t pixel, IntN covered,
-               const FloatN f[3]) {
-        FloatN b0 = f[0] * invArea, b1 = f[1] * invArea, b2 = f[2] * invArea;
-        FloatN z = b0 * z0 + b1 * z1 + b2 * z2;
-        const FloatN stored = access.load(depth + pixel);
-        IntN pass = covered & (z < stored);
-        const int passBits = laneBits<N>(pass);
-        if (passBits == 0 && !fewGroups) return;
-        // (Blended and stored whole, not a masked store: the next triangle's load of the same
-        // pixels is then forwarded from the store.)
-        access.store(depth + pixel, pass ? z : stored);
-        write(access, pixel, pass, passBits, b0, b1, b2);
-        passed += static_cast<std::uint64_t>(__builtin_popcount(passBits));
-    }
-    // shade() for the group of a row from column x, its lanes outside the bounds masked off.
-    template <class Write>
-    void shadeGroup(const Write& write, std::ptrdiff_t rowPixel, int x, IntN covered,
-                    const FloatN f[3]) {
-        const IntN column = IntN{} + x + lane;
-        covered &= (column > x0 - 1) & (column < x1);
-        shade(write, rowAccess, rowPixel + x, covered, f);
-    }
+    bool fewGroups;  // see rasterizeLanes
     // The index in the tile's buffers of pixel (0, y): buffers start at the tile's corner.
     std::ptrdiff_t rowPixelOf(int y) const {
         return static_cast<std::ptrdiff_t>(y - tileY0) * stride - tileX0;
     }
 };
 
-// A triangle at most eight pixels wide (LaneRaster::stamped), with eight or sixteen lanes: stamps
-// four pixels wide and N / 4 rows tall (4x2 with eight lanes, 4x4 with sixteen), kColumns (one or
-// two) side by side, since a dense mesh's triangles cover a few pixels over two to eight rows, a
-// few lanes of each row's group. The stamps stay inside the tile's buffers (stride x stride
-// pixels): moved left at its right edge, and up, all of them, by the rows the last would reach
-// below its bottom; the lanes outside the bounds, and those of a second stamp moved over the
-// first, are masked off. Edge values in 32 bits (edgeSetup32): the stamps reach at most three
-// pixels beyond the bounds, inside the margin of edgeValuesFit32Bits.
-template <int kColumns, int N, class Write>
-inline std::uint64_t drawStamps(LaneRaster<N>& r, const Write& write) {
-    using IntN = typename LaneRaster<N>::IntN;
-    using FloatN = typename LaneRaster<N>::FloatN;
+// A triangle at most eight pixels wide, with eight or sixteen lanes: stamps four pixels wide and
+// N / 4 rows tall (4x2 with eight lanes, 4x4 with sixteen), kColumns (one or two) side by side,
+// since a dense mesh's triangles cover a few pixels over two to eight rows, a few lanes of each
+// row's group. The stamps stay inside the tile's buffers: moved left at its right edge, and up,
+// all of them, by the rows the last would reach below its bottom; the lanes outside the bounds,
+// and those of a second stamp moved over the first, are masked off. Edge values in 32 bits
+// (edgeSetup32): the stamps reach at most three pixels beyond the bounds, inside the margin of
+// edgeValuesFit32Bits. shade and makeWrite as in rasterizeLanes.
+template <int kColumns, int N, class Shade, class MakeWrite>
+inline void drawStamps(const TriangleSetup& t, const LaneSpan& s, const Shade& shade,
+                       const MakeWrite& makeWrite) {
+    using IntN = typename CoverageVectors<N>::Int;
+    using FloatN = typename CoverageVectors<N>::Float;
     constexpr int kStampRows = StampAccess<N>::kRows;
-    const int x0 = r.x0, x1 = r.x1, y0 = r.y0, y1 = r.y1;
+    const int x0 = s.x0, x1 = s.x1, y0 = s.y0, y1 = s.y1;
     const int stampedRows = (y1 - y0 + kStampRows - 1) / kStampRows * kStampRows;
-    const int stampY = std::min(y0, r.tileY0 + r.stride - stampedRows);
-    const IntN columnOfLane = r.lane & 3, rowOfLane = r.lane >> 2;
+    const int stampY = std::min(y0, s.tileY0 + s.stride - stampedRows);
+    const IntN lane = laneIndices<IntN>(std::make_integer_sequence<int, N>{});
+    const IntN columnOfLane = lane & 3, rowOfLane = lane >> 2;
     int stampX[kColumns];
     IntN inColumns[kColumns];
     for (int c = 0; c < kColumns; ++c) {
-        stampX[c] = std::min(x0 + 4 * c, r.tileX0 + r.stride - 4);
+        stampX[c] = std::min(x0 + 4 * c, s.tileX0 + s.stride - 4);
         const IntN column = IntN{} + stampX[c] + columnOfLane;
         inColumns[c] = (column > x0 + 4 * c - 1) & (column < x1);
     }
     // The edges' values spread over the first stamp's columns and rows.
-    const EdgeSetup32 edges = edgeSetup32(r.t, stampX[0], stampY);
+    const EdgeSetup32 edges = edgeSetup32(t, stampX[0], stampY);
     IntN e[3], below[3], stampStep[3], nextColumns[3];
     forEachEdge([&](auto k) {
         constexpr int i = decltype(k)::value;
@@ -141,7 +73,8 @@ inline std::uint64_t drawStamps(LaneRaster<N>& r, const Write& write) {
         below[i] = laneOf<N, i>(edges.below);
         if constexpr (kColumns == 2) nextColumns[i] = stepX * (stampX[1] - stampX[0]);
     });
-    const StampAccess<N> stampAccess(r.stride);
+    const StampAccess<N> stampAccess(s.stride);
+    const auto write = makeWrite(std::false_type{});
     for (int y = stampY; y < y1; y += kStampRows) {
         const IntN row = IntN{} + y + rowOfLane;
         const IntN inRows = (row > y0 - 1) & (row < y1);
@@ -151,61 +84,62 @@ inline std::uint64_t drawStamps(LaneRaster<N>& r, const Write& write) {
                 for (int k = 0; k < 3; ++k) ec[k] += nextColumns[k];
             const IntN covered = (ec[0] > below[0]) & (ec[1] > below[1]) & (ec[2] > below[2]) &
                                  inColumns[c] & inRows;
-            if (r.fewGroups || laneBits<N>(covered) != 0) {
+            if (s.fewGroups || laneBits<N>(covered) != 0) {
                 const FloatN f[3] = {__builtin_convertvector(ec[0], FloatN),
                                      __builtin_convertvector(ec[1], FloatN),
                                      __builtin_convertvector(ec[2], FloatN)};
-                r.shade(write, stampAccess, r.rowPixelOf(y) + stampX[c], covered, f);
+                shade(write, stampAccess, s.rowPixelOf(y) + stampX[c], covered, f);
             }
         }
         for (int k = 0; k < 3; ++k) e[k] += stampStep[k];
     }
     write.finish();
-    return r.passed;
 }
 
 // A triangle whose edge values fit 32 bits (edgeSetup32) in rows of groups of N pixels, with no
 // 64-bit value kept live: the edge values at the first group, spread over its lanes.
-template <int N, class Write>
-inline std::uint64_t drawRows32(LaneRaster<N>& r, const Write& write) {
-    using IntN = typename LaneRaster<N>::IntN;
-    using FloatN = typename LaneRaster<N>::FloatN;
-    const EdgeSetup32 edges = edgeSetup32(r.t, r.groupX0, r.y0);
+// shadeGroup as in rasterizeLanes.
+template <int N, class ShadeGroup, class Write>
+inline void drawRows32(const TriangleSetup& t, const LaneSpan& s, const ShadeGroup& shadeGroup,
+                       const Write& write) {
+    using IntN = typename CoverageVectors<N>::Int;
+    using FloatN = typename CoverageVectors<N>::Float;
+    const IntN lane = laneIndices<IntN>(std::make_integer_sequence<int, N>{});
+    const EdgeSetup32 edges = edgeSetup32(t, s.groupX0, s.y0);
     IntN row[3], groupStep[3], below[3], rowStep[3];
     forEachEdge([&](auto k) {
         constexpr int i = decltype(k)::value;
-        row[i] = laneOf<N, i>(edges.start) + r.lane * laneOf<N, i>(edges.stepX);
+        row[i] = laneOf<N, i>(edges.start) + lane * laneOf<N, i>(edges.stepX);
         groupStep[i] = laneOf<N, i>(edges.stepX * N);
         below[i] = laneOf<N, i>(edges.below);
         rowStep[i] = laneOf<N, i>(edges.stepY);
     });
-    for (int y = r.y0; y < r.y1; ++y) {
-        const std::ptrdiff_t rowPixel = r.rowPixelOf(y);
+    for (int y = s.y0; y < s.y1; ++y) {
+        const std::ptrdiff_t rowPixel = s.rowPixelOf(y);
         IntN e[3] = {row[0], row[1], row[2]};
-        for (int x = r.groupX0; x < r.x1; x += N) {
+        for (int x = s.groupX0; x < s.x1; x += N) {
             IntN covered = (e[0] > below[0]) & (e[1] > below[1]) & (e[2] > below[2]);
-            if (r.fewGroups || laneBits<N>(covered) != 0) {
+            if (s.fewGroups || laneBits<N>(covered) != 0) {
                 const FloatN f[3] = {__builtin_convertvector(e[0], FloatN),
                                      __builtin_convertvector(e[1], FloatN),
                                      __builtin_convertvector(e[2], FloatN)};
-                r.shadeGroup(write, rowPixel, x, covered, f);
+                shadeGroup(write, rowPixel, x, covered, f);
             }
             for (int k = 0; k < 3; ++k) e[k] += groupStep[k];
         }
         for (int k = 0; k < 3; ++k) row[k] += rowStep[k];
     }
     write.finish();
-    return r.passed;
 }
 
 // A large triangle in rows of groups of N pixels: exact edge values in 64 bits, stepped in
-// doubles.
-template <int N, class Write>
-inline std::uint64_t drawRowsExact(LaneRaster<N>& r, const Write& write) {
-    using IntN = typename LaneRaster<N>::IntN;
-    using FloatN = typename LaneRaster<N>::FloatN;
-    const TriangleSetup& t = r.t;
-    const int x0 = r.x0, x1 = r.x1, y0 = r.y0, y1 = r.y1, groupX0 = r.groupX0;
+// doubles. shadeGroup as in rasterizeLanes.
+template <int N, class ShadeGroup, class Write>
+inline void drawRowsExact(const TriangleSetup& t, const LaneSpan& s, const ShadeGroup& shadeGroup,
+                          const Write& write) {
+    using IntN = typename CoverageVectors<N>::Int;
+    using FloatN = typename CoverageVectors<N>::Float;
+    const int x0 = s.x0, x1 = s.x1, y0 = s.y0, y1 = s.y1, groupX0 = s.groupX0;
     std::int64_t rowStart[3];
     edgeValuesAt(t, groupX0, y0, rowStart);
     std::int64_t stepX[3], stepY[3], threshold[3];
@@ -223,7 +157,7 @@ inline std::uint64_t drawRowsExact(LaneRaster<N>& r, const Write& write) {
         const std::int64_t left = rowStart[k] + (x0 - groupX0) * stepX[k];
         const std::int64_t right = rowStart[k] + (x1 - 1 - groupX0) * stepX[k];
         const std::int64_t rows = (y1 - 1 - y0) * stepY[k];
-        if (std::max({left, right, left + rows, right + rows}) < threshold[k]) return 0;
+        if (std::max({left, right, left + rows, right + rows}) < threshold[k]) return;
     }
     EdgeDoubles<N> row[3];
     double groupStep[3];
@@ -235,20 +169,19 @@ inline std::uint64_t drawRowsExact(LaneRaster<N>& r, const Write& write) {
         limitF[k] = splatFloat<FloatN>(static_cast<float>(threshold[k]));
     }
     for (int y = y0; y < y1; ++y) {
-        const std::ptrdiff_t rowPixel = r.rowPixelOf(y);
+        const std::ptrdiff_t rowPixel = s.rowPixelOf(y);
         EdgeDoubles<N> e[3] = {row[0], row[1], row[2]};
         for (int x = groupX0; x < x1; x += N) {
             // Rounding to float keeps an integer's order against 0 and 1 (the thresholds), so
             // the edge test can be made on the floats the depth needs anyway.
             const FloatN f[3] = {e[0].toFloat(), e[1].toFloat(), e[2].toFloat()};
             IntN covered = (f[0] >= limitF[0]) & (f[1] >= limitF[1]) & (f[2] >= limitF[2]);
-            if (laneBits<N>(covered) != 0) r.shadeGroup(write, rowPixel, x, covered, f);
+            if (laneBits<N>(covered) != 0) shadeGroup(write, rowPixel, x, covered, f);
             for (int k = 0; k < 3; ++k) e[k] += groupStep[k];
         }
         for (int k = 0; k < 3; ++k) row[k] += static_cast<double>(stepY[k]);
     }
     write.finish();
-    return r.passed;
 }
 
 // Rasterizes t within clipRect (inside the target's tile): for each covered pixel whose depth
@@ -257,23 +190,76 @@ inline std::uint64_t drawRowsExact(LaneRaster<N>& r, const Write& write) {
 // write(access, pixel, pass, passBits, b0, b1, b2) with where the group's lanes lie, the index of
 // its first pixel in the tile's buffers, which lanes passed as a mask and as bits, and their
 // screen barycentrics, then write.finish(). Returns how many pixels passed, as
-// rasterizeTriangle does.
+// rasterizeTriangle does. The depth test of a group is shade, here; the way the edge values are
+// stepped is drawStamps, drawRows32 or drawRowsExact.
 template <int N, class Target, class MakeWrite>
 inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& clipRect,
                                     const Target& target, const MakeWrite& makeWrite) {
+    using FloatN = typename CoverageVectors<N>::Float;
+    using IntN = typename CoverageVectors<N>::Int;
     const int x0 = std::max(t.bounds.x0, clipRect.x0), x1 = std::min(t.bounds.x1, clipRect.x1);
     const int y0 = std::max(t.bounds.y0, clipRect.y0), y1 = std::min(t.bounds.y1, clipRect.y1);
     if (x0 >= x1 || y0 >= y1) return 0;
-    LaneRaster<N> raster(t, x0, x1, y0, y1, target);
+
+    const int groupX0 = target.x0 + ((x0 - target.x0) & ~(N - 1));
+    const bool fits32Bits = edgeValuesFit32Bits(t);
+    // The target in locals, as the writes keep theirs (see VertexValues).
+    float* const depth = target.depth;
+    const FloatN invArea = splatFloat<FloatN>(t.invDoubleArea);
+    const FloatN z0 = splatFloat<FloatN>(t.z[0]), z1 = splatFloat<FloatN>(t.z[1]),
+                 z2 = splatFloat<FloatN>(t.z[2]);
+    const IntN lane = laneIndices<IntN>(std::make_integer_sequence<int, N>{});
+    std::uint64_t passed = 0;
+
+    // A triangle of a few groups of pixels (a dense mesh's) writes each of them without testing
+    // whether any of its pixels passed: those tests are hard to predict. Counted in the groups
+    // it is drawn in: stamps for one at most eight pixels wide (N / 4 rows a group), else rows;
+    // counted in rows for stamps as well, a triangle five to eight rows tall would take the
+    // tests, and mispredict them.
+    const bool stamped = N >= 8 && fits32Bits && y1 - y0 >= 2 && x1 - x0 <= 8;
+    const int groupRows = stamped ? (y1 - y0 + N / 4 - 1) / (N / 4) : y1 - y0;
+    const int groupColumns = stamped ? (x1 - x0 <= 4 ? 1 : 2) : (x1 - groupX0 + N - 1) / N;
+    const bool fewGroups = groupRows * groupColumns <= 4;
+    const LaneSpan span{x0, x1, y0, y1, groupX0, target.x0, target.y0, target.stride, fewGroups};
+    // The depth test of one group of N pixels from pixel (the group's first), given which are
+    // covered (inside the edges and the clipped bounds) and their edge values as floats.
+    auto shade = [&](const auto& write, const auto& access, std::ptrdiff_t pixel, IntN covered,
+                     const FloatN f[3]) {
+        FloatN b0 = f[0] * invArea, b1 = f[1] * invArea, b2 = f[2] * invArea;
+        FloatN z = b0 * z0 + b1 * z1 + b2 * z2;
+        const FloatN stored = access.load(depth + pixel);
+        IntN pass = covered & (z < stored);
+        const int passBits = laneBits<N>(pass);
+        if (passBits == 0 && !fewGroups) return;
+        // (Blended and stored whole, not a masked store: the next triangle's load of the same
+        // pixels is then forwarded from the store.)
+        access.store(depth + pixel, pass ? z : stored);
+        write(access, pixel, pass, passBits, b0, b1, b2);
+        passed += static_cast<std::uint64_t>(__builtin_popcount(passBits));
+    };
+    // shade for the group of a row from column x, its lanes outside the bounds masked off.
+    const RowAccess<N> rowAccess;
+    auto shadeGroup = [&](const auto& write, std::ptrdiff_t rowPixel, int x, IntN covered,
+                          const FloatN f[3]) {
+        const IntN column = IntN{} + x + lane;
+        covered &= (column > x0 - 1) & (column < x1);
+        shade(write, rowAccess, rowPixel + x, covered, f);
+    };
+
     if constexpr (N >= 8)
-        if (raster.stamped) {
-            const auto write = makeWrite(std::false_type{});
-            if (x1 - x0 <= 4) return drawStamps<1>(raster, write);
-            return drawStamps<2>(raster, write);
+        if (stamped) {
+            if (x1 - x0 <= 4)
+                drawStamps<1, N>(t, span, shade, makeWrite);
+            else
+                drawStamps<2, N>(t, span, shade, makeWrite);
+            return passed;
         }
     const auto write = makeWrite(std::true_type{});
-    if (raster.fits32Bits) return drawRows32(raster, write);
-    return drawRowsExact(raster, write);
+    if (fits32Bits)
+        drawRows32<N>(t, span, shadeGroup, write);
+    else
+        drawRowsExact<N>(t, span, shadeGroup, write);
+    return passed;
 }
 
 template <int N>
