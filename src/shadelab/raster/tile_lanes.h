@@ -80,7 +80,7 @@ struct EdgeDoubles {
 };
 
 // {0, 1, ..., N - 1}: a constant. A triangle's ramps of edge values are start + lanes * step, one
-// vector multiply each (element by element they took eight scalar inserts, and element-wise
+// vector multiply each (element by element they would take scalar inserts, and element-wise
 // stores followed by a vector load stall on store forwarding).
 template <class V, int... I>
 constexpr V laneIndices(std::integer_sequence<int, I...>) {
@@ -142,7 +142,7 @@ struct StampAccess {
     }
 
     // Stores the lanes whose bit is set in passBits, with sixteen lanes only: each row's four
-    // with a masked store, where store() and a blend with load() took four loads, a blend, and
+    // with a masked store, where store() and a blend with load() take four loads, a blend, and
     // shuffles both ways.
     void storePassed(float* p, FloatN v, int passBits) const {
         if constexpr (N == 16) {
@@ -185,10 +185,10 @@ struct EdgeSetup32 {
 inline EdgeSetup32 edgeSetup32(const TriangleSetup& t, int x, int y) {
     constexpr auto kScale = static_cast<std::int32_t>(kSubpixelScale);
     const std::int32_t px = x * kScale + kScale / 2, py = y * kScale + kScale / 2;
-    // Sixteen bytes from each array, then lane 3 cleared: copying twelve into a vector went
+    // Sixteen bytes from each array, then lane 3 cleared: copying twelve into a vector goes
     // through the stack, two narrow stores read back by one wide load, which stalls store
-    // forwarding for every triangle (a tenth of a dense mesh's frame). The fourth int lies
-    // inside the set-up: y[0] after x, the area after y.
+    // forwarding for every triangle. The fourth int lies inside the set-up: y[0] after x, the
+    // area after y.
     static_assert(offsetof(TriangleSetup, x) + 16 <= sizeof(TriangleSetup) &&
                   offsetof(TriangleSetup, y) + 16 <= sizeof(TriangleSetup));
     const char* setupBytes = reinterpret_cast<const char*>(&t);

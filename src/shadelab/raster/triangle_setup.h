@@ -72,9 +72,8 @@ __attribute__((always_inline)) inline PixelRect triangleBounds(const FixedVertex
     // if that centre lies within the fixed-point bounding box. In 32 bits: the coordinates stay
     // below 2^23 in magnitude (TriangleSetup). Floor division by the sub-pixel scale is an
     // arithmetic shift, which C++20 defines for negative numbers too. In vector lanes (x, y, and
-    // two unused), with no branch: GCC compiled the scalar minima and maxima, pairwise or
-    // three-way, to branches on the vertices' order, which a mesh's triangles mispredict (the
-    // bunny's set-up took 0.9 ms a frame on one thread instead of 0.7).
+    // two unused), with no branch: GCC compiles the scalar minima and maxima, pairwise or
+    // three-way, to branches on the vertices' order, which a mesh's triangles mispredict.
     static_assert(kSubpixelScale == 1 << kSubpixelBits);
     static_assert(sizeof(FixedVertex) == 16 && offsetof(FixedVertex, y) == 4);
     typedef std::int32_t Lanes4 __attribute__((vector_size(16)));

@@ -47,9 +47,9 @@ constexpr std::uint8_t kNonFiniteOutcode = 0x80;
 
 struct VertexStageOutput {
     int varyingCount = 0;
-    // Eye-space positions: in positionsView, or, for the Phong shader, whose first three
-    // varyings are the very same floats, only there (a sixth less memory written per frame, and
-    // the vertex stage is bound by memory bandwidth: two threads ran it no faster than one).
+    // Eye-space positions: in positionsView, or, for a shader whose first three varyings are
+    // the very same floats (PositionAndNormal), only there: the vertex stage is bound by memory
+    // bandwidth, so each float not written counts.
     bool positionsInVaryings = false;
     HugeVector<Vec3> positionsView;
     HugeVector<float> varyings;         // varyingCount per vertex
@@ -61,8 +61,8 @@ struct VertexStageOutput {
     bool varyingsDeferred = false;
     // Gouraud in the tiled pipeline: eye-space positions not stored but recomputed from the
     // mesh's where they are read (by the lighting after set-up and the few clipped triangles),
-    // with the vertex stage's own operations (transformPoint), so the same bits. Storing them
-    // was a sixth of the vertex stage's memory traffic.
+    // with the vertex stage's own operations (transformPoint), so the same bits and less of the
+    // memory traffic that bounds the vertex stage.
     const Vec3* objectPositions = nullptr;
     Mat4 viewFromObject;
 
@@ -239,9 +239,8 @@ void setUpTriangles(const ShadingMesh& mesh, const VertexStageOutput& vs, const 
     const FixedVertex* const screen = vs.screen.data();
     for (std::size_t f = begin; f < end; ++f) {
         // The screen positions of a triangle 32 ahead: a mesh whose triangles take their
-        // vertices from all over it (the bunny's lie 658 vertices apart at the median) missed
-        // the caches on every one, and the second thread, sharing them, made it worse. Bunny
-        // frames 3-5% faster, the 1M-triangle sphere's (in order already) unchanged.
+        // vertices from all over it would miss the caches on every one, and a second thread
+        // sharing them makes it worse; for a mesh in order they are in cache already.
         constexpr std::size_t kPrefetchAhead = 32;
         if (f + kPrefetchAhead < end) {
             const Triangle& soon = triangles[f + kPrefetchAhead];

@@ -185,8 +185,8 @@ Camera framedCamera(const Scene& scene, const FramingSphere& sphere) {
 }
 
 // The framing sphere of the last frame and what it was computed from: a serial pass over every
-// vertex, a twentieth of a two-thread bunny frame, that the next frame of the same objects need
-// not repeat. Meshes are recognised by address and size, as the shading meshes are.
+// vertex that the next frame of the same objects need not repeat. Meshes are recognised by address
+// and size, as the shading meshes are.
 struct FramingCache {
     struct Key {
         const void* positions;

@@ -102,7 +102,7 @@ inline void storeSixPerVertex(const F (&c)[6], int h, float* out) {
 }
 
 // AVX-512 only, below: sixteen vertices' values read and stored vertex by vertex with two-source
-// permutes (element inserts and four-lane transposes took several times as many instructions
+// permutes (element inserts and four-lane transposes need several times as many instructions
 // with sixteen lanes). A permute's indices number the second source's lanes from 16.
 struct Permute16 {
     alignas(64) std::int32_t index[16];
@@ -188,7 +188,7 @@ struct ThreeWaySplit {
 };
 
 // The three components of N consecutive vectors: with sixteen lanes three loads and two
-// permutes a component, where building each from its sixteen elements took about twenty
+// permutes a component, where building each from its sixteen elements takes about twenty
 // instructions.
 template <int N, class F>
 inline void componentsOf(const Vec3* v, F (&out)[3]) {
@@ -302,7 +302,7 @@ inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std
             continue;
         }
         // Lanes to vertices by 4x4 transposes, stored whole, four vertices at a time: extracting
-        // each lane's values one by one took more shuffles than the arithmetic above.
+        // each lane's values one by one takes more shuffles than the arithmetic above.
         for (int h = 0; h < N / 4; ++h) {
             const std::size_t at = i + 4 * static_cast<std::size_t>(h);
             const lanes::Int4 fx = snapQuarter(sx, h), fy = snapQuarter(sy, h);

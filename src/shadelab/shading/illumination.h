@@ -3,7 +3,8 @@
 //   I = E + I_a k_a O_d + sum_i f_att,i spot_i (I_d,i k_d O_d max(N.L,0) + I_s,i k_s O_s S_i)
 // with S_i = max(R.V,0)^n, R = 2(N.L)N - L (or Blinn's max(N.H,0)^n), S_i = 0 where N.L <= 0,
 // and f_att = min(1, 1/(a + b d + c d^2)). The result is clamped to [0,1] per channel.
-// Written once for one lane and for eight (lanes.h), so the SIMD path equals the scalar one.
+// Written once over a lane type (lanes.h) and instantiated for one lane and for 4, 8 and 16, so
+// the SIMD paths equal the scalar one.
 #pragma once
 
 #include <algorithm>
@@ -63,9 +64,8 @@ struct PreparedLight {
 };
 
 // A LightingSetup and a Material as the model evaluates them: everything that does not depend on
-// the point, computed once per draw. Evaluating from it instead of from the setup and material
-// (their products, tests and conversions redone for every group of lanes and every light) cut the
-// batch kernel's instructions by a fifth.
+// the point, computed once per draw, so that no product, test or conversion is redone for every
+// group of lanes and every light.
 struct PreparedLighting {
     Vec3 base;  // E + I_a k_a O_d, as the terms ask
     float kd = 0, ks = 0, shininess = 0;
@@ -119,12 +119,10 @@ inline Vec3Lanes<F> scaleLanes(const Vec3Lanes<F>& a, F s) {
 // 1 / sqrt(sq) for sq = |a|^2, or zero where the vector is unusable: |a| zero, below 2^-63
 // (sq subnormal) or not finite. Three Newton steps from the classic integer estimate, in
 // multiplications and subtractions only, which every instruction set rounds alike, as it would a
-// square root and a division; but those two were most of the lighting's time with sixteen lanes
-// (six of each per pixel with four lights), and multiplications cost no more in sixteen lanes
-// than in eight. As accurate as the square root and division were: within 2^-22 of each
+// square root and a division; but those two are slow in sixteen lanes, where multiplications
+// cost no more than in eight. As accurate as a square root and a division: within 2^-22 of each
 // component of the unit vector, and exact for easy ones such as (0, 0, 2) (the test in
-// tests/shading/illumination_test.cpp). The images moved by one level in at most 0.004% of
-// their bytes.
+// tests/shading/illumination_test.cpp).
 template <class F>
 inline F inverseLengthOrZeroLanes(F sq) {
     using namespace lanes;

@@ -14,7 +14,7 @@ namespace shadelab::detail {
 // pick for every caller, breaking CPUs without it). The build checks that (nm, see CMake).
 // ILLUMINATE_BATCH_LANES: the vector width the file evaluates the model in: one register, 16
 // with AVX-512, 8 with AVX2, 4 with SSE2 (GCC lowers vectors wider than the unit badly, the
-// comparisons one lane at a time: an SSE2 build of 8 lanes was ten times slower than AVX2).
+// comparisons one lane at a time).
 #if ILLUMINATE_BATCH_LANES == 16
 using KernelLanes = lanes::Float16;
 #elif ILLUMINATE_BATCH_LANES == 8
@@ -64,7 +64,7 @@ __attribute__((flatten)) void ILLUMINATE_BATCH_NAME(const PreparedLighting& ligh
 
 // The stream in chunks of kStreamGroups vectors, then what remains in one chunk of half as many
 // and a vector at a time (the last one padded). Four vectors of sixteen lanes, as many points as
-// eight of eight, were the faster (the lighting of a tile's pixels 7% faster than with eight).
+// eight of eight: more would only add register pressure.
 constexpr int kStreamGroups = ILLUMINATE_BATCH_LANES == 16 ? 4 : 8;
 
 __attribute__((flatten)) void ILLUMINATE_STREAM_NAME(const PreparedLighting& lighting,

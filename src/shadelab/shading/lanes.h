@@ -206,8 +206,8 @@ __attribute__((always_inline)) inline F powBySquaring(F x, unsigned n) {
 
 // body(power) with power(x) = x^n for a whole n in [0, kMaxSquaringExponent]: for the usual
 // shininesses with n known to the compiler, which unrolls the loop into just its
-// multiplications (its tests and shifts, per light and per group of lanes, were a tenth of the
-// illumination kernel's instructions); the same multiplications in the same order either way.
+// multiplications (no tests and shifts per light and per group of lanes); the same
+// multiplications in the same order either way.
 // A caller that takes many powers with one n chooses once, outside its loops.
 template <class F, class Body>
 __attribute__((always_inline)) inline decltype(auto) withWholeExponent(unsigned n, Body&& body) {
