@@ -20,6 +20,7 @@
 #include <cstdint>
 
 #include "shadelab/core/kernels.h"
+#include "shadelab/core/simd.h"
 #include "shadelab/raster/rasterizer.h"
 
 namespace shadelab {
@@ -77,18 +78,17 @@ struct TriangleVaryings {
 inline bool edgeValuesFit32Bits(const TriangleSetup& t) {
     // In vector lanes, with no branch: GCC compiled the scalar three-way min and max to
     // branches on the vertices' order, which a mesh's triangles mispredict.
-    typedef std::int32_t Lanes4 __attribute__((vector_size(16)));
     static_assert(offsetof(TriangleSetup, x) + 16 <= sizeof(TriangleSetup) &&
                   offsetof(TriangleSetup, y) + 16 <= sizeof(TriangleSetup));
     auto span = [&](std::size_t offset) {
-        Lanes4 v;
+        simd::Int4 v;
         __builtin_memcpy(&v, reinterpret_cast<const char*>(&t) + offset, sizeof v);
         v = __builtin_shufflevector(v, v, 0, 1, 2, 0);  // the three coordinates, the first again
-        const Lanes4 b = __builtin_shufflevector(v, v, 1, 2, 0, 1),
-                     c = __builtin_shufflevector(v, v, 2, 0, 1, 2);
-        auto maxOf = [](Lanes4 p, Lanes4 q) { return p > q ? p : q; };
-        auto minOf = [](Lanes4 p, Lanes4 q) { return p < q ? p : q; };
-        const Lanes4 spans = maxOf(maxOf(v, b), c) - minOf(minOf(v, b), c);
+        const simd::Int4 b = __builtin_shufflevector(v, v, 1, 2, 0, 1),
+                         c = __builtin_shufflevector(v, v, 2, 0, 1, 2);
+        auto maxOf = [](simd::Int4 p, simd::Int4 q) { return p > q ? p : q; };
+        auto minOf = [](simd::Int4 p, simd::Int4 q) { return p < q ? p : q; };
+        const simd::Int4 spans = maxOf(maxOf(v, b), c) - minOf(minOf(v, b), c);
         return std::int64_t{spans[0]};  // under 2^24: the coordinates stay below 2^23
     };
     const std::int64_t spanX = span(offsetof(TriangleSetup, x)),

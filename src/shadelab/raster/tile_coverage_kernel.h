@@ -18,8 +18,6 @@
 #include "shadelab/raster/tile_coverage_writes.h"
 #include "shadelab/raster/tile_lanes.h"
 
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace shadelab::detail {
 
 // Where one triangle is drawn within one tile: its bounds within clipRect (not empty), the first
@@ -46,13 +44,13 @@ struct LaneSpan {
 template <int kColumns, int N, class Shade, class MakeWrite>
 inline void drawStamps(const TriangleSetup& t, const LaneSpan& s, const Shade& shade,
                        const MakeWrite& makeWrite) {
-    using IntN = typename CoverageVectors<N>::Int;
-    using FloatN = typename CoverageVectors<N>::Float;
+    using IntN = typename simd::Lanes<N>::Int;
+    using FloatN = typename simd::Lanes<N>::Float;
     constexpr int kStampRows = StampAccess<N>::kRows;
     const int x0 = s.x0, x1 = s.x1, y0 = s.y0, y1 = s.y1;
     const int stampedRows = (y1 - y0 + kStampRows - 1) / kStampRows * kStampRows;
     const int stampY = std::min(y0, s.tileY0 + s.stride - stampedRows);
-    const IntN lane = laneIndices<IntN>(std::make_integer_sequence<int, N>{});
+    const IntN lane = simd::laneIndices<IntN>(std::make_integer_sequence<int, N>{});
     const IntN columnOfLane = lane & 3, rowOfLane = lane >> 2;
     int stampX[kColumns];
     IntN inColumns[kColumns];
@@ -102,9 +100,9 @@ inline void drawStamps(const TriangleSetup& t, const LaneSpan& s, const Shade& s
 template <int N, class ShadeGroup, class Write>
 inline void drawRows32(const TriangleSetup& t, const LaneSpan& s, const ShadeGroup& shadeGroup,
                        const Write& write) {
-    using IntN = typename CoverageVectors<N>::Int;
-    using FloatN = typename CoverageVectors<N>::Float;
-    const IntN lane = laneIndices<IntN>(std::make_integer_sequence<int, N>{});
+    using IntN = typename simd::Lanes<N>::Int;
+    using FloatN = typename simd::Lanes<N>::Float;
+    const IntN lane = simd::laneIndices<IntN>(std::make_integer_sequence<int, N>{});
     const EdgeSetup32 edges = edgeSetup32(t, s.groupX0, s.y0);
     IntN row[3], groupStep[3], below[3], rowStep[3];
     forEachEdge([&](auto k) {
@@ -137,8 +135,8 @@ inline void drawRows32(const TriangleSetup& t, const LaneSpan& s, const ShadeGro
 template <int N, class ShadeGroup, class Write>
 inline void drawRowsExact(const TriangleSetup& t, const LaneSpan& s, const ShadeGroup& shadeGroup,
                           const Write& write) {
-    using IntN = typename CoverageVectors<N>::Int;
-    using FloatN = typename CoverageVectors<N>::Float;
+    using IntN = typename simd::Lanes<N>::Int;
+    using FloatN = typename simd::Lanes<N>::Float;
     const int x0 = s.x0, x1 = s.x1, y0 = s.y0, y1 = s.y1, groupX0 = s.groupX0;
     std::int64_t rowStart[3];
     edgeValuesAt(t, groupX0, y0, rowStart);
@@ -166,7 +164,7 @@ inline void drawRowsExact(const TriangleSetup& t, const LaneSpan& s, const Shade
         row[k] =
             EdgeDoubles<N>::ramp(static_cast<double>(rowStart[k]), static_cast<double>(stepX[k]));
         groupStep[k] = static_cast<double>(N * stepX[k]);
-        limitF[k] = splatFloat<FloatN>(static_cast<float>(threshold[k]));
+        limitF[k] = simd::splat<FloatN>(static_cast<float>(threshold[k]));
     }
     for (int y = y0; y < y1; ++y) {
         const std::ptrdiff_t rowPixel = s.rowPixelOf(y);
@@ -195,8 +193,8 @@ inline void drawRowsExact(const TriangleSetup& t, const LaneSpan& s, const Shade
 template <int N, class Target, class MakeWrite>
 inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& clipRect,
                                     const Target& target, const MakeWrite& makeWrite) {
-    using FloatN = typename CoverageVectors<N>::Float;
-    using IntN = typename CoverageVectors<N>::Int;
+    using FloatN = typename simd::Lanes<N>::Float;
+    using IntN = typename simd::Lanes<N>::Int;
     const int x0 = std::max(t.bounds.x0, clipRect.x0), x1 = std::min(t.bounds.x1, clipRect.x1);
     const int y0 = std::max(t.bounds.y0, clipRect.y0), y1 = std::min(t.bounds.y1, clipRect.y1);
     if (x0 >= x1 || y0 >= y1) return 0;
@@ -205,10 +203,10 @@ inline std::uint64_t rasterizeLanes(const TriangleSetup& t, const PixelRect& cli
     const bool fits32Bits = edgeValuesFit32Bits(t);
     // The target in locals, as the writes keep theirs (see VertexValues).
     float* const depth = target.depth;
-    const FloatN invArea = splatFloat<FloatN>(t.invDoubleArea);
-    const FloatN z0 = splatFloat<FloatN>(t.z[0]), z1 = splatFloat<FloatN>(t.z[1]),
-                 z2 = splatFloat<FloatN>(t.z[2]);
-    const IntN lane = laneIndices<IntN>(std::make_integer_sequence<int, N>{});
+    const FloatN invArea = simd::splat<FloatN>(t.invDoubleArea);
+    const FloatN z0 = simd::splat<FloatN>(t.z[0]), z1 = simd::splat<FloatN>(t.z[1]),
+                 z2 = simd::splat<FloatN>(t.z[2]);
+    const IntN lane = simd::laneIndices<IntN>(std::make_integer_sequence<int, N>{});
     std::uint64_t passed = 0;
 
     // A triangle of a few groups of pixels (a dense mesh's) writes each of them without testing

@@ -14,8 +14,6 @@
 #include "shadelab/raster/tile_coverage.h"
 #include "shadelab/raster/tile_lanes.h"
 
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace shadelab::detail {
 
 // interpolationWeights lane by lane, for one triangle: the weights w of its input vertices from
@@ -28,8 +26,8 @@ struct LaneWeights {
     LaneWeights(const TriangleSetup& t, WeightMode mode)
         : perspective(mode == WeightMode::Perspective),
           swapped(t.source[1] == 2),
-          invW{splatFloat<FloatN>(t.invW[0]), splatFloat<FloatN>(t.invW[1]),
-               splatFloat<FloatN>(t.invW[2])} {}
+          invW{simd::splat<FloatN>(t.invW[0]), simd::splat<FloatN>(t.invW[1]),
+               simd::splat<FloatN>(t.invW[2])} {}
     void operator()(FloatN b0, FloatN b1, FloatN b2, FloatN (&w)[3]) const {
         if (perspective) {
             b0 *= invW[0];
@@ -75,8 +73,8 @@ struct VertexValues<false, K> {
 // pipeline sums varyings), or its one constant colour.
 template <int N, bool kCopied = true>
 struct ColourWrite {
-    using FloatN = typename CoverageVectors<N>::Float;
-    using IntN = typename CoverageVectors<N>::Int;
+    using FloatN = typename simd::Lanes<N>::Float;
+    using IntN = typename simd::Lanes<N>::Int;
     float* plane[3];
     bool constant;
     VertexValues<kCopied, 3> vertex;  // the constant colour as vertex 0's
@@ -95,7 +93,7 @@ struct ColourWrite {
                     FloatN b1, FloatN b2) const {
         FloatN c[3];
         if (constant) {
-            for (int k = 0; k < 3; ++k) c[k] = splatFloat<FloatN>(vertex(0, k));
+            for (int k = 0; k < 3; ++k) c[k] = simd::splat<FloatN>(vertex(0, k));
         } else {
             FloatN w[3];
             weights(b0, b1, b2, w);
@@ -134,8 +132,8 @@ struct PackingShuffles {
 // stream, group by group.
 template <int N, int K, int kNegatedFrom, bool kCopied = true>
 struct VaryingsWrite {
-    using FloatN = typename CoverageVectors<N>::Float;
-    using IntN = typename CoverageVectors<N>::Int;
+    using FloatN = typename simd::Lanes<N>::Float;
+    using IntN = typename simd::Lanes<N>::Int;
     // Sixteen lanes pack with AVX-512's compress (a table of shuffles would take 4 MB).
     static constexpr PackingShuffles<(N <= 8 ? N : 1)> kPacking{};
     // The stream in locals, as ColourWrite's planes; count is written back by finish().

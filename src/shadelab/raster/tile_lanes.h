@@ -12,66 +12,42 @@
 #include <type_traits>
 #include <utility>
 
+#include "shadelab/core/simd.h"
 #include "shadelab/raster/tile_coverage.h"
-
-#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace shadelab::detail {
 
-// The vector types of N lanes (a vector_size that depends on a template argument is ignored).
-template <int N>
-struct CoverageVectors;
-template <>
-struct CoverageVectors<4> {
-    typedef float Float __attribute__((vector_size(16)));
-    typedef std::int32_t Int __attribute__((vector_size(16)));
-};
-template <>
-struct CoverageVectors<8> {
-    typedef float Float __attribute__((vector_size(32)));
-    typedef std::int32_t Int __attribute__((vector_size(32)));
-};
-template <>
-struct CoverageVectors<16> {
-    typedef float Float __attribute__((vector_size(64)));
-    typedef std::int32_t Int __attribute__((vector_size(64)));
-};
-
 // N exact edge values in doubles, for large triangles, in vectors of four: GCC splits an
 // eight-double vector through the stack on AVX2.
-typedef double Double4 __attribute__((vector_size(32)));
-typedef float Float4 __attribute__((vector_size(16)));
-
 template <int N>
 struct EdgeDoubles {
     static constexpr int kQuarters = N / 4;
-    Double4 part[kQuarters];
+    simd::Double4 part[kQuarters];
 
     // {start, start + step, ..., start + (N - 1) step}: exact, integers under 2^53.
     static EdgeDoubles ramp(double start, double step) {
         EdgeDoubles r;
         for (int q = 0; q < kQuarters; ++q)
-            r.part[q] = start + (Double4{0, 1, 2, 3} + 4.0 * q) * step;
+            r.part[q] = start + (simd::Double4{0, 1, 2, 3} + 4.0 * q) * step;
         return r;
     }
     void operator+=(double step) {
-        for (Double4& p : part) p += step;
+        for (simd::Double4& p : part) p += step;
     }
     // Rounded to floats, lane by lane.
-    typename CoverageVectors<N>::Float toFloat() const {
+    typename simd::Lanes<N>::Float toFloat() const {
         if constexpr (N == 4) {
-            return __builtin_convertvector(part[0], Float4);
+            return __builtin_convertvector(part[0], simd::Float4);
         } else {
-            using Float8 = CoverageVectors<8>::Float;
             auto eight = [&](int q) {
-                const Float4 low = __builtin_convertvector(part[q], Float4),
-                             high = __builtin_convertvector(part[q + 1], Float4);
+                const simd::Float4 low = __builtin_convertvector(part[q], simd::Float4),
+                                   high = __builtin_convertvector(part[q + 1], simd::Float4);
                 return __builtin_shufflevector(low, high, 0, 1, 2, 3, 4, 5, 6, 7);
             };
             if constexpr (N == 8) {
                 return eight(0);
             } else {
-                const Float8 low = eight(0), high = eight(2);
+                const simd::Float8 low = eight(0), high = eight(2);
                 return __builtin_shufflevector(low, high, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12,
                                                13, 14, 15);
             }
@@ -79,23 +55,15 @@ struct EdgeDoubles {
     }
 };
 
-// {0, 1, ..., N - 1}: a constant. A triangle's ramps of edge values are start + lanes * step, one
-// vector multiply each (element by element they would take scalar inserts, and element-wise
-// stores followed by a vector load stall on store forwarding).
-template <class V, int... I>
-constexpr V laneIndices(std::integer_sequence<int, I...>) {
-    return V{static_cast<decltype(V{}[0])>(I)...};
-}
-
 // Where a group's lanes lie in the tile's buffers, from its first pixel: N pixels of one row
 // (RowAccess), or four pixels of each of N / 4 rows (StampAccess, eight or sixteen lanes), for
 // triangles at most eight pixels wide, which would leave most of a row's lanes idle.
 template <int N>
 struct RowAccess {
-    using FloatN = typename CoverageVectors<N>::Float;
-    using IntN = typename CoverageVectors<N>::Int;
+    using FloatN = typename simd::Lanes<N>::Float;
+    using IntN = typename simd::Lanes<N>::Int;
     IntN offsets;  // of each lane's pixel from the first
-    RowAccess() : offsets(laneIndices<IntN>(std::make_integer_sequence<int, N>{})) {}
+    RowAccess() : offsets(simd::laneIndices<IntN>(std::make_integer_sequence<int, N>{})) {}
     FloatN load(const float* p) const {
         FloatN v;
         __builtin_memcpy(&v, p, sizeof v);
@@ -112,16 +80,16 @@ struct RowAccess {
 template <int N>
 struct StampAccess {
     static constexpr int kRows = N / 4;
-    using FloatN = typename CoverageVectors<N>::Float;
-    using IntN = typename CoverageVectors<N>::Int;
+    using FloatN = typename simd::Lanes<N>::Float;
+    using IntN = typename simd::Lanes<N>::Int;
     std::ptrdiff_t stride;
     IntN offsets;
     explicit StampAccess(int rowStride) : stride(rowStride) {
-        const IntN lane = laneIndices<IntN>(std::make_integer_sequence<int, N>{});
+        const IntN lane = simd::laneIndices<IntN>(std::make_integer_sequence<int, N>{});
         offsets = (lane & 3) + (lane >> 2) * rowStride;
     }
     FloatN load(const float* p) const {
-        Float4 row[kRows];
+        simd::Float4 row[kRows];
         for (int r = 0; r < kRows; ++r) __builtin_memcpy(&row[r], p + r * stride, sizeof row[r]);
         const auto top = __builtin_shufflevector(row[0], row[1], 0, 1, 2, 3, 4, 5, 6, 7);
         if constexpr (kRows == 2) {
@@ -158,18 +126,8 @@ struct StampAccess {
     }
 
 private:
-    static void storeRow(float* p, Float4 row) { __builtin_memcpy(p, &row, sizeof row); }
+    static void storeRow(float* p, simd::Float4 row) { __builtin_memcpy(p, &row, sizeof row); }
 };
-
-// v in every lane: a broadcast (FloatN{} + v is an addition the compiler must keep, as it turns
-// -0 into +0).
-template <class FloatN>
-inline FloatN splatFloat(float v) {
-    using IntN = decltype(FloatN{} < FloatN{});
-    return __builtin_shuffle(FloatN{v}, IntN{});
-}
-
-using Int4 = CoverageVectors<4>::Int;
 
 // The three edges' set-up in 32 bits, side by side in the lanes of one vector (edge k in lane k;
 // its vertices a = k + 1 and b = k + 2, mod 3), at the centre of pixel (x, y): edgeValuesAt's
@@ -179,7 +137,7 @@ using Int4 = CoverageVectors<4>::Int;
 // greater-or-equal. fillRuleBias is 0 where dy < 0, or dy == 0 and dx > 0, else -1, so that limit
 // is the test's mask (-1 or 0).
 struct EdgeSetup32 {
-    Int4 start, stepX, stepY, below;
+    simd::Int4 start, stepX, stepY, below;
 };
 
 inline EdgeSetup32 edgeSetup32(const TriangleSetup& t, int x, int y) {
@@ -192,16 +150,16 @@ inline EdgeSetup32 edgeSetup32(const TriangleSetup& t, int x, int y) {
     static_assert(offsetof(TriangleSetup, x) + 16 <= sizeof(TriangleSetup) &&
                   offsetof(TriangleSetup, y) + 16 <= sizeof(TriangleSetup));
     const char* setupBytes = reinterpret_cast<const char*>(&t);
-    Int4 vx, vy;
+    simd::Int4 vx, vy;
     __builtin_memcpy(&vx, setupBytes + offsetof(TriangleSetup, x), sizeof vx);
     __builtin_memcpy(&vy, setupBytes + offsetof(TriangleSetup, y), sizeof vy);
-    vx = __builtin_shufflevector(vx, Int4{}, 0, 1, 2, 4);
-    vy = __builtin_shufflevector(vy, Int4{}, 0, 1, 2, 4);
-    const Int4 ax = __builtin_shufflevector(vx, vx, 1, 2, 0, 3),
-               bx = __builtin_shufflevector(vx, vx, 2, 0, 1, 3),
-               ay = __builtin_shufflevector(vy, vy, 1, 2, 0, 3),
-               by = __builtin_shufflevector(vy, vy, 2, 0, 1, 3);
-    const Int4 dx = bx - ax, dy = by - ay;
+    vx = __builtin_shufflevector(vx, simd::Int4{}, 0, 1, 2, 4);
+    vy = __builtin_shufflevector(vy, simd::Int4{}, 0, 1, 2, 4);
+    const simd::Int4 ax = __builtin_shufflevector(vx, vx, 1, 2, 0, 3),
+                     bx = __builtin_shufflevector(vx, vx, 2, 0, 1, 3),
+                     ay = __builtin_shufflevector(vy, vy, 1, 2, 0, 3),
+                     by = __builtin_shufflevector(vy, vy, 2, 0, 1, 3);
+    const simd::Int4 dx = bx - ax, dy = by - ay;
     return {dx * (py - ay) - dy * (px - ax), -(dy * kScale), dx * kScale,
             (dy < 0) | ((dy == 0) & (dx > 0))};
 }
@@ -209,10 +167,10 @@ inline EdgeSetup32 edgeSetup32(const TriangleSetup& t, int x, int y) {
 // Lane K of a four-lane vector in all N lanes (a permute, not a trip through a general
 // register).
 template <int N, int K>
-inline typename CoverageVectors<N>::Int laneOf(Int4 v) {
+inline typename simd::Lanes<N>::Int laneOf(simd::Int4 v) {
     if constexpr (N == 16)
         // (GCC builds the sixteen-lane shuffle through the stack: a store and a load that stall.)
-        return reinterpret_cast<typename CoverageVectors<N>::Int>(_mm512_maskz_broadcastd_epi32(
+        return reinterpret_cast<typename simd::Lanes<N>::Int>(_mm512_maskz_broadcastd_epi32(
             0xffff, reinterpret_cast<__m128i>(__builtin_shufflevector(v, v, K, K, K, K))));
     else if constexpr (N == 8)
         return __builtin_shufflevector(v, v, K, K, K, K, K, K, K, K);
@@ -230,8 +188,8 @@ inline void forEachEdge(F&& f) {
 
 // One bit per lane (movmskps): a horizontal test in one instruction.
 template <int N>
-inline int laneBits(typename CoverageVectors<N>::Int mask) {
-    using FloatN = typename CoverageVectors<N>::Float;
+inline int laneBits(typename simd::Lanes<N>::Int mask) {
+    using FloatN = typename simd::Lanes<N>::Float;
     if constexpr (N == 16)
         return static_cast<int>(_mm512_movepi32_mask(reinterpret_cast<__m512i>(mask)));
     else if constexpr (N == 8)

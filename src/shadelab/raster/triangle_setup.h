@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "shadelab/core/simd.h"
+
 namespace shadelab {
 
 // Sub-pixel precision of vertex positions: 1/256 of a pixel.
@@ -76,25 +78,24 @@ __attribute__((always_inline)) inline PixelRect triangleBounds(const FixedVertex
     // three-way, to branches on the vertices' order, which a mesh's triangles mispredict.
     static_assert(kSubpixelScale == 1 << kSubpixelBits);
     static_assert(sizeof(FixedVertex) == 16 && offsetof(FixedVertex, y) == 4);
-    typedef std::int32_t Lanes4 __attribute__((vector_size(16)));
     constexpr std::int32_t kScale = kSubpixelScale, kHalf = kScale / 2;
     auto load = [](const FixedVertex& v) {
-        Lanes4 lanes;
+        simd::Int4 lanes;
         __builtin_memcpy(&lanes, &v, sizeof lanes);
         return lanes;
     };
-    auto minOf = [](Lanes4 p, Lanes4 q) { return p < q ? p : q; };
-    auto maxOf = [](Lanes4 p, Lanes4 q) { return p > q ? p : q; };
-    const Lanes4 va = load(a), vb = load(b), vc = load(c);
+    auto minOf = [](simd::Int4 p, simd::Int4 q) { return p < q ? p : q; };
+    auto maxOf = [](simd::Int4 p, simd::Int4 q) { return p > q ? p : q; };
+    const simd::Int4 va = load(a), vb = load(b), vc = load(c);
     // min x, min y, max x, max y: rounded up to the first pixel centre inside, and down to the
     // last, plus one.
-    Lanes4 rect =
+    simd::Int4 rect =
         __builtin_shufflevector(minOf(minOf(va, vb), vc), maxOf(maxOf(va, vb), vc), 0, 1, 4, 5);
-    rect =
-        ((rect + Lanes4{kScale - 1 - kHalf, kScale - 1 - kHalf, -kHalf, -kHalf}) >> kSubpixelBits) +
-        Lanes4{0, 0, 1, 1};
-    const Lanes4 view = {viewport.x0, viewport.y0, viewport.x1, viewport.y1};
-    const Lanes4 isLow = {-1, -1, 0, 0};
+    rect = ((rect + simd::Int4{kScale - 1 - kHalf, kScale - 1 - kHalf, -kHalf, -kHalf}) >>
+            kSubpixelBits) +
+           simd::Int4{0, 0, 1, 1};
+    const simd::Int4 view = {viewport.x0, viewport.y0, viewport.x1, viewport.y1};
+    const simd::Int4 isLow = {-1, -1, 0, 0};
     rect = isLow ? maxOf(rect, view) : minOf(rect, view);
     return {rect[0], rect[1], rect[2], rect[3]};
 }

@@ -17,24 +17,6 @@
 
 namespace shadelab::detail {
 
-template <int N>
-struct VertexVectors;
-template <>
-struct VertexVectors<4> {
-    using Float = lanes::Float4;
-    using Int = lanes::Int4;
-};
-template <>
-struct VertexVectors<8> {
-    using Float = lanes::Float8;
-    using Int = lanes::Int8;
-};
-template <>
-struct VertexVectors<16> {
-    using Float = lanes::Float16;
-    using Int = lanes::Int16;
-};
-
 // Rows [0, rows) of a with each element in every lane.
 template <class F>
 inline void splatRows(const Mat4& a, int rows, F (*out)[4]) {
@@ -55,7 +37,7 @@ inline void transformRows(const F (*a)[4], const F (&v)[3], float w, F* out, int
 // alias them.
 template <int N>
 struct LaneConstants {
-    using F = typename VertexVectors<N>::Float;
+    using F = typename simd::Lanes<N>::Float;
     F view[3][4], clip[4][4], normal[3][4], plane[kClipPlaneCount][4];
 
     explicit LaneConstants(const VertexLanesJob& job) {
@@ -79,7 +61,7 @@ inline __m128 quarter(V v, int h) {
     if constexpr (sizeof(V) == 16) {
         return reinterpret_cast<__m128>(v);
     } else {
-        lanes::Float4 q;
+        simd::Float4 q;
         std::memcpy(&q, reinterpret_cast<const char*>(&v) + 16 * h, 16);
         return reinterpret_cast<__m128>(q);
     }
@@ -154,8 +136,8 @@ inline void interleaveThreePairs(const __m512 (&src)[3], __m512 (&out)[3]) {
 
 // Six values of sixteen vertices stored vertex by vertex (AVX-512 only): as pairs, (c0, c1),
 // (c2, c3), (c4, c5), three pairs a vertex.
-inline void storeSixPerVertex16(const lanes::Float16 (&c)[6], float* out) {
-    auto ps = [](lanes::Float16 v) { return reinterpret_cast<__m512>(v); };
+inline void storeSixPerVertex16(const simd::Float16 (&c)[6], float* out) {
+    auto ps = [](simd::Float16 v) { return reinterpret_cast<__m512>(v); };
     __m512 pairs[3][2];
     for (int q = 0; q < 3; ++q) interleave16(ps(c[2 * q]), ps(c[2 * q + 1]), pairs[q]);
     for (int h = 0; h < 2; ++h) {
@@ -209,9 +191,9 @@ inline void componentsOf(const Vec3* v, F (&out)[3]) {
 
 template <int N>
 inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std::size_t end) {
-    using F = typename VertexVectors<N>::Float;
-    using I = typename VertexVectors<N>::Int;
-    typedef double Double4 __attribute__((vector_size(32)));
+    using F = typename simd::Lanes<N>::Float;
+    using I = typename simd::Lanes<N>::Int;
+    using simd::Double4;
     static_assert(sizeof(FixedVertex) == 16 && sizeof(Vec3) == 12);
     const LaneConstants<N> m(job);
     const float width = static_cast<float>(job.width), height = static_cast<float>(job.height);
@@ -245,15 +227,15 @@ inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std
         const I inside = codes == 0;
         auto snapQuarter = [&](F pixels, int h) {
             pixels = inside ? pixels : F{};
-            lanes::Float4 q;
+            simd::Float4 q;
             std::memcpy(&q, reinterpret_cast<const char*>(&pixels) + 16 * h, 16);
             Double4 scaled =
                 __builtin_convertvector(q, Double4) * static_cast<double>(kSubpixelScale);
             // scaled < 0 exactly where pixels < 0; tested on the floats, since SSE2 compares a
             // four-double vector one lane at a time.
-            const lanes::Float4 half = q < 0.0f ? lanes::Float4{} - 0.5f : lanes::Float4{} + 0.5f;
+            const simd::Float4 half = q < 0.0f ? simd::Float4{} - 0.5f : simd::Float4{} + 0.5f;
             Double4 rounded = scaled + __builtin_convertvector(half, Double4);
-            return __builtin_convertvector(rounded, lanes::Int4);  // truncation, as the cast
+            return __builtin_convertvector(rounded, simd::Int4);  // truncation, as the cast
         };
 
         F unit[3] = {};
@@ -267,9 +249,9 @@ inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std
         }
         if constexpr (N == 16) {
             auto ps = [](auto v) { return reinterpret_cast<__m512>(v); };
-            lanes::Int16 fx, fy;
+            simd::Int16 fx, fy;
             for (int h = 0; h < 4; ++h) {
-                const lanes::Int4 qx = snapQuarter(sx, h), qy = snapQuarter(sy, h);
+                const simd::Int4 qx = snapQuarter(sx, h), qy = snapQuarter(sy, h);
                 std::memcpy(reinterpret_cast<char*>(&fx) + 16 * h, &qx, 16);
                 std::memcpy(reinterpret_cast<char*>(&fy) + 16 * h, &qy, 16);
             }
@@ -305,7 +287,7 @@ inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std
         // each lane's values one by one takes more shuffles than the arithmetic above.
         for (int h = 0; h < N / 4; ++h) {
             const std::size_t at = i + 4 * static_cast<std::size_t>(h);
-            const lanes::Int4 fx = snapQuarter(sx, h), fy = snapQuarter(sy, h);
+            const simd::Int4 fx = snapQuarter(sx, h), fy = snapQuarter(sy, h);
             __m128 screen[4] = {reinterpret_cast<__m128>(fx), reinterpret_cast<__m128>(fy),
                                 quarter(sz, h), quarter(invW, h)};
             _MM_TRANSPOSE4_PS(screen[0], screen[1], screen[2], screen[3]);
@@ -322,7 +304,7 @@ inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std
                 const F varyings[6] = {p[0], p[1], p[2], unit[0], unit[1], unit[2]};
                 storeSixPerVertex(varyings, h, job.phongVaryings + at * 6);
             }
-            lanes::Int4 words;  // each under 256
+            simd::Int4 words;  // each under 256
             std::memcpy(&words, reinterpret_cast<const char*>(&codes) + 16 * h, 16);
             const __m128i w = reinterpret_cast<__m128i>(words);
             const std::int32_t packed =
@@ -335,7 +317,7 @@ inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std
 
 template <int N>
 inline void gouraudLanes(const GouraudLanesJob& job, std::size_t first, std::size_t end) {
-    using F = typename VertexVectors<N>::Float;
+    using F = typename simd::Lanes<N>::Float;
     constexpr int G = 2;  // vectors lit together (each light's tests made once for both)
     constexpr std::size_t kStep = G * N;
     F viewMatrix[3][4], normalMatrix[3][4];

@@ -16,11 +16,11 @@ namespace shadelab::detail {
 // with AVX-512, 8 with AVX2, 4 with SSE2 (GCC lowers vectors wider than the unit badly, the
 // comparisons one lane at a time).
 #if ILLUMINATE_BATCH_LANES == 16
-using KernelLanes = lanes::Float16;
+using KernelLanes = simd::Float16;
 #elif ILLUMINATE_BATCH_LANES == 8
-using KernelLanes = lanes::Float8;
+using KernelLanes = simd::Float8;
 #else
-using KernelLanes = lanes::Float4;
+using KernelLanes = simd::Float4;
 #endif
 constexpr int kKernelWidth = sizeof(KernelLanes) / sizeof(float);
 
@@ -70,7 +70,7 @@ constexpr int kStreamGroups = ILLUMINATE_BATCH_LANES == 16 ? 4 : 8;
 __attribute__((flatten)) void ILLUMINATE_STREAM_NAME(const PreparedLighting& lighting,
                                                      const IlluminationStream& stream) {
     using F = KernelLanes;
-    using I = lanes::IntOf<F>;
+    using I = simd::IntOf<F>;
     const std::uint32_t count = stream.count;
     const float* const planes[6] = {stream.positionView[0], stream.positionView[1],
                                     stream.positionView[2], stream.normalView[0],

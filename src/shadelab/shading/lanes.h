@@ -1,6 +1,6 @@
-// The arithmetic the illumination model is written in, for one lane (float) or eight or sixteen
-// lanes (GCC vector extensions; the compiler splits a vector wider than the unit into halves). The
-// model is one template instantiated for both, so the scalar reference and the SIMD fast path
+// The arithmetic the illumination model is written in, for one lane (float) or 4, 8 or 16 lanes
+// (the vector types of core/simd.h; the compiler splits a vector wider than the unit into halves).
+// The model is one template instantiated for both, so the scalar reference and the SIMD fast path
 // perform the very same IEEE operations in the same order and produce the same bits. Only +, -, *,
 // /, sqrt, comparisons, selects, integer conversions and bit casts are used: each is exactly
 // rounded (or exact) in scalar and vector form alike.
@@ -11,58 +11,20 @@
 #include <cstdint>
 #include <cstring>
 
-// The eight-lane functions are inline and never cross a translation unit boundary by value,
-// so the note that their ABI depends on -mavx does not apply.
-#pragma GCC diagnostic ignored "-Wpsabi"
+#include "shadelab/core/simd.h"
 
 namespace shadelab::lanes {
 
-typedef float Float4 __attribute__((vector_size(16)));
-typedef std::int32_t Int4 __attribute__((vector_size(16)));
-typedef float Float8 __attribute__((vector_size(32)));
-typedef std::int32_t Int8 __attribute__((vector_size(32)));
-typedef float Float16 __attribute__((vector_size(64)));
-typedef std::int32_t Int16 __attribute__((vector_size(64)));
-
-template <class F>
-struct Traits;
-template <>
-struct Traits<float> {
-    using Int = std::int32_t;
-    using Mask = bool;
-};
-template <>
-struct Traits<Float4> {
-    using Int = Int4;
-    using Mask = Int4;
-};
-template <>
-struct Traits<Float8> {
-    using Int = Int8;
-    using Mask = Int8;
-};
-template <>
-struct Traits<Float16> {
-    using Int = Int16;
-    using Mask = Int16;
-};
-template <class F>
-using IntOf = typename Traits<F>::Int;
-template <class F>
-using MaskOf = typename Traits<F>::Mask;
-
-// v in every lane, exactly as the scalar path has it: a broadcast (F{} + v was an addition the
-// compiler had to keep, one more instruction per splat of a value it cannot see, and it turned
-// -0 into +0).
-template <class F>
-inline F splat(float v) {
-    if constexpr (std::is_same_v<F, float>) {
-        return v;
-    } else {
-        using I = typename Traits<F>::Int;
-        return __builtin_shuffle(F{v}, I{});
-    }
-}
+// The lane types and broadcasts of core/simd.h, by their names in the model's arithmetic.
+using simd::Float16;
+using simd::Float4;
+using simd::Float8;
+using simd::Int16;
+using simd::Int4;
+using simd::Int8;
+using simd::IntOf;
+using simd::MaskOf;
+using simd::splat;
 
 inline float select(bool m, float a, float b) { return m ? a : b; }
 inline Float4 select(Int4 m, Float4 a, Float4 b) { return m ? a : b; }
