@@ -1,7 +1,8 @@
 // Coverage and depth of one triangle within one tile, several pixels at a time, for the tiled
 // pipeline, which shades each pixel as it passes the depth test, as the reference rasterizer
-// does: flat and Gouraud pixels get their colour in the tile's colour planes, Phong pixels are
-// appended with their interpolated varyings to a stream that is lit in batches. Bit for bit what
+// does: a pixel whose colour is known then (flat, Gouraud) gets it in the tile's colour planes,
+// any other (Phong) is appended with its interpolated varyings to a stream that is lit in
+// batches. Bit for bit what
 // rasterizeTriangle does pixel by pixel: the same exact edge values, the same fill
 // rule, the same float barycentrics and depth, the same depth test; only the arithmetic is laid out
 // in vectors (GCC vector extensions): four lanes with SSE2, the baseline of every x86-64, eight
@@ -18,6 +19,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "shadelab/core/kernels.h"
+#include "shadelab/core/simd.h"
 #include "shadelab/raster/rasterizer.h"
 
 namespace shadelab {
@@ -42,29 +45,31 @@ struct TriangleColours {
     WeightMode mode = WeightMode::Perspective;
 };
 
-// Where the Phong kernel appends the pixels that pass: each one's index in the tile
-// (y - y0) * stride + (x - x0) and its six varyings, one plane each, triangle after triangle (a
+// Where the varyings kernel appends the pixels that pass: each one's index in the tile
+// (y - y0) * stride + (x - x0) and its K varyings, one plane each, triangle after triangle (a
 // triangle's own pixels, each once, in an order of the kernel's). Whole vectors are stored, so
 // the planes need room for count + the pixels of clipRect + 16 entries.
+template <int K>
 struct PixelStream {
-    static constexpr int kVaryings = 6;
     std::uint32_t* pixel;
-    float* varyings[kVaryings];
+    float* varyings[K];
     std::uint32_t count = 0;
 };
 
+template <int K>
 struct TileStreamTarget {
     float* depth;        // stride x stride pixels, as TileColourTarget's
     int x0, y0, stride;  // stride a multiple of 8
-    PixelStream* stream;
+    PixelStream<K>* stream;
 };
 
-// The varyings a Phong triangle interpolates: its input vertices' six each (eye-space position
-// and normal), with weights in mode; negateNormal: a back face lit on both sides.
+// The varyings a triangle interpolates: its input vertices' K each, with weights in mode;
+// negate: those from the kernel's kNegatedFrom on are negated (Phong's normal, for a back face
+// lit on both sides).
 struct TriangleVaryings {
     const float* vertex[3] = {nullptr, nullptr, nullptr};
     WeightMode mode = WeightMode::Perspective;
-    bool negateNormal = false;
+    bool negate = false;
 };
 
 // Whether every edge value t can reach within its bounding box, widened by sixteen pixels each
@@ -73,18 +78,17 @@ struct TriangleVaryings {
 inline bool edgeValuesFit32Bits(const TriangleSetup& t) {
     // In vector lanes, with no branch: GCC compiled the scalar three-way min and max to
     // branches on the vertices' order, which a mesh's triangles mispredict.
-    typedef std::int32_t Lanes4 __attribute__((vector_size(16)));
     static_assert(offsetof(TriangleSetup, x) + 16 <= sizeof(TriangleSetup) &&
                   offsetof(TriangleSetup, y) + 16 <= sizeof(TriangleSetup));
     auto span = [&](std::size_t offset) {
-        Lanes4 v;
+        simd::Int4 v;
         __builtin_memcpy(&v, reinterpret_cast<const char*>(&t) + offset, sizeof v);
         v = __builtin_shufflevector(v, v, 0, 1, 2, 0);  // the three coordinates, the first again
-        const Lanes4 b = __builtin_shufflevector(v, v, 1, 2, 0, 1),
-                     c = __builtin_shufflevector(v, v, 2, 0, 1, 2);
-        auto maxOf = [](Lanes4 p, Lanes4 q) { return p > q ? p : q; };
-        auto minOf = [](Lanes4 p, Lanes4 q) { return p < q ? p : q; };
-        const Lanes4 spans = maxOf(maxOf(v, b), c) - minOf(minOf(v, b), c);
+        const simd::Int4 b = __builtin_shufflevector(v, v, 1, 2, 0, 1),
+                         c = __builtin_shufflevector(v, v, 2, 0, 1, 2);
+        auto maxOf = [](simd::Int4 p, simd::Int4 q) { return p > q ? p : q; };
+        auto minOf = [](simd::Int4 p, simd::Int4 q) { return p < q ? p : q; };
+        const simd::Int4 spans = maxOf(maxOf(v, b), c) - minOf(minOf(v, b), c);
         return std::int64_t{spans[0]};  // under 2^24: the coordinates stay below 2^23
     };
     const std::int64_t spanX = span(offsetof(TriangleSetup, x)),
@@ -93,27 +97,24 @@ inline bool edgeValuesFit32Bits(const TriangleSetup& t) {
     return (spanX + kMargin) * (spanY + kMargin) < (std::int64_t{1} << 29);
 }
 
-// Rasterizes t within clipRect (inside the target's tile): for each covered pixel whose depth is
-// less than the stored one, stores the depth and the colour that colours gives it. Returns how
-// many pixels passed, as rasterizeTriangle does.
-using TileColourFn = std::uint64_t (*)(const TriangleSetup& t, const PixelRect& clipRect,
-                                       const TileColourTarget& target,
-                                       const TriangleColours& colours);
+// The kernels (their types in core/kernels.h). TileColourFn: rasterizes t within clipRect
+// (inside the target's tile): for each covered pixel whose depth is less than the stored one,
+// stores the depth and the colour that colours gives it. Returns how many pixels passed, as
+// rasterizeTriangle does. TileVaryingsFn<K, kNegatedFrom>: the same, appending the pixels that
+// pass and their K interpolated varyings to target.stream, those from kNegatedFrom on negated
+// where the triangle asks (a compile-time kNegatedFrom keeps the test out of the inner loop).
 
-// Rasterizes t within clipRect as TileColourFn does, appending the pixels that pass and their
-// interpolated varyings to target.stream.
-using TileVaryingsFn = std::uint64_t (*)(const TriangleSetup& t, const PixelRect& clipRect,
-                                         const TileStreamTarget& target,
-                                         const TriangleVaryings& varyings);
+// The varyings layouts the varyings kernels are built for (tile_coverage_{sse2,avx2,avx512}.cpp
+// instantiate them): those of the shaders whose pixel stage is LitInStream (Phong's: six, the
+// last three a normal).
+template <int K, int kNegatedFrom>
+constexpr bool kStreamKernelBuilt = K == 6 && kNegatedFrom == 3;
 
-// The implementations for this CPU (AVX-512, AVX2 or SSE2: see useAvx512CoverageKernels and
-// useAvx2Kernels), and the name of their instruction set.
-TileColourFn tileColourForThisCpu();
-TileVaryingsFn tileVaryingsForThisCpu();
+// The name of the coverage kernels' instruction set (kernels.coverageIsa).
 const char* tileCoverageIsa();
 
-// (Built with SHADELAB_FLOOR_NO_PIXEL_WORK, for bench/floor.sh only, they draw nothing: what a
-// frame costs without its pixels.)
+// The kernels for this CPU, from the kernel table. (Built with SHADELAB_FLOOR_NO_PIXEL_WORK, for
+// bench/floor.sh only, they draw nothing: what a frame costs without its pixels.)
 inline std::uint64_t rasterizeColourInTile(const TriangleSetup& t, const PixelRect& clipRect,
                                            const TileColourTarget& target,
                                            const TriangleColours& colours) {
@@ -121,20 +122,20 @@ inline std::uint64_t rasterizeColourInTile(const TriangleSetup& t, const PixelRe
     (void)t, (void)clipRect, (void)target, (void)colours;
     return 0;
 #else
-    static const TileColourFn chosen = tileColourForThisCpu();
-    return chosen(t, clipRect, target, colours);
+    return kernels.tileColour(t, clipRect, target, colours);
 #endif
 }
 
+template <int K, int kNegatedFrom>
 inline std::uint64_t rasterizeVaryingsInTile(const TriangleSetup& t, const PixelRect& clipRect,
-                                             const TileStreamTarget& target,
+                                             const TileStreamTarget<K>& target,
                                              const TriangleVaryings& varyings) {
 #ifdef SHADELAB_FLOOR_NO_PIXEL_WORK
     (void)t, (void)clipRect, (void)target, (void)varyings;
     return 0;
 #else
-    static const TileVaryingsFn chosen = tileVaryingsForThisCpu();
-    return chosen(t, clipRect, target, varyings);
+    static_assert(kStreamKernelBuilt<K, kNegatedFrom>, "a layout the kernel table has");
+    return kernels.tileVaryingsPositionNormal(t, clipRect, target, varyings);
 #endif
 }
 
@@ -143,14 +144,17 @@ std::uint64_t rasterizeColourInTileSse2(const TriangleSetup&, const PixelRect&,
                                         const TileColourTarget&, const TriangleColours&);
 std::uint64_t rasterizeColourInTileAvx2(const TriangleSetup&, const PixelRect&,
                                         const TileColourTarget&, const TriangleColours&);
-std::uint64_t rasterizeVaryingsInTileSse2(const TriangleSetup&, const PixelRect&,
-                                          const TileStreamTarget&, const TriangleVaryings&);
-std::uint64_t rasterizeVaryingsInTileAvx2(const TriangleSetup&, const PixelRect&,
-                                          const TileStreamTarget&, const TriangleVaryings&);
 std::uint64_t rasterizeColourInTileAvx512(const TriangleSetup&, const PixelRect&,
                                           const TileColourTarget&, const TriangleColours&);
+template <int K, int kNegatedFrom>
+std::uint64_t rasterizeVaryingsInTileSse2(const TriangleSetup&, const PixelRect&,
+                                          const TileStreamTarget<K>&, const TriangleVaryings&);
+template <int K, int kNegatedFrom>
+std::uint64_t rasterizeVaryingsInTileAvx2(const TriangleSetup&, const PixelRect&,
+                                          const TileStreamTarget<K>&, const TriangleVaryings&);
+template <int K, int kNegatedFrom>
 std::uint64_t rasterizeVaryingsInTileAvx512(const TriangleSetup&, const PixelRect&,
-                                            const TileStreamTarget&, const TriangleVaryings&);
+                                            const TileStreamTarget<K>&, const TriangleVaryings&);
 }  // namespace detail
 
 }  // namespace shadelab
