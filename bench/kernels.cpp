@@ -235,8 +235,7 @@ void oneTriangle(benchmark::State& state, Fn fn, float size) {
 // A tile kernel over the triangles of `tiles` dense tiles (denseTile) in turn, triangles per
 // second; the depth reset once per tile. One tile drawn again and again lets the branch
 // predictor learn its triangles' sequence, which no frame's tiles repeat: with 64 different
-// ones it cannot, as in a frame (the kernel took 39 ns a triangle of 4-pixel cells where it
-// took 30 with one tile, until its tests for small triangles were made fewer).
+// ones it cannot, as in a frame, so mispredicted branches in the kernel show here.
 template <class Tile, class Fn>
 void denseTriangles(benchmark::State& state, Fn fn, float size, unsigned tiles) {
     std::vector<std::vector<TriangleSetup>> triangles;
