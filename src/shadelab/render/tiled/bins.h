@@ -29,7 +29,9 @@ struct TileGrid {
 // One range of triangles after the front end: the store indices of its triangles in submission
 // order, and its tile bins in compressed rows: the triangles of tile t are
 // store[order[binStart[t] .. binStart[t + 1])].
-struct BinnedRange {
+// Each range is set up by one thread, which appends to its vectors and counts into its counters:
+// aligned to a cache line, so that no two threads' ranges share one wherever the heap puts them.
+struct alignas(64) BinnedRange {
     static constexpr std::uint32_t kSeveralTiles = ~std::uint32_t{0};
 
     // A triangle of the range: its store index, and its one tile or kSeveralTiles. Most
