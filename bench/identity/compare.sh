@@ -15,35 +15,35 @@ trap 'rm -rf "$work"' EXIT
 differences=0
 compared=0
 while read -r name args; do
-    [[ -z "$name" || "$name" == \#* ]] && continue
-    args=${args//\$BUNNY/$BUNNY}
-    eval "set -- $args"
-    "$old" render "$@" -o "$work/$name.old.png"
-    for isa in sse2 avx2 best; do
-        for threads in 1 3; do
-            out="$work/$name.$isa.$threads.png"
-            if [ "$isa" = best ]; then
-                env -u SHADELAB_ISA "$new" render "$@" --threads "$threads" -o "$out"
-            else
-                SHADELAB_ISA=$isa "$new" render "$@" --threads "$threads" -o "$out"
-            fi
-            compared=$((compared + 1))
-            if ! cmp -s "$work/$name.old.png" "$out"; then
-                echo "DIFFERENT: $name (SHADELAB_ISA=$isa, $threads threads)"
-                differences=$((differences + 1))
-            fi
-        done
+  [[ -z "$name" || "$name" == \#* ]] && continue
+  args=${args//\$BUNNY/$BUNNY}
+  eval "set -- $args"
+  "$old" render "$@" -o "$work/$name.old.png"
+  for isa in sse2 avx2 best; do
+    for threads in 1 3; do
+      out="$work/$name.$isa.$threads.png"
+      if [ "$isa" = best ]; then
+        env -u SHADELAB_ISA "$new" render "$@" --threads "$threads" -o "$out"
+      else
+        SHADELAB_ISA=$isa "$new" render "$@" --threads "$threads" -o "$out"
+      fi
+      compared=$((compared + 1))
+      if ! cmp -s "$work/$name.old.png" "$out"; then
+        echo "DIFFERENT: $name (SHADELAB_ISA=$isa, $threads threads)"
+        differences=$((differences + 1))
+      fi
     done
+  done
 done < bench/identity/cases.txt
 
 "$old" gallery -o "$work/gallery.old" >"$work/gallery.log" 2>&1 || { cat "$work/gallery.log"; exit 1; }
 "$new" gallery -o "$work/gallery.new" >"$work/gallery.log" 2>&1 || { cat "$work/gallery.log"; exit 1; }
 for f in "$work"/gallery.old/*; do
-    compared=$((compared + 1))
-    if ! cmp -s "$f" "$work/gallery.new/$(basename "$f")"; then
-        echo "DIFFERENT: gallery/$(basename "$f")"
-        differences=$((differences + 1))
-    fi
+  compared=$((compared + 1))
+  if ! cmp -s "$f" "$work/gallery.new/$(basename "$f")"; then
+    echo "DIFFERENT: gallery/$(basename "$f")"
+    differences=$((differences + 1))
+  fi
 done
 
 echo "$compared images compared, $differences different"
