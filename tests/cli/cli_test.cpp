@@ -119,6 +119,22 @@ TEST_F(Cli, MissingMeshIsAnInputError) {
     EXPECT_NE(r.err.find("nothing.obj"), std::string::npos);
 }
 
+TEST_F(Cli, Utf16MeshIsNamedAsUtf16AndAUtf8ByteOrderMarkIsSkipped) {
+    std::string ascii = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", wide = "\xFF\xFE";
+    for (char c : ascii) wide += std::string{c, '\0'};
+    write("wide.obj", wide);
+    RunResult r = run("render '" + path("wide.obj") + "' -o '" + path("a.png") + "'");
+    EXPECT_EQ(r.exitCode, 3);
+    EXPECT_EQ(r.err, "shadelab: error: " + path("wide.obj") +
+                         ": UTF-16 text; save it as UTF-8 or ASCII\n");
+    EXPECT_FALSE(fs::exists(path("a.png")));
+
+    // Without the first vertex the face would name a vertex the file lacks.
+    write("bom.obj", "\xEF\xBB\xBF" + ascii);
+    r = run("render '" + path("bom.obj") + "' --size 16x16 -o '" + path("a.png") + "'");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+}
+
 TEST_F(Cli, HugeImageIsRefusedAtOnceAsOverTheLimit) {
     RunResult r = run("render cube --size 100000x100000 -o '" + path("a.png") + "'");
     EXPECT_EQ(r.exitCode, 5) << r.err;

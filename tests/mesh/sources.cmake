@@ -7,4 +7,5 @@ list(APPEND SHADELAB_TEST_SOURCES
   mesh/ply_reader_test.cpp
   mesh/primitives_test.cpp
   mesh/stl_reader_test.cpp
+  mesh/text_encoding_test.cpp
 )

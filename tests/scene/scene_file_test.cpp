@@ -336,6 +336,35 @@ TEST(SceneFile, SyntaxErrorReportsLineAndColumn) {
     EXPECT_EQ(failure.message.rfind("scene.toml:1:11: ", 0), 0u) << failure.message;
 }
 
+TEST(SceneFile, AUtf8ByteOrderMarkIsSkipped) {
+    Scene scene = parseSceneToml(
+        "\xEF\xBB\xBF"
+        "ambient = 0.5\n[[object]]\nmesh = \"cube\"\n",
+        "bom.toml");
+    EXPECT_EQ(scene.ambient, Vec3(0.5f, 0.5f, 0.5f));
+    // Line and column numbers count from the first character after the mark.
+    Failure failure = parseFailure(
+        "\xEF\xBB\xBF"
+        "ambient = = 1\n");
+    EXPECT_EQ(failure.message.rfind("scene.toml:1:11: ", 0), 0u) << failure.message;
+}
+
+TEST(SceneFile, Utf16TextIsNamedAsSuch) {
+    std::string ascii = "ambient = 0.5\n[[object]]\nmesh = \"cube\"\n";
+    std::string little = "\xFF\xFE", big;
+    for (char c : ascii) {
+        little += c;
+        little += '\0';
+        big += '\0';
+        big += c;
+    }
+    for (const std::string& text : {little, big}) {
+        Failure failure = parseFailure(text, "wide.toml");
+        EXPECT_EQ(failure.kind, ErrorKind::Input);
+        EXPECT_EQ(failure.message, "wide.toml: UTF-16 text; save it as UTF-8 or ASCII");
+    }
+}
+
 TEST(SceneFile, SceneWithoutObjectsIsAnError) {
     Failure failure = parseFailure("ambient = 1\n", "empty.toml");
     EXPECT_EQ(failure.kind, ErrorKind::Input);

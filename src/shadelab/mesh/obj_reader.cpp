@@ -6,6 +6,7 @@
 #include <cstring>
 #include <vector>
 
+#include "shadelab/core/text_encoding.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/reader_support.h"
 
@@ -392,6 +393,7 @@ TriangleMesh ObjParser::parse() {
 }  // namespace
 
 TriangleMesh readObj(std::string_view text, const std::string& path) {
+    rejectUtf16(text, path);
     return ObjParser(text, path).parse();
 }
 

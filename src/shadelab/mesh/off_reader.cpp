@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "shadelab/core/text_encoding.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/reader_support.h"
 
@@ -195,6 +196,7 @@ TriangleMesh OffParser::parse() {
 }  // namespace
 
 TriangleMesh readOff(std::string_view text, const std::string& path) {
+    rejectUtf16(text, path);
     return OffParser(text, path).parse();
 }
 

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <vector>
 
+#include "shadelab/core/text_encoding.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/ply_format.h"
 #include "shadelab/mesh/reader_support.h"
@@ -543,6 +544,7 @@ TriangleMesh PlyParser::parse() {
 }  // namespace
 
 TriangleMesh readPly(std::string_view bytes, const std::string& path) {
+    rejectUtf16(bytes, path);
     return PlyParser(bytes, path).parse();
 }
 

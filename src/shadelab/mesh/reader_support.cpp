@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "shadelab/core/error.h"
+#include "shadelab/core/text_encoding.h"
 
 namespace shadelab::detail {
 
@@ -117,7 +118,9 @@ bool parseInteger(std::string_view token, std::int64_t& value) {
 
 TextScanner::TextScanner(std::string_view text, char commentChar, bool backslashContinuation)
     : begin_(text.data()),
-      p_(text.data()),
+      // Past a byte-order mark, which would otherwise glue itself to the first token; offsets
+      // stay counted from the start of the file.
+      p_(withoutUtf8ByteOrderMark(text).data()),
       end_(text.data() + text.size()),
       comment_(commentChar),
       continuation_(backslashContinuation) {}

@@ -147,7 +147,8 @@ inline bool isTokenDelimiter(char c) {
 void adviseHugePages(const void* data, std::size_t bytes);
 
 // Walks a text token by token, one line at a time, counting lines for error messages. Blanks
-// are space, tab, CR, VT and FF; a line ends at '\n'. The text must outlive the scanner.
+// are space, tab, CR, VT and FF; a line ends at '\n'. A UTF-8 byte-order mark at the start is
+// skipped. The text must outlive the scanner.
 class TextScanner {
 public:
     // commentChar starts a comment that runs to the end of the line ('\0': the format has

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <vector>
 
+#include "shadelab/core/text_encoding.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/reader_support.h"
 
@@ -270,13 +271,17 @@ bool beginsWithSolid(std::string_view bytes) {
 }  // namespace
 
 TriangleMesh readStl(std::string_view bytes, const std::string& path) {
-    bool solid = beginsWithSolid(bytes);
+    bool solid = beginsWithSolid(withoutUtf8ByteOrderMark(bytes));
+    bool exactSize = false;
     if (bytes.size() >= kBinaryHeaderBytes) {
         auto count =
             loadUint32LittleEndian(reinterpret_cast<const unsigned char*>(bytes.data()) + 80);
-        bool exactSize =
-            kBinaryHeaderBytes + std::uint64_t(count) * kBinaryFacetBytes == bytes.size();
-        if (exactSize || !solid) return readBinaryStl(bytes, path);
+        exactSize = kBinaryHeaderBytes + std::uint64_t(count) * kBinaryFacetBytes == bytes.size();
+    }
+    // A binary STL's header is free-form: only a size that does not fit one makes it text.
+    if (!exactSize && !solid) rejectUtf16(bytes, path);
+    if (bytes.size() >= kBinaryHeaderBytes && (exactSize || !solid)) {
+        return readBinaryStl(bytes, path);
     }
     if (!solid) {
         throwAtByte(path, 0,

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "shadelab/core/error.h"
+#include "shadelab/core/text_encoding.h"
 #include "shadelab/core/text_parse.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/scene/light_settings.h"
@@ -343,6 +344,9 @@ private:
 
 Scene parseSceneToml(std::string_view text, const std::string& pathForMessages) {
     SceneReader reader(pathForMessages);
+    rejectUtf16(text, pathForMessages);
+    // The pre-scan would refuse a byte-order mark as a non-ASCII character outside a string.
+    text = withoutUtf8ByteOrderMark(text);
     detail::preScanToml(text, pathForMessages);
     toml::table root;
     try {
