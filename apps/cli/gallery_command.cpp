@@ -78,7 +78,6 @@ int runGalleryCommand(const std::vector<std::string>& args) {
         double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::fprintf(stderr, "%6.2f s  %s/%s.png\n", s, outputDir.c_str(), name.c_str());
     });
-    if (entries.empty()) throw Error(ErrorKind::Usage, "gallery: no figure matches '" + only + "'");
     std::fprintf(stderr, "wrote %zu figures and %s/index.html\n", entries.size(),
                  outputDir.c_str());
     return 0;

@@ -52,21 +52,10 @@ int runViewCommand(const std::vector<std::string>& args) {
     std::optional<Script> script;
     if (!command.scriptPath.empty()) script = loadScript(command.scriptPath);
 
-    ViewerState state;
-    try {
-        std::vector<TriangleMesh> meshes = loadSceneMeshes(command.scene);
-        state = ViewerState(command.scene, std::move(meshes));
-    } catch (const Error& e) {
-        if (e.kind() != ErrorKind::Input && e.kind() != ErrorKind::Limit) throw;
-        // A mesh that does not load leaves the window open, empty, with the message in the
-        // panel, where another file can be opened.
-        std::cerr << "shadelab view: " << e.what() << "\n";
-        Scene empty = command.scene;
-        empty.objects.clear();
-        state = ViewerState(empty, {});
-        state.status = e.what();
-        state.statusIsError = true;
-    }
+    // A mesh that does not load ends the command before any window opens, with render's
+    // message and exit code; a file opened from the window later reports in the panel.
+    std::vector<TriangleMesh> meshes = loadSceneMeshes(command.scene);
+    ViewerState state(command.scene, std::move(meshes));
     return runViewerWindow(state, script ? &*script : nullptr);
 }
 

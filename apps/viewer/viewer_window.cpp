@@ -400,6 +400,16 @@ int runViewerWindow(ViewerState& state, const Script* script) {
         reportNoWindow("no display (SDL found only its " + driver + " video driver)");
         return kExitNoDisplay;
     }
+    // A --size larger than the screen would open a window reaching past its edges: the image is
+    // scaled down to fit the display's usable area (without docks and panels), and rendered at
+    // the size it is shown at, as after any resize.
+    SDL_Rect usable{};
+    if (SDL_GetDisplayUsableBounds(0, &usable) == 0) {
+        ImageSize fitted = imageSizeWithinBounds(state.imageWidth(), state.imageHeight(),
+                                                 kPanelWidth, usable.w, usable.h);
+        if (fitted.width != state.imageWidth() || fitted.height != state.imageHeight())
+            state.setImageSize(fitted.width, fitted.height);
+    }
     resources.window = SDL_CreateWindow("Shadelab", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
                                         state.imageWidth() + kPanelWidth, state.imageHeight(),
                                         SDL_WINDOW_RESIZABLE);

@@ -275,5 +275,18 @@ TEST(GalleryCommand, WritesTheFiguresAndAnIndex) {
     EXPECT_EQ(runCli("gallery -o '" + dir.string() + "' --only nothing").exitCode, 2);
 }
 
+TEST(GalleryCommand, AnOnlyThatMatchesNothingWritesNothing) {
+    fs::path dir = fs::path(::testing::TempDir()) / "gallery_only_nothing";
+    fs::remove_all(dir);
+    CliRun r = runCli("gallery -o '" + dir.string() + "' --only zzz");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("no figure matches 'zzz'"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir));
+    fs::create_directories(dir);
+    EXPECT_EQ(runCli("gallery -o '" + dir.string() + "' --only zzz").exitCode, 2);
+    EXPECT_TRUE(fs::is_empty(dir));
+    fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace shadelab

@@ -92,6 +92,18 @@ TEST(ViewerScript, SetStepsChangeTheState) {
     EXPECT_TRUE(state.overlays.vertexNormals);
 }
 
+TEST(ViewerScript, ColoursTakeThreeWordsOrCommas) {
+    ViewerState state = sphereState();
+    Renderer renderer;
+    run(state, renderer,
+        "set material color 1 0.5 0.25\nset background 0.1,0.2,0.3\n"
+        "set light 0 diffuse 0.5 0.25 1\nset ambient 0.2 0.3 0.4\n");
+    EXPECT_EQ(state.scene.objects[0].material.color, (Vec3{1, 0.5f, 0.25f}));
+    EXPECT_EQ(state.scene.options.background, (Vec3{0.1f, 0.2f, 0.3f}));
+    EXPECT_EQ(state.scene.lights[0].diffuse, (Vec3{0.5f, 0.25f, 1}));
+    EXPECT_EQ(state.scene.ambient, (Vec3{0.2f, 0.3f, 0.4f}));
+}
+
 TEST(ViewerScript, DragLightMovesItsMarkerByThePixels) {
     ViewerState state = sphereState();
     Renderer renderer;

@@ -59,6 +59,22 @@ bool sameBytes(const Image& a, const Image& b) {
     return a.width == b.width && a.height == b.height && a.pixels == b.pixels;
 }
 
+TEST(ViewerWindowSize, AnImageTooLargeForTheScreenIsScaledDownKeepingItsAspect) {
+    ImageSize fits = imageSizeWithinBounds(800, 600, 380, 1600, 900);
+    EXPECT_EQ(fits.width, 800);
+    EXPECT_EQ(fits.height, 600);
+    // 1920 + 380 is wider than 1600: the image gets the 1220 pixels beside the panel.
+    ImageSize wide = imageSizeWithinBounds(1920, 1080, 380, 1600, 900);
+    EXPECT_EQ(wide.width, 1220);
+    EXPECT_EQ(wide.height, 686);
+    ImageSize tall = imageSizeWithinBounds(1000, 2000, 380, 1600, 900);
+    EXPECT_EQ(tall.width, 450);
+    EXPECT_EQ(tall.height, 900);
+    ImageSize tiny = imageSizeWithinBounds(1000, 1000, 380, 300, 200);
+    EXPECT_EQ(tiny.width, 1);
+    EXPECT_EQ(tiny.height, 1);
+}
+
 TEST_F(ViewerStateTest, StateToTomlToStateGivesTheSameScene) {
     ViewerState state = sphereState();
     std::string text = sceneToToml(state.toScene());

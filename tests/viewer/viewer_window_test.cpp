@@ -210,6 +210,33 @@ TEST(ViewerWindow, ScriptedSessionUnderXvfbChangesTheImageAsEachStepSays) {
     EXPECT_EQ(testing::readWholeFile(f("rerender.png")), testing::readWholeFile(f("final.png")));
 }
 
+TEST(ViewerWindow, ASizeLargerThanTheScreenGivesAWindowThatFitsIt) {
+    const std::string xvfbRun = SHADELAB_XVFB_RUN;
+    ASSERT_FALSE(xvfbRun.empty()) << "xvfb-run was not found when CMake ran";
+    ScratchDir dir("viewer_fit_screen");
+    std::string script =
+        dir.write("fit.txt", "screenshot window " + dir.file("window.png") + "\nscreenshot image " +
+                                 dir.file("image.png") + "\nquit\n");
+    std::string asan = std::getenv("ASAN_OPTIONS") ? std::getenv("ASAN_OPTIONS") : "";
+    ScopedEnv asanOptions("ASAN_OPTIONS", asan + (asan.empty() ? "" : ":") + "detect_leaks=0");
+    testing::CliLimits limits;
+    limits.hangSeconds = 90;
+    CliRun run =
+        testing::runProgram({xvfbRun, "-a", "-s", "-screen 0 1024x768x24", SHADELAB_CLI_PATH,
+                             "view", "cube", "--size", "1920x1080", "--script", script},
+                            dir.path(), limits);
+    ASSERT_TRUE(run.exited) << run.err;
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    Image window = readPng(dir.file("window.png"));
+    EXPECT_LE(window.width, 1024);
+    EXPECT_LE(window.height, 768);
+    // The image fills the area beside the panel, rendered at the size shown, 16:9 as asked.
+    Image image = readPng(dir.file("image.png"));
+    EXPECT_EQ(image.height, window.height);
+    EXPECT_LT(image.width, window.width);
+    EXPECT_NEAR(static_cast<double>(image.width) / image.height, 1920.0 / 1080.0, 0.01);
+}
+
 TEST(ViewerWindow, WithoutADisplayPrintsOneClearLineAndExitsWith7) {
     ScratchDir dir("viewer_headless");
     ScopedEnv display("DISPLAY", std::nullopt);
@@ -221,6 +248,22 @@ TEST(ViewerWindow, WithoutADisplayPrintsOneClearLineAndExitsWith7) {
     EXPECT_EQ(testing::lineCount(run.err), 1) << run.err;
     EXPECT_EQ(run.err.rfind("shadelab view: cannot open a window: ", 0), 0u) << run.err;
     EXPECT_NE(run.err.find("shadelab render"), std::string::npos);
+}
+
+TEST(ViewerWindow, MissingMeshExitsWith3BeforeAnyWindowWithRendersMessage) {
+    ScratchDir dir("viewer_missing_mesh");
+    // Without a display, reaching the window would exit with 7.
+    ScopedEnv display("DISPLAY", std::nullopt);
+    ScopedEnv wayland("WAYLAND_DISPLAY", std::nullopt);
+    ScopedEnv driver("SDL_VIDEODRIVER", std::nullopt);
+    std::string missing = dir.file("missing.obj");
+    CliRun view = testing::runCli({"view", missing}, dir.path());
+    ASSERT_TRUE(view.exited);
+    EXPECT_EQ(view.exitCode, 3) << view.err;
+    CliRun render = testing::runCli({"render", missing, "-o", dir.file("a.png")}, dir.path());
+    EXPECT_EQ(render.exitCode, 3);
+    EXPECT_EQ(view.err, render.err);
+    EXPECT_NE(view.err.find(missing), std::string::npos) << view.err;
 }
 
 TEST(ViewerWindow, BadScriptLineStopsBeforeTheWindowWithFileAndLine) {

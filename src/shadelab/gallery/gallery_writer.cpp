@@ -1,6 +1,7 @@
 // The gallery's files: composed figure PNGs (atomic writes) and index.html.
 #include "shadelab/gallery/gallery_writer.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "shadelab/core/error.h"
@@ -68,12 +69,20 @@ std::string galleryIndexHtml(const std::vector<GalleryEntry>& entries,
 std::vector<GalleryEntry> writeGallery(const std::string& dir, const GalleryOptions& options,
                                        const std::string& only, const std::string& sceneLinkPrefix,
                                        const std::function<void(const std::string&)>& progress) {
+    auto matches = [&](const FigureSpec& spec) {
+        return only.empty() || spec.name.find(only) != std::string::npos;
+    };
+    // Checked before anything is written, so that a mistyped name leaves the folder untouched.
+    const std::vector<FigureSpec>& figures = galleryFigures();
+    if (std::none_of(figures.begin(), figures.end(), matches))
+        throw Error(ErrorKind::Usage,
+                    "gallery: no figure matches '" + only + "' (see 'shadelab gallery --list')");
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) throw Error(ErrorKind::Output, dir + ": cannot create the folder: " + ec.message());
     std::vector<GalleryEntry> entries;
-    for (const FigureSpec& spec : galleryFigures()) {
-        if (!only.empty() && spec.name.find(only) == std::string::npos) continue;
+    for (const FigureSpec& spec : figures) {
+        if (!matches(spec)) continue;
         Figure figure = spec.make(options);
         writePng(composeFigure(figure),
                  (std::filesystem::path(dir) / (spec.name + ".png")).string());

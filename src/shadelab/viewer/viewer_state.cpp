@@ -327,4 +327,13 @@ bool ViewerState::key(char key) {
     }
 }
 
+ImageSize imageSizeWithinBounds(int width, int height, int panelWidth, int boundsWidth,
+                                int boundsHeight) {
+    const double scale = std::min({1.0, static_cast<double>(boundsWidth - panelWidth) / width,
+                                   static_cast<double>(boundsHeight) / height});
+    if (scale >= 1.0) return {width, height};
+    return {std::max(1, static_cast<int>(width * scale)),
+            std::max(1, static_cast<int>(height * scale))};
+}
+
 }  // namespace shadelab

@@ -12,6 +12,7 @@
 #include "shadelab/image/image.h"
 #include "shadelab/mesh/triangle_mesh.h"
 #include "shadelab/render/renderer.h"
+#include "shadelab/scene/parameter_table.h"
 #include "shadelab/scene/scene.h"
 #include "shadelab/viewer/orbit_camera.h"
 #include "shadelab/viewer/overlay_drawing.h"
@@ -130,5 +131,12 @@ private:
     mutable NormalMethod geometryNormals_ = NormalMethod::Auto;
     mutable float geometryCreaseDeg_ = -1;
 };
+
+// The image size, in pixels, of a window that shows the image beside a panel panelWidth wide
+// within boundsWidth x boundsHeight (a display's usable area): width x height where that fits,
+// else both sides scaled down by one factor, so that the view keeps its aspect ratio. At least
+// 1 x 1.
+ImageSize imageSizeWithinBounds(int width, int height, int panelWidth, int boundsWidth,
+                                int boundsHeight);
 
 }  // namespace shadelab
