@@ -18,16 +18,18 @@ namespace shadelab {
 namespace {
 
 constexpr const char* kMeshHelp =
-    "usage: shadelab mesh check MESH [--tolerance R] [--list N] [--strict]\n"
+    "usage: shadelab mesh check MESH [--tolerance R] [--list N] [--strict] [--allow-open]\n"
     "       shadelab mesh repair MESH -o OUT.obj|OUT.ply [--tolerance R]\n"
     "check prints counts, bounds, degenerate triangles, duplicate vertices, boundary and\n"
     "non-manifold edges, inconsistent winding and T-junctions (a vertex on an edge it is not\n"
     "part of), each with positions. repair welds duplicates, removes degenerate triangles,\n"
     "splits triangles at T-junctions and makes the winding consistent, says what it changed,\n"
-    "and writes OBJ or PLY by the output's extension (atomically).\n"
+    "and writes OBJ or PLY by the output's extension (atomically). Boundary edges (holes) are a\n"
+    "problem for a closed mesh, which check expects (but for the plane primitive).\n"
     "  --tolerance R   distances below R times the bounding-box diagonal are zero [1e-5]\n"
     "  --list N        problems listed per kind                               [10]\n"
-    "  --strict        check exits with 6 when it finds a problem\n";
+    "  --strict        check exits with 6 when it finds a problem\n"
+    "  --allow-open    boundary edges are no problem: the mesh is an open surface\n";
 
 }  // namespace
 
@@ -69,6 +71,8 @@ int runMeshCommand(const std::vector<std::string>& args) {
             listed = static_cast<std::size_t>(number(0, 1e9));
         } else if (a == "--strict") {
             strict = true;
+        } else if (a == "--allow-open") {
+            options.allowOpen = true;
         } else if (!a.empty() && a[0] == '-') {
             throw Error(ErrorKind::Usage, "mesh " + action + ": unknown option '" + a + "'");
         } else if (input.empty()) {
@@ -79,6 +83,9 @@ int runMeshCommand(const std::vector<std::string>& args) {
     }
     if (input.empty()) throw Error(ErrorKind::Usage, "mesh " + action + ": no MESH given");
     TriangleMesh mesh = loadMesh(input);
+    // The plane primitive is an open surface by design; every other one is closed.
+    if (isPrimitiveSpec(input) && input.substr(0, input.find(':')) == "plane")
+        options.allowOpen = true;
     if (action == "check") {
         auto start = std::chrono::steady_clock::now();
         MeshReport report = checkMesh(mesh, options);

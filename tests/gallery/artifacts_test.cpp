@@ -54,8 +54,9 @@ TEST(GalleryMeshes, TheTJunctionMeshHasExactlyItsThreeTJunctions) {
     MeshReport r = checkMesh(makeTJunctionMesh());
     ASSERT_EQ(r.tJunctions.size(), 3u);
     for (const TJunction& t : r.tJunctions) EXPECT_EQ(makeTJunctionMesh().positions[t.vertex].x, 0);
-    EXPECT_TRUE(checkMesh(makeMachFacets()).clean());
-    EXPECT_TRUE(checkMesh(makeCorrugatedSheet(true)).clean());
+    // Both are open surfaces by design.
+    EXPECT_TRUE(checkMesh(makeMachFacets(), {.allowOpen = true}).clean());
+    EXPECT_TRUE(checkMesh(makeCorrugatedSheet(true), {.allowOpen = true}).clean());
 }
 
 TEST(GalleryFigures, FlatShadingStepsAndThePerceivedCurveOvershootsAtEveryEdge) {
@@ -151,7 +152,7 @@ TEST(GalleryFigures, AreaWeightingErrsMostAndAngleWeightingWinsAtTheFans) {
     ASSERT_EQ(f.sections.size(), 3u);
     ASSERT_EQ(f.sections[2].panels.size(), 8u);
     TriangleMesh cap = makeIrregularCap();
-    EXPECT_TRUE(checkMesh(cap).clean());
+    EXPECT_TRUE(checkMesh(cap, {.allowOpen = true}).clean());  // a cap is open
     NormalErrors mean = capNormalErrors(cap, NormalMethod::Mean);
     NormalErrors area = capNormalErrors(cap, NormalMethod::Area);
     NormalErrors angle = capNormalErrors(cap, NormalMethod::Angle);
@@ -232,6 +233,24 @@ TEST(MeshCommand, CheckListsTheTJunctionsWithPositions) {
     EXPECT_EQ(runCli("mesh check /no/such.obj").exitCode, 3);
 }
 
+TEST(MeshCommand, HolesAreAProblemUnlessOpenSurfacesAreAllowed) {
+    const std::string holed = "/usr/share/assimp/models/STL/sphereWithHole.stl";
+    if (!fs::exists(holed)) GTEST_SKIP() << holed << " not installed (assimp-testmodels)";
+    CliRun r = runCli("mesh check '" + holed + "' --strict");
+    EXPECT_EQ(r.exitCode, 6) << r.out;
+    EXPECT_NE(r.out.find("boundary edges: 9\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("the surface is open (9 boundary edges)"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("no problems found"), std::string::npos) << r.out;
+    r = runCli("mesh check '" + holed + "' --strict --allow-open");
+    EXPECT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_NE(r.out.find("no problems found"), std::string::npos) << r.out;
+    // The plane primitive is open by design; the flat sheet of T-junctions is not accepted
+    // as open for its T-junctions.
+    r = runCli("mesh check plane:4 --strict");
+    EXPECT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_EQ(runCli("mesh check '" + tjunctionObj() + "' --strict --allow-open").exitCode, 6);
+}
+
 TEST(MeshCommand, RepairWritesAMeshThatPassesCheck) {
     fs::path out = fs::path(::testing::TempDir()) / "repaired_tjunction.ply";
     fs::remove(out);
@@ -239,9 +258,10 @@ TEST(MeshCommand, RepairWritesAMeshThatPassesCheck) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("split T-junctions: 3"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("after repair: 12 vertices"), std::string::npos) << r.out;
-    MeshReport after = checkMesh(loadMesh(out.string()));
+    // The T-junction mesh is a flat open sheet: repair does not close it.
+    MeshReport after = checkMesh(loadMesh(out.string()), {.allowOpen = true});
     EXPECT_TRUE(after.clean());
-    CliRun again = runCli("mesh check '" + out.string() + "' --strict");
+    CliRun again = runCli("mesh check '" + out.string() + "' --strict --allow-open");
     EXPECT_EQ(again.exitCode, 0) << again.out;
     EXPECT_EQ(runCli("mesh repair '" + tjunctionObj() + "' -o x.stl").exitCode, 2);
     EXPECT_EQ(runCli("mesh repair '" + tjunctionObj() + "' -o '" + tjunctionObj() + "'").exitCode,

@@ -71,9 +71,23 @@ TEST(MeshCheck, ClosedMeshesWithoutTJunctionsAreClean) {
         EXPECT_TRUE(r.boundaryEdges.empty()) << spec;
         EXPECT_TRUE(r.tJunctions.empty()) << spec;
     }
-    MeshReport plane = checkMesh(makePlane(10));
-    EXPECT_TRUE(plane.clean());
-    EXPECT_EQ(plane.boundaryEdges.size(), 40u);
+}
+
+TEST(MeshCheck, BoundaryEdgesAreAProblemUnlessOpenSurfacesAreAllowed) {
+    TriangleMesh m = makePlane(10);
+    MeshReport closed = checkMesh(m);
+    EXPECT_EQ(closed.boundaryEdges.size(), 40u);
+    EXPECT_FALSE(closed.clean());
+    EXPECT_NE(formatMeshReport(closed, m).find(
+                  "the surface is open (40 boundary edges): a closed mesh has none; "
+                  "--allow-open accepts open surfaces"),
+              std::string::npos)
+        << formatMeshReport(closed, m);
+    MeshReport open = checkMesh(m, {.allowOpen = true});
+    EXPECT_EQ(open.boundaryEdges.size(), 40u);
+    EXPECT_TRUE(open.clean());
+    EXPECT_NE(formatMeshReport(open, m).find("no problems found (an open surface, as allowed)"),
+              std::string::npos);
 }
 
 TEST(MeshCheck, ReportsDegenerateNonManifoldAndInconsistentWinding) {
@@ -101,7 +115,8 @@ TEST(MeshRepair, OutputPassesCheckAndKeepsTheSurface) {
     TriangleMesh repaired = repairMesh(m, &report);
     EXPECT_EQ(report.weldedVertices, 7u);
     EXPECT_EQ(report.tJunctionsSplit, expected);
-    MeshReport r = checkMesh(repaired);
+    // An open surface (the unit square), as the input was.
+    MeshReport r = checkMesh(repaired, {.allowOpen = true});
     EXPECT_TRUE(r.clean()) << formatMeshReport(r, repaired);
     // The surface is still the unit square: total area 1.
     double area = 0;

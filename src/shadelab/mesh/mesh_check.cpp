@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <unordered_map>
 
+#include "shadelab/mesh/reader_support.h"
+
 namespace shadelab {
 
 using detail::collectEdgeUses;
@@ -187,6 +189,7 @@ MeshReport checkMesh(const TriangleMesh& mesh, const MeshCheckOptions& options) 
     r.triangleCount = mesh.triangles.size();
     r.bounds = computeBounds(mesh);
     r.tolerance = meshTolerance(mesh, options);
+    r.openAllowed = options.allowOpen;
     std::vector<bool> referenced(mesh.positions.size(), false);
     for (const Triangle& t : mesh.triangles)
         for (std::uint32_t v : t) referenced[v] = true;
@@ -285,9 +288,25 @@ std::string formatMeshReport(const MeshReport& r, const TriangleMesh& mesh, std:
         std::snprintf(where, sizeof where, " at t = %.3f", static_cast<double>(t.t));
         return vertexText(t.vertex) + " on " + edgeText({t.a, t.b, 0}) + where;
     });
-    out += r.clean() ? "no problems found\n"
-                     : "problems found: run 'shadelab mesh repair' to fix duplicates, degenerate "
-                       "triangles, winding and T-junctions\n";
+    const bool open = !r.boundaryEdges.empty();
+    if (r.clean()) {
+        out += open ? "no problems found (an open surface, as allowed)\n" : "no problems found\n";
+        return out;
+    }
+    out += "problems found:\n";
+    if (open && !r.openAllowed) {
+        // Repair does not fill holes: the message says what the edges mean instead.
+        out += "  the surface is open (" +
+               detail::countOf(static_cast<std::int64_t>(r.boundaryEdges.size()), "boundary edge",
+                               "boundary edges") +
+               "): a closed mesh has none; --allow-open accepts open surfaces\n";
+    }
+    if (!r.degenerateTriangles.empty() || !r.duplicateVertices.empty() ||
+        !r.inconsistentEdges.empty() || !r.tJunctions.empty()) {
+        out +=
+            "  run 'shadelab mesh repair' to fix duplicates, degenerate triangles, winding "
+            "and T-junctions\n";
+    }
     return out;
 }
 

@@ -21,6 +21,9 @@ struct MeshCheckOptions {
     // Two positions closer than this times the bounding-box diagonal are the same point, and a
     // vertex closer than this to an edge lies on it.
     float relativeTolerance = 1e-5f;
+    // Boundary edges (holes, an open surface such as a plane) are expected rather than a
+    // problem: a closed mesh has none, and checking one is the default.
+    bool allowOpen = false;
 };
 
 struct MeshEdge {
@@ -50,10 +53,13 @@ struct MeshReport {
     std::vector<MeshEdge> nonManifoldEdges;   // used by more than two
     std::vector<MeshEdge> inconsistentEdges;  // two triangles traverse it the same way
     std::vector<TJunction> tJunctions;
+    bool openAllowed = false;  // MeshCheckOptions::allowOpen: boundary edges are no problem
 
+    // No problem found: boundary edges count as one unless open surfaces were allowed.
     bool clean() const {
         return degenerateTriangles.empty() && duplicateVertices.empty() &&
-               nonManifoldEdges.empty() && inconsistentEdges.empty() && tJunctions.empty();
+               (openAllowed || boundaryEdges.empty()) && nonManifoldEdges.empty() &&
+               inconsistentEdges.empty() && tJunctions.empty();
     }
 };
 
