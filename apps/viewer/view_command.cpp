@@ -16,7 +16,8 @@ std::string viewHelpText() {
 
 Opens a window with the rendered image and a panel that changes every parameter live.
 Takes the options of 'shadelab render' (see 'shadelab render --help') except -o, --stats,
---show-tjunctions; --size is the image size (the window's image area).
+--show-tjunctions; --size is the image size (the window's image area), scaled down
+keeping its aspect ratio where the window would not fit the screen.
 
 Mouse (on the image)
   left drag              orbit about the target; on a light's marker: move that light in
