@@ -104,5 +104,11 @@ TEST_F(TextEncoding, Utf16FilesAreNamedWithOrWithoutAByteOrderMark) {
     }
 }
 
+TEST_F(TextEncoding, AssimpsUtf16BigEndianBoxIsNamedAsUtf16) {
+    const std::string box = "/usr/share/assimp/models/OBJ/box_UTF16BE.obj";
+    if (!fs::exists(box)) GTEST_SKIP() << box << " not installed (assimp-testmodels)";
+    EXPECT_EQ(loadError(box), box + ": UTF-16 text; save it as UTF-8 or ASCII");
+}
+
 }  // namespace
 }  // namespace shadelab
