@@ -21,6 +21,7 @@
 #include "cli/mesh_command.h"
 #include "cli/render_options.h"
 #include "shadelab/core/error.h"
+#include "shadelab/core/output_file.h"
 #include "shadelab/gallery/overlay.h"
 #include "shadelab/image/png_io.h"
 #include "shadelab/mesh/mesh_loader.h"
@@ -49,6 +50,7 @@ double millisecondsSince(Clock::time_point start) {
 // would destroy the user's data.
 void refuseOverwritingInputs(const RenderCommand& command) {
     namespace fs = std::filesystem;
+    if (command.outputPath == kStandardOutputPath) return;
     std::vector<std::string> inputs;
     if (!command.scenePath.empty()) inputs.push_back(command.scenePath);
     for (const SceneObject& object : command.scene.objects)

@@ -8,7 +8,7 @@
 #include <iostream>
 
 #include "shadelab/core/error.h"
-#include "shadelab/image/png_io.h"
+#include "shadelab/core/output_file.h"
 #include "shadelab/mesh/mesh_check.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/mesh_repair.h"
@@ -99,14 +99,16 @@ int runMeshCommand(const std::vector<std::string>& args) {
     TriangleMesh repaired = repairMesh(mesh, &changes, options);
     std::string text =
         formatMeshForPath(repaired, output, "repaired by shadelab mesh repair from " + input);
-    writeFileAtomically(output, text.data(), text.size());
-    std::cout << input << " -> " << output << "\n" << formatRepairReport(changes);
+    writeOutputFile(output, text.data(), text.size());
+    // With the mesh on standard output, the report goes to standard error.
+    std::ostream& report = output == kStandardOutputPath ? std::cerr : std::cout;
+    report << input << " -> " << output << "\n" << formatRepairReport(changes);
     MeshReport after = checkMesh(repaired, options);
-    std::cout << "after repair: " << after.vertexCount << " vertices, " << after.triangleCount
-              << " triangles, " << after.tJunctions.size() << " T-junctions, "
-              << after.duplicateVertices.size() << " duplicate vertices, "
-              << after.degenerateTriangles.size() << " degenerate triangles, "
-              << after.inconsistentEdges.size() << " inconsistent edges\n";
+    report << "after repair: " << after.vertexCount << " vertices, " << after.triangleCount
+           << " triangles, " << after.tJunctions.size() << " T-junctions, "
+           << after.duplicateVertices.size() << " duplicate vertices, "
+           << after.degenerateTriangles.size() << " degenerate triangles, "
+           << after.inconsistentEdges.size() << " inconsistent edges\n";
     return 0;
 }
 

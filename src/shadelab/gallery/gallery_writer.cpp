@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "shadelab/core/error.h"
+#include "shadelab/core/output_file.h"
 #include "shadelab/image/png_io.h"
 
 namespace shadelab {
@@ -81,8 +82,7 @@ std::vector<GalleryEntry> writeGallery(const std::string& dir, const GalleryOpti
         if (progress) progress(spec.name);
     }
     std::string html = galleryIndexHtml(entries, sceneLinkPrefix);
-    writeFileAtomically((std::filesystem::path(dir) / "index.html").string(), html.data(),
-                        html.size());
+    writeOutputFile((std::filesystem::path(dir) / "index.html").string(), html.data(), html.size());
     return entries;
 }
 

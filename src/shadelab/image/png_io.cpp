@@ -1,15 +1,12 @@
-// The PNG encoder (ISA-L's igzip, in parallel strips) and the libpng decoder behind png_io.h, with
-// atomic file replacement.
+// The PNG encoder (ISA-L's igzip, in parallel strips) and the libpng decoder behind png_io.h; the
+// file itself is written by core/output_file.h.
 #include "shadelab/image/png_io.h"
 
 #include <isa-l/igzip_lib.h>
 #include <png.h>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +17,7 @@
 #include <vector>
 
 #include "shadelab/core/error.h"
+#include "shadelab/core/output_file.h"
 #include "shadelab/core/parallel.h"
 
 namespace shadelab {
@@ -223,63 +221,14 @@ EncodedPng encodePng(const Image& image, const std::string& path, int threads) {
     return png;
 }
 
-struct FilePiece {
-    const void* data;
-    std::size_t size;
-};
-
-// Writes the pieces in order to a temporary file beside path, then renames it over path.
-void writePiecesAtomically(const std::string& path, const std::vector<FilePiece>& pieces) {
-    std::string temp = path + ".tmp.XXXXXX";
-    std::vector<char> name(temp.begin(), temp.end());
-    name.push_back('\0');
-    int fd = mkstemp(name.data());
-    if (fd < 0) failOutput(path, std::strerror(errno));
-    auto writePiece = [&](const FilePiece& piece) {
-        const char* p = static_cast<const char*>(piece.data);
-        std::size_t left = piece.size;
-        while (left > 0) {
-            ssize_t n = ::write(fd, p, left);
-            if (n < 0 && errno == EINTR) continue;
-            if (n <= 0) {
-                int err = errno;
-                ::close(fd);
-                std::remove(name.data());
-                failOutput(path, std::strerror(err));
-            }
-            p += n;
-            left -= static_cast<std::size_t>(n);
-        }
-    };
-    for (const FilePiece& piece : pieces) writePiece(piece);
-    // mkstemp creates the file 0600; give it the usual permissions of a new file.
-    mode_t mask = umask(0);
-    umask(mask);
-    fchmod(fd, 0666 & ~mask);
-    if (::close(fd) != 0) {
-        int err = errno;
-        std::remove(name.data());
-        failOutput(path, std::strerror(err));
-    }
-    if (std::rename(name.data(), path.c_str()) != 0) {
-        int err = errno;
-        std::remove(name.data());
-        failOutput(path, std::strerror(err));
-    }
-}
-
 }  // namespace
-
-void writeFileAtomically(const std::string& path, const void* data, std::size_t size) {
-    writePiecesAtomically(path, {{data, size}});
-}
 
 void writePng(const Image& image, const std::string& path, int threads) {
     const EncodedPng png = encodePng(image, path, threads);
-    std::vector<FilePiece> pieces = {{png.head.data(), png.head.size()}};
+    std::vector<OutputPiece> pieces = {{png.head.data(), png.head.size()}};
     for (const Strip& strip : png.strips) pieces.push_back({strip.out, strip.size});
     pieces.push_back({png.tail.data(), png.tail.size()});
-    writePiecesAtomically(path, pieces);
+    writeOutputFile(path, pieces);
 }
 
 Image readPng(const std::string& path) {

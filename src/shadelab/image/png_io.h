@@ -1,6 +1,6 @@
-// PNG reading and writing through libpng. Writing is atomic: the image goes to a temporary file
-// in the destination's folder, which is renamed over the destination only once it is complete,
-// so a failed or interrupted run leaves any previous file intact.
+// PNG reading (libpng) and writing. The file is written by writeOutputFile (core/output_file.h):
+// "-" is standard output, links are followed, special files are written in place, and a regular
+// file is replaced atomically.
 #pragma once
 
 #include <string>
@@ -16,8 +16,5 @@ void writePng(const Image& image, const std::string& path, int threads = 0);
 // Reads an 8-bit RGB or RGBA PNG (alpha dropped, palette and grey expanded). Throws
 // Error(Input) naming the path on failure.
 Image readPng(const std::string& path);
-
-// Writes bytes to path atomically (temporary file + rename); throws Error(Output).
-void writeFileAtomically(const std::string& path, const void* data, std::size_t size);
 
 }  // namespace shadelab

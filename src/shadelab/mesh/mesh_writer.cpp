@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "shadelab/core/error.h"
+#include "shadelab/core/output_file.h"
 
 namespace shadelab {
 namespace {
@@ -75,7 +76,7 @@ std::string formatMeshForPath(const TriangleMesh& mesh, const std::string& path,
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext == ".obj") return formatObj(mesh, comment);
+    if (ext == ".obj" || path == kStandardOutputPath) return formatObj(mesh, comment);
     if (ext == ".ply") return formatPly(mesh, comment);
     throw Error(ErrorKind::Usage,
                 path + ": cannot write '" + ext + "' meshes (the output must end in .obj or .ply)");

@@ -1,6 +1,6 @@
 // Mesh files as text: Wavefront OBJ and ASCII PLY, which every reader of mesh_loader.h reads back
 // to the same positions and triangles (floats are written in the shortest form that reads back
-// exactly). The caller writes the text (atomically: image/png_io.h's writeFileAtomically), since
+// exactly). The caller writes the text (core/output_file.h's writeOutputFile), since
 // the mesh layer does no file output.
 #pragma once
 
@@ -16,8 +16,8 @@ std::string formatObj(const TriangleMesh& mesh, const std::string& comment = "")
 // ASCII PLY 1.0 with float x, y, z and uchar/uint vertex_indices lists.
 std::string formatPly(const TriangleMesh& mesh, const std::string& comment = "");
 
-// The format for path's extension (.obj or .ply, case-insensitive); throws Error(Usage) for any
-// other extension.
+// The format for path's extension (.obj or .ply, case-insensitive; OBJ for "-", standard output);
+// throws Error(Usage) for any other extension.
 std::string formatMeshForPath(const TriangleMesh& mesh, const std::string& path,
                               const std::string& comment = "");
 

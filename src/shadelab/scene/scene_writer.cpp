@@ -3,10 +3,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "shadelab/core/error.h"
+#include "shadelab/core/output_file.h"
 #include "shadelab/core/text_parse.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/scene/parameter_table.h"
@@ -193,10 +193,7 @@ void saveSceneFile(const Scene& scene, const std::string& path) {
         if (!meshError && !relative.empty()) object.mesh = relative.generic_string();
     }
     std::string text = sceneToToml(copy);
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) throw Error(ErrorKind::Output, path + ": cannot write the scene file");
+    writeOutputFile(path, text.data(), text.size());
 }
 
 }  // namespace shadelab
