@@ -63,6 +63,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 # ISA-L's igzip compresses the PNG encoder's strips (src/shadelab/image/png_io.cpp).
 pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
+# libjpeg-turbo writes JPEG output (src/shadelab/image/image_file.cpp); the tests decode it.
+pkg_check_modules(JPEG REQUIRED IMPORTED_TARGET libjpeg)
 
 # Each layer lists its own sources (src/shadelab/<layer>/sources.cmake), so the tree shows the
 # pipeline and a change to one layer touches one list. The core library is the pipeline from
@@ -76,7 +78,7 @@ add_library(shadelab_lib STATIC ${SHADELAB_SOURCES})
 target_include_directories(shadelab_lib PUBLIC src)
 target_compile_options(shadelab_lib PRIVATE ${SHADELAB_WARNINGS})
 target_link_libraries(shadelab_lib PUBLIC PNG::PNG Threads::Threads PkgConfig::TOMLPP)
-target_link_libraries(shadelab_lib PRIVATE PkgConfig::ISAL)
+target_link_libraries(shadelab_lib PRIVATE PkgConfig::ISAL PkgConfig::JPEG)
 
 # Applications of the library, each a library of its own on top of shadelab_lib: the lecture's
 # figures (`shadelab gallery`, and the overlays `shadelab render` draws), and the viewer's state,

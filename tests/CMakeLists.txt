@@ -20,6 +20,8 @@ target_include_directories(shadelab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 # reference renderer of tools/gl_reference/.
 target_link_libraries(shadelab_tests PRIVATE shadelab_viewer shadelab_gallery shadelab_lib
   shadelab_gl_reference GTest::gtest GTest::gtest_main)
+# libjpeg decodes the JPEG output (image/image_file_test.cpp).
+target_link_libraries(shadelab_tests PRIVATE PkgConfig::JPEG)
 target_compile_definitions(shadelab_tests PRIVATE
   SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

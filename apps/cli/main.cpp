@@ -23,7 +23,7 @@
 #include "shadelab/core/error.h"
 #include "shadelab/core/output_file.h"
 #include "shadelab/gallery/overlay.h"
-#include "shadelab/image/png_io.h"
+#include "shadelab/image/image_file.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/render/renderer.h"
 #include "shadelab/scene/scene_schema.h"
@@ -90,6 +90,9 @@ int runRender(const std::vector<std::string>& args) {
         return 0;
     }
     refuseOverwritingInputs(command);
+    // Before anything is rendered, so that an unknown extension writes nothing.
+    const RenderOptions& options = command.scene.options;
+    const ImageFormat format = imageFormatForPath(command.outputPath, options.format);
     auto start = Clock::now();
     std::vector<TriangleMesh> meshes = loadSceneMeshes(command.scene);
     double loadMs = millisecondsSince(start);
@@ -103,7 +106,7 @@ int runRender(const std::vector<std::string>& args) {
         std::fprintf(stderr, "T-junctions marked: %zu\n", marked);
     }
     start = Clock::now();
-    writePng(image, command.outputPath);
+    writeImage(image, command.outputPath, format, options.jpegQuality);
     double writeMs = millisecondsSince(start);
     if (command.stats) printStats(stats, loadMs, renderMs, writeMs);
     return 0;

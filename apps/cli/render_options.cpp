@@ -339,7 +339,8 @@ std::string renderHelpText() {
     appendHelpLine(out, "  ", "--scene FILE.toml", "scene file (schema below)", "");
     appendHelpLine(out, "  ", "-o, --output FILE.png",
                    "image to write; required for render unless the scene", "");
-    appendHelpLine(out, "  ", "", "file sets output.file; - is standard output", "");
+    appendHelpLine(out, "  ", "", "file sets output.file; .png, .ppm, .jpg or .jpeg", "");
+    appendHelpLine(out, "  ", "", "(see --format); - is standard output", "");
     appendHelpLine(out, "  ", "--stats", "print the render counters afterwards", "");
     appendHelpLine(out, "  ", "--show-tjunctions",
                    "mark the meshes' T-junction vertices ('shadelab mesh check')", "");

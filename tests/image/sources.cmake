@@ -1,3 +1,4 @@
 list(APPEND SHADELAB_TEST_SOURCES
+  image/image_file_test.cpp
   image/png_io_test.cpp
 )

@@ -14,6 +14,7 @@ inline constexpr auto kSpecularModelChoices = namesOf(kSpecularModelNames);
 inline constexpr auto kCullModeChoices = namesOf(kCullModeNames);
 inline constexpr auto kRasterizerChoices = namesOf(kRasterizerNames);
 inline constexpr auto kLightKindChoices = namesOf(kLightKindNames);
+inline constexpr auto kImageFormatChoices = namesOf(kImageFormatNames);
 
 constexpr ParamAccess imageSize() {
     return {ParamOwner::Scene,
@@ -123,6 +124,25 @@ constexpr std::array kParameters{
               .hint = "R,G,B",
               .help = "background colour",
               .access = option<&RenderOptions::background>()},
+    // The viewer saves PNG whatever these say, so its script and panel leave them out.
+    Parameter{.table = "output",
+              .key = "format",
+              .flag = "--format",
+              .type = T::Choice,
+              .hint = "auto|png|ppm|jpeg",
+              .help = "image file format; auto takes it from the file's extension (PNG for -o -)",
+              .choices = kImageFormatChoices,
+              .access = choiceOption<&RenderOptions::format, kImageFormatNames>(),
+              .viewer = false},
+    Parameter{.table = "output",
+              .key = "quality",
+              .flag = "--quality",
+              .type = T::WholeNumber,
+              .hint = "Q",
+              .help = "JPEG quality",
+              .rule = kJpegQualityRule,
+              .access = option<&RenderOptions::jpegQuality>(),
+              .viewer = false},
 
     Parameter{.table = "render",
               .key = "shading",

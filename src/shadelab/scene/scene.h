@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "shadelab/core/image_format.h"
 #include "shadelab/core/vec_math.h"
 #include "shadelab/mesh/normals.h"
 #include "shadelab/scene/camera.h"
@@ -53,6 +54,8 @@ struct RenderOptions {
     int threads = 0;    // 0 = all cores
     TermMask terms;
     RasterizerKind rasterizer = RasterizerKind::Tiled;
+    ImageFormat format = ImageFormat::Auto;  // of the output file; Auto: from its extension
+    int jpegQuality = 90;                    // libjpeg's 1 to 100
 };
 
 struct Scene {

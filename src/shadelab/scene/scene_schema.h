@@ -48,6 +48,12 @@ inline constexpr std::array<NamedValue<RasterizerKind>, 2> kRasterizerNames{{
     {"tiled", RasterizerKind::Tiled},
     {"reference", RasterizerKind::Reference},
 }};
+inline constexpr std::array<NamedValue<ImageFormat>, 4> kImageFormatNames{{
+    {"auto", ImageFormat::Auto},
+    {"png", ImageFormat::Png},
+    {"ppm", ImageFormat::Ppm},
+    {"jpeg", ImageFormat::Jpeg},
+}};
 inline constexpr std::array<NamedValue<LightKind>, 3> kLightKindNames{{
     {"point", LightKind::Point},
     {"directional", LightKind::Directional},
@@ -123,6 +129,7 @@ constexpr int kMaxSsaa = 16;
 inline constexpr NumberRule kSsaaRule{1, kMaxSsaa};
 constexpr int kMaxThreads = 1024;
 inline constexpr NumberRule kThreadsRule{0, kMaxThreads};
+inline constexpr NumberRule kJpegQualityRule{1, 100};
 
 // The rule as the end of a sentence ("must be from 1 to 16", "must be at least 0", "must be
 // greater than 0 and less than 180") when value breaks it (NaN breaks every rule), else "".
