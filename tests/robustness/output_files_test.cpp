@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -151,6 +152,28 @@ TEST_F(OutputFiles, DashWritesTheImageToStandardOutput) {
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(r.out, referencePng());
     EXPECT_EQ(fs::exists("-"), dashFileBefore);
+}
+
+// /dev/stdout is a link to /proc/self/fd/1, whose own link text ("pipe:[1234]", or the file the
+// shell opened) is no path to write a temporary file beside. The tests name /proc/self/fd/1
+// itself: no regression can rename over that, as one could over the system's /dev/stdout.
+TEST_F(OutputFiles, TheStandardOutputDescriptorAsAFileNameIsWrittenInPlace) {
+    // The child's standard output is a regular file here (runCli's capture).
+    CliRun toFile = renderTo("/proc/self/fd/1");
+    EXPECT_EQ(toFile.exitCode, 0) << toFile.err;
+    EXPECT_EQ(toFile.out, referencePng());
+    EXPECT_TRUE(noTemporaryFilesUnder(scratch_.path()));
+    // And a pipe, as in `shadelab render ... -o /dev/stdout | display`.
+    const std::string command =
+        std::string(SHADELAB_CLI_PATH) + " render cube --size 24x16 -o /proc/self/fd/1 2>/dev/null";
+    FILE* pipe = ::popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string received;
+    char buffer[65536];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
+        received.append(buffer, n);
+    EXPECT_EQ(::pclose(pipe), 0);
+    EXPECT_EQ(received, referencePng());
 }
 
 TEST_F(OutputFiles, MeshRepairFollowsLinksAndWritesDashToStandardOutput) {

@@ -40,15 +40,38 @@ int writePieces(int fd, const std::vector<OutputPiece>& pieces) {
     return 0;
 }
 
-// A FIFO, a terminal or another device: opened and written as it is. O_TRUNC would be ignored by
-// them, and no temporary file can stand in for them.
-void writeInPlace(const std::string& shown, const std::string& target,
-                  const std::vector<OutputPiece>& pieces) {
-    int fd = ::open(target.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
-    if (fd < 0) failOutput(shown, std::strerror(errno));
+// A FIFO, a terminal, another device, or a descriptor of this process (/dev/stdout redirected to
+// a file, which is then truncated as the shell's `>` would): opened through the links and
+// written as it is; no temporary file can stand in for them. (FIFOs and devices ignore O_TRUNC.)
+void writeInPlace(const std::string& path, const std::vector<OutputPiece>& pieces) {
+    int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0) failOutput(path, std::strerror(errno));
     int err = writePieces(fd, pieces);
     if (::close(fd) != 0 && err == 0 && errno != EINTR) err = errno;
-    if (err != 0) failOutput(shown, std::strerror(err));
+    if (err != 0) failOutput(path, std::strerror(err));
+}
+
+struct LinkTarget {
+    std::string path;      // the last link's target, or path itself
+    bool viaProc = false;  // a link on the way is in /proc: a descriptor, not a file name
+};
+
+// Follows path's symbolic links one by one (the last component's too, even when its target does
+// not exist yet), as the kernel would, giving up after 40 (ELOOP).
+LinkTarget followLinks(const std::string& path) {
+    fs::path current = path;
+    bool viaProc = false;
+    for (int links = 0; links < 40; ++links) {
+        std::error_code ec;
+        if (!fs::is_symlink(fs::symlink_status(current, ec)) || ec) break;
+        fs::path target = fs::read_symlink(current, ec);
+        if (ec) break;
+        // The link's folder with its own links followed: /dev/fd/1 is /proc/self/fd/1.
+        const std::string folder = fs::weakly_canonical(fs::absolute(current).parent_path(), ec);
+        if (!ec && folder.rfind("/proc/", 0) == 0) viaProc = true;
+        current = target.is_absolute() ? target : current.parent_path() / target;
+    }
+    return {current.string(), viaProc};
 }
 
 // A regular file (target is the link-free path; shown is the path the user gave): a temporary
@@ -84,37 +107,32 @@ void replaceAtomically(const std::string& shown, const std::string& target,
 
 }  // namespace
 
-std::string resolveOutputPath(const std::string& path) {
-    fs::path current = path;
-    // As the kernel does, give up after 40 links (ELOOP).
-    for (int links = 0; links < 40; ++links) {
-        std::error_code ec;
-        if (!fs::is_symlink(fs::symlink_status(current, ec)) || ec) return current.string();
-        fs::path target = fs::read_symlink(current, ec);
-        if (ec) return current.string();
-        current = target.is_absolute() ? target : current.parent_path() / target;
-    }
-    return path;
-}
-
 void writeOutputFile(const std::string& path, const std::vector<OutputPiece>& pieces) {
     if (path == kStandardOutputPath) {
         int err = writePieces(STDOUT_FILENO, pieces);
         if (err != 0) failOutput(path, std::strerror(err));
         return;
     }
-    const std::string target = resolveOutputPath(path);
+    // stat follows every link, /proc's descriptor links too (their readlink text, such as
+    // "pipe:[1234]", is no path).
     struct stat info {};
-    if (::stat(target.c_str(), &info) != 0) {
-        if (errno != ENOENT) failOutput(path, std::strerror(errno));
-        replaceAtomically(path, target, nullptr, pieces);
-    } else if (S_ISDIR(info.st_mode)) {
-        failOutput(path, "it is a folder");
-    } else if (S_ISREG(info.st_mode)) {
-        replaceAtomically(path, target, &info, pieces);
+    const bool exists = ::stat(path.c_str(), &info) == 0;
+    if (!exists && errno != ENOENT) failOutput(path, std::strerror(errno));
+    if (exists && S_ISDIR(info.st_mode)) failOutput(path, "it is a folder");
+    const LinkTarget target = followLinks(path);
+    if ((exists && !S_ISREG(info.st_mode)) || target.viaProc) {
+        writeInPlace(path, pieces);
     } else {
-        writeInPlace(path, target, pieces);
+        replaceAtomically(path, target.path, exists ? &info : nullptr, pieces);
     }
+}
+
+bool isStreamOutput(const std::string& path) {
+    if (path == kStandardOutputPath) return true;
+    struct stat info {};
+    if (::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode) && !S_ISDIR(info.st_mode))
+        return true;
+    return followLinks(path).viaProc;
 }
 
 }  // namespace shadelab

@@ -19,9 +19,10 @@ struct OutputPiece {
     std::size_t size;
 };
 
-// Writes the pieces in order to path. A regular file is written to a temporary file in the
-// folder of the file itself (the link's target for a symbolic link), which takes the mode of the
-// file it replaces (a new file: 0666 less the umask) and is renamed over it once complete.
+// Writes the pieces in order to path. A stream (isStreamOutput) is opened and written as it is.
+// A regular file is written to a temporary file in the folder of the file itself (the link's
+// target for a symbolic link), which takes the mode of the file it replaces (a new file: 0666
+// less the umask) and is renamed over it once complete.
 // Throws Error(Output) naming the path ("standard output" for "-") on failure.
 void writeOutputFile(const std::string& path, const std::vector<OutputPiece>& pieces);
 
@@ -29,9 +30,9 @@ inline void writeOutputFile(const std::string& path, const void* data, std::size
     writeOutputFile(path, {{data, size}});
 }
 
-// The path of the file that writing to path writes: path with its symbolic links followed (the
-// last component too, even when its target does not exist yet); path itself when it is not a
-// link, or when the links loop.
-std::string resolveOutputPath(const std::string& path);
+// Whether path is written as a stream, in place rather than replaced: "-", an existing FIFO,
+// device or socket (after links), or a descriptor of this process reached through /proc
+// (/dev/stdout, /dev/fd/N), whatever it is open on.
+bool isStreamOutput(const std::string& path);
 
 }  // namespace shadelab

@@ -39,15 +39,6 @@ void onJpegError(j_common_ptr info) {
     std::longjmp(manager->jump, 1);
 }
 
-// An existing file, after links, that is neither a regular file nor a folder: a FIFO, a device
-// or a socket.
-bool isStream(const std::string& path) {
-    std::error_code ec;
-    const std::filesystem::file_status status = std::filesystem::status(path, ec);
-    return !ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
-           !std::filesystem::is_directory(status);
-}
-
 }  // namespace
 
 ImageFormat imageFormatForPath(const std::string& path, ImageFormat requested) {
@@ -60,7 +51,7 @@ ImageFormat imageFormatForPath(const std::string& path, ImageFormat requested) {
     if (ext == ".ppm") return ImageFormat::Ppm;
     if (ext == ".jpg" || ext == ".jpeg") return ImageFormat::Jpeg;
     // `-o /dev/stdout`, `-o /dev/null` or a FIFO: a stream, like "-", which PNG suits.
-    if (ext.empty() && isStream(path)) return ImageFormat::Png;
+    if (ext.empty() && isStreamOutput(path)) return ImageFormat::Png;
     if (ext.empty()) unknownFormat(path, "no extension to tell the image format by");
     unknownFormat(path, "cannot write '" + ext + "' images");
 }

@@ -12,9 +12,9 @@
 namespace shadelab {
 
 // The format to write path in: requested, unless it is Auto; then the extension's, matched
-// case-insensitively (.png, .ppm, .jpg, .jpeg); PNG for "-" and for a FIFO or a device without
-// an extension (/dev/stdout, /dev/null). Throws Error(Usage) naming the path for any other
-// extension or none.
+// case-insensitively (.png, .ppm, .jpg, .jpeg); PNG for "-" and for a stream without an
+// extension (isStreamOutput: /dev/stdout, /dev/null, a FIFO). Throws Error(Usage) naming the path
+// for any other extension or none.
 ImageFormat imageFormatForPath(const std::string& path, ImageFormat requested);
 
 // Writes image to path in format (not Auto); jpegQuality (1 to 100) is libjpeg's quality
