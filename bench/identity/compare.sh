@@ -4,6 +4,7 @@
 # Renders every line of cases.txt once with OLD, and with NEW under SHADELAB_ISA=sse2, avx2 and
 # the CPU's best, on 1 and 3 threads; renders `shadelab gallery` with both. Prints one line per
 # difference and exits 1 if there is any. A refactoring that "changes no pixel" passes this.
+# With KEEP=DIR, each differing pair is copied into DIR for a look.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 old=$(realpath "$1")
@@ -31,6 +32,10 @@ while read -r name args; do
       if ! cmp -s "$work/$name.old.png" "$out"; then
         echo "DIFFERENT: $name (SHADELAB_ISA=$isa, $threads threads)"
         differences=$((differences + 1))
+        if [ -n "${KEEP:-}" ]; then
+          mkdir -p "$KEEP"
+          cp "$work/$name.old.png" "$out" "$KEEP/"
+        fi
       fi
     done
   done
