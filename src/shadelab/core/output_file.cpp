@@ -74,6 +74,13 @@ LinkTarget followLinks(const std::string& path) {
     return {current.string(), viaProc};
 }
 
+// Whether a path is written in place: an existing file that is not a regular file or a folder
+// (after links), or a descriptor of this process reached through /proc.
+bool isStream(const struct stat* existing, const LinkTarget& target) {
+    return (existing && !S_ISREG(existing->st_mode) && !S_ISDIR(existing->st_mode)) ||
+           target.viaProc;
+}
+
 // A regular file (target is the link-free path; shown is the path the user gave): a temporary
 // file beside the target, renamed over it.
 void replaceAtomically(const std::string& shown, const std::string& target,
@@ -120,7 +127,7 @@ void writeOutputFile(const std::string& path, const std::vector<OutputPiece>& pi
     if (!exists && errno != ENOENT) failOutput(path, std::strerror(errno));
     if (exists && S_ISDIR(info.st_mode)) failOutput(path, "it is a folder");
     const LinkTarget target = followLinks(path);
-    if ((exists && !S_ISREG(info.st_mode)) || target.viaProc) {
+    if (isStream(exists ? &info : nullptr, target)) {
         writeInPlace(path, pieces);
     } else {
         replaceAtomically(path, target.path, exists ? &info : nullptr, pieces);
@@ -130,9 +137,8 @@ void writeOutputFile(const std::string& path, const std::vector<OutputPiece>& pi
 bool isStreamOutput(const std::string& path) {
     if (path == kStandardOutputPath) return true;
     struct stat info {};
-    if (::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode) && !S_ISDIR(info.st_mode))
-        return true;
-    return followLinks(path).viaProc;
+    const bool exists = ::stat(path.c_str(), &info) == 0;
+    return isStream(exists ? &info : nullptr, followLinks(path));
 }
 
 }  // namespace shadelab

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 
 #include "shadelab/core/error.h"
 #include "shadelab/core/output_file.h"
@@ -39,6 +40,52 @@ void onJpegError(j_common_ptr info) {
     std::longjmp(manager->jump, 1);
 }
 
+// Binary PPM (P6, maxval 255): the header, then the image's rows as they are.
+void writePpm(const Image& image, const std::string& path) {
+    const std::string header =
+        "P6\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n";
+    writeOutputFile(path,
+                    {{header.data(), header.size()}, {image.pixels.data(), image.pixels.size()}});
+}
+
+// A baseline JPEG, encoded into libjpeg's own buffer and written from there.
+void writeJpeg(const Image& image, const std::string& path, int quality) {
+    jpeg_compress_struct info{};
+    JpegErrorManager errors{};
+    info.err = jpeg_std_error(&errors.base);
+    errors.base.error_exit = onJpegError;
+    unsigned char* buffer = nullptr;
+    unsigned long size = 0;
+    // Nothing with a destructor lives between setjmp and a jump back to it.
+    if (setjmp(errors.jump)) {
+        jpeg_destroy_compress(&info);
+        std::free(buffer);
+        throw Error(ErrorKind::Output,
+                    path + ": cannot write: the JPEG encoder failed: " + errors.message);
+    }
+    jpeg_create_compress(&info);
+    jpeg_mem_dest(&info, &buffer, &size);
+    info.image_width = static_cast<JDIMENSION>(image.width);
+    info.image_height = static_cast<JDIMENSION>(image.height);
+    info.input_components = 3;
+    info.in_color_space = JCS_RGB;
+    jpeg_set_defaults(&info);
+    jpeg_set_quality(&info, std::clamp(quality, 1, 100), TRUE);
+    jpeg_start_compress(&info, TRUE);
+    while (info.next_scanline < info.image_height) {
+        JSAMPROW row = const_cast<JSAMPROW>(image.at(0, static_cast<int>(info.next_scanline)));
+        jpeg_write_scanlines(&info, &row, 1);
+    }
+    jpeg_finish_compress(&info);
+    jpeg_destroy_compress(&info);
+    // The buffer is libjpeg's (malloc), freed whether or not the file could be written.
+    struct Free {
+        void operator()(unsigned char* p) const { std::free(p); }
+    };
+    const std::unique_ptr<unsigned char, Free> owned(buffer);
+    writeOutputFile(path, buffer, size);
+}
+
 }  // namespace
 
 ImageFormat imageFormatForPath(const std::string& path, ImageFormat requested) {
@@ -56,67 +103,20 @@ ImageFormat imageFormatForPath(const std::string& path, ImageFormat requested) {
     unknownFormat(path, "cannot write '" + ext + "' images");
 }
 
-std::vector<unsigned char> encodePpm(const Image& image) {
-    const std::string header =
-        "P6\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n";
-    std::vector<unsigned char> bytes(header.begin(), header.end());
-    bytes.insert(bytes.end(), image.pixels.begin(), image.pixels.end());
-    return bytes;
-}
-
-std::vector<unsigned char> encodeJpeg(const Image& image, int quality) {
-    jpeg_compress_struct info{};
-    JpegErrorManager errors{};
-    info.err = jpeg_std_error(&errors.base);
-    errors.base.error_exit = onJpegError;
-    unsigned char* buffer = nullptr;
-    unsigned long size = 0;
-    // Nothing with a destructor lives between setjmp and a jump back to it.
-    if (setjmp(errors.jump)) {
-        jpeg_destroy_compress(&info);
-        std::free(buffer);
-        throw Error(ErrorKind::Output, std::string("the JPEG encoder failed: ") + errors.message);
-    }
-    jpeg_create_compress(&info);
-    jpeg_mem_dest(&info, &buffer, &size);
-    info.image_width = static_cast<JDIMENSION>(image.width);
-    info.image_height = static_cast<JDIMENSION>(image.height);
-    info.input_components = 3;
-    info.in_color_space = JCS_RGB;
-    jpeg_set_defaults(&info);
-    jpeg_set_quality(&info, std::clamp(quality, 1, 100), TRUE);
-    jpeg_start_compress(&info, TRUE);
-    while (info.next_scanline < info.image_height) {
-        JSAMPROW row = const_cast<JSAMPROW>(image.at(0, static_cast<int>(info.next_scanline)));
-        jpeg_write_scanlines(&info, &row, 1);
-    }
-    jpeg_finish_compress(&info);
-    jpeg_destroy_compress(&info);
-    std::vector<unsigned char> bytes(buffer, buffer + size);
-    std::free(buffer);
-    return bytes;
-}
-
 void writeImage(const Image& image, const std::string& path, ImageFormat format, int jpegQuality,
                 int threads) {
-    std::vector<unsigned char> bytes;
     switch (format) {
         case ImageFormat::Auto:
         case ImageFormat::Png:
             writePng(image, path, threads);
             return;
         case ImageFormat::Ppm:
-            bytes = encodePpm(image);
-            break;
+            writePpm(image, path);
+            return;
         case ImageFormat::Jpeg:
-            try {
-                bytes = encodeJpeg(image, jpegQuality);
-            } catch (const Error& e) {
-                throw Error(ErrorKind::Output, path + ": cannot write: " + e.what());
-            }
-            break;
+            writeJpeg(image, path, jpegQuality);
+            return;
     }
-    writeOutputFile(path, bytes.data(), bytes.size());
 }
 
 }  // namespace shadelab

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <string>
-#include <vector>
 
 #include "shadelab/core/image_format.h"
 #include "shadelab/image/image.h"
@@ -22,9 +21,5 @@ ImageFormat imageFormatForPath(const std::string& path, ImageFormat requested);
 // the path when the file cannot be written.
 void writeImage(const Image& image, const std::string& path, ImageFormat format, int jpegQuality,
                 int threads = 0);
-
-// The bytes of a binary PPM (P6, maxval 255) and of a baseline JPEG of image.
-std::vector<unsigned char> encodePpm(const Image& image);
-std::vector<unsigned char> encodeJpeg(const Image& image, int quality);
 
 }  // namespace shadelab
