@@ -91,36 +91,6 @@ inline Bits loadBits(const unsigned char* p, bool swap) {
     return bits;
 }
 
-inline double decodeReal(PlyType type, const unsigned char* p, bool swap) {
-    switch (type) {
-        case PlyType::Int8:
-            return static_cast<std::int8_t>(p[0]);
-        case PlyType::UInt8:
-            return p[0];
-        case PlyType::Int16:
-            return static_cast<std::int16_t>(loadBits<std::uint16_t>(p, swap));
-        case PlyType::UInt16:
-            return loadBits<std::uint16_t>(p, swap);
-        case PlyType::Int32:
-            return static_cast<std::int32_t>(loadBits<std::uint32_t>(p, swap));
-        case PlyType::UInt32:
-            return loadBits<std::uint32_t>(p, swap);
-        case PlyType::Float32:
-            return static_cast<double>(std::bit_cast<float>(loadBits<std::uint32_t>(p, swap)));
-        case PlyType::Float64:
-            return std::bit_cast<double>(loadBits<std::uint64_t>(p, swap));
-    }
-    return 0;
-}
-
-// A property as the float the mesh stores. A float property is taken as its bits, never through
-// a double: the conversion would turn a signalling NaN into a quiet one, or not, as the compiler
-// happened to fold it.
-inline float decodeFloat(PlyType type, const unsigned char* p, bool swap) {
-    if (type == PlyType::Float32) return std::bit_cast<float>(loadBits<std::uint32_t>(p, swap));
-    return static_cast<float>(decodeReal(type, p, swap));
-}
-
 // Integer types only (the header check guarantees it for counts and indices).
 inline std::int64_t decodeInteger(PlyType type, const unsigned char* p, bool swap) {
     switch (type) {
@@ -141,6 +111,21 @@ inline std::int64_t decodeInteger(PlyType type, const unsigned char* p, bool swa
             break;
     }
     return -1;
+}
+
+inline double decodeReal(PlyType type, const unsigned char* p, bool swap) {
+    if (type == PlyType::Float32)
+        return static_cast<double>(std::bit_cast<float>(loadBits<std::uint32_t>(p, swap)));
+    if (type == PlyType::Float64) return std::bit_cast<double>(loadBits<std::uint64_t>(p, swap));
+    return static_cast<double>(decodeInteger(type, p, swap));
+}
+
+// A property as the float the mesh stores. A float property is taken as its bits, never through
+// a double: the conversion would turn a signalling NaN into a quiet one, or not, as the compiler
+// happened to fold it.
+inline float decodeFloat(PlyType type, const unsigned char* p, bool swap) {
+    if (type == PlyType::Float32) return std::bit_cast<float>(loadBits<std::uint32_t>(p, swap));
+    return static_cast<float>(decodeReal(type, p, swap));
 }
 
 }  // namespace shadelab::detail::ply
