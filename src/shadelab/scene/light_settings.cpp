@@ -7,9 +7,9 @@
 
 namespace shadelab {
 
-std::string LightProblem::notForKindText() const {
-    return "'" + std::string(key) + "' applies only to " + lightKindsUsingKey(key) +
-           ", and this is a " + kindName + " light";
+std::string LightProblem::notForKindText(std::string_view where) const {
+    return "'" + std::string(key) + "'" + std::string(where) + " applies only to " +
+           lightKindsUsingKey(key) + ", and this is a " + kindName + " light";
 }
 
 LightProblem buildLight(std::span<const LightSetting> settings, Light& light) {

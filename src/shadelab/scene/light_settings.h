@@ -29,8 +29,9 @@ struct LightProblem {
     std::string kindName;   // the light's kind ("point")
 
     explicit operator bool() const { return kind != Kind::None; }
-    // "'cutoff' applies only to spot lights, and this is a point light"
-    std::string notForKindText() const;
+    // "'cutoff' applies only to spot lights, and this is a point light"; where follows the key
+    // (" in [[light]]").
+    std::string notForKindText(std::string_view where = "") const;
 };
 
 // Builds light from settings (each key at most once): the type first, then the rest in table

@@ -213,10 +213,7 @@ private:
         Light light;
         LightProblem problem = buildLight(settings, light);
         if (problem.kind == LightProblem::Kind::NotForKind)
-            fail(nodes[problem.index]->source(),
-                 "'" + std::string(problem.key) + "' in [[light]] applies only to " +
-                     lightKindsUsingKey(problem.key) + ", and this is a " + problem.kindName +
-                     " light");
+            fail(nodes[problem.index]->source(), problem.notForKindText(" in [[light]]"));
         if (problem.kind == LightProblem::Kind::Missing)
             fail(table.source(), "[[light]] of type " + problem.kindName + " needs '" +
                                      std::string(problem.key) + "'");
