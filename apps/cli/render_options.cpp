@@ -367,8 +367,6 @@ Example
     return out;
 }
 
-namespace {}  // namespace
-
 std::string cliMarkdown() {
     std::string out = R"(# The `shadelab render` command line and scene file
 

@@ -84,9 +84,10 @@ void wrapped(std::string& out, std::string line, std::string_view text, std::siz
     out += line + "\n";
 }
 
-// "  --crease DEG             split normals ... [180]", wrapped under the help column.
-void helpLine(std::string& out, std::string_view indent, const std::string& left,
-              const std::string& help, const std::string& value) {
+}  // namespace
+
+void appendHelpLine(std::string& out, std::string_view indent, const std::string& left,
+                    const std::string& help, const std::string& value) {
     constexpr std::size_t kHelpColumn = 27;
     std::string line = std::string(indent) + left;
     if (line.size() + 1 > kHelpColumn) {
@@ -96,6 +97,8 @@ void helpLine(std::string& out, std::string_view indent, const std::string& left
     line.resize(kHelpColumn, ' ');
     wrapped(out, line, value.empty() ? help : help + " [" + value + "]", kHelpColumn);
 }
+
+namespace {
 
 std::string flagText(const Parameter& parameter) {
     std::string text(parameter.flag);
@@ -156,13 +159,6 @@ std::string scriptText(const Parameter& parameter) {
 
 }  // namespace
 
-std::string parameterDefaultText(const Parameter& parameter) { return defaultText(parameter); }
-
-void appendHelpLine(std::string& out, std::string_view indent, const std::string& left,
-                    const std::string& help, const std::string& value) {
-    helpLine(out, indent, left, help, value);
-}
-
 std::string parameterHelpText() {
     std::string out;
     for (const HelpSection& section : kHelpSections) {
@@ -170,11 +166,12 @@ std::string parameterHelpText() {
         if (!section.note.empty()) wrapped(out, "  ", section.note, 2);
         for (const Parameter* parameter : parametersOfTable(section.table)) {
             if (parameter->flag.empty()) continue;
-            helpLine(out, "  ", flagText(*parameter), rowHelp(*parameter), defaultText(*parameter));
+            appendHelpLine(out, "  ", flagText(*parameter), rowHelp(*parameter),
+                           defaultText(*parameter));
             if (parameter->type != ParamType::Light) continue;
             for (const Parameter* key : parametersOfTable("light"))
-                helpLine(out, "      ", std::string(key->key) + "=" + std::string(key->hint),
-                         rowHelp(*key), defaultText(*key));
+                appendHelpLine(out, "      ", std::string(key->key) + "=" + std::string(key->hint),
+                               rowHelp(*key), defaultText(*key));
         }
     }
     return out;

@@ -15,10 +15,6 @@ namespace shadelab {
 void appendHelpLine(std::string& out, std::string_view indent, const std::string& left,
                     const std::string& help, const std::string& value);
 
-// The default as a person reads it: the default owner's value as text ("800x600", "1,1,1"), or
-// the row's defaultNote ("framed") where that value is not what happens.
-std::string parameterDefaultText(const Parameter& parameter);
-
 // The Output, Shading, Camera, Lights (with every [[light]] key) and Material sections of the
 // help, one line per flag.
 std::string parameterHelpText();
