@@ -23,3 +23,5 @@ target_link_libraries(shadelab_kernels PRIVATE shadelab_lib benchmark::benchmark
 add_executable(shadelab_mesh_bench mesh_ops.cpp)
 target_compile_options(shadelab_mesh_bench PRIVATE ${SHADELAB_WARNINGS})
 target_link_libraries(shadelab_mesh_bench PRIVATE shadelab_lib benchmark::benchmark)
+# The meshes built in code that the unit tests check (tests/support/test_meshes.h).
+target_include_directories(shadelab_mesh_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -17,6 +17,7 @@
 #include "shadelab/mesh/normals.h"
 #include "shadelab/mesh/triangle_mesh.h"
 #include "shadelab/scene/scene_file.h"
+#include "support/test_meshes.h"
 
 namespace shadelab {
 namespace {
@@ -67,23 +68,9 @@ void creaseNormalsOfAFan(benchmark::State& state) {
     state.SetComplexityN(state.range(0));
 }
 
-// `triangles` triangles around one position, each corner with a file normal of its own.
-TriangleMesh normalPerCornerAroundOneVertex(std::uint32_t triangles) {
-    TriangleMesh m;
-    m.positions = {{0, 0, 0}};
-    for (std::uint32_t i = 0; i < triangles; ++i) {
-        float a = static_cast<float>(i) * 6e-5f;
-        m.positions.push_back({std::cos(a), std::sin(a), 0});
-        m.positions.push_back({std::cos(a + 1e-5f), std::sin(a + 1e-5f), 0});
-        m.normals.push_back(normalizeOrZero({std::cos(a), std::sin(a), 1}));
-        m.triangles.push_back({0, 2 * i + 1, 2 * i + 2});
-        m.normalTriangles.push_back({i, i, i});
-    }
-    return m;
-}
-
 void fileNormalPerCornerAroundOneVertex(benchmark::State& state) {
-    TriangleMesh m = normalPerCornerAroundOneVertex(static_cast<std::uint32_t>(state.range(0)));
+    TriangleMesh m =
+        testing::normalPerCornerAroundOneVertex(static_cast<std::uint32_t>(state.range(0)));
     for (auto _ : state) benchmark::DoNotOptimize(buildShadingMesh(m, NormalMethod::Auto, 180.0f));
     state.SetComplexityN(state.range(0));
 }

@@ -205,17 +205,8 @@ TEST(Normals, AFileNormalPerCornerAroundOneVertexGivesAShadingVertexPerNormal) {
     // 100000 triangles around one position, each corner with a normal of its own: the shading
     // vertices are found by hashing, not by walking the position's list of normals (timed by
     // bench/'s shadelab_mesh_bench).
-    TriangleMesh m = {};
     constexpr std::uint32_t kTriangles = 100000;
-    m.positions = {{0, 0, 0}};
-    for (std::uint32_t i = 0; i < kTriangles; ++i) {
-        float a = static_cast<float>(i) * 6e-5f;
-        m.positions.push_back({std::cos(a), std::sin(a), 0});
-        m.positions.push_back({std::cos(a + 1e-5f), std::sin(a + 1e-5f), 0});
-        m.normals.push_back(normalizeOrZero({std::cos(a), std::sin(a), 1}));
-        m.triangles.push_back({0, 2 * i + 1, 2 * i + 2});
-        m.normalTriangles.push_back({i, i, i});
-    }
+    TriangleMesh m = testing::normalPerCornerAroundOneVertex(kTriangles);
     ShadingMesh s = buildShadingMesh(m, NormalMethod::Auto, 180.0f);
     EXPECT_GT(s.positions.size(), 2 * std::size_t(kTriangles) + kTriangles / 2);
 }

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 
+#include "shadelab/core/vec_math.h"
 #include "shadelab/mesh/triangle_mesh.h"
 
 namespace shadelab::testing {
@@ -60,6 +62,22 @@ inline TriangleMesh cube() {
     for (const auto& q : quads) {
         m.triangles.push_back({std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2])});
         m.triangles.push_back({std::uint32_t(q[0]), std::uint32_t(q[2]), std::uint32_t(q[3])});
+    }
+    return m;
+}
+
+// `triangles` triangles around one position, each corner with a file normal of its own: the
+// case that once made the shading-mesh build quadratic (tests/mesh and bench/mesh_ops.cpp).
+inline TriangleMesh normalPerCornerAroundOneVertex(std::uint32_t triangles) {
+    TriangleMesh m;
+    m.positions = {{0, 0, 0}};
+    for (std::uint32_t i = 0; i < triangles; ++i) {
+        float a = static_cast<float>(i) * 6e-5f;
+        m.positions.push_back({std::cos(a), std::sin(a), 0});
+        m.positions.push_back({std::cos(a + 1e-5f), std::sin(a + 1e-5f), 0});
+        m.normals.push_back(normalizeOrZero({std::cos(a), std::sin(a), 1}));
+        m.triangles.push_back({0, 2 * i + 1, 2 * i + 2});
+        m.normalTriangles.push_back({i, i, i});
     }
     return m;
 }
