@@ -394,7 +394,7 @@ FILE.png`, `--stats`, `--show-tjunctions`, `--frames N` (bench), `--script FILE`
     out += R"(
 ## Scene-file tables that are not parameters
 
-`[output] file` is the image path (as `-o`). `[[object]]` holds `mesh` (a file relative to the
+`[output] file` is the image path, relative to the scene file (`-o` overrides it). `[[object]]` holds `mesh` (a file relative to the
 scene file, or a primitive such as `sphere:32:64`), `translate`, `rotate`, `scale` or `matrix`,
 and an `[object.material]` table with the material keys above.
 )";

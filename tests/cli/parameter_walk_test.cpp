@@ -153,7 +153,8 @@ Scene fromSceneFile(const Parameter& parameter, const std::string& text) {
 
 Scene fromScript(const Parameter& parameter, const std::string& text) {
     Scene scene;
-    scene.objects = {SceneObject{"sphere:4:8", Mat4{}, Material{}}};
+    scene.objects = {SceneObject{}};
+    scene.objects[0].mesh = "sphere:4:8";
     Light light;
     light.kind = LightKind::Spot;
     light.position = {0, 2, 0};

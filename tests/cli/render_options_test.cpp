@@ -443,7 +443,7 @@ TEST_F(RenderOptionsWithScene, SceneFileIsAppliedAndKeptWhereNoFlagSaysOtherwise
     RenderCommand command = parseRenderArgs({"--scene", scenePath_}, false);
     const Scene& scene = command.scene;
     EXPECT_EQ(command.scenePath, scenePath_);
-    EXPECT_EQ(command.outputPath, "from_scene.png");
+    EXPECT_EQ(command.outputPath, (folder_ / "from_scene.png").string());  // beside the scene
     EXPECT_EQ(scene.options.width, 100);
     EXPECT_EQ(scene.options.shading, ShadingMode::Flat);
     EXPECT_EQ(scene.lights.size(), 2u);

@@ -42,7 +42,9 @@ Scene twoLightScene(ShadingMode mode) {
     Material m;
     m.color = {0.9f, 0.55f, 0.3f};
     m.shininess = 40;
-    s.objects.push_back({"", Mat4::identity(), m});
+    s.objects.emplace_back();
+    s.objects.back().worldFromObject = Mat4::identity();
+    s.objects.back().material = m;
     s.options.width = 240;
     s.options.height = 180;
     s.options.shading = mode;

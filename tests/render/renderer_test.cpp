@@ -18,7 +18,8 @@ using testing::uvSphere;
 
 Scene sceneWith(int width, int height, Camera camera) {
     Scene s;
-    s.objects.push_back({"", Mat4::identity(), Material{}});
+    s.objects.emplace_back();
+    s.objects.back().worldFromObject = Mat4::identity();
     s.options.width = width;
     s.options.height = height;
     s.camera = camera;
@@ -276,7 +277,8 @@ TEST(Renderer, DegenerateCameraIsRefusedWithAMessage) {
 
 TEST(Renderer, AutomaticCameraFramesTheWholeObject) {
     Scene s;
-    s.objects.push_back({"", scaling({3, 3, 3}), Material{}});
+    s.objects.emplace_back();
+    s.objects.back().worldFromObject = scaling({3, 3, 3});
     s.options.width = 64;
     s.options.height = 48;
     s.options.background = {1, 0, 1};
@@ -293,7 +295,8 @@ TEST(Renderer, KeptRendererReframesWhenTheObjectsChange) {
     // A kept Renderer caches the automatic framing; a moved object or another mesh must be
     // framed anew, each frame equal to a fresh render().
     Scene s;
-    s.objects.push_back({"", Mat4::identity(), Material{}});
+    s.objects.emplace_back();
+    s.objects.back().worldFromObject = Mat4::identity();
     s.options.width = 64;
     s.options.height = 48;
     const std::vector<TriangleMesh> sphere{uvSphere(16, 32)}, cubeMesh{cube()};

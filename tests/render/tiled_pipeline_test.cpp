@@ -49,7 +49,9 @@ Scene baseScene(int width, int height) {
     Material m;
     m.color = {0.8f, 0.6f, 0.4f};
     m.specularColor = {0.9f, 0.9f, 1.0f};
-    s.objects.push_back({"", Mat4::identity(), m});
+    s.objects.emplace_back();
+    s.objects.back().worldFromObject = Mat4::identity();
+    s.objects.back().material = m;
     s.options.width = width;
     s.options.height = height;
     Camera c;

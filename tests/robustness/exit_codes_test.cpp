@@ -120,6 +120,32 @@ TEST_F(ExitCodes, Input3ForABrokenMeshOrSceneInOneLineNamingTheFile) {
     EXPECT_FALSE(fs::exists(scratch_.file("a.png")));
 }
 
+// Issue 20: a missing mesh in a scene file named only the mesh, not the scene line that asked
+// for it, and [output] file was relative to the working directory instead of the scene file.
+TEST_F(ExitCodes, Input3ForAMissingMeshNamesTheSceneFileAndLine) {
+    fs::create_directories(scratch_.path() / "scenes");
+    const std::string scene = scratch_.write(
+        "scenes/s.toml", "[output]\nfile = \"out.png\"\n[[object]]\nmesh = \"gone.obj\"\n");
+    CliRun r = run({"render", "--scene", scene});
+    EXPECT_EQ(r.exitCode, 3);
+    EXPECT_EQ(r.err, "shadelab: error: " + scene +
+                         ":4:8: mesh: " + scratch_.file("scenes/gone.obj") +
+                         ": cannot open: No such file or directory\n");
+    EXPECT_FALSE(fs::exists(scratch_.file("scenes/out.png")));
+}
+
+TEST_F(ExitCodes, SceneOutputIsWrittenBesideTheSceneFile) {
+    fs::create_directories(scratch_.path() / "scenes");
+    const std::string scene = scratch_.write(
+        "scenes/s.toml",
+        "[output]\nfile = \"out.png\"\nsize = [8, 8]\n[[object]]\nmesh = \"cube\"\n");
+    ASSERT_NE(fs::current_path(), scratch_.path() / "scenes");
+    CliRun r = run({"render", "--scene", scene});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::exists(scratch_.file("scenes/out.png")));
+    EXPECT_FALSE(fs::exists(fs::current_path() / "out.png"));
+}
+
 TEST_F(ExitCodes, Output4WhenTheImageCannotBeWrittenLeavingNoTemporaryFile) {
     CliRun r = run({"render", "cube", "--size", "8x8", "-o", scratch_.file("no/such/a.png")});
     EXPECT_EQ(r.exitCode, 4);

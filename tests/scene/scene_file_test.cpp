@@ -11,6 +11,7 @@
 #include <string>
 
 #include "shadelab/core/error.h"
+#include "shadelab/render/renderer.h"
 #include "shadelab/scene/demo_scene.h"
 
 namespace shadelab {
@@ -631,6 +632,28 @@ mesh = "sphere:16:32"
     EXPECT_EQ(here.objects[0].mesh, "bunny.obj");
 }
 
+// Issue 20: the output path was taken relative to the working directory, so a scene rendered
+// from elsewhere wrote its image there instead of beside the scene.
+TEST(SceneFile, OutputPathIsResolvedAgainstTheFileFolder) {
+    auto outputOf = [](const std::string& file, const std::string& scenePath) {
+        return parseSceneToml("[output]\nfile = \"" + file + "\"\n[[object]]\nmesh = \"cube\"\n",
+                              scenePath)
+            .output;
+    };
+    EXPECT_EQ(outputOf("out.png", "scenes/demo.toml"), "scenes/out.png");
+    EXPECT_EQ(outputOf("../images/out.png", "scenes/demo.toml"), "images/out.png");
+    EXPECT_EQ(outputOf("/abs/out.png", "scenes/demo.toml"), "/abs/out.png");
+    EXPECT_EQ(outputOf("-", "scenes/demo.toml"), "-");  // standard output, as with -o
+    EXPECT_EQ(outputOf("out.png", "demo.toml"), "out.png");
+}
+
+TEST(SceneFile, ObjectsRememberTheLineThatNamedTheirMesh) {
+    Scene scene = parseSceneToml("[[object]]\nmesh = \"a.obj\"\n\n[[object]]\n  mesh = \"cube\"\n",
+                                 "scenes/demo.toml");
+    EXPECT_EQ(scene.objects[0].meshSource, "scenes/demo.toml:2:8");
+    EXPECT_EQ(scene.objects[1].meshSource, "scenes/demo.toml:5:10");
+}
+
 class SceneFileOnDisk : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -681,6 +704,38 @@ TEST_F(SceneFileOnDisk, SaveSceneFileRewritesMeshPathsForItsFolder) {
     EXPECT_EQ(loaded.objects[1].mesh, "sphere:8:16");
     EXPECT_EQ(fs::weakly_canonical(loaded.objects[2].mesh),
               fs::weakly_canonical(folder_ / "meshes" / "c.obj"));
+}
+
+TEST_F(SceneFileOnDisk, SaveSceneFileRewritesTheOutputPathForItsFolder) {
+    Scene scene;
+    SceneObject object;
+    object.mesh = "cube";
+    scene.objects.push_back(object);
+    scene.output = fs::relative(folder_ / "images" / "out.png").string();
+    std::string path = (folder_ / "scenes" / "saved.toml").string();
+    saveSceneFile(scene, path);
+    EXPECT_EQ(fs::weakly_canonical(loadSceneFile(path).output),
+              fs::weakly_canonical(folder_ / "images" / "out.png"));
+
+    scene.output = "-";
+    saveSceneFile(scene, path);
+    EXPECT_EQ(loadSceneFile(path).output, "-");
+}
+
+TEST_F(SceneFileOnDisk, AMeshThatCannotBeReadNamesTheSceneLineAndTheMesh) {
+    std::string path = (folder_ / "scenes" / "a.toml").string();
+    std::ofstream(path)
+        << "[[object]]\nmesh = \"cube\"\n[[object]]\nmesh = \"../meshes/gone.obj\"\n";
+    Scene scene = loadSceneFile(path);
+    try {
+        loadSceneMeshes(scene);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.kind(), ErrorKind::Input);
+        std::string mesh = (folder_ / "meshes" / "gone.obj").lexically_normal().string();
+        EXPECT_EQ(std::string(e.what()),
+                  path + ":4:8: mesh: " + mesh + ": cannot open: No such file or directory");
+    }
 }
 
 // Found by reading the code: the size limit was checked with the file's size, which a device

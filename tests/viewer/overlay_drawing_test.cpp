@@ -15,7 +15,8 @@ namespace {
 
 Scene sphereScene() {
     Scene scene;
-    scene.objects = {SceneObject{"sphere", Mat4{}, Material{}}};
+    scene.objects = {SceneObject{}};
+    scene.objects[0].mesh = "sphere";
     return scene;
 }
 

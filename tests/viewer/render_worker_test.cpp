@@ -14,7 +14,8 @@ namespace {
 
 Scene smallScene() {
     Scene scene;
-    scene.objects = {SceneObject{"sphere:10:20", Mat4{}, Material{}}};
+    scene.objects = {SceneObject{}};
+    scene.objects[0].mesh = "sphere:10:20";
     scene.options.width = 64;
     scene.options.height = 48;
     return scene;

@@ -26,7 +26,8 @@ std::string scriptError(const std::string& text) {
 
 ViewerState sphereState() {
     Scene scene;
-    scene.objects = {SceneObject{"sphere:10:20", Mat4{}, Material{}}};
+    scene.objects = {SceneObject{}};
+    scene.objects[0].mesh = "sphere:10:20";
     scene.options.width = 120;
     scene.options.height = 90;
     Light light;

@@ -113,7 +113,8 @@ TEST_F(ViewerStateTest, SavedSceneFindsAMeshFileFromAnotherFolder) {
 
 TEST_F(ViewerStateTest, SceneWithoutLightsLooksAsRenderShowsIt) {
     Scene scene;
-    scene.objects = {SceneObject{"sphere:12:24", Mat4{}, Material{}}};
+    scene.objects = {SceneObject{}};
+    scene.objects[0].mesh = "sphere:12:24";
     scene.options.width = 120;
     scene.options.height = 90;
     std::vector<TriangleMesh> meshes = loadSceneMeshes(scene);

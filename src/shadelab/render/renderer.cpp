@@ -128,13 +128,28 @@ void checkLimits(const RenderOptions& o) {
 
 }  // namespace
 
+namespace {
+
+// A mesh named by a scene file that cannot be read is reported with the scene file's line
+// before the mesh reader's own message (which names the mesh file and its line).
+TriangleMesh loadObjectMesh(const SceneObject& object) {
+    try {
+        return loadMesh(object.mesh);
+    } catch (const Error& error) {
+        if (object.meshSource.empty() || error.kind() != ErrorKind::Input) throw;
+        throw Error(ErrorKind::Input, object.meshSource + ": mesh: " + error.what());
+    }
+}
+
+}  // namespace
+
 std::vector<TriangleMesh> loadSceneMeshes(const Scene& scene) {
     std::vector<TriangleMesh> meshes;
     meshes.reserve(scene.objects.size());
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         std::size_t same = 0;
         while (same < i && scene.objects[same].mesh != scene.objects[i].mesh) ++same;
-        meshes.push_back(same < i ? meshes[same] : loadMesh(scene.objects[i].mesh));
+        meshes.push_back(same < i ? meshes[same] : loadObjectMesh(scene.objects[i]));
     }
     return meshes;
 }

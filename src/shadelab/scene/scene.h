@@ -37,6 +37,9 @@ struct SceneObject {
     std::string mesh;      // file path or primitive spec, see mesh_loader.h
     Mat4 worldFromObject;  // model transform
     Material material;
+    // Where the mesh was named, "scene.toml:LINE:COLUMN", so that a mesh that cannot be read is
+    // reported with the scene line that asked for it; empty when it came from elsewhere.
+    std::string meshSource;
 };
 
 struct RenderOptions {
@@ -65,7 +68,7 @@ struct Scene {
     std::optional<Camera> camera;  // unset: framed on the objects' bounds at render time
     float fovYDeg = 45.0f;         // used when framing automatically
     RenderOptions options;
-    std::string output;  // output path from the scene file, if any
+    std::string output;  // output path from the scene file (relative to it when read), if any
 };
 
 // Largest image the renderer accepts: per side, and in samples (pixels times ssaa squared; each

@@ -7,7 +7,7 @@
 // Beyond the table:
 //
 //   [output]
-//   file = "out.png"               # relative to the working directory, as with -o
+//   file = "out.png"               # relative to this file's folder; -o overrides it
 //
 //   [camera]                       # without eye or target the camera is framed on the objects;
 //                                  # fov alone sets the framed camera's field of view, and up,
@@ -56,15 +56,17 @@ Scene parseSceneToml(std::string_view text, const std::string& pathForMessages);
 
 // The scene as scene-file text that parseSceneToml reads back to the same values: every float
 // is written in the shortest form that reads back exactly, the model transform as a matrix
-// (or translate and scale when it has no rotation). Mesh paths are written as stored, so they
+// (or translate and scale when it has no rotation). Mesh and output paths are written as stored,
+// so they
 // load the same meshes from a file in the working directory (or when absolute); see
 // saveSceneFile for another folder. Light fields that the light's kind does not use are not
 // written (they have no effect), and `fov` sets both scene.fovYDeg and the camera's.
 std::string sceneToToml(const Scene& scene);
 
-// Writes sceneToToml(scene) to path, first rewriting relative mesh paths (taken relative to the
-// working directory) to be relative to path's folder, so that loadSceneFile(path) finds the same
-// files. Throws Error(Output) when the file cannot be written.
+// Writes sceneToToml(scene) to path, first rewriting relative mesh and output paths (taken
+// relative to the working directory) to be relative to path's folder, so that
+// loadSceneFile(path) finds the same files and writes the same output. Throws Error(Output) when
+// the file cannot be written.
 void saveSceneFile(const Scene& scene, const std::string& path);
 
 }  // namespace shadelab

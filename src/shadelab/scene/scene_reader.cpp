@@ -154,7 +154,7 @@ private:
         constexpr std::string_view kName = "[output]";
         checkKeys(table, kName, "output");
         if (const toml::node* node = table.get("file"))
-            scene.output = readString(*node, {"file", kName});
+            scene.output = resolveOutputPath(readString(*node, {"file", kName}));
         if (const toml::node* node = table.get("size"))
             if (table.contains("width") || table.contains("height"))
                 fail(node->source(),
@@ -220,12 +220,22 @@ private:
         return light;
     }
 
-    std::string resolveMeshPath(const std::string& mesh) const {
-        if (isPrimitiveSpec(mesh)) return mesh;
-        fs::path meshPath(mesh);
+    // A relative path in a scene file is relative to the scene file's folder, wherever the
+    // command runs, so that a scene and its meshes move together.
+    std::string relativeToSceneFile(const std::string& path) const {
+        fs::path given(path);
         fs::path folder = fs::path(path_).parent_path();
-        if (meshPath.is_absolute() || folder.empty()) return mesh;
-        return (folder / meshPath).lexically_normal().string();
+        if (given.is_absolute() || folder.empty()) return path;
+        return (folder / given).lexically_normal().string();
+    }
+
+    std::string resolveMeshPath(const std::string& mesh) const {
+        return isPrimitiveSpec(mesh) ? mesh : relativeToSceneFile(mesh);
+    }
+
+    // "-" is standard output, as for -o.
+    std::string resolveOutputPath(const std::string& output) const {
+        return output == "-" ? output : relativeToSceneFile(output);
     }
 
     SceneObject readObject(const toml::table& table) const {
@@ -238,6 +248,7 @@ private:
                  "[[object]] needs 'mesh' (a file or a primitive such as "
                  "\"sphere:32:64\")");
         object.mesh = resolveMeshPath(readString(*mesh, {"mesh", kName}));
+        object.meshSource = place(mesh->source());
         object.worldFromObject = readTransform(table);
         if (const toml::node* node = table.get("material"))
             object.material = readMaterial(tableOf(*node, {"material", kName}));

@@ -182,16 +182,19 @@ std::string sceneToToml(const Scene& scene) {
 }
 
 void saveSceneFile(const Scene& scene, const std::string& path) {
+    // Paths are written relative to the scene file, as the reader reads them.
     Scene copy = scene;
     std::error_code folderError;
     fs::path folder = fs::absolute(fs::path(path), folderError).parent_path();
-    for (SceneObject& object : copy.objects) {
-        if (folderError || isPrimitiveSpec(object.mesh) || fs::path(object.mesh).is_absolute())
-            continue;
-        std::error_code meshError;
-        fs::path relative = fs::absolute(object.mesh, meshError).lexically_relative(folder);
-        if (!meshError && !relative.empty()) object.mesh = relative.generic_string();
-    }
+    auto makeRelative = [&](std::string& file) {
+        if (folderError || fs::path(file).is_absolute()) return;
+        std::error_code fileError;
+        fs::path relative = fs::absolute(file, fileError).lexically_relative(folder);
+        if (!fileError && !relative.empty()) file = relative.generic_string();
+    };
+    for (SceneObject& object : copy.objects)
+        if (!isPrimitiveSpec(object.mesh)) makeRelative(object.mesh);
+    if (!copy.output.empty() && copy.output != "-") makeRelative(copy.output);
     std::string text = sceneToToml(copy);
     writeOutputFile(path, text.data(), text.size());
 }

@@ -97,12 +97,17 @@ public:
 
     [[noreturn]] void fail(const toml::source_region& where, const std::string& message,
                            ErrorKind kind = ErrorKind::Input) const {
+        throw Error(kind, place(where) + ": " + message);
+    }
+
+    // "path:line:column" of a place in the file (line and column when known).
+    std::string place(const toml::source_region& where) const {
         std::string text = path_;
         if (where.begin.line > 0) {
             text += ":" + std::to_string(where.begin.line);
             if (where.begin.column > 0) text += ":" + std::to_string(where.begin.column);
         }
-        throw Error(kind, text + ": " + message);
+        return text;
     }
 
 protected:
