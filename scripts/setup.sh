@@ -10,13 +10,15 @@ cd "$(dirname "$0")/.."
 # clang-format checks the C++ formatting (the format test).
 # SDL2 and Dear ImGui are the viewer's window (`shadelab view`); xvfb and xauth give its
 # end-to-end test a virtual X server (xvfb-run). ISA-L (libisal-dev) is the PNG encoder's deflate;
-# libjpeg-turbo (libjpeg62-turbo-dev) writes JPEG.
+# libjpeg-turbo (libjpeg62-turbo-dev) writes JPEG. python3-numpy checks that the .npy data
+# images load in numpy.
 packages=(
   build-essential cmake ninja-build pkg-config clang clang-format libclang-rt-14-dev
   libpng-dev libisal-dev libjpeg62-turbo-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev
   libsdl2-dev libimgui-dev xvfb xauth
   libegl-dev libgl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0
   glmark2-data assimp-testmodels openscad-testing-data
+  python3-numpy
 )
 
 missing=()

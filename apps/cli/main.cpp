@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/data_outputs.h"
 #include "cli/error_exit.h"
 #include "cli/gallery_command.h"
 #include "cli/mesh_command.h"
@@ -93,12 +94,15 @@ int runRender(const std::vector<std::string>& args) {
     // Before anything is rendered, so that an unknown extension writes nothing.
     const RenderOptions& options = command.scene.options;
     const ImageFormat format = imageFormatForPath(command.outputPath, options.format);
+    if (options.backgroundAlpha < 1.0f) refuseAlphaUnlessPng(command.outputPath, format);
+    const DataOutputs dataOutputs = dataOutputsOf(command.scene);
     auto start = Clock::now();
     std::vector<TriangleMesh> meshes = loadSceneMeshes(command.scene);
     double loadMs = millisecondsSince(start);
     start = Clock::now();
     RenderStats stats;
-    Image image = render(command.scene, meshes, &stats);
+    DataImages data;
+    Image image = render(command.scene, meshes, &stats, dataOutputs.any() ? &data : nullptr);
     double renderMs = millisecondsSince(start);
     if (command.showTJunctions) {
         std::size_t marked = drawTJunctionMarkers(image, command.scene, meshes,
@@ -107,6 +111,7 @@ int runRender(const std::vector<std::string>& args) {
     }
     start = Clock::now();
     writeImage(image, command.outputPath, format, options.jpegQuality);
+    writeDataOutputs(dataOutputs, data);
     double writeMs = millisecondsSince(start);
     if (command.stats) printStats(stats, loadMs, renderMs, writeMs);
     return 0;

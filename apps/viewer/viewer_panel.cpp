@@ -65,6 +65,13 @@ bool parameterWidget(const Parameter& parameter, Owner& owner, float dragStep = 
         case ParamType::Colour:
             changed = colourEdit(label.c_str(), std::get<Vec3>(value));
             break;
+        case ParamType::ColourAlpha: {
+            // The colour, then its opacity on a slider of its own (saved images are RGBA below 1).
+            auto& v = std::get<ColourAlpha>(value);
+            changed = colourEdit(label.c_str(), v.colour);
+            changed |= ImGui::SliderFloat((label + " alpha").c_str(), &v.alpha, 0.0f, 1.0f, "%.3f");
+            break;
+        }
         case ParamType::Vector:
         case ParamType::Direction:
         case ParamType::Attenuation: {
@@ -87,6 +94,7 @@ bool parameterWidget(const Parameter& parameter, Owner& owner, float dragStep = 
         }
         case ParamType::Size:
         case ParamType::Light:
+        case ParamType::Path:
             break;  // the window's size is the image size; lights have their own section
     }
     if (!changed || !paramViolation(parameter, value).empty()) return false;

@@ -41,6 +41,10 @@ std::string sampleText(const Parameter& parameter) {
             return std::get<bool>(fallback) ? "off" : "on";
         case ParamType::Colour:
             return "0.25,0.5,0.75";
+        case ParamType::ColourAlpha:
+            return "0.25,0.5,0.75,0.5";
+        case ParamType::Path:
+            return std::string(parameter.key) + ".npy";
         case ParamType::Vector:
         case ParamType::Direction:
         case ParamType::Attenuation:
@@ -59,19 +63,21 @@ std::string sampleText(const Parameter& parameter) {
 std::string tomlText(const Parameter& parameter, const std::string& text) {
     switch (parameter.type) {
         case ParamType::Choice:
+        case ParamType::Path:
             return "\"" + text + "\"";
         case ParamType::OnOff:
             return text == "on" ? "true" : "false";
         case ParamType::Colour:
+        case ParamType::ColourAlpha:
         case ParamType::Vector:
         case ParamType::Direction:
         case ParamType::Attenuation: {
             std::string array = text;
             std::replace(array.begin(), array.end(), ',', ' ');
             std::istringstream in(array);
-            std::string a, b, c;
-            in >> a >> b >> c;
-            return "[" + a + ", " + b + ", " + c + "]";
+            std::string a, b, c, d;
+            in >> a >> b >> c >> d;
+            return "[" + a + ", " + b + ", " + c + (d.empty() ? "" : ", " + d) + "]";
         }
         case ParamType::Size:
             return "[" + text.substr(0, text.find('x')) + ", " + text.substr(text.find('x') + 1) +

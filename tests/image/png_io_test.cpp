@@ -68,6 +68,38 @@ TEST(PngIo, WhatIsWrittenReadsBackToTheSamePixels) {
 
 // Noise alone does not compress: the deflate data is then larger than the filtered rows, and must
 // still fit the room each strip has.
+TEST(PngIo, AnImageWithAlphaIsWrittenAsRgbaAndReadsBackWithIt) {
+    const std::string path = tempPath("rgba.png");
+    for (auto [width, height] : {std::pair{1, 1}, std::pair{17, 13}, std::pair{700, 500}}) {
+        Image image = testImage(width, height, static_cast<unsigned>(width + height));
+        image.alpha.resize(static_cast<std::size_t>(width) * height);
+        for (std::size_t i = 0; i < image.alpha.size(); ++i)
+            image.alpha[i] = static_cast<std::uint8_t>(i * 7);
+        writePng(image, path);
+        EXPECT_EQ(fileBytes(path)[25], 6);  // IHDR colour type: RGBA
+        Image back = readPng(path);
+        EXPECT_TRUE(back.pixels == image.pixels) << width << "x" << height;
+        EXPECT_TRUE(back.alpha == image.alpha) << width << "x" << height;
+    }
+    std::filesystem::remove(path);
+}
+
+TEST(PngIo, SixteenBitGreyWithTextChunksIsAValidPng) {
+    const std::string path = tempPath("grey16.png");
+    const std::uint8_t samples[] = {0x12, 0x34, 0xff, 0xfe, 0x00, 0x01, 0xab, 0xcd};
+    writePng(PngRaster{2, 2, samples, 1, 16, {{"Comment", "near=1 far=2"}}}, path);
+    const std::vector<char> bytes = fileBytes(path);
+    EXPECT_EQ(bytes[24], 16);  // bit depth
+    EXPECT_EQ(bytes[25], 0);   // grey
+    const std::string text(bytes.begin(), bytes.end());
+    EXPECT_NE(text.find(std::string("tEXtComment\0near=1 far=2", 24)), std::string::npos);
+    // libpng, with its CRC and Adler-32 checks, reads it (converting to 8-bit RGB).
+    Image back = readPng(path);
+    EXPECT_EQ(back.width, 2);
+    EXPECT_EQ(back.height, 2);
+    std::filesystem::remove(path);
+}
+
 TEST(PngIo, AnIncompressibleImageReadsBackToTheSamePixels) {
     const std::string path = tempPath("noise.png");
     for (auto [width, height] : {std::pair{7, 5}, std::pair{1920, 1080}}) {

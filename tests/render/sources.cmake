@@ -1,4 +1,6 @@
 list(APPEND SHADELAB_TEST_SOURCES
+  render/alpha_test.cpp
+  render/data_images_test.cpp
   render/golden_test.cpp
   render/kernel_table_test.cpp
   render/renderer_test.cpp

@@ -103,8 +103,17 @@ ImageFormat imageFormatForPath(const std::string& path, ImageFormat requested) {
     unknownFormat(path, "cannot write '" + ext + "' images");
 }
 
+void refuseAlphaUnlessPng(const std::string& path, ImageFormat format) {
+    if (format == ImageFormat::Png || format == ImageFormat::Auto) return;
+    throw Error(ErrorKind::Usage,
+                path + ": --background with an opacity below 1 needs PNG; " +
+                    (format == ImageFormat::Jpeg ? "JPEG" : "PPM") +
+                    " has no alpha channel (use a .png name, or an opaque background)");
+}
+
 void writeImage(const Image& image, const std::string& path, ImageFormat format, int jpegQuality,
                 int threads) {
+    if (!image.alpha.empty()) refuseAlphaUnlessPng(path, format);
     switch (format) {
         case ImageFormat::Auto:
         case ImageFormat::Png:

@@ -16,7 +16,12 @@ namespace shadelab {
 // for any other extension or none.
 ImageFormat imageFormatForPath(const std::string& path, ImageFormat requested);
 
-// Writes image to path in format (not Auto); jpegQuality (1 to 100) is libjpeg's quality
+// (outputs) Throws Error(Usage) naming path, the option and the format when format cannot hold
+// an alpha channel (JPEG, PPM): an image with one is PNG only.
+void refuseAlphaUnlessPng(const std::string& path, ImageFormat format);
+
+// Writes image to path in format (not Auto); an image with an alpha plane only as PNG (else
+// refuseAlphaUnlessPng's error); jpegQuality (1 to 100) is libjpeg's quality
 // scale. PNG is compressed on up to threads threads (0: all cores). Throws Error(Output) naming
 // the path when the file cannot be written.
 void writeImage(const Image& image, const std::string& path, ImageFormat format, int jpegQuality,

@@ -78,8 +78,8 @@ struct IgzipState {
     std::uint8_t levelBuffer[ISAL_DEF_LVL1_SMALL];
 };
 
-void deflateStrip(const Image& image, bool last, Strip& strip, const std::string& path) {
-    const std::size_t rowBytes = static_cast<std::size_t>(image.width) * 3;
+void deflateStrip(const PngRaster& image, bool last, Strip& strip, const std::string& path) {
+    const std::size_t rowBytes = image.rowBytes();
     const std::size_t filteredRowBytes = rowBytes + 1;
     thread_local std::unique_ptr<IgzipState> state;
     if (!state) state.reset(new IgzipState);  // left uninitialised: isal_deflate_init sets it up
@@ -101,8 +101,8 @@ void deflateStrip(const Image& image, bool last, Strip& strip, const std::string
     for (int y = strip.firstRow; ok && y < endRow; y += kRowsPerBatch) {
         int batch = std::min(kRowsPerBatch, endRow - y);
         for (int k = 0; k < batch; ++k) {
-            const std::uint8_t* above = y + k == 0 ? zeroRow.data() : image.at(0, y + k - 1);
-            filterRowUp(image.at(0, y + k), above, rowBytes, &filtered[k * filteredRowBytes]);
+            const std::uint8_t* above = y + k == 0 ? zeroRow.data() : image.row(y + k - 1);
+            filterRowUp(image.row(y + k), above, rowBytes, &filtered[k * filteredRowBytes]);
         }
         const auto batchBytes = static_cast<std::uint32_t>(filteredRowBytes * batch);
         strip.adler = isal_adler32(strip.adler, filtered.data(), batchBytes);
@@ -153,13 +153,13 @@ struct EncodedPng {
     std::vector<unsigned char> tail;
 };
 
-EncodedPng encodePng(const Image& image, const std::string& path, int threads) {
+EncodedPng encodePng(const PngRaster& image, const std::string& path, int threads) {
     if (image.width <= 0 || image.height <= 0 || image.width > (1 << 24) ||
         image.height > (1 << 24)) {
         failOutput(path, "no PNG can hold an image of " + std::to_string(image.width) + "x" +
                              std::to_string(image.height) + " pixels");
     }
-    const std::size_t filteredRowBytes = static_cast<std::size_t>(image.width) * 3 + 1;
+    const std::size_t filteredRowBytes = image.rowBytes() + 1;
     const int stripRows = static_cast<int>(std::clamp<std::size_t>(
         kStripBytes / filteredRowBytes, 1, static_cast<std::size_t>(image.height)));
     const int stripCount = (image.height + stripRows - 1) / stripRows;
@@ -200,10 +200,20 @@ EncodedPng encodePng(const Image& image, const std::string& path, int threads) {
     appendChunk(png.head, "IHDR", 13, [&](unsigned char* p) {
         storeBigEndian(p, static_cast<std::uint32_t>(image.width));
         storeBigEndian(p + 4, static_cast<std::uint32_t>(image.height));
-        // 8 bits per sample, RGB, deflate, adaptive filtering (the only method), no interlace.
-        const unsigned char rest[] = {8, 2, 0, 0, 0};
+        // The bit depth, the colour type (0 grey, 2 RGB, 6 RGBA), deflate, adaptive filtering
+        // (the only method), no interlace.
+        const unsigned char colourType = image.channels == 1 ? 0 : image.channels == 3 ? 2 : 6;
+        const unsigned char rest[] = {static_cast<unsigned char>(image.bitDepth), colourType, 0, 0,
+                                      0};
         std::memcpy(p + 8, rest, sizeof rest);
     });
+    // tEXt (PNG specification, 11.3.4.3): a Latin-1 keyword, a zero byte, the text.
+    for (const auto& [keyword, text] : image.text)
+        appendChunk(png.head, "tEXt", keyword.size() + 1 + text.size(), [&](unsigned char* p) {
+            std::memcpy(p, keyword.data(), keyword.size());
+            p[keyword.size()] = 0;
+            std::memcpy(p + keyword.size() + 1, text.data(), text.size());
+        });
     // IDAT: its length and type, then the zlib header: deflate with a 32 KiB window, "fastest
     // compression", no dictionary (the pair a multiple of 31).
     const unsigned char idatStart[] = {0, 0, 0, 0, 'I', 'D', 'A', 'T', 0x78, 0x01};
@@ -224,6 +234,24 @@ EncodedPng encodePng(const Image& image, const std::string& path, int threads) {
 }  // namespace
 
 void writePng(const Image& image, const std::string& path, int threads) {
+    if (image.alpha.empty()) {
+        writePng(PngRaster{image.width, image.height, image.pixels.data(), 3, 8, {}}, path,
+                 threads);
+        return;
+    }
+    // RGBA, interleaved here: only a frame with an alpha channel pays for the copy.
+    const std::size_t n = static_cast<std::size_t>(image.width) * image.height;
+    if (image.alpha.size() != n || image.pixels.size() != 3 * n)
+        failOutput(path, "the alpha channel is not the image's size");
+    std::vector<std::uint8_t> rgba(4 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+        std::memcpy(&rgba[4 * i], &image.pixels[3 * i], 3);
+        rgba[4 * i + 3] = image.alpha[i];
+    }
+    writePng(PngRaster{image.width, image.height, rgba.data(), 4, 8, {}}, path, threads);
+}
+
+void writePng(const PngRaster& image, const std::string& path, int threads) {
     const EncodedPng png = encodePng(image, path, threads);
     std::vector<OutputPiece> pieces = {{png.head.data(), png.head.size()}};
     for (const Strip& strip : png.strips) pieces.push_back({strip.out, strip.size});
@@ -237,12 +265,22 @@ Image readPng(const std::string& path) {
     png.version = PNG_IMAGE_VERSION;
     if (!png_image_begin_read_from_file(&png, path.c_str()))
         throw Error(ErrorKind::Input, path + ": cannot read PNG: " + png.message);
-    png.format = PNG_FORMAT_RGB;
+    const bool hasAlpha = (png.format & PNG_FORMAT_FLAG_ALPHA) != 0;
+    png.format = hasAlpha ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB;
     Image image(static_cast<int>(png.width), static_cast<int>(png.height));
-    if (!png_image_finish_read(&png, nullptr, image.pixels.data(), 0, nullptr)) {
+    std::vector<std::uint8_t> rgba(hasAlpha ? image.pixels.size() / 3 * 4 : 0);
+    if (!png_image_finish_read(&png, nullptr, hasAlpha ? rgba.data() : image.pixels.data(), 0,
+                               nullptr)) {
         std::string why = png.message;
         png_image_free(&png);
         throw Error(ErrorKind::Input, path + ": cannot read PNG: " + why);
+    }
+    if (hasAlpha) {
+        image.alpha.resize(rgba.size() / 4);
+        for (std::size_t i = 0; i < image.alpha.size(); ++i) {
+            std::memcpy(&image.pixels[3 * i], &rgba[4 * i], 3);
+            image.alpha[i] = rgba[4 * i + 3];
+        }
     }
     return image;
 }

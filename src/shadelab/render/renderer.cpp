@@ -14,7 +14,9 @@
 #include "shadelab/core/parallel.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/normals.h"
+#include "shadelab/render/alpha_resolve.h"
 #include "shadelab/render/reference_pipeline.h"
+#include "shadelab/render/sample_data.h"
 #include "shadelab/render/tiled/back_end.h"
 #include "shadelab/render/tiled/front_end.h"
 #include "shadelab/shading/shaders.h"
@@ -230,26 +232,47 @@ struct Renderer::State {
     FrameTarget target;
     std::vector<ObjectState> objects;
     FramingCache framing;
+    detail::SampleData samples;  // (outputs) the data pass's, when a frame asks for it
 };
+
+namespace {
+
+// (outputs) The data pass over every object's shading mesh (built by the colour pass), drawn as
+// the colour pass draws it.
+void drawSamples(const Scene& scene, std::size_t meshCount, const std::vector<ObjectState>& objects,
+                 const Mat4& viewFromWorld, const Mat4& clipFromView, detail::SampleData& out) {
+    const RenderOptions& options = scene.options;
+    std::vector<detail::SampleDataDraw> draws;
+    for (std::size_t i = 0; i < std::min(scene.objects.size(), meshCount); ++i)
+        draws.push_back(
+            {&objects[i].mesh, DrawParams{viewFromWorld * scene.objects[i].worldFromObject,
+                                          clipFromView, options.cull, false}});
+    detail::drawSampleData(draws, options.width * options.ssaa, options.height * options.ssaa,
+                           options.shading == ShadingMode::Flat, options.twoSided, options.threads,
+                           out);
+}
+
+}  // namespace
 
 Renderer::Renderer() : state_(std::make_unique<State>()) {}
 Renderer::~Renderer() = default;
 void Renderer::forget() { state_ = std::make_unique<State>(); }
 
-Image render(const Scene& scene, const std::vector<TriangleMesh>& meshes, RenderStats* stats) {
+Image render(const Scene& scene, const std::vector<TriangleMesh>& meshes, RenderStats* stats,
+             DataImages* data) {
     Renderer renderer;
-    return renderer.render(scene, meshes, stats);
+    return renderer.render(scene, meshes, stats, data);
 }
 
 Image Renderer::render(const Scene& scene, const std::vector<TriangleMesh>& meshes,
-                       RenderStats* stats) {
+                       RenderStats* stats, DataImages* data) {
     Image image;
-    render(scene, meshes, image, stats);
+    render(scene, meshes, image, stats, data);
     return image;
 }
 
 void Renderer::render(const Scene& scene, const std::vector<TriangleMesh>& meshes, Image& image,
-                      RenderStats* stats) {
+                      RenderStats* stats, DataImages* data) {
     const RenderOptions& options = scene.options;
     checkLimits(options);
     Camera camera = scene.camera ? *scene.camera
@@ -258,13 +281,18 @@ void Renderer::render(const Scene& scene, const std::vector<TriangleMesh>& meshe
 
     const int ssaa = options.ssaa;
     const bool tiled = options.rasterizer == RasterizerKind::Tiled;
+    // (outputs) An alpha channel needs each sample's coverage (the colour pass keeps linear
+    // samples), data images its surface: the data pass (sample_data.h) runs after the colour
+    // pass. Decided once per frame.
+    const bool withAlpha = options.backgroundAlpha < 1.0f;
+    const bool withSamples = withAlpha || data != nullptr;
     FrameTarget& target = state_->target;
     target.reset(options.width * ssaa, options.height * ssaa, options.background, options.threads,
                  options.interpolation == Interpolation::Screen ? WeightMode::Screen
                                                                 : WeightMode::Perspective,
-                 !tiled      ? FrameTarget::Buffers::Cleared
-                 : ssaa == 1 ? FrameTarget::Buffers::None
-                             : FrameTarget::Buffers::ColourUncleared);
+                 !tiled                    ? FrameTarget::Buffers::Cleared
+                 : ssaa == 1 && !withAlpha ? FrameTarget::Buffers::None
+                                           : FrameTarget::Buffers::ColourUncleared);
     state_->objects.resize(scene.objects.size());
     const Mat4 viewFromWorld = camera.viewFromWorld();
     const Mat4 clipFromView =
@@ -283,8 +311,8 @@ void Renderer::render(const Scene& scene, const std::vector<TriangleMesh>& meshe
     image.width = options.width;
     image.height = options.height;
     image.pixels.resize(static_cast<std::size_t>(options.width) * options.height * 3);
-    // Without SSAA the tiled back end writes the finished pixels itself.
-    const bool encodedByTiles = tiled && ssaa == 1;
+    // Without SSAA (or alpha) the tiled back end writes the finished pixels itself.
+    const bool encodedByTiles = tiled && ssaa == 1 && !withAlpha;
     const FrameSetup frame{viewFromWorld, clipFromView, &lighting,
                            encodedByTiles ? &image : nullptr};
     switch (options.shading) {
@@ -299,11 +327,19 @@ void Renderer::render(const Scene& scene, const std::vector<TriangleMesh>& meshe
             break;
     }
 
+    if (withSamples)
+        drawSamples(scene, meshes.size(), state_->objects, viewFromWorld, clipFromView,
+                    state_->samples);
+
     // Resolve: box filter the ssaa x ssaa samples of each pixel in linear light, then encode.
     auto resolveStart = Clock::now();
     const float sampleWeight = 1.0f / static_cast<float>(ssaa * ssaa);
     constexpr int kResolveRows = 16;
-    if (!encodedByTiles)
+    image.alpha.clear();
+    if (withAlpha)
+        detail::resolveWithAlpha(target.colour, state_->samples, ssaa, options.background,
+                                 options.backgroundAlpha, options.srgb, options.threads, image);
+    else if (!encodedByTiles)
         parallelFor(
             (options.height + kResolveRows - 1) / kResolveRows, options.threads, [&](int task) {
                 int yEnd = std::min(options.height, (task + 1) * kResolveRows);
@@ -331,6 +367,11 @@ void Renderer::render(const Scene& scene, const std::vector<TriangleMesh>& meshe
                 }
             });
     target.stats.resolveMs = millisecondsSince(resolveStart);
+    if (data) {
+        detail::dataImagesFromSamples(state_->samples, ssaa, *data);
+        data->nearPlane = camera.nearPlane;
+        data->farPlane = camera.farPlane;
+    }
     if (stats) *stats = target.stats;
 }
 

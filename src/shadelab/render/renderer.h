@@ -8,6 +8,7 @@
 
 #include "shadelab/image/image.h"
 #include "shadelab/mesh/triangle_mesh.h"
+#include "shadelab/render/data_images.h"
 #include "shadelab/scene/scene.h"
 
 namespace shadelab {
@@ -40,9 +41,10 @@ std::vector<TriangleMesh> loadSceneMeshes(const Scene& scene);
 Camera resolveCamera(const Scene& scene, const std::vector<TriangleMesh>& meshes);
 
 // Renders scene; meshes[i] is the mesh of scene.objects[i]. Throws Error(Limit) for an image
-// beyond kMaxImageSide / kMaxImageSamples and Error(Usage) for an invalid camera.
+// beyond kMaxImageSide / kMaxImageSamples and Error(Usage) for an invalid camera. With data, also
+// fills the frame's data images (data_images.h); without, the frame costs nothing more.
 Image render(const Scene& scene, const std::vector<TriangleMesh>& meshes,
-             RenderStats* stats = nullptr);
+             RenderStats* stats = nullptr, DataImages* data = nullptr);
 
 // A renderer that keeps its buffers and each object's shading mesh (normals) from one frame to
 // the next, for rendering many frames: benchmarks, the viewer, parameter sweeps. The image is
@@ -56,11 +58,11 @@ public:
     Renderer& operator=(const Renderer&) = delete;
 
     Image render(const Scene& scene, const std::vector<TriangleMesh>& meshes,
-                 RenderStats* stats = nullptr);
+                 RenderStats* stats = nullptr, DataImages* data = nullptr);
     // The same, into image, reusing its memory: frame after frame of the same size touch no
     // new pages (a fresh 1920x1080 image is 6 MB of page faults).
     void render(const Scene& scene, const std::vector<TriangleMesh>& meshes, Image& image,
-                RenderStats* stats = nullptr);
+                RenderStats* stats = nullptr, DataImages* data = nullptr);
     void forget();
 
 private:

@@ -1,6 +1,9 @@
 list(APPEND SHADELAB_SOURCES
+  src/shadelab/render/alpha_resolve.cpp
+  src/shadelab/render/data_images.cpp
   src/shadelab/render/kernels.cpp
   src/shadelab/render/renderer.cpp
+  src/shadelab/render/sample_data.cpp
   src/shadelab/render/tiled/back_end.cpp
   src/shadelab/render/tiled/bins.cpp
   src/shadelab/render/tiled/face_batch.cpp

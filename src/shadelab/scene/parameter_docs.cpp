@@ -123,6 +123,10 @@ std::string typeText(const Parameter& parameter) {
             return "on \\| off (true \\| false in the file)";
         case ParamType::Colour:
             return "colour R,G,B or grey (file: [r, g, b] or a number)";
+        case ParamType::Path:
+            return "file name, .npy or .png (file: a string)";
+        case ParamType::ColourAlpha:
+            return "colour R,G,B, grey or R,G,B,A, A from 0 to 1 (file: [r, g, b, a])";
         case ParamType::Vector:
             return "vector X,Y,Z (file: [x, y, z])";
         case ParamType::Direction:

@@ -43,6 +43,32 @@ constexpr ParamAccess fieldOfView() {
             }};
 }
 
+// (outputs) The background row: the colour and its opacity, two fields of RenderOptions.
+constexpr ParamAccess backgroundColourAlpha() {
+    return {ParamOwner::Scene,
+            [](const void* scene) -> ParamValue {
+                const RenderOptions& o = static_cast<const Scene*>(scene)->options;
+                return ParamValue(ColourAlpha{o.background, o.backgroundAlpha});
+            },
+            [](void* scene, const ParamValue& value) {
+                RenderOptions& o = static_cast<Scene*>(scene)->options;
+                o.background = std::get<ColourAlpha>(value).colour;
+                o.backgroundAlpha = std::get<ColourAlpha>(value).alpha;
+            }};
+}
+
+// (outputs) A file name field Member of the scene.
+template <std::string Scene::*Member>
+constexpr ParamAccess scenePath() {
+    return {ParamOwner::Scene,
+            [](const void* scene) -> ParamValue {
+                return ParamValue(FilePath{static_cast<const Scene*>(scene)->*Member});
+            },
+            [](void* scene, const ParamValue& value) {
+                static_cast<Scene*>(scene)->*Member = std::get<FilePath>(value).path;
+            }};
+}
+
 constexpr ParamAccess lightIntensity() {
     return {ParamOwner::Light,
             [](const void* light) -> ParamValue {
@@ -117,13 +143,40 @@ constexpr std::array kParameters{
               .help = "encode the image as sRGB instead of linear values",
               .access = option<&RenderOptions::srgb>(),
               .bareFlag = true},
+    // (outputs) The background's opacity rides on its colour, as R,G,B,A.
     Parameter{.table = "output",
               .key = "background",
               .flag = "--background",
-              .type = T::Colour,
-              .hint = "R,G,B",
-              .help = "background colour",
-              .access = option<&RenderOptions::background>()},
+              .type = T::ColourAlpha,
+              .hint = "R,G,B[,A]",
+              .help = "background colour; opacity A below 1 writes an RGBA PNG (straight alpha)",
+              .access = backgroundColourAlpha()},
+    // (outputs) Data images beside the image, from the same frame (render/data_images.h). The
+    // viewer saves the colour image only, so its script and panel leave them out.
+    Parameter{.table = "output",
+              .key = "depth",
+              .flag = "--depth",
+              .type = T::Path,
+              .hint = "FILE",
+              .help = "also write the planar eye-space depth: .npy float32, or 16-bit PNG",
+              .access = scenePath<&Scene::depthOutput>(),
+              .viewer = false},
+    Parameter{.table = "output",
+              .key = "normal",
+              .flag = "--normal",
+              .type = T::Path,
+              .hint = "FILE",
+              .help = "also write the eye-space shading normals: .npy float32, or PNG",
+              .access = scenePath<&Scene::normalOutput>(),
+              .viewer = false},
+    Parameter{.table = "output",
+              .key = "object_id",
+              .flag = "--object-id",
+              .type = T::Path,
+              .hint = "FILE",
+              .help = "also write each pixel's object index: .npy int32, or 16-bit PNG",
+              .access = scenePath<&Scene::objectIdOutput>(),
+              .viewer = false},
     // The viewer saves PNG whatever these say, so its script and panel leave them out.
     Parameter{.table = "output",
               .key = "format",

@@ -24,6 +24,8 @@ enum class ParamType {
     Choice,       // one of the row's choices (an enum by name)
     OnOff,        // on|off on the command line and in the script, true|false in the scene file
     Colour,       // R,G,B or one grey number; no negative component
+    ColourAlpha,  // a Colour, or R,G,B,A with the opacity A from 0 to 1 (ColourAlpha)
+    Path,         // a file name (FilePath), not empty
     Vector,       // X,Y,Z
     Direction,    // X,Y,Z, not the zero vector
     Attenuation,  // A,B,C of 1 / (A + B d + C d^2): none negative, not all zero
@@ -43,8 +45,22 @@ struct ImageSize {
     bool operator==(const ImageSize&) const = default;
 };
 
+// A colour with its opacity (ParamType::ColourAlpha); alpha 1 is opaque.
+struct ColourAlpha {
+    Vec3 colour;
+    float alpha = 1.0f;
+    bool operator==(const ColourAlpha&) const = default;
+};
+
+// A file name (ParamType::Path); empty on its owner for none.
+struct FilePath {
+    std::string path;
+    bool operator==(const FilePath&) const = default;
+};
+
 // A parameter's value. A Choice holds its name as it appears in the row's choices.
-using ParamValue = std::variant<float, int, bool, Vec3, ImageSize, TermMask, std::string_view>;
+using ParamValue = std::variant<float, int, bool, Vec3, ImageSize, TermMask, std::string_view,
+                                ColourAlpha, FilePath>;
 
 // A slider for the viewer's panel: from min to max in steps of step (0: a free drag).
 struct Slider {

@@ -59,6 +59,28 @@ ParsedValue sizeValue(const Parameter& parameter, std::string_view text) {
             ErrorKind::Usage};
 }
 
+// (outputs) "R,G,B,A", or what a Colour reads with alpha 1 (opaque).
+ParsedValue colourAlphaValue(const Parameter& parameter, std::string_view text) {
+    std::vector<std::string_view> pieces = splitList(text, ',');
+    ColourAlpha value;
+    if (pieces.size() == 4) {
+        std::optional<Vec3> colour = parseVec3(text.substr(0, text.rfind(',')));
+        std::string_view last = pieces[3];
+        while (!last.empty() && last.front() == ' ') last.remove_prefix(1);
+        while (!last.empty() && last.back() == ' ') last.remove_suffix(1);
+        std::optional<float> alpha = parseFloat(last);
+        if (!colour || !alpha)
+            return problem("expected R,G,B, R,G,B,A or a single grey number, got " + quoted(text));
+        value = {*colour, *alpha};
+    } else {
+        std::optional<Vec3> colour = parseVec3OrGrey(text);
+        if (!colour)
+            return problem("expected R,G,B, R,G,B,A or a single grey number, got " + quoted(text));
+        value.colour = *colour;
+    }
+    return checked(parameter, ParamValue(value), text);
+}
+
 ParsedValue termsValue(std::string_view text) {
     TermMask terms{false, false, false, false};
     for (std::string_view name : splitList(text, ',')) {
@@ -80,6 +102,11 @@ std::string paramViolation(const Parameter& parameter, const ParamValue& value) 
             return ruleViolation(static_cast<double>(std::get<int>(value)), parameter.rule);
         case T::Colour:
             return colourViolation(std::get<Vec3>(value));
+        case T::ColourAlpha: {
+            const ColourAlpha& c = std::get<ColourAlpha>(value);
+            if (!(c.alpha >= 0.0f && c.alpha <= 1.0f)) return "must have an opacity A from 0 to 1";
+            return colourViolation(c.colour);
+        }
         case T::Direction:
             return directionViolation(std::get<Vec3>(value));
         case T::Attenuation:
@@ -95,6 +122,7 @@ std::string paramViolation(const Parameter& parameter, const ParamValue& value) 
             if (std::find(choices.begin(), choices.end(), name) != choices.end()) return "";
             return "must be " + choiceList({choices.begin(), choices.end()});
         }
+        case T::Path:  // empty on the owner is none; the readers refuse an empty name
         case T::Vector:
         case T::OnOff:
         case T::Terms:
@@ -135,6 +163,11 @@ ParsedValue parseParamValue(const Parameter& parameter, std::string_view text) {
                 return problem("expected R,G,B or a single grey number, got " + quoted(text));
             return checked(parameter, ParamValue(*value), text);
         }
+        case T::ColourAlpha:
+            return colourAlphaValue(parameter, text);
+        case T::Path:
+            if (text.empty()) return problem("expected a file name, got ''");
+            return {ParamValue(FilePath{std::string(text)}), "", ErrorKind::Usage};
         case T::Vector:
         case T::Direction:
         case T::Attenuation: {
@@ -170,6 +203,12 @@ std::string formatParamValue(const ParamValue& value) {
             return text;
         }
         std::string operator()(std::string_view v) const { return std::string(v); }
+        std::string operator()(const FilePath& v) const { return v.path; }
+        // Opaque as R,G,B, so that what was written before opacity existed stays the same.
+        std::string operator()(const ColourAlpha& v) const {
+            if (v.alpha == 1.0f) return formatVec3(v.colour);
+            return formatVec3(v.colour) + "," + formatFloat(v.alpha);
+        }
     };
     return std::visit(Formatter{}, value);
 }

@@ -49,6 +49,9 @@ struct RenderOptions {
     bool twoSided = true;
     CullMode cull = CullMode::None;
     Vec3 background{0, 0, 0};
+    // The background's opacity: below 1 the image is RGBA (PNG only), straight alpha
+    // (render/alpha_resolve.h); 1 gives the RGB image, byte for byte.
+    float backgroundAlpha = 1.0f;
     int ssaa = 1;       // ssaa x ssaa samples per pixel, box filtered
     bool srgb = false;  // encode output as sRGB instead of writing linear values
     int threads = 0;    // 0 = all cores
@@ -66,6 +69,8 @@ struct Scene {
     float fovYDeg = 45.0f;         // used when framing automatically
     RenderOptions options;
     std::string output;  // output path from the scene file, if any
+    // (outputs) Data images written beside the image (render/data_images.h); empty: none.
+    std::string depthOutput, normalOutput, objectIdOutput;
 };
 
 // Largest image the renderer accepts: per side, and in samples (pixels times ssaa squared; each

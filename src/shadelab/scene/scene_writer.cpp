@@ -91,6 +91,14 @@ std::string tomlValue(const Parameter& parameter, const ParamValue& value) {
             return std::get<bool>(value) ? "true" : "false";
         case ParamType::Colour:
             return tomlColour(std::get<Vec3>(value));
+        case ParamType::Path:
+            return tomlString(std::get<FilePath>(value).path);
+        case ParamType::ColourAlpha: {
+            const ColourAlpha& c = std::get<ColourAlpha>(value);
+            if (c.alpha == 1.0f) return tomlColour(c.colour);
+            return "[" + formatFloat(c.colour.x) + ", " + formatFloat(c.colour.y) + ", " +
+                   formatFloat(c.colour.z) + ", " + formatFloat(c.alpha) + "]";
+        }
         case ParamType::Vector:
         case ParamType::Direction:
         case ParamType::Attenuation:
@@ -120,8 +128,9 @@ void writeRows(std::ostringstream& out, std::string_view table, const Owner& own
         if (parameter->shorthand || parameter->type == ParamType::Light ||
             parameter->access.owner != ownerKind || !keep(*parameter))
             continue;
-        out << parameter->key << " = " << tomlValue(*parameter, getParam(*parameter, owner))
-            << "\n";
+        const ParamValue value = getParam(*parameter, owner);
+        if (parameter->type == ParamType::Path && std::get<FilePath>(value).path.empty()) continue;
+        out << parameter->key << " = " << tomlValue(*parameter, value) << "\n";
     }
 }
 

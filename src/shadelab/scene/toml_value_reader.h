@@ -239,6 +239,20 @@ protected:
         return colour;
     }
 
+    // (outputs) A colour with opacity: what readColour reads (opaque), or [r, g, b, a] with a from
+    // 0 to 1.
+    ColourAlpha readColourAlpha(const toml::node& node, const Field& field) const {
+        const toml::array* array = node.as_array();
+        if (!array || array->size() != 4) return {readColour(node, field), 1.0f};
+        std::vector<float> v = readNumbers(node, field, 4, "[r, g, b, a]");
+        ColourAlpha value{{v[0], v[1], v[2]}, v[3]};
+        std::string violation = colourViolation(value.colour);
+        if (violation.empty() && !(value.alpha >= 0.0f && value.alpha <= 1.0f))
+            violation = "must have an opacity a from 0 to 1";
+        if (!violation.empty()) fail(node.source(), field.name() + " " + violation);
+        return value;
+    }
+
     // The value of parameter at node, by its type and rule; field names it in messages.
     ParamValue readValue(const toml::node& node, const Parameter& parameter,
                          const Field& field) const {
@@ -253,6 +267,10 @@ protected:
                 return readBool(node, field);
             case ParamType::Colour:
                 return readColour(node, field);
+            case ParamType::ColourAlpha:
+                return readColourAlpha(node, field);
+            case ParamType::Path:
+                return FilePath{readString(node, field)};
             case ParamType::Vector:
                 return readVec3(node, field);
             case ParamType::Direction: {

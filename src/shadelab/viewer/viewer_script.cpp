@@ -58,16 +58,20 @@ public:
         return static_cast<int>(*value);
     }
     // The value of parameter: one word as on the command line, or for a vector or colour also
-    // three words "X Y Z".
+    // three words "X Y Z" (and a colour with opacity a fourth, "R G B A").
     ParamValue value(const Parameter& parameter) {
         std::string w = word(parameter.hint.empty() ? "the value" : parameter.hint);
         bool vector = parameter.type == ParamType::Colour || parameter.type == ParamType::Vector ||
                       parameter.type == ParamType::Direction ||
-                      parameter.type == ParamType::Attenuation;
+                      parameter.type == ParamType::Attenuation ||
+                      parameter.type == ParamType::ColourAlpha;
         if (vector && parseFloat(w) && next_ + 1 < step_.words.size() &&
             parseFloat(step_.words[next_]) && parseFloat(step_.words[next_ + 1])) {
             w += "," + step_.words[next_] + "," + step_.words[next_ + 1];
             next_ += 2;
+            if (parameter.type == ParamType::ColourAlpha && next_ < step_.words.size() &&
+                parseFloat(step_.words[next_]))
+                w += "," + step_.words[next_++];
         }
         ParsedValue parsed = parseParamValue(parameter, w);
         if (!parsed.value) fail(command() + ": " + parsed.problem);

@@ -1,0 +1,28 @@
+// (outputs) Data images of `shadelab render` (data_outputs.h).
+#include "cli/data_outputs.h"
+
+namespace shadelab {
+
+DataOutputs dataOutputsOf(const Scene& scene) {
+    auto file = [](const std::string& path,
+                   const char* option) -> std::optional<DataOutputs::File> {
+        if (path.empty()) return std::nullopt;
+        return DataOutputs::File{path, dataFileFormatForPath(path, option)};
+    };
+    return {file(scene.depthOutput, "--depth"), file(scene.normalOutput, "--normal"),
+            file(scene.objectIdOutput, "--object-id")};
+}
+
+void writeDataOutputs(const DataOutputs& outputs, const DataImages& data) {
+    if (outputs.depth)
+        writeDepthFile(outputs.depth->path, outputs.depth->format, data.width, data.height,
+                       data.depth.data(), data.nearPlane, data.farPlane);
+    if (outputs.normal)
+        writeNormalFile(outputs.normal->path, outputs.normal->format, data.width, data.height,
+                        data.normal.data());
+    if (outputs.objectId)
+        writeObjectIdFile(outputs.objectId->path, outputs.objectId->format, data.width, data.height,
+                          data.objectId.data());
+}
+
+}  // namespace shadelab
