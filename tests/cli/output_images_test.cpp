@@ -221,6 +221,22 @@ TEST_F(OutputImages, ADataImageOfAnUnknownFormatIsAUsageErrorThatWritesNothing) 
     }
 }
 
+TEST_F(OutputImages, DataImagesFollowLinksAndKeepAFilesModeAsTheColourImageDoes) {
+    std::ofstream(path("target.npy")) << "old";
+    fs::create_symlink(path("target.npy"), path("link.npy"));
+    std::ofstream(path("ids.png")) << "old";
+    fs::permissions(path("ids.png"),
+                    fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+    RunResult r = run("render sphere:8:16 --size 16x16 --depth '" + path("link.npy") +
+                      "' --object-id '" + path("ids.png") + "' -o '" + path("c.png") + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::is_symlink(path("link.npy")));
+    EXPECT_EQ(slurp(path("target.npy")).substr(0, 6), "\x93NUMPY");
+    EXPECT_EQ(fs::status(path("ids.png")).permissions() & fs::perms::all,
+              fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+    EXPECT_EQ(slurp(path("ids.png")).substr(1, 3), "PNG");
+}
+
 TEST_F(OutputImages, ASceneFileNamesItsDataImages) {
     std::ofstream(path("s.toml")) << "[output]\nsize = [16, 12]\ndepth = \"" << path("d.npy")
                                   << "\"\nobject_id = \"" << path("o.png")
