@@ -11,9 +11,19 @@ namespace shadelab::detail {
 
 namespace {
 
-// The eye-space position and normal as varyings: PhongShader's vertex stage, which lights
-// nothing.
-using DataShader = PhongShader;
+// The eye-space position and normal as varyings (the layout of PhongShader's, lighting
+// nothing), for the reference vertex stage and set-up.
+struct DataShader {
+    static constexpr int kVaryingCount = 6;
+    static constexpr VertexStage kVertexStage = VertexStage::PositionAndNormal;
+    static constexpr FaceStage kFaceStage = FaceStage::None;
+    static constexpr PixelStage kPixelStage = PixelStage::LitInStream;
+    void vertex(Vec3 positionView, Vec3 normalView, float* v) const {
+        v[0] = positionView.x, v[1] = positionView.y, v[2] = positionView.z;
+        v[3] = normalView.x, v[4] = normalView.y, v[5] = normalView.z;
+    }
+    Vec3 face(Vec3, Vec3, bool) const { return {}; }
+};
 
 void drawObject(const SampleDataDraw& object, std::int32_t objectIndex, bool flatNormals,
                 bool twoSided, int threads, SampleData& out) {
