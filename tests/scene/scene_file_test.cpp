@@ -645,6 +645,15 @@ TEST(SceneFile, OutputPathIsResolvedAgainstTheFileFolder) {
     EXPECT_EQ(outputOf("/abs/out.png", "scenes/demo.toml"), "/abs/out.png");
     EXPECT_EQ(outputOf("-", "scenes/demo.toml"), "-");  // standard output, as with -o
     EXPECT_EQ(outputOf("out.png", "demo.toml"), "out.png");
+
+    // The data images too (every path row of the table).
+    Scene data = parseSceneToml(
+        "[output]\ndepth = \"d.npy\"\nnormal = \"/abs/n.png\"\n"
+        "object_id = \"../ids.png\"\n[[object]]\nmesh = \"cube\"\n",
+        "scenes/demo.toml");
+    EXPECT_EQ(data.depthOutput, "scenes/d.npy");
+    EXPECT_EQ(data.normalOutput, "/abs/n.png");
+    EXPECT_EQ(data.objectIdOutput, "ids.png");
 }
 
 TEST(SceneFile, ObjectsRememberTheLineThatNamedTheirMesh) {
@@ -716,6 +725,11 @@ TEST_F(SceneFileOnDisk, SaveSceneFileRewritesTheOutputPathForItsFolder) {
     saveSceneFile(scene, path);
     EXPECT_EQ(fs::weakly_canonical(loadSceneFile(path).output),
               fs::weakly_canonical(folder_ / "images" / "out.png"));
+
+    scene.depthOutput = fs::relative(folder_ / "images" / "depth.npy").string();
+    saveSceneFile(scene, path);
+    EXPECT_EQ(fs::weakly_canonical(loadSceneFile(path).depthOutput),
+              fs::weakly_canonical(folder_ / "images" / "depth.npy"));
 
     scene.output = "-";
     saveSceneFile(scene, path);

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "shadelab/core/image_format.h"
@@ -34,6 +35,10 @@ struct TermMask {
 };
 
 struct SceneObject {
+    // {mesh, transform, material} without naming where the mesh came from.
+    SceneObject(std::string meshName = {}, const Mat4& transform = {}, const Material& look = {})
+        : mesh(std::move(meshName)), worldFromObject(transform), material(look) {}
+
     std::string mesh;      // file path or primitive spec, see mesh_loader.h
     Mat4 worldFromObject;  // model transform
     Material material;
@@ -72,7 +77,7 @@ struct Scene {
     float fovYDeg = 45.0f;         // used when framing automatically
     RenderOptions options;
     std::string output;  // output path from the scene file (relative to it when read), if any
-    // (outputs) Data images written beside the image (render/data_images.h); empty: none.
+    // Data images written beside the image (render/data_images.h); empty: none.
     std::string depthOutput, normalOutput, objectIdOutput;
 };
 

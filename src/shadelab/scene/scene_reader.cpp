@@ -220,22 +220,13 @@ private:
         return light;
     }
 
-    // A relative path in a scene file is relative to the scene file's folder, wherever the
-    // command runs, so that a scene and its meshes move together.
-    std::string relativeToSceneFile(const std::string& path) const {
-        fs::path given(path);
-        fs::path folder = fs::path(path_).parent_path();
-        if (given.is_absolute() || folder.empty()) return path;
-        return (folder / given).lexically_normal().string();
-    }
-
     std::string resolveMeshPath(const std::string& mesh) const {
-        return isPrimitiveSpec(mesh) ? mesh : relativeToSceneFile(mesh);
+        return isPrimitiveSpec(mesh) ? mesh : relativeToThisFile(mesh);
     }
 
     // "-" is standard output, as for -o.
     std::string resolveOutputPath(const std::string& output) const {
-        return output == "-" ? output : relativeToSceneFile(output);
+        return output == "-" ? output : relativeToThisFile(output);
     }
 
     SceneObject readObject(const toml::table& table) const {

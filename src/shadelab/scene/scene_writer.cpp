@@ -204,6 +204,14 @@ void saveSceneFile(const Scene& scene, const std::string& path) {
     for (SceneObject& object : copy.objects)
         if (!isPrimitiveSpec(object.mesh)) makeRelative(object.mesh);
     if (!copy.output.empty() && copy.output != "-") makeRelative(copy.output);
+    for (const Parameter& parameter : parameterTable()) {
+        if (parameter.type != ParamType::Path || parameter.access.owner != ParamOwner::Scene)
+            continue;
+        FilePath file = std::get<FilePath>(getParam(parameter, copy));
+        if (file.path.empty()) continue;
+        makeRelative(file.path);
+        setParam(parameter, copy, file);
+    }
     std::string text = sceneToToml(copy);
     writeOutputFile(path, text.data(), text.size());
 }

@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <span>
 #include <string>
@@ -98,6 +99,15 @@ public:
     [[noreturn]] void fail(const toml::source_region& where, const std::string& message,
                            ErrorKind kind = ErrorKind::Input) const {
         throw Error(kind, place(where) + ": " + message);
+    }
+
+    // A relative path in a scene file is relative to the scene file's folder, wherever the
+    // command runs, so that a scene, its meshes and its outputs move together.
+    std::string relativeToThisFile(const std::string& path) const {
+        std::filesystem::path given(path);
+        std::filesystem::path folder = std::filesystem::path(path_).parent_path();
+        if (given.is_absolute() || folder.empty()) return path;
+        return (folder / given).lexically_normal().string();
     }
 
     // "path:line:column" of a place in the file (line and column when known).
@@ -275,7 +285,7 @@ protected:
             case ParamType::ColourAlpha:
                 return readColourAlpha(node, field);
             case ParamType::Path:
-                return FilePath{readString(node, field)};
+                return FilePath{relativeToThisFile(readString(node, field))};
             case ParamType::Vector:
                 return readVec3(node, field);
             case ParamType::Direction: {
