@@ -22,10 +22,14 @@ constexpr const char* kMeshHelp =
     "       shadelab mesh repair MESH -o OUT.obj|OUT.ply [--tolerance R]\n"
     "check prints counts, bounds, degenerate triangles, duplicate vertices, boundary and\n"
     "non-manifold edges, inconsistent winding and T-junctions (a vertex on an edge it is not\n"
-    "part of), each with positions. repair welds duplicates, removes degenerate triangles,\n"
-    "splits triangles at T-junctions and makes the winding consistent, says what it changed,\n"
-    "and writes OBJ or PLY by the output's extension (atomically). Boundary edges (holes) are a\n"
-    "problem for a closed mesh, which check expects (but for the plane primitive).\n"
+    "part of), each with positions. repair welds duplicates, removes degenerate triangles\n"
+    "(folding slivers into a neighbour, collapsing the short edge of needles), splits triangles\n"
+    "at T-junctions and makes the winding consistent. Each step is kept only if check counts\n"
+    "nothing more than before it; a step that would make a count worse is left out where it\n"
+    "would, and the report says what it would add. Repairing the output again changes nothing.\n"
+    "repair writes OBJ or PLY by the output's extension (atomically). It fills no holes.\n"
+    "Boundary edges (holes) are a problem for a closed mesh, which check expects (but for the\n"
+    "plane primitive). See docs/mesh-repair.md.\n"
     "  --tolerance R   distances below R times the bounding-box diagonal are zero [1e-5]\n"
     "  --list N        problems listed per kind                               [10]\n"
     "  --strict        check exits with 6 when it finds a problem\n"
@@ -110,12 +114,11 @@ int runMeshCommand(const std::vector<std::string>& args) {
     // With the mesh on standard output, the report goes to standard error.
     std::ostream& report = output == kStandardOutputPath ? std::cerr : std::cout;
     report << input << " -> " << output << "\n" << formatRepairReport(changes);
-    MeshReport after = checkMesh(repaired, options);
-    report << "after repair: " << after.vertexCount << " vertices, " << after.triangleCount
-           << " triangles, " << after.tJunctions.size() << " T-junctions, "
-           << after.duplicateVertices.size() << " duplicate vertices, "
-           << after.degenerateTriangles.size() << " degenerate triangles, "
-           << after.inconsistentEdges.size() << " inconsistent edges\n";
+    report << "before repair: " << mesh.positions.size() << " vertices, " << mesh.triangles.size()
+           << " triangles, " << formatProblemCounts(changes.before) << "\n";
+    report << "after repair: " << repaired.positions.size() << " vertices, "
+           << repaired.triangles.size() << " triangles, " << formatProblemCounts(changes.after)
+           << "\n";
     return 0;
 }
 

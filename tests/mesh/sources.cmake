@@ -1,5 +1,7 @@
 list(APPEND SHADELAB_TEST_SOURCES
   mesh/mesh_check_test.cpp
+  mesh/mesh_repair_corpus_test.cpp
+  mesh/mesh_repair_test.cpp
   mesh/normals_test.cpp
   mesh/bad_input_test.cpp
   mesh/obj_reader_test.cpp

@@ -1,189 +1,170 @@
-// The repair steps of mesh_repair.h.
+// The step-checked rounds of mesh_repair.h; the steps themselves are in mesh_repair_steps.cpp.
 #include "shadelab/mesh/mesh_repair.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
-#include <map>
-#include <queue>
+#include <set>
+#include <utility>
+
+#include "shadelab/mesh/mesh_repair_steps.h"
 
 namespace shadelab {
 namespace {
 
-using detail::collectEdgeUses;
-using detail::EdgeUse;
-using detail::isDegenerate;
-using detail::VertexGrid;
-
-std::vector<bool> referencedVertices(const TriangleMesh& mesh) {
-    std::vector<bool> referenced(mesh.positions.size(), false);
-    for (const Triangle& t : mesh.triangles)
-        for (std::uint32_t v : t) referenced[v] = true;
-    return referenced;
-}
-
-// Each vertex mapped to the earliest vertex within the tolerance (itself if none).
-std::size_t weld(TriangleMesh& mesh, float tolerance) {
-    std::vector<bool> referenced = referencedVertices(mesh);
-    VertexGrid grid(mesh.positions, referenced, std::max(tolerance, 1e-30f));
-    std::vector<std::uint32_t> target(mesh.positions.size());
-    std::vector<std::uint32_t> near;
-    float tol2 = tolerance * tolerance;
-    std::size_t welded = 0;
-    for (std::uint32_t v = 0; v < mesh.positions.size(); ++v) {
-        target[v] = v;
-        if (!referenced[v]) continue;
-        near.clear();
-        grid.collectNearPoint(mesh.positions[v], tolerance, near);
-        for (std::uint32_t u : near) {
-            Vec3 d = mesh.positions[u] - mesh.positions[v];
-            // Only onto a vertex that itself stays, so that chains do not drift.
-            if (u < v && target[u] == u && dot(d, d) <= tol2 && u < target[v]) target[v] = u;
-        }
-        welded += target[v] != v;
+struct NamedCount {
+    std::size_t count;
+    const char *one, *many;
+    std::string text(std::size_t n) const {
+        return std::to_string(n) + " " + (n == 1 ? one : many);
     }
-    for (Triangle& t : mesh.triangles)
-        for (std::uint32_t& v : t) v = target[v];
-    return welded;
+};
+
+// Each count with its names, in the order `mesh check` lists them.
+std::array<NamedCount, 6> namedCounts(const ProblemCounts& c) {
+    return {{{c.degenerateTriangles, "degenerate triangle", "degenerate triangles"},
+             {c.duplicateVertices, "duplicate vertex", "duplicate vertices"},
+             {c.boundaryEdges, "boundary edge", "boundary edges"},
+             {c.nonManifoldEdges, "non-manifold edge", "non-manifold edges"},
+             {c.inconsistentEdges, "inconsistent edge", "inconsistent edges"},
+             {c.tJunctions, "T-junction", "T-junctions"}}};
 }
 
-std::size_t removeDegenerate(TriangleMesh& mesh, float tolerance) {
-    std::size_t before = mesh.triangles.size();
-    std::erase_if(mesh.triangles,
-                  [&](const Triangle& t) { return isDegenerate(mesh, t, tolerance); });
-    return before - mesh.triangles.size();
+std::size_t totalOf(const ProblemCounts& c) {
+    std::size_t total = 0;
+    for (const NamedCount& n : namedCounts(c)) total += n.count;
+    return total;
 }
 
-// One pass of splitting at the current T-junctions; returns the junctions resolved.
-std::size_t splitTJunctions(TriangleMesh& mesh, float tolerance, RepairReport& report) {
-    std::vector<TJunction> junctions = findTJunctions(mesh, tolerance);
-    if (junctions.empty()) return 0;
-    // Points on each undirected edge (a < b), in order of t along a -> b.
-    std::map<std::uint64_t, std::vector<std::uint32_t>> onEdge;
-    for (const TJunction& j : junctions) onEdge[std::uint64_t(j.a) << 32 | j.b].push_back(j.vertex);
-    HugeVector<Triangle> out;
-    out.reserve(mesh.triangles.size() + junctions.size() * 2);
-    for (const Triangle& t : mesh.triangles) {
-        std::vector<std::uint32_t> polygon;
-        int edgesWithPoints = 0, lastEdge = 0;
-        for (int k = 0; k < 3; ++k) {
-            std::uint32_t a = t[k], b = t[(k + 1) % 3];
-            polygon.push_back(a);
-            auto it = onEdge.find(std::uint64_t(std::min(a, b)) << 32 | std::max(a, b));
-            if (it == onEdge.end()) continue;
-            ++edgesWithPoints;
-            lastEdge = k;
-            if (a < b) {
-                polygon.insert(polygon.end(), it->second.begin(), it->second.end());
-            } else {
-                polygon.insert(polygon.end(), it->second.rbegin(), it->second.rend());
+// One step's outcome on its copy of the mesh: whether it changed anything, and what it left.
+struct StepResult {
+    bool changed = false;
+    std::string what;  // "welding 158 vertices": what a note says was skipped
+    std::string left;  // "T-junctions left: 3 (...)", when the step did not do all there was
+};
+
+std::string countOf(std::size_t n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+// The vertices of the problems of `after` (on `mesh`) that `before` (on `previous`, the same
+// vertex numbering) did not have, for the kinds whose count grew.
+std::vector<std::uint32_t> newProblemVertices(const MeshReport& before,
+                                              const TriangleMesh& previous, const MeshReport& after,
+                                              const TriangleMesh& mesh) {
+    std::vector<std::uint32_t> out;
+    auto edgesOf = [&](const std::vector<MeshEdge>& was, const std::vector<MeshEdge>& is) {
+        if (is.size() <= was.size()) return;
+        std::set<std::pair<std::uint32_t, std::uint32_t>> old;
+        for (const MeshEdge& e : was) old.insert({e.a, e.b});
+        for (const MeshEdge& e : is)
+            if (!old.count({e.a, e.b})) out.insert(out.end(), {e.a, e.b});
+    };
+    edgesOf(before.boundaryEdges, after.boundaryEdges);
+    edgesOf(before.nonManifoldEdges, after.nonManifoldEdges);
+    edgesOf(before.inconsistentEdges, after.inconsistentEdges);
+    if (after.tJunctions.size() > before.tJunctions.size()) {
+        std::set<std::array<std::uint32_t, 3>> old;
+        for (const TJunction& j : before.tJunctions) old.insert({j.vertex, j.a, j.b});
+        for (const TJunction& j : after.tJunctions)
+            if (!old.count({j.vertex, j.a, j.b})) out.insert(out.end(), {j.vertex, j.a, j.b});
+    }
+    if (after.degenerateTriangles.size() > before.degenerateTriangles.size()) {
+        auto sortedCorners = [](Triangle t) {
+            std::sort(t.begin(), t.end());
+            return t;
+        };
+        std::set<Triangle> old;
+        for (std::uint32_t t : before.degenerateTriangles)
+            old.insert(sortedCorners(previous.triangles[t]));
+        for (std::uint32_t t : after.degenerateTriangles)
+            if (!old.count(sortedCorners(mesh.triangles[t])))
+                out.insert(out.end(), mesh.triangles[t].begin(), mesh.triangles[t].end());
+    }
+    if (after.duplicateVertices.size() > before.duplicateVertices.size()) {
+        std::set<std::pair<std::uint32_t, std::uint32_t>> old;
+        for (const DuplicateVertex& d : before.duplicateVertices) old.insert({d.vertex, d.sameAs});
+        for (const DuplicateVertex& d : after.duplicateVertices)
+            if (!old.count({d.vertex, d.sameAs})) out.insert(out.end(), {d.vertex, d.sameAs});
+    }
+    return out;
+}
+
+// Runs the step on a copy of mesh and keeps the copy if no count is worse and the step gains
+// something (any count lower, or any flip, for orientation). When a count is worse, the vertices
+// of the new problems are blocked and the step is tried again without them, a few times, so
+// that a handful of bad places does not cost the whole step. Notes say what was not done.
+template <typename Step, typename Keep>
+bool runChecked(TriangleMesh& mesh, MeshReport& current, const MeshCheckOptions& options,
+                const char* name, bool flipsCount, Step&& step, Keep&& keep,
+                std::vector<std::string>& notes) {
+    constexpr int kMaxAttempts = 8;
+    std::vector<bool> blocked;
+    // The first attempt's notes: the later ones leave out the blocked places as well.
+    std::string firstWorse, firstWhat, firstLeft;
+    for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
+        TriangleMesh candidate;
+        candidate.positions = mesh.positions;
+        candidate.triangles = mesh.triangles;
+        StepResult result = step(candidate, current.tolerance, blocked);
+        if (attempt == 0) firstLeft = result.left;
+        if (!result.changed) break;
+        MeshReport after = checkMesh(candidate, options);
+        ProblemCounts before = countProblems(current), now = countProblems(after);
+        std::string worse = describeWorsening(before, now);
+        if (worse.empty()) {
+            if (!firstLeft.empty()) notes.push_back(firstLeft);
+            if (!flipsCount && totalOf(now) >= totalOf(before)) {
+                notes.push_back(result.what + " skipped: it would lower no count");
+                return false;
             }
-        }
-        if (edgesWithPoints == 0) {
-            out.push_back(t);
-            continue;
-        }
-        ++report.splitTriangles;
-        std::size_t n = polygon.size();
-        if (edgesWithPoints == 1) {
-            // Fan from the corner opposite the split edge: no triangle is degenerate.
-            std::size_t apex = static_cast<std::size_t>(
-                std::find(polygon.begin(), polygon.end(), t[(lastEdge + 2) % 3]) - polygon.begin());
-            for (std::size_t i = 1; i + 1 < n; ++i)
-                out.push_back(
-                    {polygon[apex], polygon[(apex + i) % n], polygon[(apex + i + 1) % n]});
-            report.addedTriangles += n - 3;
-        } else {
-            Vec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
-            auto centre = static_cast<std::uint32_t>(mesh.positions.size());
-            mesh.positions.push_back((a + b + c) / 3.0f);
-            ++report.addedVertices;
-            for (std::size_t i = 0; i < n; ++i)
-                out.push_back({centre, polygon[i], polygon[(i + 1) % n]});
-            report.addedTriangles += n - 1;
-        }
-    }
-    mesh.triangles = std::move(out);
-    return junctions.size();
-}
-
-// Orients every connected piece consistently; returns the triangles flipped.
-std::size_t orient(TriangleMesh& mesh) {
-    std::vector<EdgeUse> uses = collectEdgeUses(mesh);
-    std::size_t n = mesh.triangles.size();
-    // Neighbours across manifold edges, with whether they run the edge the same way.
-    std::vector<std::vector<std::pair<std::uint32_t, bool>>> neighbours(n);
-    std::vector<bool> closed(n, true);
-    for (std::size_t i = 0; i < uses.size();) {
-        std::size_t j = i;
-        while (j < uses.size() && uses[j].key == uses[i].key) ++j;
-        if (j - i == 2) {
-            bool same = uses[i].a == uses[i + 1].a;
-            neighbours[uses[i].triangle].push_back({uses[i + 1].triangle, same});
-            neighbours[uses[i + 1].triangle].push_back({uses[i].triangle, same});
-        } else {
-            for (std::size_t k = i; k < j; ++k) closed[uses[k].triangle] = false;
-        }
-        i = j;
-    }
-    std::vector<int> flip(n, -1);  // -1 unvisited, 0 keep, 1 flip
-    std::size_t flipped = 0;
-    for (std::size_t seed = 0; seed < n; ++seed) {
-        if (flip[seed] >= 0) continue;
-        std::vector<std::uint32_t> piece;
-        std::queue<std::uint32_t> queue;
-        flip[seed] = 0;
-        queue.push(static_cast<std::uint32_t>(seed));
-        bool isClosed = true;
-        while (!queue.empty()) {
-            std::uint32_t t = queue.front();
-            queue.pop();
-            piece.push_back(t);
-            isClosed = isClosed && closed[t];
-            for (auto [u, same] : neighbours[t]) {
-                if (flip[u] >= 0) continue;  // a conflict (a Moebius strip) stays as it is
-                flip[u] = flip[t] ^ (same ? 1 : 0);
-                queue.push(u);
+            if (!firstWorse.empty()) {
+                std::size_t count =
+                    static_cast<std::size_t>(std::count(blocked.begin(), blocked.end(), true));
+                notes.push_back(std::string(name) + " left out at " +
+                                countOf(count, "vertex", "vertices") + ": it would " + firstWorse);
             }
+            keep();
+            mesh = std::move(candidate);
+            current = std::move(after);
+            return true;
         }
-        std::size_t toFlip = 0;
-        double volume = 0;
-        for (std::uint32_t t : piece) {
-            toFlip += flip[t] == 1;
-            const Triangle& tri = mesh.triangles[t];
-            double v = static_cast<double>(
-                dot(mesh.positions[tri[0]], cross(mesh.positions[tri[1]], mesh.positions[tri[2]])));
-            volume += flip[t] == 1 ? -v : v;
-        }
-        // Closed: outward (positive volume). Open: the winding most triangles already have.
-        bool invert = isClosed ? volume < 0 : 2 * toFlip > piece.size();
-        for (std::uint32_t t : piece) {
-            bool reverse = (flip[t] == 1) != invert;
-            if (reverse) {
-                std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
-                ++flipped;
-            }
-        }
+        if (firstWorse.empty()) firstWorse = worse, firstWhat = result.what;
+        bool grew = false;
+        blocked.resize(mesh.positions.size(), false);
+        for (std::uint32_t v : newProblemVertices(current, mesh, after, candidate))
+            if (!blocked[v]) blocked[v] = grew = true;
+        if (!grew) break;
     }
-    return flipped;
-}
-
-std::size_t compact(TriangleMesh& mesh) {
-    std::vector<bool> referenced = referencedVertices(mesh);
-    std::vector<std::uint32_t> newIndex(mesh.positions.size(), 0);
-    HugeVector<Vec3> positions;
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-        if (!referenced[v]) continue;
-        newIndex[v] = static_cast<std::uint32_t>(positions.size());
-        positions.push_back(mesh.positions[v]);
-    }
-    std::size_t removed = mesh.positions.size() - positions.size();
-    mesh.positions = std::move(positions);
-    for (Triangle& t : mesh.triangles)
-        for (std::uint32_t& v : t) v = newIndex[v];
-    return removed;
+    if (!firstLeft.empty()) notes.push_back(firstLeft);
+    if (!firstWorse.empty()) notes.push_back(firstWhat + " skipped: it would " + firstWorse);
+    return false;
 }
 
 }  // namespace
+
+ProblemCounts countProblems(const MeshReport& r) {
+    return {r.degenerateTriangles.size(), r.duplicateVertices.size(), r.boundaryEdges.size(),
+            r.nonManifoldEdges.size(),    r.inconsistentEdges.size(), r.tJunctions.size()};
+}
+
+std::string describeWorsening(const ProblemCounts& before, const ProblemCounts& after) {
+    std::vector<std::string> parts;
+    auto b = namedCounts(before), a = namedCounts(after);
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (a[i].count > b[i].count) parts.push_back(a[i].text(a[i].count - b[i].count));
+    std::string out = parts.empty() ? "" : "add ";
+    for (std::size_t i = 0; i < parts.size(); ++i)
+        out += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
+    return out;
+}
+
+std::string formatProblemCounts(const ProblemCounts& counts) {
+    std::string out;
+    for (const NamedCount& n : namedCounts(counts))
+        out += (out.empty() ? "" : ", ") + n.text(n.count);
+    return out;
+}
 
 TriangleMesh repairMesh(const TriangleMesh& input, RepairReport* reportOut,
                         const MeshCheckOptions& options) {
@@ -192,21 +173,89 @@ TriangleMesh repairMesh(const TriangleMesh& input, RepairReport* reportOut,
     mesh.positions = input.positions;
     mesh.triangles = input.triangles;
     report.droppedFileNormals = input.hasFileNormals();
-    float tolerance = meshTolerance(mesh, options);
-    report.weldedVertices = weld(mesh, tolerance);
-    report.removedDegenerate = removeDegenerate(mesh, tolerance);
-    // A split never puts a vertex on another edge, but a centroid could land on one in a
-    // pathological mesh: a few passes settle it.
-    for (int pass = 0; pass < 4; ++pass) {
-        std::size_t split = splitTJunctions(mesh, tolerance, report);
-        if (split == 0) break;
-        report.tJunctionsSplit += split;
+    MeshReport current = checkMesh(mesh, options);
+    report.before = countProblems(current);
+    // Every kept step lowers the sum of the counts or, for orientation, makes a piece face
+    // outward (which stays so), so the rounds end; the bound is a guard only.
+    constexpr int kMaxRounds = 64;
+    for (int round = 0; round < kMaxRounds; ++round) {
+        std::vector<std::string> notes;
+        bool changed = false;
+        std::size_t welded = 0;
+        changed |= runChecked(
+            mesh, current, options, "welding", false,
+            [&](TriangleMesh& m, float tolerance, const std::vector<bool>& blocked) {
+                welded = detail::weldVertices(m, tolerance, blocked);
+                return StepResult{
+                    welded > 0, "welding " + countOf(welded, "vertex", "vertices"), {}};
+            },
+            [&] { report.weldedVertices += welded; }, notes);
+        detail::DegenerateRemoval removal;
+        changed |= runChecked(
+            mesh, current, options, "removing degenerate triangles", false,
+            [&](TriangleMesh& m, float tolerance, const std::vector<bool>& blocked) {
+                removal = detail::removeDegenerateTriangles(m, tolerance, blocked);
+                // The ones left are the next step's.
+                return StepResult{removal.removed() > 0,
+                                  "removing " + countOf(removal.removed(), "degenerate triangle",
+                                                        "degenerate triangles"),
+                                  {}};
+            },
+            [] {}, notes);
+        detail::NeedleCollapse needles;
+        changed |= runChecked(
+            mesh, current, options, "collapsing short edges", false,
+            [&](TriangleMesh& m, float tolerance, const std::vector<bool>& blocked) {
+                needles = detail::collapseNeedles(m, tolerance, blocked);
+                std::string left;
+                if (needles.left > 0)
+                    left = "degenerate triangles left: " + std::to_string(needles.left) +
+                           " (no fold or collapse removes them without opening or bending the "
+                           "surface)";
+                return StepResult{
+                    needles.edges > 0,
+                    "collapsing " + countOf(needles.edges, "short edge", "short edges"), left};
+            },
+            [&] { report.collapsedEdges += needles.edges; }, notes);
+        detail::TJunctionSplit split;
+        changed |= runChecked(
+            mesh, current, options, "splitting at T-junctions", false,
+            [&](TriangleMesh& m, float tolerance, const std::vector<bool>& blocked) {
+                split = detail::splitTJunctions(m, tolerance, blocked);
+                std::string left;
+                if (split.left > 0)
+                    left = "T-junctions left: " + std::to_string(split.left) +
+                           " (splitting there would make degenerate triangles)";
+                return StepResult{
+                    split.junctions > 0,
+                    "splitting at " + countOf(split.junctions, "T-junction", "T-junctions"), left};
+            },
+            [&] {
+                report.tJunctionsSplit += split.junctions;
+                report.splitTriangles += split.triangles;
+                report.addedTriangles += split.added;
+            },
+            notes);
+        std::size_t flipped = 0;
+        changed |= runChecked(
+            mesh, current, options, "orienting", true,
+            [&](TriangleMesh& m, float, const std::vector<bool>&) {
+                flipped = detail::orientPieces(m);
+                return StepResult{
+                    flipped > 0, "flipping " + countOf(flipped, "triangle", "triangles"), {}};
+            },
+            [&] { report.flippedTriangles += flipped; }, notes);
+        // The notes of the round that changed nothing describe the result.
+        report.notes = std::move(notes);
+        if (!changed) break;
     }
-    report.removedDegenerate += removeDegenerate(mesh, tolerance);
-    report.flippedTriangles = orient(mesh);
-    // Welded vertices are unreferenced now too; they are counted as welded.
-    report.removedUnreferenced = compact(mesh) - report.weldedVertices;
-    if (reportOut) *reportOut = report;
+    // Welded and collapsed vertices are unreferenced now too; they are counted as such.
+    report.removedUnreferenced =
+        detail::compactVertices(mesh) - report.weldedVertices - report.collapsedEdges;
+    report.after = countProblems(current);
+    // No kept step adds one, so this is how many of the input's are gone.
+    report.removedDegenerate = report.before.degenerateTriangles - report.after.degenerateTriangles;
+    if (reportOut) *reportOut = std::move(report);
     return mesh;
 }
 
@@ -220,14 +269,16 @@ std::string formatRepairReport(const RepairReport& r) {
     };
     add(r.weldedVertices, "welded duplicate vertices:");
     add(r.removedDegenerate, "removed degenerate triangles:");
+    add(r.collapsedEdges, "short edges of needles collapsed:");
     add(r.tJunctionsSplit, "split T-junctions:");
     add(r.splitTriangles, "triangles split at T-junctions:");
     add(r.addedTriangles, "triangles added by the splits:");
-    add(r.addedVertices, "centroid vertices added:");
     add(r.flippedTriangles, "triangles flipped to a consistent winding:");
     add(r.removedUnreferenced, "unreferenced vertices removed:");
     if (r.droppedFileNormals) out += "file normals dropped (renderers recompute them)\n";
-    return out.empty() ? "nothing to repair\n" : out;
+    if (out.empty()) out = "nothing to repair\n";
+    for (const std::string& note : r.notes) out += note + "\n";
+    return out;
 }
 
 }  // namespace shadelab

@@ -2,6 +2,7 @@ list(APPEND SHADELAB_SOURCES
   src/shadelab/mesh/mesh_check.cpp
   src/shadelab/mesh/mesh_loader.cpp
   src/shadelab/mesh/mesh_repair.cpp
+  src/shadelab/mesh/mesh_repair_steps.cpp
   src/shadelab/mesh/mesh_writer.cpp
   src/shadelab/mesh/normals.cpp
   src/shadelab/mesh/obj_reader.cpp
