@@ -101,8 +101,8 @@ TEST(MeshRepair, SkipsAWeldThatWouldMakeANonManifoldEdgeAndSaysWhy) {
     EXPECT_EQ(repaired.triangles, m.triangles);
 }
 
-// The old repair split here and then deleted the slivers it had made; a split now makes no
-// degenerate triangle, and says what it left.
+// A split never makes a degenerate triangle (the old repair made them and then deleted them,
+// which elsewhere opened holes): this junction is left, and the report says so.
 TEST(MeshRepair, LeavesATJunctionWhoseSplitWouldMakeADegenerateTriangle) {
     // A patch in z = 0 with a crack: the flat triangle (a, b, c) above the x axis, and below it
     // (a, d, v) and (v, d, b) with v 1e-4 short of b. Splitting (a, b, c) at v would make
@@ -119,9 +119,39 @@ TEST(MeshRepair, LeavesATJunctionWhoseSplitWouldMakeADegenerateTriangle) {
     RepairReport report;
     TriangleMesh repaired = repairMesh(m, &report);
     EXPECT_EQ(repaired.triangles, m.triangles);
-    EXPECT_TRUE(hasNote(report, "T-junctions left: 2 (splitting there would make degenerate"))
+    EXPECT_TRUE(hasNote(report, "T-junctions left: 2 (a split there would make a degenerate"))
         << formatRepairReport(report);
     EXPECT_EQ(formatRepairReport(report).rfind("nothing to repair\n", 0), 0u);
+}
+
+TEST(MeshRepair, CheckCountsARepeatedTriangleAndRepairRemovesIt) {
+    TriangleMesh m = makeCube();
+    m.triangles.push_back(m.triangles[4]);
+    MeshReport before = checkMesh(m);
+    ASSERT_EQ(before.duplicateTriangles.size(), 1u);
+    EXPECT_EQ(before.duplicateTriangles[0].triangle, 12u);
+    EXPECT_EQ(before.duplicateTriangles[0].sameAs, 4u);
+    EXPECT_FALSE(before.clean());
+    EXPECT_NE(formatMeshReport(before, m).find("duplicate triangles: 1\n  triangle 12 ("),
+              std::string::npos)
+        << formatMeshReport(before, m);
+    RepairReport report;
+    TriangleMesh repaired = repairMesh(m, &report);
+    EXPECT_EQ(report.removedDuplicates, 1u);
+    EXPECT_EQ(repaired.triangles, makeCube().triangles);
+    EXPECT_TRUE(checkMesh(repaired).clean());
+}
+
+TEST(MeshRepair, KeepsBothSidesOfATwoSidedSheet) {
+    // One triangle in both windings: removing either would open three edges.
+    TriangleMesh m;
+    m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    m.triangles = {{0, 1, 2}, {0, 2, 1}};
+    ASSERT_EQ(checkMesh(m).duplicateTriangles.size(), 1u);
+    RepairReport report;
+    EXPECT_EQ(repairMesh(m, &report).triangles, m.triangles);
+    EXPECT_TRUE(hasNote(report, "removing 1 duplicate triangle skipped: it would add 3 boundary"))
+        << formatRepairReport(report);
 }
 
 TEST(MeshRepair, RepairingARepairedMeshChangesNothing) {

@@ -183,6 +183,30 @@ std::vector<TJunction> findTJunctions(const TriangleMesh& mesh, float tolerance)
     return found;
 }
 
+std::vector<DuplicateTriangle> findDuplicateTriangles(const TriangleMesh& mesh) {
+    std::vector<std::pair<Triangle, std::uint32_t>> keyed;
+    for (std::uint32_t i = 0; i < mesh.triangles.size(); ++i) {
+        Triangle t = mesh.triangles[i];
+        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;  // degenerate, not a copy
+        std::sort(t.begin(), t.end());
+        keyed.push_back({t, i});
+    }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<DuplicateTriangle> found;
+    for (std::size_t i = 1, first = 0; i < keyed.size(); ++i) {
+        if (keyed[i].first != keyed[first].first) {
+            first = i;
+            continue;
+        }
+        found.push_back({keyed[i].second, keyed[first].second});
+    }
+    std::sort(found.begin(), found.end(),
+              [](const DuplicateTriangle& x, const DuplicateTriangle& y) {
+                  return x.triangle < y.triangle;
+              });
+    return found;
+}
+
 MeshReport checkMesh(const TriangleMesh& mesh, const MeshCheckOptions& options) {
     MeshReport r;
     r.vertexCount = mesh.positions.size();
@@ -232,6 +256,7 @@ MeshReport checkMesh(const TriangleMesh& mesh, const MeshCheckOptions& options) 
         i = j;
     }
     r.tJunctions = findTJunctions(mesh, r.tolerance);
+    r.duplicateTriangles = findDuplicateTriangles(mesh);
     return r;
 }
 
@@ -288,6 +313,13 @@ std::string formatMeshReport(const MeshReport& r, const TriangleMesh& mesh, std:
         std::snprintf(where, sizeof where, " at t = %.3f", static_cast<double>(t.t));
         return vertexText(t.vertex) + " on " + edgeText({t.a, t.b, 0}) + where;
     });
+    section("duplicate triangles", r.duplicateTriangles.size(), [&](std::size_t i) {
+        const DuplicateTriangle& d = r.duplicateTriangles[i];
+        const Triangle& tri = mesh.triangles[d.triangle];
+        return "triangle " + std::to_string(d.triangle) + " (" + std::to_string(tri[0]) + ", " +
+               std::to_string(tri[1]) + ", " + std::to_string(tri[2]) + ") = triangle " +
+               std::to_string(d.sameAs);
+    });
     const bool open = !r.boundaryEdges.empty();
     if (r.clean()) {
         out += open ? "no problems found (an open surface, as allowed)\n" : "no problems found\n";
@@ -302,7 +334,7 @@ std::string formatMeshReport(const MeshReport& r, const TriangleMesh& mesh, std:
                "): a closed mesh has none; --allow-open accepts open surfaces\n";
     }
     if (!r.degenerateTriangles.empty() || !r.duplicateVertices.empty() ||
-        !r.inconsistentEdges.empty() || !r.tJunctions.empty()) {
+        !r.inconsistentEdges.empty() || !r.tJunctions.empty() || !r.duplicateTriangles.empty()) {
         out +=
             "  run 'shadelab mesh repair' to fix duplicates, degenerate triangles, winding "
             "and T-junctions\n";

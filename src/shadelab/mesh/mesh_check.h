@@ -1,7 +1,7 @@
 // Checking a mesh before rendering: counts, bounds, degenerate faces, duplicate vertices,
 // boundary and non-manifold edges, inconsistent winding and T-junctions (a vertex lying on an
-// edge it is not part of, where Gouraud shading shows a seam). Distances are in the mesh's
-// object-space units; the tolerance is relative to the diagonal of its bounding box.
+// edge it is not part of, where Gouraud shading shows a seam), duplicate triangles. Distances are
+// in the mesh's object-space units; the tolerance is relative to the diagonal of its bounding box.
 #pragma once
 
 #include <array>
@@ -36,6 +36,12 @@ struct DuplicateVertex {
     std::uint32_t sameAs = 0;  // ... within the tolerance of this earlier one
 };
 
+// Repair part of issue 20: the same three corners twice, in either winding.
+struct DuplicateTriangle {
+    std::uint32_t triangle = 0;  // a triangle with distinct corners ...
+    std::uint32_t sameAs = 0;    // ... that has the corners of this earlier one
+};
+
 struct TJunction {
     std::uint32_t vertex = 0;    // the vertex that lies on the edge
     std::uint32_t a = 0, b = 0;  // the edge, a < b, of which vertex is not an end
@@ -53,13 +59,14 @@ struct MeshReport {
     std::vector<MeshEdge> nonManifoldEdges;   // used by more than two
     std::vector<MeshEdge> inconsistentEdges;  // two triangles traverse it the same way
     std::vector<TJunction> tJunctions;
+    std::vector<DuplicateTriangle> duplicateTriangles;
     bool openAllowed = false;  // MeshCheckOptions::allowOpen: boundary edges are no problem
 
     // No problem found: boundary edges count as one unless open surfaces were allowed.
     bool clean() const {
         return degenerateTriangles.empty() && duplicateVertices.empty() &&
                (openAllowed || boundaryEdges.empty()) && nonManifoldEdges.empty() &&
-               inconsistentEdges.empty() && tJunctions.empty();
+               inconsistentEdges.empty() && tJunctions.empty() && duplicateTriangles.empty();
     }
 };
 
@@ -74,6 +81,10 @@ MeshReport checkMesh(const TriangleMesh& mesh, const MeshCheckOptions& options =
 // The T-junctions alone, with an absolute tolerance. Each (vertex, edge) pair is listed once,
 // sorted by edge and then t.
 std::vector<TJunction> findTJunctions(const TriangleMesh& mesh, float tolerance);
+
+// Triangles whose three corners an earlier one has (repeated-index triangles left out), in
+// order of triangle.
+std::vector<DuplicateTriangle> findDuplicateTriangles(const TriangleMesh& mesh);
 
 // The report as text for a modeller: counts and bounds, then each problem with positions
 // (at most maxListed of each kind, then how many more).

@@ -21,13 +21,14 @@ struct NamedCount {
 };
 
 // Each count with its names, in the order `mesh check` lists them.
-std::array<NamedCount, 6> namedCounts(const ProblemCounts& c) {
+std::array<NamedCount, 7> namedCounts(const ProblemCounts& c) {
     return {{{c.degenerateTriangles, "degenerate triangle", "degenerate triangles"},
              {c.duplicateVertices, "duplicate vertex", "duplicate vertices"},
              {c.boundaryEdges, "boundary edge", "boundary edges"},
              {c.nonManifoldEdges, "non-manifold edge", "non-manifold edges"},
              {c.inconsistentEdges, "inconsistent edge", "inconsistent edges"},
-             {c.tJunctions, "T-junction", "T-junctions"}}};
+             {c.tJunctions, "T-junction", "T-junctions"},
+             {c.duplicateTriangles, "duplicate triangle", "duplicate triangles"}}};
 }
 
 std::size_t totalOf(const ProblemCounts& c) {
@@ -36,11 +37,10 @@ std::size_t totalOf(const ProblemCounts& c) {
     return total;
 }
 
-// One step's outcome on its copy of the mesh: whether it changed anything, and what it left.
+// One step's outcome on its copy of the mesh: whether it changed anything, and what.
 struct StepResult {
     bool changed = false;
     std::string what;  // "welding 158 vertices": what a note says was skipped
-    std::string left;  // "T-junctions left: 3 (...)", when the step did not do all there was
 };
 
 std::string countOf(std::size_t n, const char* one, const char* many) {
@@ -87,6 +87,15 @@ std::vector<std::uint32_t> newProblemVertices(const MeshReport& before,
         for (const DuplicateVertex& d : after.duplicateVertices)
             if (!old.count({d.vertex, d.sameAs})) out.insert(out.end(), {d.vertex, d.sameAs});
     }
+    if (after.duplicateTriangles.size() > before.duplicateTriangles.size()) {
+        std::set<Triangle> old;
+        for (const DuplicateTriangle& d : before.duplicateTriangles)
+            old.insert(previous.triangles[d.triangle]);
+        for (const DuplicateTriangle& d : after.duplicateTriangles)
+            if (!old.count(mesh.triangles[d.triangle]))
+                out.insert(out.end(), mesh.triangles[d.triangle].begin(),
+                           mesh.triangles[d.triangle].end());
+    }
     return out;
 }
 
@@ -98,22 +107,19 @@ template <typename Step, typename Keep>
 bool runChecked(TriangleMesh& mesh, MeshReport& current, const MeshCheckOptions& options,
                 const char* name, bool flipsCount, Step&& step, Keep&& keep,
                 std::vector<std::string>& notes) {
-    constexpr int kMaxAttempts = 8;
+    constexpr int kMaxAttempts = 32;
     std::vector<bool> blocked;
-    // The first attempt's notes: the later ones leave out the blocked places as well.
-    std::string firstWorse, firstWhat, firstLeft;
+    std::string firstWorse, firstWhat;
     for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
         TriangleMesh candidate;
         candidate.positions = mesh.positions;
         candidate.triangles = mesh.triangles;
         StepResult result = step(candidate, current.tolerance, blocked);
-        if (attempt == 0) firstLeft = result.left;
         if (!result.changed) break;
         MeshReport after = checkMesh(candidate, options);
         ProblemCounts before = countProblems(current), now = countProblems(after);
         std::string worse = describeWorsening(before, now);
         if (worse.empty()) {
-            if (!firstLeft.empty()) notes.push_back(firstLeft);
             if (!flipsCount && totalOf(now) >= totalOf(before)) {
                 notes.push_back(result.what + " skipped: it would lower no count");
                 return false;
@@ -136,7 +142,6 @@ bool runChecked(TriangleMesh& mesh, MeshReport& current, const MeshCheckOptions&
             if (!blocked[v]) blocked[v] = grew = true;
         if (!grew) break;
     }
-    if (!firstLeft.empty()) notes.push_back(firstLeft);
     if (!firstWorse.empty()) notes.push_back(firstWhat + " skipped: it would " + firstWorse);
     return false;
 }
@@ -145,7 +150,8 @@ bool runChecked(TriangleMesh& mesh, MeshReport& current, const MeshCheckOptions&
 
 ProblemCounts countProblems(const MeshReport& r) {
     return {r.degenerateTriangles.size(), r.duplicateVertices.size(), r.boundaryEdges.size(),
-            r.nonManifoldEdges.size(),    r.inconsistentEdges.size(), r.tJunctions.size()};
+            r.nonManifoldEdges.size(),    r.inconsistentEdges.size(), r.tJunctions.size(),
+            r.duplicateTriangles.size()};
 }
 
 std::string describeWorsening(const ProblemCounts& before, const ProblemCounts& after) {
@@ -186,8 +192,7 @@ TriangleMesh repairMesh(const TriangleMesh& input, RepairReport* reportOut,
             mesh, current, options, "welding", false,
             [&](TriangleMesh& m, float tolerance, const std::vector<bool>& blocked) {
                 welded = detail::weldVertices(m, tolerance, blocked);
-                return StepResult{
-                    welded > 0, "welding " + countOf(welded, "vertex", "vertices"), {}};
+                return StepResult{welded > 0, "welding " + countOf(welded, "vertex", "vertices")};
             },
             [&] { report.weldedVertices += welded; }, notes);
         detail::DegenerateRemoval removal;
@@ -195,11 +200,11 @@ TriangleMesh repairMesh(const TriangleMesh& input, RepairReport* reportOut,
             mesh, current, options, "removing degenerate triangles", false,
             [&](TriangleMesh& m, float tolerance, const std::vector<bool>& blocked) {
                 removal = detail::removeDegenerateTriangles(m, tolerance, blocked);
-                // The ones left are the next step's.
-                return StepResult{removal.removed() > 0,
-                                  "removing " + countOf(removal.removed(), "degenerate triangle",
-                                                        "degenerate triangles"),
-                                  {}};
+                return StepResult{
+                    removal.removed() > 0,
+                    "removing " +
+                        countOf(removal.removed(), "degenerate triangle", "degenerate triangles"),
+                };
             },
             [] {}, notes);
         detail::NeedleCollapse needles;
@@ -207,28 +212,29 @@ TriangleMesh repairMesh(const TriangleMesh& input, RepairReport* reportOut,
             mesh, current, options, "collapsing short edges", false,
             [&](TriangleMesh& m, float tolerance, const std::vector<bool>& blocked) {
                 needles = detail::collapseNeedles(m, tolerance, blocked);
-                std::string left;
-                if (needles.left > 0)
-                    left = "degenerate triangles left: " + std::to_string(needles.left) +
-                           " (no fold or collapse removes them without opening or bending the "
-                           "surface)";
                 return StepResult{
                     needles.edges > 0,
-                    "collapsing " + countOf(needles.edges, "short edge", "short edges"), left};
+                    "collapsing " + countOf(needles.edges, "short edge", "short edges")};
             },
             [&] { report.collapsedEdges += needles.edges; }, notes);
+        std::size_t duplicates = 0;
+        changed |= runChecked(
+            mesh, current, options, "removing duplicate triangles", false,
+            [&](TriangleMesh& m, float, const std::vector<bool>& blocked) {
+                duplicates = detail::removeDuplicateTriangles(m, blocked);
+                return StepResult{
+                    duplicates > 0,
+                    "removing " + countOf(duplicates, "duplicate triangle", "duplicate triangles")};
+            },
+            [&] { report.removedDuplicates += duplicates; }, notes);
         detail::TJunctionSplit split;
         changed |= runChecked(
             mesh, current, options, "splitting at T-junctions", false,
             [&](TriangleMesh& m, float tolerance, const std::vector<bool>& blocked) {
                 split = detail::splitTJunctions(m, tolerance, blocked);
-                std::string left;
-                if (split.left > 0)
-                    left = "T-junctions left: " + std::to_string(split.left) +
-                           " (splitting there would make degenerate triangles)";
                 return StepResult{
                     split.junctions > 0,
-                    "splitting at " + countOf(split.junctions, "T-junction", "T-junctions"), left};
+                    "splitting at " + countOf(split.junctions, "T-junction", "T-junctions")};
             },
             [&] {
                 report.tJunctionsSplit += split.junctions;
@@ -241,8 +247,8 @@ TriangleMesh repairMesh(const TriangleMesh& input, RepairReport* reportOut,
             mesh, current, options, "orienting", true,
             [&](TriangleMesh& m, float, const std::vector<bool>&) {
                 flipped = detail::orientPieces(m);
-                return StepResult{
-                    flipped > 0, "flipping " + countOf(flipped, "triangle", "triangles"), {}};
+                return StepResult{flipped > 0,
+                                  "flipping " + countOf(flipped, "triangle", "triangles")};
             },
             [&] { report.flippedTriangles += flipped; }, notes);
         // The notes of the round that changed nothing describe the result.
@@ -253,6 +259,16 @@ TriangleMesh repairMesh(const TriangleMesh& input, RepairReport* reportOut,
     report.removedUnreferenced =
         detail::compactVertices(mesh) - report.weldedVertices - report.collapsedEdges;
     report.after = countProblems(current);
+    // What no step could do without making a degenerate triangle or a count worse (the notes
+    // above name the counts where a step was left out for that).
+    if (report.after.degenerateTriangles > 0)
+        report.notes.push_back(
+            "degenerate triangles left: " + std::to_string(report.after.degenerateTriangles) +
+            " (no fold or collapse removes them without harm)");
+    if (report.after.tJunctions > 0)
+        report.notes.push_back(
+            "T-junctions left: " + std::to_string(report.after.tJunctions) +
+            " (a split there would make a degenerate triangle or a count worse)");
     // No kept step adds one, so this is how many of the input's are gone.
     report.removedDegenerate = report.before.degenerateTriangles - report.after.degenerateTriangles;
     if (reportOut) *reportOut = std::move(report);
@@ -270,6 +286,7 @@ std::string formatRepairReport(const RepairReport& r) {
     add(r.weldedVertices, "welded duplicate vertices:");
     add(r.removedDegenerate, "removed degenerate triangles:");
     add(r.collapsedEdges, "short edges of needles collapsed:");
+    add(r.removedDuplicates, "removed duplicate triangles:");
     add(r.tJunctionsSplit, "split T-junctions:");
     add(r.splitTriangles, "triangles split at T-junctions:");
     add(r.addedTriangles, "triangles added by the splits:");

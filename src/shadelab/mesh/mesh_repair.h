@@ -16,7 +16,7 @@ namespace shadelab {
 // The problems `mesh check` counts (MeshReport), as numbers to compare.
 struct ProblemCounts {
     std::size_t degenerateTriangles = 0, duplicateVertices = 0, boundaryEdges = 0,
-                nonManifoldEdges = 0, inconsistentEdges = 0, tJunctions = 0;
+                nonManifoldEdges = 0, inconsistentEdges = 0, tJunctions = 0, duplicateTriangles = 0;
     bool operator==(const ProblemCounts&) const = default;
 };
 
@@ -33,6 +33,7 @@ struct RepairReport {
     std::size_t weldedVertices = 0;       // vertices merged into an earlier one
     std::size_t removedDegenerate = 0;    // the input's degenerate triangles no longer there
     std::size_t collapsedEdges = 0;       // short edges of needle triangles collapsed
+    std::size_t removedDuplicates = 0;    // triangles with the corners of an earlier one
     std::size_t tJunctionsSplit = 0;      // (vertex, edge) T-junctions resolved
     std::size_t splitTriangles = 0;       // triangles replaced by their split
     std::size_t addedTriangles = 0;       // net triangles added by the splits
@@ -46,15 +47,16 @@ struct RepairReport {
 
     // Whether the triangles differ from the input's (beyond dropping unreferenced vertices).
     bool changedTriangles() const {
-        return weldedVertices || removedDegenerate || collapsedEdges || tJunctionsSplit ||
-               flippedTriangles;
+        return weldedVertices || removedDegenerate || collapsedEdges || removedDuplicates ||
+               tJunctionsSplit || flippedTriangles;
     }
 };
 
 // The repaired mesh. Rounds of these steps, each run on a copy that is kept only if `mesh check`
 // (with options) counts no problem more than before it and at least one fewer: weld positions
 // within the tolerance (the earliest vertex stays); remove degenerate triangles (deleting the
-// ones with a repeated index, folding slivers into their neighbour by an edge flip); split the
+// ones with a repeated index, folding slivers into their neighbour by an edge flip, collapsing
+// the short edge of needles); remove triangles repeating an earlier one's corners; split the
 // triangles that have vertices on their edges, with no new vertex; orient each connected piece
 // consistently across its manifold edges (outward for a closed piece, else keeping the
 // majority's winding). The rounds repeat until one changes nothing, so the result is a fixed

@@ -231,15 +231,12 @@ DegenerateRemoval removeDegenerateTriangles(TriangleMesh& mesh, float tolerance,
     // removes a degenerate triangle and makes none, so this ends.
     for (bool progress = true; progress;) {
         progress = false;
-        r.left = 0;
         for (std::uint32_t s = 0; s < mesh.triangles.size(); ++s) {
             if (gone[s] || !isDegenerate(mesh, mesh.triangles[s], tolerance)) continue;
             const Triangle& t = mesh.triangles[s];
             if (hasRepeatedIndex(t) || isBlocked(blocked, t[0]) || isBlocked(blocked, t[1]) ||
-                isBlocked(blocked, t[2])) {
-                ++r.left;
+                isBlocked(blocked, t[2]))
                 continue;
-            }
             bool shared = false;
             for (int k = 0; k < 3; ++k) shared = shared || edges.uses(t[k], t[(k + 1) % 3]) == 2;
             if (!shared) {
@@ -251,8 +248,6 @@ DegenerateRemoval removeDegenerateTriangles(TriangleMesh& mesh, float tolerance,
             } else if (foldSliver(mesh, edges, s, tolerance, blocked)) {
                 ++r.folded;
                 progress = true;
-            } else {
-                ++r.left;
             }
         }
     }
@@ -316,14 +311,10 @@ NeedleCollapse collapseNeedles(TriangleMesh& mesh, float tolerance,
     };
     for (bool progress = true; progress;) {
         progress = false;
-        r.left = 0;
         for (std::uint32_t s = 0; s < n; ++s) {
             if (gone[s] || !isDegenerate(mesh, mesh.triangles[s], tolerance)) continue;
             Triangle t = mesh.triangles[s];
-            if (hasRepeatedIndex(t)) {
-                ++r.left;
-                continue;
-            }
+            if (hasRepeatedIndex(t)) continue;
             int shortest = 0;
             float lengths[3], longest = 0;
             for (int k = 0; k < 3; ++k) {
@@ -334,16 +325,27 @@ NeedleCollapse collapseNeedles(TriangleMesh& mesh, float tolerance,
             std::uint32_t p = t[shortest], q = t[(shortest + 1) % 3];
             bool shortEnough = lengths[shortest] <= kMaxCollapse * tolerance &&
                                lengths[shortest] <= 0.1f * longest;
-            if (shortEnough && (collapse(q, p) || collapse(p, q))) {
-                progress = true;
-            } else {
-                ++r.left;
-            }
+            if (shortEnough && (collapse(q, p) || collapse(p, q))) progress = true;
         }
     }
     std::size_t i = 0;
     std::erase_if(mesh.triangles, [&](const Triangle&) { return gone[i++]; });
     return r;
+}
+
+std::size_t removeDuplicateTriangles(TriangleMesh& mesh, const std::vector<bool>& blocked) {
+    std::vector<bool> gone(mesh.triangles.size(), false);
+    std::size_t removed = 0;
+    for (const DuplicateTriangle& d : findDuplicateTriangles(mesh)) {
+        const Triangle& t = mesh.triangles[d.triangle];
+        if (isBlocked(blocked, t[0]) || isBlocked(blocked, t[1]) || isBlocked(blocked, t[2]))
+            continue;
+        gone[d.triangle] = true;
+        ++removed;
+    }
+    std::size_t i = 0;
+    std::erase_if(mesh.triangles, [&](const Triangle&) { return gone[i++]; });
+    return removed;
 }
 
 TJunctionSplit splitTJunctions(TriangleMesh& mesh, float tolerance,
@@ -365,11 +367,10 @@ TJunctionSplit splitTJunctions(TriangleMesh& mesh, float tolerance,
     }
     // Edges whose split fails in some triangle are left whole in all of them; leaving one out
     // changes the split of the other triangles on it, so repeat until every split succeeds.
-    std::set<std::uint64_t> inactive, blockedEdges;
+    std::set<std::uint64_t> inactive;
     for (const TJunction& j : junctions)
         if (isBlocked(blocked, j.vertex) || isBlocked(blocked, j.a) || isBlocked(blocked, j.b))
-            blockedEdges.insert(edgeKey(j.a, j.b));
-    inactive = blockedEdges;
+            inactive.insert(edgeKey(j.a, j.b));
     std::vector<Triangle> pieces;
     for (bool changed = true; changed;) {
         changed = false;
@@ -383,7 +384,7 @@ TJunctionSplit splitTJunctions(TriangleMesh& mesh, float tolerance,
         }
     }
     for (const auto& [key, points] : onEdge)
-        if (!blockedEdges.count(key)) (inactive.count(key) ? r.left : r.junctions) += points.size();
+        if (!inactive.count(key)) r.junctions += points.size();
     if (r.junctions == 0) return r;
     HugeVector<Triangle> out;
     out.reserve(mesh.triangles.size() + r.junctions * 2);

@@ -21,7 +21,6 @@ struct DegenerateRemoval {
     std::size_t collapsed = 0;  // repeated-index triangles deleted: they have no edges
     std::size_t folded = 0;     // slivers folded into their neighbour by an edge flip
     std::size_t deleted = 0;    // slivers none of whose edges is shared by exactly two triangles
-    std::size_t left = 0;       // slivers none of these removes without opening a hole
     std::size_t removed() const { return collapsed + folded + deleted; }
 };
 
@@ -35,7 +34,6 @@ DegenerateRemoval removeDegenerateTriangles(TriangleMesh& mesh, float tolerance,
 
 struct NeedleCollapse {
     std::size_t edges = 0;  // short edges collapsed
-    std::size_t left = 0;   // degenerate triangles still there
 };
 
 // The degenerate triangles a fold cannot remove are needles: two corners p, q close together
@@ -49,12 +47,14 @@ inline constexpr float kMaxCollapse = 100.0f;
 NeedleCollapse collapseNeedles(TriangleMesh& mesh, float tolerance,
                                const std::vector<bool>& blocked);
 
+// Removes each triangle with the corners of an earlier one, in either winding (a two-sided
+// sheet); repairMesh keeps the result only where no edge opens. Returns the triangles removed.
+std::size_t removeDuplicateTriangles(TriangleMesh& mesh, const std::vector<bool>& blocked);
+
 struct TJunctionSplit {
     std::size_t junctions = 0;  // (vertex, edge) T-junctions resolved
     std::size_t triangles = 0;  // triangles replaced by their split
     std::size_t added = 0;      // net triangles added
-    std::size_t left = 0;       // junctions left, where a split would make a degenerate triangle
-                                // (those on edges with a blocked vertex are in neither count)
 };
 
 // Splits every triangle at the vertices lying on its edges, with no new vertex: a point on one
