@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
+#include <limits>
 
 #include "shadelab/core/error.h"
 #include "shadelab/mesh/mesh_loader.h"
@@ -106,6 +108,21 @@ TEST(MeshCheck, ReportsDegenerateNonManifoldAndInconsistentWinding) {
     TriangleMesh flipped = makePlane(1);
     flipped.triangles[1] = {0, 2, 3};  // now both run 0 -> 3
     EXPECT_EQ(checkMesh(flipped).inconsistentEdges.size(), 1u);
+}
+
+TEST(MeshCheck, AnInfiniteVertexDoesNotStallTheTJunctionSearch) {
+    // A coordinate like "-4.2e916" reads as -inf; its edges once made the grid walk for
+    // minutes (2**31 steps of half a cell).
+    TriangleMesh m = makeCube();
+    m.positions.push_back({-std::numeric_limits<float>::infinity(), 0, 0});
+    m.triangles.push_back({0, 1, 8});
+    auto start = std::chrono::steady_clock::now();
+    MeshReport r = checkMesh(m);
+    double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(seconds, 1.0);
+    EXPECT_TRUE(r.tJunctions.empty());
+    EXPECT_EQ(r.triangleCount, 13u);
 }
 
 TEST(MeshRepair, OutputPassesCheckAndKeepsTheSurface) {

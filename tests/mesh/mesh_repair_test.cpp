@@ -154,6 +154,20 @@ TEST(MeshRepair, KeepsBothSidesOfATwoSidedSheet) {
         << formatRepairReport(report);
 }
 
+TEST(MeshRepair, AFarStrayTriangleDoesNotLetWeldingCollapseTheMesh) {
+    // The stray triangle stretches the bounds to 1e9, and so the tolerance to 1e4: the whole
+    // cube is within it (and the stray one too), and welding would fold each to a point.
+    TriangleMesh m = makeCube();
+    m.positions.insert(m.positions.end(), {{1e9f, 0, 0}, {1e9f, 1, 0}, {1e9f, 0, 1}});
+    m.triangles.push_back({8, 9, 10});
+    RepairReport report;
+    TriangleMesh repaired = repairMesh(m, &report);
+    EXPECT_EQ(report.weldedVertices, 0u);
+    EXPECT_EQ(repaired.triangles, m.triangles);
+    EXPECT_TRUE(hasNote(report, "welding 9 vertices skipped: it would remove 100% of the surface"))
+        << formatRepairReport(report);
+}
+
 TEST(MeshRepair, RepairingARepairedMeshChangesNothing) {
     for (float along : {0.5f, 1.4e-5f}) {
         RepairReport first, second;

@@ -102,6 +102,8 @@ void VertexGrid::collectNearPoint(Vec3 p, float radius, std::vector<std::uint32_
 
 void VertexGrid::collectNearSegment(Vec3 a, Vec3 b, float radius,
                                     std::vector<std::uint32_t>& out) const {
+    // The grid holds finite vertices only; an infinite edge would be walked forever.
+    if (!isFinite(a) || !isFinite(b)) return;
     Vec3 r(radius);
     std::array<int, 3> lo = cellOf(minComponents(a, b) - r), hi = cellOf(maxComponents(a, b) + r);
     long long cells = 1;

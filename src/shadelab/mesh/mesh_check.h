@@ -113,7 +113,7 @@ class VertexGrid {
 public:
     VertexGrid(std::span<const Vec3> positions, const std::vector<bool>& include, float cellSize);
     void collectNearPoint(Vec3 p, float radius, std::vector<std::uint32_t>& out) const;
-    // Candidates within radius of the segment a-b; each listed once.
+    // Candidates within radius of the segment a-b; each listed once. None for a non-finite end.
     void collectNearSegment(Vec3 a, Vec3 b, float radius, std::vector<std::uint32_t>& out) const;
 
 private:

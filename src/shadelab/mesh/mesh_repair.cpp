@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <set>
 #include <utility>
@@ -99,6 +100,24 @@ std::vector<std::uint32_t> newProblemVertices(const MeshReport& before,
     return out;
 }
 
+// The area of the triangles with finite corners, each set of corners once (a repeat is the
+// duplicate-triangle count's, not surface).
+double surfaceArea(const TriangleMesh& mesh) {
+    std::set<Triangle> seen;
+    double area = 0;
+    for (const Triangle& t : mesh.triangles) {
+        Triangle key = t;
+        std::sort(key.begin(), key.end());
+        double a = 0.5 * static_cast<double>(length(faceNormalScaled(mesh, t)));
+        if (std::isfinite(a) && seen.insert(key).second) area += a;
+    }
+    return area;
+}
+
+// A step may lose this fraction of the surface area at most: welding, folding, collapsing and
+// splitting move area by the tolerance only, so more means the tolerance is wrong for the mesh.
+constexpr double kMaxAreaLoss = 0.01;
+
 // Runs the step on a copy of mesh and keeps the copy if no count is worse and the step gains
 // something (any count lower, or any flip, for orientation). When a count is worse, the vertices
 // of the new problems are blocked and the step is tried again without them, a few times, so
@@ -119,6 +138,16 @@ bool runChecked(TriangleMesh& mesh, MeshReport& current, const MeshCheckOptions&
         MeshReport after = checkMesh(candidate, options);
         ProblemCounts before = countProblems(current), now = countProblems(after);
         std::string worse = describeWorsening(before, now);
+        double areaBefore = surfaceArea(mesh), areaNow = surfaceArea(candidate);
+        if (worse.empty() && areaNow < (1.0 - kMaxAreaLoss) * areaBefore) {
+            // The tolerance is too coarse for this mesh (a stray vertex far away stretches the
+            // bounds): the step would fold the surface away. No retry makes that better.
+            char text[96];
+            std::snprintf(text, sizeof text, "remove %.0f%% of the surface area",
+                          100.0 * (1.0 - areaNow / areaBefore));
+            notes.push_back(result.what + " skipped: it would " + text);
+            return false;
+        }
         if (worse.empty()) {
             if (!flipsCount && totalOf(now) >= totalOf(before)) {
                 notes.push_back(result.what + " skipped: it would lower no count");
