@@ -100,17 +100,17 @@ std::vector<std::uint32_t> newProblemVertices(const MeshReport& before,
     return out;
 }
 
-// The area of the triangles with finite corners, each set of corners once (a repeat is the
-// duplicate-triangle count's, not surface).
-double surfaceArea(const TriangleMesh& mesh) {
-    std::set<Triangle> seen;
-    double area = 0;
-    for (const Triangle& t : mesh.triangles) {
-        Triangle key = t;
-        std::sort(key.begin(), key.end());
+// The area of the triangles with finite corners, each set of corners once (report, of mesh,
+// lists the repeats: they are the duplicate-triangle count's, not surface).
+double surfaceArea(const TriangleMesh& mesh, const MeshReport& report) {
+    auto areaOf = [&](const Triangle& t) {
         double a = 0.5 * static_cast<double>(length(faceNormalScaled(mesh, t)));
-        if (std::isfinite(a) && seen.insert(key).second) area += a;
-    }
+        return std::isfinite(a) ? a : 0.0;
+    };
+    double area = 0;
+    for (const Triangle& t : mesh.triangles) area += areaOf(t);
+    for (const DuplicateTriangle& d : report.duplicateTriangles)
+        area -= areaOf(mesh.triangles[d.triangle]);
     return area;
 }
 
@@ -129,6 +129,7 @@ bool runChecked(TriangleMesh& mesh, MeshReport& current, const MeshCheckOptions&
     constexpr int kMaxAttempts = 32;
     std::vector<bool> blocked;
     std::string firstWorse, firstWhat;
+    double areaBefore = -1;  // computed when first needed
     for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
         TriangleMesh candidate;
         candidate.positions = mesh.positions;
@@ -138,7 +139,8 @@ bool runChecked(TriangleMesh& mesh, MeshReport& current, const MeshCheckOptions&
         MeshReport after = checkMesh(candidate, options);
         ProblemCounts before = countProblems(current), now = countProblems(after);
         std::string worse = describeWorsening(before, now);
-        double areaBefore = surfaceArea(mesh), areaNow = surfaceArea(candidate);
+        if (areaBefore < 0) areaBefore = surfaceArea(mesh, current);
+        double areaNow = surfaceArea(candidate, after);
         if (worse.empty() && areaNow < (1.0 - kMaxAreaLoss) * areaBefore) {
             // The tolerance is too coarse for this mesh (a stray vertex far away stretches the
             // bounds): the step would fold the surface away. No retry makes that better.
@@ -260,7 +262,7 @@ TriangleMesh repairMesh(const TriangleMesh& input, RepairReport* reportOut,
         changed |= runChecked(
             mesh, current, options, "splitting at T-junctions", false,
             [&](TriangleMesh& m, float tolerance, const std::vector<bool>& blocked) {
-                split = detail::splitTJunctions(m, tolerance, blocked);
+                split = detail::splitTJunctions(m, tolerance, current.tJunctions, blocked);
                 return StepResult{
                     split.junctions > 0,
                     "splitting at " + countOf(split.junctions, "T-junction", "T-junctions")};

@@ -349,9 +349,9 @@ std::size_t removeDuplicateTriangles(TriangleMesh& mesh, const std::vector<bool>
 }
 
 TJunctionSplit splitTJunctions(TriangleMesh& mesh, float tolerance,
+                               const std::vector<TJunction>& junctions,
                                const std::vector<bool>& blocked) {
     TJunctionSplit r;
-    std::vector<TJunction> junctions = findTJunctions(mesh, tolerance);
     if (junctions.empty()) return r;
     // Points on each undirected edge, in order of t along min -> max.
     std::map<std::uint64_t, std::vector<std::uint32_t>> onEdge;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "shadelab/mesh/mesh_check.h"
 #include "shadelab/mesh/triangle_mesh.h"
 
 namespace shadelab::detail {
@@ -61,7 +62,9 @@ struct TJunctionSplit {
 // edge gives the fan from the opposite corner, points on several edges an ear-clipped polygon.
 // An edge is split in all of its triangles or in none, so no crack opens; an edge whose split
 // would make a degenerate triangle in any of them is left as it is.
+// junctions are findTJunctions(mesh, tolerance), which the caller has from its check.
 TJunctionSplit splitTJunctions(TriangleMesh& mesh, float tolerance,
+                               const std::vector<TJunction>& junctions,
                                const std::vector<bool>& blocked);
 
 // Orients every connected piece consistently across its manifold edges: outward (positive
