@@ -1,7 +1,7 @@
 // Checking a mesh before rendering: counts, bounds, degenerate faces, duplicate vertices,
 // boundary and non-manifold edges, inconsistent winding and T-junctions (a vertex lying on an
-// edge it is not part of, where Gouraud shading shows a seam), duplicate triangles. Distances are
-// in the mesh's object-space units; the tolerance is relative to the diagonal of its bounding box.
+// edge it is not part of, where Gouraud shading shows a seam). Distances are in the mesh's
+// object-space units; the tolerance is relative to the diagonal of its bounding box.
 #pragma once
 
 #include <array>
@@ -36,7 +36,8 @@ struct DuplicateVertex {
     std::uint32_t sameAs = 0;  // ... within the tolerance of this earlier one
 };
 
-// Repair part of issue 20: the same three corners twice, in either winding.
+// The same three corners twice, in either winding (z-fighting, or non-manifold edges). Added
+// for mesh repair's never-worse rule (issue 20).
 struct DuplicateTriangle {
     std::uint32_t triangle = 0;  // a triangle with distinct corners ...
     std::uint32_t sameAs = 0;    // ... that has the corners of this earlier one
