@@ -28,6 +28,14 @@ bool isBlocked(const std::vector<bool>& blocked, std::uint32_t v) {
     return v < blocked.size() && blocked[v];
 }
 
+// Removes the triangles marked in gone (indexed like triangles), keeping the order of the rest.
+void eraseMarked(HugeVector<Triangle>& triangles, const std::vector<bool>& gone) {
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < triangles.size(); ++i)
+        if (!gone[i]) triangles[kept++] = triangles[i];
+    triangles.resize(kept);
+}
+
 bool hasRepeatedIndex(const Triangle& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; }
 
 // The undirected edges of the triangles with distinct corners, each with the triangles using it.
@@ -66,7 +74,7 @@ private:
 bool foldSliver(TriangleMesh& mesh, EdgeTriangles& edges, std::uint32_t s, float tolerance,
                 const std::vector<bool>& blocked) {
     Triangle t = mesh.triangles[s];
-    // Rotate so that t[0] -> t[1] is the longest edge and t[2] the corner on it.
+    // The longest edge a -> b, in t's order, and c, the corner on it.
     int longest = 0;
     float best = -1;
     for (int k = 0; k < 3; ++k) {
@@ -251,8 +259,7 @@ DegenerateRemoval removeDegenerateTriangles(TriangleMesh& mesh, float tolerance,
             }
         }
     }
-    std::size_t i = 0;
-    std::erase_if(mesh.triangles, [&](const Triangle&) { return gone[i++]; });
+    eraseMarked(mesh.triangles, gone);
     return r;
 }
 
@@ -328,8 +335,7 @@ NeedleCollapse collapseNeedles(TriangleMesh& mesh, float tolerance,
             if (shortEnough && (collapse(q, p) || collapse(p, q))) progress = true;
         }
     }
-    std::size_t i = 0;
-    std::erase_if(mesh.triangles, [&](const Triangle&) { return gone[i++]; });
+    eraseMarked(mesh.triangles, gone);
     return r;
 }
 
@@ -343,8 +349,7 @@ std::size_t removeDuplicateTriangles(TriangleMesh& mesh, const std::vector<bool>
         gone[d.triangle] = true;
         ++removed;
     }
-    std::size_t i = 0;
-    std::erase_if(mesh.triangles, [&](const Triangle&) { return gone[i++]; });
+    eraseMarked(mesh.triangles, gone);
     return removed;
 }
 
