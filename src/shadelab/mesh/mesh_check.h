@@ -36,6 +36,13 @@ struct DuplicateVertex {
     std::uint32_t sameAs = 0;  // ... within the tolerance of this earlier one
 };
 
+// The same three corners twice, in either winding (z-fighting, or non-manifold edges). Added
+// for mesh repair's never-worse rule (issue 20).
+struct DuplicateTriangle {
+    std::uint32_t triangle = 0;  // a triangle with distinct corners ...
+    std::uint32_t sameAs = 0;    // ... that has the corners of this earlier one
+};
+
 struct TJunction {
     std::uint32_t vertex = 0;    // the vertex that lies on the edge
     std::uint32_t a = 0, b = 0;  // the edge, a < b, of which vertex is not an end
@@ -53,13 +60,14 @@ struct MeshReport {
     std::vector<MeshEdge> nonManifoldEdges;   // used by more than two
     std::vector<MeshEdge> inconsistentEdges;  // two triangles traverse it the same way
     std::vector<TJunction> tJunctions;
+    std::vector<DuplicateTriangle> duplicateTriangles;
     bool openAllowed = false;  // MeshCheckOptions::allowOpen: boundary edges are no problem
 
     // No problem found: boundary edges count as one unless open surfaces were allowed.
     bool clean() const {
         return degenerateTriangles.empty() && duplicateVertices.empty() &&
                (openAllowed || boundaryEdges.empty()) && nonManifoldEdges.empty() &&
-               inconsistentEdges.empty() && tJunctions.empty();
+               inconsistentEdges.empty() && tJunctions.empty() && duplicateTriangles.empty();
     }
 };
 
@@ -74,6 +82,10 @@ MeshReport checkMesh(const TriangleMesh& mesh, const MeshCheckOptions& options =
 // The T-junctions alone, with an absolute tolerance. Each (vertex, edge) pair is listed once,
 // sorted by edge and then t.
 std::vector<TJunction> findTJunctions(const TriangleMesh& mesh, float tolerance);
+
+// Triangles whose three corners an earlier one has (repeated-index triangles left out), in
+// order of triangle.
+std::vector<DuplicateTriangle> findDuplicateTriangles(const TriangleMesh& mesh);
 
 // The report as text for a modeller: counts and bounds, then each problem with positions
 // (at most maxListed of each kind, then how many more).
@@ -102,7 +114,7 @@ class VertexGrid {
 public:
     VertexGrid(std::span<const Vec3> positions, const std::vector<bool>& include, float cellSize);
     void collectNearPoint(Vec3 p, float radius, std::vector<std::uint32_t>& out) const;
-    // Candidates within radius of the segment a-b; each listed once.
+    // Candidates within radius of the segment a-b; each listed once. None for a non-finite end.
     void collectNearSegment(Vec3 a, Vec3 b, float radius, std::vector<std::uint32_t>& out) const;
 
 private:
