@@ -5,6 +5,7 @@ list(APPEND SHADELAB_TEST_SOURCES
   mesh/obj_reader_test.cpp
   mesh/off_reader_test.cpp
   mesh/ply_reader_test.cpp
+  mesh/polygon_triangulation_test.cpp
   mesh/primitives_test.cpp
   mesh/stl_reader_test.cpp
   mesh/text_encoding_test.cpp

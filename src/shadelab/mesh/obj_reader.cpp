@@ -8,6 +8,7 @@
 
 #include "shadelab/core/text_encoding.h"
 #include "shadelab/mesh/mesh_loader.h"
+#include "shadelab/mesh/polygon_triangulation.h"
 #include "shadelab/mesh/reader_support.h"
 
 namespace shadelab {
@@ -106,6 +107,7 @@ private:
     // The corners of the face being read (a normal index is 0 where the corner has none).
     std::vector<std::uint32_t> polygonPositions_, polygonNormals_;
     std::vector<ForwardReference> forward_;
+    PolygonFaceSplitter splitter_;
 };
 
 Vec3 ObjParser::readVector(const char* what) {
@@ -202,7 +204,8 @@ void ObjParser::readFace() {
                faceHasNormals);
 }
 
-// Fan-triangulates a face's corners (resolved, in file order) onto the mesh.
+// Splits a face's corners (resolved, in file order) into triangles on the mesh, each corner's
+// normal index going with it: a triangle here, a polygon by PolygonFaceSplitter.
 void ObjParser::addPolygon(const std::uint32_t* positions, const std::uint32_t* normals,
                            std::size_t cornerCount, bool faceHasNormals) {
     if (cornerCount < 3) {
@@ -218,6 +221,10 @@ void ObjParser::addPolygon(const std::uint32_t* positions, const std::uint32_t* 
         // One face without normals: the file's normals cannot describe the whole mesh.
         everyFaceHasNormals_ = false;
         mesh_.normalTriangles = {};
+    }
+    if (cornerCount > 3) {
+        splitter_.addFace(mesh_, positions, everyFaceHasNormals_ ? normals : nullptr, cornerCount);
+        return;
     }
     // Element by element into the new triangle rather than push_back of a temporary: the
     // temporary's copy read back what had just been stored, a store-forwarding stall that was
@@ -383,6 +390,7 @@ TriangleMesh ObjParser::parse() {
                             " is out of range (the file has " + std::to_string(count) + ")");
         }
     }
+    splitter_.finish(mesh_);
     if (!everyFaceHasNormals_ || mesh_.triangles.empty()) {
         mesh_.normals = {};
         mesh_.normalTriangles = {};

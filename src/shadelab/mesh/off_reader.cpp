@@ -7,6 +7,7 @@
 
 #include "shadelab/core/text_encoding.h"
 #include "shadelab/mesh/mesh_loader.h"
+#include "shadelab/mesh/polygon_triangulation.h"
 #include "shadelab/mesh/reader_support.h"
 
 namespace shadelab {
@@ -69,6 +70,7 @@ private:
     const std::string& path_;
     std::uint64_t vertexCount_ = 0, faceCount_ = 0;
     std::vector<std::uint32_t> polygon_;
+    PolygonFaceSplitter splitter_;
     TriangleMesh mesh_;
 };
 
@@ -149,8 +151,10 @@ void OffParser::readFace(std::uint64_t index) {
     if (polygon_.size() - 2 > kMaxMeshTriangles - mesh_.triangles.size()) {
         fail("more than " + std::to_string(kMaxMeshTriangles) + " triangles");
     }
-    for (std::size_t k = 1; k + 1 < polygon_.size(); ++k) {
-        mesh_.triangles.push_back({polygon_[0], polygon_[k], polygon_[k + 1]});
+    if (polygon_.size() > 3) {
+        splitter_.addFace(mesh_, polygon_.data(), nullptr, polygon_.size());
+    } else {
+        mesh_.triangles.push_back({polygon_[0], polygon_[1], polygon_[2]});
     }
     scanner_.skipLine();  // an optional colour
 }
@@ -190,6 +194,7 @@ TriangleMesh OffParser::parse() {
     for (std::uint64_t v = 0; v < vertexCount_; ++v) readVertex(v);
     for (std::uint64_t f = 0; f < faceCount_; ++f) readFace(f);
     // Anything after the faces (edges, some writers' trailers) is not needed.
+    splitter_.finish(mesh_);
     return std::move(mesh_);
 }
 

@@ -11,6 +11,7 @@
 #include "shadelab/core/text_encoding.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/ply_format.h"
+#include "shadelab/mesh/polygon_triangulation.h"
 #include "shadelab/mesh/reader_support.h"
 
 namespace shadelab {
@@ -73,6 +74,8 @@ private:
     const Element* faceElement_ = nullptr;
     bool hasNormals_ = false;
     std::vector<std::uint32_t> polygon_;  // the corners of the face being read
+    PolygonFaceSplitter splitter_;
+    bool verticesRead_ = false;  // a face element may come before the vertex element
     TriangleMesh mesh_;
 };
 
@@ -261,8 +264,13 @@ void PlyParser::checkCounts() const {
     }
 }
 
-// Fan-triangulates polygon_ (already validated) onto the mesh.
+// Splits polygon_ (already validated) into triangles on the mesh: a polygon by
+// PolygonFaceSplitter.
 void PlyParser::addTriangles(std::size_t cornerCount) {
+    if (cornerCount > 3) {
+        splitter_.addFace(mesh_, polygon_.data(), nullptr, cornerCount, verticesRead_);
+        return;
+    }
     // Element by element: push_back of a temporary stalled on reading back what had just been
     // stored (store forwarding).
     for (std::size_t k = 1; k + 1 < cornerCount; ++k) {
@@ -532,7 +540,9 @@ TriangleMesh PlyParser::parse() {
         } else {
             readBinaryElement(element);
         }
+        if (&element == vertexElement_) verticesRead_ = true;
     }
+    splitter_.finish(mesh_);
     if (hasNormals_ && !mesh_.triangles.empty()) {
         mesh_.normalTriangles = mesh_.triangles;
     } else {

@@ -7,6 +7,7 @@ list(APPEND SHADELAB_SOURCES
   src/shadelab/mesh/obj_reader.cpp
   src/shadelab/mesh/off_reader.cpp
   src/shadelab/mesh/ply_reader.cpp
+  src/shadelab/mesh/polygon_triangulation.cpp
   src/shadelab/mesh/primitives.cpp
   src/shadelab/mesh/reader_support.cpp
   src/shadelab/mesh/stl_reader.cpp

@@ -15,6 +15,23 @@ namespace shadelab {
 
 using Triangle = std::array<std::uint32_t, 3>;
 
+// Facts about a file's polygon faces (more than three corners), which mesh check reports.
+struct PolygonFaceFacts {
+    std::size_t polygonFaces = 0;
+    std::size_t nonPlanarFaces = 0;  // polygon_triangulation.h: kNonPlanarTolerance
+    float largestNonPlanarity = 0;   // largest corner distance / face size over polygon faces
+    // Self-intersecting, folded or of zero net area with a non-zero extent: no set of triangles
+    // covers the outline exactly once, and the split given covers it as best it can.
+    std::size_t nonSimpleFaces = 0;
+    // Split as a fan of their remaining corners once the work allowance ran out.
+    std::size_t facesBeyondWorkLimit = 0;
+};
+
+// What a reader found in the file beyond its triangles, for mesh check (zero for a primitive).
+struct MeshFileFacts {
+    PolygonFaceFacts polygons;
+};
+
 // The arrays are HugeVectors: a reader fills them in fresh memory, where each 4 KiB page costs a
 // fault, dear on a virtual machine; in whole, aligned 2 MiB pages there is one fault for 512
 // (advising huge pages for an unaligned std::vector covers only the whole pages inside it).
@@ -30,6 +47,8 @@ struct TriangleMesh {
     HugeVector<Triangle> normalTriangles;
 
     bool hasFileNormals() const { return !normalTriangles.empty(); }
+
+    MeshFileFacts fileFacts;
 };
 
 // Axis-aligned bounds of the positions that triangles reference (finite ones only).
