@@ -3,17 +3,20 @@
 #include "shadelab/mesh/polygon_triangulation.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "shadelab/mesh/mesh_check.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/obj_reader.h"
 #include "shadelab/mesh/off_reader.h"
@@ -448,6 +451,48 @@ TEST(PolygonFaces, PlyFacesBeforeTheirVerticesAreSplitOnceTheVerticesAreRead) {
     EXPECT_TRUE(
         std::equal(late.triangles.begin(), late.triangles.end(), inOrder.triangles.begin()));
     expectCoversOnce(face, std::vector<Triangle>(late.triangles.begin(), late.triangles.end()));
+}
+
+TEST(PolygonFaces, MeshCheckReportsNonPlanarFacesAsAWarning) {
+    // Two quads: one flat, one with a corner lifted by 0.3 (0.15 / |(-0.3, -0.3, 2)| from its
+    // plane, 5.1% of its diagonal).
+    TriangleMesh mesh =
+        readObj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0.3\nf 1 2 3 4\nf 2 5 6 3\n",
+                "bent.obj");
+    MeshCheckOptions options;
+    options.allowOpen = true;
+    MeshReport report = checkMesh(mesh, options);
+    EXPECT_EQ(report.polygonFaces.polygonFaces, 2u);
+    EXPECT_EQ(report.polygonFaces.nonPlanarFaces, 1u);
+    EXPECT_TRUE(report.clean());  // so --strict passes
+    std::string text = formatMeshReport(report, mesh);
+    EXPECT_NE(text.find("polygon faces: 2\nnon-planar faces: 1 (largest deviation 5.1% of the "
+                        "face's size; more than 1% is non-planar)\n"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("a warning, also under --strict"), std::string::npos) << text;
+    EXPECT_NE(text.find("no problems found"), std::string::npos) << text;
+    // A mesh of triangles only has no polygon lines.
+    TriangleMesh triangles = readObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "t.obj");
+    EXPECT_EQ(formatMeshReport(checkMesh(triangles), triangles).find("polygon faces"),
+              std::string::npos);
+}
+
+TEST(PolygonFaces, MeshCheckStrictAcceptsNonPlanarFaces) {
+    const std::filesystem::path dir =
+        std::filesystem::path(::testing::TempDir()) / "shadelab_polygon_faces_strict";
+    std::filesystem::create_directories(dir);
+    const std::string obj = (dir / "bent.obj").string(), out = (dir / "out.txt").string();
+    std::ofstream(obj) << "v 0 0 0\nv 1 0 0\nv 1 1 0.3\nv 0 1 0\nf 1 2 3 4\n";
+    std::string command = std::string("'") + SHADELAB_CLI_PATH + "' mesh check '" + obj +
+                          "' --strict --allow-open > '" + out + "' 2>/dev/null";
+    int status = std::system(command.c_str());
+    std::string text = fileText(out);
+    ASSERT_TRUE(WIFEXITED(status)) << text;
+    EXPECT_EQ(WEXITSTATUS(status), 0) << text;
+    EXPECT_NE(text.find("non-planar faces: 1 (largest deviation 5.1% of the face's size"),
+              std::string::npos)
+        << text;
 }
 
 }  // namespace

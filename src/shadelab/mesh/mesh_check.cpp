@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <unordered_map>
 
+#include "shadelab/mesh/polygon_triangulation.h"
 #include "shadelab/mesh/reader_support.h"
 
 namespace shadelab {
@@ -190,6 +191,7 @@ MeshReport checkMesh(const TriangleMesh& mesh, const MeshCheckOptions& options) 
     r.bounds = computeBounds(mesh);
     r.tolerance = meshTolerance(mesh, options);
     r.openAllowed = options.allowOpen;
+    r.polygonFaces = mesh.fileFacts.polygons;
     std::vector<bool> referenced(mesh.positions.size(), false);
     for (const Triangle& t : mesh.triangles)
         for (std::uint32_t v : t) referenced[v] = true;
@@ -234,6 +236,38 @@ MeshReport checkMesh(const TriangleMesh& mesh, const MeshCheckOptions& options) 
     r.tJunctions = findTJunctions(mesh, r.tolerance);
     return r;
 }
+
+namespace {
+
+// The polygon faces' lines of the report, when the file had any.
+void appendPolygonFaceFacts(const PolygonFaceFacts& f, std::string& out) {
+    if (f.polygonFaces == 0) return;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "polygon faces: %zu\nnon-planar faces: %zu (largest deviation %.2g%% of the "
+                  "face's size; more than %g%% is non-planar)\n",
+                  f.polygonFaces, f.nonPlanarFaces,
+                  100.0 * static_cast<double>(f.largestNonPlanarity),
+                  100.0 * static_cast<double>(kNonPlanarTolerance));
+    out += line;
+    if (f.nonSimpleFaces > 0) {
+        std::snprintf(line, sizeof line,
+                      "self-intersecting faces: %zu (no triangles cover them exactly once)\n",
+                      f.nonSimpleFaces);
+        out += line;
+    }
+    if (f.facesBeyondWorkLimit > 0) {
+        std::snprintf(line, sizeof line,
+                      "faces split as a fan unchecked: %zu (the triangulation's work limit)\n",
+                      f.facesBeyondWorkLimit);
+        out += line;
+    }
+    if (f.nonPlanarFaces + f.nonSimpleFaces + f.facesBeyondWorkLimit > 0) {
+        out += "  (a warning, also under --strict: the triangles follow the file's corners)\n";
+    }
+}
+
+}  // namespace
 
 std::string formatMeshReport(const MeshReport& r, const TriangleMesh& mesh, std::size_t maxListed) {
     std::string out;
@@ -288,6 +322,7 @@ std::string formatMeshReport(const MeshReport& r, const TriangleMesh& mesh, std:
         std::snprintf(where, sizeof where, " at t = %.3f", static_cast<double>(t.t));
         return vertexText(t.vertex) + " on " + edgeText({t.a, t.b, 0}) + where;
     });
+    appendPolygonFaceFacts(r.polygonFaces, out);
     const bool open = !r.boundaryEdges.empty();
     if (r.clean()) {
         out += open ? "no problems found (an open surface, as allowed)\n" : "no problems found\n";

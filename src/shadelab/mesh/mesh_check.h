@@ -54,6 +54,10 @@ struct MeshReport {
     std::vector<MeshEdge> inconsistentEdges;  // two triangles traverse it the same way
     std::vector<TJunction> tJunctions;
     bool openAllowed = false;  // MeshCheckOptions::allowOpen: boundary edges are no problem
+    // The file's polygon faces (mesh.fileFacts): non-planar and self-intersecting ones are
+    // warnings, not problems (clean() and --strict ignore them), as their triangles follow the
+    // corners the file gives.
+    PolygonFaceFacts polygonFaces;
 
     // No problem found: boundary edges count as one unless open surfaces were allowed.
     bool clean() const {
