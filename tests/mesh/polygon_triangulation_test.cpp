@@ -77,9 +77,9 @@ bool strictlyInside(P2 a, P2 b, P2 c, P2 q) {
     return orient2(a, b, q) > 0 && orient2(b, c, q) > 0 && orient2(c, a, q) > 0;
 }
 
-// A simple polygon (counter-clockwise) is covered exactly once: n - 2 triangles of its corners,
-// none wound backwards, and at sample points off the edges every point inside the outline lies
-// in exactly one triangle and every point outside in none.
+// A face (counter-clockwise) is covered as its outline winds: n - 2 triangles of its corners,
+// none wound backwards, and at sample points off the edges each point lies in as many triangles
+// as the outline winds around it (for a simple face, one inside and none outside).
 void expectCoversOnce(const std::vector<P2>& outline, const std::vector<Triangle>& triangles) {
     ASSERT_EQ(triangles.size(), outline.size() - 2);
     for (const Triangle& t : triangles) {
@@ -269,6 +269,18 @@ TEST(PolygonTriangulation, SelfIntersectingFacesAreCountedAndStillSplit) {
     Split line = split(inPlane({{0, 0}, {1, 0}, {2, 0}, {3, 0}}));
     EXPECT_EQ(line.triangles.size(), 2u);
     EXPECT_EQ(line.facts.nonSimpleFaces, 0u);
+}
+
+TEST(PolygonTriangulation, AFaceWoundThreeTimesIsCoveredThreeTimesByTheFan) {
+    // As assimp's OBJ/box_longline.obj has, a square's corners listed again and again: the fan
+    // covers the square as often as the outline goes round, with flat triangles between.
+    std::vector<P2> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, face;
+    for (int round = 0; round < 3; ++round) face.insert(face.end(), square.begin(), square.end());
+    Split s = split(inPlane(face));
+    EXPECT_EQ(s.triangles, fanOf(face.size()));
+    expectCoversOnce(face, s.triangles);  // once per winding: 3 times inside
+    EXPECT_EQ(windingNumber(face, {0.3, 0.6}), 3);
+    EXPECT_EQ(s.facts.nonSimpleFaces, 0u);
 }
 
 TEST(PolygonTriangulation, AHugeConcaveFaceStopsAtTheWorkAllowance) {

@@ -22,13 +22,6 @@ Vec3d cross(Vec3d a, Vec3d b) {
 }
 Vec3d scaled(Vec3d a, double s) { return {a.x * s, a.y * s, a.z * s}; }
 
-// Monotone in the angle from (1, 0) counter-clockwise to (x, y), in [0, 4): angles compared
-// without trigonometry. (x, y) is not (0, 0).
-double pseudoAngle(double x, double y) {
-    if (y >= 0) return x >= 0 ? y / (x + y) : 1 - x / (-x + y);
-    return x < 0 ? 2 - y / (-x - y) : 3 + x / (x - y);
-}
-
 // Twice the signed area of a, b, c: positive when they turn counter-clockwise.
 double orient(double ax, double ay, double bx, double by, double cx, double cy) {
     return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
@@ -124,15 +117,13 @@ void PolygonTriangulator::triangulate(std::span<const Vec3> positions, const std
 
 // The usual polygon face, a quad, without the general path's plane and basis: for four corners
 // Newell's normal is the cross product of the diagonals, every corner lies |(p1 - p0) . n| / 2
-// from the plane through the centroid, and the fan is valid when both its triangles are wound
-// as the face (within the general path's tolerance). False for a quad with a corner at corner 0
-// or of zero area, which the general path takes.
+// from the plane through the centroid, and the fan is valid when neither of its triangles runs
+// backwards (within the general path's tolerance). False, for the general path, when the fan is
+// not valid or the quad has no area.
 bool PolygonTriangulator::splitQuad(std::span<const Vec3> positions, const std::uint32_t* corners) {
     const Vec3d p0 = toDouble(positions[corners[0]]), p1 = toDouble(positions[corners[1]]),
                 p2 = toDouble(positions[corners[2]]), p3 = toDouble(positions[corners[3]]);
     const Vec3d d1 = p1 - p0, d2 = p2 - p0, d3 = p3 - p0;
-    auto isZero = [](Vec3d d) { return d.x == 0 && d.y == 0 && d.z == 0; };
-    if (isZero(d1) || isZero(d2) || isZero(d3)) return false;
     const Vec3d normal = cross(d2, p3 - p1);
     const double normalLength = std::sqrt(dot(normal, normal));
     const Vec3d lo{std::min({p0.x, p1.x, p2.x, p3.x}), std::min({p0.y, p1.y, p2.y, p3.y}),
@@ -155,28 +146,16 @@ bool PolygonTriangulator::splitQuad(std::span<const Vec3> positions, const std::
     return true;
 }
 
-// The fan from corner 0 covers the face exactly once when each of its triangles is wound as the
-// face (or flat) and the directions from corner 0 to corners 1, ..., n-1 turn monotonically
-// through less than a full turn: its triangles then lie in disjoint angular sectors around
-// corner 0, and their outer edges are the face's edges.
+// The fan's triangles, signed by their winding, add up to the face's winding number at every
+// point (any ear-clipping sequence does). When none of them runs backwards, each point is then
+// covered exactly as often as the outline winds around it: once inside and never outside for a
+// simple face, which is then split correctly; and as often as a face wound twice or more
+// (a fan of corner 0, then, is as good as any split).
 bool PolygonTriangulator::fanIsValid(double epsilon) const {
-    const std::size_t n = points_.size();
     const Point origin = points_[0];
-    const double dx = points_[1].x - origin.x, dy = points_[1].y - origin.y;
-    if (dx == 0 && dy == 0) return false;
-    double previousAngle = 0;
-    for (std::size_t k = 1; k + 1 < n; ++k) {
+    for (std::size_t k = 1; k + 1 < points_.size(); ++k) {
         const Point &b = points_[k], &c = points_[k + 1];
         if (orient(origin.x, origin.y, b.x, b.y, c.x, c.y) < -epsilon) return false;
-        const double x = c.x - origin.x, y = c.y - origin.y;
-        if (x == 0 && y == 0) return false;
-        // The angle from corner 1's direction; one within rounding of it is that direction
-        // (a corner just behind it would otherwise count as a whole turn ahead).
-        double along = dx * x + dy * y, across = dx * y - dy * x;
-        double angle = along > 0 && std::abs(across) <= epsilon ? 0 : pseudoAngle(along, across);
-        // Within rounding, a flat triangle may turn slightly back; a full turn drops to near 0.
-        if (angle < previousAngle - 1e-6) return false;
-        previousAngle = std::max(previousAngle, angle);
     }
     return true;
 }

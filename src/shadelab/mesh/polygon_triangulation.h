@@ -29,12 +29,12 @@ constexpr std::uint64_t kTriangulationWorkAllowance = std::uint64_t{1} << 25;
 // rather than being dropped: the face's edges stay edges of its triangles, and no T-junction
 // appears where a neighbour shares them.
 //
-// The fan (0, k, k + 1) is kept whenever it covers the face exactly once: every fan triangle
-// wound as the face (or flat) and the corners seen from corner 0 sweeping less than a full
-// turn. That holds for every convex face, so a convex face (every quad of a quad mesh) gets the
-// fan's triangles in the fan's order. Other faces are ear-clipped; whatever the split, the
-// triangles' signed coverage is the outline's winding number, so a self-intersecting face
-// (counted in facts()) has some triangles wound backwards where its outline runs backwards.
+// The fan (0, k, k + 1) is kept whenever none of its triangles runs backwards (within float
+// rounding of flat): it then covers each point as often as the outline winds around it, exactly
+// once inside a simple face. That holds for every convex face, so a convex face (every quad of a
+// quad mesh) gets the fan's triangles in the fan's order. Other faces are ear-clipped; whatever the
+// split, the triangles' signed coverage is the outline's winding number, so a self-intersecting
+// face (counted in facts()) has some triangles wound backwards where its outline runs backwards.
 class PolygonTriangulator {
 public:
     // Splits the face whose corners are positions[corners[0..n-1]], n >= 3. The triangles, as
