@@ -125,22 +125,28 @@ bool PolygonTriangulator::splitQuad(std::span<const Vec3> positions, const std::
                 p2 = toDouble(positions[corners[2]]), p3 = toDouble(positions[corners[3]]);
     const Vec3d d1 = p1 - p0, d2 = p2 - p0, d3 = p3 - p0;
     const Vec3d normal = cross(d2, p3 - p1);
-    const double normalLength = std::sqrt(dot(normal, normal));
+    const double normal2 = dot(normal, normal);
     const Vec3d lo{std::min({p0.x, p1.x, p2.x, p3.x}), std::min({p0.y, p1.y, p2.y, p3.y}),
                    std::min({p0.z, p1.z, p2.z, p3.z})};
     const Vec3d hi{std::max({p0.x, p1.x, p2.x, p3.x}), std::max({p0.y, p1.y, p2.y, p3.y}),
                    std::max({p0.z, p1.z, p2.z, p3.z})};
     const double size2 = dot(hi - lo, hi - lo);
-    if (!(normalLength > 1e-10 * size2)) return false;
-    const double fanEpsilon = 1e-6 * size2 * normalLength;
-    if (dot(cross(d1, d2), normal) < -fanEpsilon || dot(cross(d2, d3), normal) < -fanEpsilon) {
-        return false;
+    // The general path's tests, squared: a square root per quad was most of a quad's time.
+    if (!(normal2 > 1e-20 * size2 * size2)) return false;
+    const double turn1 = dot(cross(d1, d2), normal), turn2 = dot(cross(d2, d3), normal);
+    if (turn1 < 0 || turn2 < 0) {
+        const double fanEpsilon = 1e-6 * size2 * std::sqrt(normal2);
+        if (turn1 < -fanEpsilon || turn2 < -fanEpsilon) return false;
     }
     ++facts_.polygonFaces;
-    const auto nonPlanarity =
-        static_cast<float>(std::abs(dot(d1, normal)) / (2 * normalLength * std::sqrt(size2)));
-    facts_.largestNonPlanarity = std::max(facts_.largestNonPlanarity, nonPlanarity);
-    if (nonPlanarity > kNonPlanarTolerance) ++facts_.nonPlanarFaces;
+    // Non-planarity |d1 . n| / (2 |n| size), compared squared and without dividing.
+    const double along = dot(d1, normal), along2 = along * along, scale = 4 * normal2 * size2;
+    const auto tolerance = static_cast<double>(kNonPlanarTolerance);
+    if (along2 > tolerance * tolerance * scale) ++facts_.nonPlanarFaces;
+    const auto largest = static_cast<double>(facts_.largestNonPlanarity);
+    if (along2 > largest * largest * scale) {
+        facts_.largestNonPlanarity = static_cast<float>(std::sqrt(along2 / scale));
+    }
     triangles_.push_back({0, 1, 2});
     triangles_.push_back({0, 2, 3});
     return true;
