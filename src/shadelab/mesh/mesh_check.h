@@ -62,6 +62,10 @@ struct MeshReport {
     std::vector<TJunction> tJunctions;
     std::vector<DuplicateTriangle> duplicateTriangles;
     bool openAllowed = false;  // MeshCheckOptions::allowOpen: boundary edges are no problem
+    // The file's polygon faces (mesh.fileFacts): non-planar and self-intersecting ones are
+    // warnings, not problems (clean() and --strict ignore them), as their triangles follow the
+    // corners the file gives.
+    PolygonFaceFacts polygonFaces;
 
     // No problem found: boundary edges count as one unless open surfaces were allowed.
     bool clean() const {
