@@ -11,6 +11,7 @@
 #include "shadelab/core/error.h"
 #include "shadelab/core/text_parse.h"
 #include "shadelab/scene/demo_scene.h"
+#include "shadelab/scene/framing.h"
 #include "shadelab/scene/light_settings.h"
 #include "shadelab/scene/parameter_docs.h"
 #include "shadelab/scene/parameter_table.h"
@@ -234,20 +235,29 @@ void applyCamera(const Flags& flags, Scene& scene) {
     if (createsCamera && !scene.camera) {
         Camera camera;
         camera.fovYDeg = scene.fovYDeg;
+        camera.projection = scene.framing.projection;
+        camera.orthoHeight = scene.framing.orthoHeight;
         scene.camera = camera;
     }
     if (!scene.camera) {
         for (const std::string& name : flags.cameraFlags)
-            if (name != "--fov")
+            if (findParameterByFlag(name)->access.owner == ParamOwner::Camera)
                 usageError(name,
                            "needs --eye or --target (or a scene file [camera] with eye or "
                            "target): without them the camera is framed on the objects");
         return;
     }
+    for (const std::string& name : flags.cameraFlags)
+        if (placesAutomaticCameraOnly(findParameterByFlag(name)->key))
+            usageError(name,
+                       "places the automatic camera, and this one is given (--eye, --target "
+                       "or a scene file [camera] with eye or target)");
     Camera& camera = *scene.camera;
     for (const auto& [parameter, value] : flags.values) {
         if (parameter->access.owner == ParamOwner::Camera) setParam(*parameter, camera, value);
-        if (parameter->flag == "--fov") setParam(*parameter, scene, value);
+        // fov, projection and ortho_height: the scene's rows set the camera's as well.
+        if (parameter->table == "camera" && parameter->access.owner == ParamOwner::Scene)
+            setParam(*parameter, scene, value);
     }
     if (flags.cameraFlags.empty()) return;
     try {

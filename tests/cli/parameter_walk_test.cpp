@@ -124,7 +124,8 @@ Scene fromFlag(const Parameter& parameter, const std::string& text) {
         args.insert(args.end(), {"--light", lightText(parameter, text)});
     } else {
         args.insert(args.end(), {std::string(parameter.flag), text});
-        if (parameter.table == "camera" && parameter.key != "eye" && parameter.key != "fov")
+        // The explicit camera's rows need one; the scene's (fov, projection, the framing) not.
+        if (parameter.access.owner == ParamOwner::Camera && parameter.key != "eye")
             args.insert(args.end(), {"--eye", "0,0,5"});
     }
     return parseRenderArgs(args, false).scene;
@@ -145,7 +146,7 @@ Scene fromSceneFile(const Parameter& parameter, const std::string& text) {
         return parseSceneToml(toml, "walk.toml");
     } else {
         toml = "[" + std::string(parameter.table) + "]\n" + entry;
-        if (parameter.table == "camera" && parameter.key != "eye" && parameter.key != "fov")
+        if (parameter.access.owner == ParamOwner::Camera && parameter.key != "eye")
             toml += "eye = [0, 0, 5]\n";
     }
     return parseSceneToml(toml + "[[object]]\nmesh = \"cube\"\n", "walk.toml");

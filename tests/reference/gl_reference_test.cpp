@@ -669,6 +669,30 @@ TEST(MesaReference, AutomaticallyFramedWideImageAgrees) {
     expectAgreement(scene, loadMeshes(scene));
 }
 
+// Orthographic (w = 1): both sides take the same clip matrix, and perspective-correct
+// interpolation is linear; the automatic framing fits the view height, near and far.
+TEST(MesaReference, OrthographicFramedImageAgrees) {
+    for (ShadingMode mode : {ShadingMode::Gouraud, ShadingMode::Phong}) {
+        Scene scene = baseScene(mode, 160, 120);
+        scene.camera.reset();
+        scene.framing.projection = Projection::Orthographic;
+        scene.lights = {pointLight({3, 4, 5}, {1, 1, 1})};
+        scene.objects = {object("torus", material({0.8f, 0.6f, 0.3f}), rotation({1, 0, 0}, 50))};
+        expectAgreement(scene, loadMeshes(scene));
+    }
+}
+
+// A headlight (space = camera) is in eye space on both sides.
+TEST(MesaReference, CameraSpaceLightAgrees) {
+    Scene scene = baseScene(ShadingMode::Phong);
+    scene.camera = camera({2.5f, 1.5f, 2.0f}, {0, 0, 0});
+    Light head = pointLight({0.5f, 0.5f, 0}, {1, 1, 1});
+    head.space = LightSpace::Camera;
+    scene.lights = {head};
+    scene.objects = {object("torus", material({0.4f, 0.8f, 0.7f}), rotation({1, 0, 0}, 35))};
+    expectAgreement(scene, loadMeshes(scene));
+}
+
 TEST(MesaReference, StanfordBunnyWithColouredLightsAgrees) {
     if (!std::filesystem::exists(kBunnyPath)) GTEST_SKIP() << kBunnyPath << " is not installed";
     Scene scene = baseScene(ShadingMode::Phong);

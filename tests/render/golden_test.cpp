@@ -4,6 +4,8 @@
 // look at the new images before committing them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -37,6 +39,19 @@ void expectMatchesGolden(const Image& image, const std::string& name) {
     }
 }
 
+// The camera that automatic framing gave these scenes when the images were made: the bounding
+// sphere (centre 0, radius) fitted to the narrower half field of view with a 5% margin, from the
+// direction (0.25, 0.35, 1). The framing has since changed (it fits the vertices, as users
+// expect); the golden images test shading, so they keep their camera.
+Camera formerFraming(float radius, float aspect) {
+    float halfFovY = radians(45.0f) * 0.5f;
+    float halfFov = std::min(halfFovY, std::atan(std::tan(halfFovY) * aspect));
+    Camera c;
+    c.eye = normalizeOrZero(Vec3{0.25f, 0.35f, 1.0f}) * (radius / std::sin(halfFov) * 1.05f);
+    c.target = {0, 0, 0};
+    return c;
+}
+
 Scene twoLightScene(ShadingMode mode) {
     Scene s;
     Material m;
@@ -52,6 +67,7 @@ Scene twoLightScene(ShadingMode mode) {
     fill.diffuse = fill.specular = {0.2f, 0.35f, 0.9f};
     fill.attenuation = {1, 0.05f, 0.01f};
     s.lights = {key, fill};
+    s.camera = formerFraming(1.0f, 240.0f / 180.0f);  // the unit sphere's
     return s;
 }
 
@@ -96,6 +112,7 @@ TEST(Golden, RecedingPlaneWithScreenSpaceInterpolation) {
 TEST(Golden, CubeWithCreaseAndSpotLightTwoSidedSsaa) {
     Scene s = twoLightScene(ShadingMode::Phong);
     s.objects[0].worldFromObject = rotation({1, 1, 0}, 30);
+    s.camera = formerFraming(std::sqrt(3.0f), 240.0f / 180.0f);  // the cube's corners
     s.options.creaseDeg = 40;
     s.options.ssaa = 3;
     Light spot;

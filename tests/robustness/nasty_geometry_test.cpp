@@ -238,7 +238,7 @@ TEST_F(NastyGeometry, DegenerateCamerasAreRefusedWithAUsageErrorAndAMessage) {
         {{"--eye", "0,0,5", "--target", "0,0,0", "--up", "0,0,0"}, "up must not be the zero"},
         {{"--fov", "0"}, "--fov"},
         {{"--fov", "180"}, "--fov"},
-        {{"--eye", "0,0,5", "--near", "0"}, "--near"},
+        {{"--eye", "0,0,5", "--near", "-1"}, "--near"},
         {{"--eye", "0,0,5", "--near", "2", "--far", "1"}, "far must be greater than near"},
     };
     for (const auto& [flags, message] : cases) {

@@ -77,7 +77,10 @@ TEST(OrbitCamera, PanMovesThePointUnderTheTargetWithTheMouse) {
 }
 
 TEST(OrbitCamera, ZoomInMovesTheEyeCloserAndKeepsTheDepthRange) {
-    OrbitCamera orbit = OrbitCamera::fromCamera(Camera{});
+    Camera given;
+    given.nearPlane = 0.5f;
+    given.farPlane = 50;
+    OrbitCamera orbit = OrbitCamera::fromCamera(given);
     Camera before = orbit.toCamera();
     orbit.zoom(2);
     Camera after = orbit.toCamera();
@@ -87,13 +90,16 @@ TEST(OrbitCamera, ZoomInMovesTheEyeCloserAndKeepsTheDepthRange) {
     EXPECT_NEAR(after.nearPlane, ratio * before.nearPlane, 1e-6f);
 }
 
-TEST(OrbitCamera, FrameOrbitIsTheRenderersFraming) {
-    Camera framed = frameSphere({1, 2, 3}, 2, 45, 4.0f / 3.0f);
-    Camera orbit = frameOrbit({1, 2, 3}, 2, 45, 4.0f / 3.0f).toCamera();
-    expectNear(orbit.eye, framed.eye, 1e-4f);
-    expectNear(orbit.target, framed.target);
-    EXPECT_NEAR(orbit.nearPlane, framed.nearPlane, 1e-4f);
-    EXPECT_NEAR(orbit.farPlane, framed.farPlane, 1e-4f);
+TEST(OrbitCamera, ZoomScalesAnOrthographicViewsHeight) {
+    Camera c;
+    c.eye = {0, 0, 4};
+    c.projection = Projection::Orthographic;
+    c.orthoHeight = 2;
+    OrbitCamera orbit = OrbitCamera::fromCamera(c);
+    orbit.zoom(1);
+    Camera after = orbit.toCamera();
+    EXPECT_EQ(after.projection, Projection::Orthographic);
+    EXPECT_NEAR(after.orthoHeight, 2 * OrbitCamera::kZoomPerStep, 1e-6f);
 }
 
 }  // namespace

@@ -98,8 +98,10 @@ void setLightUniforms(GLuint program, const Scene& scene, const Mat4& viewFromWo
         };
         // Lights are given in world space; the model is evaluated in eye space, so positions
         // move as points (w = 1) and directions as directions (w = 0).
-        Vec3 positionView = transformPoint(viewFromWorld, light.position);
-        Vec3 directionView = normalizeOrZero(transformDirection(viewFromWorld, light.direction));
+        // (space = camera: given in eye space already.)
+        const Mat4 viewFromLight = light.space == LightSpace::Camera ? Mat4{} : viewFromWorld;
+        Vec3 positionView = transformPoint(viewFromLight, light.position);
+        Vec3 directionView = normalizeOrZero(transformDirection(viewFromLight, light.direction));
         glUniform3f(uniform(program, name("uLightPosition").c_str()), positionView.x,
                     positionView.y, positionView.z);
         glUniform3f(uniform(program, name("uLightDirection").c_str()), directionView.x,

@@ -146,4 +146,13 @@ Mat4 perspective(float fovYDeg, float aspect, float nearPlane, float farPlane) {
     return r;
 }
 
+Mat4 orthographic(float height, float aspect, float nearPlane, float farPlane) {
+    Mat4 r;  // identity: w = 1
+    r.at(0, 0) = 2.0f / (height * aspect);
+    r.at(1, 1) = 2.0f / height;
+    r.at(2, 2) = 2.0f / (nearPlane - farPlane);
+    r.at(2, 3) = (farPlane + nearPlane) / (nearPlane - farPlane);
+    return r;
+}
+
 }  // namespace shadelab

@@ -131,6 +131,9 @@ Mat4 normalMatrix(const Mat4& a);
 Mat4 lookAt(Vec3 eye, Vec3 target, Vec3 up);
 // clipFromView, OpenGL convention (gluPerspective): z_ndc in [-1, 1] between near and far.
 Mat4 perspective(float fovYDeg, float aspect, float nearPlane, float farPlane);
+// clipFromView, OpenGL convention (glOrtho) for a view height x (height * aspect) centred on the
+// view axis: w = 1, z_ndc in [-1, 1] between near and far.
+Mat4 orthographic(float height, float aspect, float nearPlane, float farPlane);
 
 constexpr float kPi = 3.14159265358979323846f;
 constexpr float radians(float deg) { return deg * (kPi / 180.0f); }

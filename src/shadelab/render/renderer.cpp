@@ -17,6 +17,7 @@
 #include "shadelab/render/reference_pipeline.h"
 #include "shadelab/render/tiled/back_end.h"
 #include "shadelab/render/tiled/front_end.h"
+#include "shadelab/scene/framing.h"
 #include "shadelab/shading/shaders.h"
 
 namespace shadelab {
@@ -139,91 +140,8 @@ std::vector<TriangleMesh> loadSceneMeshes(const Scene& scene) {
     return meshes;
 }
 
-namespace {
-
-// What automatic framing looks at.
-struct FramingSphere {
-    Vec3 center;
-    float radius = 0;
-};
-
-// The sphere around the centre of the world-space box that holds every vertex: much tighter
-// than the box's own bounding sphere for round objects.
-FramingSphere framingSphere(const Scene& scene, const std::vector<TriangleMesh>& meshes) {
-    Bounds world;
-    // Only vertices that a triangle uses count; each is visited once, not once per corner.
-    std::vector<std::vector<bool>> used(std::min(scene.objects.size(), meshes.size()));
-    for (std::size_t i = 0; i < used.size(); ++i) {
-        used[i].assign(meshes[i].positions.size(), false);
-        for (const Triangle& t : meshes[i].triangles)
-            for (std::uint32_t v : t) used[i][v] = true;
-    }
-    auto forEachWorldVertex = [&](auto&& visit) {
-        for (std::size_t i = 0; i < used.size(); ++i)
-            for (std::size_t v = 0; v < used[i].size(); ++v) {
-                if (!used[i][v]) continue;
-                Vec3 w = transformPoint(scene.objects[i].worldFromObject, meshes[i].positions[v]);
-                if (isFinite(w)) visit(w);
-            }
-    };
-    forEachWorldVertex([&](Vec3 w) {
-        world.min = world.empty ? w : minComponents(world.min, w);
-        world.max = world.empty ? w : maxComponents(world.max, w);
-        world.empty = false;
-    });
-    Vec3 center = world.empty ? Vec3{} : world.center();
-    float radiusSquared = 0;
-    forEachWorldVertex(
-        [&](Vec3 w) { radiusSquared = std::max(radiusSquared, dot(w - center, w - center)); });
-    return {center, std::sqrt(radiusSquared)};
-}
-
-Camera framedCamera(const Scene& scene, const FramingSphere& sphere) {
-    float aspect =
-        static_cast<float>(scene.options.width) / static_cast<float>(scene.options.height);
-    return frameSphere(sphere.center, sphere.radius, scene.fovYDeg, aspect);
-}
-
-// The framing sphere of the last frame and what it was computed from: a serial pass over every
-// vertex that the next frame of the same objects need not repeat. Meshes are recognised by address
-// and size, as the shading meshes are.
-struct FramingCache {
-    struct Key {
-        const void* positions;
-        std::size_t positionCount;
-        const void* triangles;
-        std::size_t triangleCount;
-        Mat4 worldFromObject;
-        bool operator==(const Key& o) const {
-            return positions == o.positions && positionCount == o.positionCount &&
-                   triangles == o.triangles && triangleCount == o.triangleCount &&
-                   std::memcmp(&worldFromObject, &o.worldFromObject, sizeof(Mat4)) == 0;
-        }
-    };
-    std::vector<Key> keys;
-    FramingSphere sphere;
-    bool valid = false;
-
-    const FramingSphere& sphereFor(const Scene& scene, const std::vector<TriangleMesh>& meshes) {
-        std::vector<Key> now;
-        for (std::size_t i = 0; i < std::min(scene.objects.size(), meshes.size()); ++i)
-            now.push_back({meshes[i].positions.data(), meshes[i].positions.size(),
-                           meshes[i].triangles.data(), meshes[i].triangles.size(),
-                           scene.objects[i].worldFromObject});
-        if (!valid || now != keys) {
-            sphere = framingSphere(scene, meshes);
-            keys = std::move(now);
-            valid = true;
-        }
-        return sphere;
-    }
-};
-
-}  // namespace
-
 Camera resolveCamera(const Scene& scene, const std::vector<TriangleMesh>& meshes) {
-    if (scene.camera) return *scene.camera;
-    return framedCamera(scene, framingSphere(scene, meshes));
+    return resolveSceneCamera(scene, meshes);
 }
 
 struct Renderer::State {
@@ -252,8 +170,7 @@ void Renderer::render(const Scene& scene, const std::vector<TriangleMesh>& meshe
                       RenderStats* stats) {
     const RenderOptions& options = scene.options;
     checkLimits(options);
-    Camera camera = scene.camera ? *scene.camera
-                                 : framedCamera(scene, state_->framing.sphereFor(scene, meshes));
+    Camera camera = state_->framing.cameraFor(scene, meshes);
     validateCamera(camera);
 
     const int ssaa = options.ssaa;

@@ -36,7 +36,8 @@ struct RenderStats {
 // Loads the mesh of every object (a mesh named twice is read once). Throws Error(Input).
 std::vector<TriangleMesh> loadSceneMeshes(const Scene& scene);
 
-// The camera actually used: the scene's, or one framed on the objects when it has none.
+// The camera actually used: the scene's, or one framed on the objects when it has none, with
+// the clip planes it leaves at 0 fitted to the objects (framing.h).
 Camera resolveCamera(const Scene& scene, const std::vector<TriangleMesh>& meshes);
 
 // Renders scene; meshes[i] is the mesh of scene.objects[i]. Throws Error(Limit) for an image

@@ -1,5 +1,6 @@
 // Lights: one ambient intensity per scene plus any number of point, directional and spot lights.
-// Positions and directions are given in world space; the renderer moves them to eye space.
+// Positions and directions are given in world space (or, for space = Camera, in eye space); the
+// renderer moves them to eye space.
 #pragma once
 
 #include "shadelab/core/vec_math.h"
@@ -7,6 +8,10 @@
 namespace shadelab {
 
 enum class LightKind { Point, Directional, Spot };
+// Where a light's position and direction are given: in the world (it stays put while the camera
+// moves), or in eye space (x right, y up, looking down -z from the eye: a headlight that moves
+// with the camera, as viewers' default light does).
+enum class LightSpace { World, Camera };
 
 struct Light {
     LightKind kind = LightKind::Point;
@@ -18,6 +23,7 @@ struct Light {
     Vec3 attenuation{1, 0, 0};    // (a, b, c) of f_att = min(1, 1 / (a + b d + c d^2))
     float spotCutoffDeg = 30.0f;  // half-angle of the spot cone, degrees (0..90)
     float spotExponent = 0.0f;    // spot falloff exponent, as OpenGL's GL_SPOT_EXPONENT
+    LightSpace space = LightSpace::World;  // of position and direction
 };
 
 }  // namespace shadelab

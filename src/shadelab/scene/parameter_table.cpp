@@ -15,6 +15,9 @@ inline constexpr auto kCullModeChoices = namesOf(kCullModeNames);
 inline constexpr auto kRasterizerChoices = namesOf(kRasterizerNames);
 inline constexpr auto kLightKindChoices = namesOf(kLightKindNames);
 inline constexpr auto kImageFormatChoices = namesOf(kImageFormatNames);
+inline constexpr auto kProjectionChoices = namesOf(kProjectionNames);
+inline constexpr auto kUpAxisChoices = namesOf(kUpAxisNames);
+inline constexpr auto kLightSpaceChoices = namesOf(kLightSpaceNames);
 
 constexpr ParamAccess imageSize() {
     return {ParamOwner::Scene,
@@ -41,6 +44,64 @@ constexpr ParamAccess fieldOfView() {
                 scene.fovYDeg = std::get<float>(value);
                 if (scene.camera) scene.camera->fovYDeg = scene.fovYDeg;
             }};
+}
+
+// (camera) A field Member of the scene's Framing.
+template <auto Member>
+constexpr ParamAccess framingField() {
+    using Type = typename detail::MemberOf<decltype(Member)>::Type;
+    return {ParamOwner::Scene,
+            [](const void* scene) -> ParamValue {
+                return ParamValue(static_cast<const Scene*>(scene)->framing.*Member);
+            },
+            [](void* scene, const ParamValue& value) {
+                static_cast<Scene*>(scene)->framing.*Member = std::get<Type>(value);
+            }};
+}
+
+// (camera) projection and ortho_height are the explicit camera's when there is one, else the
+// framing's; setting them sets both, as fov does.
+constexpr ParamAccess projectionAccess() {
+    return {
+        ParamOwner::Scene,
+        [](const void* owner) -> ParamValue {
+            const Scene& scene = *static_cast<const Scene*>(owner);
+            return ParamValue(nameOf(kProjectionNames, scene.camera ? scene.camera->projection
+                                                                    : scene.framing.projection));
+        },
+        [](void* owner, const ParamValue& value) {
+            Scene& scene = *static_cast<Scene*>(owner);
+            if (auto v = valueFromName(kProjectionNames, std::get<std::string_view>(value))) {
+                scene.framing.projection = *v;
+                if (scene.camera) scene.camera->projection = *v;
+            }
+        }};
+}
+
+constexpr ParamAccess upAxisAccess() {
+    return {ParamOwner::Scene,
+            [](const void* scene) -> ParamValue {
+                return ParamValue(
+                    nameOf(kUpAxisNames, static_cast<const Scene*>(scene)->framing.upAxis));
+            },
+            [](void* scene, const ParamValue& value) {
+                if (auto v = valueFromName(kUpAxisNames, std::get<std::string_view>(value)))
+                    static_cast<Scene*>(scene)->framing.upAxis = *v;
+            }};
+}
+
+constexpr ParamAccess orthoHeightAccess() {
+    return {
+        ParamOwner::Scene,
+        [](const void* owner) -> ParamValue {
+            const Scene& scene = *static_cast<const Scene*>(owner);
+            return ParamValue(scene.camera ? scene.camera->orthoHeight : scene.framing.orthoHeight);
+        },
+        [](void* owner, const ParamValue& value) {
+            Scene& scene = *static_cast<Scene*>(owner);
+            scene.framing.orthoHeight = std::get<float>(value);
+            if (scene.camera) scene.camera->orthoHeight = scene.framing.orthoHeight;
+        }};
 }
 
 constexpr ParamAccess lightIntensity() {
@@ -264,8 +325,9 @@ constexpr std::array kParameters{
               .flag = "--near",
               .type = T::Number,
               .hint = "N",
-              .help = "near clip plane distance",
+              .help = "near clip plane distance; 0 = fitted to the objects",
               .rule = kNearRule,
+              .defaultNote = "fitted",
               .access = field<&Camera::nearPlane>(),
               .viewer = false},
     Parameter{.table = "camera",
@@ -273,8 +335,76 @@ constexpr std::array kParameters{
               .flag = "--far",
               .type = T::Number,
               .hint = "F",
-              .help = "far clip plane distance, beyond near",
+              .help = "far clip plane distance, beyond near; 0 = fitted to the objects",
+              .rule = kNearRule,
+              .defaultNote = "fitted",
               .access = field<&Camera::farPlane>(),
+              .viewer = false},
+    // (camera) Projection of any camera, and the automatic camera's orbit (framing.h).
+    Parameter{.table = "camera",
+              .key = "projection",
+              .flag = "--projection",
+              .type = T::Choice,
+              .hint = "perspective|orthographic",
+              .help = "perspective, or parallel (orthographic) for CAD views and figures",
+              .choices = kProjectionChoices,
+              .access = projectionAccess(),
+              .viewer = false},
+    Parameter{.table = "camera",
+              .key = "ortho_height",
+              .flag = "--ortho-height",
+              .type = T::Number,
+              .hint = "H",
+              .help = "orthographic view height, world units; 0 = framed (or fov's at the target)",
+              .rule = kNearRule,
+              .defaultNote = "framed",
+              .access = orthoHeightAccess(),
+              .viewer = false},
+    Parameter{.table = "camera",
+              .key = "azimuth",
+              .flag = "--azimuth",
+              .type = T::Number,
+              .hint = "DEG",
+              .help = "automatic camera: degrees about the up axis from the front to the right",
+              .rule = kAzimuthRule,
+              .access = framingField<&Framing::azimuthDeg>(),
+              .viewer = false},
+    Parameter{.table = "camera",
+              .key = "elevation",
+              .flag = "--elevation",
+              .type = T::Number,
+              .hint = "DEG",
+              .help = "automatic camera: degrees above the horizontal (turned off a flat mesh)",
+              .rule = kElevationRule,
+              .access = framingField<&Framing::elevationDeg>(),
+              .viewer = false},
+    Parameter{.table = "camera",
+              .key = "distance",
+              .flag = "--distance",
+              .type = T::Number,
+              .hint = "D",
+              .help = "automatic camera: eye to target, world units; 0 = fitted to the objects",
+              .rule = kNearRule,
+              .defaultNote = "fitted",
+              .access = framingField<&Framing::distance>(),
+              .viewer = false},
+    Parameter{.table = "camera",
+              .key = "zoom",
+              .flag = "--zoom",
+              .type = T::Number,
+              .hint = "F",
+              .help = "automatic camera: magnify the fitted view F times",
+              .rule = kZoomRule,
+              .access = framingField<&Framing::zoom>(),
+              .viewer = false},
+    Parameter{.table = "camera",
+              .key = "up_axis",
+              .flag = "--up-axis",
+              .type = T::Choice,
+              .hint = "x|y|z|-x|-y|-z",
+              .help = "automatic camera: the world axis shown up (z for most CAD files)",
+              .choices = kUpAxisChoices,
+              .access = upAxisAccess(),
               .viewer = false},
 
     Parameter{.table = "light",
@@ -340,6 +470,14 @@ constexpr std::array kParameters{
               .rule = kSpotExponentRule,
               .slider = {0, 128, 0},
               .access = field<&Light::spotExponent>()},
+    // (camera) A headlight: the light's position and direction in eye space.
+    Parameter{.table = "light",
+              .key = "space",
+              .type = T::Choice,
+              .hint = "world|camera",
+              .help = "where position and direction are: world, or camera (eye space, a headlight)",
+              .choices = kLightSpaceChoices,
+              .access = choiceField<&Light::space, kLightSpaceNames>()},
 
     Parameter{.table = "material",
               .key = "ka",

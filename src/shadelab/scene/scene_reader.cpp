@@ -22,6 +22,7 @@
 #include "shadelab/core/text_encoding.h"
 #include "shadelab/core/text_parse.h"
 #include "shadelab/mesh/mesh_loader.h"
+#include "shadelab/scene/framing.h"
 #include "shadelab/scene/light_settings.h"
 #include "shadelab/scene/parameter_table.h"
 #include "shadelab/scene/scene_file.h"
@@ -186,8 +187,15 @@ private:
                                              "them the camera is framed on the objects)");
             return;
         }
+        for (const auto& [key, node] : table)
+            if (placesAutomaticCameraOnly(key.str()))
+                fail(node.source(), "'" + std::string(key.str()) +
+                                        "' in [camera] places the automatic camera, and this "
+                                        "one has 'eye' or 'target'");
         Camera camera;
         camera.fovYDeg = scene.fovYDeg;
+        camera.projection = scene.framing.projection;
+        camera.orthoHeight = scene.framing.orthoHeight;
         readRows(table, kName, "camera", camera);
         try {
             validateCamera(camera);

@@ -54,6 +54,22 @@ inline constexpr std::array<NamedValue<ImageFormat>, 4> kImageFormatNames{{
     {"ppm", ImageFormat::Ppm},
     {"jpeg", ImageFormat::Jpeg},
 }};
+inline constexpr std::array<NamedValue<Projection>, 2> kProjectionNames{{
+    {"perspective", Projection::Perspective},
+    {"orthographic", Projection::Orthographic},
+}};
+inline constexpr std::array<NamedValue<UpAxis>, 6> kUpAxisNames{{
+    {"x", UpAxis::PosX},
+    {"y", UpAxis::PosY},
+    {"z", UpAxis::PosZ},
+    {"-x", UpAxis::NegX},
+    {"-y", UpAxis::NegY},
+    {"-z", UpAxis::NegZ},
+}};
+inline constexpr std::array<NamedValue<LightSpace>, 2> kLightSpaceNames{{
+    {"world", LightSpace::World},
+    {"camera", LightSpace::Camera},
+}};
 inline constexpr std::array<NamedValue<LightKind>, 3> kLightKindNames{{
     {"point", LightKind::Point},
     {"directional", LightKind::Directional},
@@ -123,7 +139,10 @@ inline constexpr NumberRule kCreaseRule{0, 180};
 inline constexpr NumberRule kSpotCutoffRule{0, 90};
 inline constexpr NumberRule kSpotExponentRule{0, kUnbounded};
 inline constexpr NumberRule kFovRule{0, 180, true, true};
-inline constexpr NumberRule kNearRule{0, kUnbounded, true};
+inline constexpr NumberRule kNearRule{0, kUnbounded};  // near and far; 0 = fitted
+inline constexpr NumberRule kAzimuthRule{-360, 360};
+inline constexpr NumberRule kElevationRule{-90, 90};
+inline constexpr NumberRule kZoomRule{0, kUnbounded, true};
 inline constexpr NumberRule kImageSideRule{1, kMaxImageSide};
 constexpr int kMaxSsaa = 16;
 inline constexpr NumberRule kSsaaRule{1, kMaxSsaa};

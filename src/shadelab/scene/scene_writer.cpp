@@ -9,6 +9,7 @@
 #include "shadelab/core/output_file.h"
 #include "shadelab/core/text_parse.h"
 #include "shadelab/mesh/mesh_loader.h"
+#include "shadelab/scene/framing.h"
 #include "shadelab/scene/parameter_table.h"
 #include "shadelab/scene/scene_file.h"
 #include "shadelab/scene/scene_schema.h"
@@ -174,7 +175,9 @@ std::string sceneToToml(const Scene& scene) {
     writeRows(out, "render", scene, ParamOwner::Scene);
     out << "\n[camera]\n";
     // fov is the scene's row (the camera's when there is one, else the framing's).
-    writeRows(out, "camera", scene, ParamOwner::Scene);
+    writeRows(out, "camera", scene, ParamOwner::Scene, [&](const Parameter& parameter) {
+        return !scene.camera || !placesAutomaticCameraOnly(parameter.key);
+    });
     if (scene.camera) writeRows(out, "camera", *scene.camera, ParamOwner::Camera);
     for (const Light& light : scene.lights) writeLight(out, light);
     for (const SceneObject& object : scene.objects) writeObject(out, object);

@@ -1,6 +1,7 @@
 list(APPEND SHADELAB_SOURCES
   src/shadelab/scene/camera.cpp
   src/shadelab/scene/demo_scene.cpp
+  src/shadelab/scene/framing.cpp
   src/shadelab/scene/light_settings.cpp
   src/shadelab/scene/parameter_docs.cpp
   src/shadelab/scene/parameter_table.cpp

@@ -4,10 +4,12 @@
 namespace shadelab {
 
 EyeLight toEyeSpace(const Light& light, const Mat4& viewFromWorld) {
+    // A camera-space light is in eye space already.
+    const Mat4 viewFromLight = light.space == LightSpace::Camera ? Mat4{} : viewFromWorld;
     EyeLight e;
     e.kind = light.kind;
-    e.positionView = transformPoint(viewFromWorld, light.position);
-    Vec3 travelView = normalizeOrZero(transformDirection(viewFromWorld, light.direction));
+    e.positionView = transformPoint(viewFromLight, light.position);
+    Vec3 travelView = normalizeOrZero(transformDirection(viewFromLight, light.direction));
     e.towardLightView = -travelView;
     e.spotDirectionView = travelView;
     e.diffuse = light.diffuse;

@@ -14,6 +14,13 @@ Vec3 lightMarkerWorld(const Light& light, Vec3 center, float reach) {
 
 void dragLight(Light& light, const Camera& camera, int height, float dxPixels, float dyPixels,
                float degPerPixel) {
+    if (light.space != LightSpace::World) {
+        // A headlight is dragged where it is seen, and stays in the camera's space.
+        Light world = lightInWorld(light, camera);
+        dragLight(world, camera, height, dxPixels, dyPixels, degPerPixel);
+        light = lightInSpace(world, light.space, camera);
+        return;
+    }
     Vec3 forward = normalizeOrZero(camera.target - camera.eye);
     Vec3 right = normalizeOrZero(cross(forward, camera.up));
     Vec3 up = cross(right, forward);
@@ -26,8 +33,11 @@ void dragLight(Light& light, const Camera& camera, int height, float dxPixels, f
         if (length(turned) > 0) light.direction = -turned;
         return;
     }
+    // A light in (or behind, or within 1% of the target's distance of) the eye's plane, like
+    // the default light beside the eye, moves as if it were at the target's depth.
+    float targetDistance = length(camera.target - camera.eye);
     float depth = dot(light.position - camera.eye, forward);
-    if (!(depth > camera.nearPlane)) depth = length(camera.target - camera.eye);
+    if (!(depth > std::max(camera.nearPlane, 0.01f * targetDistance))) depth = targetDistance;
     // The view's height at this depth over its pixels (perspective: 2 d tan(fov/2)).
     float unitsPerPixel = 2.0f * depth * std::tan(radians(camera.fovYDeg) * 0.5f) /
                           static_cast<float>(std::max(1, height));

@@ -20,7 +20,8 @@ Vec3 lightMarkerWorld(const Light& light, Vec3 center, float reach);
 // position, by as many world units as the pixels span at its depth, so its marker follows the
 // mouse exactly; its direction is kept. A light behind the eye moves at the target's depth. A
 // directional light turns about the camera's up (dx) and right (dy) axes, degPerPixel degrees
-// per pixel, so that the side it lights follows the mouse.
+// per pixel, so that the side it lights follows the mouse. A camera-space light moves as seen and
+// stays in camera space.
 void dragLight(Light& light, const Camera& camera, int height, float dxPixels, float dyPixels,
                float degPerPixel = 0.5f);
 

@@ -20,6 +20,8 @@ Camera OrbitCamera::toCamera() const {
     camera.eye = target + direction * distance;
     camera.up = up;
     camera.fovYDeg = fovYDeg;
+    camera.projection = projection;
+    camera.orthoHeight = orthoHeight;
     camera.nearPlane = nearOverDistance * distance;
     camera.farPlane = farOverDistance * distance;
     return camera;
@@ -46,6 +48,8 @@ OrbitCamera OrbitCamera::fromCamera(const Camera& camera) {
         std::clamp(degrees(std::asin(std::clamp(dot(direction, orbit.up), -1.0f, 1.0f))),
                    -kMaxPitchDeg, kMaxPitchDeg);
     orbit.fovYDeg = camera.fovYDeg;
+    orbit.projection = camera.projection;
+    orbit.orthoHeight = camera.orthoHeight;
     orbit.nearOverDistance = camera.nearPlane / orbit.distance;
     orbit.farOverDistance = camera.farPlane / orbit.distance;
     orbit.unmoved = camera;
@@ -65,20 +69,21 @@ void OrbitCamera::pan(float dxPixels, float dyPixels, int imageHeight) {
     Vec3 screenRight = normalizeOrZero(cross(forward, up));
     Vec3 screenUp = cross(screenRight, forward);
     // World units per pixel at the target's depth: the view's height there over its pixels.
-    float unitsPerPixel = 2.0f * distance * std::tan(radians(fovYDeg) * 0.5f) /
-                          static_cast<float>(std::max(1, imageHeight));
+    float unitsPerPixel = camera.projection == Projection::Orthographic
+                              ? camera.viewHeight() / static_cast<float>(std::max(1, imageHeight))
+                              : 2.0f * distance * std::tan(radians(fovYDeg) * 0.5f) /
+                                    static_cast<float>(std::max(1, imageHeight));
     // Pixel y grows downwards; the object follows the mouse, so the target moves against it.
     target += (screenRight * -dxPixels + screenUp * dyPixels) * unitsPerPixel;
 }
 
 void OrbitCamera::zoom(float steps) {
     unmoved.reset();
+    float before = distance;
     distance *= std::pow(kZoomPerStep, steps);
     distance = std::clamp(distance, 1e-4f, 1e6f);
-}
-
-OrbitCamera frameOrbit(Vec3 center, float radius, float fovYDeg, float aspect) {
-    return OrbitCamera::fromCamera(frameSphere(center, radius, fovYDeg, aspect));
+    // An orthographic view zooms by its height (its distance alone changes nothing on screen).
+    orthoHeight *= distance / before;
 }
 
 }  // namespace shadelab

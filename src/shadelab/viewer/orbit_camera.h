@@ -19,9 +19,11 @@ struct OrbitCamera {
     // up, back points from the target towards the eye at yaw 0, right = up x back.
     Vec3 up{0, 1, 0}, back{0, 0, 1}, right{1, 0, 0};
     float fovYDeg = 45;
+    Projection projection = Projection::Perspective;
+    float orthoHeight = 0;  // as Camera's; zoom scales it when it is given
     // Near and far as fractions of distance, so that zooming keeps the depth range around the
-    // object (a zoomed-in camera would otherwise clip it away at the near plane).
-    float nearOverDistance = 0.01f, farOverDistance = 100;
+    // object (a zoomed-in camera would otherwise clip it away at the near plane); 0 = fitted.
+    float nearOverDistance = 0, farOverDistance = 0;
     // The camera fromCamera was given, until the first orbit, pan or zoom: an unmoved view is
     // exactly the camera it came from (no rounding through angles), so a scene file opened in
     // the viewer and saved again keeps its camera to the bit.
@@ -44,9 +46,5 @@ struct OrbitCamera {
     static constexpr float kMaxPitchDeg = 89.0f;
     static constexpr float kZoomPerStep = 0.9f;
 };
-
-// The orbit that frames the world-space sphere (center, radius) as the renderer frames a scene
-// without a camera (frameSphere): the same eye, target, near and far.
-OrbitCamera frameOrbit(Vec3 center, float radius, float fovYDeg, float aspect);
 
 }  // namespace shadelab

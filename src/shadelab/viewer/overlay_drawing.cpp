@@ -188,7 +188,7 @@ void drawOverlays(Image& image, const Scene& scene, const std::vector<TriangleMe
         int radius = std::max(4, std::min(image.width, image.height) / 80);
         for (std::size_t i = 0; i < scene.lights.size(); ++i) {
             const Light& light = scene.lights[i];
-            Vec3 at = lightMarkerWorld(light, lightCenter, lightReach);
+            Vec3 at = lightMarkerWorld(lightInWorld(light, camera), lightCenter, lightReach);
             PixelPoint p = projectToPixel(camera, image.width, image.height, at);
             if (!(p.depth > 0 && p.depth < 1)) continue;
             Vec3 colour =

@@ -21,10 +21,6 @@ bool isSceneFile(const std::string& path) {
     return ext == ".toml";
 }
 
-float aspectOf(const RenderOptions& options) {
-    return static_cast<float>(options.width) / static_cast<float>(options.height);
-}
-
 }  // namespace
 
 ViewerState::ViewerState() {
@@ -59,6 +55,7 @@ void ViewerState::measureScene() {
         world.max = world.empty ? w : maxComponents(world.max, w);
         world.empty = false;
     });
+    worldBox_ = world;
     center_ = world.empty ? Vec3{} : world.center();
     float radiusSquared = 0;
     forEachWorldVertex(
@@ -135,7 +132,8 @@ void ViewerState::setImageSize(int width, int height) {
 }
 
 void ViewerState::reframe() {
-    orbit = frameOrbit(center_, radius_, scene.fovYDeg, aspectOf(scene.options));
+    // The renderer's automatic camera, so that the viewer opens on what `shadelab render` shows.
+    orbit = OrbitCamera::fromCamera(frameScene(scene, meshes, sceneBounds(scene, meshes)));
     touch();
 }
 
@@ -212,7 +210,8 @@ bool ViewerState::removeLight(std::size_t index) {
 
 bool ViewerState::lightMarkerPixel(std::size_t index, float& x, float& y) const {
     if (index >= scene.lights.size()) return false;
-    Vec3 at = lightMarkerWorld(scene.lights[index], center_, radius_ * 1.5f);
+    Vec3 at =
+        lightMarkerWorld(lightInWorld(scene.lights[index], camera()), center_, radius_ * 1.5f);
     PixelPoint p = projectToPixel(camera(), imageWidth(), imageHeight(), at);
     x = p.x;
     y = p.y;

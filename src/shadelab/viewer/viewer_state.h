@@ -12,6 +12,7 @@
 #include "shadelab/image/image.h"
 #include "shadelab/mesh/triangle_mesh.h"
 #include "shadelab/render/renderer.h"
+#include "shadelab/scene/framing.h"
 #include "shadelab/scene/parameter_table.h"
 #include "shadelab/scene/scene.h"
 #include "shadelab/viewer/orbit_camera.h"
@@ -53,7 +54,9 @@ public:
     // size divided by `divisor` (1 = full resolution; 2 while the mouse drags), with the
     // same camera, so a reduced image shows the same view.
     Scene toScene(int divisor = 1) const;
-    Camera camera() const { return orbit.toCamera(); }
+    // The orbit's camera with the clip planes it leaves to the scene fitted (framing.h), so
+    // that overlays, picking and dragging use the planes the renderer draws with.
+    Camera camera() const { return fitClipPlanes(orbit.toCamera(), worldBox_); }
     int imageWidth() const { return scene.options.width; }
     int imageHeight() const { return scene.options.height; }
 
@@ -122,6 +125,7 @@ private:
     std::uint64_t revision_ = 0;
     Vec3 center_{0, 0, 0};
     float radius_ = 1;
+    Bounds worldBox_;
     DragMode drag_ = DragMode::None;
     int dragLightIndex_ = -1;
     float lastX_ = 0, lastY_ = 0;
