@@ -3,12 +3,19 @@
 #include "shadelab/scene/framing.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
 #include <utility>
 
 #include "shadelab/mesh/mesh_loader.h"
+#include "shadelab/mesh/mesh_writer.h"
 #include "shadelab/render/renderer.h"
 #include "support/test_meshes.h"
 
@@ -332,6 +339,63 @@ TEST(Framing, ALightTakenToWorldAndBackIsTheSame) {
     EXPECT_NEAR(back.position.x, 0.5f, 1e-5f);
     EXPECT_NEAR(back.position.y, -0.25f, 1e-5f);
     EXPECT_NEAR(back.position.z, -1, 1e-5f);
+}
+
+// mesh as an ASCII STL file: one facet per triangle, its corners repeated.
+std::string asciiStl(const TriangleMesh& mesh) {
+    std::ostringstream out;
+    out << "solid test\n";
+    for (const Triangle& t : mesh.triangles) {
+        Vec3 n = normalizeOrZero(faceNormalScaled(mesh, t));
+        out << "facet normal " << n.x << " " << n.y << " " << n.z << "\nouter loop\n";
+        for (std::uint32_t v : t)
+            out << "vertex " << mesh.positions[v].x << " " << mesh.positions[v].y << " "
+                << mesh.positions[v].z << "\n";
+        out << "endloop\nendfacet\n";
+    }
+    out << "endsolid test\n";
+    return out.str();
+}
+
+// How many different colours the image of mesh (written to a file named name) has, lit by a
+// directional light without a highlight, so that a flat face is one colour.
+std::size_t distinctColours(const TriangleMesh& mesh, const std::string& name,
+                            NormalMethod normals = NormalMethod::Auto) {
+    std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                 ("shadelab_framing_" + std::to_string(::getpid()) + "_" + name);
+    {
+        std::ofstream file(path);
+        file << (name.ends_with(".stl") ? asciiStl(mesh) : formatObj(mesh));
+    }
+    Scene s = withMesh(mesh, Mat4::identity());
+    s.objects[0].mesh = path.string();
+    s.objects[0].material.ks = 0;
+    s.options.normals = normals;
+    Image image = render(s, {loadMesh(path.string())});
+    std::filesystem::remove(path);
+    std::set<std::array<std::uint8_t, 3>> colours;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const std::uint8_t* p = image.at(x, y);
+            colours.insert({p[0], p[1], p[2]});
+        }
+    return colours.size();
+}
+
+TEST(Framing, AnStlCubeShowsFlatFacesByDefault) {
+    // Three faces in view and the background: each face one colour.
+    EXPECT_LE(distinctColours(testing::cube(), "cube.stl"), 4u);
+    // The lecture's averaging is one flag away, and stays the default for other files.
+    EXPECT_GT(distinctColours(testing::cube(), "cube.stl", NormalMethod::Mean), 20u);
+    EXPECT_GT(distinctColours(testing::cube(), "cube.obj"), 20u);
+}
+
+TEST(Framing, AFinelyTessellatedStlSurfaceStaysSmooth) {
+    // Neighbouring facets of this sphere differ by under 8 degrees: no crease splits them.
+    TriangleMesh sphere = testing::uvSphere(32, 64);
+    std::size_t stl = distinctColours(sphere, "sphere.stl");
+    EXPECT_GT(stl, 100u);
+    EXPECT_EQ(stl, distinctColours(sphere, "sphere.stl", NormalMethod::Mean));
 }
 
 }  // namespace

@@ -22,6 +22,7 @@
 #include "shadelab/core/vec_math.h"
 #include "shadelab/mesh/normals.h"
 #include "shadelab/render/renderer.h"
+#include "shadelab/scene/crease_default.h"
 
 namespace shadelab {
 namespace {
@@ -229,7 +230,8 @@ std::unique_ptr<OpenGLScene> OpenGLScene::upload(const Scene& scene,
 
     bool flat = options.shading == ShadingMode::Flat;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        ShadingMesh mesh = buildShadingMesh(meshes[i], options.normals, options.creaseDeg);
+        ShadingMesh mesh = buildShadingMesh(meshes[i], options.normals,
+                                            objectCreaseDeg(scene.objects[i], options));
         if (mesh.triangles.empty()) continue;
         DrawnObject o;
         o.viewFromObject = s->viewFromWorld * scene.objects[i].worldFromObject;

@@ -17,6 +17,7 @@
 #include "shadelab/render/reference_pipeline.h"
 #include "shadelab/render/tiled/back_end.h"
 #include "shadelab/render/tiled/front_end.h"
+#include "shadelab/scene/crease_default.h"
 #include "shadelab/scene/framing.h"
 #include "shadelab/shading/shaders.h"
 
@@ -37,17 +38,18 @@ struct ObjectState {
     ShadingMesh mesh;
     detail::TiledWorkspace workspace;
 
-    const ShadingMesh& shadingMeshFor(const TriangleMesh& m, const RenderOptions& o) {
+    const ShadingMesh& shadingMeshFor(const TriangleMesh& m, const RenderOptions& o,
+                                      float objectCrease) {
         if (source != &m || positionsData != m.positions.data() ||
             positionCount != m.positions.size() || triangleCount != m.triangles.size() ||
-            normals != o.normals || creaseDeg != o.creaseDeg) {
-            mesh = buildShadingMesh(m, o.normals, o.creaseDeg);
+            normals != o.normals || creaseDeg != objectCrease) {
+            mesh = buildShadingMesh(m, o.normals, objectCrease);
             source = &m;
             positionsData = m.positions.data();
             positionCount = m.positions.size();
             triangleCount = m.triangles.size();
             normals = o.normals;
-            creaseDeg = o.creaseDeg;
+            creaseDeg = objectCrease;
         }
         return mesh;
     }
@@ -82,7 +84,8 @@ void drawObjects(const Scene& scene, const std::vector<TriangleMesh>& meshes,
         const SceneObject& object = scene.objects[i];
         ObjectState& state = objects[i];
         auto start = Clock::now();
-        const ShadingMesh& mesh = state.shadingMeshFor(meshes[i], options);
+        const ShadingMesh& mesh =
+            state.shadingMeshFor(meshes[i], options, objectCreaseDeg(object, options));
         target.stats.normalsMs += millisecondsSince(start);
         target.stats.trianglesIn += mesh.triangles.size();
         DrawParams draw{frame.viewFromWorld * object.worldFromObject, frame.clipFromView,

@@ -234,7 +234,8 @@ constexpr std::array kParameters{
               .flag = "--crease",
               .type = T::Number,
               .hint = "DEG",
-              .help = "split normals across edges sharper than DEG (180 = never)",
+              .help = "split normals across edges sharper than DEG (180 = never; STL: 30 with "
+                      "normals auto)",
               .rule = kCreaseRule,
               .slider = {0, 180, 1},
               .access = option<&RenderOptions::creaseDeg>()},

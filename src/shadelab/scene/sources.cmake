@@ -1,5 +1,6 @@
 list(APPEND SHADELAB_SOURCES
   src/shadelab/scene/camera.cpp
+  src/shadelab/scene/crease_default.cpp
   src/shadelab/scene/demo_scene.cpp
   src/shadelab/scene/framing.cpp
   src/shadelab/scene/light_settings.cpp

@@ -8,6 +8,7 @@
 #include "shadelab/core/error.h"
 #include "shadelab/gallery/projection.h"
 #include "shadelab/mesh/mesh_loader.h"
+#include "shadelab/scene/crease_default.h"
 #include "shadelab/scene/scene_file.h"
 #include "shadelab/viewer/light_drag.h"
 
@@ -95,9 +96,11 @@ OverlayGeometry ViewerState::overlayGeometry() const {
         geometryCreaseDeg_ != scene.options.creaseDeg ||
         overlayGeometry_->size() != meshes.size()) {
         auto built = std::make_shared<std::vector<ShadingMesh>>();
-        for (const TriangleMesh& mesh : meshes)
-            built->push_back(
-                buildShadingMesh(mesh, scene.options.normals, scene.options.creaseDeg));
+        for (std::size_t i = 0; i < meshes.size(); ++i)
+            built->push_back(buildShadingMesh(meshes[i], scene.options.normals,
+                                              i < scene.objects.size()
+                                                  ? objectCreaseDeg(scene.objects[i], scene.options)
+                                                  : scene.options.creaseDeg));
         overlayGeometry_ = std::move(built);
         geometryGeneration_ = meshGeneration;
         geometryNormals_ = scene.options.normals;
