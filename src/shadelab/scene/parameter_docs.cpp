@@ -21,9 +21,13 @@ constexpr std::array<HelpSection, 5> kHelpSections{{
     {"Output", "output", "An image has at most 8192 x 8192 samples (W x H x ssaa^2)."},
     {"Shading", "render", ""},
     {"Camera", "camera",
-     "Without --eye or --target the camera is framed on the objects' bounds; --up, --near "
-     "and --far need one of them (or a camera in the scene file)."},
-    {"Lights", "", "Without any light: one white light near the camera."},
+     "Without --eye or --target the camera is framed on the objects (every vertex in view), "
+     "placed by --azimuth, --elevation, --distance, --zoom and --up-axis; --up, --near and "
+     "--far need one of them (or a camera in the scene file). Near and far not given are "
+     "fitted to the objects."},
+    {"Lights", "",
+     "Without any light: one white light near the camera. Lights are placed in world space; "
+     "space=camera places one in eye space (x right, y up, looking down -z), a headlight."},
     {"Material", "material", "Material flags apply to every object."},
 }};
 
