@@ -8,6 +8,7 @@
 #include "shadelab/core/error.h"
 #include "shadelab/gallery/projection.h"
 #include "shadelab/mesh/mesh_loader.h"
+#include "shadelab/scene/crease_default.h"
 #include "shadelab/scene/scene_file.h"
 #include "shadelab/viewer/light_drag.h"
 
@@ -19,10 +20,6 @@ bool isSceneFile(const std::string& path) {
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return std::tolower(c); });
     return ext == ".toml";
-}
-
-float aspectOf(const RenderOptions& options) {
-    return static_cast<float>(options.width) / static_cast<float>(options.height);
 }
 
 }  // namespace
@@ -59,6 +56,7 @@ void ViewerState::measureScene() {
         world.max = world.empty ? w : maxComponents(world.max, w);
         world.empty = false;
     });
+    worldBox_ = world;
     center_ = world.empty ? Vec3{} : world.center();
     float radiusSquared = 0;
     forEachWorldVertex(
@@ -98,9 +96,11 @@ OverlayGeometry ViewerState::overlayGeometry() const {
         geometryCreaseDeg_ != scene.options.creaseDeg ||
         overlayGeometry_->size() != meshes.size()) {
         auto built = std::make_shared<std::vector<ShadingMesh>>();
-        for (const TriangleMesh& mesh : meshes)
-            built->push_back(
-                buildShadingMesh(mesh, scene.options.normals, scene.options.creaseDeg));
+        for (std::size_t i = 0; i < meshes.size(); ++i)
+            built->push_back(buildShadingMesh(meshes[i], scene.options.normals,
+                                              i < scene.objects.size()
+                                                  ? objectCreaseDeg(scene.objects[i], scene.options)
+                                                  : scene.options.creaseDeg));
         overlayGeometry_ = std::move(built);
         geometryGeneration_ = meshGeneration;
         geometryNormals_ = scene.options.normals;
@@ -135,7 +135,8 @@ void ViewerState::setImageSize(int width, int height) {
 }
 
 void ViewerState::reframe() {
-    orbit = frameOrbit(center_, radius_, scene.fovYDeg, aspectOf(scene.options));
+    // The renderer's automatic camera, so that the viewer opens on what `shadelab render` shows.
+    orbit = OrbitCamera::fromCamera(frameScene(scene, meshes, sceneBounds(scene, meshes)));
     touch();
 }
 
@@ -212,7 +213,8 @@ bool ViewerState::removeLight(std::size_t index) {
 
 bool ViewerState::lightMarkerPixel(std::size_t index, float& x, float& y) const {
     if (index >= scene.lights.size()) return false;
-    Vec3 at = lightMarkerWorld(scene.lights[index], center_, radius_ * 1.5f);
+    Vec3 at =
+        lightMarkerWorld(lightInWorld(scene.lights[index], camera()), center_, radius_ * 1.5f);
     PixelPoint p = projectToPixel(camera(), imageWidth(), imageHeight(), at);
     x = p.x;
     y = p.y;
