@@ -24,6 +24,7 @@
 #include "shadelab/core/output_file.h"
 #include "shadelab/gallery/overlay.h"
 #include "shadelab/image/image_file.h"
+#include "shadelab/mesh/mesh_contents.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/render/renderer.h"
 #include "shadelab/scene/scene_schema.h"
@@ -95,6 +96,8 @@ int runRender(const std::vector<std::string>& args) {
     const ImageFormat format = imageFormatForPath(command.outputPath, options.format);
     auto start = Clock::now();
     std::vector<TriangleMesh> meshes = loadSceneMeshes(command.scene);
+    for (const std::string& warning : meshWarnings(meshes))
+        std::fprintf(stderr, "warning: %s\n", warning.c_str());
     double loadMs = millisecondsSince(start);
     start = Clock::now();
     RenderStats stats;
@@ -120,6 +123,8 @@ int runBench(const std::vector<std::string>& args) {
         return 0;
     }
     std::vector<TriangleMesh> meshes = loadSceneMeshes(command.scene);
+    for (const std::string& warning : meshWarnings(meshes))
+        std::fprintf(stderr, "warning: %s\n", warning.c_str());
     // One renderer for all frames, as an interactive or batch user would keep: the warm-up
     // frame builds the normals and buffers that the timed frames reuse.
     Renderer renderer;

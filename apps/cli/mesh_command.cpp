@@ -10,6 +10,7 @@
 #include "shadelab/core/error.h"
 #include "shadelab/core/output_file.h"
 #include "shadelab/mesh/mesh_check.h"
+#include "shadelab/mesh/mesh_contents.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/mesh_repair.h"
 #include "shadelab/mesh/mesh_writer.h"
@@ -83,6 +84,7 @@ int runMeshCommand(const std::vector<std::string>& args) {
     }
     if (input.empty()) throw Error(ErrorKind::Usage, "mesh " + action + ": no MESH given");
     TriangleMesh mesh = loadMesh(input);
+    for (const std::string& warning : mesh.warnings) std::cerr << "warning: " << warning << "\n";
     // The plane primitive is an open surface by design; every other one is closed.
     if (isPrimitiveSpec(input) && input.substr(0, input.find(':')) == "plane")
         options.allowOpen = true;
@@ -92,7 +94,8 @@ int runMeshCommand(const std::vector<std::string>& args) {
         double ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                 .count();
-        std::cout << input << "\n" << formatMeshReport(report, mesh, listed);
+        std::cout << input << "\n"
+                  << formatMeshReport(report, mesh, listed) << formatMeshContents(mesh);
         std::fprintf(stderr, "checked in %.1f ms\n", ms);
         return strict && !report.clean() ? 6 : 0;
     }

@@ -1,5 +1,6 @@
 list(APPEND SHADELAB_TEST_SOURCES
   cli/cli_test.cpp
+  cli/colours_cli_test.cpp
   # The CLI parser is not in shadelab_lib (it is the app's), so the tests compile it too.
   ${PROJECT_SOURCE_DIR}/apps/cli/render_options.cpp
   cli/parameter_walk_test.cpp

@@ -2,6 +2,7 @@ list(APPEND SHADELAB_TEST_SOURCES
   mesh/mesh_check_test.cpp
   mesh/normals_test.cpp
   mesh/bad_input_test.cpp
+  mesh/colours_reader_test.cpp
   mesh/obj_reader_test.cpp
   mesh/off_reader_test.cpp
   mesh/ply_reader_test.cpp

@@ -4,10 +4,14 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <vector>
 
+#include "shadelab/core/error.h"
 #include "shadelab/core/text_encoding.h"
 #include "shadelab/mesh/mesh_loader.h"
+#include "shadelab/mesh/mtl_reader.h"
 #include "shadelab/mesh/reader_support.h"
 
 namespace shadelab {
@@ -89,6 +93,10 @@ private:
     }
     Vec3 readVector(const char* what);
     void readTrailingNumbers(const char* what);
+    void readVertexColour();
+    void readMtllib();
+    void readUsemtl();
+    void finishColours();
     void readFace();
     void addPolygon(const std::uint32_t* positions, const std::uint32_t* normals,
                     std::size_t cornerCount, bool faceHasNormals);
@@ -106,6 +114,16 @@ private:
     // The corners of the face being read (a normal index is 0 where the corner has none).
     std::vector<std::uint32_t> polygonPositions_, polygonNormals_;
     std::vector<ForwardReference> forward_;
+    // "v x y z r g b" colours by position index (white where a vertex has none), how many
+    // vertices gave one, and the materials: from which triangle on each usemtl holds.
+    std::vector<Vec3> vertexColours_;
+    std::size_t colouredVertices_ = 0;
+    struct MaterialRun {
+        std::size_t firstTriangle;
+        std::uint32_t material;
+    };
+    std::vector<MaterialRun> materialRuns_;
+    std::vector<std::string> unknownMaterials_;
 };
 
 Vec3 ObjParser::readVector(const char* what) {
@@ -132,6 +150,99 @@ void ObjParser::readTrailingNumbers(const char* what) {
         fail(std::string("unexpected ") + quoteToken(scanner_.nextToken()) + " after the " + what +
              " coordinates");
     }
+}
+
+// After x y z: "r g b" (MeshLab's and most scanners' vertex colours, 0 to 1, clamped there), or
+// the optional w; anything else numeric is ignored, but must be numbers, so that a garbled line
+// is still reported.
+void ObjParser::readVertexColour() {
+    float extra[4];
+    int count = 0;
+    while (count < 4 && scanner_.nextFloat(extra[count])) ++count;
+    if (count == 4) {
+        readTrailingNumbers("vertex");
+        return;
+    }
+    if (!scanner_.atLineEnd()) readTrailingNumbers("vertex");
+    if (count != 3) return;
+    const std::size_t index = mesh_.positions.size() - 1;
+    if (vertexColours_.size() <= index) vertexColours_.resize(index + 1, Vec3{1, 1, 1});
+    auto unit = [](float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; };  // NaN: 0
+    vertexColours_[index] = {unit(extra[0]), unit(extra[1]), unit(extra[2])};
+    ++colouredVertices_;
+}
+
+// "mtllib a.mtl [b.mtl ...]", relative to the OBJ's folder. A file that cannot be opened is a
+// warning, not an error: the mesh is still drawn (with the object's material), as f3d, MeshLab
+// and Blender draw it. So is a malformed library: the geometry is the OBJ's and is sound.
+void ObjParser::readMtllib() {
+    for (std::string_view name = scanner_.nextToken(); !name.empty(); name = scanner_.nextToken()) {
+        const std::string file = mtlPathFor(path_, name);
+        std::ifstream in(file, std::ios::binary);
+        std::ostringstream text;
+        if (in) text << in.rdbuf();
+        if (!in) {
+            mesh_.warnings.push_back(path_ + ":" + std::to_string(scanner_.line()) +
+                                     ": cannot read material library " + file +
+                                     " (drawn without its materials)");
+            continue;
+        }
+        try {
+            for (MeshMaterial& m : readMtl(text.str(), file))
+                mesh_.materials.push_back(std::move(m));
+        } catch (const Error& e) {
+            mesh_.warnings.push_back(std::string(e.what()) + " (drawn without its materials)");
+        }
+    }
+}
+
+// "usemtl name": the triangles from here on take that material. A name no library defines is
+// a warning (once per name), and those triangles keep the object's material.
+void ObjParser::readUsemtl() {
+    std::string_view name = scanner_.nextToken();
+    std::uint32_t id = TriangleMesh::kNoMaterial;
+    for (std::size_t i = mesh_.materials.size(); i-- > 0;)
+        if (mesh_.materials[i].name == name) {
+            id = static_cast<std::uint32_t>(i);
+            break;
+        }
+    if (id == TriangleMesh::kNoMaterial && !name.empty()) {
+        std::string missing(name);
+        bool reported = false;
+        for (const std::string& n : unknownMaterials_) reported = reported || n == missing;
+        if (!reported) {
+            unknownMaterials_.push_back(missing);
+            mesh_.warnings.push_back(path_ + ":" + std::to_string(scanner_.line()) + ": usemtl " +
+                                     quoteToken(name) + ": no material library defines it");
+        }
+    }
+    materialRuns_.push_back({mesh_.triangles.size(), id});
+}
+
+// The materials per triangle and the colours per corner, once every face is read (so that
+// whatever splits the faces into triangles, each triangle gets its face's material).
+void ObjParser::finishColours() {
+    bool anyMaterial = false;
+    for (const MaterialRun& run : materialRuns_)
+        anyMaterial = anyMaterial || run.material != TriangleMesh::kNoMaterial;
+    if (anyMaterial) {
+        mesh_.materialIds.assign(mesh_.triangles.size(), TriangleMesh::kNoMaterial);
+        for (std::size_t r = 0; r < materialRuns_.size(); ++r) {
+            std::size_t end = r + 1 < materialRuns_.size() ? materialRuns_[r + 1].firstTriangle
+                                                           : mesh_.triangles.size();
+            for (std::size_t t = materialRuns_[r].firstTriangle; t < end; ++t)
+                mesh_.materialIds[t] = materialRuns_[r].material;
+        }
+    }
+    if (colouredVertices_ == 0 || mesh_.triangles.empty()) return;
+    if (colouredVertices_ != mesh_.positions.size()) {
+        mesh_.warnings.push_back(path_ + ": " + std::to_string(colouredVertices_) + " of " +
+                                 std::to_string(mesh_.positions.size()) +
+                                 " vertices have a colour; the colours are ignored");
+        return;
+    }
+    mesh_.colors.assign(vertexColours_.begin(), vertexColours_.end());
+    mesh_.colorTriangles = mesh_.triangles;
 }
 
 // Turns a 1-based or negative OBJ index into a 0-based one against the count read so far.
@@ -357,7 +468,7 @@ TriangleMesh ObjParser::parse() {
                 fail("more than " + std::to_string(kMaxMeshVertices) + " vertices");
             }
             mesh_.positions.push_back(readVector("vertex"));
-            readTrailingNumbers("vertex");
+            readVertexColour();
         } else if (keyword == "vn") {
             if (mesh_.normals.size() == kMaxMeshVertices) {
                 fail("more than " + std::to_string(kMaxMeshVertices) + " normals");
@@ -366,6 +477,10 @@ TriangleMesh ObjParser::parse() {
             readTrailingNumbers("normal");
         } else if (keyword == "vt") {
             ++texCoordCount_;
+        } else if (keyword == "mtllib") {
+            readMtllib();
+        } else if (keyword == "usemtl") {
+            readUsemtl();
         } else if (keyword == "f") {
             readFace();
         }
@@ -387,6 +502,7 @@ TriangleMesh ObjParser::parse() {
         mesh_.normals = {};
         mesh_.normalTriangles = {};
     }
+    finishColours();
     return std::move(mesh_);
 }
 

@@ -1,5 +1,5 @@
-// Wavefront OBJ reader: v, vn and f statements; everything else (vt, g, o, s, usemtl, mtllib,
-// l, p, ...) is ignored.
+// Wavefront OBJ reader: v (with optional r g b vertex colours), vn, f, mtllib and usemtl
+// statements; everything else (vt, g, o, s, l, p, ...) is ignored.
 #pragma once
 
 #include <string>

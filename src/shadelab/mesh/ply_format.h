@@ -60,7 +60,28 @@ inline bool isIntegerType(PlyType type) {
 }
 
 // What a property is used for; the value doubles as the slot in a decoded vertex record.
-enum class Role : std::uint8_t { X, Y, Z, NormalX, NormalY, NormalZ, Indices, None };
+// Red, Green and Blue are a vertex's or a face's colour, by which element they are in.
+enum class Role : std::uint8_t {
+    X,
+    Y,
+    Z,
+    NormalX,
+    NormalY,
+    NormalZ,
+    Red,
+    Green,
+    Blue,
+    Indices,
+    None
+};
+constexpr int kRoleSlots = 9;  // the slots up to Indices
+
+// The factor that takes a colour property to 0..1: an integer type's largest value (uchar 255,
+// ushort 65535; the wider ones are written as 0..255 in practice) or 1 for a float.
+inline float colourScale(PlyType type) {
+    if (type == PlyType::UInt16) return 1.0f / 65535.0f;
+    return isIntegerType(type) ? 1.0f / 255.0f : 1.0f;
+}
 
 struct Property {
     std::string name;

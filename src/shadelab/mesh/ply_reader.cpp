@@ -24,11 +24,13 @@ using detail::TextScanner;
 using detail::throwAtByte;
 using detail::throwAtLine;
 
+using detail::ply::colourScale;
 using detail::ply::decodeFloat;
 using detail::ply::decodeInteger;
 using detail::ply::Element;
 using detail::ply::Format;
 using detail::ply::isIntegerType;
+using detail::ply::kRoleSlots;
 using detail::ply::loadBits;
 using detail::ply::parseType;
 using detail::ply::PlyType;
@@ -72,6 +74,11 @@ private:
     const Element* vertexElement_ = nullptr;
     const Element* faceElement_ = nullptr;
     bool hasNormals_ = false;
+    // Colours: of the vertices (red, green and blue all present) or else of the faces, each
+    // channel's factor to 0..1, and the colour of each triangle's face (face colours).
+    bool hasVertexColours_ = false, hasFaceColours_ = false;
+    float colourScale_[3] = {1, 1, 1};
+    void finishColours();
     std::vector<std::uint32_t> polygon_;  // the corners of the face being read
     TriangleMesh mesh_;
 };
@@ -159,6 +166,28 @@ void PlyParser::readHeader() {
     }
 }
 
+// Gives an element's red, green and blue properties (or diffuse_red, ...: both spellings are
+// common) their roles when all three are scalars; false, and no roles, otherwise. The vertex
+// element comes first in every file that has both, so vertex colours win over face colours.
+bool assignColourRoles(Element& element, float (&scale)[3]) {
+    static constexpr std::string_view kNames[2][3] = {
+        {"red", "green", "blue"}, {"diffuse_red", "diffuse_green", "diffuse_blue"}};
+    for (const auto& names : kNames) {
+        Property* found[3] = {};
+        for (Property& property : element.properties)
+            for (int k = 0; k < 3; ++k)
+                if (property.name == names[k] && !property.isList && found[k] == nullptr)
+                    found[k] = &property;
+        if (!found[0] || !found[1] || !found[2]) continue;
+        for (int k = 0; k < 3; ++k) {
+            found[k]->role = static_cast<Role>(static_cast<int>(Role::Red) + k);
+            scale[k] = colourScale(found[k]->type);
+        }
+        return true;
+    }
+    return false;
+}
+
 void PlyParser::assignRoles() {
     for (Element& element : elements_) {
         if (element.name == "vertex") {
@@ -188,9 +217,11 @@ void PlyParser::assignRoles() {
             hasNormals_ = found[3] && found[4] && found[5];
             if (!hasNormals_) {
                 for (Property& property : element.properties) {
-                    if (property.role >= Role::NormalX) property.role = Role::None;
+                    if (property.role >= Role::NormalX && property.role <= Role::NormalZ)
+                        property.role = Role::None;
                 }
             }
+            hasVertexColours_ = assignColourRoles(element, colourScale_);
         } else if (element.name == "face") {
             if (faceElement_ != nullptr) throwAtLine(path_, element.line, "a second face element");
             faceElement_ = &element;
@@ -212,10 +243,17 @@ void PlyParser::assignRoles() {
                 throwAtLine(path_, element.line, indices->name + " has a non-integer item type");
             }
             indices->role = Role::Indices;
+            if (!hasVertexColours_) hasFaceColours_ = assignColourRoles(element, colourScale_);
         }
     }
     if (vertexElement_ == nullptr) {
         throwAtLine(path_, scanner_.line() - 1, "the header has no vertex element");
+    }
+    if (hasVertexColours_ && hasFaceColours_) {  // a face element before the vertex one
+        for (Property& property : elements_[faceElement_ - elements_.data()].properties)
+            if (property.role >= Role::Red && property.role <= Role::Blue)
+                property.role = Role::None;
+        hasFaceColours_ = false;
     }
 }
 
@@ -283,7 +321,7 @@ std::uint64_t PlyParser::readFixedVertexRecords(const Element& element, const un
         PlyType type;
         int slot;
     };
-    Field fields[6];
+    Field fields[kRoleSlots];
     int fieldCount = 0;
     bool allFloat = true;
     std::size_t recordBytes = 0;
@@ -300,11 +338,13 @@ std::uint64_t PlyParser::readFixedVertexRecords(const Element& element, const un
     // loop's record): going through a record on the stack stalled on every load of it.
     Vec3* positions = mesh_.positions.data();
     Vec3* normals = hasNormals_ ? mesh_.normals.data() : nullptr;
+    Vec3* colours = hasVertexColours_ ? mesh_.colors.data() : nullptr;
     for (std::uint64_t record = 0; record < records; ++record, p += recordBytes) {
         for (int f = 0; f < fieldCount; ++f) {
             const Field& field = fields[f];
-            float& slot =
-                field.slot < 3 ? positions[record][field.slot] : normals[record][field.slot - 3];
+            float& slot = field.slot < 3   ? positions[record][field.slot]
+                          : field.slot < 6 ? normals[record][field.slot - 3]
+                                           : colours[record][field.slot - 6];
             slot = allFloat ? std::bit_cast<float>(loadBits<std::uint32_t>(p + field.offset, swap))
                             : decodeFloat(field.type, p + field.offset, swap);
         }
@@ -391,7 +431,8 @@ void PlyParser::readBinaryElement(const Element& element) {
         record = readTriangleRecords(element, p, end, swap);
     }
     for (; record < element.count; ++record) {
-        float values[6] = {};
+        float values[kRoleSlots] = {};
+        const std::size_t firstTriangle = mesh_.triangles.size();
         for (const Property& property : element.properties) {
             const std::size_t itemSize = typeSize(property.type);
             if (!property.isList) {
@@ -441,6 +482,12 @@ void PlyParser::readBinaryElement(const Element& element) {
         if (isVertex) {
             mesh_.positions[record] = {values[0], values[1], values[2]};
             if (hasNormals_) mesh_.normals[record] = {values[3], values[4], values[5]};
+            if (hasVertexColours_) mesh_.colors[record] = {values[6], values[7], values[8]};
+        } else if (hasFaceColours_ && &element == faceElement_) {
+            const auto face = static_cast<std::uint32_t>(mesh_.colors.size());
+            mesh_.colors.push_back({values[6], values[7], values[8]});
+            for (std::size_t t = firstTriangle; t < mesh_.triangles.size(); ++t)
+                mesh_.colorTriangles.push_back({face, face, face});
         }
     }
     dataOffset_ = static_cast<std::size_t>(p - begin);
@@ -460,7 +507,8 @@ void PlyParser::readAsciiElement(const Element& element) {
     const std::uint64_t vertexCount = vertexElement_->count;
     if (element.properties.empty()) return;
     for (std::uint64_t record = 0; record < element.count; ++record) {
-        float values[6] = {};
+        float values[kRoleSlots] = {};
+        const std::size_t firstTriangle = mesh_.triangles.size();
         for (const Property& property : element.properties) {
             if (!property.isList) {
                 std::string_view token = nextAsciiToken(element, record);
@@ -509,6 +557,12 @@ void PlyParser::readAsciiElement(const Element& element) {
         if (isVertex) {
             mesh_.positions[record] = {values[0], values[1], values[2]};
             if (hasNormals_) mesh_.normals[record] = {values[3], values[4], values[5]};
+            if (hasVertexColours_) mesh_.colors[record] = {values[6], values[7], values[8]};
+        } else if (hasFaceColours_ && &element == faceElement_) {
+            const auto face = static_cast<std::uint32_t>(mesh_.colors.size());
+            mesh_.colors.push_back({values[6], values[7], values[8]});
+            for (std::size_t t = firstTriangle; t < mesh_.triangles.size(); ++t)
+                mesh_.colorTriangles.push_back({face, face, face});
         }
     }
 }
@@ -525,6 +579,11 @@ TriangleMesh PlyParser::parse() {
         mesh_.normals.resize(vertexElement_->count);
     }
     if (faceElement_ != nullptr) mesh_.triangles.reserve(faceElement_->count);
+    if (hasVertexColours_) mesh_.colors.resize(vertexElement_->count);
+    if (hasFaceColours_) {
+        mesh_.colors.reserve(faceElement_->count);
+        mesh_.colorTriangles.reserve(faceElement_->count);
+    }
 
     for (const Element& element : elements_) {
         if (format_ == Format::Ascii) {
@@ -538,7 +597,23 @@ TriangleMesh PlyParser::parse() {
     } else {
         mesh_.normals = {};
     }
+    finishColours();
     return std::move(mesh_);
+}
+
+// The colours to 0..1 (clamped: a float colour outside it, or NaN, is no colour a display
+// shows) and, for vertex colours, each corner naming its vertex's.
+void PlyParser::finishColours() {
+    if (mesh_.triangles.empty()) {
+        mesh_.colors = {};
+        mesh_.colorTriangles = {};
+        return;
+    }
+    auto unit = [](float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; };
+    for (Vec3& c : mesh_.colors)
+        c = {unit(c.x * colourScale_[0]), unit(c.y * colourScale_[1]), unit(c.z * colourScale_[2])};
+    if (hasVertexColours_) mesh_.colorTriangles = mesh_.triangles;
+    mesh_.faceColors = hasFaceColours_;
 }
 
 }  // namespace

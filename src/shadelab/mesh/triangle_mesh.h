@@ -15,6 +15,16 @@ namespace shadelab {
 
 using Triangle = std::array<std::uint32_t, 3>;
 
+// A material of the file (an OBJ .mtl's newmtl block): the values it states, each with a flag
+// saying whether it does. Colours are taken as linear RGB, as written (docs/colours.md).
+struct MeshMaterial {
+    std::string name;
+    Vec3 ambient{0, 0, 0}, diffuse{0, 0, 0}, specular{0, 0, 0}, emission{0, 0, 0};  // Ka Kd Ks Ke
+    float shininess = 0;                                                            // Ns
+    bool hasAmbient = false, hasDiffuse = false, hasSpecular = false, hasEmission = false,
+         hasShininess = false;
+};
+
 // The arrays are HugeVectors: a reader fills them in fresh memory, where each 4 KiB page costs a
 // fault, dear on a virtual machine; in whole, aligned 2 MiB pages there is one fault for 512
 // (advising huge pages for an unaligned std::vector covers only the whole pages inside it).
@@ -29,7 +39,29 @@ struct TriangleMesh {
     HugeVector<Vec3> normals;
     HugeVector<Triangle> normalTriangles;
 
+    // Object colours O_d stored in the file (linear RGB, 0 to 1), per corner like the normals:
+    // colorTriangles[t][k] indexes colors for corner k of triangle t. Vertex colours have
+    // colorTriangles == triangles; face colours one colour per triangle, every corner naming it.
+    // Either both are empty or colorTriangles.size() == triangles.size().
+    HugeVector<Vec3> colors;
+    HugeVector<Triangle> colorTriangles;
+    // Where the faces say "colors[...] per face" rather than per vertex (for mesh check).
+    bool faceColors = false;
+
+    // The file's materials, and for each triangle the index of its own in materials, or
+    // kNoMaterial (the object's material). Either materialIds is empty or it has one entry
+    // per triangle.
+    static constexpr std::uint32_t kNoMaterial = 0xffffffffu;
+    std::vector<MeshMaterial> materials;
+    std::vector<std::uint32_t> materialIds;
+
+    // What the reader could not use but did not refuse (a missing .mtl file, an unknown
+    // material name), as "path:line: message" lines for the front ends to print.
+    std::vector<std::string> warnings;
+
     bool hasFileNormals() const { return !normalTriangles.empty(); }
+    bool hasFileColors() const { return !colorTriangles.empty(); }
+    bool hasFileMaterials() const { return !materialIds.empty(); }
 };
 
 // Axis-aligned bounds of the positions that triangles reference (finite ones only).

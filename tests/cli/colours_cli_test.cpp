@@ -1,0 +1,86 @@
+// The command line on meshes that carry materials and colours: mesh check's report, the
+// readers' warnings, --file-colors and material flags over the file's.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace shadelab {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+    int exitCode = -1;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+class ColoursCli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::path(::testing::TempDir()) /
+               ("shadelab_colours_cli_" +
+                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    RunResult run(const std::string& args) {
+        std::string command = std::string("'") + SHADELAB_CLI_PATH + "' " + args + " > '" +
+                              (dir_ / "stdout").string() + "' 2> '" + (dir_ / "stderr").string() +
+                              "'";
+        int status = std::system(command.c_str());
+        RunResult r;
+        r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        r.out = slurp(dir_ / "stdout");
+        r.err = slurp(dir_ / "stderr");
+        return r;
+    }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    void write(const std::string& name, const std::string& text) {
+        std::ofstream(dir_ / name, std::ios::binary) << text;
+    }
+
+    fs::path dir_;
+};
+
+TEST_F(ColoursCli, MeshCheckSaysWhatTheFileCarries) {
+    write("lib.mtl", "newmtl red\nKd 1 0 0\nnewmtl blue\nKd 0 0 1\n");
+    write("quad.obj",
+          "mtllib lib.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nusemtl red\nf 1 2 3\n"
+          "usemtl blue\nf 1 3 4\n");
+    RunResult r = run("mesh check '" + path("quad.obj") + "' --allow-open");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("materials: 2 (used by 2 of 2 triangles)\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("vertex colours: no\nface colours: no\n"), std::string::npos) << r.out;
+
+    write("coloured.obj", "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nf 1 2 3\n");
+    r = run("mesh check '" + path("coloured.obj") + "' --allow-open");
+    EXPECT_NE(r.out.find("materials: 0\nvertex colours: yes\nface colours: no\n"),
+              std::string::npos)
+        << r.out;
+}
+
+TEST_F(ColoursCli, AMissingLibraryIsAWarningAndTheMeshStillRenders) {
+    write("a.obj", "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    RunResult r = run("render '" + path("a.obj") + "' --size 32x24 -o '" + path("a.png") + "'");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err, "warning: " + path("a.obj") + ":1: cannot read material library " +
+                         path("gone.mtl") + " (drawn without its materials)\n");
+    EXPECT_TRUE(fs::exists(path("a.png")));
+}
+
+}  // namespace
+}  // namespace shadelab
