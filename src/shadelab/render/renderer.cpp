@@ -14,6 +14,7 @@
 #include "shadelab/core/parallel.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/normals.h"
+#include "shadelab/render/material_groups.h"
 #include "shadelab/render/reference_pipeline.h"
 #include "shadelab/render/tiled/back_end.h"
 #include "shadelab/render/tiled/front_end.h"
@@ -35,6 +36,20 @@ struct ObjectState {
     float creaseDeg = 0;
     ShadingMesh mesh;
     detail::TiledWorkspace workspace;
+    // The file's materials: the shading mesh split by material (valid while groupsBuilt), each
+    // group with its own workspace.
+    bool groupsBuilt = false;
+    std::vector<MaterialGroup> groups;
+    std::vector<detail::TiledWorkspace> groupWorkspaces;
+
+    const std::vector<MaterialGroup>& groupsFor(const TriangleMesh& m) {
+        if (!groupsBuilt) {
+            groups = splitByMaterial(mesh, m);
+            groupWorkspaces.resize(groups.size());
+            groupsBuilt = true;
+        }
+        return groups;
+    }
 
     const ShadingMesh& shadingMeshFor(const TriangleMesh& m, const RenderOptions& o) {
         if (source != &m || positionsData != m.positions.data() ||
@@ -47,6 +62,7 @@ struct ObjectState {
             triangleCount = m.triangles.size();
             normals = o.normals;
             creaseDeg = o.creaseDeg;
+            groupsBuilt = false;
         }
         return mesh;
     }
@@ -72,27 +88,52 @@ void drawObjects(const Scene& scene, const std::vector<TriangleMesh>& meshes,
                  const FrameSetup& frame, FrameTarget& target, std::vector<ObjectState>& objects) {
     const RenderOptions& options = scene.options;
     const std::size_t count = std::min(scene.objects.size(), meshes.size());
-    std::vector<Shader> shaders;
-    std::vector<PreparedLighting> lightings;  // one per object: the lights with its material
-    shaders.reserve(count);
-    lightings.reserve(count);
-    std::vector<detail::TiledDraw<Shader>> tiled;
+    // One draw per object, or per material group of an object whose file has materials.
+    struct Draw {
+        const ShadingMesh* mesh;
+        Material material;
+        detail::TiledWorkspace* workspace;
+        const SceneObject* object;
+    };
+    std::vector<Draw> draws;
+    draws.reserve(count);
     for (std::size_t i = 0; i < count; ++i) {
         const SceneObject& object = scene.objects[i];
         ObjectState& state = objects[i];
         auto start = Clock::now();
         const ShadingMesh& mesh = state.shadingMeshFor(meshes[i], options);
+        if (options.fileColors && hasUsableMaterials(meshes[i])) {
+            const std::vector<MaterialGroup>& groups = state.groupsFor(meshes[i]);
+            for (std::size_t g = 0; g < groups.size(); ++g) {
+                const std::uint32_t id = groups[g].materialId;
+                const MeshMaterial* file =
+                    id == TriangleMesh::kNoMaterial ? nullptr : &meshes[i].materials[id];
+                draws.push_back({&groups[g].mesh, withFileMaterial(object.material, file),
+                                 &state.groupWorkspaces[g], &object});
+            }
+        } else {
+            draws.push_back({&mesh, object.material, &state.workspace, &object});
+        }
         target.stats.normalsMs += millisecondsSince(start);
+    }
+    std::vector<Shader> shaders;
+    std::vector<PreparedLighting> lightings;  // one per draw: the lights with its material
+    // Reserved for every draw: the tiled draws keep pointers to these.
+    shaders.reserve(draws.size());
+    lightings.reserve(draws.size());
+    std::vector<detail::TiledDraw<Shader>> tiled;
+    for (const Draw& d : draws) {
+        const ShadingMesh& mesh = *d.mesh;
         target.stats.trianglesIn += mesh.triangles.size();
-        DrawParams draw{frame.viewFromWorld * object.worldFromObject, frame.clipFromView,
+        DrawParams draw{frame.viewFromWorld * d.object->worldFromObject, frame.clipFromView,
                         options.cull, options.interpolation == Interpolation::Screen};
-        lightings.push_back(prepareLighting(*frame.lighting, object.material));
+        lightings.push_back(prepareLighting(*frame.lighting, d.material));
         shaders.push_back(Shader{ShaderInputs{&lightings.back(), options.twoSided}});
         if (options.rasterizer == RasterizerKind::Reference) {
             detail::drawMeshReference(mesh, draw, shaders.back(), target);
         } else {
-            detail::prepareMeshTiled(mesh, draw, shaders.back(), target, state.workspace);
-            tiled.push_back({&shaders.back(), &state.workspace});
+            detail::prepareMeshTiled(mesh, draw, shaders.back(), target, *d.workspace);
+            tiled.push_back({&shaders.back(), d.workspace});
         }
     }
     if (options.rasterizer == RasterizerKind::Tiled)

@@ -1,5 +1,6 @@
 list(APPEND SHADELAB_SOURCES
   src/shadelab/render/kernels.cpp
+  src/shadelab/render/material_groups.cpp
   src/shadelab/render/renderer.cpp
   src/shadelab/render/tiled/back_end.cpp
   src/shadelab/render/tiled/bins.cpp

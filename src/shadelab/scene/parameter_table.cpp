@@ -223,6 +223,14 @@ constexpr std::array kParameters{
               .help = "worker threads, 0 = all cores",
               .rule = kThreadsRule,
               .access = option<&RenderOptions::threads>()},
+    // (colours) The mesh files' own materials and colours.
+    Parameter{.table = "render",
+              .key = "file_colors",
+              .flag = "--file-colors",
+              .type = T::OnOff,
+              .hint = "on|off",
+              .help = "use the mesh files' materials (OBJ .mtl) and vertex or face colours",
+              .access = option<&RenderOptions::fileColors>()},
 
     Parameter{.table = "camera",
               .key = "eye",

@@ -197,7 +197,10 @@ ParamValue getParam(const Parameter& p, const Material& owner) { return getOn(p,
 ParamValue getParam(const Parameter& p, const Light& owner) { return getOn(p, owner); }
 void setParam(const Parameter& p, Scene& owner, const ParamValue& v) { setOn(p, owner, v); }
 void setParam(const Parameter& p, Camera& owner, const ParamValue& v) { setOn(p, owner, v); }
-void setParam(const Parameter& p, Material& owner, const ParamValue& v) { setOn(p, owner, v); }
+void setParam(const Parameter& p, Material& owner, const ParamValue& v) {
+    setOn(p, owner, v);
+    owner.given |= givenBitOfKey(p.key);
+}
 void setParam(const Parameter& p, Light& owner, const ParamValue& v) { setOn(p, owner, v); }
 
 ParamValue defaultParamValue(const Parameter& parameter) {

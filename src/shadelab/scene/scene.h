@@ -56,6 +56,8 @@ struct RenderOptions {
     RasterizerKind rasterizer = RasterizerKind::Tiled;
     ImageFormat format = ImageFormat::Auto;  // of the output file; Auto: from its extension
     int jpegQuality = 90;                    // libjpeg's 1 to 100
+    // Draw the mesh files' materials and colours (the material flags set still win over them).
+    bool fileColors = true;
 };
 
 struct Scene {
