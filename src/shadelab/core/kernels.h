@@ -49,7 +49,8 @@ using GouraudLanesFn = void (*)(const GouraudLanesJob& job, std::size_t first, s
 struct Kernels {
     // Tile coverage (AVX-512 where the CPU has F, BW, DQ and VL, else AVX2, else SSE2).
     TileColourFn tileColour;
-    TileVaryingsFn<6, 3> tileVaryingsPositionNormal;  // Phong's layout
+    TileVaryingsFn<6, 3> tileVaryingsPositionNormal;        // Phong's layout
+    TileVaryingsFn<9, 6> tileVaryingsPositionColourNormal;  // Phong's with vertex colours
     const char* coverageIsa;
     // Tile encoding (AVX2, else SSE2).
     TileEncodeFn tileEncode;

@@ -9,7 +9,9 @@
 
 namespace shadelab {
 
-constexpr int kMaxVaryings = 8;
+// The most varyings of any shader (the coloured Phong's nine), rounded up so that a ClipVertex
+// is one 64-byte line.
+constexpr int kMaxVaryings = 12;
 constexpr int kClipPlaneCount = 6;
 constexpr int kMaxClippedVertices = 3 + kClipPlaneCount;
 

@@ -106,9 +106,9 @@ inline bool edgeValuesFit32Bits(const TriangleSetup& t) {
 
 // The varyings layouts the varyings kernels are built for (tile_coverage_{sse2,avx2,avx512}.cpp
 // instantiate them): those of the shaders whose pixel stage is LitInStream (Phong's: six, the
-// last three a normal).
+// last three a normal; and the coloured Phong's: nine, position, colour, normal).
 template <int K, int kNegatedFrom>
-constexpr bool kStreamKernelBuilt = K == 6 && kNegatedFrom == 3;
+constexpr bool kStreamKernelBuilt = (K == 6 && kNegatedFrom == 3) || (K == 9 && kNegatedFrom == 6);
 
 // The name of the coverage kernels' instruction set (kernels.coverageIsa).
 const char* tileCoverageIsa();
@@ -135,7 +135,10 @@ inline std::uint64_t rasterizeVaryingsInTile(const TriangleSetup& t, const Pixel
     return 0;
 #else
     static_assert(kStreamKernelBuilt<K, kNegatedFrom>, "a layout the kernel table has");
-    return kernels.tileVaryingsPositionNormal(t, clipRect, target, varyings);
+    if constexpr (K == 9)
+        return kernels.tileVaryingsPositionColourNormal(t, clipRect, target, varyings);
+    else
+        return kernels.tileVaryingsPositionNormal(t, clipRect, target, varyings);
 #endif
 }
 

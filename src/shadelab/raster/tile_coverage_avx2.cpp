@@ -22,5 +22,8 @@ __attribute__((flatten)) std::uint64_t rasterizeVaryingsInTileAvx2(
 template std::uint64_t rasterizeVaryingsInTileAvx2<6, 3>(const TriangleSetup&, const PixelRect&,
                                                          const TileStreamTarget<6>&,
                                                          const TriangleVaryings&);
+template std::uint64_t rasterizeVaryingsInTileAvx2<9, 6>(const TriangleSetup&, const PixelRect&,
+                                                         const TileStreamTarget<9>&,
+                                                         const TriangleVaryings&);
 
 }  // namespace shadelab::detail

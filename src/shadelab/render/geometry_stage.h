@@ -136,7 +136,12 @@ void runVertexStage(const ShadingMesh& mesh, const Mat4& viewFromObject, const M
             if constexpr (!kDeferredGouraud) {
                 Vec3 normal =
                     normalizeForShading(transformDirection(normalFromObject, mesh.normals[i]));
-                shader.vertex(p, normal, out.varyings.data() + i * K);
+                // A shader with per-vertex attributes of its own (coloured_shaders.h) is given
+                // the vertex.
+                if constexpr (requires { shader.vertexOf(i, p, normal, out.varyings.data()); })
+                    shader.vertexOf(i, p, normal, out.varyings.data() + i * K);
+                else
+                    shader.vertex(p, normal, out.varyings.data() + i * K);
             }
             if (!isFiniteVec4(clip)) {
                 out.outcodes[i] = kNonFiniteOutcode;
@@ -199,7 +204,10 @@ template <class Shader>
 Vec3 faceColour(const ShadingMesh& mesh, const VertexStageOutput& vs, const Shader& shader,
                 const Mat4& normalFromObject, std::size_t f, bool backFace) {
     const FaceLightingInput in = faceLightingInput(mesh, vs, normalFromObject, f, false);
-    return shader.face(in.centroidView, normalizeForShading(in.normalView), backFace);
+    if constexpr (requires { shader.faceOf(f, in.centroidView, in.normalView, backFace); })
+        return shader.faceOf(f, in.centroidView, normalizeForShading(in.normalView), backFace);
+    else
+        return shader.face(in.centroidView, normalizeForShading(in.normalView), backFace);
 }
 
 struct FrontEndParams {

@@ -24,11 +24,14 @@ Kernels chooseKernels() {
     if (useAvx512CoverageKernels()) {
         k.tileColour = detail::rasterizeColourInTileAvx512;
         k.tileVaryingsPositionNormal = detail::rasterizeVaryingsInTileAvx512<6, 3>;
+        k.tileVaryingsPositionColourNormal = detail::rasterizeVaryingsInTileAvx512<9, 6>;
         k.coverageIsa = "avx512";
     } else {
         k.tileColour = avx2 ? detail::rasterizeColourInTileAvx2 : detail::rasterizeColourInTileSse2;
         k.tileVaryingsPositionNormal = avx2 ? detail::rasterizeVaryingsInTileAvx2<6, 3>
                                             : detail::rasterizeVaryingsInTileSse2<6, 3>;
+        k.tileVaryingsPositionColourNormal = avx2 ? detail::rasterizeVaryingsInTileAvx2<9, 6>
+                                                  : detail::rasterizeVaryingsInTileSse2<9, 6>;
         k.coverageIsa = avx2 ? "avx2" : "sse2";
     }
     k.tileEncode = avx2 ? detail::encodeTileLinear8Avx2 : detail::encodeTileLinear8Sse2;

@@ -12,7 +12,10 @@ bool hasUsableMaterials(const TriangleMesh& source) {
     });
 }
 
-std::vector<MaterialGroup> splitByMaterial(const ShadingMesh& whole, const TriangleMesh& source) {
+namespace {
+
+std::vector<MaterialGroup> split(const ShadingMesh& whole, const TriangleMesh& source,
+                                 const ColouredShadingMesh* coloured) {
     // Ids in increasing order; kNoMaterial, the largest, comes last.
     std::vector<std::uint32_t> ids(source.materialIds.begin(), source.materialIds.end());
     std::sort(ids.begin(), ids.end());
@@ -33,14 +36,27 @@ std::vector<MaterialGroup> splitByMaterial(const ShadingMesh& whole, const Trian
                     newIndex[v] = static_cast<std::uint32_t>(group.mesh.positions.size());
                     group.mesh.positions.push_back(whole.positions[v]);
                     group.mesh.normals.push_back(whole.normals[v]);
+                    if (coloured) group.vertexColours.push_back(coloured->vertexColours[v]);
                 }
                 tri[k] = newIndex[v];
             }
             group.mesh.triangles.push_back(tri);
             group.mesh.faceNormals.push_back(whole.faceNormals[t]);
+            if (coloured) group.faceColours.push_back(coloured->faceColours[t]);
         }
     }
     return groups;
+}
+
+}  // namespace
+
+std::vector<MaterialGroup> splitByMaterial(const ShadingMesh& whole, const TriangleMesh& source) {
+    return split(whole, source, nullptr);
+}
+
+std::vector<MaterialGroup> splitByMaterial(const ColouredShadingMesh& whole,
+                                           const TriangleMesh& source) {
+    return split(whole.mesh, source, &whole);
 }
 
 Material withFileMaterial(const Material& object, const MeshMaterial* file) {

@@ -9,6 +9,7 @@
 
 #include "shadelab/mesh/normals.h"
 #include "shadelab/mesh/triangle_mesh.h"
+#include "shadelab/render/vertex_colours.h"
 #include "shadelab/scene/material.h"
 
 namespace shadelab {
@@ -18,6 +19,7 @@ namespace shadelab {
 struct MaterialGroup {
     std::uint32_t materialId = TriangleMesh::kNoMaterial;
     ShadingMesh mesh;
+    HugeVector<Vec3> vertexColours, faceColours;  // with colours: of mesh's vertices, triangles
 };
 
 // Whether source's materials are usable: present, one id per triangle, each in range or
@@ -27,6 +29,9 @@ bool hasUsableMaterials(const TriangleMesh& source);
 // Splits whole (built from source by buildShadingMesh: the same triangles in the same order)
 // into one group per material id, in increasing id order, kNoMaterial last.
 std::vector<MaterialGroup> splitByMaterial(const ShadingMesh& whole, const TriangleMesh& source);
+// The same for a mesh with colours, each group carrying its vertices' and triangles' colours.
+std::vector<MaterialGroup> splitByMaterial(const ColouredShadingMesh& whole,
+                                           const TriangleMesh& source);
 
 // The material a group is drawn with: object's, with the file's values (file may be null: none)
 // in every field that the command line or scene file did not set (Material::given):

@@ -18,6 +18,8 @@
 #include "shadelab/render/reference_pipeline.h"
 #include "shadelab/render/tiled/back_end.h"
 #include "shadelab/render/tiled/front_end.h"
+#include "shadelab/render/vertex_colours.h"
+#include "shadelab/shading/coloured_shaders.h"
 #include "shadelab/shading/shaders.h"
 
 namespace shadelab {
@@ -38,15 +40,34 @@ struct ObjectState {
     detail::TiledWorkspace workspace;
     // The file's materials: the shading mesh split by material (valid while groupsBuilt), each
     // group with its own workspace.
-    bool groupsBuilt = false;
+    bool groupsBuilt = false, groupsColoured = false;
     std::vector<MaterialGroup> groups;
     std::vector<detail::TiledWorkspace> groupWorkspaces;
+    // In a frame with colours: the shading mesh with the file's colours, or with one colour
+    // (an object without them, or whose colour is set), valid while colouredBuilt.
+    bool colouredBuilt = false, colouredFromFile = false;
+    Vec3 colouredWith;
+    ColouredShadingMesh coloured;
 
-    const std::vector<MaterialGroup>& groupsFor(const TriangleMesh& m) {
-        if (!groupsBuilt) {
-            groups = splitByMaterial(mesh, m);
+    const ColouredShadingMesh& colouredFor(const TriangleMesh& m, bool fromFile, Vec3 colour) {
+        if (!colouredBuilt || colouredFromFile != fromFile ||
+            (!fromFile && !(colouredWith == colour))) {
+            coloured = fromFile ? withFileColours(mesh, m) : withOneColour(mesh, colour);
+            colouredBuilt = true;
+            colouredFromFile = fromFile;
+            colouredWith = colour;
+            groupsBuilt = false;
+        }
+        return coloured;
+    }
+
+    // withColours: split the coloured mesh (colouredFor first).
+    const std::vector<MaterialGroup>& groupsFor(const TriangleMesh& m, bool withColours) {
+        if (!groupsBuilt || groupsColoured != withColours) {
+            groups = withColours ? splitByMaterial(coloured, m) : splitByMaterial(mesh, m);
             groupWorkspaces.resize(groups.size());
             groupsBuilt = true;
+            groupsColoured = withColours;
         }
         return groups;
     }
@@ -63,6 +84,7 @@ struct ObjectState {
             normals = o.normals;
             creaseDeg = o.creaseDeg;
             groupsBuilt = false;
+            colouredBuilt = false;
         }
         return mesh;
     }
@@ -81,6 +103,14 @@ struct FrameSetup {
     Image* image;  // the tiled pipeline encodes into it directly when there is no SSAA
 };
 
+// Whether object is drawn with its mesh file's colours: they are on, usable, and the object's
+// colour was not set (the command line's --color wins over the file's).
+bool usesFileColours(const SceneObject& object, const TriangleMesh& mesh,
+                     const RenderOptions& options) {
+    return options.fileColors && !(object.material.given & Material::kGivenColor) &&
+           hasUsableColours(mesh);
+}
+
 // Draws every object with one shader type: the reference pipeline object by object; the tiled
 // pipeline with each object's front end first, then one back end for the whole frame.
 template <class Shader>
@@ -89,11 +119,15 @@ void drawObjects(const Scene& scene, const std::vector<TriangleMesh>& meshes,
     const RenderOptions& options = scene.options;
     const std::size_t count = std::min(scene.objects.size(), meshes.size());
     // One draw per object, or per material group of an object whose file has materials.
+    // A frame with the files' colours draws every object with colours (kColoured).
+    constexpr bool kColoured = std::is_base_of_v<ColouredInputs, Shader>;
     struct Draw {
         const ShadingMesh* mesh;
         Material material;
         detail::TiledWorkspace* workspace;
         const SceneObject* object;
+        const Vec3* vertexColours = nullptr;
+        const Vec3* faceColours = nullptr;
     };
     std::vector<Draw> draws;
     draws.reserve(count);
@@ -101,34 +135,56 @@ void drawObjects(const Scene& scene, const std::vector<TriangleMesh>& meshes,
         const SceneObject& object = scene.objects[i];
         ObjectState& state = objects[i];
         auto start = Clock::now();
-        const ShadingMesh& mesh = state.shadingMeshFor(meshes[i], options);
+        const ShadingMesh* mesh = &state.shadingMeshFor(meshes[i], options);
+        const ColouredShadingMesh* coloured = nullptr;
+        if constexpr (kColoured) {
+            coloured = &state.colouredFor(meshes[i], usesFileColours(object, meshes[i], options),
+                                          object.material.color);
+            mesh = &coloured->mesh;
+        }
         if (options.fileColors && hasUsableMaterials(meshes[i])) {
-            const std::vector<MaterialGroup>& groups = state.groupsFor(meshes[i]);
+            const std::vector<MaterialGroup>& groups = state.groupsFor(meshes[i], kColoured);
             for (std::size_t g = 0; g < groups.size(); ++g) {
                 const std::uint32_t id = groups[g].materialId;
                 const MeshMaterial* file =
                     id == TriangleMesh::kNoMaterial ? nullptr : &meshes[i].materials[id];
                 draws.push_back({&groups[g].mesh, withFileMaterial(object.material, file),
-                                 &state.groupWorkspaces[g], &object});
+                                 &state.groupWorkspaces[g], &object, groups[g].vertexColours.data(),
+                                 groups[g].faceColours.data()});
             }
         } else {
-            draws.push_back({&mesh, object.material, &state.workspace, &object});
+            draws.push_back({mesh, object.material, &state.workspace, &object,
+                             coloured ? coloured->vertexColours.data() : nullptr,
+                             coloured ? coloured->faceColours.data() : nullptr});
         }
         target.stats.normalsMs += millisecondsSince(start);
     }
     std::vector<Shader> shaders;
-    std::vector<PreparedLighting> lightings;  // one per draw: the lights with its material
+    std::vector<PreparedLighting> lightings;          // one per draw: the lights with its material
+    std::vector<ColouredLighting> colouredLightings;  // the same for a frame with colours
     // Reserved for every draw: the tiled draws keep pointers to these.
     shaders.reserve(draws.size());
     lightings.reserve(draws.size());
+    if constexpr (kColoured) colouredLightings.reserve(draws.size());
     std::vector<detail::TiledDraw<Shader>> tiled;
     for (const Draw& d : draws) {
         const ShadingMesh& mesh = *d.mesh;
         target.stats.trianglesIn += mesh.triangles.size();
         DrawParams draw{frame.viewFromWorld * d.object->worldFromObject, frame.clipFromView,
                         options.cull, options.interpolation == Interpolation::Screen};
-        lightings.push_back(prepareLighting(*frame.lighting, d.material));
-        shaders.push_back(Shader{ShaderInputs{&lightings.back(), options.twoSided}});
+        if constexpr (kColoured) {
+            colouredLightings.push_back(prepareColouredLighting(*frame.lighting, d.material));
+            Shader shader;
+            shader.lighting = &colouredLightings.back().white;
+            shader.twoSided = options.twoSided;
+            shader.coloured = &colouredLightings.back();
+            shader.vertexColours = d.vertexColours;
+            shader.faceColours = d.faceColours;
+            shaders.push_back(shader);
+        } else {
+            lightings.push_back(prepareLighting(*frame.lighting, d.material));
+            shaders.push_back(Shader{ShaderInputs{&lightings.back(), options.twoSided}});
+        }
         if (options.rasterizer == RasterizerKind::Reference) {
             detail::drawMeshReference(mesh, draw, shaders.back(), target);
         } else {
@@ -139,6 +195,21 @@ void drawObjects(const Scene& scene, const std::vector<TriangleMesh>& meshes,
     if (options.rasterizer == RasterizerKind::Tiled)
         detail::drawTiles(tiled, target,
                           detail::TileOutput{frame.image, options.srgb, options.background});
+}
+
+// The files' colours: the same three methods with O_d per vertex (coloured_shaders.h).
+void drawColouredObjects(ShadingMode mode, const Scene& scene,
+                         const std::vector<TriangleMesh>& meshes, const FrameSetup& frame,
+                         FrameTarget& target, std::vector<ObjectState>& objects) {
+    switch (mode) {
+        case ShadingMode::Flat:
+            return drawObjects<ColouredFlatShader>(scene, meshes, frame, target, objects);
+        case ShadingMode::Gouraud:
+            return drawObjects<ColouredGouraudShader>(scene, meshes, frame, target, objects);
+        case ShadingMode::Phong:
+            break;
+    }
+    drawObjects<ColouredPhongShader>(scene, meshes, frame, target, objects);
 }
 
 Light defaultLight(const Camera& camera) {
@@ -328,16 +399,23 @@ void Renderer::render(const Scene& scene, const std::vector<TriangleMesh>& meshe
     const bool encodedByTiles = tiled && ssaa == 1;
     const FrameSetup frame{viewFromWorld, clipFromView, &lighting,
                            encodedByTiles ? &image : nullptr};
-    switch (options.shading) {
-        case ShadingMode::Flat:
-            drawObjects<FlatShader>(scene, meshes, frame, target, state_->objects);
-            break;
-        case ShadingMode::Gouraud:
-            drawObjects<GouraudShader>(scene, meshes, frame, target, state_->objects);
-            break;
-        case ShadingMode::Phong:
-            drawObjects<PhongShader>(scene, meshes, frame, target, state_->objects);
-            break;
+    bool fileColours = false;
+    for (std::size_t i = 0; i < std::min(scene.objects.size(), meshes.size()); ++i)
+        fileColours = fileColours || usesFileColours(scene.objects[i], meshes[i], options);
+    if (fileColours) {
+        drawColouredObjects(options.shading, scene, meshes, frame, target, state_->objects);
+    } else {
+        switch (options.shading) {
+            case ShadingMode::Flat:
+                drawObjects<FlatShader>(scene, meshes, frame, target, state_->objects);
+                break;
+            case ShadingMode::Gouraud:
+                drawObjects<GouraudShader>(scene, meshes, frame, target, state_->objects);
+                break;
+            case ShadingMode::Phong:
+                drawObjects<PhongShader>(scene, meshes, frame, target, state_->objects);
+                break;
+        }
     }
 
     // Resolve: box filter the ssaa x ssaa samples of each pixel in linear light, then encode.

@@ -2,8 +2,10 @@ list(APPEND SHADELAB_SOURCES
   src/shadelab/render/kernels.cpp
   src/shadelab/render/material_groups.cpp
   src/shadelab/render/renderer.cpp
+  src/shadelab/render/vertex_colours.cpp
   src/shadelab/render/tiled/back_end.cpp
   src/shadelab/render/tiled/bins.cpp
+  src/shadelab/render/tiled/coloured_draws.cpp
   src/shadelab/render/tiled/face_batch.cpp
   src/shadelab/render/tiled/front_end.cpp
   src/shadelab/render/tiled/tile_writer.cpp

@@ -214,11 +214,17 @@ __attribute__((always_inline)) inline void withSpecularPower(const PreparedLight
 // groups are independent chains of long-latency operations that the CPU overlaps. Each lane's
 // operations, and the order its lights are added in, are the same for every G, so every G gives
 // the same bits.
-template <class F, int G>
+//
+// kObjectColour: the object colour O_d per point (objectColour[g]), for a mesh with colours;
+// prepared is then the material's with O_d = 1 and no emission (its base the ambient term
+// alone), and emission the emission term (coloured_shaders.h).
+template <class F, int G, bool kObjectColour = false>
 inline void evaluateIlluminationGroups(const PreparedLighting& prepared,
                                        const Vec3Lanes<F> (&positionView)[G],
                                        const Vec3Lanes<F> (&normalView)[G],
-                                       Vec3Lanes<F> (&colour)[G]) {
+                                       Vec3Lanes<F> (&colour)[G],
+                                       const Vec3Lanes<F>* objectColour = nullptr,
+                                       Vec3 emission = {}) {
     using namespace lanes;
     using detail::dotLanes;
     using Mask = MaskOf<F>;
@@ -227,7 +233,14 @@ inline void evaluateIlluminationGroups(const PreparedLighting& prepared,
     Vec3Lanes<F> toViewer[G];
     F nDotV[G];
     for (int g = 0; g < G; ++g) {
-        colour[g] = detail::splat3<F>(prepared.base);
+        if constexpr (kObjectColour) {
+            const Vec3Lanes<F> e = detail::splat3<F>(emission),
+                               a = detail::splat3<F>(prepared.base);
+            const Vec3Lanes<F>& od = objectColour[g];
+            colour[g] = {e.x + a.x * od.x, e.y + a.y * od.y, e.z + a.z * od.z};
+        } else {
+            colour[g] = detail::splat3<F>(prepared.base);
+        }
         toViewer[g] = normalizeOrZeroLanes(
             Vec3Lanes<F>{-positionView[g].x, -positionView[g].y, -positionView[g].z});
         // R.V = (2 (N.L) N - L).V = 2 (N.L) (N.V) - L.V: N.V once per point instead of R per
@@ -319,6 +332,13 @@ inline void evaluateIlluminationGroups(const PreparedLighting& prepared,
         const Vec3Lanes<F> diffuse = detail::splat3<F>(d), specular = detail::splat3<F>(sp);
         for (int g = 0; g < G; ++g) {
             Vec3Lanes<F>& c = colour[g];
+            if constexpr (kObjectColour) {
+                const Vec3Lanes<F>& od = objectColour[g];
+                c.x = c.x + diffuse.x * od.x * diffuseWeight[g] + specular.x * specularWeight[g];
+                c.y = c.y + diffuse.y * od.y * diffuseWeight[g] + specular.y * specularWeight[g];
+                c.z = c.z + diffuse.z * od.z * diffuseWeight[g] + specular.z * specularWeight[g];
+                continue;
+            }
             c.x = c.x + diffuse.x * diffuseWeight[g] + specular.x * specularWeight[g];
             c.y = c.y + diffuse.y * diffuseWeight[g] + specular.y * specularWeight[g];
             c.z = c.z + diffuse.z * diffuseWeight[g] + specular.z * specularWeight[g];
@@ -339,6 +359,18 @@ inline Vec3 evaluateIllumination(const PreparedLighting& prepared, Vec3 position
     const Vec3Lanes<float> normal[1] = {{normalView.x, normalView.y, normalView.z}};
     Vec3Lanes<float> colour[1];
     evaluateIlluminationGroups<float, 1>(prepared, position, normal, colour);
+    return {colour[0].x, colour[0].y, colour[0].z};
+}
+
+// The model at one point with its own object colour: prepared has O_d = 1 and no emission,
+// emission is the emission term (coloured_shaders.h's ColouredLighting).
+inline Vec3 evaluateIlluminationWithColour(const PreparedLighting& prepared, Vec3 emission,
+                                           Vec3 objectColour, Vec3 positionView, Vec3 normalView) {
+    const Vec3Lanes<float> position[1] = {{positionView.x, positionView.y, positionView.z}};
+    const Vec3Lanes<float> normal[1] = {{normalView.x, normalView.y, normalView.z}};
+    const Vec3Lanes<float> od[1] = {{objectColour.x, objectColour.y, objectColour.z}};
+    Vec3Lanes<float> colour[1];
+    evaluateIlluminationGroups<float, 1, true>(prepared, position, normal, colour, od, emission);
     return {colour[0].x, colour[0].y, colour[0].z};
 }
 
