@@ -98,17 +98,30 @@ TEST_F(ColourFiles, ObjMaterialsPerTriangleFromARelativeLibrary) {
     EXPECT_TRUE(mesh.warnings.empty());
 }
 
+TEST_F(ColourFiles, MaterialNamesMayHaveSpaces) {
+    write("lib.mtl", "newmtl plain\nKd 1 0 0\nnewmtl name with  spaces \r\nKd 0 1 0\n");
+    std::string obj = write("a.obj",
+                            "mtllib lib.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                            "usemtl name with  spaces   # the second\nf 1 2 3\n");
+    TriangleMesh mesh = loadMesh(obj);
+    ASSERT_EQ(mesh.materials.size(), 2u);
+    EXPECT_EQ(mesh.materials[1].name, "name with  spaces");
+    ASSERT_EQ(mesh.materialIds.size(), 1u);
+    EXPECT_EQ(mesh.materialIds[0], 1u);
+    EXPECT_TRUE(mesh.warnings.empty());
+}
+
 TEST_F(ColourFiles, MissingLibraryIsAWarningNamingFileAndLine) {
     std::string obj =
         write("a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n\nmtllib gone.mtl\nusemtl red\nf 1 2 3\n");
     TriangleMesh mesh = loadMesh(obj);
     EXPECT_EQ(mesh.triangles.size(), 1u);
     EXPECT_FALSE(mesh.hasFileMaterials());
-    ASSERT_EQ(mesh.warnings.size(), 2u);
+    // One line: the usemtl of a library that could not be read is not reported again.
+    ASSERT_EQ(mesh.warnings.size(), 1u);
     EXPECT_EQ(mesh.warnings[0], obj + ":5: cannot read material library " +
                                     (dir_ / "gone.mtl").string() +
                                     " (drawn without its materials)");
-    EXPECT_EQ(mesh.warnings[1], obj + ":6: usemtl 'red': no material library defines it");
 }
 
 TEST_F(ColourFiles, UnknownUsemtlKeepsTheObjectsMaterialAndWarnsOnce) {
@@ -134,6 +147,12 @@ TEST_F(ColourFiles, MalformedLibraryIsAWarningNamingItsLine) {
     ASSERT_EQ(mesh.warnings.size(), 1u);
     EXPECT_EQ(mesh.warnings[0],
               mtl + ":2: Kd needs 1 or 3 numbers (r g b), got 'x' (drawn without its materials)");
+}
+
+TEST(ObjColours, UsemtlWithoutALibraryIsQuiet) {
+    TriangleMesh mesh = readObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl none\nf 1 2 3\n", "m.obj");
+    EXPECT_TRUE(mesh.warnings.empty());
+    EXPECT_FALSE(mesh.hasFileMaterials());
 }
 
 TEST(ObjColours, VertexColoursAreCornerColours) {

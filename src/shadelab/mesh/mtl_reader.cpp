@@ -39,7 +39,7 @@ std::vector<MeshMaterial> readMtl(std::string_view text, const std::string& path
         std::string_view keyword = scanner.nextToken();
         if (keyword == "newmtl") {
             // Blender writes "newmtl " for a material without a name, and "usemtl " for it.
-            materials.emplace_back().name = std::string(scanner.nextToken());
+            materials.emplace_back().name = std::string(detail::materialName(scanner));
         } else if (keyword == "Ka" || keyword == "Kd" || keyword == "Ks" || keyword == "Ke" ||
                    keyword == "Ns") {
             if (materials.empty())
@@ -74,6 +74,15 @@ std::vector<MeshMaterial> readMtl(std::string_view text, const std::string& path
         scanner.skipLine();
     }
     return materials;
+}
+
+std::string_view detail::materialName(TextScanner& scanner) {
+    const char* begin = scanner.cursor();
+    const char* end = begin;
+    while (end != scanner.end() && *end != '\n' && *end != '#') ++end;
+    scanner.advanceTo(end);
+    while (end != begin && (end[-1] == ' ' || end[-1] == '\t' || end[-1] == '\r')) --end;
+    return {begin, static_cast<std::size_t>(end - begin)};
 }
 
 std::string mtlPathFor(const std::string& objPath, std::string_view name) {

@@ -16,6 +16,13 @@ namespace shadelab {
 // "path:line: message".
 std::vector<MeshMaterial> readMtl(std::string_view text, const std::string& path);
 
+namespace detail {
+class TextScanner;
+// A material's name in newmtl and usemtl: the rest of the line up to a comment, without the
+// blanks around it (names with spaces are common: "Material name with many, many spaces").
+std::string_view materialName(TextScanner& scanner);
+}  // namespace detail
+
 // The .mtl file an OBJ's mtllib names: relative to the OBJ file's folder unless absolute.
 std::string mtlPathFor(const std::string& objPath, std::string_view name);
 

@@ -124,6 +124,7 @@ private:
     };
     std::vector<MaterialRun> materialRuns_;
     std::vector<std::string> unknownMaterials_;
+    int librariesRead_ = 0;
 };
 
 Vec3 ObjParser::readVector(const char* what) {
@@ -190,23 +191,26 @@ void ObjParser::readMtllib() {
         try {
             for (MeshMaterial& m : readMtl(text.str(), file))
                 mesh_.materials.push_back(std::move(m));
+            ++librariesRead_;
         } catch (const Error& e) {
             mesh_.warnings.push_back(std::string(e.what()) + " (drawn without its materials)");
         }
     }
 }
 
-// "usemtl name": the triangles from here on take that material. A name no library defines is
-// a warning (once per name), and those triangles keep the object's material.
+// "usemtl name": the triangles from here on take that material. A name no library read defines
+// is a warning (once per name), and those triangles keep the object's material.
 void ObjParser::readUsemtl() {
-    std::string_view name = scanner_.nextToken();
+    std::string_view name = detail::materialName(scanner_);
     std::uint32_t id = TriangleMesh::kNoMaterial;
     for (std::size_t i = mesh_.materials.size(); i-- > 0;)
         if (mesh_.materials[i].name == name) {
             id = static_cast<std::uint32_t>(i);
             break;
         }
-    if (id == TriangleMesh::kNoMaterial && !name.empty()) {
+    // Without a library read there is nothing to look the name up in: a usemtl with no mtllib
+    // (or a missing one, already reported) is not worth a line for every name.
+    if (id == TriangleMesh::kNoMaterial && librariesRead_ > 0) {
         std::string missing(name);
         bool reported = false;
         for (const std::string& n : unknownMaterials_) reported = reported || n == missing;
