@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <random>
 
+#include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/render/renderer.h"
 #include "shadelab/scene/parameter_table.h"
 #include "support/test_meshes.h"
@@ -210,6 +212,41 @@ TEST(VertexColours, TiledEqualsReferenceOnAColouredSphere) {
                     EXPECT_GT(refStats.trianglesClipped, 0u);
                     EXPECT_EQ(tiledStats.pixelsCovered, refStats.pixelsCovered);
                 }
+}
+
+// Debian's assimp-testmodels with colours or coloured materials show them: pixels whose channels
+// differ (a grey mesh under a white light has none), and none without the file's colours.
+TEST(VertexColours, DebianColouredFilesShowTheirColours) {
+    const std::filesystem::path dir = "/usr/share/assimp/models";
+    if (!std::filesystem::exists(dir / "OBJ/cube_with_vertexcolors.obj"))
+        GTEST_SKIP() << "assimp-testmodels not installed";
+    auto colouredPixels = [](const Image& image) {
+        int n = 0;
+        for (std::size_t i = 0; i + 2 < image.pixels.size(); i += 3)
+            n += image.pixels[i] != image.pixels[i + 1] ||
+                 image.pixels[i + 1] != image.pixels[i + 2];
+        return n;
+    };
+    for (const char* name :
+         {"OBJ/cube_with_vertexcolors.obj", "OBJ/regr01.obj", "PLY/float-color.ply"}) {
+        std::vector<TriangleMesh> meshes = {loadMesh((dir / name).string())};
+        Scene s;
+        s.objects.push_back({(dir / name).string(), Mat4::identity(), Material{}});
+        s.options.width = 64;
+        s.options.height = 48;
+        Light dim;  // regr01's pale site plane would be white under the default light
+        dim.kind = LightKind::Directional;
+        dim.direction = {-0.3f, -0.5f, -1};
+        dim.diffuse = dim.specular = {0.5f, 0.5f, 0.5f};
+        s.lights = {dim};
+        for (ShadingMode mode : kModes) {
+            s.options.shading = mode;
+            s.options.fileColors = true;
+            EXPECT_GT(colouredPixels(render(s, meshes)), 20) << name << " shading " << int(mode);
+            s.options.fileColors = false;
+            EXPECT_EQ(colouredPixels(render(s, meshes)), 0) << name << " shading " << int(mode);
+        }
+    }
 }
 
 }  // namespace
