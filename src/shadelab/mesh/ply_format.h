@@ -1,6 +1,7 @@
 // The PLY format's pieces the reader works with: the scalar types and their sizes, a header's
-// element and property layouts, and the decoding of one binary value. Inline, because the
-// reader's record loops decode every value with them. Internal to the PLY reader.
+// element and property layouts, the decoding of one binary value, and the colour properties.
+// Inline, because the reader's record loops decode every value with them. Internal to the PLY
+// reader.
 #pragma once
 
 #include <bit>
@@ -10,6 +11,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "shadelab/mesh/triangle_mesh.h"
 
 namespace shadelab::detail::ply {
 
@@ -147,6 +150,44 @@ inline double decodeReal(PlyType type, const unsigned char* p, bool swap) {
 inline float decodeFloat(PlyType type, const unsigned char* p, bool swap) {
     if (type == PlyType::Float32) return std::bit_cast<float>(loadBits<std::uint32_t>(p, swap));
     return static_cast<float>(decodeReal(type, p, swap));
+}
+
+// Gives an element's red, green and blue properties (or diffuse_red, ...: both spellings are
+// common) their roles when all three are scalars; false, and no roles, otherwise. The vertex
+// element comes first in every file that has both, so vertex colours win over face colours.
+inline bool assignColourRoles(Element& element, float (&scale)[3]) {
+    static constexpr std::string_view kNames[2][3] = {
+        {"red", "green", "blue"}, {"diffuse_red", "diffuse_green", "diffuse_blue"}};
+    for (const auto& names : kNames) {
+        Property* found[3] = {};
+        for (Property& property : element.properties)
+            for (int k = 0; k < 3; ++k)
+                if (property.name == names[k] && !property.isList && found[k] == nullptr)
+                    found[k] = &property;
+        if (!found[0] || !found[1] || !found[2]) continue;
+        for (int k = 0; k < 3; ++k) {
+            found[k]->role = static_cast<Role>(static_cast<int>(Role::Red) + k);
+            scale[k] = colourScale(found[k]->type);
+        }
+        return true;
+    }
+    return false;
+}
+
+// The colours to 0..1 (clamped: a float colour outside it, or NaN, is no colour a display
+// shows) and, for vertex colours, each corner naming its vertex's.
+inline void finishColours(TriangleMesh& mesh, const float (&scale)[3], bool vertexColours,
+                          bool faceColours) {
+    if (mesh.triangles.empty()) {
+        mesh.colors = {};
+        mesh.colorTriangles = {};
+        return;
+    }
+    auto unit = [](float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; };
+    for (Vec3& c : mesh.colors)
+        c = {unit(c.x * scale[0]), unit(c.y * scale[1]), unit(c.z * scale[2])};
+    if (vertexColours) mesh.colorTriangles = mesh.triangles;
+    mesh.faceColors = faceColours;
 }
 
 }  // namespace shadelab::detail::ply

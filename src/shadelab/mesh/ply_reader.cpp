@@ -24,10 +24,11 @@ using detail::TextScanner;
 using detail::throwAtByte;
 using detail::throwAtLine;
 
-using detail::ply::colourScale;
+using detail::ply::assignColourRoles;
 using detail::ply::decodeFloat;
 using detail::ply::decodeInteger;
 using detail::ply::Element;
+using detail::ply::finishColours;
 using detail::ply::Format;
 using detail::ply::isIntegerType;
 using detail::ply::kRoleSlots;
@@ -78,7 +79,6 @@ private:
     // channel's factor to 0..1, and the colour of each triangle's face (face colours).
     bool hasVertexColours_ = false, hasFaceColours_ = false;
     float colourScale_[3] = {1, 1, 1};
-    void finishColours();
     std::vector<std::uint32_t> polygon_;  // the corners of the face being read
     TriangleMesh mesh_;
 };
@@ -164,28 +164,6 @@ void PlyParser::readHeader() {
         }
         scanner_.skipLine();
     }
-}
-
-// Gives an element's red, green and blue properties (or diffuse_red, ...: both spellings are
-// common) their roles when all three are scalars; false, and no roles, otherwise. The vertex
-// element comes first in every file that has both, so vertex colours win over face colours.
-bool assignColourRoles(Element& element, float (&scale)[3]) {
-    static constexpr std::string_view kNames[2][3] = {
-        {"red", "green", "blue"}, {"diffuse_red", "diffuse_green", "diffuse_blue"}};
-    for (const auto& names : kNames) {
-        Property* found[3] = {};
-        for (Property& property : element.properties)
-            for (int k = 0; k < 3; ++k)
-                if (property.name == names[k] && !property.isList && found[k] == nullptr)
-                    found[k] = &property;
-        if (!found[0] || !found[1] || !found[2]) continue;
-        for (int k = 0; k < 3; ++k) {
-            found[k]->role = static_cast<Role>(static_cast<int>(Role::Red) + k);
-            scale[k] = colourScale(found[k]->type);
-        }
-        return true;
-    }
-    return false;
 }
 
 void PlyParser::assignRoles() {
@@ -597,23 +575,8 @@ TriangleMesh PlyParser::parse() {
     } else {
         mesh_.normals = {};
     }
-    finishColours();
+    finishColours(mesh_, colourScale_, hasVertexColours_, hasFaceColours_);
     return std::move(mesh_);
-}
-
-// The colours to 0..1 (clamped: a float colour outside it, or NaN, is no colour a display
-// shows) and, for vertex colours, each corner naming its vertex's.
-void PlyParser::finishColours() {
-    if (mesh_.triangles.empty()) {
-        mesh_.colors = {};
-        mesh_.colorTriangles = {};
-        return;
-    }
-    auto unit = [](float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; };
-    for (Vec3& c : mesh_.colors)
-        c = {unit(c.x * colourScale_[0]), unit(c.y * colourScale_[1]), unit(c.z * colourScale_[2])};
-    if (hasVertexColours_) mesh_.colorTriangles = mesh_.triangles;
-    mesh_.faceColors = hasFaceColours_;
 }
 
 }  // namespace
