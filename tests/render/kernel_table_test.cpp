@@ -29,12 +29,16 @@ TEST(KernelTable, TakesTheInstructionSetThatTheCpuAndShadelabIsaAllow) {
         EXPECT_EQ(kernels.tileColour, detail::rasterizeColourInTileSse2);
         EXPECT_EQ(kernels.tileEncode, detail::encodeTileLinear8Sse2);
         EXPECT_EQ(kernels.illuminateStream, detail::illuminateStreamSse2);
+        EXPECT_EQ(kernels.illuminateColouredStream, detail::illuminateColouredStreamSse2);
+        EXPECT_EQ(kernels.tileVaryingsPositionColourNormal,
+                  (detail::rasterizeVaryingsInTileSse2<9, 6>));
         EXPECT_EQ(kernels.vertexLanes, detail::vertexLanesSse2);
         EXPECT_EQ(kernels.gouraudLanes, detail::gouraudLanesSse2);
     }
     if (forced == "avx2" && avx2) {
         EXPECT_EQ(kernels.tileColour, detail::rasterizeColourInTileAvx2);
         EXPECT_EQ(kernels.illuminateBatch, detail::illuminateBatchAvx2);
+        EXPECT_EQ(kernels.illuminateColouredStream, detail::illuminateColouredStreamAvx2);
         EXPECT_EQ(kernels.vertexLanes, detail::vertexLanesAvx2);
     }
 }

@@ -14,13 +14,13 @@ list(APPEND SHADELAB_TEST_SOURCES
 # both variants directly, but a machine with AVX2 would otherwise never render a frame through the
 # SSE2 ones).
 add_test(NAME PortableKernels.TiledPipelineRenderersAndGoldenImages
-  COMMAND shadelab_tests "--gtest_filter=TiledPipeline.*:ShaderContract.*:KernelTable.*:Renderer*:Golden*")
+  COMMAND shadelab_tests "--gtest_filter=TiledPipeline.*:ShaderContract.*:KernelTable.*:Renderer*:Golden*:FileMaterials.*:VertexColours.*")
 set_tests_properties(PortableKernels.TiledPipelineRenderersAndGoldenImages PROPERTIES
   ENVIRONMENT SHADELAB_ISA=sse2 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # The same through the AVX2 kernels, which a CPU with AVX-512 would otherwise never render a frame
 # with either: it takes the AVX-512 tile coverage by default.
 add_test(NAME Avx2Kernels.TiledPipelineRenderersAndGoldenImages
-  COMMAND shadelab_tests "--gtest_filter=TiledPipeline.*:ShaderContract.*:KernelTable.*:Renderer*:Golden*")
+  COMMAND shadelab_tests "--gtest_filter=TiledPipeline.*:ShaderContract.*:KernelTable.*:Renderer*:Golden*:FileMaterials.*:VertexColours.*")
 set_tests_properties(Avx2Kernels.TiledPipelineRenderersAndGoldenImages PROPERTIES
   ENVIRONMENT SHADELAB_ISA=avx2 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 

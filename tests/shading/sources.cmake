@@ -10,6 +10,6 @@ list(APPEND SHADELAB_TEST_SOURCES
 foreach(isa Avx2 Avx512)
   string(TOLOWER ${isa} file_isa)
   add_test(NAME IsaKernel.${isa}ObjectDefinesOnlyItsEntryPoint
-    COMMAND sh -c "! nm -C --defined-only \"$0\" | grep -E ' [TWVU] ' | grep -v -e 'illuminateBatch${isa}' -e 'illuminateStream${isa}' -e 'DW.ref.__gxx_personality_v0'"
+    COMMAND sh -c "! nm -C --defined-only \"$0\" | grep -E ' [TWVU] ' | grep -v -e 'illuminateBatch${isa}' -e 'illuminateStream${isa}' -e 'illuminateColouredStream${isa}' -e 'DW.ref.__gxx_personality_v0'"
             "${PROJECT_BINARY_DIR}/CMakeFiles/shadelab_lib.dir/src/shadelab/shading/illumination_batch_${file_isa}.cpp.o")
 endforeach()

@@ -19,13 +19,14 @@ struct TileColourTarget;  // raster/tile_coverage.h
 struct TriangleColours;   // raster/tile_coverage.h
 struct TriangleVaryings;  // raster/tile_coverage.h
 template <int K>
-struct TileStreamTarget;    // raster/tile_coverage.h
-struct TilePlanes;          // raster/tile_encode.h
-struct PreparedLighting;    // shading/illumination.h
-struct IlluminationBatch;   // shading/illumination_batch.h
-struct IlluminationStream;  // shading/illumination_batch.h
-struct VertexLanesJob;      // render/vertex_lanes.h
-struct GouraudLanesJob;     // render/vertex_lanes.h
+struct TileStreamTarget;            // raster/tile_coverage.h
+struct TilePlanes;                  // raster/tile_encode.h
+struct PreparedLighting;            // shading/illumination.h
+struct IlluminationBatch;           // shading/illumination_batch.h
+struct IlluminationStream;          // shading/illumination_batch.h
+struct ColouredIlluminationStream;  // shading/illumination_batch.h
+struct VertexLanesJob;              // render/vertex_lanes.h
+struct GouraudLanesJob;             // render/vertex_lanes.h
 
 // raster/tile_coverage.h
 using TileColourFn = std::uint64_t (*)(const TriangleSetup& t, const PixelRect& clipRect,
@@ -41,6 +42,8 @@ using TileEncodeFn = void (*)(const TilePlanes& planes, int width, int height,
 // shading/illumination_batch.h
 using IlluminateBatchFn = void (*)(const PreparedLighting&, IlluminationBatch&);
 using IlluminateStreamFn = void (*)(const PreparedLighting&, const IlluminationStream&);
+using IlluminateColouredStreamFn = void (*)(const PreparedLighting&,
+                                            const ColouredIlluminationStream&);
 // render/vertex_lanes.h
 using VertexLanesFn = std::size_t (*)(const VertexLanesJob& job, std::size_t first,
                                       std::size_t end);
@@ -58,6 +61,7 @@ struct Kernels {
     // F, else AVX2, else SSE2).
     IlluminateBatchFn illuminateBatch;
     IlluminateStreamFn illuminateStream;
+    IlluminateColouredStreamFn illuminateColouredStream;
     const char* illuminationIsa;
     VertexLanesFn vertexLanes;
     GouraudLanesFn gouraudLanes;

@@ -38,12 +38,15 @@ Kernels chooseKernels() {
     if (useAvx512Kernels()) {
         k.illuminateBatch = detail::illuminateBatchAvx512;
         k.illuminateStream = detail::illuminateStreamAvx512;
+        k.illuminateColouredStream = detail::illuminateColouredStreamAvx512;
         k.illuminationIsa = "avx512";
         k.vertexLanes = detail::vertexLanesAvx512;
         k.gouraudLanes = detail::gouraudLanesAvx512;
     } else {
         k.illuminateBatch = avx2 ? detail::illuminateBatchAvx2 : detail::illuminateBatchSse2;
         k.illuminateStream = avx2 ? detail::illuminateStreamAvx2 : detail::illuminateStreamSse2;
+        k.illuminateColouredStream =
+            avx2 ? detail::illuminateColouredStreamAvx2 : detail::illuminateColouredStreamSse2;
         k.illuminationIsa = avx2 ? "avx2" : "sse2";
         k.vertexLanes = avx2 ? detail::vertexLanesAvx2 : detail::vertexLanesSse2;
         k.gouraudLanes = avx2 ? detail::gouraudLanesAvx2 : detail::gouraudLanesSse2;

@@ -98,20 +98,15 @@ struct ColouredPhongShader : ColouredInputs {
                              backFace && twoSided ? -normal : normal);
     }
     // The normal, from varying 6 on, reaches the stream negated as pixel() would flip it
-    // (negation is exact, so the same bits); each pixel is then lit as pixel() lights it.
+    // (negation is exact, so the same bits); the stream is then lit as pixel() lights each
+    // pixel, several at a time (the same template, so the same bits).
     static constexpr int kNegatedVaryingsFrom = 6;
     bool negatesVaryings(bool backFace) const { return backFace && twoSided; }
     void lightStream(const VaryingStream<kVaryingCount>& s) const {
-        for (std::uint32_t i = 0; i < s.count; ++i) {
-            const Vec3 normal =
-                normalizeForShading(Vec3{s.varyings[6][i], s.varyings[7][i], s.varyings[8][i]});
-            const Vec3 c =
-                shadeColoured(Vec3{s.varyings[3][i], s.varyings[4][i], s.varyings[5][i]},
-                              Vec3{s.varyings[0][i], s.varyings[1][i], s.varyings[2][i]}, normal);
-            s.colour[0][s.pixel[i]] = c.x;
-            s.colour[1][s.pixel[i]] = c.y;
-            s.colour[2][s.pixel[i]] = c.z;
-        }
+        ColouredIlluminationStream stream{
+            {}, s.pixel, s.count, {s.colour[0], s.colour[1], s.colour[2]}, coloured->emission};
+        for (int v = 0; v < kVaryingCount; ++v) stream.planes[v] = s.varyings[v];
+        kernels.illuminateColouredStream(coloured->white, stream);
     }
 };
 

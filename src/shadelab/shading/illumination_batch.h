@@ -42,7 +42,21 @@ struct IlluminationStream {
 // instruction set ("avx512", "avx2" or "sse2") is:
 const char* illuminationBatchIsa();
 
+// The same with the object colour per point (coloured_shaders.h's Phong): planes 0-2 the
+// position, 3-5 the object colour O_d, 6-8 the unnormalised normal; lit with
+// evaluateIlluminationGroups' kObjectColour, prepared having O_d = 1 and no emission.
+struct ColouredIlluminationStream {
+    const float* planes[9];
+    const std::uint32_t* target;
+    std::uint32_t count;
+    float* colour[3];
+    Vec3 emission;
+};
+
 namespace detail {
+void illuminateColouredStreamSse2(const PreparedLighting&, const ColouredIlluminationStream&);
+void illuminateColouredStreamAvx2(const PreparedLighting&, const ColouredIlluminationStream&);
+void illuminateColouredStreamAvx512(const PreparedLighting&, const ColouredIlluminationStream&);
 void illuminateBatchSse2(const PreparedLighting&, IlluminationBatch&);
 void illuminateBatchAvx2(const PreparedLighting&, IlluminationBatch&);
 void illuminateBatchAvx512(const PreparedLighting&, IlluminationBatch&);

@@ -3,4 +3,5 @@
 #define ILLUMINATE_BATCH_LANES 8
 #define ILLUMINATE_BATCH_NAME illuminateBatchAvx2
 #define ILLUMINATE_STREAM_NAME illuminateStreamAvx2
+#define ILLUMINATE_COLOURED_STREAM_NAME illuminateColouredStreamAvx2
 #include "shadelab/shading/illumination_batch_kernel.h"

@@ -3,4 +3,5 @@
 #define ILLUMINATE_BATCH_LANES 16
 #define ILLUMINATE_BATCH_NAME illuminateBatchAvx512
 #define ILLUMINATE_STREAM_NAME illuminateStreamAvx512
+#define ILLUMINATE_COLOURED_STREAM_NAME illuminateColouredStreamAvx512
 #include "shadelab/shading/illumination_batch_kernel.h"

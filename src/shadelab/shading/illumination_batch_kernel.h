@@ -1,6 +1,7 @@
 // The body of the illumination kernels, included by one source file per instruction set (each
 // compiled with its own flags): the batch of kBatchLanes points under the name
-// ILLUMINATE_BATCH_NAME, the stream under ILLUMINATE_STREAM_NAME.
+// ILLUMINATE_BATCH_NAME, the stream under ILLUMINATE_STREAM_NAME, the stream with an object
+// colour per point under ILLUMINATE_COLOURED_STREAM_NAME.
 #include <algorithm>
 #include <cstring>
 #include <type_traits>
@@ -135,6 +136,39 @@ __attribute__((flatten)) void ILLUMINATE_STREAM_NAME(const PreparedLighting& lig
     for (; first < count; first += kKernelWidth)
         lightChunk(std::integral_constant<int, 1>{}, first,
                    static_cast<int>(std::min<std::uint32_t>(kKernelWidth, count - first)));
+}
+
+// One vector at a time (the last one padded with its first point): meshes with colours are the
+// uncommon case, and this keeps their pixels in the vector unit without the chunking above.
+__attribute__((flatten)) void ILLUMINATE_COLOURED_STREAM_NAME(
+    const PreparedLighting& lighting, const ColouredIlluminationStream& stream) {
+    using F = KernelLanes;
+    const std::uint32_t count = stream.count;
+    for (std::uint32_t first = 0; first < count; first += kKernelWidth) {
+        const int lanes = static_cast<int>(std::min<std::uint32_t>(kKernelWidth, count - first));
+        F v[9];
+        for (int plane = 0; plane < 9; ++plane) {
+            if (lanes == kKernelWidth) {
+                std::memcpy(&v[plane], stream.planes[plane] + first, sizeof(F));
+                continue;
+            }
+            for (int l = 0; l < kKernelWidth; ++l)
+                v[plane][l] =
+                    stream.planes[plane][first + static_cast<std::uint32_t>(l < lanes ? l : 0)];
+        }
+        const Vec3Lanes<F> position[1] = {{v[0], v[1], v[2]}};
+        const Vec3Lanes<F> objectColour[1] = {{v[3], v[4], v[5]}};
+        const Vec3Lanes<F> normal[1] = {normalizeOrZeroLanes(Vec3Lanes<F>{v[6], v[7], v[8]})};
+        Vec3Lanes<F> colour[1];
+        evaluateIlluminationGroups<F, 1, true>(lighting, position, normal, colour, objectColour,
+                                               stream.emission);
+        for (int l = 0; l < lanes; ++l) {
+            const std::uint32_t target = stream.target[first + static_cast<std::uint32_t>(l)];
+            stream.colour[0][target] = colour[0].x[l];
+            stream.colour[1][target] = colour[0].y[l];
+            stream.colour[2][target] = colour[0].z[l];
+        }
+    }
 }
 
 }  // namespace shadelab::detail
