@@ -6,6 +6,7 @@
 
 #include "cli/render_options.h"
 #include "shadelab/core/error.h"
+#include "shadelab/mesh/mesh_contents.h"
 #include "shadelab/render/renderer.h"
 #include "viewer/viewer_window.h"
 
@@ -56,6 +57,8 @@ int runViewCommand(const std::vector<std::string>& args) {
     // A mesh that does not load ends the command before any window opens, with render's
     // message and exit code; a file opened from the window later reports in the panel.
     std::vector<TriangleMesh> meshes = loadSceneMeshes(command.scene);
+    for (const std::string& warning : meshWarnings(meshes))
+        std::cerr << "warning: " << warning << "\n";
     ViewerState state(command.scene, std::move(meshes));
     return runViewerWindow(state, script ? &*script : nullptr);
 }
