@@ -124,6 +124,19 @@ TEST_F(ColourFiles, MissingLibraryIsAWarningNamingFileAndLine) {
                                     " (drawn without its materials)");
 }
 
+TEST_F(ColourFiles, ALibraryThatIsNoRegularFileIsNotRead) {
+    // A device would be read for ever; a folder is no library either.
+    std::string obj = write("a.obj",
+                            "mtllib /dev/zero\nmtllib mat\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                            "f 1 2 3\n");
+    TriangleMesh mesh = loadMesh(obj);
+    ASSERT_EQ(mesh.warnings.size(), 2u);
+    EXPECT_EQ(mesh.warnings[0],
+              obj + ":1: cannot read material library /dev/zero (drawn without its materials)");
+    EXPECT_EQ(mesh.warnings[1], obj + ":2: cannot read material library " +
+                                    (dir_ / "mat").string() + " (drawn without its materials)");
+}
+
 TEST_F(ColourFiles, UnknownUsemtlKeepsTheObjectsMaterialAndWarnsOnce) {
     write("lib.mtl", "newmtl red\nKd 1 0 0\n");
     std::string obj = write("a.obj",

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -34,6 +35,9 @@ struct ForwardReference {
 const char* describe(char kind) {
     return kind == 'v' ? "vertex" : (kind == 't' ? "texture coordinate" : "normal");
 }
+
+// A material library is a few lines per material; anything larger is not one.
+constexpr std::uintmax_t kMaxMtlBytes = std::uintmax_t(16) << 20;
 
 struct Counts {
     std::size_t positions = 0, normals = 0, faces = 0;
@@ -179,13 +183,25 @@ void ObjParser::readVertexColour() {
 void ObjParser::readMtllib() {
     for (std::string_view name = scanner_.nextToken(); !name.empty(); name = scanner_.nextToken()) {
         const std::string file = mtlPathFor(path_, name);
+        auto warn = [&](const std::string& what) {
+            mesh_.warnings.push_back(path_ + ":" + std::to_string(scanner_.line()) + ": " + what +
+                                     " " + file + " (drawn without its materials)");
+        };
+        // Only a regular file of a sane size: "mtllib /dev/zero" must not read forever.
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(file, ec)) {
+            warn("cannot read material library");
+            continue;
+        }
+        if (std::filesystem::file_size(file, ec) > kMaxMtlBytes) {
+            warn("material library over " + std::to_string(kMaxMtlBytes >> 20) + " MB:");
+            continue;
+        }
         std::ifstream in(file, std::ios::binary);
         std::ostringstream text;
         if (in) text << in.rdbuf();
         if (!in) {
-            mesh_.warnings.push_back(path_ + ":" + std::to_string(scanner_.line()) +
-                                     ": cannot read material library " + file +
-                                     " (drawn without its materials)");
+            warn("cannot read material library");
             continue;
         }
         try {
