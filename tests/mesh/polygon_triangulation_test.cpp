@@ -355,6 +355,7 @@ TEST(PolygonFaces, AssimpConcavePolygonRendersAsARing) {
     scene.objects.push_back({"", Mat4::identity(), Material{}});
     scene.options.width = scene.options.height = 256;
     scene.options.background = {0, 0, 0};
+    scene.options.fileColors = false;  // the shape is under test, not its material's colour
     // Straight at the ring's centre from +x, 4.146 away: the view is 2 * 4.146 * tan(15 deg)
     // = 2.222 high.
     Camera camera;

@@ -24,23 +24,29 @@ Kernels chooseKernels() {
     if (useAvx512CoverageKernels()) {
         k.tileColour = detail::rasterizeColourInTileAvx512;
         k.tileVaryingsPositionNormal = detail::rasterizeVaryingsInTileAvx512<6, 3>;
+        k.tileVaryingsPositionColourNormal = detail::rasterizeVaryingsInTileAvx512<9, 6>;
         k.coverageIsa = "avx512";
     } else {
         k.tileColour = avx2 ? detail::rasterizeColourInTileAvx2 : detail::rasterizeColourInTileSse2;
         k.tileVaryingsPositionNormal = avx2 ? detail::rasterizeVaryingsInTileAvx2<6, 3>
                                             : detail::rasterizeVaryingsInTileSse2<6, 3>;
+        k.tileVaryingsPositionColourNormal = avx2 ? detail::rasterizeVaryingsInTileAvx2<9, 6>
+                                                  : detail::rasterizeVaryingsInTileSse2<9, 6>;
         k.coverageIsa = avx2 ? "avx2" : "sse2";
     }
     k.tileEncode = avx2 ? detail::encodeTileLinear8Avx2 : detail::encodeTileLinear8Sse2;
     if (useAvx512Kernels()) {
         k.illuminateBatch = detail::illuminateBatchAvx512;
         k.illuminateStream = detail::illuminateStreamAvx512;
+        k.illuminateColouredStream = detail::illuminateColouredStreamAvx512;
         k.illuminationIsa = "avx512";
         k.vertexLanes = detail::vertexLanesAvx512;
         k.gouraudLanes = detail::gouraudLanesAvx512;
     } else {
         k.illuminateBatch = avx2 ? detail::illuminateBatchAvx2 : detail::illuminateBatchSse2;
         k.illuminateStream = avx2 ? detail::illuminateStreamAvx2 : detail::illuminateStreamSse2;
+        k.illuminateColouredStream =
+            avx2 ? detail::illuminateColouredStreamAvx2 : detail::illuminateColouredStreamSse2;
         k.illuminationIsa = avx2 ? "avx2" : "sse2";
         k.vertexLanes = avx2 ? detail::vertexLanesAvx2 : detail::vertexLanesSse2;
         k.gouraudLanes = avx2 ? detail::gouraudLanesAvx2 : detail::gouraudLanesSse2;
