@@ -46,14 +46,18 @@ scale = [1.8667, 1.05, 1]
 [object.material]
 color = [0.7, 0.75, 0.8]
 TOML
+# Explicit cameras (about what the automatic framing gave before issue 20), so that a change of
+# the framing does not change what is timed.
+bunny_camera="--eye 0.69,0.97,2.77 --target 0,0,0 --near 1.35 --far 4.65"
+sphere_camera="--eye 0.633,0.886,2.53 --target 0,0,0 --near 1.244 --far 4.244"
 scenes=(
-  "bunny-phong|$bunny --size 1920x1080 --cull back --shading phong"
-  "bunny-gouraud|$bunny --size 1920x1080 --cull back --shading gouraud"
-  "bunny-flat|$bunny --size 1920x1080 --cull back --shading flat"
-  "sphere-phong|sphere:500:1000 --size 1920x1080 --cull back --shading phong --light position=3,4,5 --light position=-4,2,3 --light position=0,-3,4 --light position=2,0,-5"
-  "sphere-gouraud|sphere:500:1000 --size 1920x1080 --cull back --shading gouraud --light position=3,4,5 --light position=-4,2,3 --light position=0,-3,4 --light position=2,0,-5"
-  "sphere-flat|sphere:500:1000 --size 1920x1080 --cull back --shading flat --light position=3,4,5 --light position=-4,2,3 --light position=0,-3,4 --light position=2,0,-5"
-  "sphere-phong-1-thread|sphere:500:1000 --size 1920x1080 --cull back --shading phong --threads 1 --light position=3,4,5 --light position=-4,2,3 --light position=0,-3,4 --light position=2,0,-5"
+  "bunny-phong|$bunny --size 1920x1080 $bunny_camera --cull back --shading phong"
+  "bunny-gouraud|$bunny --size 1920x1080 $bunny_camera --cull back --shading gouraud"
+  "bunny-flat|$bunny --size 1920x1080 $bunny_camera --cull back --shading flat"
+  "sphere-phong|sphere:500:1000 --size 1920x1080 $sphere_camera --cull back --shading phong --light position=3,4,5 --light position=-4,2,3 --light position=0,-3,4 --light position=2,0,-5"
+  "sphere-gouraud|sphere:500:1000 --size 1920x1080 $sphere_camera --cull back --shading gouraud --light position=3,4,5 --light position=-4,2,3 --light position=0,-3,4 --light position=2,0,-5"
+  "sphere-flat|sphere:500:1000 --size 1920x1080 $sphere_camera --cull back --shading flat --light position=3,4,5 --light position=-4,2,3 --light position=0,-3,4 --light position=2,0,-5"
+  "sphere-phong-1-thread|sphere:500:1000 --size 1920x1080 $sphere_camera --cull back --shading phong --threads 1 --light position=3,4,5 --light position=-4,2,3 --light position=0,-3,4 --light position=2,0,-5"
   "quad-phong|--scene $work/quad.toml --size 1920x1080"
 )
 

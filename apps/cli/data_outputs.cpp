@@ -1,4 +1,4 @@
-// (outputs) Data images of `shadelab render` (data_outputs.h).
+// Data images of `shadelab render` (data_outputs.h).
 #include "cli/data_outputs.h"
 
 namespace shadelab {

@@ -1,4 +1,4 @@
-// (outputs) `shadelab render` with a transparent background and with data images beside the
+// `shadelab render` with a transparent background and with data images beside the
 // colour image: the files written, their bytes, and the usage errors that write nothing.
 #include <gtest/gtest.h>
 #include <sys/wait.h>

@@ -17,30 +17,14 @@
 #include "shadelab/mesh/mesh_writer.h"
 #include "shadelab/mesh/obj_reader.h"
 #include "shadelab/mesh/ply_reader.h"
+#include "support/packaged_meshes.h"
 
 namespace shadelab {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> packagedMeshFiles() {
-    std::vector<fs::path> files;
-    for (const char* root : {"/usr/share/assimp", "/usr/share/openscad"}) {
-        std::error_code ec;
-        if (!fs::exists(root, ec)) continue;
-        for (const fs::directory_entry& entry : fs::recursive_directory_iterator(root, ec)) {
-            if (!entry.is_regular_file()) continue;
-            std::string extension = entry.path().extension().string();
-            std::transform(extension.begin(), extension.end(), extension.begin(),
-                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-            if (extension == ".obj" || extension == ".ply" || extension == ".stl" ||
-                extension == ".off")
-                files.push_back(entry.path());
-        }
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
+using testing::packagedMeshFiles;
 
 TEST(MeshRepairCorpus, EveryPackagedMeshRepairsWithNoCountWorseAndIdempotently) {
     std::vector<fs::path> files = packagedMeshFiles();

@@ -1,4 +1,4 @@
-// (outputs) Data images: depth, normals and object ids of scenes whose values are known, aligned
+// Data images: depth, normals and object ids of scenes whose values are known, aligned
 // with the colour image, and the same from both rasterizers.
 #include "shadelab/render/data_images.h"
 

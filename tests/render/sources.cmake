@@ -1,13 +1,14 @@
 list(APPEND SHADELAB_TEST_SOURCES
   render/alpha_test.cpp
+  render/colours_render_test.cpp
   render/data_images_test.cpp
   render/golden_test.cpp
   render/kernel_table_test.cpp
+  render/packaged_meshes_render_test.cpp
   render/renderer_test.cpp
-  render/colours_render_test.cpp
-  render/vertex_colours_test.cpp
   render/shader_contract_test.cpp
   render/tiled_pipeline_test.cpp
+  render/vertex_colours_test.cpp
   render/vertex_lanes_test.cpp
 )
 

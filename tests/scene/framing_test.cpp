@@ -160,6 +160,33 @@ TEST(Framing, AFlatMeshIsNeverSeenEdgeOn) {
     }
 }
 
+// Found by rendering assimp's OBJ/regr_3429812.obj: a flat sheet whose plane is not an axis
+// plane has no thin side in its box, and the default view saw it nearly edge-on.
+TEST(Framing, ATiltedFlatMeshIsNeverSeenEdgeOn) {
+    TriangleMesh quad = testing::gridQuad(1, 4);  // in the XY plane
+    // Tilted so that the default view direction lies in the sheet's plane, which is no axis
+    // plane: its normal is perpendicular to the view and 30 degrees off the horizontal.
+    const Vec3 view = framingDirection(Framing{}, Bounds{});
+    const Vec3 side = normalizeOrZero(cross(view, {0, 1, 0}));
+    const Vec3 normal = normalizeOrZero(transformDirection(rotation(view, 30), side));
+    const Vec3 axis = normalizeOrZero(cross({0, 0, 1}, normal));
+    const Mat4 worldFromObject = rotation(axis, degrees(std::acos(normal.z)));
+    Scene s = withMesh(quad, worldFromObject);
+    ASSERT_NEAR(dot(normalizeOrZero(transformDirection(worldFromObject, {0, 0, 1})), normal), 1,
+                1e-5f);
+    ASSERT_NEAR(dot(view, normal), 0, 1e-5f);
+    Bounds box = sceneBounds(s, {quad});
+    Vec3 plane = flatPlaneNormal(s, {quad}, box);
+    EXPECT_NEAR(std::abs(dot(plane, normal)), 1, 1e-4f);
+    Vec3 back = normalizeOrZero(resolveCamera(s, {quad}).eye - resolveCamera(s, {quad}).target);
+    EXPECT_GE(std::abs(dot(back, normal)), std::sin(radians(35.0f)) - 1e-4f);
+    EXPECT_GT(litFraction(render(s, {quad})), 0.15);
+    // A closed mesh has no plane.
+    TriangleMesh cube = testing::cube();
+    Scene c = withMesh(cube, Mat4::identity());
+    EXPECT_EQ(length(flatPlaneNormal(c, {cube}, sceneBounds(c, {cube}))), 0.0f);
+}
+
 TEST(Framing, AzimuthAndElevationTurnTheEyeAboutTheUpAxis) {
     TriangleMesh box = testing::cube();
     Scene s = withMesh(box, translation({5, 0, 0}));

@@ -1,4 +1,4 @@
-// (outputs) Data image files (data_image_file.h).
+// Data image files (data_image_file.h).
 #include "shadelab/image/data_image_file.h"
 
 #include <algorithm>

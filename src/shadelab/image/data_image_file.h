@@ -1,4 +1,4 @@
-// (outputs) Writing data images (depth, normals, object ids; render/data_images.h) as NumPy
+// Writing data images (depth, normals, object ids; render/data_images.h) as NumPy
 // .npy arrays or PNG images, by the file's extension. Files are written by writeOutputFile
 // (core/output_file.h), as the colour image is: "-" is standard output, links are followed,
 // special files are written in place, a regular file is replaced atomically keeping its mode.

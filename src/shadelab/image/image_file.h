@@ -16,7 +16,7 @@ namespace shadelab {
 // for any other extension or none.
 ImageFormat imageFormatForPath(const std::string& path, ImageFormat requested);
 
-// (outputs) Throws Error(Usage) naming path, the option and the format when format cannot hold
+// Throws Error(Usage) naming path, the option and the format when format cannot hold
 // an alpha channel (JPEG, PPM): an image with one is PNG only.
 void refuseAlphaUnlessPng(const std::string& path, ImageFormat format);
 

@@ -280,12 +280,12 @@ struct Renderer::State {
     FrameTarget target;
     std::vector<ObjectState> objects;
     FramingCache framing;
-    detail::SampleData samples;  // (outputs) the data pass's, when a frame asks for it
+    detail::SampleData samples;  // the data pass's, when a frame asks for it
 };
 
 namespace {
 
-// (outputs) The data pass over every object's shading mesh (built by the colour pass), drawn as
+// The data pass over every object's shading mesh (built by the colour pass), drawn as
 // the colour pass draws it.
 void drawSamples(const Scene& scene, std::size_t meshCount, const std::vector<ObjectState>& objects,
                  const Mat4& viewFromWorld, const Mat4& clipFromView, detail::SampleData& out) {
@@ -328,7 +328,7 @@ void Renderer::render(const Scene& scene, const std::vector<TriangleMesh>& meshe
 
     const int ssaa = options.ssaa;
     const bool tiled = options.rasterizer == RasterizerKind::Tiled;
-    // (outputs) An alpha channel needs each sample's coverage (the colour pass keeps linear
+    // An alpha channel needs each sample's coverage (the colour pass keeps linear
     // samples), data images its surface: the data pass (sample_data.h) runs after the colour
     // pass. Decided once per frame.
     const bool withAlpha = options.backgroundAlpha < 1.0f;

@@ -115,7 +115,48 @@ Camera fitClipPlanes(Camera camera, const Bounds& worldBox) {
     return camera;
 }
 
-Vec3 framingDirection(const Framing& framing, const Bounds& worldBox) {
+Vec3 flatPlaneNormal(const Scene& scene, const std::vector<TriangleMesh>& meshes,
+                     const Bounds& worldBox) {
+    if (worldBox.empty) return {};
+    // The face normals, each turned to the side of their running sum: on a plane they all lie
+    // along one line. A face more than 60 degrees off the sum so far ends the search early, as
+    // it does within a few faces on a closed mesh.
+    Vec3 sum{0, 0, 0};
+    for (std::size_t i = 0; i < std::min(scene.objects.size(), meshes.size()); ++i) {
+        const TriangleMesh& mesh = meshes[i];
+        const Mat4& worldFromObject = scene.objects[i].worldFromObject;
+        for (const Triangle& t : mesh.triangles) {
+            if (t[0] >= mesh.positions.size() || t[1] >= mesh.positions.size() ||
+                t[2] >= mesh.positions.size())
+                continue;
+            Vec3 a = transformPoint(worldFromObject, mesh.positions[t[0]]);
+            Vec3 b = transformPoint(worldFromObject, mesh.positions[t[1]]);
+            Vec3 c = transformPoint(worldFromObject, mesh.positions[t[2]]);
+            Vec3 n = normalizeOrZero(cross(b - a, c - a));
+            if (!isFinite(n) || !(length(n) > 0.0f)) continue;
+            const float sumLength = length(sum);
+            if (sumLength > 0.0f) {
+                float along = dot(n, sum) / sumLength;
+                if (std::abs(along) < 0.5f) return {};
+                if (along < 0.0f) n = -n;
+            }
+            sum = sum + n;
+        }
+    }
+    const Vec3 normal = normalizeOrZero(sum);
+    if (!isFinite(normal) || !(length(normal) > 0.0f)) return {};
+    const Vec3 center = worldBox.center();
+    float lowest = 0, highest = 0;
+    forEachUsedWorldVertex(scene, meshes, [&](Vec3 w) {
+        float height = dot(w - center, normal);
+        lowest = std::min(lowest, height);
+        highest = std::max(highest, height);
+    });
+    const float diagonal = lengthOfAny(worldBox.max - worldBox.min);
+    return highest - lowest <= kFlatSideRatio * diagonal ? normal : Vec3{};
+}
+
+Vec3 framingDirection(const Framing& framing, const Bounds& worldBox, Vec3 planeNormal) {
     const AxisFrame axes = axisFrame(framing.upAxis);
     float azimuth = radians(framing.azimuthDeg), elevation = radians(framing.elevationDeg);
     Vec3 back = axes.front * (std::cos(elevation) * std::cos(azimuth)) +
@@ -126,15 +167,18 @@ Vec3 framingDirection(const Framing& framing, const Bounds& worldBox) {
     if (worldBox.empty || framing.azimuthDeg != defaults.azimuthDeg ||
         framing.elevationDeg != defaults.elevationDeg)
         return back;
-    Vec3 sides = worldBox.max - worldBox.min;
-    float sideArray[3] = {sides.x, sides.y, sides.z};
-    int thinnest = 0;
-    for (int k = 1; k < 3; ++k)
-        if (sideArray[k] < sideArray[thinnest]) thinnest = k;
-    float longest = std::max({sides.x, sides.y, sides.z});
-    if (!(longest > 0.0f) || !(sideArray[thinnest] <= kFlatSideRatio * longest)) return back;
-    Vec3 normal{thinnest == 0 ? 1.0f : 0.0f, thinnest == 1 ? 1.0f : 0.0f,
-                thinnest == 2 ? 1.0f : 0.0f};
+    Vec3 normal = planeNormal;
+    if (!(length(normal) > 0.0f)) {
+        Vec3 sides = worldBox.max - worldBox.min;
+        float sideArray[3] = {sides.x, sides.y, sides.z};
+        int thinnest = 0;
+        for (int k = 1; k < 3; ++k)
+            if (sideArray[k] < sideArray[thinnest]) thinnest = k;
+        float longest = std::max({sides.x, sides.y, sides.z});
+        if (!(longest > 0.0f) || !(sideArray[thinnest] <= kFlatSideRatio * longest)) return back;
+        normal = {thinnest == 0 ? 1.0f : 0.0f, thinnest == 1 ? 1.0f : 0.0f,
+                  thinnest == 2 ? 1.0f : 0.0f};
+    }
     float along = dot(back, normal);
     const float minSine = std::sin(radians(kMinDegreesOffFlatPlane));
     if (std::abs(along) >= minSine) return back;
@@ -157,7 +201,13 @@ Camera frameScene(const Scene& scene, const std::vector<TriangleMesh>& meshes,
         box.empty = false;
     }
     const Vec3 center = box.center();
-    const Vec3 back = framingDirection(framing, worldBox);
+    // The flat plane matters only at the default view (framingDirection), so it costs a pass
+    // over the faces only there.
+    const Framing defaults;
+    const bool defaultView =
+        framing.azimuthDeg == defaults.azimuthDeg && framing.elevationDeg == defaults.elevationDeg;
+    const Vec3 back = framingDirection(
+        framing, worldBox, defaultView ? flatPlaneNormal(scene, meshes, worldBox) : Vec3{});
     const AxisFrame axes = axisFrame(framing.upAxis);
     Vec3 up = axes.up;
     if (std::abs(dot(back, up)) > 0.999f) {

@@ -33,9 +33,15 @@ Camera frameScene(const Scene& scene, const std::vector<TriangleMesh>& meshes,
                   const Bounds& worldBox);
 
 // The direction from the target to the eye for the framing's azimuth and elevation, turned at
-// least 35 degrees off the plane of a flat box (one side under 1% of the longest) when both
-// are at their defaults.
-Vec3 framingDirection(const Framing& framing, const Bounds& worldBox);
+// least 35 degrees off the plane of a flat scene when both are at their defaults. The plane is
+// planeNormal when it is not zero (flatPlaneNormal), else that of a flat box (one side under 1%
+// of the longest).
+Vec3 framingDirection(const Framing& framing, const Bounds& worldBox, Vec3 planeNormal = {});
+
+// The unit normal of the plane that holds every vertex of the scene to within 1% of worldBox's
+// diagonal, in any orientation (a tilted sheet, a single triangle); zero when there is none.
+Vec3 flatPlaneNormal(const Scene& scene, const std::vector<TriangleMesh>& meshes,
+                     const Bounds& worldBox);
 
 // Whether the [camera] key only places the automatic camera (azimuth, elevation, distance,
 // zoom, up_axis): with an explicit eye or target it would mean nothing, so it is refused.

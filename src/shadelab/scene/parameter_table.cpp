@@ -46,7 +46,7 @@ constexpr ParamAccess fieldOfView() {
             }};
 }
 
-// (outputs) The background row: the colour and its opacity, two fields of RenderOptions.
+// The background row: the colour and its opacity, two fields of RenderOptions.
 constexpr ParamAccess backgroundColourAlpha() {
     return {ParamOwner::Scene,
             [](const void* scene) -> ParamValue {
@@ -60,7 +60,7 @@ constexpr ParamAccess backgroundColourAlpha() {
             }};
 }
 
-// (outputs) A file name field Member of the scene.
+// A file name field Member of the scene.
 template <std::string Scene::*Member>
 constexpr ParamAccess scenePath() {
     return {ParamOwner::Scene,
@@ -72,7 +72,7 @@ constexpr ParamAccess scenePath() {
             }};
 }
 
-// (camera) A field Member of the scene's Framing.
+// A field Member of the scene's Framing.
 template <auto Member>
 constexpr ParamAccess framingField() {
     using Type = typename detail::MemberOf<decltype(Member)>::Type;
@@ -85,7 +85,7 @@ constexpr ParamAccess framingField() {
             }};
 }
 
-// (camera) projection and ortho_height are the explicit camera's when there is one, else the
+// Projection and ortho_height are the explicit camera's when there is one, else the
 // framing's; setting them sets both, as fov does.
 constexpr ParamAccess projectionAccess() {
     return {
@@ -204,7 +204,7 @@ constexpr std::array kParameters{
               .help = "encode the image as sRGB instead of linear values",
               .access = option<&RenderOptions::srgb>(),
               .bareFlag = true},
-    // (outputs) The background's opacity rides on its colour, as R,G,B,A.
+    // The background's opacity rides on its colour, as R,G,B,A.
     Parameter{.table = "output",
               .key = "background",
               .flag = "--background",
@@ -212,7 +212,7 @@ constexpr std::array kParameters{
               .hint = "R,G,B[,A]",
               .help = "background colour; opacity A below 1 writes an RGBA PNG (straight alpha)",
               .access = backgroundColourAlpha()},
-    // (outputs) Data images beside the image, from the same frame (render/data_images.h). The
+    // Data images beside the image, from the same frame (render/data_images.h). The
     // viewer saves the colour image only, so its script and panel leave them out.
     Parameter{.table = "output",
               .key = "depth",
@@ -338,7 +338,7 @@ constexpr std::array kParameters{
               .help = "worker threads, 0 = all cores",
               .rule = kThreadsRule,
               .access = option<&RenderOptions::threads>()},
-    // (colours) The mesh files' own materials and colours.
+    // The mesh files' own materials and colours.
     Parameter{.table = "render",
               .key = "file_colors",
               .flag = "--file-colors",
@@ -402,7 +402,7 @@ constexpr std::array kParameters{
               .defaultNote = "fitted",
               .access = field<&Camera::farPlane>(),
               .viewer = false},
-    // (camera) Projection of any camera, and the automatic camera's orbit (framing.h).
+    // Projection of any camera, and the automatic camera's orbit (framing.h).
     Parameter{.table = "camera",
               .key = "projection",
               .flag = "--projection",
@@ -532,7 +532,7 @@ constexpr std::array kParameters{
               .rule = kSpotExponentRule,
               .slider = {0, 128, 0},
               .access = field<&Light::spotExponent>()},
-    // (camera) A headlight: the light's position and direction in eye space.
+    // A headlight: the light's position and direction in eye space.
     Parameter{.table = "light",
               .key = "space",
               .type = T::Choice,

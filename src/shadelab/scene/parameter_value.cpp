@@ -59,7 +59,7 @@ ParsedValue sizeValue(const Parameter& parameter, std::string_view text) {
             ErrorKind::Usage};
 }
 
-// (outputs) "R,G,B,A", or what a Colour reads with alpha 1 (opaque).
+// "R,G,B,A", or what a Colour reads with alpha 1 (opaque).
 ParsedValue colourAlphaValue(const Parameter& parameter, std::string_view text) {
     std::vector<std::string_view> pieces = splitList(text, ',');
     ColourAlpha value;

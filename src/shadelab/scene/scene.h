@@ -77,7 +77,7 @@ struct Scene {
     std::vector<Light> lights;
     std::optional<Camera> camera;  // unset: framed on the objects' bounds at render time
     float fovYDeg = 45.0f;         // used when framing automatically
-    Framing framing;               // (camera) the automatic camera; projection of any camera
+    Framing framing;               // the automatic camera; projection of any camera
     RenderOptions options;
     std::string output;  // output path from the scene file (relative to it when read), if any
     // Data images written beside the image (render/data_images.h); empty: none.

@@ -254,7 +254,7 @@ protected:
         return colour;
     }
 
-    // (outputs) A colour with opacity: what readColour reads (opaque), or [r, g, b, a] with a from
+    // A colour with opacity: what readColour reads (opaque), or [r, g, b, a] with a from
     // 0 to 1.
     ColourAlpha readColourAlpha(const toml::node& node, const Field& field) const {
         const toml::array* array = node.as_array();
