@@ -104,6 +104,37 @@ TEST_F(ExitCodes, Usage2ForAnOutputOverAnInputWhichStaysIntact) {
     EXPECT_EQ(readWholeFile(mesh), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
 }
 
+// Found merging issue 20's data images: --depth, --normal and --object-id were not checked
+// against the inputs, so `--depth link.png` with link.png a link to the mesh overwrote the mesh
+// (the link is followed), and `--normal a.png -o a.png` left only one of the two images.
+TEST_F(ExitCodes, Usage2ForADataImageOverAnInputOrAnotherOutput) {
+    const std::string mesh = scratch_.write("m.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    fs::create_symlink(mesh, scratch_.file("link.png"));
+    CliRun r = run({"render", mesh, "--size", "8x8", "--depth", scratch_.file("link.png"), "-o",
+                    scratch_.file("a.png")});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find(scratch_.file("link.png") +
+                         ": refusing to write the depth image over an input file\n"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(readWholeFile(mesh), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    EXPECT_FALSE(fs::exists(scratch_.file("a.png")));
+
+    r = run({"render", "cube", "--size", "8x8", "--normal", scratch_.file("a.png"), "-o",
+             scratch_.file("a.png")});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("the normal image and the image would be the same file"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(scratch_.file("a.png")));
+
+    // Devices hold no file's data: discarding both is fine.
+    r = run({"render", "cube", "--size", "8x8", "--depth", "/dev/null", "-o", "/dev/null"});
+    EXPECT_EQ(r.exitCode, 2) << "a depth image needs .npy or .png";
+    r = run({"render", "cube", "--size", "8x8", "--format", "png", "-o", "/dev/null"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+}
+
 TEST_F(ExitCodes, Input3ForABrokenMeshOrSceneInOneLineNamingTheFile) {
     const std::string mesh = scratch_.write("broken.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
     CliRun r = run({"render", mesh, "-o", scratch_.file("a.png")});
