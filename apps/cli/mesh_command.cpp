@@ -115,6 +115,12 @@ int runMeshCommand(const std::vector<std::string>& args) {
     std::string text =
         formatMeshForPath(repaired, output, "repaired by shadelab mesh repair from " + input);
     writeOutputFile(output, text.data(), text.size());
+    // The writers keep positions, triangles and file normals: say what the repaired file lacks
+    // rather than let a coloured mesh turn white unnoticed.
+    if (mesh.hasFileColors() || mesh.hasFileMaterials())
+        std::cerr << "warning: " << output << ": the repaired mesh has none of " << input << "'s "
+                  << (mesh.hasFileColors() ? "colours" : "materials")
+                  << " (mesh repair writes positions, triangles and normals)\n";
     // With the mesh on standard output, the report goes to standard error.
     std::ostream& report = output == kStandardOutputPath ? std::cerr : std::cout;
     report << input << " -> " << output << "\n" << formatRepairReport(changes);

@@ -48,5 +48,22 @@ TEST(MeshRepairCommand, TheWingStaysClosedAndItsRepairRepairsToItself) {
     EXPECT_EQ(body(readWholeFile(twice)), body(readWholeFile(once)));
 }
 
+// The writers keep no colours or materials: a repair of a coloured mesh says so.
+TEST(MeshRepairCommand, ARepairOfAColouredMeshSaysItLosesTheColours) {
+    ScratchDir scratch("mesh_repair_colours");
+    const std::string mesh = scratch.write(
+        "c.obj", "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nv 1 1 0 1 1 1\nf 1 2 3\nf 2 4 3\n");
+    const std::string out = (scratch.path() / "r.obj").string();
+    CliRun r = runCli({"mesh", "repair", mesh, "-o", out, "--allow-open"}, scratch.path());
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(
+        r.err.find("warning: " + out + ": the repaired mesh has none of " + mesh + "'s colours"),
+        std::string::npos)
+        << r.err;
+    r = runCli({"mesh", "repair", "sphere:4:8", "-o", out}, scratch.path());
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace shadelab
