@@ -30,8 +30,8 @@ struct RenderStats {
     double vertexMs = 0;   // vertex stage
     double setupMs = 0;    // clipping, set-up, culling and binning (the front end)
     double rasterMs = 0;   // coverage, depth and shading (the back end)
-    double resolveMs = 0;  // SSAA filter and 8-bit encoding (tiled without SSAA: 0, since the
-                           // back end encodes each tile as part of rasterMs)
+    double resolveMs = 0;  // SSAA filter and 8-bit encoding (tiled without SSAA or alpha: 0,
+                           // since the back end encodes each tile as part of rasterMs)
 };
 
 // Loads the mesh of every object (a mesh named twice is read once). Throws Error(Input).

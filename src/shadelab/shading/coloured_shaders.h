@@ -6,7 +6,8 @@
 // The lighting they hold is prepared from the material with O_d = (1, 1, 1) and no emission
 // (prepareColouredLighting), so that the model's O_d can be applied per point:
 //   I = E + O_d (I_a k_a + sum I_d k_d N.L f) + sum I_s k_s O_s S f, clamped.
-// A mesh without colours is drawn by shaders.h's shaders, never by these.
+// A frame without file colours is drawn by shaders.h's shaders; in a frame with them, every
+// object is drawn by these, one without colours with its material's O_d on every vertex.
 #pragma once
 
 #include "shadelab/shading/shaders.h"
