@@ -13,6 +13,7 @@
 #include "shadelab/core/error.h"
 #include "shadelab/render/renderer.h"
 #include "shadelab/scene/demo_scene.h"
+#include "shadelab/scene/parameter_table.h"
 
 namespace shadelab {
 namespace {
@@ -660,6 +661,25 @@ TEST(SceneFile, ObjectsRememberTheLineThatNamedTheirMesh) {
                                  "scenes/demo.toml");
     EXPECT_EQ(scene.objects[0].meshSource, "scenes/demo.toml:2:8");
     EXPECT_EQ(scene.objects[1].meshSource, "scenes/demo.toml:5:10");
+}
+
+// Found merging issue 20: the writer wrote every material key, so a scene saved by the viewer
+// and read back marked them all as given, and they replaced a mesh file's own materials and
+// colours: `render --scene view.toml` of a coloured OBJ was no longer the viewer's image.
+TEST(SceneFile, RoundTripKeepsWhichMaterialKeysWereGiven) {
+    Scene scene;
+    scene.objects.push_back(SceneObject("house.obj"));
+    Scene read = parseSceneToml(sceneToToml(scene), "t.toml");
+    EXPECT_EQ(read.objects[0].material.given, 0);
+
+    const Parameter* kd = findParameter("material", "kd");
+    const Parameter* color = findParameter("material", "color");
+    ASSERT_TRUE(kd && color);
+    setParam(*kd, scene.objects[0].material, ParamValue(0.7f));  // the default, but given
+    setParam(*color, scene.objects[0].material, ParamValue(Vec3{1, 0.5f, 0.25f}));
+    read = parseSceneToml(sceneToToml(scene), "t.toml");
+    EXPECT_EQ(read.objects[0].material.given, Material::kGivenKd | Material::kGivenColor);
+    EXPECT_EQ(read.objects[0].material.color, (Vec3{1, 0.5f, 0.25f}));
 }
 
 class SceneFileOnDisk : public ::testing::Test {

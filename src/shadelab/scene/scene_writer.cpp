@@ -168,7 +168,16 @@ void writeObject(std::ostringstream& out, const SceneObject& object) {
         out << "]\n";
     }
     out << "[object.material]\n";
-    writeRows(out, "material", object.material, ParamOwner::Material);
+    // A material key that a mesh file's own material could supply is written only when it was
+    // given (or is not the default), so that reading the file back leaves the mesh file's
+    // materials and colours in charge where they were: the viewer's Save scene of a coloured
+    // OBJ renders as the viewer showed it.
+    const Material& material = object.material;
+    writeRows(out, "material", material, ParamOwner::Material, [&](const Parameter& parameter) {
+        const std::uint8_t bit = givenBitOfKey(parameter.key);
+        return bit == 0 || (material.given & bit) ||
+               !(getParam(parameter, material) == defaultParamValue(parameter));
+    });
 }
 
 }  // namespace
