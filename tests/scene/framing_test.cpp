@@ -17,6 +17,7 @@
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/mesh_writer.h"
 #include "shadelab/render/renderer.h"
+#include "shadelab/scene/parameter_table.h"
 #include "support/test_meshes.h"
 
 namespace shadelab {
@@ -387,7 +388,8 @@ std::string asciiStl(const TriangleMesh& mesh) {
 // How many different colours the image of mesh (written to a file named name) has, lit by a
 // directional light without a highlight, so that a flat face is one colour.
 std::size_t distinctColours(const TriangleMesh& mesh, const std::string& name,
-                            NormalMethod normals = NormalMethod::Auto) {
+                            NormalMethod normals = NormalMethod::Auto,
+                            const char* crease = nullptr) {
     std::filesystem::path path = std::filesystem::temp_directory_path() /
                                  ("shadelab_framing_" + std::to_string(::getpid()) + "_" + name);
     {
@@ -398,6 +400,10 @@ std::size_t distinctColours(const TriangleMesh& mesh, const std::string& name,
     s.objects[0].mesh = path.string();
     s.objects[0].material.ks = 0;
     s.options.normals = normals;
+    if (crease) {  // as the flag, the scene file and the viewer set it
+        const Parameter& row = *findParameter("render", "crease");
+        setParam(row, s, *parseParamValue(row, crease).value);
+    }
     Image image = render(s, {loadMesh(path.string())});
     std::filesystem::remove(path);
     std::set<std::array<std::uint8_t, 3>> colours;
@@ -415,6 +421,9 @@ TEST(Framing, AnStlCubeShowsFlatFacesByDefault) {
     // The lecture's averaging is one flag away, and stays the default for other files.
     EXPECT_GT(distinctColours(testing::cube(), "cube.stl", NormalMethod::Mean), 20u);
     EXPECT_GT(distinctColours(testing::cube(), "cube.obj"), 20u);
+    // --crease 180, given, is the lecture's averaging for an STL file too.
+    EXPECT_GT(distinctColours(testing::cube(), "cube.stl", NormalMethod::Auto, "180"), 20u);
+    EXPECT_LE(distinctColours(testing::cube(), "cube.obj", NormalMethod::Auto, "30"), 4u);
 }
 
 TEST(Framing, AFinelyTessellatedStlSurfaceStaysSmooth) {

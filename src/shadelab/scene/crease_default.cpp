@@ -20,8 +20,7 @@ bool isStlPath(std::string_view path) {
 }  // namespace
 
 float objectCreaseDeg(const SceneObject& object, const RenderOptions& options) {
-    if (options.normals == NormalMethod::Auto && options.creaseDeg >= 180.0f &&
-        isStlPath(object.mesh))
+    if (options.normals == NormalMethod::Auto && !options.creaseGiven && isStlPath(object.mesh))
         return kStlCreaseDeg;
     return options.creaseDeg;
 }

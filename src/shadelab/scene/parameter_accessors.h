@@ -143,4 +143,17 @@ constexpr ParamAccess lightIntensity() {
             }};
 }
 
+// The crease angle, marked as given when set (RenderOptions::creaseGiven).
+constexpr ParamAccess creaseAccess() {
+    return {ParamOwner::Scene,
+            [](const void* scene) -> ParamValue {
+                return ParamValue(static_cast<const Scene*>(scene)->options.creaseDeg);
+            },
+            [](void* scene, const ParamValue& value) {
+                RenderOptions& o = static_cast<Scene*>(scene)->options;
+                o.creaseDeg = std::get<float>(value);
+                o.creaseGiven = true;
+            }};
+}
+
 }  // namespace shadelab::detail

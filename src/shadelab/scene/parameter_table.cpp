@@ -157,11 +157,11 @@ constexpr std::array kParameters{
               .flag = "--crease",
               .type = T::Number,
               .hint = "DEG",
-              .help = "split normals across edges sharper than DEG (180 = never; STL: 30 with "
-                      "normals auto)",
+              .help = "split normals across edges sharper than DEG (180 = never); not given: "
+                      "180, or 30 for STL with normals auto",
               .rule = kCreaseRule,
               .slider = {0, 180, 1},
-              .access = option<&RenderOptions::creaseDeg>()},
+              .access = creaseAccess()},
     Parameter{.table = "render",
               .key = "specular",
               .flag = "--specular",

@@ -53,6 +53,9 @@ struct RenderOptions {
     Interpolation interpolation = Interpolation::Perspective;
     NormalMethod normals = NormalMethod::Auto;
     float creaseDeg = 180.0f;  // split vertices across edges sharper than this; 180 = never
+    // Whether creaseDeg was given (the crease row's setParam marks it): an STL file's own crease
+    // angle (crease_default.h) applies only when it was not, so that --crease 180 averages.
+    bool creaseGiven = false;
     SpecularModel specular = SpecularModel::Phong;
     bool twoSided = true;
     CullMode cull = CullMode::None;

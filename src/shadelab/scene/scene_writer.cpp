@@ -190,7 +190,12 @@ std::string sceneToToml(const Scene& scene) {
     if (!scene.output.empty()) out << "file = " << tomlString(scene.output) << "\n";
     writeRows(out, "output", scene, ParamOwner::Scene);
     out << "\n[render]\n";
-    writeRows(out, "render", scene, ParamOwner::Scene);
+    // crease only when given (or not the default), so that reading the file back keeps an STL
+    // file's own crease angle (crease_default.h) where it applied.
+    const bool writeCrease =
+        scene.options.creaseGiven || scene.options.creaseDeg != RenderOptions{}.creaseDeg;
+    writeRows(out, "render", scene, ParamOwner::Scene,
+              [&](const Parameter& parameter) { return parameter.key != "crease" || writeCrease; });
     out << "\n[camera]\n";
     // fov is the scene's row (the camera's when there is one, else the framing's).
     writeRows(out, "camera", scene, ParamOwner::Scene, [&](const Parameter& parameter) {
