@@ -18,6 +18,28 @@ if [ -f "$bunny" ]; then
   $bin render "$bunny" --size 640x480 --ssaa 2 --color 0.8,0.8,0.75 --light "$light" \
     --light "$fill" --ks 0.3 --shininess 24 --srgb -o "$out/bunny.png"
 fi
+# What real files carry (issue 20): an OpenSCAD part in an orthographic view with a headlight,
+# assimp's house with its twelve materials, and the bunny beside its depth image.
+cad=/usr/share/openscad/testdata/stl/adns2610_dev_circuit_inv.stl
+if [ -f "$cad" ]; then
+  $bin render "$cad" --projection orthographic --up-axis z --azimuth 30 --elevation 35 \
+    --color 0.7,0.78,0.9 --ks 0.2 --light "space=camera position=-2,3,2" \
+    --light "type=directional direction=1,0.5,-1 intensity=0.35" --size 480x320 --ssaa 2 \
+    --srgb --background 1,1,1 -o "$out/cad_orthographic.png"
+fi
+house=/usr/share/assimp/models/OBJ/regr01.obj
+if [ -f "$house" ]; then
+  $bin render "$house" --eye -300,-1100,320 --target 620,380,120 --up 0,0,1 --size 320x240 \
+    --ssaa 2 --srgb --ks 0.1 --cull back --background 0.15,0.17,0.2 \
+    --light "type=directional direction=0.5,0.8,-1" -o "$out/materials_house.png"
+fi
+if [ -f "$bunny" ]; then
+  work=$(mktemp -d)
+  $bin render "$bunny" --size 320x240 --ssaa 2 --srgb --ks 0.3 --shininess 24 \
+    --depth "$work/depth.npy" -o "$work/colour.png"
+  /usr/bin/python3 tools/depth_figure.py "$work/colour.png" "$work/depth.npy" "$out/bunny_depth.png"
+  rm -rf "$work"
+fi
 for mode in screen perspective; do
   $bin render --scene examples/receding_floor.toml --interpolation "$mode" -o "$out/floor_$mode.png"
 done
