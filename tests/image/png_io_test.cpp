@@ -66,6 +66,23 @@ TEST(PngIo, WhatIsWrittenReadsBackToTheSamePixels) {
     std::filesystem::remove(path);
 }
 
+// Rows of two filtered bytes: the first batch of rows is no more than the 17 bytes the encoder
+// deflates alone at a strip's start (see png_io.cpp).
+TEST(PngIo, AnImageOneGreyPixelWideReadsBackToTheSamePixels) {
+    const std::string path = tempPath("column.png");
+    for (int height : {1, 8, 9, 100}) {
+        std::vector<std::uint8_t> samples(static_cast<std::size_t>(height));
+        for (int y = 0; y < height; ++y)
+            samples[static_cast<std::size_t>(y)] = std::uint8_t(y * 37);
+        writePng(PngRaster{1, height, samples.data(), 1, 8, {}}, path);
+        Image back = readPng(path);
+        ASSERT_EQ(back.height, height);
+        for (int y = 0; y < height; ++y)
+            EXPECT_EQ(back.at(0, y)[1], samples[static_cast<std::size_t>(y)]) << height << " rows";
+    }
+    std::filesystem::remove(path);
+}
+
 // Noise alone does not compress: the deflate data is then larger than the filtered rows, and must
 // still fit the room each strip has.
 TEST(PngIo, AnImageWithAlphaIsWrittenAsRgbaAndReadsBackWithIt) {

@@ -78,6 +78,20 @@ struct IgzipState {
     std::uint8_t levelBuffer[ISAL_DEF_LVL1_SMALL];
 };
 
+// igzip's level-1 body (isal_deflate_icf_body_hash_hist_01/02/04 in ISA-L 2.30, Debian's
+// libisal2) mishashes the third byte of a stream that has no history yet: on its path for the
+// first byte it hashes a register that still holds the isal_zstream's address (shifted right by
+// 16) instead of the input, so input position 2 goes into a hash table slot chosen by where the
+// stream lies in memory. A later match search that looks in that slot may find position 2 and
+// pick another, equally valid match: the same pixels, other bytes, for about one strip in a
+// thousand, varying from run to run with the address space layout.
+// The body runs on only while more than ISAL_LOOK_AHEAD bytes follow (16 when flushing), so each
+// strip first deflates kPrimeBytes alone with a SYNC_FLUSH: the body then encodes the first
+// byte and stops before it files the mishashed one, and igzip's finish routine, which hashes
+// the input, takes the other 16. That costs a few bytes per strip (a small block and the sync
+// marker), and the strip's history goes on: the later bytes may still match the first 17.
+constexpr std::uint32_t kPrimeBytes = 17;
+
 void deflateStrip(const PngRaster& image, bool last, Strip& strip, const std::string& path) {
     const std::size_t rowBytes = image.rowBytes();
     const std::size_t filteredRowBytes = rowBytes + 1;
@@ -109,9 +123,21 @@ void deflateStrip(const PngRaster& image, bool last, Strip& strip, const std::st
         strip.filteredBytes += batchBytes;
         z.next_in = filtered.data();
         z.avail_in = batchBytes;
+        const bool lastBatch = y + batch >= endRow;
+        if (y == strip.firstRow && (batchBytes > kPrimeBytes || !lastBatch)) {
+            // (A batch of 17 bytes or fewer goes all to igzip's finish routine, which sets the
+            // history up as well.)
+            const std::uint32_t primeBytes = std::min(kPrimeBytes, batchBytes);
+            z.avail_in = primeBytes;
+            z.end_of_stream = 0;
+            z.flush = SYNC_FLUSH;
+            ok = isal_deflate(&z) == COMP_OK && z.avail_in == 0 &&
+                 z.internal_state.state == ZSTATE_NEW_HDR;
+            if (!ok) break;
+            z.avail_in = batchBytes - primeBytes;  // next_in has moved past the primed bytes
+        }
         // The last strip ends the deflate stream; the others end byte-aligned with a full flush
         // (no final block), so that the next strip's data follows on (as pigz joins its pieces).
-        const bool lastBatch = y + batch >= endRow;
         z.end_of_stream = last && lastBatch;
         z.flush = lastBatch && !last ? FULL_FLUSH : NO_FLUSH;
         ok = isal_deflate(&z) == COMP_OK && z.avail_in == 0;
