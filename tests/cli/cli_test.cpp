@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli/shell_cli_fixture.h"
 #include "shadelab/image/png_io.h"
 
 namespace shadelab {
@@ -15,47 +16,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-    int exitCode = -1;
-    std::string out, err;
-};
+using testing::RunResult;
+using testing::slurp;
 
-std::string slurp(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-class Cli : public ::testing::Test {
-protected:
-    void SetUp() override {
-        dir_ = fs::path(::testing::TempDir()) /
-               ("shadelab_cli_" +
-                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    RunResult run(const std::string& args) {
-        std::string command = std::string("'") + SHADELAB_CLI_PATH + "' " + args + " > '" +
-                              (dir_ / "stdout").string() + "' 2> '" + (dir_ / "stderr").string() +
-                              "'";
-        int status = std::system(command.c_str());
-        RunResult r;
-        r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-        r.out = slurp(dir_ / "stdout");
-        r.err = slurp(dir_ / "stderr");
-        return r;
-    }
-    std::string path(const std::string& name) const { return (dir_ / name).string(); }
-    void write(const std::string& name, const std::string& text) {
-        std::ofstream(dir_ / name, std::ios::binary) << text;
-    }
-
-    fs::path dir_;
-};
+class Cli : public testing::ShellCliTest {};
 
 int lineCount(const std::string& s) {
     int n = 0;
