@@ -7,6 +7,7 @@
 #include "shadelab/core/colour.h"
 #include "shadelab/render/renderer.h"
 #include "support/test_meshes.h"
+#include "support/test_scenes.h"
 
 namespace shadelab {
 namespace {
@@ -14,19 +15,7 @@ namespace {
 using testing::gridQuad;
 using testing::uvSphere;
 
-Scene sceneOf(int size, float distance) {
-    Scene s;
-    s.objects.push_back({"", Mat4::identity(), Material{}});
-    s.options.width = s.options.height = size;
-    Camera c;
-    c.eye = {0, 0, distance};
-    c.target = {0, 0, 0};
-    c.fovYDeg = 60.0f;
-    c.nearPlane = 0.1f;
-    c.farPlane = 100.0f;
-    s.camera = c;
-    return s;
-}
+Scene sceneOf(int size, float distance) { return testing::frontViewScene(size, size, distance); }
 
 int alphaAt(const Image& image, int x, int y) {
     return image.alpha[static_cast<std::size_t>(y) * image.width + x];

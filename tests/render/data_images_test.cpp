@@ -8,27 +8,13 @@
 
 #include "shadelab/render/renderer.h"
 #include "support/test_meshes.h"
+#include "support/test_scenes.h"
 
 namespace shadelab {
 namespace {
 
 using testing::gridQuad;
 using testing::uvSphere;
-
-Scene sceneOf(int width, int height, float distance) {
-    Scene s;
-    s.objects.push_back({"", Mat4::identity(), Material{}});
-    s.options.width = width;
-    s.options.height = height;
-    Camera c;
-    c.eye = {0, 0, distance};
-    c.target = {0, 0, 0};
-    c.fovYDeg = 60.0f;
-    c.nearPlane = 0.1f;
-    c.farPlane = 100.0f;
-    s.camera = c;
-    return s;
-}
 
 Mat4 translation(Vec3 t) {
     Mat4 m;
@@ -39,7 +25,7 @@ Mat4 translation(Vec3 t) {
 TEST(DataImages, APlaneFacingTheCameraHasItsDistanceAsDepthAndFacesTheViewer) {
     for (int ssaa : {1, 2, 3}) {
         SCOPED_TRACE(ssaa);
-        Scene s = sceneOf(32, 24, 2.5f);
+        Scene s = testing::frontViewScene(32, 24, 2.5f);
         s.objects[0].worldFromObject = translation({0.3f, 0, -1.25f});
         s.options.ssaa = ssaa;
         DataImages data;
@@ -59,7 +45,7 @@ TEST(DataImages, APlaneFacingTheCameraHasItsDistanceAsDepthAndFacesTheViewer) {
 }
 
 TEST(DataImages, TheBackgroundIsInfiniteDepthZeroNormalAndNoObject) {
-    Scene s = sceneOf(40, 30, 5);
+    Scene s = testing::frontViewScene(40, 30, 5);
     DataImages data;
     render(s, {uvSphere(12, 24)}, nullptr, &data);
     EXPECT_TRUE(std::isinf(data.depth[0]) && data.depth[0] > 0);
@@ -70,7 +56,7 @@ TEST(DataImages, TheBackgroundIsInfiniteDepthZeroNormalAndNoObject) {
 
 TEST(DataImages, TheNormalAtASpheresCentrePixelPointsAtTheViewer) {
     for (ShadingMode mode : {ShadingMode::Gouraud, ShadingMode::Phong}) {
-        Scene s = sceneOf(41, 41, 4);
+        Scene s = testing::frontViewScene(41, 41, 4);
         s.options.shading = mode;
         DataImages data;
         render(s, {uvSphere(32, 64)}, nullptr, &data);
@@ -86,7 +72,7 @@ TEST(DataImages, TheNormalAtASpheresCentrePixelPointsAtTheViewer) {
 }
 
 TEST(DataImages, EachPixelNamesTheObjectItShows) {
-    Scene s = sceneOf(60, 30, 6);
+    Scene s = testing::frontViewScene(60, 30, 6);
     s.objects[0].worldFromObject = translation({-1.5f, 0, 0});
     s.objects.push_back({"", translation({1.5f, 0, 0}), Material{}});
     DataImages data;
@@ -115,7 +101,7 @@ TEST(DataImages, CoveredPixelsAreExactlyThoseTheColourImageDraws) {
     for (RasterizerKind rasterizer : {RasterizerKind::Tiled, RasterizerKind::Reference})
         for (int ssaa : {1, 4}) {
             SCOPED_TRACE(ssaa);
-            Scene s = sceneOf(45, 37, 3.2f);
+            Scene s = testing::frontViewScene(45, 37, 3.2f);
             s.options.rasterizer = rasterizer;
             s.options.ssaa = ssaa;
             s.options.background = {1, 0, 1};
@@ -142,7 +128,7 @@ TEST(DataImages, TiledAndReferenceGiveTheSameDataImages) {
     for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong})
         for (int ssaa : {1, 3}) {
             SCOPED_TRACE(static_cast<int>(mode) * 10 + ssaa);
-            Scene s = sceneOf(37, 29, 2.5f);
+            Scene s = testing::frontViewScene(37, 29, 2.5f);
             s.objects.push_back({"", translation({0.8f, 0.3f, -1}), Material{}});
             s.options.shading = mode;
             s.options.ssaa = ssaa;
@@ -159,7 +145,7 @@ TEST(DataImages, TiledAndReferenceGiveTheSameDataImages) {
 }
 
 TEST(DataImages, AskingForThemLeavesTheColourImageAsItIs) {
-    Scene s = sceneOf(40, 30, 4);
+    Scene s = testing::frontViewScene(40, 30, 4);
     s.options.ssaa = 2;
     const TriangleMesh sphere = uvSphere(12, 24);
     Image plain = render(s, {sphere});
