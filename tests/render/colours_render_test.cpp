@@ -9,6 +9,7 @@
 #include "shadelab/render/renderer.h"
 #include "shadelab/scene/parameter_table.h"
 #include "support/test_meshes.h"
+#include "support/test_scenes.h"
 
 namespace shadelab {
 namespace {
@@ -34,26 +35,7 @@ TriangleMesh twoMaterialQuad() {
     return m;
 }
 
-Scene facingScene() {
-    Scene s;
-    Material m;
-    m.ks = 0;  // no highlight: the pixels are the ambient and diffuse terms alone
-    s.objects.push_back({"", Mat4::identity(), m});
-    s.options.width = 40;
-    s.options.height = 20;
-    Camera c;
-    c.eye = {0, 0, 2};
-    c.target = {0, 0, 0};
-    c.fovYDeg = 90;
-    c.nearPlane = 0.1f;
-    c.farPlane = 100;
-    s.camera = c;
-    Light l;
-    l.kind = LightKind::Directional;
-    l.direction = {0, 0, -1};
-    s.lights = {l};
-    return s;
-}
+using testing::facingScene;
 
 const std::uint8_t* pixelAt(const Image& image, int x, int y) { return image.at(x, y); }
 

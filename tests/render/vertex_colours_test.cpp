@@ -12,6 +12,7 @@
 #include "shadelab/render/renderer.h"
 #include "shadelab/scene/parameter_table.h"
 #include "support/test_meshes.h"
+#include "support/test_scenes.h"
 
 namespace shadelab {
 namespace {
@@ -30,26 +31,7 @@ TriangleMesh colouredQuad(Vec3 c0, Vec3 c1, Vec3 c2, Vec3 c3) {
 
 // 40x20 pixels; the quad covers columns 15..24 and rows 5..14. One white directional light
 // along the view: N.L = 1, no highlight (k_s 0), so I = (I_a k_a + I_d k_d) O_d = 0.8 O_d.
-Scene facingScene() {
-    Scene s;
-    Material m;
-    m.ks = 0;
-    s.objects.push_back({"", Mat4::identity(), m});
-    s.options.width = 40;
-    s.options.height = 20;
-    Camera c;
-    c.eye = {0, 0, 2};
-    c.target = {0, 0, 0};
-    c.fovYDeg = 90;
-    c.nearPlane = 0.1f;
-    c.farPlane = 100;
-    s.camera = c;
-    Light l;
-    l.kind = LightKind::Directional;
-    l.direction = {0, 0, -1};
-    s.lights = {l};
-    return s;
-}
+using testing::facingScene;
 
 void expectPixel(const Image& image, int x, int y, int r, int g, int b, const char* what) {
     const std::uint8_t* p = image.at(x, y);
