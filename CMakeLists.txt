@@ -14,6 +14,7 @@ option(SHADELAB_BUILD_TESTS "Build the test suite" ON)
 option(SHADELAB_BUILD_BENCH "Build the benchmarks (bench/)" ON)
 option(SHADELAB_VIEWER "Build the interactive viewer (shadelab view; needs SDL2 and Dear ImGui)" ON)
 option(SHADELAB_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+option(SHADELAB_PYTHON "Build the Python package (python/; needs pybind11-dev and python3-dev)" OFF)
 # bench/floor.sh's measuring build only: the tile kernels return at once, so a frame does all
 # its work but the pixels' (coverage, depth test, shading) and its images are background only.
 option(SHADELAB_FLOOR_NO_PIXEL_WORK "Measuring build: skip the tiled pipeline's pixel work" OFF)
@@ -79,6 +80,13 @@ target_include_directories(shadelab_lib PUBLIC src)
 target_compile_options(shadelab_lib PRIVATE ${SHADELAB_WARNINGS})
 target_link_libraries(shadelab_lib PUBLIC PNG::PNG Threads::Threads PkgConfig::TOMLPP)
 target_link_libraries(shadelab_lib PRIVATE PkgConfig::ISAL PkgConfig::JPEG)
+# The Python extension is a shared object that links the library in. Without semantic
+# interposition the compiler may still inline and specialise the library's own functions across
+# calls, as in the non-PIC build, so the CLI built from the same objects loses nothing.
+if(SHADELAB_PYTHON)
+  set_target_properties(shadelab_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(shadelab_lib PRIVATE -fno-semantic-interposition)
+endif()
 
 # Applications of the library, each a library of its own on top of shadelab_lib: the lecture's
 # figures (`shadelab gallery`, and the overlays `shadelab render` draws), and the viewer's state,
@@ -145,6 +153,16 @@ endif()
 # The OpenGL reference renderer, which the Mesa tests and the llvmpipe benchmark both link.
 if(SHADELAB_BUILD_TESTS OR SHADELAB_BUILD_BENCH)
   add_subdirectory(tools/gl_reference)
+endif()
+
+if(SHADELAB_PYTHON)
+  # Debian's interpreter, whose packages (python3-numpy, ...) the module is used with, unless
+  # another is named: a pyenv or conda python3 earlier on PATH would otherwise be found first.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  add_subdirectory(python)
 endif()
 
 if(SHADELAB_BUILD_TESTS)

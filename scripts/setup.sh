@@ -11,14 +11,15 @@ cd "$(dirname "$0")/.."
 # SDL2 and Dear ImGui are the viewer's window (`shadelab view`); xvfb and xauth give its
 # end-to-end test a virtual X server (xvfb-run). ISA-L (libisal-dev) is the PNG encoder's deflate;
 # libjpeg-turbo (libjpeg62-turbo-dev) writes JPEG. python3-numpy checks that the .npy data
-# images load in numpy.
+# images load in numpy. The Python package (python/) is built with pybind11 (pybind11-dev,
+# python3-pybind11) against python3-dev, and tested with pytest (python3-pytest).
 packages=(
   build-essential cmake ninja-build pkg-config clang clang-format libclang-rt-14-dev
   libpng-dev libisal-dev libjpeg62-turbo-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev
   libsdl2-dev libimgui-dev xvfb xauth
   libegl-dev libgl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0
   glmark2-data assimp-testmodels openscad-testing-data
-  python3-numpy
+  python3-numpy python3-dev python3-pybind11 pybind11-dev python3-pytest python3-venv
 )
 
 missing=()

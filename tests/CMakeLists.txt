@@ -52,3 +52,17 @@ if(NOT SHADELAB_CLANG_FORMAT)
 endif()
 add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
 set_tests_properties(format PROPERTIES ENVIRONMENT "CLANG_FORMAT=${SHADELAB_CLANG_FORMAT}")
+
+# The Python package's tests (tests/python/, pytest from Debian's python3-pytest), one CTest test
+# per file so that ctest -j runs them side by side. They import the package from the build tree
+# and run the CLI built beside it, to compare the two front ends byte for byte.
+if(SHADELAB_PYTHON)
+  file(GLOB SHADELAB_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test_file ${SHADELAB_PYTHON_TESTS})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    add_test(NAME python.${test_name}
+      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
+    set_tests_properties(python.${test_name} PROPERTIES LABELS python ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SHADELAB_CLI=$<TARGET_FILE:shadelab>;SHADELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()
