@@ -129,7 +129,6 @@ endif()
 
 # The executables. A source file added under apps/ is listed in its program's add_executable.
 add_executable(shadelab apps/cli/main.cpp apps/cli/render_options.cpp apps/cli/error_exit.cpp
-  apps/cli/data_outputs.cpp
   apps/cli/gallery_command.cpp apps/cli/mesh_command.cpp)
 target_compile_options(shadelab PRIVATE ${SHADELAB_WARNINGS})
 target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}"
@@ -143,7 +142,7 @@ if(SHADELAB_VIEWER)
   # chain of shared libraries, so that the other commands do not pay for loading them.
   add_executable(shadelab-view apps/viewer/view_main.cpp apps/viewer/view_command.cpp
     apps/viewer/viewer_window.cpp apps/viewer/viewer_panel.cpp apps/viewer/script_player.cpp
-    apps/cli/render_options.cpp apps/cli/error_exit.cpp)
+    apps/cli/error_exit.cpp)
   target_compile_options(shadelab-view PRIVATE ${SHADELAB_WARNINGS})
   target_include_directories(shadelab-view PRIVATE apps)
   target_link_libraries(shadelab-view PRIVATE shadelab_viewer shadelab_imgui_backends)

@@ -16,7 +16,6 @@
 #include <string>
 #include <vector>
 
-#include "cli/data_outputs.h"
 #include "cli/error_exit.h"
 #include "cli/gallery_command.h"
 #include "cli/mesh_command.h"
@@ -27,6 +26,7 @@
 #include "shadelab/image/image_file.h"
 #include "shadelab/mesh/mesh_contents.h"
 #include "shadelab/mesh/mesh_loader.h"
+#include "shadelab/render/data_outputs.h"
 #include "shadelab/render/renderer.h"
 #include "shadelab/scene/scene_schema.h"
 

@@ -4,10 +4,10 @@
 #include <iostream>
 #include <optional>
 
-#include "cli/render_options.h"
 #include "shadelab/core/error.h"
 #include "shadelab/mesh/mesh_contents.h"
 #include "shadelab/render/renderer.h"
+#include "shadelab/scene/render_arguments.h"
 #include "viewer/viewer_window.h"
 
 namespace shadelab {

@@ -1,5 +1,141 @@
-"""Shadelab: the classic local illumination model (flat, Gouraud and Phong shading) on the CPU."""
+"""Shadelab: the classic local illumination model (flat, Gouraud and Phong shading) on the CPU.
 
-from ._shadelab import Mesh, __version__, load_mesh
+    import shadelab
+    image = shadelab.render("sphere:32:64", shading="gouraud", ks=0.8, shininess=64)
+    image.save("sphere.png")
 
-__all__ = ["Mesh", "__version__", "load_mesh"]
+render() takes every option of ``shadelab render`` as a keyword argument (see
+help(shadelab.render)) and returns the image as a NumPy array; Renderer keeps its buffers
+between frames for loops and sweeps.
+"""
+
+from __future__ import annotations
+
+import os
+import warnings
+from typing import Any, List, Optional, Union
+
+from . import _options
+from ._image import Frame, Image, save_image
+from ._options import Light, Parameter
+from ._shadelab import (
+    Error,
+    InputError,
+    LimitError,
+    Mesh,
+    OutputError,
+    Scene,
+    UsageError,
+    __version__,
+    load_mesh,
+)
+from . import _shadelab
+
+__all__ = [
+    "Error",
+    "Frame",
+    "Image",
+    "InputError",
+    "Light",
+    "LimitError",
+    "Mesh",
+    "MeshWarning",
+    "OutputError",
+    "Parameter",
+    "Renderer",
+    "Scene",
+    "UsageError",
+    "__version__",
+    "load_mesh",
+    "parameters",
+    "render",
+    "save_image",
+]
+
+
+class MeshWarning(UserWarning):
+    """What the CLI prints as "warning:" for a mesh (a reader's warning)."""
+
+
+def parameters() -> List[Parameter]:
+    """Every row of the parameter table: what the options, docstrings and stubs are made of."""
+    return list(_options.PARAMETERS)
+
+
+MeshLike = Union[None, str, "os.PathLike[str]", Mesh, Scene]
+
+
+def _render(renderer: Any, mesh: Any, options: dict) -> Union[Image, Frame]:
+    mesh_args, base = _options.mesh_args(mesh)
+    args, wanted = _options.to_args(options)
+    image, depth, normal, object_id, notes = renderer.render(
+        args + mesh_args, base, wanted["depth"], wanted["normal"], wanted["object_id"]
+    )
+    for note in notes:
+        warnings.warn(note, MeshWarning, stacklevel=3)
+    image = image.view(Image)
+    if any(wanted.values()):
+        return Frame(image, depth, normal, object_id)
+    return image
+
+
+def render(mesh: MeshLike = None, /, **options: Any) -> Union[Image, Frame]:
+    """Renders mesh (or the demo scene) with the options, as ``shadelab render`` does."""
+    return _render(_shadelab._Renderer(), mesh, options)
+
+
+class Renderer:
+    """A renderer that keeps its buffers, shading meshes and the meshes it read between frames.
+
+    ``Renderer().render(mesh, **options)`` gives the image render() gives; in a loop (a sweep
+    over shininess) each call costs the frame, not the set-up. The meshes read from paths are
+    kept (by path, size and modification time) until forget(). Images come from a small pool
+    that a freed image returns to. Calls from several threads are serialised.
+    """
+
+    def __init__(self) -> None:
+        self._renderer = _shadelab._Renderer()
+
+    def render(self, mesh: MeshLike = None, /, **options: Any) -> Union[Image, Frame]:
+        """Renders mesh (or the demo scene) with the options, as shadelab.render does."""
+        return _render(self._renderer, mesh, options)
+
+    def forget(self) -> None:
+        """Drops the kept meshes and buffers (after a mesh file changed within a second, say)."""
+        self._renderer.forget()
+
+    def __repr__(self) -> str:
+        return "<shadelab.Renderer>"
+
+
+def _options_doc() -> str:
+    lines = [
+        "",
+        "mesh: None (the demo scene), a mesh file (.obj .ply .stl .off), a primitive spec",
+        '("sphere:32:64", "cube", "plane:8", "torus:1:0.3"), a scene file (.toml, as --scene),',
+        "a shadelab.Mesh, or a shadelab.Scene (the options apply over it as flags over --scene).",
+        "",
+        "Returns an Image (uint8 (H, W, 3), or (H, W, 4) with a transparent background), or a",
+        "Frame (image, depth, normal, object_id) when a data image is asked for with True.",
+        "Raises UsageError for a bad option (its message is the CLI's), InputError for a bad",
+        "file, LimitError for a request over a limit.",
+        "",
+        "Every option of `shadelab render` (the text form of the CLI is always accepted too):",
+        "",
+    ]
+    for p in _options.PARAMETERS:
+        if not p.flag:
+            continue
+        default = f" (default {p.default})" if p.default else ""
+        lines.append(f"{p.name} [{p.flag}]: {_options.value_form(p)}{default}")
+        lines.append(f"    {p.help}")
+    return "\n".join(lines)
+
+
+for _public in (Image, Frame, Light, Parameter, save_image, MeshWarning):
+    _public.__module__ = "shadelab"
+del _public
+
+render.__doc__ = (render.__doc__ or "") + "\n" + _options_doc()
+Renderer.render.__doc__ = (Renderer.render.__doc__ or "") + "\n" + _options_doc()
+

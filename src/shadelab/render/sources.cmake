@@ -1,6 +1,7 @@
 list(APPEND SHADELAB_SOURCES
   src/shadelab/render/alpha_resolve.cpp
   src/shadelab/render/data_images.cpp
+  src/shadelab/render/data_outputs.cpp
   src/shadelab/render/kernels.cpp
   src/shadelab/render/material_groups.cpp
   src/shadelab/render/renderer.cpp

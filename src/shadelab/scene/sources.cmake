@@ -7,6 +7,7 @@ list(APPEND SHADELAB_SOURCES
   src/shadelab/scene/parameter_docs.cpp
   src/shadelab/scene/parameter_table.cpp
   src/shadelab/scene/parameter_value.cpp
+  src/shadelab/scene/render_arguments.cpp
   src/shadelab/scene/scene_prescan.cpp
   src/shadelab/scene/scene_reader.cpp
   src/shadelab/scene/scene_schema.cpp

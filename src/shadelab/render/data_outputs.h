@@ -1,4 +1,4 @@
-// The data images `shadelab render` writes beside the colour image (--depth,
+// The data images a render writes beside the colour image (--depth,
 // --normal, --object-id; render/data_images.h).
 #pragma once
 

@@ -1,5 +1,5 @@
 // Data images of `shadelab render` (data_outputs.h).
-#include "cli/data_outputs.h"
+#include "shadelab/render/data_outputs.h"
 
 namespace shadelab {
 

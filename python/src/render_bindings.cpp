@@ -1,0 +1,213 @@
+// The renderer for Python (render_bindings.h). python/shadelab/__init__.py turns keyword
+// arguments into the argument list the CLI would get, and parseRenderArgs (the CLI's own
+// parser) turns that into the Scene: that is how every option gives the CLI's bytes.
+#include "render_bindings.h"
+
+#include <pybind11/stl.h>
+#include <sys/stat.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "image_bindings.h"
+#include "mesh_bindings.h"
+#include "shadelab/core/error.h"
+#include "shadelab/core/text_parse.h"
+#include "shadelab/mesh/mesh_contents.h"
+#include "shadelab/mesh/mesh_loader.h"
+#include "shadelab/render/data_outputs.h"
+#include "shadelab/render/renderer.h"
+#include "shadelab/scene/parameter_table.h"
+#include "shadelab/scene/render_arguments.h"
+
+namespace py = pybind11;
+
+namespace shadelab::python {
+
+namespace {
+
+using MeshList = std::shared_ptr<std::vector<TriangleMesh>>;
+
+// What identifies the meshes of a scene's objects on disk: each object's mesh name and, for a
+// file, its size and modification time, so that a file changed in place is read again.
+std::string meshKey(const Scene& scene) {
+    std::string key;
+    for (const SceneObject& object : scene.objects) {
+        key += object.mesh;
+        key += '\0';
+        key += object.meshSource;
+        struct stat info {};
+        if (!isPrimitiveSpec(object.mesh) && ::stat(object.mesh.c_str(), &info) == 0)
+            key += std::to_string(info.st_size) + ":" + std::to_string(info.st_mtim.tv_sec) + "." +
+                   std::to_string(info.st_mtim.tv_nsec);
+        key += '\n';
+    }
+    return key;
+}
+
+// shadelab.Renderer's C++ half: a shadelab::Renderer with its image pool and the meshes it read.
+class PyRenderer {
+public:
+    // Renders args (parseRenderArgs with RenderCommandKind::Library) over base (None, a Mesh or
+    // a Scene). Returns (image, depth, normal, object_id, warnings).
+    py::tuple render(const std::vector<std::string>& args, const py::object& base, bool depth,
+                     bool normal, bool objectId) {
+        RenderBase start;
+        MeshList given;
+        if (py::isinstance<PyMesh>(base)) {
+            const PyMesh& mesh = base.cast<const PyMesh&>();
+            start.meshName = mesh.source;
+            given = mesh.meshes;
+        } else if (py::isinstance<Scene>(base)) {
+            start.scene = &base.cast<const Scene&>();
+        } else if (!base.is_none()) {
+            throw Error(ErrorKind::Usage,
+                        "mesh: expected a path, a primitive spec, a "
+                        "shadelab.Mesh or a shadelab.Scene, got " +
+                            std::string(py::str(base.get_type())));
+        }
+        const bool wantData = depth || normal || objectId;
+        std::unique_ptr<Image> image = pool_->take();
+        DataImages data;
+        std::vector<std::string> warnings;
+        {
+            // The Mesh or Scene in base is kept alive by the caller; the GIL is released before
+            // the lock, so a thread waiting for the renderer does not hold up the others.
+            py::gil_scoped_release release;
+            std::lock_guard lock(mutex_);
+            RenderCommand command = parseRenderArgs(args, RenderCommandKind::Library, start);
+            const DataOutputs files = dataOutputsOf(command.scene);
+            MeshList meshes = given ? given : meshesOf(command.scene, warnings);
+            // Kept until the next frame: the renderer recognises meshes by address, which a
+            // freed mesh could hand to another.
+            lastMeshes_ = meshes;
+            renderer_.render(command.scene, *meshes, *image, nullptr,
+                             wantData || files.any() ? &data : nullptr);
+            if (files.any()) writeDataOutputs(files, data);
+        }
+        py::object arrays = py::make_tuple(py::none(), py::none(), py::none());
+        if (wantData) arrays = dataArrays(std::move(data), depth, normal, objectId);
+        py::tuple a = arrays;
+        return py::make_tuple(imageArray(std::move(image), pool_), a[0], a[1], a[2], warnings);
+    }
+
+    void forget() {
+        py::gil_scoped_release release;
+        std::lock_guard lock(mutex_);
+        renderer_.forget();
+        cache_.clear();
+        lastMeshes_.reset();
+    }
+
+private:
+    // The meshes of the scene's objects, from the cache when the files are unchanged. Warnings
+    // are returned for a mesh read now (a cached one warned when it was read).
+    MeshList meshesOf(const Scene& scene, std::vector<std::string>& warnings) {
+        std::string key = meshKey(scene);
+        if (auto found = cache_.find(key); found != cache_.end()) return found->second;
+        auto meshes = std::make_shared<std::vector<TriangleMesh>>(loadSceneMeshes(scene));
+        warnings = meshWarnings(*meshes);
+        // A few scenes' meshes, not every mesh ever rendered: a loop over many files would
+        // otherwise hold them all.
+        if (cache_.size() >= kCachedScenes) cache_.clear();
+        cache_.emplace(std::move(key), meshes);
+        return meshes;
+    }
+
+    static constexpr std::size_t kCachedScenes = 8;
+    std::mutex mutex_;
+    Renderer renderer_;
+    std::shared_ptr<ImagePool> pool_ = std::make_shared<ImagePool>();
+    std::map<std::string, MeshList> cache_;
+    MeshList lastMeshes_;
+};
+
+const char* typeName(ParamType type) {
+    switch (type) {
+        case ParamType::Number:
+            return "number";
+        case ParamType::WholeNumber:
+            return "whole_number";
+        case ParamType::Choice:
+            return "choice";
+        case ParamType::OnOff:
+            return "on_off";
+        case ParamType::Colour:
+            return "colour";
+        case ParamType::ColourAlpha:
+            return "colour_alpha";
+        case ParamType::Path:
+            return "path";
+        case ParamType::Vector:
+            return "vector";
+        case ParamType::Direction:
+            return "direction";
+        case ParamType::Attenuation:
+            return "attenuation";
+        case ParamType::Size:
+            return "size";
+        case ParamType::Terms:
+            return "terms";
+        case ParamType::Light:
+            return "light";
+    }
+    return "";
+}
+
+py::object bound(double value) {
+    if (std::isinf(value)) return py::none();
+    return py::float_(value);
+}
+
+// The table's rows as dicts (the Python layer makes its records, docstrings and stubs of them).
+py::list parameterRows() {
+    py::list rows;
+    for (const Parameter& p : parameterTable()) {
+        py::dict row;
+        row["table"] = std::string(p.table);
+        row["key"] = std::string(p.key);
+        row["flag"] = std::string(p.flag);
+        row["type"] = typeName(p.type);
+        row["hint"] = std::string(p.hint);
+        row["help"] = std::string(p.help);
+        std::string defaultText(p.defaultNote);
+        if (defaultText.empty() && p.type != ParamType::Light)
+            defaultText = formatParamValue(defaultParamValue(p));
+        row["default"] = defaultText;
+        py::list choices;
+        for (std::string_view choice : p.choices) choices.append(std::string(choice));
+        row["choices"] = choices;
+        row["min"] = bound(p.rule.min);
+        row["max"] = bound(p.rule.max);
+        row["shorthand"] = p.shorthand;
+        row["bare_flag"] = p.bareFlag;
+        rows.append(row);
+    }
+    return rows;
+}
+
+}  // namespace
+
+void bindRender(py::module_& module) {
+    py::class_<PyRenderer>(module, "_Renderer",
+                           "The C++ renderer behind shadelab.Renderer (use that one).")
+        .def(py::init<>())
+        .def("render", &PyRenderer::render, py::arg("args"), py::arg("base") = py::none(),
+             py::arg("depth") = false, py::arg("normal") = false, py::arg("object_id") = false)
+        .def("forget", &PyRenderer::forget);
+    module.def("_parameter_rows", &parameterRows, "The parameter table's rows, as dicts.");
+    module.def(
+        "_suggestion",
+        [](const std::string& name, const std::vector<std::string>& candidates) {
+            std::vector<std::string_view> views(candidates.begin(), candidates.end());
+            return suggestion(name, views);
+        },
+        "\" (did you mean 'X'?)\" for the nearest candidate, as the CLI says it; \"\" for none.");
+}
+
+}  // namespace shadelab::python
