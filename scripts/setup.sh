@@ -12,7 +12,8 @@ cd "$(dirname "$0")/.."
 # end-to-end test a virtual X server (xvfb-run). ISA-L (libisal-dev) is the PNG encoder's deflate;
 # libjpeg-turbo (libjpeg62-turbo-dev) writes JPEG. python3-numpy checks that the .npy data
 # images load in numpy. The Python package (python/) is built with pybind11 (pybind11-dev,
-# python3-pybind11) against python3-dev, and tested with pytest (python3-pytest).
+# python3-pybind11) against python3-dev, and tested with pytest (python3-pytest); pip
+# (python3-pip, python3-setuptools) installs it into .venv (python3-venv).
 packages=(
   build-essential cmake ninja-build pkg-config clang clang-format libclang-rt-14-dev
   libpng-dev libisal-dev libjpeg62-turbo-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev
@@ -20,6 +21,7 @@ packages=(
   libegl-dev libgl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0
   glmark2-data assimp-testmodels openscad-testing-data
   python3-numpy python3-dev python3-pybind11 pybind11-dev python3-pytest python3-venv
+  python3-setuptools python3-pip
 )
 
 missing=()
@@ -36,6 +38,13 @@ fi
 
 cmake --preset release >/dev/null
 cmake --build --preset release
+
+# The Python package, installed into .venv in the checkout (with Debian's NumPy, pytest and
+# Jupyter visible through --system-site-packages), reusing build/release so nothing compiles twice.
+[ -x .venv/bin/python ] || /usr/bin/python3 -m venv --system-site-packages .venv
+SHADELAB_CMAKE_BUILD_DIR=build/release .venv/bin/pip install --no-deps --no-build-isolation \
+  --no-index --quiet .
+.venv/bin/python -c "import shadelab"
 
 if [ "${1:-}" != "--no-demo" ]; then
   ./build/release/shadelab render -o demo.png
