@@ -22,6 +22,9 @@ packages=(
   glmark2-data assimp-testmodels openscad-testing-data
   python3-numpy python3-dev python3-pybind11 pybind11-dev python3-pytest python3-venv
   python3-setuptools python3-pip
+  # The teaching notebook (notebooks/): its widgets (python3-ipywidgets), and its execution by
+  # the tests with nbclient in a python3-ipykernel kernel (python3-nbclient, python3-nbformat).
+  python3-ipywidgets python3-ipykernel python3-nbclient python3-nbformat
 )
 
 missing=()
@@ -45,6 +48,10 @@ cmake --build --preset release
 SHADELAB_CMAKE_BUILD_DIR=build/release .venv/bin/pip install --no-deps --no-build-isolation \
   --no-index --quiet .
 .venv/bin/python -c "import shadelab"
+# A Jupyter kernel that runs .venv's Python: Debian's own "python3" kernel runs /usr/bin/python3,
+# which does not see .venv's shadelab; this one shadows it for Jupyter started from .venv.
+.venv/bin/python -m ipykernel install --sys-prefix --name python3 \
+  --display-name "Python 3 (shadelab .venv)" >/dev/null 2>&1
 
 if [ "${1:-}" != "--no-demo" ]; then
   ./build/release/shadelab render -o demo.png
