@@ -8,20 +8,23 @@ import os
 import re
 import struct
 import sys
+import zlib
 from pathlib import Path
 
 import nbclient
 import nbformat
+import numpy as np
 import pytest
 
 import shadelab
 
 NOTEBOOK = Path(__file__).resolve().parents[2] / "notebooks" / "illumination.ipynb"
 
-# Appended to the executed copy: moves each control of every live widget from the first picture's
-# setting (to its maximum, or to its minimum when it is already there; a checkbox flips), reports
-# whether the picture changed, and moves it back.
+# Appended to the executed copy: reports every live widget's first picture, then moves each of its
+# controls from that setting (to its maximum, or to its minimum when it is already there; a
+# checkbox flips), reports whether the picture changed, and moves it back.
 MOVE_EVERY_CONTROL = r"""
+import base64
 import json
 import ipywidgets
 import lecture_helpers
@@ -33,8 +36,9 @@ def _moved(control):
 
 _boxes = [(f"live {i}", box.controls, box.view) for i, box in enumerate(lecture_helpers.LIVE)]
 _boxes.append(("ambient", {"ka": ka_slider, "ia": ia_slider}, ambient_view))
-_report = []
+_report, _first = [], {}
 for _label, _controls, _view in _boxes:
+    _first[_label] = base64.b64encode(_view.value).decode()
     for _name, _control in _controls.items():
         _before = _view.value
         _original = _control.value
@@ -43,6 +47,7 @@ for _label, _controls, _view in _boxes:
                         "png": _view.value[:8] == b"\x89PNG\r\n\x1a\n"})
         _control.value = _original
 print("MOVES " + json.dumps(_report))
+print("FIRST " + json.dumps(_first))
 """
 
 
@@ -113,16 +118,60 @@ def test_committed_notebook_is_valid_and_has_no_outputs():
     assert all(not cell.outputs and cell.execution_count is None for cell in code)
 
 
-def test_every_figure_cell_shows_a_png(executed):
+def _decode_png(data):
+    """The pixels of an 8-bit RGB or RGBA PNG, as a (H, W, C) array (enough for the figures)."""
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    chunks, at = {}, 8
+    while at < len(data):
+        (length,), kind = struct.unpack(">I", data[at:at + 4]), data[at + 4:at + 8]
+        chunks.setdefault(kind, []).append(data[at + 8:at + 8 + length])
+        at += 12 + length
+    width, height, depth, colour = struct.unpack(">IIBB", chunks[b"IHDR"][0][:10])
+    assert depth == 8 and colour in (2, 6)
+    channels = 3 if colour == 2 else 4
+    raw = np.frombuffer(zlib.decompress(b"".join(chunks[b"IDAT"])), np.uint8)
+    rows = raw.reshape(height, 1 + width * channels)
+    out = np.zeros((height, width * channels), np.int32)
+    for y in range(height):
+        kind, line = rows[y, 0], rows[y, 1:].astype(np.int32)
+        up = out[y - 1] if y else np.zeros_like(line)
+        if kind in (0, 2):
+            out[y] = line + up if kind == 2 else line
+            out[y] &= 255
+            continue
+        for x in range(len(line)):  # Sub, Average, Paeth: each byte needs the decoded left one
+            left = out[y, x - channels] if x >= channels else 0
+            corner = up[x - channels] if x >= channels else 0
+            if kind == 1:
+                predictor = left
+            elif kind == 3:
+                predictor = (left + up[x]) // 2
+            else:
+                estimate = left + up[x] - corner
+                pa, pb, pc = abs(estimate - left), abs(estimate - up[x]), abs(estimate - corner)
+                predictor = left if pa <= pb and pa <= pc else up[x] if pb <= pc else corner
+            out[y, x] = (line[x] + predictor) & 255
+    return out.reshape(height, width, channels).astype(np.uint8)
+
+
+def _panels(image, shade=96):
+    """The pictures of a row() or grid(), split at the grey gaps between them."""
+    gap = np.all(image[..., :3] == shade, axis=2)
+    def spans(is_gap):
+        edges = np.flatnonzero(np.diff(np.concatenate([[1], is_gap.astype(int), [1]])))
+        return list(zip(edges[::2], edges[1::2]))
+    return [image[top:bottom, left:right]
+            for top, bottom in spans(gap.all(axis=1)) for left, right in spans(gap.all(axis=0))]
+
+
+def test_every_figure_cell_shows_pictures(executed):
     figures = _tagged(executed, "figure")
     assert len(figures) >= 15
     for cell in figures:
         pngs = [base64.b64decode(output["data"]["image/png"]) for output in cell.outputs
                 if "data" in output and "image/png" in output["data"]]
         assert len(pngs) == 1, cell.source[:80]
-        assert pngs[0][:8] == b"\x89PNG\r\n\x1a\n"
-        width, height = struct.unpack(">II", pngs[0][16:24])
-        assert width >= 100 and height >= 100, cell.source[:80]
+        _assert_pictures(pngs[0], cell.source[:80])
 
 
 def test_every_live_cell_shows_a_widget(executed):
@@ -133,10 +182,30 @@ def test_every_live_cell_shows_a_widget(executed):
                    for output in cell.outputs), cell.source[:80]
 
 
+def _reported(notebook, key):
+    line = next(line for line in _stdout(notebook.cells[-1]).splitlines()
+                if line.startswith(key + " "))
+    return json.loads(line[len(key) + 1:])
+
+
+def _assert_pictures(png, label):
+    image = _decode_png(png)
+    assert image.shape[0] >= 100 and image.shape[1] >= 100, label
+    # Each picture shows something: not one flat colour, and lit (the farthest attenuated light
+    # of section 4 is dim on purpose).
+    for panel in _panels(image):
+        assert panel.max() >= 10 and panel.min() != panel.max(), label
+
+
+def test_every_live_widget_shows_pictures(executed):
+    first = _reported(executed, "FIRST")
+    assert len(first) >= 10
+    for label, png in first.items():
+        _assert_pictures(base64.b64decode(png), label)
+
+
 def test_every_control_draws_a_new_picture(executed):
-    line = next(line for line in _stdout(executed.cells[-1]).splitlines()
-                if line.startswith("MOVES "))
-    moves = json.loads(line[len("MOVES "):])
+    moves = _reported(executed, "MOVES")
     assert len(moves) >= 20
     assert [move for move in moves if not (move["changed"] and move["png"])] == []
 
