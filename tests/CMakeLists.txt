@@ -13,7 +13,7 @@ endforeach()
 
 add_executable(shadelab_tests ${SHADELAB_TEST_SOURCES})
 target_compile_options(shadelab_tests PRIVATE ${SHADELAB_WARNINGS})
-# apps/ too: the CLI parser (apps/cli/render_options.cpp) is compiled into the tests.
+# apps/ too: the CLI's help text (apps/cli/render_options.cpp) is compiled into the tests.
 target_include_directories(shadelab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/apps)
 # The Mesa reference tests (reference/) draw through EGL without a display, with the OpenGL

@@ -172,6 +172,9 @@ def to_args(options: Dict[str, Any]) -> Tuple[List[str], Dict[str, bool]]:
     for name, value in options.items():
         row = OPTIONS.get(name)
         if row is None:
+            if name == "mesh":
+                raise _usage("unknown option 'mesh' (the mesh is the first argument: "
+                             "render(mesh, **options))")
             raise unknown_option(name)
         if value is None:
             continue  # the default, as if not given

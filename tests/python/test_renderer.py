@@ -39,6 +39,17 @@ def test_a_freed_image_gives_its_buffer_to_the_next_frame():
     assert addresses[0::2] == [addresses[0]] * 3 and addresses[1::2] == [addresses[1]] * 3
 
 
+def test_a_mesh_file_changed_on_disk_is_read_again(tmp_path):
+    path = tmp_path / "tri.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    renderer = shadelab.Renderer()
+    first = renderer.render(path, size=(48, 36))
+    path.write_text("v 0 0 0\nv 2 0 0\nv 0 1 0\nv 1 1 1\nf 1 2 3\nf 2 4 3\n")
+    second = renderer.render(path, size=(48, 36))
+    assert not np.array_equal(first, second)
+    assert np.array_equal(second, shadelab.render(path, size=(48, 36)))
+
+
 def test_an_image_outliving_its_renderer_stays_valid():
     renderer = shadelab.Renderer()
     image = renderer.render("cube", size=(32, 24))
@@ -96,6 +107,14 @@ def test_a_scene_saved_and_loaded_renders_the_same(tmp_path):
          "unknown option 'shadng' (did you mean 'shading'?)"),
         (lambda: shadelab.render(shading="glossy"), shadelab.UsageError, (ValueError,),
          "--shading: "),
+        (lambda: shadelab.render(mesh="cube"), shadelab.UsageError, (ValueError,),
+         "unknown option 'mesh' (the mesh is the first argument"),
+        (lambda: shadelab.render(light={"positon": (1, 2, 3)}), shadelab.UsageError,
+         (ValueError,), "--light: unknown key 'positon'"),
+        (lambda: shadelab.render(size=(64, 48, 2)), shadelab.UsageError, (ValueError,),
+         "size: expected (width, height) or 'WxH', got (64, 48, 2)"),
+        (lambda: shadelab.render(object, size=(8, 8)), shadelab.UsageError, (ValueError,),
+         "mesh: expected None, a path"),
         (lambda: shadelab.render(two_sided=3), shadelab.UsageError, (ValueError,),
          "two_sided: expected True or False (or on|off), got 3"),
         (lambda: shadelab.render("no/such/mesh.obj"), shadelab.InputError, (),
