@@ -87,13 +87,17 @@ def _usage(message: str) -> _shadelab.UsageError:
     return _shadelab.UsageError(message)
 
 
-def _number(name: str, value: Any) -> str:
+def _number(name: str, value: Any, whole: bool = False) -> str:
     if isinstance(value, bool):
         raise _usage(f"{name}: expected a number, got {value!r}")
     if isinstance(value, numbers.Integral):
         return str(int(value))
     if isinstance(value, numbers.Real):
-        return repr(float(value))
+        number = float(value)
+        # A whole number given as a float (ssaa=2.0, size=(640.0, 480)) is that number.
+        if whole and number.is_integer():
+            return str(int(number))
+        return repr(number)
     raise _usage(f"{name}: expected a number, got {value!r}")
 
 
@@ -123,7 +127,7 @@ def _text(name: str, kind: str, value: Any) -> str:
         if _is_sequence(value):
             items = list(value)
             if len(items) == 2:
-                return f"{_number(name, items[0])}x{_number(name, items[1])}"
+                return f"{_number(name, items[0], True)}x{_number(name, items[1], True)}"
         raise _usage(f"{name}: expected (width, height) or 'WxH', got {value!r}")
     if kind == "terms":
         if _is_sequence(value) and all(isinstance(t, str) for t in value):
@@ -131,7 +135,7 @@ def _text(name: str, kind: str, value: Any) -> str:
         raise _usage(f"{name}: expected a list of term names, got {value!r}")
     if _is_sequence(value):
         return ",".join(_number(name, item) for item in value)
-    return _number(name, value)
+    return _number(name, value, kind == "whole_number")
 
 
 def _light_text(light: Any) -> str:

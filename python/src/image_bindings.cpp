@@ -129,10 +129,13 @@ Image imageFromArray(const py::array& array) {
                                           std::string(py::str(py::cast(std::vector<py::ssize_t>(
                                               array.shape(), array.shape() + array.ndim())))));
     const py::ssize_t h = array.shape(0), w = array.shape(1), c = array.shape(2);
-    if (h < 1 || w < 1 || h > kMaxImageSide || w > kMaxImageSide)
+    if (h < 1 || w < 1)
+        throw Error(ErrorKind::Usage,
+                    "image: " + std::to_string(w) + "x" + std::to_string(h) + " has no pixels");
+    if (h > kMaxImageSide || w > kMaxImageSide)
         throw Error(ErrorKind::Limit, "image: " + std::to_string(w) + "x" + std::to_string(h) +
-                                          " is outside 1 to " + std::to_string(kMaxImageSide) +
-                                          " pixels a side");
+                                          " is over the limit of " + std::to_string(kMaxImageSide) +
+                                          " pixels per side");
     Image image(static_cast<int>(w), static_cast<int>(h));
     if (c == 4) image.alpha.resize(static_cast<std::size_t>(w * h));
     const auto* base = static_cast<const std::uint8_t*>(array.data());

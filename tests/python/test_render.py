@@ -40,7 +40,7 @@ def test_no_mesh_renders_the_demo_scene_as_the_cli(tmp_path):
         ("torus:1:0.3", dict(shading="flat", ks=0.8, shininess=64.0, color=(0.8, 0.2, 0.2)),
          ["--shading", "flat", "--ks", "0.8", "--shininess", "64", "--color", "0.8,0.2,0.2"]),
         ("cube", dict(eye=(2, 1.5, 3), target="0,0,0", two_sided=False, size="200x150",
-                      specular="blinn", ssaa=2),
+                      specular="blinn", ssaa=2.0),
          ["--eye", "2,1.5,3", "--target", "0,0,0", "--two-sided", "off", "--size", "200x150",
           "--specular", "blinn", "--ssaa", "2"]),
         ("sphere:8:16", dict(light=[{"position": (1, 2, 3), "diffuse": (1, 0, 0)},
@@ -78,6 +78,17 @@ def test_a_scene_file_as_mesh_is_the_cli_scene(tmp_path):
                 if f.endswith(".toml"))
     image = shadelab.render(toml, size=(120, 90))
     assert python_png(tmp_path, image) == cli_png(tmp_path, "--scene", toml, "--size", "120x90")
+
+
+def test_save_image_takes_any_strides(tmp_path):
+    image = shadelab.render("torus:1:0.3", size=(64, 48))
+    flipped = image[::-1, ::2]
+    shadelab.save_image(flipped, tmp_path / "f.png")
+    shadelab.save_image(np.ascontiguousarray(flipped), tmp_path / "c.png")
+    assert (tmp_path / "f.png").read_bytes() == (tmp_path / "c.png").read_bytes()
+    fortran = np.asfortranarray(image)
+    shadelab.save_image(fortran, tmp_path / "fortran.png")
+    assert (tmp_path / "fortran.png").read_bytes() == python_png(tmp_path, image)
 
 
 def test_repr_png_is_a_png_of_the_same_pixels(tmp_path):
