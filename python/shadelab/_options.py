@@ -237,4 +237,6 @@ def value_form(p: Parameter) -> str:
         form = forms.get(p.type, p.type)
     if p.name in DATA_IMAGES:
         form = "True (return the array) or " + form
-    return f"{form}, or the text {p.hint}" if p.hint and p.type not in ("choice",) else form
+    if not p.hint or p.type in ("choice", "path"):
+        return form
+    return f"{form}, or the text {p.hint}"

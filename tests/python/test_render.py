@@ -2,6 +2,7 @@
 same encoder, is the same file."""
 
 import os
+import pydoc
 import subprocess
 
 import numpy as np
@@ -102,9 +103,13 @@ def test_repr_png_is_a_png_of_the_same_pixels(tmp_path):
     assert isinstance(image.mean(), float)
 
 
-def test_help_lists_every_option():
-    doc = shadelab.render.__doc__
-    for p in shadelab.parameters():
-        if p.flag:
-            assert f"{p.name} [{p.flag}]" in doc
-            assert p.help in doc
+def test_help_lists_every_option_with_its_default_and_help():
+    for function in (shadelab.render, shadelab.Renderer.render):
+        text = pydoc.render_doc(function, renderer=pydoc.plaintext)
+        for p in shadelab.parameters():
+            if p.flag:
+                default = f" (default {p.default})" if p.default else ""
+                assert f"{p.name} [{p.flag}]: " in text and f"{default}\n" in text
+                assert p.help in text
+    assert "shading [--shading]: flat|gouraud|phong (default phong)" in pydoc.render_doc(
+        shadelab.render, renderer=pydoc.plaintext)
