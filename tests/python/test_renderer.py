@@ -191,6 +191,25 @@ def test_two_threads_on_one_renderer_get_correct_images():
     assert failures == []
 
 
+def test_render_from_two_threads_at_once_gives_correct_images():
+    expected = {s: shadelab.render("sphere:24:48", shading=s, size=(120, 90))
+                for s in ("flat", "phong")}
+    failures = []
+
+    def work(shading):
+        for _ in range(6):
+            image = shadelab.render("sphere:24:48", shading=shading, size=(120, 90))
+            if not np.array_equal(image, expected[shading]):
+                failures.append(shading)
+
+    threads = [threading.Thread(target=work, args=(s,)) for s in expected]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert failures == []
+
+
 def test_mesh_warnings_go_to_python_warnings(tmp_path):
     path = tmp_path / "tri.obj"
     path.write_text("mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
