@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import tempfile
 from typing import Any, NamedTuple, Optional
 
 import numpy as np
@@ -54,6 +53,8 @@ class Image(np.ndarray):
         """The image as PNG bytes (the project's encoder), for Jupyter."""
         if not _is_image_shape(self) or self.shape[0] == 0 or self.shape[1] == 0:
             return None
+        import tempfile  # only here: it costs the import of every script a few milliseconds
+
         with tempfile.TemporaryDirectory(prefix="shadelab-") as folder:
             path = os.path.join(folder, "image.png")
             save_image(self, path)
