@@ -39,6 +39,17 @@ def test_a_freed_image_gives_its_buffer_to_the_next_frame():
     assert addresses[0::2] == [addresses[0]] * 3 and addresses[1::2] == [addresses[1]] * 3
 
 
+def test_a_mesh_file_changed_on_disk_is_read_again(tmp_path):
+    path = tmp_path / "tri.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    renderer = shadelab.Renderer()
+    first = renderer.render(path, size=(48, 36))
+    path.write_text("v 0 0 0\nv 2 0 0\nv 0 1 0\nv 1 1 1\nf 1 2 3\nf 2 4 3\n")
+    second = renderer.render(path, size=(48, 36))
+    assert not np.array_equal(first, second)
+    assert np.array_equal(second, shadelab.render(path, size=(48, 36)))
+
+
 def test_an_image_outliving_its_renderer_stays_valid():
     renderer = shadelab.Renderer()
     image = renderer.render("cube", size=(32, 24))
@@ -96,6 +107,14 @@ def test_a_scene_saved_and_loaded_renders_the_same(tmp_path):
          "unknown option 'shadng' (did you mean 'shading'?)"),
         (lambda: shadelab.render(shading="glossy"), shadelab.UsageError, (ValueError,),
          "--shading: "),
+        (lambda: shadelab.render(mesh="cube"), shadelab.UsageError, (ValueError,),
+         "unknown option 'mesh' (the mesh is the first argument"),
+        (lambda: shadelab.render(light={"positon": (1, 2, 3)}), shadelab.UsageError,
+         (ValueError,), "--light: unknown key 'positon'"),
+        (lambda: shadelab.render(size=(64, 48, 2)), shadelab.UsageError, (ValueError,),
+         "size: expected (width, height) or 'WxH', got (64, 48, 2)"),
+        (lambda: shadelab.render(object, size=(8, 8)), shadelab.UsageError, (ValueError,),
+         "mesh: expected None, a path"),
         (lambda: shadelab.render(two_sided=3), shadelab.UsageError, (ValueError,),
          "two_sided: expected True or False (or on|off), got 3"),
         (lambda: shadelab.render("no/such/mesh.obj"), shadelab.InputError, (),
@@ -108,6 +127,12 @@ def test_a_scene_saved_and_loaded_renders_the_same(tmp_path):
          (ValueError,), "image: expected shape (H, W, 3) or (H, W, 4), got [4, 4]"),
         (lambda: shadelab.save_image(np.zeros((4, 4, 4), np.uint8), "x.jpg"),
          shadelab.UsageError, (ValueError,), "x.jpg: an (H, W, 4) image needs PNG"),
+        (lambda: shadelab.save_image(np.zeros((0, 4, 3), np.uint8), "x.png"),
+         shadelab.UsageError, (ValueError,), "image: 4x0 has no pixels"),
+        (lambda: shadelab.save_image(np.zeros((4, 4, 3), np.float32), "x.png"),
+         shadelab.UsageError, (ValueError,), "image: expected a uint8 array, got dtype float32"),
+        (lambda: shadelab.render(ssaa=2.5), shadelab.UsageError, (ValueError,),
+         "--ssaa: expected a whole number, got '2.5'"),
         (lambda: shadelab.Scene.load("no/such/scene.toml"), shadelab.InputError, (),
          "no/such/scene.toml"),
     ],
@@ -159,6 +184,25 @@ def test_two_threads_on_one_renderer_get_correct_images():
                 failures.append(n)
 
     threads = [threading.Thread(target=work, args=(n,)) for n in expected]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert failures == []
+
+
+def test_render_from_two_threads_at_once_gives_correct_images():
+    expected = {s: shadelab.render("sphere:24:48", shading=s, size=(120, 90))
+                for s in ("flat", "phong")}
+    failures = []
+
+    def work(shading):
+        for _ in range(6):
+            image = shadelab.render("sphere:24:48", shading=shading, size=(120, 90))
+            if not np.array_equal(image, expected[shading]):
+                failures.append(shading)
+
+    threads = [threading.Thread(target=work, args=(s,)) for s in expected]
     for t in threads:
         t.start()
     for t in threads:
