@@ -77,9 +77,11 @@ def executed(tmp_path_factory):
     _kernel_environment(tmp_path, monkeypatch)
     notebook = nbformat.read(NOTEBOOK, as_version=4)
     notebook.cells.append(nbformat.v4.new_code_cell(MOVE_EVERY_CONTROL))
+    # iopub_timeout: outputs that arrive after a cell's reply (a loaded machine) are waited for
+    # and never dropped silently.
     client = nbclient.NotebookClient(
-        notebook, timeout=120, kernel_name="python3",
-        resources={"metadata": {"path": str(NOTEBOOK.parent)}})
+        notebook, timeout=120, iopub_timeout=30, raise_on_iopub_timeout=True,
+        kernel_name="python3", resources={"metadata": {"path": str(NOTEBOOK.parent)}})
     # Debian 12's nbclient (0.7) reads widget messages of the ipywidgets 7 protocol and fails
     # with KeyError 'state' on Debian's ipywidgets 6; without this handler it records the
     # widgets' display data and leaves their messages alone, as a notebook without widget
