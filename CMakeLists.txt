@@ -75,7 +75,9 @@ foreach(layer core mesh scene shading raster render image)
 endforeach()
 
 add_library(shadelab_lib STATIC ${SHADELAB_SOURCES})
-target_include_directories(shadelab_lib PUBLIC src)
+# The source tree only while building: an installed copy has its headers under include/
+# (the Installation section at the end).
+target_include_directories(shadelab_lib PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 target_compile_options(shadelab_lib PRIVATE ${SHADELAB_WARNINGS})
 target_link_libraries(shadelab_lib PUBLIC PNG::PNG Threads::Threads PkgConfig::TOMLPP)
 target_link_libraries(shadelab_lib PRIVATE PkgConfig::ISAL PkgConfig::JPEG)
@@ -159,3 +161,71 @@ endif()
 if(SHADELAB_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# ------------------------------------------------------------------------------------------------
+# Installation: `cmake --install BUILD --prefix P` installs the core library as a package
+# (docs/cpp-library.md): its public headers under P/include/shadelab/, libshadelab.a, the CMake
+# package Shadelab (find_package(Shadelab) gives the target Shadelab::shadelab), the pkg-config
+# file shadelab.pc and the command-line programs. The gallery and viewer libraries, the tests and
+# the benchmarks are not installed. tests/package/ installs into a temporary prefix and builds
+# examples/cpp against it.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# The public headers: shadelab/shadelab.h and exactly its include closure, which
+# tests/package/ recomputes with the compiler from the installed copy. A header that a public
+# one starts to include is added here, or that test fails.
+set(SHADELAB_PUBLIC_HEADERS
+  src/shadelab/shadelab.h
+  src/shadelab/core/error.h
+  src/shadelab/core/huge_page_allocator.h
+  src/shadelab/core/image_format.h
+  src/shadelab/core/vec_math.h
+  src/shadelab/image/image.h
+  src/shadelab/image/image_file.h
+  src/shadelab/mesh/mesh_loader.h
+  src/shadelab/mesh/normals.h
+  src/shadelab/mesh/triangle_mesh.h
+  src/shadelab/render/data_images.h
+  src/shadelab/render/renderer.h
+  src/shadelab/scene/camera.h
+  src/shadelab/scene/demo_scene.h
+  src/shadelab/scene/light.h
+  src/shadelab/scene/material.h
+  src/shadelab/scene/parameter_table.h
+  src/shadelab/scene/scene.h
+  src/shadelab/scene/scene_file.h
+  src/shadelab/scene/scene_schema.h)
+target_sources(shadelab_lib PUBLIC FILE_SET HEADERS BASE_DIRS src FILES ${SHADELAB_PUBLIC_HEADERS})
+# The headers are C++20 (std::span, defaulted comparisons), so a user's target is compiled as
+# C++20 at least.
+target_compile_features(shadelab_lib PUBLIC cxx_std_20)
+# Installed as libshadelab.a, and known to users by the same name inside and outside this tree.
+set_target_properties(shadelab_lib PROPERTIES OUTPUT_NAME shadelab EXPORT_NAME shadelab)
+add_library(Shadelab::shadelab ALIAS shadelab_lib)
+
+install(TARGETS shadelab_lib EXPORT ShadelabTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# `shadelab view` runs shadelab-view from its own folder, so the two are installed together.
+install(TARGETS shadelab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(SHADELAB_VIEWER)
+  install(TARGETS shadelab-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+set(SHADELAB_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Shadelab)
+install(EXPORT ShadelabTargets NAMESPACE Shadelab:: DESTINATION ${SHADELAB_CMAKE_DIR})
+configure_package_config_file(cmake/ShadelabConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/ShadelabConfig.cmake INSTALL_DESTINATION ${SHADELAB_CMAKE_DIR})
+# 0.x: a new minor version may break the API.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/ShadelabConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/ShadelabConfig.cmake
+  ${PROJECT_BINARY_DIR}/ShadelabConfigVersion.cmake DESTINATION ${SHADELAB_CMAKE_DIR})
+
+# shadelab.pc finds its prefix from its own folder (${pcfiledir}), so it stays right whatever
+# --prefix the install is given.
+file(RELATIVE_PATH SHADELAB_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
+configure_file(cmake/shadelab.pc.in ${PROJECT_BINARY_DIR}/shadelab.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/shadelab.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -43,6 +43,10 @@ endif()
 gtest_discover_tests(shadelab_tests DISCOVERY_TIMEOUT 60
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
+# The installed C++ package: `cmake --install` into a temporary prefix, examples/cpp built and
+# run against it (label package).
+add_subdirectory(package)
+
 # Every tracked .cpp and .h formatted as .clang-format says (scripts/check_format.sh names the
 # files that are not). Without clang-format the test fails and says so rather than passing.
 find_program(SHADELAB_CLANG_FORMAT clang-format)
