@@ -27,6 +27,8 @@ launcher_arg=()
 if [ -n "${CXX_LAUNCHER:-}" ]; then
   cxx=("$CXX_LAUNCHER" "$CXX")
   launcher_arg=("-DCMAKE_CXX_COMPILER_LAUNCHER=$CXX_LAUNCHER")
+  # ccache: the temporary folder's name is not part of what is hashed, so a rerun hits.
+  export CCACHE_BASEDIR=$work
 fi
 
 "$CMAKE" --install "$build_dir" --prefix "$prefix" >"$work/install.log" ||
@@ -73,9 +75,15 @@ cmp -s "$work/run/demo.png" "$work/cli.png" ||
 export PKG_CONFIG_PATH=${pc_file%/*}
 [ "$("$PKG_CONFIG" --variable=pcfiledir shadelab)" = "$PKG_CONFIG_PATH" ] ||
   fail "pkg-config did not find the installed shadelab.pc"
+# Compiled and linked apart, as a build system does (and ccache caches only the compile; from
+# the temporary folder, so that its base_dir makes the paths in it relative).
 # shellcheck disable=SC2046  # the flags are words
-"${cxx[@]}" "${flags[@]}" "$source_dir/tests/package/pkg_config_check.cpp" -o "$work/pkg_config_check" \
-  $("$PKG_CONFIG" --cflags --libs --static shadelab) || fail "building with pkg-config's flags"
+(cd "$work" && "${cxx[@]}" "${flags[@]}" $("$PKG_CONFIG" --cflags shadelab) -c \
+  -o pkg_config_check.o "$source_dir/tests/package/pkg_config_check.cpp") ||
+  fail "compiling with pkg-config's flags"
+# shellcheck disable=SC2046
+"$CXX" "${sanitize[@]}" "$work/pkg_config_check.o" -o "$work/pkg_config_check" \
+  $("$PKG_CONFIG" --libs --static shadelab) || fail "linking with pkg-config's flags"
 "$work/pkg_config_check" "$work/sphere.png" || fail "pkg_config_check exited with $?"
 [ -s "$work/sphere.png" ] || fail "pkg_config_check wrote no sphere.png"
 echo "package: installed, example and pkg-config program built and run"
