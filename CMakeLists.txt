@@ -174,7 +174,9 @@ include(CMakePackageConfigHelpers)
 
 # The public headers: shadelab/shadelab.h and exactly its include closure, which
 # tests/package/ recomputes with the compiler from the installed copy. A header that a public
-# one starts to include is added here, or that test fails.
+# one starts to include is added here, or that test fails. Configured with
+# -DCMAKE_VERIFY_INTERFACE_HEADER_SETS=ON, the target shadelab_lib_verify_interface_header_sets
+# compiles each of them on its own.
 set(SHADELAB_PUBLIC_HEADERS
   src/shadelab/shadelab.h
   src/shadelab/core/error.h
