@@ -43,6 +43,14 @@ fi
 for mode in screen perspective; do
   $bin render --scene examples/receding_floor.toml --interpolation "$mode" -o "$out/floor_$mode.png"
 done
+# The README's Python example, run as written (from the build tree's package).
+(cd "$out" && PYTHONPATH="$OLDPWD/build/release/python" /usr/bin/python3 - <<'PY'
+import numpy, shadelab
+renderer = shadelab.Renderer()  # keeps its buffers and meshes from one frame to the next
+shadelab.save_image(numpy.hstack([renderer.render("sphere:24:48", shininess=n, size=(240, 180))
+                                  for n in (4, 16, 64)]), "shininess.png")
+PY
+mv shininess.png python_shininess.png)
 # The viewer's window (README, "Interactive viewer"), under a virtual X server: the script
 # places the two lights where their markers show and takes a screenshot of the whole window.
 if [ -f "$bunny" ] && command -v xvfb-run >/dev/null; then
