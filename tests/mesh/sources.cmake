@@ -1,4 +1,5 @@
 list(APPEND SHADELAB_TEST_SOURCES
+  mesh/mesh_arrays_test.cpp
   mesh/mesh_check_test.cpp
   mesh/mesh_repair_corpus_test.cpp
   mesh/mesh_repair_test.cpp

@@ -171,6 +171,8 @@ std::unique_ptr<FileBuffer> readFile(const std::string& path, const std::string&
     return buffer;
 }
 
+}  // namespace
+
 // The readers check their own input as they go, with line numbers; this is the contract the
 // rest of the renderer relies on, checked once more for every source of meshes.
 void validateMesh(const TriangleMesh& mesh, const std::string& path) {
@@ -206,8 +208,6 @@ void validateMesh(const TriangleMesh& mesh, const std::string& path) {
         }
     }
 }
-
-}  // namespace
 
 bool isPrimitiveSpec(const std::string& name) { return namesPrimitive(name); }
 

@@ -18,4 +18,9 @@ constexpr std::size_t kMaxMeshTriangles = 50'000'000;
 bool isPrimitiveSpec(const std::string& name);
 TriangleMesh loadMesh(const std::string& pathOrPrimitive);
 
+// The contract every mesh meets before the renderer sees it, whatever its source (a file, a
+// primitive, arrays): at least one triangle, counts within the limits, every position and
+// normal index in range. Throws Error(ErrorKind::Input) "source: message".
+void validateMesh(const TriangleMesh& mesh, const std::string& source);
+
 }  // namespace shadelab

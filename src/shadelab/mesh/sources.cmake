@@ -1,4 +1,5 @@
 list(APPEND SHADELAB_SOURCES
+  src/shadelab/mesh/mesh_arrays.cpp
   src/shadelab/mesh/mesh_check.cpp
   src/shadelab/mesh/mesh_contents.cpp
   src/shadelab/mesh/mesh_loader.cpp
