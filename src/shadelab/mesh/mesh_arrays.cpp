@@ -225,15 +225,17 @@ HugeVector<Vec3> readColours(const ArrayView& array) {
     HugeVector<Vec3> out(static_cast<std::size_t>(array.shape[0]));
     visitElementType(array.type, [&]<class T>(std::type_identity<T>) {
         forEachElement<T>(array, [&](std::int64_t i, int k, T value) {
-            std::string where =
-                "colors[" + std::to_string(i) + "]: channel " + std::to_string(k) + " ";
+            // Built only on the way out: a string per value would cost more than the rest.
+            auto where = [&] {
+                return "colors[" + std::to_string(i) + "]: channel " + std::to_string(k) + " ";
+            };
             if constexpr (std::is_floating_point_v<T>) {
                 const auto wide = static_cast<double>(value);
                 if (!std::isfinite(wide)) {
-                    throwInputError(where + "is not finite (" + numberText(wide) + ")");
+                    throwInputError(where() + "is not finite (" + numberText(wide) + ")");
                 }
                 if (!(wide >= 0.0 && wide <= 1.0)) {
-                    throwInputError(where + "is " + numberText(wide) +
+                    throwInputError(where() + "is " + numberText(wide) +
                                     ", outside 0..1 (float colours are linear 0..1; integer "
                                     "ones 0..255)");
                 }
@@ -248,7 +250,7 @@ HugeVector<Vec3> readColours(const ArrayView& array) {
                     inRange = static_cast<std::uint64_t>(value) <= static_cast<std::uint64_t>(top);
                 }
                 if (!inRange) {
-                    throwInputError(where + "is " + std::to_string(value) + ", outside 0.." +
+                    throwInputError(where() + "is " + std::to_string(value) + ", outside 0.." +
                                     std::to_string(top));
                 }
                 const float scale = detail::ply::colourScale(wide16 ? detail::ply::PlyType::UInt16
