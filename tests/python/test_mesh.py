@@ -140,6 +140,22 @@ def test_nested_lists_are_taken_as_numpy_would_read_them():
     assert np.array_equal(mesh.colors, np.tile(np.float32([1, 0, 0]), (4, 1)))
 
 
+def test_other_array_likes_are_read_through_numpy():
+    masked = np.ma.masked_array(VERTICES, mask=np.zeros_like(VERTICES, dtype=bool))
+    for vertices in (masked, memoryview(VERTICES.astype(np.float32)),
+                     tuple(map(tuple, VERTICES))):
+        assert np.array_equal(shadelab.Mesh(vertices, FACES).vertices, VERTICES)
+
+
+def test_the_mesh_keeps_its_own_copy_of_the_values():
+    vertices, faces = VERTICES.copy(), FACES.copy()
+    mesh = shadelab.Mesh(vertices, faces)
+    vertices[:] = 7
+    faces[:] = 0
+    assert np.array_equal(mesh.vertices, VERTICES)
+    assert np.array_equal(mesh.faces, FACES)
+
+
 def test_uint8_colours_are_0_to_255_and_float_colours_0_to_1():
     as_bytes = shadelab.Mesh(VERTICES, FACES, colors=np.uint8([[0, 51, 255]] * 4))
     assert np.array_equal(as_bytes.colors, np.float32([[0, 51, 255]] * 4) * np.float32(1 / 255))
