@@ -203,6 +203,7 @@ set(SHADELAB_PUBLIC_HEADERS
   src/shadelab/core/vec_math.h
   src/shadelab/image/image.h
   src/shadelab/image/image_file.h
+  src/shadelab/mesh/mesh_arrays.h
   src/shadelab/mesh/mesh_loader.h
   src/shadelab/mesh/normals.h
   src/shadelab/mesh/triangle_mesh.h

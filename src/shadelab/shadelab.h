@@ -8,6 +8,7 @@
 #include "shadelab/core/error.h"
 #include "shadelab/image/image.h"
 #include "shadelab/image/image_file.h"
+#include "shadelab/mesh/mesh_arrays.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/triangle_mesh.h"
 #include "shadelab/render/renderer.h"
