@@ -21,6 +21,8 @@
 #include "shadelab/core/error.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/ply_reader.h"
+#include "shadelab/render/renderer.h"
+#include "support/test_scenes.h"
 
 namespace shadelab {
 namespace {
@@ -287,6 +289,23 @@ TEST(MeshArrays, AMeshFromArraysEqualsTheSameMeshReadFromAnObjFile) {
     ASSERT_TRUE(fromFile.hasFileNormals());
     ASSERT_TRUE(fromFile.hasFileColors());
     expectSameMesh(fromArrays, fromFile);
+
+    // And so the same image, pixel for pixel, in every shading mode.
+    Scene scene = testing::frontViewScene(64, 48, 2.5f);
+    for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
+        scene.options.shading = mode;
+        std::vector<TriangleMesh> arrayMeshes, fileMeshes;
+        arrayMeshes.push_back(fromArrays);
+        fileMeshes.push_back(fromFile);
+        const Image fromArraysImage = render(scene, arrayMeshes);
+        const Image fromFileImage = render(scene, fileMeshes);
+        ASSERT_EQ(fromArraysImage.pixels.size(), 64u * 48u * 3u);
+        EXPECT_TRUE(fromArraysImage.pixels == fromFileImage.pixels) << int(mode);
+        // Not a blank frame: the tetrahedron covers pixels in more than one shade.
+        std::size_t lit = 0;
+        for (std::uint8_t value : fromArraysImage.pixels) lit += value != fromArraysImage.pixels[0];
+        EXPECT_GT(lit, 300u) << int(mode);
+    }
 }
 
 TEST(MeshArrays, IntegerColoursAreScaledAsThePlyReaderScalesThem) {
