@@ -180,27 +180,12 @@ InputError naming the array and row ("faces[12]: index 99 is out of range (100 v
 The properties vertices (V, 3) float32, faces (F, 3) uint32, normals and colors are read-only
 NumPy views of the mesh's own arrays (no copy), alive as long as any of them is.)doc";
 
-// STAND-IN, to be dropped when the package's own error classes are merged (the spec's
-// shadelab.Error, InputError, UsageError (a ValueError), LimitError, OutputError (an OSError)):
-// each class is defined only if the module has none of that name yet, and a shadelab::Error is
-// raised as the class the module holds under its kind's name when it is raised, so that the
-// classes the module ends up with are the ones raised, whoever defined them.
-void bindErrorsIfMissing(py::module_& module) {
-    auto define = [&](const char* name, py::handle base, py::handle extra) {
-        if (py::hasattr(module, name)) return;
-        py::tuple bases = extra ? py::make_tuple(base, extra) : py::make_tuple(base);
-        py::object type = py::reinterpret_borrow<py::object>(
-            reinterpret_cast<PyObject*>(&PyType_Type))(name, bases, py::dict());
-        type.attr("__module__") = "shadelab";
-        module.attr(name) = type;
-    };
-    define("Error", PyExc_Exception, {});
-    py::handle error = module.attr("Error");
-    define("InputError", error, {});
-    define("UsageError", error, PyExc_ValueError);
-    define("LimitError", error, {});
-    define("OutputError", error, PyExc_OSError);
-    static py::handle theModule = module.inc_ref();
+// STAND-IN, to be dropped when the package's own error classes are merged: raises a
+// shadelab::Error as the class of its kind's name that the package `shadelab` holds when it is
+// raised (InputError, UsageError, LimitError, OutputError; RuntimeError if there is none). It
+// defines nothing, so that it cannot clash with the classes the module comes to define, and it
+// raises those same classes whichever translator pybind11 tries first.
+void translateErrorsByName() {
     py::register_exception_translator([](std::exception_ptr pointer) {
         try {
             if (pointer) std::rethrow_exception(pointer);
@@ -209,7 +194,18 @@ void bindErrorsIfMissing(py::module_& module) {
                                : e.kind() == ErrorKind::Limit  ? "LimitError"
                                : e.kind() == ErrorKind::Output ? "OutputError"
                                                                : "InputError";
-            PyErr_SetString(theModule.attr(name).ptr(), e.what());
+            PyObject* type = nullptr;
+            if (PyObject* package = PyImport_ImportModule("shadelab")) {
+                type = PyObject_GetAttrString(package, name);
+                Py_DECREF(package);
+            }
+            if (type == nullptr || !PyExceptionClass_Check(type)) {
+                PyErr_Clear();
+                Py_XDECREF(type);
+                type = Py_NewRef(PyExc_RuntimeError);
+            }
+            PyErr_SetString(type, e.what());
+            Py_DECREF(type);
         }
     });
 }
@@ -217,7 +213,7 @@ void bindErrorsIfMissing(py::module_& module) {
 }  // namespace
 
 void bindMesh(py::module_& module) {
-    bindErrorsIfMissing(module);
+    translateErrorsByName();
     py::class_<PyMesh>(module, "Mesh", kMeshDoc)
         .def(py::init(&meshFromPython), py::arg("vertices"), py::arg("faces"),
              py::arg("normals") = py::none(), py::arg("colors") = py::none())
