@@ -180,40 +180,9 @@ InputError naming the array and row ("faces[12]: index 99 is out of range (100 v
 The properties vertices (V, 3) float32, faces (F, 3) uint32, normals and colors are read-only
 NumPy views of the mesh's own arrays (no copy), alive as long as any of them is.)doc";
 
-// STAND-IN, to be dropped when the package's own error classes are merged: raises a
-// shadelab::Error as the class of its kind's name that the package `shadelab` holds when it is
-// raised (InputError, UsageError, LimitError, OutputError; RuntimeError if there is none). It
-// defines nothing, so that it cannot clash with the classes the module comes to define, and it
-// raises those same classes whichever translator pybind11 tries first.
-void translateErrorsByName() {
-    py::register_exception_translator([](std::exception_ptr pointer) {
-        try {
-            if (pointer) std::rethrow_exception(pointer);
-        } catch (const Error& e) {
-            const char* name = e.kind() == ErrorKind::Usage    ? "UsageError"
-                               : e.kind() == ErrorKind::Limit  ? "LimitError"
-                               : e.kind() == ErrorKind::Output ? "OutputError"
-                                                               : "InputError";
-            PyObject* type = nullptr;
-            if (PyObject* package = PyImport_ImportModule("shadelab")) {
-                type = PyObject_GetAttrString(package, name);
-                Py_DECREF(package);
-            }
-            if (type == nullptr || !PyExceptionClass_Check(type)) {
-                PyErr_Clear();
-                Py_XDECREF(type);
-                type = Py_NewRef(PyExc_RuntimeError);
-            }
-            PyErr_SetString(type, e.what());
-            Py_DECREF(type);
-        }
-    });
-}
-
 }  // namespace
 
 void bindMesh(py::module_& module) {
-    translateErrorsByName();
     py::class_<PyMesh>(module, "Mesh", kMeshDoc)
         .def(py::init(&meshFromPython), py::arg("vertices"), py::arg("faces"),
              py::arg("normals") = py::none(), py::arg("colors") = py::none())

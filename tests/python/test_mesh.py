@@ -59,6 +59,27 @@ def test_a_mesh_from_arrays_has_the_arrays_of_a_mesh_read_from_an_obj_with_them(
     assert np.array_equal(from_arrays.faces, FACES)
 
 
+@pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])
+def test_a_mesh_from_arrays_renders_the_bytes_of_the_same_mesh_from_an_obj_file(tmp_path,
+                                                                                shading):
+    rng = np.random.default_rng(11)
+    vertices = (VERTICES * 0.5 + rng.random((4, 3)) * 0.2).astype(np.float32)
+    normals = (NORMALS + rng.random((4, 3)) * 0.3).astype(np.float32)
+    colors = rng.random((4, 3)).astype(np.float32)
+    path = tmp_path / "tetra.obj"
+    write_obj(path, vertices, FACES, normals, colors)
+    options = dict(size=(96, 64), shading=shading, eye=(-2, -1.5, -2.5))  # sees three faces
+    from_arrays = shadelab.render(shadelab.Mesh(vertices, FACES, normals, colors), **options)
+    from_file = shadelab.render(str(path), **options)
+    assert from_arrays.shape == (64, 96, 3)
+    assert np.array_equal(from_arrays, from_file)
+    # Not a blank frame: the mesh covers pixels in more than one shade.
+    assert len(np.unique(from_arrays.reshape(-1, 3), axis=0)) > 3
+    # And the arrays' normals and colours are the ones drawn: without them the image differs.
+    assert not np.array_equal(shadelab.render(shadelab.Mesh(vertices, FACES), **options),
+                              from_arrays)
+
+
 def test_load_mesh_gives_the_values_of_the_file(tmp_path):
     path = tmp_path / "quad.obj"
     path.write_text("v 0.1 0.2 0.3\nv 1.5 0 0\nv 1 1 -2.25\nv 0 1 0\nf 1 2 3 4\n")
