@@ -45,6 +45,7 @@ cmake --build --preset release
 SHADELAB_CMAKE_BUILD_DIR=build/release .venv/bin/pip install --no-deps --no-build-isolation \
   --no-index --quiet .
 .venv/bin/python -c "import shadelab"
+echo "Installed the Python package shadelab into $(pwd)/.venv (run .venv/bin/python)"
 
 if [ "${1:-}" != "--no-demo" ]; then
   ./build/release/shadelab render -o demo.png
