@@ -52,6 +52,7 @@ SHADELAB_CMAKE_BUILD_DIR=build/release .venv/bin/pip install --no-deps --no-buil
 # which does not see .venv's shadelab; this one shadows it for Jupyter started from .venv.
 .venv/bin/python -m ipykernel install --sys-prefix --name python3 \
   --display-name "Python 3 (shadelab .venv)" >/dev/null 2>&1
+echo "Installed the Python package shadelab into $(pwd)/.venv (run .venv/bin/python)"
 
 if [ "${1:-}" != "--no-demo" ]; then
   ./build/release/shadelab render -o demo.png
