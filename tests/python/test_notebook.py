@@ -235,3 +235,22 @@ def test_screen_space_differs_only_under_perspective(executed):
     assert floor >= 20
     assert square == 0
 
+
+
+def test_the_computed_sphere_corners_are_the_meshes(executed):
+    found = [re.search(r"has these corners: (True|False)", _stdout(cell))
+             for cell in _tagged(executed, "check")]
+    assert [match.group(1) for match in found if match] == ["True"]
+
+
+def test_numpy_vertex_normals_match_the_renderers(executed):
+    (difference,) = _printed(executed, r"normals='mean': (\d+) levels apart")
+    assert difference <= 1
+
+
+def test_the_weightings_differ_on_the_irregular_cap(executed):
+    errors = {method: _printed(executed, method + r"\s*: error against the true normal, mean "
+                                         r"([\d.]+), max ([\d.]+) degrees")
+              for method in ("mean", "area", "angle")}
+    assert all(0 < mean < 5 and mean < largest < 20 for mean, largest in errors.values())
+    assert len({mean for mean, _ in errors.values()}) == 3
