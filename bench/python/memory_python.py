@@ -1,0 +1,67 @@
+"""Issue 21's memory target: render the bunny 1,000 times in a loop from Python and report how
+much the process's resident memory grew, after warm-up frames. Both ways a user loops: a kept
+shadelab.Renderer, and shadelab.render() called afresh. Prints one JSON line per way.
+
+  memory_python.py [--frames N] [--warmup W] [--size WxH]"""
+
+import gc
+import json
+import os
+import resource
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import shadelab
+
+import scene
+
+PAGE = os.sysconf("SC_PAGE_SIZE")
+
+
+def rss_bytes():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * PAGE
+
+
+def measure(name, draw, frames, warmup):
+    for _ in range(warmup):
+        draw()
+    gc.collect()
+    rss0, max0, objects0 = rss_bytes(), resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, len(gc.get_objects())
+    start = time.perf_counter()
+    for _ in range(frames):
+        draw()
+    seconds = time.perf_counter() - start
+    gc.collect()
+    rss1, max1, objects1 = rss_bytes(), resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, len(gc.get_objects())
+    print(json.dumps(dict(way=name, frames=frames, warmup=warmup, seconds=round(seconds, 2),
+                          rss_before_kib=rss0 // 1024, rss_after_kib=rss1 // 1024,
+                          rss_growth_kib=(rss1 - rss0) // 1024,
+                          maxrss_before_kib=max0, maxrss_after_kib=max1,
+                          maxrss_growth_kib=max1 - max0,
+                          gc_objects_growth=objects1 - objects0)), flush=True)
+
+
+def main(argv):
+    frames, warmup, size = 1000, 20, (scene.WIDTH, scene.HEIGHT)
+    it = iter(argv)
+    for a in it:
+        if a == "--frames":
+            frames = int(next(it))
+        elif a == "--warmup":
+            warmup = int(next(it))
+        elif a == "--size":
+            size = tuple(int(x) for x in next(it).split("x"))
+        else:
+            raise SystemExit(f"unexpected argument {a!r}")
+    options = scene.python_options(*size)
+    mesh = shadelab.load_mesh(scene.BUNNY)
+    renderer = shadelab.Renderer()
+    measure("Renderer.render(mesh)", lambda: renderer.render(mesh, **options), frames, warmup)
+    measure("Renderer.render(path)", lambda: renderer.render(scene.BUNNY, **options), frames, warmup)
+    measure("shadelab.render(mesh)", lambda: shadelab.render(mesh, **options), frames, warmup)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
