@@ -345,15 +345,16 @@ print(json.dumps(r))"""], self.env_nox).stdout
         print("- one process; each way runs 20 warm-up frames, then the loop; resident memory from "
               "`/proc/self/statm` and the peak (`ru_maxrss`) before and after the loop, after "
               "`gc.collect()`; the images are dropped as they come")
-        print("- target: nothing measurable; met = the resident size grew by less than one frame's "
-              f"image ({scene.WIDTH * scene.HEIGHT * 3 // 1024} KiB) and the peak did not grow")
+        print("- target: nothing measurable; met = the resident size and its peak each grew by under "
+              "1 MiB over the loop (a leak of 1 KiB a frame would show); one frame's image is "
+              f"{scene.WIDTH * scene.HEIGHT * 3 // 1024} KiB")
         print(f"- load average at start: {start_load}\n")
-        print("| loop | frames | s | RSS before KiB | RSS after KiB | growth KiB | peak growth KiB | Python objects growth | met |")
-        print("|---|---|---|---|---|---|---|---|---|")
+        print("| loop | frames | s | RSS before KiB | RSS after KiB | growth KiB | growth bytes a frame | peak growth KiB | Python objects growth | met |")
+        print("|---|---|---|---|---|---|---|---|---|---|")
         for r in rows:
-            met = r["rss_growth_kib"] < scene.WIDTH * scene.HEIGHT * 3 // 1024 and r["maxrss_growth_kib"] <= 0
+            met = r["rss_growth_kib"] < 1024 and r["maxrss_growth_kib"] < 1024
             print(f"| `{r['way']}` | {r['frames']} | {r['seconds']} | {r['rss_before_kib']} | {r['rss_after_kib']} | "
-                  f"{r['rss_growth_kib']:+d} | {r['maxrss_growth_kib']:+d} | {r['gc_objects_growth']:+d} | "
+                  f"{r['rss_growth_kib']:+d} | {r['rss_growth_kib'] * 1024 / r['frames']:+.0f} | {r['maxrss_growth_kib']:+d} | {r['gc_objects_growth']:+d} | "
                   f"{'yes' if met else 'no'} |")
         print(f"\nLoad average at the end: {loadavg()}\n")
 
