@@ -53,7 +53,8 @@ def main(argv):
     args = scene.job_arguments(argv)
     w, h = args.width, args.height
     backend = os.environ.get("SHADELAB_BENCH_MODERNGL_BACKEND", "egl")
-    ctx = moderngl.create_standalone_context(require=330, **({"backend": backend} if backend else {}))
+    ctx = moderngl.create_standalone_context(require=330,
+                                             **({"backend": backend} if backend else {}))
     vertices, faces = scene.load_obj_numpy(scene.BUNNY)
     normals = scene.vertex_normals_numpy(vertices, faces)
     prog = ctx.program(vertex_shader=VERTEX, fragment_shader=FRAGMENT)

@@ -34,7 +34,8 @@ def main(argv):
     extrinsic[:3, 3] = -extrinsic[:3, :3] @ np.array(scene.EYE)
     focal = (h / 2) / np.tan(np.radians(scene.FOV_DEG) / 2)
     params = o3d.camera.PinholeCameraParameters()
-    params.intrinsic = o3d.camera.PinholeCameraIntrinsic(w, h, focal, focal, w / 2 - 0.5, h / 2 - 0.5)
+    params.intrinsic = o3d.camera.PinholeCameraIntrinsic(w, h, focal, focal,
+                                                         w / 2 - 0.5, h / 2 - 0.5)
     params.extrinsic = extrinsic
     vis.get_view_control().convert_from_pinhole_camera_parameters(params, allow_arbitrary=True)
 

@@ -24,17 +24,21 @@ def rss_bytes():
         return int(f.read().split()[1]) * PAGE
 
 
+def maxrss_kib():
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+
+
 def measure(name, draw, frames, warmup):
     for _ in range(warmup):
         draw()
     gc.collect()
-    rss0, max0, objects0 = rss_bytes(), resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, len(gc.get_objects())
+    rss0, max0, objects0 = rss_bytes(), maxrss_kib(), len(gc.get_objects())
     start = time.perf_counter()
     for _ in range(frames):
         draw()
     seconds = time.perf_counter() - start
     gc.collect()
-    rss1, max1, objects1 = rss_bytes(), resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, len(gc.get_objects())
+    rss1, max1, objects1 = rss_bytes(), maxrss_kib(), len(gc.get_objects())
     print(json.dumps(dict(way=name, frames=frames, warmup=warmup, seconds=round(seconds, 2),
                           rss_before_kib=rss0 // 1024, rss_after_kib=rss1 // 1024,
                           rss_growth_kib=(rss1 - rss0) // 1024,
@@ -59,7 +63,8 @@ def main(argv):
     mesh = shadelab.load_mesh(scene.BUNNY)
     renderer = shadelab.Renderer()
     measure("Renderer.render(mesh)", lambda: renderer.render(mesh, **options), frames, warmup)
-    measure("Renderer.render(path)", lambda: renderer.render(scene.BUNNY, **options), frames, warmup)
+    measure("Renderer.render(path)", lambda: renderer.render(scene.BUNNY, **options), frames,
+            warmup)
     measure("shadelab.render(mesh)", lambda: shadelab.render(mesh, **options), frames, warmup)
 
 

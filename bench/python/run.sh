@@ -20,7 +20,10 @@ pythonpath="$(realpath -m "${SHADELAB_PYTHONPATH:-build/release/python}")"
 python="${PYTHON:-/usr/bin/python3}"
 bunny="${SHADELAB_BENCH_BUNNY:-/usr/share/glmark2/models/bunny.obj}"
 
-[ -x "$shadelab" ] || { echo "run.sh: $shadelab not built (cmake --build --preset release)" >&2; exit 2; }
+[ -x "$shadelab" ] || {
+  echo "run.sh: $shadelab not built (cmake --build --preset release)" >&2
+  exit 2
+}
 [ -f "$bunny" ] || { echo "run.sh: $bunny missing (Debian package glmark2-data)" >&2; exit 2; }
 
 missing=()

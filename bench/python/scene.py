@@ -82,7 +82,8 @@ def write_png(path, rgb, width, height):
                 struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF))
 
     with open(path, "wb") as f:
-        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)) +
+        header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) +
                 chunk(b"IDAT", zlib.compress(raw, 6)) + chunk(b"IEND", b""))
 
 

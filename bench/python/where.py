@@ -3,7 +3,8 @@ Renderer.render (the bunny scene of scene.py), split into the Python-level funct
 shadelab package (option translation, wrappers) and the calls into the compiled extension
 (argv -> Scene, the render, the image pool), each with its time per frame. Prints Markdown.
 
-  PYTHONPATH=build/release/python /usr/bin/python3 bench/python/where.py [--frames N] [--mode mesh|path]"""
+  PYTHONPATH=build/release/python /usr/bin/python3 bench/python/where.py \
+      [--frames N] [--mode mesh|path]"""
 
 import cProfile
 import os
@@ -43,12 +44,13 @@ def main(argv):
     for (path, line, name), (cc, nc, tt, ct, callers) in stats.stats.items():
         rows.append((tt, ct, nc, f"{os.path.basename(path)}:{line}({name})" if line else name))
     rows.sort(reverse=True)
-    print(f"Renderer.render({mode}) without the profiler: median {scene.median(plain):.3f} ms a frame "
-          f"over {frames} frames\n")
+    print(f"Renderer.render({mode}) without the profiler: median {scene.median(plain):.3f} ms "
+          f"a frame over {frames} frames\n")
     print("| function | calls a frame | own ms a frame | with callees ms a frame |")
     print("|---|---|---|---|")
     for tt, ct, nc, name in rows[:15]:
-        print(f"| `{name}` | {nc / frames:.1f} | {tt * 1e3 / frames:.4f} | {ct * 1e3 / frames:.4f} |")
+        print(f"| `{name}` | {nc / frames:.1f} | {tt * 1e3 / frames:.4f} | "
+              f"{ct * 1e3 / frames:.4f} |")
 
 
 if __name__ == "__main__":
