@@ -302,6 +302,15 @@ class Bench:
                                    env)["median_ms"] for _ in range(a.competitor_rounds)]
             frames[key] = scene.median(meds)
             log(f"  frames {key}: {meds}")
+        # Where the Python job's time goes: its steps timed inside the process.
+        phases = {}
+        if self.python_ok:
+            for _ in range(a.repeats):
+                res = self.json_line([self.py, os.path.join(HERE, "job_shadelab.py"),
+                                      os.path.join(self.tmp, "phases.png"), "--phases"],
+                                     self.env_nox)
+                for k, v in res.items():
+                    phases.setdefault(k, []).append(v)
         # Open3D's renderer meant for headless use: does it start?
         off = self.run([self.py, os.path.join(HERE, "job_open3d_offscreen.py"),
                         os.path.join(self.images, "open3d-offscreen.png")], self.env_nox,
@@ -335,6 +344,14 @@ class Bench:
             row(f"{label} (for scale)", fmt(m), spread(times[key]),
                 f"{m / ref:.2f}x" if ref else "-", "-", "-", "-", "-")
         print()
+        if phases:
+            steps = ", ".join(f"{k} {fmt(scene.median(v))}" for k, v in phases.items())
+            rest = scene.median(times["shadelab-python"]) - sum(
+                scene.median(v) for v in phases.values())
+            print(f"The Python job's steps, timed inside it (medians of {a.repeats} more runs, "
+                  f"ms): {steps}; the interpreter's start and exit, the rest: about {fmt(rest)}. "
+                  f"Shadelab's job less `import numpy`'s process: "
+                  f"{fmt(ref - scene.median(times['numpy']))} ms.\n")
         if off.returncode:
             print(f"Open3D's OffscreenRenderer without an X server does not start (exit status "
                   f"{off.returncode}): `{off_lines[-1] if off_lines else '?'}`\n")
