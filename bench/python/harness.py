@@ -386,22 +386,26 @@ class Bench:
                       "--frames", str(a.memory_frames), "--warmup", "20"], self.env_nox)
         print(f"## 3. Memory: {a.memory_frames} frames in a loop from Python\n")
         print("- one process; each loop runs 20 warm-up frames, then the frames; the resident "
-              "size (`/proc/self/statm`) and its peak (`ru_maxrss`) before and after, after "
-              "`gc.collect()`; each image is dropped as the next comes")
-        print("- target: nothing measurable; met = the resident size and its peak each grew by "
-              "under 1 MiB (a leak of 1 KiB a frame would show); one frame's image is "
-              f"{scene.WIDTH * scene.HEIGHT * 3 // 1024} KiB")
+              "size (`/proc/self/statm`) before, every tenth of the loop, and after (after "
+              "`gc.collect()`), and its peak (`ru_maxrss`); each image is dropped as the next "
+              "comes")
+        print("- target: nothing measurable; met = the resident size grew by under 128 KiB "
+              "over the loop's second half (a leak grows with the frames: 128 bytes a frame "
+              "would show), and under 1 MiB over the whole loop; `shadelab.render()` takes "
+              "fresh buffers each call, whose pages the allocator keeps or returns as it "
+              f"likes; one frame's image is {scene.WIDTH * scene.HEIGHT * 3 // 1024} KiB")
         print(f"- load average at start: {start_load}\n")
-        row("loop", "frames", "s", "RSS before KiB", "RSS after KiB", "growth KiB",
-            "growth bytes a frame", "peak growth KiB", "Python objects growth", "met")
+        row("loop", "frames", "s", "RSS before KiB", "growth KiB", "second half KiB",
+            "growth at each tenth KiB", "peak growth KiB", "Python objects", "met")
         rule(10)
         for r in (json.loads(line) for line in p.stdout.strip().splitlines()):
-            met = r["rss_growth_kib"] < 1024 and r["maxrss_growth_kib"] < 1024
+            met = "yes" if r["second_half_growth_kib"] < 128 else "**no**"
+            if r["rss_growth_kib"] >= 1024:
+                met += " (half); **no** (whole loop)"
             row(f"`{r['way']}`", r["frames"], r["seconds"], r["rss_before_kib"],
-                r["rss_after_kib"], f"{r['rss_growth_kib']:+d}",
-                f"{r['rss_growth_kib'] * 1024 / r['frames']:+.0f}",
-                f"{r['maxrss_growth_kib']:+d}", f"{r['gc_objects_growth']:+d}",
-                "yes" if met else "**no**")
+                f"{r['rss_growth_kib']:+d}", f"{r['second_half_growth_kib']:+d}",
+                " ".join(str(x) for x in r["rss_samples_kib"]), f"{r['maxrss_growth_kib']:+d}",
+                f"{r['gc_objects_growth']:+d}", met)
         print(f"\nLoad average at the end: {loadavg()}\n")
 
 

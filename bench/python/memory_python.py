@@ -29,19 +29,27 @@ def maxrss_kib():
 
 
 def measure(name, draw, frames, warmup):
+    """Resident size every tenth of the loop: a leak grows it steadily, while the allocator's
+    high-water mark settles early; the second half's growth tells them apart."""
     for _ in range(warmup):
         draw()
     gc.collect()
     rss0, max0, objects0 = rss_bytes(), maxrss_kib(), len(gc.get_objects())
+    samples = []
     start = time.perf_counter()
-    for _ in range(frames):
+    for i in range(frames):
         draw()
+        if (i + 1) % max(1, frames // 10) == 0:
+            samples.append(rss_bytes())
     seconds = time.perf_counter() - start
     gc.collect()
     rss1, max1, objects1 = rss_bytes(), maxrss_kib(), len(gc.get_objects())
+    half = samples[len(samples) // 2 - 1] if len(samples) >= 2 else rss0
     print(json.dumps(dict(way=name, frames=frames, warmup=warmup, seconds=round(seconds, 2),
                           rss_before_kib=rss0 // 1024, rss_after_kib=rss1 // 1024,
                           rss_growth_kib=(rss1 - rss0) // 1024,
+                          second_half_growth_kib=(rss1 - half) // 1024,
+                          rss_samples_kib=[(x - rss0) // 1024 for x in samples],
                           maxrss_before_kib=max0, maxrss_after_kib=max1,
                           maxrss_growth_kib=max1 - max0,
                           gc_objects_growth=objects1 - objects0)), flush=True)
