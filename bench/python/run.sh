@@ -50,7 +50,8 @@ Xvfb -displayfd 3 -screen 0 2560x1440x24 -nolisten tcp 3>"$tmp/display" 2>"$tmp/
 xvfb_pid=$!
 for _ in $(seq 100); do [ -s "$tmp/display" ] && break; sleep 0.05; done
 [ -s "$tmp/display" ] || { echo "run.sh: Xvfb did not start: $(cat "$tmp/xvfb.log")" >&2; exit 1; }
-export DISPLAY=":$(head -1 "$tmp/display")"
+DISPLAY=":$(head -1 "$tmp/display")"
+export DISPLAY
 
 # shellcheck disable=SC2086  # SHADELAB_BENCH_ARGS is a list of options
 "$python" bench/python/harness.py --shadelab "$shadelab" --pythonpath "$pythonpath" \
