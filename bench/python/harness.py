@@ -389,22 +389,27 @@ class Bench:
               "size (`/proc/self/statm`) before, every tenth of the loop, and after (after "
               "`gc.collect()`), and its peak (`ru_maxrss`); each image is dropped as the next "
               "comes")
-        print("- target: nothing measurable; met = the resident size grew by under 128 KiB "
-              "over the loop's second half (a leak grows with the frames: 128 bytes a frame "
-              "would show), and under 1 MiB over the whole loop; `shadelab.render()` takes "
-              "fresh buffers each call, whose pages the allocator keeps or returns as it "
-              f"likes; one frame's image is {scene.WIDTH * scene.HEIGHT * 3 // 1024} KiB")
+        print("- target: nothing measurable; met = the live heap grew by under 64 KiB (64 bytes "
+              "a frame) and the resident size by under 1 MiB over the loop. "
+              "`shadelab.render()` takes fresh buffers each call, whose pages the allocator "
+              "keeps or returns as it likes, so its resident size moves in steps that the live "
+              f"heap does not; one frame's image is {scene.WIDTH * scene.HEIGHT * 3 // 1024} KiB")
+        print("- live heap: the bytes malloc has handed out and not had back, over all of "
+              "glibc's arenas (`malloc_info`), after the loop less before: a leak in C++ shows "
+              "there even when the resident size hides it or a freed-but-kept page inflates it")
         print(f"- load average at start: {start_load}\n")
         row("loop", "frames", "s", "RSS before KiB", "growth KiB", "second half KiB",
-            "growth at each tenth KiB", "peak growth KiB", "Python objects", "met")
-        rule(10)
+            "growth at each tenth KiB", "peak growth KiB", "live heap growth bytes",
+            "Python objects", "met")
+        rule(11)
         for r in (json.loads(line) for line in p.stdout.strip().splitlines()):
-            met = "yes" if r["second_half_growth_kib"] < 128 else "**no**"
-            if r["rss_growth_kib"] >= 1024:
-                met += " (half); **no** (whole loop)"
+            live = r["live_heap_growth_bytes"]
+            met = ("yes" if r["rss_growth_kib"] < 1024 and (live is None or live < 64 * 1024)
+                   else "**no**")
             row(f"`{r['way']}`", r["frames"], r["seconds"], r["rss_before_kib"],
                 f"{r['rss_growth_kib']:+d}", f"{r['second_half_growth_kib']:+d}",
                 " ".join(str(x) for x in r["rss_samples_kib"]), f"{r['maxrss_growth_kib']:+d}",
+                "-" if r["live_heap_growth_bytes"] is None else f"{r['live_heap_growth_bytes']:+d}",
                 f"{r['gc_objects_growth']:+d}", met)
         print(f"\nLoad average at the end: {loadavg()}\n")
 
