@@ -28,6 +28,7 @@
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/render/data_outputs.h"
 #include "shadelab/render/renderer.h"
+#include "shadelab/scene/output_guard.h"
 #include "shadelab/scene/scene_schema.h"
 
 namespace shadelab {
@@ -46,40 +47,6 @@ using Clock = std::chrono::steady_clock;
 
 double millisecondsSince(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-// Refuses an output path (the image's or a data image's) that names one of the inputs or
-// another output: rendering over the mesh or scene file would destroy the user's data, and two
-// outputs in one file would leave only the last.
-void refuseOverwritingInputs(const RenderCommand& command) {
-    namespace fs = std::filesystem;
-    std::vector<std::string> inputs;
-    if (!command.scenePath.empty()) inputs.push_back(command.scenePath);
-    for (const SceneObject& object : command.scene.objects)
-        if (!isPrimitiveSpec(object.mesh)) inputs.push_back(object.mesh);
-    std::vector<std::pair<std::string, const char*>> outputs;  // path, what it is
-    if (command.outputPath != kStandardOutputPath) outputs.push_back({command.outputPath, "image"});
-    const Scene& scene = command.scene;
-    if (!scene.depthOutput.empty()) outputs.push_back({scene.depthOutput, "depth image"});
-    if (!scene.normalOutput.empty()) outputs.push_back({scene.normalOutput, "normal image"});
-    if (!scene.objectIdOutput.empty()) outputs.push_back({scene.objectIdOutput, "object-id image"});
-    std::error_code ec;
-    for (std::size_t i = 0; i < outputs.size(); ++i) {
-        const auto& [path, what] = outputs[i];
-        // A device or FIFO (/dev/null for each) is written in place and holds no file's data.
-        if (fs::exists(path, ec) && !fs::is_regular_file(path, ec)) continue;
-        for (std::size_t j = 0; j < i; ++j)
-            if (fs::path(path).lexically_normal() ==
-                    fs::path(outputs[j].first).lexically_normal() ||
-                fs::equivalent(path, outputs[j].first, ec))
-                throw Error(ErrorKind::Usage, path + ": the " + std::string(what) + " and the " +
-                                                  outputs[j].second + " would be the same file");
-        if (!fs::exists(path, ec)) continue;
-        for (const std::string& input : inputs)
-            if (fs::equivalent(path, input, ec))
-                throw Error(ErrorKind::Usage, path + ": refusing to write the " +
-                                                  std::string(what) + " over an input file");
-    }
 }
 
 void printStats(const RenderStats& s, double loadMs, double renderMs, double writeMs) {

@@ -13,10 +13,8 @@ from __future__ import annotations
 
 import os
 import warnings
-from typing import Any, List, Optional, Union
 
 from . import _options
-from ._image import Frame, Image, save_image
 from ._options import Light, Parameter
 from ._shadelab import (
     Error,
@@ -30,6 +28,26 @@ from ._shadelab import (
     load_mesh,
 )
 from . import _shadelab
+
+# NumPy is imported on first use, not by `import shadelab`: a batch job that writes its images
+# with render(..., output=) never pays for it. Image and Frame (which need it) are made on first
+# access (__getattr__); the extension creates no NumPy object until it returns an array.
+_LAZY = ("Frame", "Image")
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        from . import _image
+
+        value = getattr(_image, name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'shadelab' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY))
+
 
 __all__ = [
     "Error",
@@ -57,31 +75,57 @@ class MeshWarning(UserWarning):
     """What the CLI prints as "warning:" for a mesh (a reader's warning)."""
 
 
-def parameters() -> List[Parameter]:
+def parameters() -> list[Parameter]:
     """Every row of the parameter table: what the options, docstrings and stubs are made of."""
     return list(_options.PARAMETERS)
 
 
-MeshLike = Union[None, str, "os.PathLike[str]", Mesh, Scene]
+def save_image(array, path, *, format=None, jpeg_quality=None) -> None:
+    """Writes a uint8 (H, W, 3) or (H, W, 4) array (any strides) as an image file.
+
+    The format is the extension's (.png, .ppm, .jpg or .jpeg, matched case-insensitively) or
+    format= ("png", "ppm", "jpeg"); RGBA is PNG only; jpeg_quality is 1 to 100 (default 90).
+    Written as the CLI writes: atomically (a failed write leaves an earlier file intact).
+    Raises UsageError for a bad array or name, OutputError when the file cannot be written.
+    """
+    from ._image import save_array
+
+    save_array(array, path, format=format, jpeg_quality=jpeg_quality)
 
 
-def _render(renderer: Any, mesh: Any, options: dict) -> Union[Image, Frame]:
+def _render(renderer, mesh, options: dict, output):
     mesh_args, base = _options.mesh_args(mesh)
     args, wanted = _options.to_args(options)
+    if output is not None:
+        path = os.fspath(output)
+        if not isinstance(path, str):
+            raise UsageError(f"output: expected a str path, got {output!r}")
+        asked = [name for name, value in wanted.items() if value]
+        if asked:
+            raise UsageError(
+                f"{asked[0]}=True returns an array, and render(output=) returns none: give "
+                f"{asked[0]} a file path (as {asked[0]}=\"{asked[0]}.npy\") to write it too"
+            )
+        notes = renderer.write(args + mesh_args, base, path)
+        for note in notes:
+            warnings.warn(note, MeshWarning, stacklevel=3)
+        return None
     image, depth, normal, object_id, notes = renderer.render(
         args + mesh_args, base, wanted["depth"], wanted["normal"], wanted["object_id"]
     )
     for note in notes:
         warnings.warn(note, MeshWarning, stacklevel=3)
+    from ._image import Frame, Image
+
     image = image.view(Image)
     if any(wanted.values()):
         return Frame(image, depth, normal, object_id)
     return image
 
 
-def render(mesh: MeshLike = None, /, **options: Any) -> Union[Image, Frame]:
+def render(mesh: MeshLike = None, /, *, output: _Path | None = None, **options: Any):
     """Renders mesh (or the demo scene) with the options, as ``shadelab render`` does."""
-    return _render(_shadelab._Renderer(), mesh, options)
+    return _render(_shadelab._Renderer(), mesh, options, output)
 
 
 class Renderer:
@@ -96,9 +140,10 @@ class Renderer:
     def __init__(self) -> None:
         self._renderer = _shadelab._Renderer()
 
-    def render(self, mesh: MeshLike = None, /, **options: Any) -> Union[Image, Frame]:
+    def render(self, mesh: MeshLike = None, /, *, output: _Path | None = None,
+               **options: Any):
         """Renders mesh (or the demo scene) with the options, as shadelab.render does."""
-        return _render(self._renderer, mesh, options)
+        return _render(self._renderer, mesh, options, output)
 
     def forget(self) -> None:
         """Drops the kept meshes and buffers (after a mesh file changed within a second, say)."""
@@ -120,6 +165,10 @@ def _options_doc() -> str:
         "Raises UsageError for a bad option (its message is the CLI's), InputError for a bad",
         "file, LimitError for a request over a limit.",
         "",
+        "output: a path: writes the image there as `shadelab render -o` does (the same bytes;",
+        "format= and quality= apply; never over an input) and returns None, making no NumPy",
+        "array (nor importing NumPy).",
+        "",
         "Every option of `shadelab render` (the text form of the CLI is always accepted too):",
         "",
     ]
@@ -132,10 +181,9 @@ def _options_doc() -> str:
     return "\n".join(lines)
 
 
-for _public in (Image, Frame, Light, Parameter, save_image, MeshWarning):
+for _public in (Light, Parameter, save_image, MeshWarning):
     _public.__module__ = "shadelab"
 del _public
 
 render.__doc__ = (render.__doc__ or "") + "\n" + _options_doc()
 Renderer.render.__doc__ = (Renderer.render.__doc__ or "") + "\n" + _options_doc()
-

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from typing import Any, NamedTuple, Optional
+from typing import Any, NamedTuple, Optional  # this module imports NumPy: typing is cheap beside it
 
 import numpy as np
 
@@ -47,7 +47,7 @@ class Image(np.ndarray):
     def save(self, path: "str | os.PathLike[str]", *, format: Optional[str] = None,
              jpeg_quality: Optional[int] = None) -> None:
         """Writes the image (.png .ppm .jpg by extension, or format=), as save_image does."""
-        save_image(self, path, format=format, jpeg_quality=jpeg_quality)
+        save_array(self, path, format=format, jpeg_quality=jpeg_quality)
 
     def _repr_png_(self) -> Optional[bytes]:
         """The image as PNG bytes (the project's encoder), for Jupyter."""
@@ -57,7 +57,7 @@ class Image(np.ndarray):
 
         with tempfile.TemporaryDirectory(prefix="shadelab-") as folder:
             path = os.path.join(folder, "image.png")
-            save_image(self, path)
+            save_array(self, path)
             with open(path, "rb") as file:
                 return file.read()
 
@@ -77,15 +77,14 @@ class Frame(NamedTuple):
     object_id: Optional[np.ndarray] = None
 
 
-def save_image(array: Any, path: "str | os.PathLike[str]", *, format: Optional[str] = None,
+def save_array(array: Any, path: "str | os.PathLike[str]", *, format: Optional[str] = None,
                jpeg_quality: Optional[int] = None) -> None:
-    """Writes a uint8 (H, W, 3) or (H, W, 4) array (any strides) as an image file.
-
-    The format is the extension's (.png, .ppm, .jpg or .jpeg, matched case-insensitively) or
-    format= ("png", "ppm", "jpeg"); RGBA is PNG only; jpeg_quality is 1 to 100 (default 90).
-    Written as the CLI writes: atomically (a failed write leaves an earlier file intact).
-    Raises UsageError for a bad array or name, OutputError when the file cannot be written.
-    """
+    """shadelab.save_image (see there): defined here, where NumPy is imported."""
     if not isinstance(array, np.ndarray):
         array = np.asarray(array)
     _shadelab.save_image(array, os.fspath(path), format=format, jpeg_quality=jpeg_quality)
+
+
+for _public in (Image, Frame):
+    _public.__module__ = "shadelab"
+del _public

@@ -8,35 +8,55 @@ option gives the CLI's bytes and the CLI's messages.
 
 from __future__ import annotations
 
-import numbers
 import os
-from typing import Any, Dict, List, NamedTuple, Optional, Sequence, Tuple
 
 from . import _shadelab
 
+# No typing, numbers or collections here: `import shadelab` in a batch job pays for every module
+# it imports, and these are what it would cost most (the stubs carry the types).
 
-class Parameter(NamedTuple):
-    """One row of the parameter table (shadelab.parameters())."""
-
-    name: str  # the keyword argument (or, for a light's key, the key)
-    flag: str  # the CLI flag, "" for none
-    key: str  # the scene-file key
-    table: str  # the scene-file table ("" for the top level)
-    type: str  # number, whole_number, choice, on_off, colour, ..., light
-    hint: str  # what the CLI's text looks like ("R,G,B")
-    help: str
-    default: str  # as the CLI's text; "" for none
-    choices: Tuple[str, ...]
-    min: Optional[float]
-    max: Optional[float]
+_FIELDS = ("name", "flag", "key", "table", "type", "hint", "help", "default", "choices", "min",
+           "max")
 
 
-def _name_of(row: Dict[str, Any]) -> str:
+class Parameter(tuple):
+    """One row of the parameter table (shadelab.parameters()): a read-only record.
+
+    name: the keyword argument (or, for a light's key, the key); flag: the CLI flag, "" for
+    none; key and table: the scene file's key and table ("" for the top level); type: number,
+    whole_number, choice, on_off, colour, ..., light; hint: what the CLI's text looks like
+    ("R,G,B"); help; default: as the CLI's text ("" for none); choices; min and max (or None).
+    """
+
+    __slots__ = ()
+    _fields = _FIELDS
+
+    def __new__(cls, **fields):  # noqa: D102
+        return tuple.__new__(cls, tuple(fields[name] for name in _FIELDS))
+
+    def __repr__(self) -> str:
+        inner = ", ".join(f"{name}={value!r}" for name, value in zip(_FIELDS, self))
+        return f"Parameter({inner})"
+
+    def __getnewargs_ex__(self):  # noqa: D105  (pickle and copy)
+        return (), self._asdict()
+
+    def _asdict(self) -> dict:
+        """The record as a dict, as a namedtuple's _asdict gives it."""
+        return dict(zip(_FIELDS, self))
+
+
+for _index, _field in enumerate(_FIELDS):
+    setattr(Parameter, _field, property(lambda self, i=_index: tuple.__getitem__(self, i)))
+del _index, _field
+
+
+def _name_of(row: dict) -> str:
     flag = row["flag"]
     return flag[2:].replace("-", "_") if flag else row["key"]
 
 
-PARAMETERS: Tuple[Parameter, ...] = tuple(
+PARAMETERS = tuple(
     Parameter(
         name=_name_of(row),
         flag=row["flag"],
@@ -54,9 +74,9 @@ PARAMETERS: Tuple[Parameter, ...] = tuple(
 )
 
 # The keyword arguments: the rows with a flag, by Python name.
-OPTIONS: Dict[str, Parameter] = {p.name: p for p in PARAMETERS if p.flag}
+OPTIONS = {p.name: p for p in PARAMETERS if p.flag}
 # The [[light]] keys, for Light and light dicts.
-LIGHT_KEYS: Dict[str, Parameter] = {p.key: p for p in PARAMETERS if p.table == "light"}
+LIGHT_KEYS = {p.key: p for p in PARAMETERS if p.table == "light"}
 # The data images: True returns the array, a path writes the file as the CLI does.
 DATA_IMAGES = ("depth", "normal", "object_id")
 
@@ -69,7 +89,7 @@ class Light:
     """
 
     def __init__(self, **keys: Any) -> None:
-        self.keys: Dict[str, Any] = dict(keys)
+        self.keys = dict(keys)
 
     def __repr__(self) -> str:
         inner = ", ".join(f"{k}={v!r}" for k, v in self.keys.items())
@@ -90,15 +110,20 @@ def _usage(message: str) -> _shadelab.UsageError:
 def _number(name: str, value: Any, whole: bool = False) -> str:
     if isinstance(value, bool):
         raise _usage(f"{name}: expected a number, got {value!r}")
-    if isinstance(value, numbers.Integral):
+    if isinstance(value, int):
         return str(int(value))
-    if isinstance(value, numbers.Real):
-        number = float(value)
-        # A whole number given as a float (ssaa=2.0, size=(640.0, 480)) is that number.
-        if whole and number.is_integer():
-            return str(int(number))
-        return repr(number)
-    raise _usage(f"{name}: expected a number, got {value!r}")
+    if not isinstance(value, float):
+        import numbers  # only here: a NumPy scalar, say, rather than a plain int or float
+
+        if isinstance(value, numbers.Integral):
+            return str(int(value))
+        if not isinstance(value, numbers.Real):
+            raise _usage(f"{name}: expected a number, got {value!r}")
+    number = float(value)
+    # A whole number given as a float (ssaa=2.0, size=(640.0, 480)) is that number.
+    if whole and number.is_integer():
+        return str(int(number))
+    return repr(number)
 
 
 def _is_sequence(value: Any) -> bool:

@@ -156,13 +156,19 @@ def _options_signature(indent: str) -> List[str]:
 def generate() -> str:
     """The stub file's text."""
     lines = [_HEADER.rstrip("\n"), ""]
-    lines += ["def render(", "    mesh: _MeshLike = None,", "    /,"]
-    lines += _options_signature("    ")
-    lines += [") -> Union[Image, Frame]: ...", ""]
-    lines += ["class Renderer:", "    def __init__(self) -> None: ...", "    def render(",
-              "        self,", "        mesh: _MeshLike = None,", "        /,"]
-    lines += _options_signature("        ")
-    lines += ["    ) -> Union[Image, Frame]: ...", "    def forget(self) -> None: ..."]
+    # Two overloads each: without output= the image comes back, with it the file is written.
+    for output, result in (("output: None = None", "Union[Image, Frame]"), ("output: _Path", "None")):
+        lines += ["@overload", "def render(", "    mesh: _MeshLike = None,", "    /,",
+                  "    *,", f"    {output},"]
+        lines += _options_signature("    ")
+        lines += [f") -> {result}: ...", ""]
+    lines += ["class Renderer:", "    def __init__(self) -> None: ..."]
+    for output, result in (("output: None = None", "Union[Image, Frame]"), ("output: _Path", "None")):
+        lines += ["    @overload", "    def render(", "        self,", "        mesh: _MeshLike = None,",
+                  "        /,", "        *,", f"        {output},"]
+        lines += _options_signature("        ")
+        lines += [f"    ) -> {result}: ..."]
+    lines += ["    def forget(self) -> None: ..."]
     return "\n".join(lines) + "\n"
 
 

@@ -18,10 +18,12 @@
 #include "mesh_bindings.h"
 #include "shadelab/core/error.h"
 #include "shadelab/core/text_parse.h"
+#include "shadelab/image/image_file.h"
 #include "shadelab/mesh/mesh_contents.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/render/data_outputs.h"
 #include "shadelab/render/renderer.h"
+#include "shadelab/scene/output_guard.h"
 #include "shadelab/scene/parameter_table.h"
 #include "shadelab/scene/render_arguments.h"
 
@@ -59,18 +61,7 @@ public:
                      bool normal, bool objectId) {
         RenderBase start;
         MeshList given;
-        if (py::isinstance<PyMesh>(base)) {
-            const PyMesh& mesh = base.cast<const PyMesh&>();
-            start.meshName = mesh.source;
-            given = mesh.meshes;
-        } else if (py::isinstance<Scene>(base)) {
-            start.scene = &base.cast<const Scene&>();
-        } else if (!base.is_none()) {
-            throw Error(ErrorKind::Usage,
-                        "mesh: expected a path, a primitive spec, a "
-                        "shadelab.Mesh or a shadelab.Scene, got " +
-                            std::string(py::str(base.get_type())));
-        }
+        startOf(base, start, given);
         const bool wantData = depth || normal || objectId;
         std::unique_ptr<Image> image = pool_->take();
         DataImages data;
@@ -96,6 +87,37 @@ public:
         return py::make_tuple(imageArray(std::move(image), pool_), a[0], a[1], a[2], warnings);
     }
 
+    // Renders args over base as render() does and writes the image to output as `shadelab
+    // render -o output` does (the same checks first, the same format and quality options, the
+    // same encoder), with the data images given as paths. Creates no NumPy object, so that a
+    // batch job need not import NumPy. Returns the mesh readers' warnings.
+    std::vector<std::string> write(const std::vector<std::string>& args, const py::object& base,
+                                   const std::string& output) {
+        RenderBase start;
+        MeshList given;
+        startOf(base, start, given);
+        std::vector<std::string> warnings;
+        py::gil_scoped_release release;
+        std::lock_guard lock(mutex_);
+        RenderCommand command = parseRenderArgs(args, RenderCommandKind::Library, start);
+        command.outputPath = output;
+        // In the CLI's order: nothing is read or rendered for a path that would be refused.
+        refuseOverwritingInputs(command);
+        const RenderOptions& options = command.scene.options;
+        const ImageFormat format = imageFormatForPath(output, options.format);
+        if (options.backgroundAlpha < 1.0f) refuseAlphaUnlessPng(output, format);
+        const DataOutputs files = dataOutputsOf(command.scene);
+        MeshList meshes = given ? given : meshesOf(command.scene, warnings);
+        lastMeshes_ = meshes;
+        std::unique_ptr<Image> image = pool_->take();
+        DataImages data;
+        renderer_.render(command.scene, *meshes, *image, nullptr, files.any() ? &data : nullptr);
+        writeImage(*image, output, format, options.jpegQuality);
+        writeDataOutputs(files, data);
+        pool_->give(std::move(image));
+        return warnings;
+    }
+
     void forget() {
         py::gil_scoped_release release;
         std::lock_guard lock(mutex_);
@@ -105,6 +127,23 @@ public:
     }
 
 private:
+    // What base (None, a Mesh or a Scene) gives parseRenderArgs to start from, and the Mesh's
+    // meshes (a Mesh is rendered as it is, not read again).
+    static void startOf(const py::object& base, RenderBase& start, MeshList& given) {
+        if (py::isinstance<PyMesh>(base)) {
+            const PyMesh& mesh = base.cast<const PyMesh&>();
+            start.meshName = mesh.source;
+            given = mesh.meshes;
+        } else if (py::isinstance<Scene>(base)) {
+            start.scene = &base.cast<const Scene&>();
+        } else if (!base.is_none()) {
+            throw Error(ErrorKind::Usage,
+                        "mesh: expected a path, a primitive spec, a "
+                        "shadelab.Mesh or a shadelab.Scene, got " +
+                            std::string(py::str(base.get_type())));
+        }
+    }
+
     // The meshes of the scene's objects, from the cache when the files are unchanged. Warnings
     // are returned for a mesh read now (a cached one warned when it was read).
     MeshList meshesOf(const Scene& scene, std::vector<std::string>& warnings) {
@@ -199,6 +238,7 @@ void bindRender(py::module_& module) {
         .def(py::init<>())
         .def("render", &PyRenderer::render, py::arg("args"), py::arg("base") = py::none(),
              py::arg("depth") = false, py::arg("normal") = false, py::arg("object_id") = false)
+        .def("write", &PyRenderer::write, py::arg("args"), py::arg("base"), py::arg("output"))
         .def("forget", &PyRenderer::forget);
     module.def("_parameter_rows", &parameterRows, "The parameter table's rows, as dicts.");
     module.def(

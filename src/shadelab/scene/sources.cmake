@@ -4,6 +4,7 @@ list(APPEND SHADELAB_SOURCES
   src/shadelab/scene/demo_scene.cpp
   src/shadelab/scene/framing.cpp
   src/shadelab/scene/light_settings.cpp
+  src/shadelab/scene/output_guard.cpp
   src/shadelab/scene/parameter_docs.cpp
   src/shadelab/scene/parameter_table.cpp
   src/shadelab/scene/parameter_value.cpp
