@@ -105,6 +105,9 @@ class Bench:
         self.images = a.images or os.path.join(self.tmp, "images")
         os.makedirs(self.images, exist_ok=True)
         env = dict(os.environ)
+        # Python's default: the package's bytecode is cached (as pip install does) rather than
+        # compiled again by every timed process.
+        env.pop("PYTHONDONTWRITEBYTECODE", None)
         extra = env.get("PYTHONPATH")
         env["PYTHONPATH"] = a.pythonpath + (":" + extra if extra else "")
         self.env_x = env  # with DISPLAY (the harness's Xvfb)
@@ -145,6 +148,9 @@ class Bench:
         jobs = [
             ("shadelab-python", "Shadelab from Python: `import shadelab`, `load_mesh`, `render`, "
              "`save_image`", job("job_shadelab.py"), self.env_nox),
+            ("shadelab-file", "Shadelab from Python, `render(..., output=)` (no NumPy): "
+             "`import shadelab`, `load_mesh`, `render(mesh, output=out.png, ...)`",
+             job("job_shadelab_file.py"), self.env_nox),
             ("shadelab-cli", "Shadelab's CLI: `shadelab render bunny.obj ... -o out.png`",
              self.cli_render, self.env_nox),
             ("moderngl", f"moderngl {v['moderngl']}, hand-written Phong shader, llvmpipe, "
@@ -155,7 +161,8 @@ class Bench:
             ("open3d", f"Open3D {v['open3d']}, hidden Visualizer window under Xvfb, "
              "capture_screen_float_buffer", job("job_open3d.py"), self.env_x),
         ]
-        return [j for j in jobs if self.python_ok or j[0] != "shadelab-python"]
+        return [j for j in jobs if self.python_ok or not j[0].startswith("shadelab-")
+                or j[0] == "shadelab-cli"]
 
     def header(self):
         a = self.a
@@ -303,14 +310,16 @@ class Bench:
             frames[key] = scene.median(meds)
             log(f"  frames {key}: {meds}")
         # Where the Python job's time goes: its steps timed inside the process.
-        phases = {}
+        phases, file_phases = {}, {}
         if self.python_ok:
             for _ in range(a.repeats):
-                res = self.json_line([self.py, os.path.join(HERE, "job_shadelab.py"),
-                                      os.path.join(self.tmp, "phases.png"), "--phases"],
-                                     self.env_nox)
-                for k, v in res.items():
-                    phases.setdefault(k, []).append(v)
+                for name, into in (("job_shadelab.py", phases),
+                                   ("job_shadelab_file.py", file_phases)):
+                    res = self.json_line([self.py, os.path.join(HERE, name),
+                                          os.path.join(self.tmp, "phases.png"), "--phases"],
+                                         self.env_nox)
+                    for k, v in res.items():
+                        into.setdefault(k, []).append(v)
         # Open3D's renderer meant for headless use: does it start?
         off = self.run([self.py, os.path.join(HERE, "job_open3d_offscreen.py"),
                         os.path.join(self.images, "open3d-offscreen.png")], self.env_nox,
@@ -325,6 +334,11 @@ class Bench:
         print(f"- frame ms: in-process, the median over {a.competitor_rounds} processes of each "
               f"one's median of {a.competitor_frames} frames after 3 warm-up frames, drawing and "
               "reading the pixels back into memory (Shadelab's are section 1's)")
+        print("- Python's bytecode cache on (PYTHONDONTWRITEBYTECODE is removed from the jobs' "
+              "environment), as after `pip install`; the untimed first run writes it")
+        print("- target: issue 21's whole process under 150 ms, for both Shadelab-from-Python "
+              "rows: the NumPy one (render returns an array, save_image writes it) is the figure "
+              "for array users, the `output=` one for batch jobs that only write files")
         print("- coverage: the share of the saved image's pixels that are not black (the "
               "background); under 1% is marked blank (a failed render)")
         print(f"- load average at start: {start_load}\n")
@@ -335,7 +349,7 @@ class Bench:
         for key, label, _, _ in jobs:
             m = scene.median(times[key])
             target = met = "-"
-            if key == "shadelab-python":
+            if key in ("shadelab-python", "shadelab-file"):
                 target, met = "< 150 ms", "yes" if m < 150 else "**no**"
             row(label, fmt(m), spread(times[key]), f"{m / ref:.1f}x" if ref else "-",
                 fmt(frames[key]) if frames.get(key) else "-", coverage.get(key, "?"), target, met)
@@ -352,6 +366,13 @@ class Bench:
                   f"ms): {steps}; the interpreter's start and exit, the rest: about {fmt(rest)}. "
                   f"Shadelab's job less `import numpy`'s process: "
                   f"{fmt(ref - scene.median(times['numpy']))} ms.\n")
+        if file_phases:
+            steps = ", ".join(f"{k} {fmt(scene.median(v))}" for k, v in file_phases.items())
+            rest = scene.median(times["shadelab-file"]) - sum(
+                scene.median(v) for v in file_phases.values())
+            print(f"The `output=` job's steps (medians of {a.repeats} more runs, ms): {steps}; "
+                  f"the interpreter's start and exit, the rest: about {fmt(rest)}. It imports no "
+                  "NumPy (the job exits with an error if `numpy` is in `sys.modules`).\n")
         if off.returncode:
             print(f"Open3D's OffscreenRenderer without an X server does not start (exit status "
                   f"{off.returncode}): `{off_lines[-1] if off_lines else '?'}`\n")
@@ -362,6 +383,11 @@ class Bench:
                 with open(images["shadelab-cli"], "rb") as f2:
                     same = f1.read() == f2.read()
             print(f"The Python job's PNG and the CLI's are "
+                  f"{'the same bytes' if same else '**different bytes**'}.\n")
+            with open(images["shadelab-file"], "rb") as f1:
+                with open(images["shadelab-cli"], "rb") as f2:
+                    same = f1.read() == f2.read()
+            print(f"The `output=` job's PNG and the CLI's are "
                   f"{'the same bytes' if same else '**different bytes**'}.\n")
         print("What each draws: moderngl the same equation and coefficients as Shadelab; VTK "
               "Shadelab's coefficients with VTK's other defaults (8 samples of multisampling "
