@@ -5,8 +5,9 @@
     image.save("sphere.png")
 
 render() takes every option of ``shadelab render`` as a keyword argument (see
-help(shadelab.render)) and returns the image as a NumPy array; Renderer keeps its buffers
-between frames for loops and sweeps.
+help(shadelab.render)) and returns the image as a NumPy array, or with output="x.png" writes
+it as the CLI does without making one (`import shadelab` imports NumPy only when it is needed);
+Renderer keeps its buffers between frames for loops and sweeps.
 """
 
 from __future__ import annotations
