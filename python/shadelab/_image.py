@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from typing import Any, NamedTuple, Optional  # this module imports NumPy: typing is cheap beside it
+from collections import namedtuple  # NumPy imports collections anyway; typing it does not
 
 import numpy as np
 
@@ -62,7 +62,8 @@ class Image(np.ndarray):
                 return file.read()
 
 
-class Frame(NamedTuple):
+class Frame(namedtuple("Frame", ("image", "depth", "normal", "object_id"),
+                       defaults=(None, None, None))):
     """An image with the data images asked for (depth=True, normal=True, object_id=True).
 
     depth: float32 (H, W), planar eye-space depth, +inf for the background.
@@ -71,10 +72,7 @@ class Frame(NamedTuple):
     The ones not asked for are None.
     """
 
-    image: Image
-    depth: Optional[np.ndarray] = None
-    normal: Optional[np.ndarray] = None
-    object_id: Optional[np.ndarray] = None
+    __slots__ = ()
 
 
 def save_array(array: Any, path: "str | os.PathLike[str]", *, format: Optional[str] = None,
