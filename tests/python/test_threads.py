@@ -1,0 +1,169 @@
+"""The GIL is released while rendering and loading, and threads never corrupt a frame.
+
+A Python thread that counts and notes the time every thousand counts shows whether it ran while
+the main thread was inside a render: with the GIL held it could not run at all between the call's
+start and end, so its notes would leave a gap as long as the render.
+"""
+
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import shadelab
+from conftest import BUNNY, MESHES, write_grid_stl
+
+
+class Counter:
+    """A thread counting as fast as Python can, noting the time every 1,000 counts."""
+
+    def __init__(self):
+        self.count = 0
+        self.stamps = []
+        self._stop = False
+        self._started = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    def _run(self):
+        self._started.set()
+        while not self._stop:
+            self.count += 1
+            if self.count % 1000 == 0:
+                self.stamps.append(time.monotonic())
+
+    def __enter__(self):
+        self._thread.start()
+        self._started.wait()
+        time.sleep(0.01)
+        return self
+
+    def __exit__(self, *exc):
+        self._stop = True
+        self._thread.join()
+
+    def progress_during(self, start, end):
+        """(counts noted between start and end, longest stretch without a note there, seconds)."""
+        inside = [t for t in self.stamps if start <= t <= end]
+        edges = [start, *inside, end]
+        return 1000 * len(inside), max(b - a for a, b in zip(edges, edges[1:]))
+
+
+def timed(call):
+    start = time.monotonic()
+    result = call()
+    return result, start, time.monotonic()
+
+
+def test_another_thread_counts_during_a_long_render():
+    renderer = shadelab.Renderer()
+    mesh = shadelab.load_mesh(str(BUNNY))
+    # One render thread, so that the counter has the other core.
+    options = dict(size=(1920, 1080), ssaa=3, threads=1)
+    with Counter() as counter:
+        image, start, end = timed(lambda: renderer.render(mesh, **options))
+    assert image.shape == (1080, 1920, 3)
+    counts, longest_gap = counter.progress_during(start, end)
+    took = end - start
+    assert took > 0.1, "the render is too short to tell"
+    # Held, the GIL would leave one gap as long as the render.
+    assert counts > 10_000, (counts, took)
+    assert longest_gap < 0.5 * took, (longest_gap, took)
+
+
+def test_another_thread_counts_during_the_module_level_render():
+    with Counter() as counter:
+        _, start, end = timed(lambda: shadelab.render(str(BUNNY), size=(1920, 1080), ssaa=2,
+                                                      threads=1))
+    counts, longest_gap = counter.progress_during(start, end)
+    assert counts > 10_000 and longest_gap < 0.5 * (end - start), (counts, longest_gap)
+
+
+def test_another_thread_counts_while_a_mesh_loads(tmp_path):
+    path = tmp_path / "grid.stl"
+    write_grid_stl(path, 400)  # 320,000 triangles: a read long enough to tell
+    with Counter() as counter:
+        mesh, start, end = timed(lambda: shadelab.load_mesh(str(path)))
+    assert len(mesh) == 320_000
+    counts, longest_gap = counter.progress_during(start, end)
+    assert counts > 0 and longest_gap < 0.5 * (end - start), (counts, longest_gap, end - start)
+
+
+# Different parameters per thread, so that a mix-up of state between calls shows in the pixels.
+JOBS = [
+    dict(size=(96, 72), shading="flat", shininess=4, color=(1, 0.2, 0.2)),
+    dict(size=(80, 60), shading="phong", shininess=90, specular="blinn", ks=0.9),
+    dict(size=(96, 72), shading="gouraud", two_sided=True, azimuth=60, ssaa=2),
+    dict(size=(64, 64), shading="phong", light={"position": (0, 3, 1), "diffuse": (0, 0, 1)},
+         terms=["diffuse", "specular"]),
+]
+
+
+def lone(mesh, options):
+    return np.array(shadelab.render(mesh, **options))
+
+
+def run_threads(target, n):
+    errors = []
+
+    def guarded(i):
+        try:
+            target(i)
+        except BaseException as e:  # noqa: BLE001 - reported in the main thread
+            errors.append(e)
+
+    threads = [threading.Thread(target=guarded, args=(i,)) for i in range(n)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    if errors:
+        raise errors[0]
+
+
+@pytest.mark.parametrize("mesh", [MESHES[0], str(BUNNY)])
+def test_two_threads_sharing_one_renderer_get_the_lone_images(mesh):
+    expected = [lone(mesh, JOBS[i]) for i in range(2)]
+    renderer = shadelab.Renderer()
+    results = {0: [], 1: []}
+
+    def work(i):
+        for _ in range(15):
+            results[i].append(np.array(renderer.render(mesh, **JOBS[i])))
+
+    run_threads(work, 2)
+    for i in range(2):
+        for got in results[i]:
+            np.testing.assert_array_equal(got, expected[i])
+
+
+def test_many_threads_with_their_own_renderers_get_the_lone_images():
+    meshes = [MESHES[i % len(MESHES)] for i in range(len(JOBS))]
+    expected = [lone(meshes[i], JOBS[i]) for i in range(len(JOBS))]
+    results = [[] for _ in JOBS]
+
+    def work(i):
+        renderer = shadelab.Renderer()
+        for _ in range(8):
+            results[i].append(np.array(renderer.render(meshes[i], **JOBS[i])))
+
+    run_threads(work, len(JOBS))
+    for i, images in enumerate(results):
+        assert len(images) == 8
+        for got in images:
+            np.testing.assert_array_equal(got, expected[i])
+
+
+def test_images_kept_across_threads_stay_as_rendered():
+    # The Renderer's pool must not hand out a buffer that a live image still uses.
+    renderer = shadelab.Renderer()
+    kept = []
+
+    def work(i):
+        for _ in range(6):
+            kept.append((i, renderer.render("torus:1:0.3", **JOBS[i])))
+
+    run_threads(work, 4)
+    expected = [lone("torus:1:0.3", job) for job in JOBS]
+    for i, image in kept:
+        np.testing.assert_array_equal(np.asarray(image), expected[i])
