@@ -87,13 +87,17 @@ def _usage(message: str) -> _shadelab.UsageError:
     return _shadelab.UsageError(message)
 
 
-def _number(name: str, value: Any) -> str:
+def _number(name: str, value: Any, whole: bool = False) -> str:
     if isinstance(value, bool):
         raise _usage(f"{name}: expected a number, got {value!r}")
     if isinstance(value, numbers.Integral):
         return str(int(value))
     if isinstance(value, numbers.Real):
-        return repr(float(value))
+        number = float(value)
+        # A whole number given as a float (ssaa=2.0, size=(640.0, 480)) is that number.
+        if whole and number.is_integer():
+            return str(int(number))
+        return repr(number)
     raise _usage(f"{name}: expected a number, got {value!r}")
 
 
@@ -123,7 +127,7 @@ def _text(name: str, kind: str, value: Any) -> str:
         if _is_sequence(value):
             items = list(value)
             if len(items) == 2:
-                return f"{_number(name, items[0])}x{_number(name, items[1])}"
+                return f"{_number(name, items[0], True)}x{_number(name, items[1], True)}"
         raise _usage(f"{name}: expected (width, height) or 'WxH', got {value!r}")
     if kind == "terms":
         if _is_sequence(value) and all(isinstance(t, str) for t in value):
@@ -131,7 +135,7 @@ def _text(name: str, kind: str, value: Any) -> str:
         raise _usage(f"{name}: expected a list of term names, got {value!r}")
     if _is_sequence(value):
         return ",".join(_number(name, item) for item in value)
-    return _number(name, value)
+    return _number(name, value, kind == "whole_number")
 
 
 def _light_text(light: Any) -> str:
@@ -172,6 +176,9 @@ def to_args(options: Dict[str, Any]) -> Tuple[List[str], Dict[str, bool]]:
     for name, value in options.items():
         row = OPTIONS.get(name)
         if row is None:
+            if name == "mesh":
+                raise _usage("unknown option 'mesh' (the mesh is the first argument: "
+                             "render(mesh, **options))")
             raise unknown_option(name)
         if value is None:
             continue  # the default, as if not given
@@ -230,4 +237,6 @@ def value_form(p: Parameter) -> str:
         form = forms.get(p.type, p.type)
     if p.name in DATA_IMAGES:
         form = "True (return the array) or " + form
-    return f"{form}, or the text {p.hint}" if p.hint and p.type not in ("choice",) else form
+    if not p.hint or p.type in ("choice", "path"):
+        return form
+    return f"{form}, or the text {p.hint}"

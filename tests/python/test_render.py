@@ -2,6 +2,7 @@
 same encoder, is the same file."""
 
 import os
+import pydoc
 import subprocess
 
 import numpy as np
@@ -40,7 +41,7 @@ def test_no_mesh_renders_the_demo_scene_as_the_cli(tmp_path):
         ("torus:1:0.3", dict(shading="flat", ks=0.8, shininess=64.0, color=(0.8, 0.2, 0.2)),
          ["--shading", "flat", "--ks", "0.8", "--shininess", "64", "--color", "0.8,0.2,0.2"]),
         ("cube", dict(eye=(2, 1.5, 3), target="0,0,0", two_sided=False, size="200x150",
-                      specular="blinn", ssaa=2),
+                      specular="blinn", ssaa=2.0),
          ["--eye", "2,1.5,3", "--target", "0,0,0", "--two-sided", "off", "--size", "200x150",
           "--specular", "blinn", "--ssaa", "2"]),
         ("sphere:8:16", dict(light=[{"position": (1, 2, 3), "diffuse": (1, 0, 0)},
@@ -80,6 +81,17 @@ def test_a_scene_file_as_mesh_is_the_cli_scene(tmp_path):
     assert python_png(tmp_path, image) == cli_png(tmp_path, "--scene", toml, "--size", "120x90")
 
 
+def test_save_image_takes_any_strides(tmp_path):
+    image = shadelab.render("torus:1:0.3", size=(64, 48))
+    flipped = image[::-1, ::2]
+    shadelab.save_image(flipped, tmp_path / "f.png")
+    shadelab.save_image(np.ascontiguousarray(flipped), tmp_path / "c.png")
+    assert (tmp_path / "f.png").read_bytes() == (tmp_path / "c.png").read_bytes()
+    fortran = np.asfortranarray(image)
+    shadelab.save_image(fortran, tmp_path / "fortran.png")
+    assert (tmp_path / "fortran.png").read_bytes() == python_png(tmp_path, image)
+
+
 def test_repr_png_is_a_png_of_the_same_pixels(tmp_path):
     image = shadelab.render("sphere:8:16", size=(40, 30))
     data = image._repr_png_()
@@ -91,9 +103,13 @@ def test_repr_png_is_a_png_of_the_same_pixels(tmp_path):
     assert isinstance(image.mean(), float)
 
 
-def test_help_lists_every_option():
-    doc = shadelab.render.__doc__
-    for p in shadelab.parameters():
-        if p.flag:
-            assert f"{p.name} [{p.flag}]" in doc
-            assert p.help in doc
+def test_help_lists_every_option_with_its_default_and_help():
+    for function in (shadelab.render, shadelab.Renderer.render):
+        text = pydoc.render_doc(function, renderer=pydoc.plaintext)
+        for p in shadelab.parameters():
+            if p.flag:
+                default = f" (default {p.default})" if p.default else ""
+                assert f"{p.name} [{p.flag}]: " in text and f"{default}\n" in text
+                assert p.help in text
+    assert "shading [--shading]: flat|gouraud|phong (default phong)" in pydoc.render_doc(
+        shadelab.render, renderer=pydoc.plaintext)
