@@ -163,6 +163,8 @@ def _cli_args(mesh, companions, flag, text):
     return args
 
 
+SHARED = shadelab.Renderer() if hasattr(shadelab, "Renderer") else None
+
 # The CLI's image without the row's option, by argument list (shared by the rows).
 _WITHOUT = {}
 
@@ -177,15 +179,17 @@ def _compare(cli_render, save_bytes, mesh, row, text, natural):
         _WITHOUT[base] = cli_render(list(base))[1]
     without = _WITHOUT[base]
     name = _name(row)
-    for form, value in (("text", text), ("python", natural)):
+    # The text form through shadelab.render, the Python value through one Renderer that the
+    # whole walk shares: a setting left over from an earlier call would show in its bytes.
+    for render, value in ((shadelab.render, text), (SHARED.render, natural)):
         kwargs = dict(companions, **{name: value})
-        where = f"render({mesh!r}, {kwargs!r})"
+        where = f"{render.__qualname__}({mesh!r}, {kwargs!r})"
         if run.code != 0:
             with pytest.raises(shadelab.Error) as caught:
-                shadelab.render(mesh, **kwargs)
+                render(mesh, **kwargs)
             assert str(caught.value) == cli_error_message(run.stderr), where
             continue
-        image = shadelab.render(mesh, **kwargs)
+        image = render(mesh, **kwargs)
         assert isinstance(image, np.ndarray) and image.dtype == np.uint8, where
         assert save_bytes(image) == expected, f"{where} differs from the CLI's image"
     return None if run.code != 0 else expected != without
@@ -313,6 +317,14 @@ def test_data_image_paths(suffix, tmp_path, cli_render):
     assert isinstance(image, np.ndarray) and image.shape == (SIZE[1], SIZE[0], 3)
     for key in cli_files:
         assert py_files[key].read_bytes() == cli_files[key].read_bytes(), key
+
+
+def test_format_and_quality_change_nothing_in_the_array():
+    # docs/python.md: they are how the CLI writes its file; save_image takes them instead.
+    plain = shadelab.render("sphere:12:24", size=SIZE)
+    for options in (dict(format="jpeg"), dict(quality=10), dict(format="ppm", quality=100)):
+        np.testing.assert_array_equal(shadelab.render("sphere:12:24", size=SIZE, **options),
+                                      plain)
 
 
 @pytest.mark.parametrize("fmt,suffix", [("png", ".png"), ("ppm", ".ppm"), ("jpeg", ".jpg")])

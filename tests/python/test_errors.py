@@ -63,6 +63,57 @@ def test_missing_mesh_is_an_input_error_naming_the_file(tmp_path):
         shadelab.render(str(tmp_path / "no_such_scene.toml"))
 
 
+def test_missing_mesh_of_a_scene_names_the_scene_file_and_line(tmp_path):
+    scene = tmp_path / "s.toml"
+    scene.write_text('[output]\nsize = [8, 8]\n[[object]]\nmesh = "gone.obj"\n')
+    run = run_cli("render", "--scene", scene, "-o", tmp_path / "cli.png")
+    assert run.code == 3, run
+    with pytest.raises(shadelab.InputError) as caught:
+        shadelab.render(str(scene))
+    error = caught.value
+    assert str(error) == cli_error_message(run.stderr)
+    assert str(error).startswith(f"{scene}:4:8: mesh: {tmp_path / 'gone.obj'}: cannot open")
+    # A Scene loaded first fails the same way when it is rendered.
+    with pytest.raises(shadelab.InputError) as caught:
+        shadelab.render(shadelab.Scene.load(str(scene)))
+    assert str(caught.value) == str(error)
+
+
+def test_unwritable_data_image_is_an_output_error(tmp_path):
+    for key in ("depth", "normal", "object_id"):
+        path = tmp_path / "no" / f"{key}.npy"
+        error = same_error_as_cli(tmp_path, "cube", ["--size", "8x8",
+                                                     "--" + key.replace("_", "-"), path],
+                                  size=(8, 8), **{key: str(path)})
+        assert isinstance(error, shadelab.OutputError) and isinstance(error, OSError)
+        assert str(path) in str(error)
+
+
+@pytest.mark.parametrize("spec", ["sphere:0:0", "sphere:99999999:9", "cube:x", "plane:0",
+                                  "sphere:3:3:3", "teapot:3", ""])
+def test_bad_primitive_spec_or_empty_mesh_as_on_the_cli(spec, tmp_path):
+    same_error_as_cli(tmp_path, spec, ["--size", "8x8"], size=(8, 8))
+
+
+@pytest.mark.parametrize("mesh", [3, 2.5, True, b"cube", object(), np.zeros(3), ["cube"],
+                                  {"mesh": "cube"}], ids=repr)
+def test_a_mesh_of_another_type_is_a_usage_error(mesh):
+    for render in (shadelab.render, shadelab.Renderer().render):
+        with pytest.raises(shadelab.UsageError, match="mesh"):
+            render(mesh, size=(8, 8))
+    if not isinstance(mesh, bytes):  # load_mesh takes a bytes path, as open() does
+        with pytest.raises((shadelab.UsageError, TypeError)):
+            shadelab.load_mesh(mesh)
+
+
+@pytest.mark.xfail(strict=True, reason="py-core: a mesh path with a NUL is an InputError with an "
+                   "empty message (the path is cut at the NUL); Python's open() calls it a "
+                   "ValueError")
+def test_a_path_with_a_nul_is_a_usage_error():
+    with pytest.raises(shadelab.UsageError, match="mesh"):
+        shadelab.render("cube\0.obj", size=(8, 8))
+
+
 def test_broken_obj_names_the_file_and_line(tmp_path):
     mesh = tmp_path / "broken.obj"
     mesh.write_text("v 0 0 0\nv 1 0 0\nf 1 2 7\n")
@@ -232,9 +283,8 @@ def test_save_image_refuses_bad_arrays(tmp_path):
     assert not os.path.exists(out)
 
 
-@pytest.mark.xfail(strict=True, reason="py-core: save_image of a 0-row array is a LimitError; "
-                   "the CLI calls a side of 0 a usage error (--size 0x10), over 16384 a limit")
 def test_save_image_of_an_empty_array_is_a_usage_error(tmp_path):
+    # As the CLI calls a side of 0 a usage error (--size 0x10), and one over 16384 a limit.
     for empty in (np.zeros((0, 5, 3), np.uint8), np.zeros((4, 0, 3), np.uint8)):
         with pytest.raises(shadelab.UsageError):
             shadelab.save_image(empty, str(tmp_path / "a.png"))
