@@ -11,12 +11,13 @@ the table cannot slip past.
 """
 
 import math
+import re
 
 import numpy as np
 import pytest
 
 import shadelab
-from conftest import ASSIMP_MODELS, DATA_DIR, GALLERY_DIR, MESHES, cli_error_message
+from conftest import ASSIMP_MODELS, DATA_DIR, GALLERY_DIR, MESHES, cli_error_message, run_cli
 
 SIZE = (64, 48)
 SIZE_TEXT = "64x48"
@@ -218,6 +219,24 @@ def test_the_walk_covers_every_flag():
     assert listed <= {r.flag for r in ROWS}, "a listed flag is no longer in the table"
 
 
+# The options of `shadelab render` that are the command's own, not scene parameters.
+COMMAND_OPTIONS = {"--scene", "--output", "--stats", "--show-tjunctions", "--frames"}
+
+
+def test_every_option_of_the_cli_is_a_keyword():
+    # What `shadelab render --help` lists, less the command's own options, is the table's flags.
+    run = run_cli("render", "--help")
+    assert run.code == 0, run.stderr
+    listed = set(re.findall(r"^\s+(?:-o, )?(--[a-z][a-z-]*)", run.stdout.decode(), re.M))
+    assert COMMAND_OPTIONS <= listed
+    assert listed - COMMAND_OPTIONS == {r.flag for r in ROWS}
+    # And every one is a keyword that render takes (an unknown one says "unknown option").
+    for row in ROWS:
+        with pytest.raises(shadelab.Error) as caught:
+            shadelab.render("cube", **{_name(row): "\x01not a value"})
+        assert "unknown option" not in str(caught.value), row.flag
+
+
 def test_several_lights_in_order(cli_render, save_bytes):
     texts = ["position=1,2,3 diffuse=1,0,0", "type=directional direction=-1,0,-1 diffuse=0,0,1"]
     run, expected = cli_render(["torus:1:0.3", "--size", SIZE_TEXT,
@@ -265,12 +284,24 @@ def test_scene_files_with_and_without_options(scene, cli_render, save_bytes):
     assert save_bytes(image) == expected
 
 
-def test_a_scene_object_takes_options_like_flags(cli_render, save_bytes):
-    scene_path = SCENES[0]
+@pytest.mark.parametrize("scene_path", SCENES, ids=[s.stem for s in SCENES])
+def test_a_scene_object_takes_options_like_flags(scene_path, cli_render, save_bytes, tmp_path,
+                                                  monkeypatch):
+    # From another folder: the scene's relative mesh paths are the scene file's, not the cwd's.
+    monkeypatch.chdir(tmp_path)
     scene = shadelab.Scene.load(str(scene_path))
     run, expected = cli_render(["--scene", scene_path, "--size", SIZE_TEXT, "--ks", "0.9"])
     assert run.code == 0, run.stderr
     assert save_bytes(shadelab.render(scene, size=SIZE, ks=0.9)) == expected
+    # The same Scene again (the options did not change it), and written out then read by the CLI.
+    run, expected = cli_render(["--scene", scene_path, "--size", SIZE_TEXT])
+    assert save_bytes(shadelab.render(scene, size=SIZE)) == expected
+    (tmp_path / "elsewhere").mkdir()
+    saved = tmp_path / "elsewhere" / "saved.toml"
+    scene.save(str(saved))
+    run, again = cli_render(["--scene", saved, "--size", SIZE_TEXT])
+    assert run.code == 0, run.stderr
+    assert again == expected
 
 
 def test_mesh_warnings_are_the_clis(cli_render, save_bytes):

@@ -204,6 +204,26 @@ def test_bad_value_is_a_usage_error_with_the_clis_message(flag, text, tmp_path):
     assert isinstance(error, shadelab.UsageError) and isinstance(error, ValueError)
 
 
+# A malformed text for each type of row, so that every flag's refusal is compared.
+BAD_TEXT_OF_TYPE = {
+    "number": "x1", "whole_number": "1.5", "choice": "nope", "on_off": "maybe",
+    "colour": "1,2", "colour_alpha": "1,2", "vector": "1,2", "direction": "1,2",
+    "size": "64", "terms": "sparkle", "light": "colour=1", "path": "",
+}
+FLAG_ROWS = [r for r in shadelab.parameters() if r.flag]
+
+
+@pytest.mark.parametrize("row", FLAG_ROWS, ids=[r.flag for r in FLAG_ROWS])
+def test_every_flag_refuses_a_malformed_value_as_the_cli_does(row, tmp_path):
+    text = BAD_TEXT_OF_TYPE[row.type]
+    size = [] if row.flag == "--size" else ["--size", "8x8"]
+    run = run_cli("render", "cube", *size, f"{row.flag}={text}", "-o", tmp_path / "a.png")
+    assert run.code == 2, run
+    with pytest.raises(shadelab.UsageError) as caught:
+        shadelab.render("cube", **{"size": (8, 8), row.name: text})
+    assert str(caught.value) == cli_error_message(run.stderr)
+
+
 @pytest.mark.parametrize(
     "keyword,suggested",
     [("shadng", "shading"), ("two_side", "two_sided"), ("specular_colour", "specular_color"),
