@@ -252,7 +252,7 @@ def _child(code):
 
 
 @pytest.mark.parametrize("size,ssaa", [((100000, 100000), 1), ((16384, 16384), 1),
-                                       ((8192, 8192), 4)])
+                                       ((8192, 8192), 4), ((10**21, 10), 1)])
 def test_size_over_the_limit_before_any_allocation(size, ssaa, tmp_path):
     error = same_error_as_cli(tmp_path, "cube", ["--size", f"{size[0]}x{size[1]}",
                                                  "--ssaa", str(ssaa)], size=size, ssaa=ssaa)

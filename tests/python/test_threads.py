@@ -167,3 +167,32 @@ def test_images_kept_across_threads_stay_as_rendered():
     expected = [lone("torus:1:0.3", job) for job in JOBS]
     for i, image in kept:
         np.testing.assert_array_equal(np.asarray(image), expected[i])
+
+
+def test_threads_sharing_a_renderer_over_different_meshes_and_forget():
+    # The renderer's mesh cache is filled, read and dropped (forget) from several threads.
+    meshes = MESHES[:4]
+    expected = {m: lone(m, JOBS[0]) for m in meshes}
+    renderer = shadelab.Renderer()
+    results = []
+    stop = threading.Event()
+
+    def work(i):
+        if i == len(meshes):
+            while not stop.is_set():
+                renderer.forget()
+                time.sleep(0.001)
+            return
+        for _ in range(6):
+            results.append((meshes[i], np.array(renderer.render(meshes[i], **JOBS[0]))))
+
+    forgetter = threading.Thread(target=work, args=(len(meshes),))
+    forgetter.start()
+    try:
+        run_threads(work, len(meshes))
+    finally:
+        stop.set()
+        forgetter.join()
+    assert len(results) == 6 * len(meshes)
+    for mesh, got in results:
+        np.testing.assert_array_equal(got, expected[mesh], err_msg=mesh)
