@@ -237,6 +237,26 @@ def test_every_option_of_the_cli_is_a_keyword():
         assert "unknown option" not in str(caught.value), row.flag
 
 
+def test_numpy_scalars_and_arrays_are_natural_values(cli_render, save_bytes):
+    # What a sweep over numpy.linspace hands in: NumPy scalars, float32 included, and arrays.
+    run, expected = cli_render(["torus:1:0.3", "--size", SIZE_TEXT, "--ks", "0.3", "--ssaa", "2",
+                                "--shininess", "12.5", "--two-sided", "off", "--color",
+                                "0.1,0.5,0.9", "--azimuth", "-30", "--light",
+                                "position=1,2,3 diffuse=0.5,0.25,1"])
+    assert run.code == 0, run.stderr
+    image = shadelab.render(
+        "torus:1:0.3", size=np.array([64, 48]), ks=np.float32(0.3), ssaa=np.int64(2),
+        shininess=np.float64(12.5), two_sided=np.bool_(False),
+        color=np.array([0.1, 0.5, 0.9], np.float32), azimuth=np.int32(-30),
+        light={"position": np.arange(1, 4), "diffuse": np.array([0.5, 0.25, 1.0])})
+    assert save_bytes(image) == expected
+    # A Fortran-ordered or strided array is as good as a tuple.
+    colour = np.array([[0.1, 0.7], [0.5, 0.7], [0.9, 0.7]], order="F")[:, 0]
+    assert save_bytes(shadelab.render(
+        "torus:1:0.3", size=(64, 48), ks=0.3, ssaa=2, shininess=12.5, two_sided=False,
+        color=colour, azimuth=-30, light="position=1,2,3 diffuse=0.5,0.25,1")) == expected
+
+
 def test_several_lights_in_order(cli_render, save_bytes):
     texts = ["position=1,2,3 diffuse=1,0,0", "type=directional direction=-1,0,-1 diffuse=0,0,1"]
     run, expected = cli_render(["torus:1:0.3", "--size", SIZE_TEXT,

@@ -94,6 +94,15 @@ def test_only_the_asked_ones_are_made(tmp_path):
     assert not isinstance(image, tuple) and image.shape == (SIZE[1], SIZE[0], 3)
 
 
+def test_an_array_and_a_file_in_one_render(tmp_path):
+    _, expected = cli_data(tmp_path, ["sphere:12:24", "--size", f"{SIZE[0]}x{SIZE[1]}"])
+    path = tmp_path / "py_normal.npy"
+    frame = shadelab.render("sphere:12:24", size=SIZE, depth=True, normal=str(path))
+    np.testing.assert_array_equal(frame.depth, expected["depth"])
+    assert frame.normal is None and frame.object_id is None
+    assert path.read_bytes() == (tmp_path / "cli_normal.npy").read_bytes()
+
+
 def test_renderer_returns_frames_too_and_they_stay_valid(tmp_path):
     _, expected = cli_data(tmp_path, ["torus:1:0.3", "--size", f"{SIZE[0]}x{SIZE[1]}"])
     renderer = shadelab.Renderer()

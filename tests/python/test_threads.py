@@ -82,11 +82,16 @@ def test_another_thread_counts_during_the_module_level_render():
 def test_another_thread_counts_while_a_mesh_loads(tmp_path):
     path = tmp_path / "grid.stl"
     write_grid_stl(path, 400)  # 320,000 triangles: a read long enough to tell
-    with Counter() as counter:
-        mesh, start, end = timed(lambda: shadelab.load_mesh(str(path)))
-    assert len(mesh) == 320_000
-    counts, longest_gap = counter.progress_during(start, end)
-    assert counts > 0 and longest_gap < 0.5 * (end - start), (counts, longest_gap, end - start)
+    # The best of three reads, so that a busy machine's scheduling does not decide: with the GIL
+    # held every read would leave one gap as long as itself.
+    ratios = []
+    for _ in range(3):
+        with Counter() as counter:
+            mesh, start, end = timed(lambda: shadelab.load_mesh(str(path)))
+        assert len(mesh) == 320_000
+        counts, longest_gap = counter.progress_during(start, end)
+        ratios.append((longest_gap / (end - start), counts, end - start))
+    assert min(ratios)[0] < 0.5, ratios
 
 
 # Different parameters per thread, so that a mix-up of state between calls shows in the pixels.
