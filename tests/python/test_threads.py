@@ -117,11 +117,14 @@ def run_threads(target, n):
         except BaseException as e:  # noqa: BLE001 - reported in the main thread
             errors.append(e)
 
-    threads = [threading.Thread(target=guarded, args=(i,)) for i in range(n)]
+    # Daemon threads with a deadline: a deadlock fails the test instead of hanging the suite.
+    threads = [threading.Thread(target=guarded, args=(i,), daemon=True) for i in range(n)]
     for t in threads:
         t.start()
+    deadline = time.monotonic() + 120
     for t in threads:
-        t.join()
+        t.join(max(0.0, deadline - time.monotonic()))
+    assert not any(t.is_alive() for t in threads), "threads still running after 120 s: deadlock?"
     if errors:
         raise errors[0]
 
@@ -201,3 +204,30 @@ def test_threads_sharing_a_renderer_over_different_meshes_and_forget():
     assert len(results) == 6 * len(meshes)
     for mesh, got in results:
         np.testing.assert_array_equal(got, expected[mesh], err_msg=mesh)
+
+
+def test_errors_in_one_thread_leave_a_shared_renderer_working():
+    # A call that fails (bad option, missing file, over a limit) must give the renderer back.
+    renderer = shadelab.Renderer()
+    expected = lone("sphere:12:24", JOBS[1])
+    good, refused = [], []
+
+    def work(i):
+        for k in range(10):
+            if i == 0:
+                good.append(np.array(renderer.render("sphere:12:24", **JOBS[1])))
+                continue
+            bad = [dict(shading="phongg"), dict(size=(100000, 100000)), dict(ks=-1)][k % 3]
+            mesh = "sphere:12:24" if k % 4 else "/nonexistent/mesh.obj"
+            try:
+                renderer.render(mesh, **bad)
+            except shadelab.Error as e:
+                refused.append(type(e))
+
+    run_threads(work, 3)
+    assert len(refused) == 20
+    assert len(good) == 10
+    for got in good:
+        np.testing.assert_array_equal(got, expected)
+    np.testing.assert_array_equal(np.asarray(renderer.render("sphere:12:24", **JOBS[1])),
+                                  expected)
