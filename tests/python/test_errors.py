@@ -12,6 +12,7 @@ import os
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -149,24 +150,31 @@ def test_every_bad_file_of_the_cli_tests(path, tmp_path):
     assert str(caught.value) == str(error)
 
 
-def _assimp_files():
-    if not ASSIMP_MODELS.is_dir():
-        return []
-    files = [p for p in ASSIMP_MODELS.rglob("*") if p.suffix.lower() in (".obj", ".stl", ".ply",
-                                                                            ".off")]
+# Debian's openscad-testing-data (setup.sh): STL and OFF files, broken ones among them
+# (invalidvertex.stl, unparseable.stl, bad-stl-wing.stl).
+OPENSCAD_DATA = Path("/usr/share/openscad")
+
+
+def _model_files():
+    files = []
+    for folder in (ASSIMP_MODELS, OPENSCAD_DATA):
+        files += [p for p in folder.rglob("*") if p.suffix.lower() in (".obj", ".stl", ".ply",
+                                                                        ".off")]
     return sorted(p for p in files if p.stat().st_size < 300_000)
 
 
-ASSIMP_FILES = _assimp_files()
+MODEL_FILES = _model_files()
 
 
 @pytest.mark.filterwarnings("ignore::shadelab.MeshWarning")  # compared in test_cli_identity
 def test_debian_test_models_fail_or_render_as_the_cli_does(tmp_path, save_bytes):
-    # Debian's assimp-testmodels: real-world files of every reader, broken ones among them. Each
-    # either renders to the CLI's bytes or fails with the CLI's class and message.
-    assert ASSIMP_FILES, f"{ASSIMP_MODELS}: Debian's assimp-testmodels is not installed"
+    # Debian's assimp-testmodels and openscad-testing-data: real-world files of every reader,
+    # broken ones among them. Each either renders to the CLI's bytes or fails with the CLI's
+    # class and message.
+    assert any(ASSIMP_MODELS in p.parents for p in MODEL_FILES), "assimp-testmodels missing"
+    assert any(OPENSCAD_DATA in p.parents for p in MODEL_FILES), "openscad-testing-data missing"
     failures = 0
-    for path in ASSIMP_FILES:
+    for path in MODEL_FILES:
         out = tmp_path / "cli.png"
         run = run_cli("render", path, "--size", "16x12", "-o", out)
         if run.code == 0:
