@@ -107,12 +107,28 @@ def test_a_mesh_of_another_type_is_a_usage_error(mesh):
             shadelab.load_mesh(mesh)
 
 
-@pytest.mark.xfail(strict=True, reason="py-core: a mesh path with a NUL is an InputError with an "
-                   "empty message (the path is cut at the NUL); Python's open() calls it a "
-                   "ValueError")
-def test_a_path_with_a_nul_is_a_usage_error():
-    with pytest.raises(shadelab.UsageError, match="mesh"):
-        shadelab.render("cube\0.obj", size=(8, 8))
+NUL_PATH_CALLS = {
+    "render-mesh": lambda: shadelab.render("cube\0.obj", size=(8, 8)),
+    "render-depth": lambda: shadelab.render("cube", size=(8, 8), depth="d\0.npy"),
+    "save_image": lambda: shadelab.save_image(np.zeros((2, 2, 3), np.uint8), "a\0.png"),
+}
+
+
+@pytest.mark.xfail(strict=True, reason="py-core: a path with a NUL is cut there (InputError '' "
+                   "for a mesh, OutputError 'a' for save_image('a\\0.png')); Python's open() "
+                   "calls it a ValueError, so a UsageError naming the argument")
+@pytest.mark.parametrize("call", list(NUL_PATH_CALLS), ids=list(NUL_PATH_CALLS))
+def test_a_path_with_a_nul_is_a_usage_error(call):
+    with pytest.raises(shadelab.UsageError) as caught:
+        NUL_PATH_CALLS[call]()
+    assert len(str(caught.value)) > 8  # says what is wrong, not only the path's first part
+
+
+def test_a_path_with_a_nul_is_refused_when_loading():
+    for call in (lambda: shadelab.load_mesh("cube\0.obj"),
+                 lambda: shadelab.Scene.load("s\0.toml")):
+        with pytest.raises((ValueError, TypeError)):
+            call()
 
 
 def test_broken_obj_names_the_file_and_line(tmp_path):
