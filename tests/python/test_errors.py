@@ -261,6 +261,15 @@ def test_misspelt_keyword_suggests_the_python_spelling(keyword, suggested):
         shadelab.Renderer().render("cube", **{keyword: "x"})
 
 
+def test_the_commands_own_options_are_not_keywords():
+    # -o, --scene, --stats, --frames belong to the command; Python has the path and save_image.
+    for keyword in ("scene", "output", "o", "stats", "frames", "show_tjunctions", "help"):
+        with pytest.raises(shadelab.UsageError, match=f"^unknown option '{keyword}'"):
+            shadelab.render("cube", **{keyword: "x"})
+    with pytest.raises(shadelab.UsageError, match="the mesh is the first argument"):
+        shadelab.render(mesh="cube")
+
+
 def test_a_keyword_far_from_any_has_no_suggestion():
     with pytest.raises(shadelab.UsageError) as caught:
         shadelab.render("cube", xyzzyq=1)
