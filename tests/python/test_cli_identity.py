@@ -257,6 +257,15 @@ def test_numpy_scalars_and_arrays_are_natural_values(cli_render, save_bytes):
         color=colour, azimuth=-30, light="position=1,2,3 diffuse=0.5,0.25,1")) == expected
 
 
+def test_floats_whose_repr_has_an_exponent(cli_render, save_bytes):
+    # repr() writes 1e-07 and 1e+20: the CLI's parser must read them as the floats they are.
+    run, expected = cli_render(["sphere:12:24", "--size", SIZE_TEXT, "--ka", "1e-07",
+                                "--shininess", "1e+20", "--ks", "0.30000000000000004"])
+    assert run.code == 0, run.stderr
+    image = shadelab.render("sphere:12:24", size=SIZE, ka=1e-7, shininess=1e20, ks=0.1 + 0.2)
+    assert save_bytes(image) == expected
+
+
 def test_several_lights_in_order(cli_render, save_bytes):
     texts = ["position=1,2,3 diffuse=1,0,0", "type=directional direction=-1,0,-1 diffuse=0,0,1"]
     run, expected = cli_render(["torus:1:0.3", "--size", SIZE_TEXT,
