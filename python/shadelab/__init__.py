@@ -101,6 +101,7 @@ def _render(renderer, mesh, options: dict, output):
         path = os.fspath(output)
         if not isinstance(path, str):
             raise UsageError(f"output: expected a str path, got {output!r}")
+        _options.no_nul("output", path)
         asked = [name for name, value in wanted.items() if value]
         if asked:
             raise UsageError(

@@ -7,7 +7,7 @@ from collections import namedtuple  # NumPy imports collections anyway; typing i
 
 import numpy as np
 
-from . import _shadelab
+from . import _options, _shadelab
 
 
 def _is_image_shape(array: np.ndarray) -> bool:
@@ -80,7 +80,10 @@ def save_array(array: Any, path: "str | os.PathLike[str]", *, format: Optional[s
     """shadelab.save_image (see there): defined here, where NumPy is imported."""
     if not isinstance(array, np.ndarray):
         array = np.asarray(array)
-    _shadelab.save_image(array, os.fspath(path), format=format, jpeg_quality=jpeg_quality)
+    path = os.fspath(path)
+    if isinstance(path, str):
+        _options.no_nul("path", path)
+    _shadelab.save_image(array, path, format=format, jpeg_quality=jpeg_quality)
 
 
 for _public in (Image, Frame):

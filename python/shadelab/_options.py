@@ -126,8 +126,16 @@ def _number(name: str, value: Any, whole: bool = False) -> str:
     return repr(number)
 
 
+def no_nul(name: str, text: str) -> str:
+    """text, unless it holds a NUL, which C++ would take as its end (cube\0.obj as cube)."""
+    if "\0" in text:
+        raise _usage(f"{name}: contains a NUL character, got {text!r}")
+    return text
+
+
 def _is_sequence(value: Any) -> bool:
-    if isinstance(value, (str, bytes, os.PathLike)):
+    # A set or dict has no order, so {3, 1, 2} cannot say which number is x.
+    if isinstance(value, (str, bytes, os.PathLike, set, frozenset, dict)):
         return False
     try:
         iter(value)
@@ -214,9 +222,9 @@ def to_args(options: Dict[str, Any]) -> Tuple[List[str], Dict[str, bool]]:
             raise _usage(f"{name}: expected True, False or a file path, got {value!r}")
         if row.type == "light":
             for text in _lights(value):
-                args.append(f"{row.flag}={text}")
+                args.append(f"{row.flag}={no_nul(name, text)}")
             continue
-        args.append(f"{row.flag}={_text(name, row.type, value)}")
+        args.append(f"{row.flag}={no_nul(name, _text(name, row.type, value))}")
     return args, wanted
 
 
@@ -229,6 +237,7 @@ def mesh_args(mesh: Any) -> Tuple[List[str], Any]:
         path = os.fspath(mesh)
         if not isinstance(path, str):
             raise _usage(f"mesh: expected a str path, got {mesh!r}")
+        no_nul("mesh", path)
         if path.lower().endswith(".toml"):
             return [f"--scene={path}"], None
         return ["--", path], None

@@ -73,6 +73,12 @@ public:
             std::lock_guard lock(mutex_);
             RenderCommand command = parseRenderArgs(args, RenderCommandKind::Library, start);
             const DataOutputs files = dataOutputsOf(command.scene);
+            if (files.any()) {
+                // The image is returned, not written: only the data images' paths are checked
+                // against the inputs and one another, as the CLI checks them.
+                command.outputPath.clear();
+                refuseOverwritingInputs(command);
+            }
             MeshList meshes = given ? given : meshesOf(command.scene, warnings);
             // Kept until the next frame: the renderer recognises meshes by address, which a
             // freed mesh could hand to another.

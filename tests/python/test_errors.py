@@ -114,9 +114,6 @@ NUL_PATH_CALLS = {
 }
 
 
-@pytest.mark.xfail(strict=True, reason="py-core: a path with a NUL is cut there (InputError '' "
-                   "for a mesh, OutputError 'a' for save_image('a\\0.png')); Python's open() "
-                   "calls it a ValueError, so a UsageError naming the argument")
 @pytest.mark.parametrize("call", list(NUL_PATH_CALLS), ids=list(NUL_PATH_CALLS))
 def test_a_path_with_a_nul_is_a_usage_error(call):
     with pytest.raises(shadelab.UsageError) as caught:
@@ -262,8 +259,9 @@ def test_misspelt_keyword_suggests_the_python_spelling(keyword, suggested):
 
 
 def test_the_commands_own_options_are_not_keywords():
-    # -o, --scene, --stats, --frames belong to the command; Python has the path and save_image.
-    for keyword in ("scene", "output", "o", "stats", "frames", "show_tjunctions", "help"):
+    # -o, --scene, --stats, --frames belong to the command; Python has the mesh argument,
+    # output= and save_image.
+    for keyword in ("scene", "o", "stats", "frames", "show_tjunctions", "help"):
         with pytest.raises(shadelab.UsageError, match=f"^unknown option '{keyword}'"):
             shadelab.render("cube", **{keyword: "x"})
     with pytest.raises(shadelab.UsageError, match="the mesh is the first argument"):
@@ -343,9 +341,6 @@ def test_save_image_of_an_empty_array_is_a_usage_error(tmp_path):
             shadelab.save_image(empty, str(tmp_path / "a.png"))
 
 
-@pytest.mark.xfail(strict=True, reason="py-core: render(mesh, depth=PATH) writes over the mesh "
-                   "when PATH is (a link to) it, and two data images may share one file; the "
-                   "CLI refuses both (refuseOverwritingInputs is in apps/cli/main.cpp only)")
 def test_data_image_over_an_input_is_refused_as_on_the_cli(tmp_path):
     mesh = tmp_path / "m.off"
     mesh.write_text("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
@@ -404,8 +399,6 @@ def test_hostile_values_are_usage_errors(option, tmp_path):
             assert run.code == 0, (option, value, run.stderr)
 
 
-@pytest.mark.xfail(strict=True, reason="py-core: a set is taken as a colour or vector; it has "
-                   "no order, so {3, 1, 2} silently becomes 1,2,3 (NumPy does not take it either)")
 @pytest.mark.parametrize("option", ["color", "eye", "background"])
 def test_an_unordered_set_is_not_a_vector(option):
     with pytest.raises(shadelab.UsageError):
