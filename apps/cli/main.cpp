@@ -28,7 +28,6 @@
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/render/data_outputs.h"
 #include "shadelab/render/renderer.h"
-#include "shadelab/scene/output_guard.h"
 #include "shadelab/scene/scene_schema.h"
 
 namespace shadelab {
@@ -75,12 +74,8 @@ int runRender(const std::vector<std::string>& args) {
         std::cout << renderHelpText();
         return 0;
     }
-    refuseOverwritingInputs(command);
-    // Before anything is rendered, so that an unknown extension writes nothing.
-    const RenderOptions& options = command.scene.options;
-    const ImageFormat format = imageFormatForPath(command.outputPath, options.format);
-    if (options.backgroundAlpha < 1.0f) refuseAlphaUnlessPng(command.outputPath, format);
-    const DataOutputs dataOutputs = dataOutputsOf(command.scene);
+    const RenderOutputs outputs = checkRenderOutputs(command);
+    const DataOutputs& dataOutputs = outputs.data;
     auto start = Clock::now();
     std::vector<TriangleMesh> meshes = loadSceneMeshes(command.scene);
     for (const std::string& warning : meshWarnings(meshes))
@@ -97,7 +92,7 @@ int runRender(const std::vector<std::string>& args) {
         std::fprintf(stderr, "T-junctions marked: %zu\n", marked);
     }
     start = Clock::now();
-    writeImage(image, command.outputPath, format, options.jpegQuality);
+    writeImage(image, command.outputPath, outputs.format, command.scene.options.jpegQuality);
     writeDataOutputs(dataOutputs, data);
     double writeMs = millisecondsSince(start);
     if (command.stats) printStats(stats, loadMs, renderMs, writeMs);

@@ -107,18 +107,15 @@ public:
         std::lock_guard lock(mutex_);
         RenderCommand command = parseRenderArgs(args, RenderCommandKind::Library, start);
         command.outputPath = output;
-        // In the CLI's order: nothing is read or rendered for a path that would be refused.
-        refuseOverwritingInputs(command);
-        const RenderOptions& options = command.scene.options;
-        const ImageFormat format = imageFormatForPath(output, options.format);
-        if (options.backgroundAlpha < 1.0f) refuseAlphaUnlessPng(output, format);
-        const DataOutputs files = dataOutputsOf(command.scene);
+        // As the CLI checks: nothing is read or rendered for a path that would be refused.
+        const RenderOutputs outputs = checkRenderOutputs(command);
+        const DataOutputs& files = outputs.data;
         MeshList meshes = given ? given : meshesOf(command.scene, warnings);
         lastMeshes_ = meshes;
         std::unique_ptr<Image> image = pool_->take();
         DataImages data;
         renderer_.render(command.scene, *meshes, *image, nullptr, files.any() ? &data : nullptr);
-        writeImage(*image, output, format, options.jpegQuality);
+        writeImage(*image, output, outputs.format, command.scene.options.jpegQuality);
         writeDataOutputs(files, data);
         pool_->give(std::move(image));
         return warnings;

@@ -1,5 +1,8 @@
-// Data images of `shadelab render` (data_outputs.h).
+// The files of `shadelab render` (data_outputs.h).
 #include "shadelab/render/data_outputs.h"
+
+#include "shadelab/image/image_file.h"
+#include "shadelab/scene/output_guard.h"
 
 namespace shadelab {
 
@@ -23,6 +26,16 @@ void writeDataOutputs(const DataOutputs& outputs, const DataImages& data) {
     if (outputs.objectId)
         writeObjectIdFile(outputs.objectId->path, outputs.objectId->format, data.width, data.height,
                           data.objectId.data());
+}
+
+RenderOutputs checkRenderOutputs(const RenderCommand& command) {
+    refuseOverwritingInputs(command);
+    const RenderOptions& options = command.scene.options;
+    RenderOutputs outputs;
+    outputs.format = imageFormatForPath(command.outputPath, options.format);
+    if (options.backgroundAlpha < 1.0f) refuseAlphaUnlessPng(command.outputPath, outputs.format);
+    outputs.data = dataOutputsOf(command.scene);
+    return outputs;
 }
 
 }  // namespace shadelab
