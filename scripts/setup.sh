@@ -25,6 +25,10 @@ packages=(
   # The teaching notebook (notebooks/): its widgets (python3-ipywidgets), and its execution by
   # the tests with nbclient in a python3-ipykernel kernel (python3-nbclient, python3-nbformat).
   python3-ipywidgets python3-ipykernel python3-nbclient python3-nbformat
+  # Batch rendering (`shadelab batch`): JSON Lines jobs are read with nlohmann-json3-dev; the
+  # tests run batches on a real Dask cluster (python3-distributed) and a single-node Slurm
+  # (slurm-wlm, with munge for its authentication), both started by the tests themselves.
+  nlohmann-json3-dev python3-distributed slurm-wlm munge
 )
 
 missing=()
