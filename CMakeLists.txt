@@ -98,6 +98,18 @@ add_library(shadelab_gallery STATIC ${SHADELAB_GALLERY_SOURCES})
 target_compile_options(shadelab_gallery PRIVATE ${SHADELAB_WARNINGS})
 target_link_libraries(shadelab_gallery PUBLIC shadelab_lib)
 
+# Batch rendering (`shadelab batch`, Python's shadelab.batch): jobs from JSON Lines or TOML
+# sweeps rendered in one process. nlohmann_json (Debian's nlohmann-json3-dev) reads the jobs.
+find_package(nlohmann_json 3 REQUIRED)
+include(src/shadelab/batch/sources.cmake)
+add_library(shadelab_batch STATIC ${SHADELAB_BATCH_SOURCES})
+target_compile_options(shadelab_batch PRIVATE ${SHADELAB_WARNINGS})
+target_link_libraries(shadelab_batch PUBLIC shadelab_gallery shadelab_lib)
+target_link_libraries(shadelab_batch PRIVATE nlohmann_json::nlohmann_json)
+if(SHADELAB_PYTHON)
+  set_target_properties(shadelab_gallery shadelab_batch PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
+
 # The viewer's state, script and render thread need no window library, so they are built (and
 # tested) without the viewer's window too.
 include(src/shadelab/viewer/sources.cmake)
@@ -137,7 +149,7 @@ target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}
   SHADELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes/gallery"
   SHADELAB_HAS_VIEWER=$<BOOL:${SHADELAB_VIEWER}>)
 target_include_directories(shadelab PRIVATE apps)
-target_link_libraries(shadelab PRIVATE shadelab_gallery shadelab_lib)
+target_link_libraries(shadelab PRIVATE shadelab_batch shadelab_gallery shadelab_lib)
 
 if(SHADELAB_VIEWER)
   # `shadelab view` execs shadelab-view from the same folder: only the viewer links SDL2 and its

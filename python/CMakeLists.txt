@@ -12,7 +12,7 @@ set_target_properties(shadelab_python PROPERTIES OUTPUT_NAME _shadelab
   LIBRARY_OUTPUT_DIRECTORY ${SHADELAB_PYTHON_PACKAGE_DIR})
 target_compile_options(shadelab_python PRIVATE ${SHADELAB_WARNINGS})
 target_compile_definitions(shadelab_python PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}")
-target_link_libraries(shadelab_python PRIVATE shadelab_lib)
+target_link_libraries(shadelab_python PRIVATE shadelab_batch shadelab_lib)
 
 # The pure-Python files, copied on every build (a copy of a few small files), so that an edit
 # shows in the build tree's package without configuring again.

@@ -21,9 +21,9 @@ struct BatchOptions {
     std::string outputDir;  // DIR: created if missing; outputs and report.jsonl go here
     bool force = false;     // redo jobs whose outputs exist (else they are skipped)
     int workers = 0;        // jobs rendered at once, 0 = one per core
-    std::size_t shardIndex = 0, shardCount = 1;  // --shard I/N: jobs with index % N == I
+    std::size_t shardIndex = 0, shardCount = 1;         // --shard I/N: jobs with index % N == I
     std::size_t meshCacheBytes = std::size_t(1) << 30;  // --mesh-cache-mb: meshes kept loaded
-    bool stats = false;                                  // --stats: counters per job in the report
+    bool stats = false;                                 // --stats: counters per job in the report
     // Called on the calling thread after each job, with the counts so far (progress lines).
     std::function<void(std::size_t done, std::size_t total)> progress;
     // Called for each rendered image of a job with no output (a contact sheet's panels), from a

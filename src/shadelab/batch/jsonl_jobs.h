@@ -33,9 +33,9 @@ public:
 
 private:
     std::string path_, baseDir_;
-    std::vector<std::string> lines_;          // in-memory jobs
-    std::vector<std::size_t> offsets_;        // file jobs: where each line starts
-    std::vector<std::size_t> lineNumbers_;    // file jobs: its 1-based line number
+    std::vector<std::string> lines_;        // in-memory jobs
+    std::vector<std::size_t> offsets_;      // file jobs: where each line starts
+    std::vector<std::size_t> lineNumbers_;  // file jobs: its 1-based line number
 };
 
 }  // namespace shadelab

@@ -4,12 +4,12 @@
 // format; `shadelab batch --list FILE` prints the expanded jobs.
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "shadelab/batch/batch_job.h"
 
@@ -30,12 +30,12 @@ struct SweepAxis {
 };
 
 struct Sweep {
-    std::string path;     // the sweep file
-    std::string baseDir;  // its folder: paths in it are relative to this
+    std::string path;                   // the sweep file
+    std::string baseDir;                // its folder: paths in it are relative to this
     std::vector<std::string> baseArgs;  // --scene and the fixed [options], as render arguments
     std::vector<SweepAxis> axes;        // in product order
-    std::string outputTemplate;         // "{mesh}/{azimuth}_{shininess}.png"; may be empty with a sheet
-    std::optional<toml::table> sheet;   // the [sheet] table, read by contact_sheet.h
+    std::string outputTemplate;  // "{mesh}/{azimuth}_{shininess}.png"; may be empty with a sheet
+    std::optional<toml::table> sheet;  // the [sheet] table, read by contact_sheet.h
 };
 
 // Reads and checks a sweep file. Throws Error(Input) naming the file and the key (and line) for
