@@ -6,7 +6,7 @@ include(GoogleTest)
 # robustness/ checks instead that `shadelab view` says the build has none.
 set(SHADELAB_TEST_SOURCES "")
 set(SHADELAB_TEST_LAYERS core mesh scene shading raster render image gallery viewer cli reference
-  robustness)
+  robustness batch)
 foreach(layer ${SHADELAB_TEST_LAYERS})
   include(${layer}/sources.cmake)
 endforeach()
@@ -18,8 +18,8 @@ target_include_directories(shadelab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/apps)
 # The Mesa reference tests (reference/) draw through EGL without a display, with the OpenGL
 # reference renderer of tools/gl_reference/.
-target_link_libraries(shadelab_tests PRIVATE shadelab_viewer shadelab_gallery shadelab_lib
-  shadelab_gl_reference GTest::gtest GTest::gtest_main)
+target_link_libraries(shadelab_tests PRIVATE shadelab_batch shadelab_viewer shadelab_gallery
+  shadelab_lib shadelab_gl_reference GTest::gtest GTest::gtest_main)
 # libjpeg decodes the JPEG output (image/image_file_test.cpp).
 target_link_libraries(shadelab_tests PRIVATE PkgConfig::JPEG)
 target_compile_definitions(shadelab_tests PRIVATE

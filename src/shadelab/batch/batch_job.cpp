@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "shadelab/batch/jsonl_jobs.h"
+#include "shadelab/batch/sweep.h"
 #include "shadelab/core/error.h"
 
 namespace shadelab {
@@ -12,9 +13,7 @@ std::unique_ptr<JobSource> openJobs(const std::string& path) {
     std::string extension = std::filesystem::path(path).extension().string();
     for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (path == "-" || extension == ".jsonl") return std::make_unique<JsonlJobs>(path);
-    // Sweeps come from branch batch-sweep (sweep.h's SweepJobs(loadSweep(path))); until it is
-    // merged a .toml is refused here so that this branch links on its own.
-    if (extension == ".toml") throw Error(ErrorKind::Usage, path + ": sweeps not built yet");
+    if (extension == ".toml") return std::make_unique<SweepJobs>(loadSweep(path));
     throw Error(ErrorKind::Usage, "batch: '" + path +
                                       "': expected a .jsonl (JSON Lines) or .toml (sweep) file, "
                                       "or - for JSON Lines on standard input");

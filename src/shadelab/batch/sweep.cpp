@@ -1,0 +1,756 @@
+// Reading a sweep file and expanding it lazily: loadSweep reads, checks and resolves everything
+// once (the options' values, the meshes' globs, the template, every output name); SweepJobs then
+// computes job i from its coordinates on the axes alone, so a sweep of any length costs memory
+// only for its axes.
+#include "shadelab/batch/sweep.h"
+
+#include <glob.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string_view>
+#include <utility>
+
+#include "shadelab/core/error.h"
+#include "shadelab/core/text_encoding.h"
+#include "shadelab/core/text_parse.h"
+#include "shadelab/mesh/mesh_loader.h"
+#include "shadelab/scene/light_settings.h"
+#include "shadelab/scene/parameter_table.h"
+#include "shadelab/scene/scene_file.h"
+#include "shadelab/scene/scene_prescan.h"
+#include "shadelab/scene/toml_value_reader.h"
+
+namespace shadelab {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using detail::Field;
+using detail::formatDouble;
+using detail::isEarlier;
+using detail::shown;
+
+// The expansion checks every output name at load, so the count is bounded to keep that quick.
+constexpr std::size_t kMaxSweepJobs = 1'000'000;
+constexpr int kMaxTurntableFrames = 3600;
+
+constexpr std::array<std::string_view, 7> kTopLevelKeys{"scene", "mesh",  "output", "options",
+                                                        "views", "sweep", "sheet"};
+constexpr std::array<std::string_view, 3> kValueTableKeys{"value", "label", "options"};
+
+// The entries of a table in the order they are written (toml++ keeps tables sorted by key).
+std::vector<std::pair<const toml::key*, const toml::node*>> inFileOrder(const toml::table& table) {
+    std::vector<std::pair<const toml::key*, const toml::node*>> entries;
+    for (auto&& [key, node] : table) entries.emplace_back(&key, &node);
+    std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+        return isEarlier(a.first->source().begin, b.first->source().begin);
+    });
+    return entries;
+}
+
+// The flags of the parameter table without their dashes, for "did you mean".
+std::vector<std::string_view> optionNames() {
+    std::vector<std::string_view> names;
+    for (const Parameter& parameter : parameterTable())
+        if (!parameter.flag.empty()) names.push_back(parameter.flag.substr(2));
+    return names;
+}
+
+bool isDataOutput(const Parameter& parameter) { return parameter.type == ParamType::Path; }
+
+// A template's pieces: literal text, or a field replaced by each job's value.
+struct TemplatePart {
+    std::string literal;
+    std::string field;  // empty for literal text
+    int width = 0;      // {index:04}: zero-padded to this many digits
+    std::size_t axis = 0;
+};
+
+// FNV-1a: the duplicate check keeps 64-bit hashes of the names, not the names.
+void hashText(std::string_view text, std::uint64_t& hash) {
+    for (unsigned char c : text) hash = (hash ^ c) * 0x100000001b3ull;
+}
+
+// The value text as a file-name part: a '/' would start a folder the template did not ask for.
+std::string asNamePart(std::string text) {
+    std::replace(text.begin(), text.end(), '/', '_');
+    return text;
+}
+
+class SweepReader : public detail::TomlValueReader {
+public:
+    explicit SweepReader(const std::string& path) : TomlValueReader(path) {}
+
+    Sweep read(const toml::table& root) {
+        checkTopLevelKeys(root);
+        Sweep sweep;
+        sweep.path = path_;
+        sweep.baseDir = fs::path(path_).parent_path().string();
+        if (const toml::node* node = root.get("scene")) {
+            sweep.baseArgs.push_back("--scene=" +
+                                     relativeToThisFile(readString(*node, {"scene", ""})));
+        }
+        if (const toml::node* node = root.get("mesh")) sweep.axes.push_back(readMeshes(*node));
+        if (const toml::node* node = root.get("options")) {
+            const toml::table& table = tableOf(*node, {"options", ""});
+            for (const auto& [key, value] : inFileOrder(table)) {
+                for (const auto& [flag, text] : optionValues(*key, *value, "[options]")) {
+                    sweep.baseArgs.push_back("--" + flag + "=" + text);
+                    fixedKeys_.emplace_back(flag, key);
+                }
+            }
+        }
+        if (const toml::node* node = root.get("views"))
+            readAxes(tableOf(*node, {"views", ""}), "[views]", sweep.axes);
+        if (const toml::node* node = root.get("sweep"))
+            readAxes(tableOf(*node, {"sweep", ""}), "[sweep]", sweep.axes);
+        if (const toml::node* node = root.get("sheet")) sweep.sheet = tableOf(*node, {"sheet", ""});
+        const toml::node* output = root.get("output");
+        if (output) {
+            sweep.outputTemplate = readString(*output, {"output", ""});
+        } else if (!sweep.sheet) {
+            throw Error(ErrorKind::Input,
+                        path_ +
+                            ": a sweep needs 'output', the name template of its images (such as "
+                            "\"{mesh}/{azimuth}.png\"), or a [sheet]");
+        }
+        checkJobCount(root, sweep);
+        if (output) checkOutputs(*output, sweep);
+        return sweep;
+    }
+
+private:
+    // Options set by [options], for refusing an axis over the same option.
+    std::vector<std::pair<std::string, const toml::key*>> fixedKeys_;
+
+    void checkTopLevelKeys(const toml::table& root) const {
+        const toml::key* first = nullptr;
+        for (auto&& [key, node] : root) {
+            (void)node;
+            if (std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key.str()) !=
+                kTopLevelKeys.end())
+                continue;
+            if (!first || isEarlier(key.source().begin, first->source().begin)) first = &key;
+        }
+        if (!first) return;
+        bool table = root.get(first->str())->is_table();
+        std::string open = table ? "[" : "'", close = table ? "]" : "'";
+        std::string message = "unknown " + std::string(table ? "table " : "key ") + open +
+                              shown(first->str()) + close + " in a sweep";
+        std::string nearest = nearestName(first->str(), kTopLevelKeys);
+        if (!nearest.empty()) {
+            bool nearestTable = nearest == "options" || nearest == "views" || nearest == "sweep" ||
+                                nearest == "sheet";
+            message += nearestTable ? " (did you mean [" + nearest + "]?)"
+                                    : " (did you mean '" + nearest + "'?)";
+        } else if (const Parameter* parameter = findParameterByFlag("--" + flagName(first->str()));
+                   parameter && !table) {
+            message += " (options go in [options], or in [sweep] to vary them)";
+        }
+        fail(first->source(), message);
+    }
+
+    static std::string flagName(std::string_view key) {
+        std::string name(key);
+        std::replace(name.begin(), name.end(), '_', '-');
+        return name;
+    }
+
+    // The row of an option key ("two_sided" and "two-sided" alike); an error at the key for a
+    // key that is not a render option or that a sweep gives elsewhere.
+    const Parameter& optionOf(const toml::key& key, std::string_view tableName) const {
+        std::string name = flagName(key.str());
+        if (name == "mesh" || name == "scene")
+            fail(key.source(), "'" + name + "' in " + std::string(tableName) + ": give the " +
+                                   name + " at the top of the sweep file");
+        if (name == "output" || name == "o")
+            fail(key.source(), "'" + name + "' in " + std::string(tableName) +
+                                   ": the output name template is the top-level 'output'");
+        const Parameter* parameter = findParameterByFlag("--" + name);
+        if (!parameter) {
+            std::vector<std::string_view> names = optionNames();
+            fail(key.source(), "unknown option '" + shown(key.str()) + "' in " +
+                                   std::string(tableName) + suggestion(name, names));
+        }
+        if (isDataOutput(*parameter))
+            fail(key.source(), "'" + name + "' in " + std::string(tableName) +
+                                   ": a data image of a sweep is not supported; render it with "
+                                   "a JSON Lines job");
+        return *parameter;
+    }
+
+    // --- values as the command line's text ---------------------------------------------
+
+    // A scalar as the CLI's text: integers in decimal, other numbers as the shortest text that
+    // reads back to the same double, booleans as on/off (the JSON jobs' rules).
+    std::string scalarText(const toml::node& node, const Field& field) const {
+        if (const auto* text = node.as_string()) return text->get();
+        if (const auto* integer = node.as_integer()) return std::to_string(integer->get());
+        if (const auto* real = node.as_floating_point()) return formatDouble(real->get());
+        if (const auto* flag = node.as_boolean()) return flag->get() ? "on" : "off";
+        failType(node, field, "a string, a number or a boolean");
+    }
+
+    // A value as the CLI's text: a scalar, or an array of scalars joined by ',' (a size as WxH).
+    std::string valueText(const toml::node& node, const Parameter& parameter,
+                          const Field& field) const {
+        const toml::array* array = node.as_array();
+        if (!array) return scalarText(node, field);
+        std::string separator = parameter.type == ParamType::Size ? "x" : ",";
+        if (parameter.type == ParamType::Size && array->size() != 2)
+            fail(node.source(), field.name() + " must be [width, height]");
+        std::string text;
+        for (const toml::node& element : *array) {
+            if (element.is_array() || element.is_table())
+                failType(element, field, "a value or an array of values (not nested)");
+            text += (text.empty() ? "" : separator) + scalarText(element, field);
+        }
+        return text;
+    }
+
+    // One light: its text "position=1,2,3 type=spot", or a table of the same keys.
+    std::string lightText(const toml::node& node, const Field& field) const {
+        if (const auto* text = node.as_string()) return text->get();
+        const toml::table* table = node.as_table();
+        if (!table)
+            failType(node, field, "a light: \"position=X,Y,Z ...\" or { position = [x, y, z] }");
+        std::string text;
+        for (const auto& [key, value] : inFileOrder(*table)) {
+            const Parameter* parameter = findParameter("light", key->str());
+            if (!parameter) {
+                std::vector<std::string_view> keys;
+                for (const Parameter* row : parametersOfTable("light")) keys.push_back(row->key);
+                fail(key->source(), "unknown light key '" + shown(key->str()) + "' in " +
+                                        field.name() + suggestion(key->str(), keys));
+            }
+            text += (text.empty() ? "" : " ") + std::string(key->str()) + "=" +
+                    valueText(*value, *parameter, field);
+        }
+        return text;
+    }
+
+    // Checks a value's text as the command line reads it, so that a mistake is reported at its
+    // line once, not by every job.
+    void checkText(const toml::node& node, const Parameter& parameter, const Field& field,
+                   const std::string& text) const {
+        if (parameter.type != ParamType::Light) {
+            ParsedValue parsed = parseParamValue(parameter, text);
+            if (!parsed.value)
+                fail(node.source(), field.name() + ": " + parsed.problem, kindOf(parsed));
+            return;
+        }
+        std::string problem;
+        std::vector<LightItem> items = splitLightText(text, problem);
+        if (!problem.empty()) fail(node.source(), field.name() + ": " + problem);
+        std::vector<LightSetting> settings;
+        for (const LightItem& item : items) {
+            const Parameter* row = findParameter("light", item.key);
+            ParsedValue parsed = parseParamValue(*row, item.text);
+            if (!parsed.value)
+                fail(node.source(),
+                     field.name() + ": " + std::string(item.key) + ": " + parsed.problem,
+                     kindOf(parsed));
+            settings.push_back({row, *parsed.value});
+        }
+        Light light;
+        LightProblem wrong = buildLight(settings, light);
+        if (wrong.kind == LightProblem::Kind::NotForKind)
+            fail(node.source(), field.name() + ": " + wrong.notForKindText());
+        if (wrong.kind == LightProblem::Kind::Missing)
+            fail(node.source(), field.name() + ": a " + wrong.kindName + " light needs " +
+                                    std::string(wrong.key) + "=X,Y,Z");
+    }
+
+    // A bad value in a file is an input error (on the command line it is a usage error); a
+    // size over the limit stays a limit error.
+    static ErrorKind kindOf(const ParsedValue& parsed) {
+        return parsed.kind == ErrorKind::Limit ? ErrorKind::Limit : ErrorKind::Input;
+    }
+
+    // The (flag, text) pairs that key = node sets: one, or one per light of a list of lights.
+    std::vector<std::pair<std::string, std::string>> optionValues(
+        const toml::key& key, const toml::node& node, std::string_view tableName) const {
+        const Parameter& parameter = optionOf(key, tableName);
+        std::string flag(parameter.flag.substr(2));
+        const Field field{key.str(), tableName};
+        std::vector<std::pair<std::string, std::string>> values;
+        if (parameter.type == ParamType::Light) {
+            // A list of lights: the first replaces the scene's lights, as repeated --light.
+            if (const toml::array* array = node.as_array()) {
+                if (array->empty()) fail(node.source(), field.name() + " must list a light");
+                for (const toml::node& element : *array) {
+                    std::string text = lightText(element, field);
+                    checkText(element, parameter, field, text);
+                    values.emplace_back(flag, text);
+                }
+                return values;
+            }
+            std::string text = lightText(node, field);
+            checkText(node, parameter, field, text);
+            values.emplace_back(flag, text);
+            return values;
+        }
+        if (node.is_table())
+            failType(node, field, "a value, or a table { value = ..., label = \"...\" }");
+        std::string text = valueText(node, parameter, field);
+        checkText(node, parameter, field, text);
+        values.emplace_back(flag, text);
+        return values;
+    }
+
+    // --- axes ---------------------------------------------------------------------------
+
+    SweepAxis readMeshes(const toml::node& node) const {
+        const Field field{"mesh", ""};
+        SweepAxis axis{"mesh", {}};
+        std::vector<const toml::node*> entries;
+        if (const toml::array* array = node.as_array()) {
+            for (const toml::node& element : *array) entries.push_back(&element);
+            if (entries.empty()) fail(node.source(), "'mesh' must list at least one mesh");
+        } else {
+            entries.push_back(&node);
+        }
+        for (const toml::node* entry : entries) {
+            std::string name = readString(*entry, field);
+            if (isPrimitiveSpec(name)) {
+                std::string stem = name;
+                std::replace(stem.begin(), stem.end(), ':', '-');
+                axis.values.push_back({stem, stem, {{"mesh", name}}});
+            } else if (name.find_first_of("*?[") != std::string::npos) {
+                std::vector<std::string> files = expandGlob(name);
+                if (files.empty())
+                    fail(entry->source(),
+                         "'mesh' pattern '" + shown(name, 200) + "' matches no file");
+                for (const std::string& file : files) axis.values.push_back(meshValue(file));
+            } else {
+                axis.values.push_back(meshValue(relativeToThisFile(name)));
+            }
+        }
+        return axis;
+    }
+
+    static SweepValue meshValue(const std::string& path) {
+        std::string stem = fs::path(path).stem().string();
+        return {stem, stem, {{"mesh", path}}};
+    }
+
+    // The files a pattern matches, relative to this file's folder, sorted by name (bytes, not
+    // the locale's order); folders are left out.
+    std::vector<std::string> expandGlob(const std::string& pattern) const {
+        std::string full = pattern;
+        std::string folder = fs::path(path_).parent_path().string();
+        if (!fs::path(pattern).is_absolute() && !folder.empty()) {
+            // The folder is a name, not a pattern: its own special characters are escaped.
+            std::string escaped;
+            for (char c : folder) {
+                if (c == '*' || c == '?' || c == '[' || c == '\\') escaped += '\\';
+                escaped += c;
+            }
+            full = escaped + "/" + pattern;
+        }
+        glob_t matches{};
+        int status = glob(full.c_str(), 0, nullptr, &matches);
+        std::vector<std::string> files;
+        if (status == 0) {
+            for (std::size_t i = 0; i < matches.gl_pathc; ++i) {
+                std::error_code ec;
+                if (fs::is_directory(matches.gl_pathv[i], ec)) continue;
+                files.push_back(fs::path(matches.gl_pathv[i]).lexically_normal().string());
+            }
+        }
+        globfree(&matches);
+        std::sort(files.begin(), files.end());
+        return files;
+    }
+
+    void readAxes(const toml::table& table, std::string_view tableName,
+                  std::vector<SweepAxis>& axes) const {
+        for (const auto& [key, node] : inFileOrder(table)) {
+            std::string name(key->str());
+            if (tableName == "[views]" && name == "turntable") {
+                axes.push_back(turntable(*key, *node, table));
+            } else {
+                axes.push_back(readAxis(*key, *node, tableName));
+            }
+            for (const SweepAxis& other : axes)
+                if (&other != &axes.back() && other.name == axes.back().name)
+                    fail(key->source(), "'" + axes.back().name + "' in " + std::string(tableName) +
+                                            " is swept twice");
+            for (const auto& [flag, fixedKey] : fixedKeys_)
+                if (flag == axes.back().name && flag != "light")
+                    fail(key->source(), "'" + axes.back().name + "' in " + std::string(tableName) +
+                                            " is also in [options] (line " +
+                                            std::to_string(fixedKey->source().begin.line) +
+                                            "): give it in one place");
+        }
+    }
+
+    SweepAxis turntable(const toml::key& key, const toml::node& node,
+                        const toml::table& views) const {
+        const Field field{"turntable", "[views]"};
+        int frames = readInt(node, field, NumberRule{1, kMaxTurntableFrames});
+        if (views.contains("azimuth"))
+            fail(key.source(),
+                 "'turntable' in [views] sets the azimuths: give it or 'azimuth', not both");
+        SweepAxis axis{"azimuth", {}};
+        for (int k = 0; k < frames; ++k) {
+            std::string text = formatDouble(360.0 * k / frames);
+            axis.values.push_back({text, text, {{"azimuth", text}}});
+        }
+        return axis;
+    }
+
+    SweepAxis readAxis(const toml::key& key, const toml::node& node,
+                       std::string_view tableName) const {
+        const Field field{key.str(), tableName};
+        const toml::array* array = node.as_array();
+        if (!array)
+            fail(node.source(), field.name() +
+                                    " must be a list of values, one a job (such as [4, 16, 64]), "
+                                    "got " +
+                                    std::string(detail::typeName(node.type())) +
+                                    "; a fixed value goes in [options]");
+        if (array->empty()) fail(node.source(), field.name() + " must list at least one value");
+        SweepAxis axis;
+        // A key whose values all set options of their own names no option itself ("lighting").
+        bool free = std::all_of(array->begin(), array->end(), [](const toml::node& element) {
+            const toml::table* table = element.as_table();
+            return table && table->contains("options") && !table->contains("value");
+        });
+        axis.name =
+            free ? std::string(key.str()) : std::string(optionOf(key, tableName).flag.substr(2));
+        if (axis.name == "index" || axis.name == "mesh")
+            fail(key.source(), "'" + axis.name + "' in " + std::string(tableName) +
+                                   " names a template field of its own: choose another name");
+        for (const toml::node& element : *array)
+            axis.values.push_back(readValue(key, element, tableName));
+        return axis;
+    }
+
+    SweepValue readValue(const toml::key& key, const toml::node& element,
+                         std::string_view tableName) const {
+        const Field field{key.str(), tableName};
+        const toml::table* table = element.as_table();
+        bool valueTable =
+            table && std::any_of(kValueTableKeys.begin(), kValueTableKeys.end(),
+                                 [&](std::string_view k) { return table->contains(k); });
+        if (!valueTable) {
+            // A plain value (a light may be written as a table of its keys).
+            auto pairs = optionValues(key, element, tableName);
+            std::string text;
+            for (const auto& pair : pairs) text += (text.empty() ? "" : " ") + pair.second;
+            return {text, text, std::move(pairs)};
+        }
+        const toml::key* unknown = nullptr;
+        for (auto&& [tableKey, node] : *table) {
+            (void)node;
+            if (std::find(kValueTableKeys.begin(), kValueTableKeys.end(), tableKey.str()) !=
+                kValueTableKeys.end())
+                continue;
+            if (!unknown || isEarlier(tableKey.source().begin, unknown->source().begin))
+                unknown = &tableKey;
+        }
+        if (unknown)
+            fail(unknown->source(), "unknown key '" + shown(unknown->str()) + "' in a value of " +
+                                        field.name() +
+                                        " (a value table takes value, label "
+                                        "and options)" +
+                                        suggestion(unknown->str(), kValueTableKeys));
+        const toml::node* value = table->get("value");
+        const toml::node* options = table->get("options");
+        const toml::node* label = table->get("label");
+        if (value && options)
+            fail(table->source(), "a value of " + field.name() +
+                                      " gives both 'value' and 'options': give one of them");
+        if (!value && !options)
+            fail(table->source(),
+                 "a value of " + field.name() + " written as a table needs 'value' or 'options'");
+        SweepValue result;
+        if (value) {
+            result.options = optionValues(key, *value, tableName);
+            for (const auto& pair : result.options)
+                result.text += (result.text.empty() ? "" : " ") + pair.second;
+        } else {
+            if (!label)
+                fail(table->source(), "a value of " + field.name() +
+                                          " that sets 'options' needs a 'label' (its name in "
+                                          "the output template and the sheet)");
+            std::string where = "the options of a value of " + field.name();
+            const toml::table& set = tableOf(*options, {"options", where});
+            for (const auto& [optionKey, optionNode] : inFileOrder(set))
+                for (auto& pair : optionValues(*optionKey, *optionNode, where))
+                    result.options.push_back(std::move(pair));
+            if (result.options.empty())
+                fail(options->source(), where + " must set at least one option");
+        }
+        if (label) {
+            result.label = readString(*label, {"label", "a value of " + field.name()});
+            if (!value) result.text = result.label;
+        } else {
+            result.label = result.text;
+        }
+        return result;
+    }
+
+    // --- the jobs -----------------------------------------------------------------------
+
+    void checkJobCount(const toml::table& root, const Sweep& sweep) const {
+        std::size_t count = 1;
+        for (const SweepAxis& axis : sweep.axes) {
+            if (count > kMaxSweepJobs / axis.values.size())
+                fail(root.source(),
+                     "the sweep has over " + std::to_string(kMaxSweepJobs) +
+                         " jobs (the product of its lists' lengths); split it into several files",
+                     ErrorKind::Limit);
+            count *= axis.values.size();
+        }
+    }
+
+    // Every job's output name: under the batch's folder, and no two the same.
+    void checkOutputs(const toml::node& output, Sweep& sweep) const {
+        std::vector<TemplatePart> parts = parseTemplate(output, sweep);
+        std::size_t count = 1;
+        for (const SweepAxis& axis : sweep.axes) count *= axis.values.size();
+        std::vector<std::pair<std::uint64_t, std::size_t>> hashes;
+        hashes.reserve(count);
+        for (std::size_t i = 0; i < count; ++i) {
+            std::uint64_t hash = 0xcbf29ce484222325ull;
+            std::string name = expandTemplate(parts, sweep, i, &hash);
+            std::string problem = outputProblem(name);
+            if (!problem.empty())
+                fail(output.source(), "'output' gives job " + std::to_string(i) + " (" +
+                                          describeJob(sweep, i) + ") the name '" +
+                                          shown(name, 200) + "', which " + problem);
+            hashes.emplace_back(hash, i);
+        }
+        std::sort(hashes.begin(), hashes.end());
+        // Of the jobs whose name an earlier job has, the first in job order is reported, with
+        // that earlier job, as a JSON Lines file's later duplicate is.
+        std::size_t first = count, earliest = count;
+        for (std::size_t k = 1; k < hashes.size(); ++k) {
+            if (hashes[k].first != hashes[k - 1].first || hashes[k].second > first) continue;
+            // Equal hashes: the names are compared, as two names may share a hash.
+            std::string later = expandTemplate(parts, sweep, hashes[k].second, nullptr);
+            for (std::size_t j = k; j-- > 0 && hashes[j].first == hashes[k].first;) {
+                if (expandTemplate(parts, sweep, hashes[j].second, nullptr) != later) continue;
+                first = hashes[k].second;
+                earliest = hashes[j].second;  // the lowest index of the name: sorted pairs
+            }
+        }
+        if (first == count) return;
+        fail(output.source(), "'output' gives job " + std::to_string(earliest) + " (" +
+                                  describeJob(sweep, earliest) + ") and job " +
+                                  std::to_string(first) + " (" + describeJob(sweep, first) +
+                                  ") the same name '" +
+                                  shown(expandTemplate(parts, sweep, first, nullptr), 200) +
+                                  "': put the fields that tell them apart in it");
+    }
+
+    // "mesh bunny, shininess 16": the job's value on each axis, for messages.
+    static std::string describeJob(const Sweep& sweep, std::size_t index) {
+        std::vector<std::size_t> at = sweepCoordinates(sweep, index);
+        std::string text;
+        for (std::size_t a = 0; a < sweep.axes.size(); ++a)
+            text += (text.empty() ? "" : ", ") + sweep.axes[a].name + " " +
+                    shown(sweep.axes[a].values[at[a]].text, 60);
+        return text.empty() ? "the only job" : text;
+    }
+
+    std::vector<TemplatePart> parseTemplate(const toml::node& node, const Sweep& sweep) const {
+        const std::string& text = sweep.outputTemplate;
+        std::vector<TemplatePart> parts;
+        std::vector<std::string> fields{"index"};
+        for (const SweepAxis& axis : sweep.axes) fields.push_back(axis.name);
+        std::string literal;
+        for (std::size_t i = 0; i < text.size(); ++i) {
+            char c = text[i];
+            if ((c == '{' || c == '}') && i + 1 < text.size() && text[i + 1] == c) {
+                literal += c;  // "{{" and "}}" are the braces themselves
+                ++i;
+                continue;
+            }
+            if (c == '}')
+                fail(node.source(),
+                     "'output': a '}' without its '{' (write '}}' for the "
+                     "character itself)");
+            if (c != '{') {
+                literal += c;
+                continue;
+            }
+            std::size_t close = text.find('}', i);
+            if (close == std::string::npos)
+                fail(node.source(),
+                     "'output': a '{' without its '}' (write '{{' for the "
+                     "character itself)");
+            std::string field = text.substr(i + 1, close - i - 1);
+            TemplatePart part;
+            if (std::size_t colon = field.find(':'); colon != std::string::npos) {
+                std::string format = field.substr(colon + 1);
+                field.resize(colon);
+                bool digits = format.size() >= 2 && format.size() <= 3 && format[0] == '0' &&
+                              std::all_of(format.begin() + 1, format.end(),
+                                          [](char d) { return d >= '0' && d <= '9'; });
+                if (field != "index" || !digits)
+                    fail(node.source(), "'output': '{" + shown(text.substr(i + 1, close - i - 1)) +
+                                            "}': only {index} takes a width, as {index:04}");
+                part.width = std::stoi(format.substr(1));
+            }
+            auto found = std::find(fields.begin(), fields.end(), field);
+            // {two_sided} for the axis of two_sided or two-sided, as the keys are read.
+            if (found == fields.end())
+                found = std::find(fields.begin(), fields.end(), flagName(field));
+            if (found == fields.end()) {
+                std::vector<std::string_view> names(fields.begin(), fields.end());
+                std::string list;
+                for (const std::string& name : fields)
+                    list += (list.empty() ? "{" : ", {") + name + "}";
+                std::string nearest = nearestName(field, names);
+                fail(node.source(),
+                     "'output': unknown field '{" + shown(field) + "}'" +
+                         (nearest.empty() ? "" : " (did you mean '{" + nearest + "}'?)") +
+                         "; this sweep's fields are " + list);
+            }
+            if (!literal.empty()) parts.push_back({std::move(literal), "", 0, 0});
+            literal.clear();
+            part.field = field;
+            part.axis = static_cast<std::size_t>(found - fields.begin()) - 1;  // index: unused
+            parts.push_back(std::move(part));
+            i = close;
+        }
+        if (!literal.empty()) parts.push_back({std::move(literal), "", 0, 0});
+        return parts;
+    }
+
+public:
+    static std::string expandTemplate(const std::vector<TemplatePart>& parts, const Sweep& sweep,
+                                      std::size_t index, std::uint64_t* hash) {
+        std::vector<std::size_t> at = sweepCoordinates(sweep, index);
+        std::string name;
+        for (const TemplatePart& part : parts) {
+            if (part.field.empty()) {
+                name += part.literal;
+            } else if (part.field == "index") {
+                std::string digits = std::to_string(index);
+                if (digits.size() < static_cast<std::size_t>(part.width))
+                    digits.insert(0, static_cast<std::size_t>(part.width) - digits.size(), '0');
+                name += digits;
+            } else {
+                name += asNamePart(sweep.axes[part.axis].values[at[part.axis]].text);
+            }
+        }
+        name = fs::path(name).lexically_normal().string();
+        if (hash) hashText(name, *hash);
+        return name;
+    }
+
+    // What is wrong with an output name, as the end of a sentence; "" when it is fine.
+    static std::string outputProblem(const std::string& name) {
+        fs::path path(name);
+        if (name.empty() || name == ".") return "is empty";
+        if (path.is_absolute()) return "is absolute: outputs go under the batch folder";
+        if (name == ".." || name.rfind("../", 0) == 0) return "leaves the batch folder";
+        if (name.back() == '/') return "names a folder";
+        return "";
+    }
+
+    static std::vector<TemplatePart> parsedTemplate(const Sweep& sweep);
+};
+
+}  // namespace
+
+// Parses the template again for each SweepJobs; it was checked at load.
+std::vector<TemplatePart> SweepReader::parsedTemplate(const Sweep& sweep) {
+    SweepReader reader(sweep.path);
+    toml::value<std::string> node(sweep.outputTemplate);
+    return reader.parseTemplate(node, sweep);
+}
+
+Sweep loadSweep(const std::string& path) {
+    std::error_code ec;
+    std::uintmax_t size = fs::file_size(path, ec);
+    if (!ec && size > kMaxSceneFileBytes)
+        throw Error(ErrorKind::Limit, path + ": the sweep file is " + std::to_string(size) +
+                                          " bytes, over the limit of " +
+                                          std::to_string(kMaxSceneFileBytes));
+    if (fs::is_directory(path, ec))
+        throw Error(ErrorKind::Input, path + ": cannot read the sweep file: it is a folder");
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw Error(ErrorKind::Input,
+                    path + ": cannot read the sweep file: " + std::strerror(errno));
+    std::string text;
+    char chunk[1 << 16];
+    while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+        text.append(chunk, static_cast<std::size_t>(in.gcount()));
+        if (text.size() > kMaxSceneFileBytes)
+            throw Error(ErrorKind::Limit, path + ": the sweep file is over the limit of " +
+                                              std::to_string(kMaxSceneFileBytes) + " bytes");
+    }
+    if (in.bad()) throw Error(ErrorKind::Input, path + ": cannot read the sweep file");
+    rejectUtf16(text, path);
+    std::string_view body = withoutUtf8ByteOrderMark(text);
+    detail::preScanToml(body, path);
+    SweepReader reader(path);
+    toml::table root;
+    try {
+        root = toml::parse(body, path);
+    } catch (const toml::parse_error& e) {
+        reader.fail(e.source(), shown(e.description(), 200));
+    }
+    return reader.read(root);
+}
+
+std::vector<std::size_t> sweepCoordinates(const Sweep& sweep, std::size_t index) {
+    std::vector<std::size_t> at(sweep.axes.size());
+    for (std::size_t a = sweep.axes.size(); a-- > 0;) {
+        std::size_t n = sweep.axes[a].values.size();
+        at[a] = index % n;
+        index /= n;
+    }
+    return at;
+}
+
+std::size_t SweepJobs::size() const {
+    std::size_t count = 1;
+    for (const SweepAxis& axis : sweep_.axes) count *= axis.values.size();
+    return count;
+}
+
+BatchJob SweepJobs::job(std::size_t i) const {
+    BatchJob job;
+    job.index = i;
+    job.source = sweep_.path + ": job " + std::to_string(i);
+    job.args = sweep_.baseArgs;
+    // The arguments as a JSON Lines job's (jsonl_jobs.cpp): --key=value, the mesh last after
+    // "--" so that a name starting with '-' is still the mesh.
+    std::string mesh;
+    std::vector<std::size_t> at = sweepCoordinates(sweep_, i);
+    for (std::size_t a = 0; a < sweep_.axes.size(); ++a) {
+        for (const auto& [key, text] : sweep_.axes[a].values[at[a]].options) {
+            if (key == "mesh")
+                mesh = text;
+            else
+                job.args.push_back("--" + key + "=" + text);
+        }
+    }
+    if (!mesh.empty()) {
+        job.args.push_back("--");
+        job.args.push_back(mesh);
+        job.groupKey = mesh;
+    } else if (!sweep_.baseArgs.empty() && sweep_.baseArgs[0].rfind("--scene=", 0) == 0) {
+        job.groupKey = sweep_.baseArgs[0].substr(8);
+    }
+    if (!sweep_.outputTemplate.empty())
+        job.output =
+            SweepReader::expandTemplate(SweepReader::parsedTemplate(sweep_), sweep_, i, nullptr);
+    return job;
+}
+
+}  // namespace shadelab

@@ -1,0 +1,3 @@
+list(APPEND SHADELAB_TEST_SOURCES
+  batch/sweep_test.cpp
+)
