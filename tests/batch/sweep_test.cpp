@@ -231,6 +231,25 @@ ks = [0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
               (Args{"--azimuth=1", "--elevation=2", "--shininess=4", "--ks=0.4"}));
 }
 
+TEST_F(SweepTest, DataImagesAreNamedByTemplatesToo) {
+    SweepJobs jobs = load(R"(
+mesh = ["sphere", "cube"]
+output = "{mesh}.png"
+depth = "depth/{mesh}.npy"
+object_id = "id/{mesh}.png"
+)");
+    EXPECT_EQ(jobs.job(1).dataOutputs,
+              (Args{"--depth", "depth/cube.npy", "--object-id", "id/cube.png"}));
+    EXPECT_EQ(errorOf("output = \"{index}.png\"\nnormal = \"{index}.png\"\n"),
+              file() +
+                  ":2:10: 'normal' gives job 0 (the only job) the name '0.png', which "
+                  "'output' gives job 0");
+    EXPECT_EQ(errorOf("output = \"{index}.png\"\n[options]\ndepth = \"d.npy\"\n"),
+              file() +
+                  ":3:1: 'depth' in [options]: a data image is named by a template, as "
+                  "'output' is: give it at the top of the sweep file");
+}
+
 TEST_F(SweepTest, NamesThatLeaveTheBatchFolderAreRefused) {
     EXPECT_EQ(errorOf("output = \"../{index}.png\"\n"),
               file() +
@@ -289,6 +308,10 @@ TEST_F(SweepTest, UnknownFieldsKeysAndTablesNameTheFileAndLine) {
               file() +
                   ":3:20: unknown key 'lable' in a value of 'ks' in [sweep] (a value "
                   "table takes value, label and options) (did you mean 'label'?)");
+    EXPECT_EQ(errorOf("output = \"{mesh}.png\"\n"),
+              file() +
+                  ":1:10: 'output': unknown field '{mesh}' (this sweep has no 'mesh' list); "
+                  "this sweep's fields are {index}");
     EXPECT_EQ(errorOf("output = \"{index:4}.png\"\n"),
               file() +
                   ":1:10: 'output': '{index:4}': only {index} takes a width, as "

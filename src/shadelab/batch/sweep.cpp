@@ -41,8 +41,11 @@ using detail::shown;
 constexpr std::size_t kMaxSweepJobs = 1'000'000;
 constexpr int kMaxTurntableFrames = 3600;
 
-constexpr std::array<std::string_view, 7> kTopLevelKeys{"scene", "mesh",  "output", "options",
-                                                        "views", "sweep", "sheet"};
+constexpr std::array<std::string_view, 11> kTopLevelKeys{
+    "scene",     "mesh",    "output", "depth", "normal", "object-id",
+    "object_id", "options", "views",  "sweep", "sheet"};
+// The data images (issue 8), named by templates as the image is.
+constexpr std::array<std::string_view, 3> kDataOutputKeys{"depth", "normal", "object-id"};
 constexpr std::array<std::string_view, 3> kValueTableKeys{"value", "label", "options"};
 
 // The entries of a table in the order they are written (toml++ keeps tables sorted by key).
@@ -122,7 +125,16 @@ public:
                             "\"{mesh}/{azimuth}.png\"), or a [sheet]");
         }
         checkJobCount(root, sweep);
-        if (output) checkOutputs(*output, sweep);
+        std::vector<std::pair<std::string_view, const toml::node*>> templates;
+        if (output) templates.emplace_back("output", output);
+        for (std::string_view key : kDataOutputKeys) {
+            const toml::node* node = root.get(key);
+            if (!node && key == "object-id") node = root.get("object_id");
+            if (!node) continue;
+            sweep.dataTemplates.emplace_back(key, readString(*node, {key, ""}));
+            templates.emplace_back(key, node);
+        }
+        checkOutputs(templates, sweep);
         return sweep;
     }
 
@@ -181,8 +193,8 @@ private:
         }
         if (isDataOutput(*parameter))
             fail(key.source(), "'" + name + "' in " + std::string(tableName) +
-                                   ": a data image of a sweep is not supported; render it with "
-                                   "a JSON Lines job");
+                                   ": a data image is named by a template, as 'output' is: give "
+                                   "it at the top of the sweep file");
         return *parameter;
     }
 
@@ -514,43 +526,62 @@ private:
     }
 
     // Every job's output name: under the batch's folder, and no two the same.
-    void checkOutputs(const toml::node& output, Sweep& sweep) const {
-        std::vector<TemplatePart> parts = parseTemplate(output, sweep);
+    // Every job's output names (its image and data images): under the batch's folder, and no
+    // two the same.
+    void checkOutputs(const std::vector<std::pair<std::string_view, const toml::node*>>& templates,
+                      const Sweep& sweep) const {
+        if (templates.empty()) return;
+        std::vector<std::vector<TemplatePart>> parts;
+        for (const auto& [key, node] : templates)
+            parts.push_back(parseTemplate(*node, key, *node->value<std::string>(), sweep));
         std::size_t count = 1;
         for (const SweepAxis& axis : sweep.axes) count *= axis.values.size();
+        // Name n is template n % T of job n / T, so that names sort in job order.
+        const std::size_t t = templates.size();
+        auto nameOf = [&](std::size_t n, std::uint64_t* hash) {
+            return expandTemplate(parts[n % t], sweep, n / t, hash);
+        };
         std::vector<std::pair<std::uint64_t, std::size_t>> hashes;
-        hashes.reserve(count);
-        for (std::size_t i = 0; i < count; ++i) {
+        hashes.reserve(count * t);
+        for (std::size_t n = 0; n < count * t; ++n) {
             std::uint64_t hash = 0xcbf29ce484222325ull;
-            std::string name = expandTemplate(parts, sweep, i, &hash);
+            std::string name = nameOf(n, &hash);
             std::string problem = outputProblem(name);
             if (!problem.empty())
-                fail(output.source(), "'output' gives job " + std::to_string(i) + " (" +
-                                          describeJob(sweep, i) + ") the name '" +
-                                          shown(name, 200) + "', which " + problem);
-            hashes.emplace_back(hash, i);
+                fail(templates[n % t].second->source(),
+                     "'" + std::string(templates[n % t].first) + "' gives job " +
+                         std::to_string(n / t) + " (" + describeJob(sweep, n / t) + ") the name '" +
+                         shown(name, 200) + "', which " + problem);
+            hashes.emplace_back(hash, n);
         }
         std::sort(hashes.begin(), hashes.end());
-        // Of the jobs whose name an earlier job has, the first in job order is reported, with
-        // that earlier job, as a JSON Lines file's later duplicate is.
-        std::size_t first = count, earliest = count;
+        // Of the names an earlier one has, the first in job order is reported, with that
+        // earlier one, as a JSON Lines file's later duplicate is.
+        const std::size_t none = count * t;
+        std::size_t first = none, earliest = none;
         for (std::size_t k = 1; k < hashes.size(); ++k) {
             if (hashes[k].first != hashes[k - 1].first || hashes[k].second > first) continue;
             // Equal hashes: the names are compared, as two names may share a hash.
-            std::string later = expandTemplate(parts, sweep, hashes[k].second, nullptr);
+            std::string later = nameOf(hashes[k].second, nullptr);
             for (std::size_t j = k; j-- > 0 && hashes[j].first == hashes[k].first;) {
-                if (expandTemplate(parts, sweep, hashes[j].second, nullptr) != later) continue;
+                if (nameOf(hashes[j].second, nullptr) != later) continue;
                 first = hashes[k].second;
-                earliest = hashes[j].second;  // the lowest index of the name: sorted pairs
+                earliest = hashes[j].second;  // the lowest of the name: the pairs are sorted
             }
         }
-        if (first == count) return;
-        fail(output.source(), "'output' gives job " + std::to_string(earliest) + " (" +
-                                  describeJob(sweep, earliest) + ") and job " +
-                                  std::to_string(first) + " (" + describeJob(sweep, first) +
-                                  ") the same name '" +
-                                  shown(expandTemplate(parts, sweep, first, nullptr), 200) +
-                                  "': put the fields that tell them apart in it");
+        if (first == none) return;
+        std::string name = shown(nameOf(first, nullptr), 200);
+        std::string a = std::to_string(earliest / t), b = std::to_string(first / t);
+        std::string_view keyA = templates[earliest % t].first, keyB = templates[first % t].first;
+        const toml::node& where = *templates[first % t].second;
+        if (keyA == keyB)
+            fail(where.source(), "'" + std::string(keyB) + "' gives job " + a + " (" +
+                                     describeJob(sweep, earliest / t) + ") and job " + b + " (" +
+                                     describeJob(sweep, first / t) + ") the same name '" + name +
+                                     "': put the fields that tell them apart in it");
+        fail(where.source(), "'" + std::string(keyB) + "' gives job " + b + " (" +
+                                 describeJob(sweep, first / t) + ") the name '" + name +
+                                 "', which '" + std::string(keyA) + "' gives job " + a);
     }
 
     // "mesh bunny, shininess 16": the job's value on each axis, for messages.
@@ -563,8 +594,9 @@ private:
         return text.empty() ? "the only job" : text;
     }
 
-    std::vector<TemplatePart> parseTemplate(const toml::node& node, const Sweep& sweep) const {
-        const std::string& text = sweep.outputTemplate;
+    std::vector<TemplatePart> parseTemplate(const toml::node& node, std::string_view key,
+                                            const std::string& text, const Sweep& sweep) const {
+        const std::string what = "'" + std::string(key) + "'";
         std::vector<TemplatePart> parts;
         std::vector<std::string> fields{"index"};
         for (const SweepAxis& axis : sweep.axes) fields.push_back(axis.name);
@@ -577,18 +609,18 @@ private:
                 continue;
             }
             if (c == '}')
-                fail(node.source(),
-                     "'output': a '}' without its '{' (write '}}' for the "
-                     "character itself)");
+                fail(node.source(), what +
+                                        ": a '}' without its '{' (write '}}' for the "
+                                        "character itself)");
             if (c != '{') {
                 literal += c;
                 continue;
             }
             std::size_t close = text.find('}', i);
             if (close == std::string::npos)
-                fail(node.source(),
-                     "'output': a '{' without its '}' (write '{{' for the "
-                     "character itself)");
+                fail(node.source(), what +
+                                        ": a '{' without its '}' (write '{{' for the "
+                                        "character itself)");
             std::string field = text.substr(i + 1, close - i - 1);
             TemplatePart part;
             if (std::size_t colon = field.find(':'); colon != std::string::npos) {
@@ -598,7 +630,7 @@ private:
                               std::all_of(format.begin() + 1, format.end(),
                                           [](char d) { return d >= '0' && d <= '9'; });
                 if (field != "index" || !digits)
-                    fail(node.source(), "'output': '{" + shown(text.substr(i + 1, close - i - 1)) +
+                    fail(node.source(), what + ": '{" + shown(text.substr(i + 1, close - i - 1)) +
                                             "}': only {index} takes a width, as {index:04}");
                 part.width = std::stoi(format.substr(1));
             }
@@ -613,8 +645,9 @@ private:
                     list += (list.empty() ? "{" : ", {") + name + "}";
                 std::string nearest = nearestName(field, names);
                 fail(node.source(),
-                     "'output': unknown field '{" + shown(field) + "}'" +
+                     what + ": unknown field '{" + shown(field) + "}'" +
                          (nearest.empty() ? "" : " (did you mean '{" + nearest + "}'?)") +
+                         (field == "mesh" ? " (this sweep has no 'mesh' list)" : "") +
                          "; this sweep's fields are " + list);
             }
             if (!literal.empty()) parts.push_back({std::move(literal), "", 0, 0});
@@ -660,16 +693,16 @@ public:
         return "";
     }
 
-    static std::vector<TemplatePart> parsedTemplate(const Sweep& sweep);
+    static std::vector<TemplatePart> parsedTemplate(const Sweep& sweep, const std::string& text);
 };
 
 }  // namespace
 
 // Parses the template again for each SweepJobs; it was checked at load.
-std::vector<TemplatePart> SweepReader::parsedTemplate(const Sweep& sweep) {
+std::vector<TemplatePart> SweepReader::parsedTemplate(const Sweep& sweep, const std::string& text) {
     SweepReader reader(sweep.path);
-    toml::value<std::string> node(sweep.outputTemplate);
-    return reader.parseTemplate(node, sweep);
+    toml::value<std::string> node(text);
+    return reader.parseTemplate(node, "output", text, sweep);
 }
 
 Sweep loadSweep(const std::string& path) {
@@ -747,9 +780,15 @@ BatchJob SweepJobs::job(std::size_t i) const {
     } else if (!sweep_.baseArgs.empty() && sweep_.baseArgs[0].rfind("--scene=", 0) == 0) {
         job.groupKey = sweep_.baseArgs[0].substr(8);
     }
+    // The templates were checked at load; parsing one again is cheap beside a render.
     if (!sweep_.outputTemplate.empty())
-        job.output =
-            SweepReader::expandTemplate(SweepReader::parsedTemplate(sweep_), sweep_, i, nullptr);
+        job.output = SweepReader::expandTemplate(
+            SweepReader::parsedTemplate(sweep_, sweep_.outputTemplate), sweep_, i, nullptr);
+    for (const auto& [key, text] : sweep_.dataTemplates) {
+        job.dataOutputs.push_back("--" + key);
+        job.dataOutputs.push_back(SweepReader::expandTemplate(
+            SweepReader::parsedTemplate(sweep_, text), sweep_, i, nullptr));
+    }
     return job;
 }
 

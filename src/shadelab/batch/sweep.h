@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "shadelab/batch/batch_job.h"
@@ -35,6 +36,9 @@ struct Sweep {
     std::vector<std::string> baseArgs;  // --scene and the fixed [options], as render arguments
     std::vector<SweepAxis> axes;        // in product order
     std::string outputTemplate;  // "{mesh}/{azimuth}_{shininess}.png"; may be empty with a sheet
+    // The data images' templates, as the image's: ("depth", "{mesh}_depth.pfm"), in the order
+    // depth, normal, object-id (the keys of a JSON Lines job).
+    std::vector<std::pair<std::string, std::string>> dataTemplates;
     std::optional<toml::table> sheet;  // the [sheet] table, read by contact_sheet.h
 };
 
