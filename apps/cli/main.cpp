@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/batch_command.h"
 #include "cli/error_exit.h"
 #include "cli/gallery_command.h"
 #include "cli/mesh_command.h"
@@ -38,6 +39,7 @@ constexpr const char* kUsage =
     "       shadelab bench  [MESH] [--scene FILE.toml] [options] [--frames N]\n"
     "       shadelab view   [MESH] [--scene FILE.toml] [options] [--script FILE]\n"
     "       shadelab gallery -o DIR [--only NAME]\n"
+    "       shadelab batch JOBS -o DIR [--force] [--shard I/N] [--workers N] [--stats]\n"
     "       shadelab mesh check MESH | mesh repair MESH -o OUT.obj\n"
     "       shadelab --help | --version\n"
     "Run 'shadelab render --help' for every option.\n";
@@ -188,8 +190,9 @@ int run(int argc, char** argv) {
     if (sub == "view") return execViewer(argv[0], args);
     if (sub == "gallery") return runGalleryCommand(args);
     if (sub == "mesh") return runMeshCommand(args);
-    throw Error(ErrorKind::Usage,
-                "unknown command '" + sub + "' (expected render, bench, view, gallery or mesh)");
+    if (sub == "batch") return runBatchCommand(args);  // issue 22: cli/batch_command.cpp
+    throw Error(ErrorKind::Usage, "unknown command '" + sub +
+                                      "' (expected render, bench, view, gallery, mesh or batch)");
 }
 
 }  // namespace

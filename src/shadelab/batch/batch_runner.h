@@ -17,6 +17,8 @@
 
 namespace shadelab {
 
+struct JobReport;
+
 struct BatchOptions {
     std::string outputDir;  // DIR: created if missing; outputs and report.jsonl go here
     bool force = false;     // redo jobs whose outputs exist (else they are skipped)
@@ -29,6 +31,9 @@ struct BatchOptions {
     // Called for each rendered image of a job with no output (a contact sheet's panels), from a
     // worker thread; the image is the job's own to keep.
     std::function<void(std::size_t index, Image image)> onImage;
+    // Called on the calling thread with each job's report as it is written, in report order
+    // (the CLI prints the errors).
+    std::function<void(const JobReport& report)> onReport;
 };
 
 // Where a job's time went, in milliseconds (--stats).
