@@ -94,6 +94,16 @@ ambient = [0, 0.1]
     EXPECT_EQ(jobs.job(0).groupKey, "");  // neither mesh nor scene: the demo scene
 }
 
+TEST_F(SweepTest, ViewsMayBeAnInlineTableInFileOrder) {
+    SweepJobs jobs = load(R"(
+output = "{elevation}_{azimuth}.png"
+views = { elevation = [20, 40], azimuth = [0, 45] }
+)");
+    ASSERT_EQ(jobs.size(), 4u);
+    EXPECT_EQ(jobs.sweep().axes[0].name, "elevation");
+    EXPECT_EQ(jobs.job(1).output, "20_45.png");
+}
+
 TEST_F(SweepTest, ValuesBecomeTheCommandLinesText) {
     SweepJobs jobs = load(R"(
 output = "{index}.png"
@@ -269,6 +279,13 @@ l = [{ label = "b", options = { ks = 0 } }, { label = "..", options = { ks = 1 }
                   "the batch folder");
 }
 
+TEST_F(SweepTest, TheReportsNameIsRefused) {
+    EXPECT_EQ(errorOf("output = \"report.jsonl\"\n"),
+              file() +
+                  ":1:10: 'output' gives job 0 (the only job) the name 'report.jsonl', "
+                  "which is the batch's own report");
+}
+
 TEST_F(SweepTest, TwoJobsWithOneOutputAreRefusedNamingBoth) {
     EXPECT_EQ(errorOf(R"(mesh = ["sphere", "cube"]
 output = "{mesh}.png"
@@ -349,6 +366,8 @@ TEST_F(SweepTest, BadTypesAndValuesAreReportedAtTheirLine) {
                   "place");
     EXPECT_EQ(errorOf("output = \"x\"\nmesh = [\"a.obj\", 3]\n"),
               file() + ":2:18: 'mesh' must be a string, got an integer");
+    EXPECT_EQ(errorOf("output = \"x\"\nmesh = \"a\\u0000.obj\"\n"),
+              file() + ":2:8: 'mesh' holds a NUL character");
     EXPECT_EQ(errorOf("output = \"x\"\nmesh = [\n"),
               file() + ":2:10: Error while parsing array: encountered end-of-file");
 }

@@ -98,7 +98,7 @@ public:
         sweep.baseDir = fs::path(path_).parent_path().string();
         if (const toml::node* node = root.get("scene")) {
             sweep.baseArgs.push_back("--scene=" +
-                                     relativeToThisFile(readString(*node, {"scene", ""})));
+                                     relativeToThisFile(readName(*node, {"scene", ""})));
         }
         if (const toml::node* node = root.get("mesh")) sweep.axes.push_back(readMeshes(*node));
         if (const toml::node* node = root.get("options")) {
@@ -169,6 +169,14 @@ private:
         fail(first->source(), message);
     }
 
+    // A file name or label: a string, not empty, without the NUL that no file name holds.
+    std::string readName(const toml::node& node, const Field& field) const {
+        std::string text = readString(node, field);
+        if (text.find('\0') != std::string::npos)
+            fail(node.source(), field.name() + " holds a NUL character");
+        return text;
+    }
+
     static std::string flagName(std::string_view key) {
         std::string name(key);
         std::replace(name.begin(), name.end(), '_', '-');
@@ -203,7 +211,12 @@ private:
     // A scalar as the CLI's text: integers in decimal, other numbers as the shortest text that
     // reads back to the same double, booleans as on/off (the JSON jobs' rules).
     std::string scalarText(const toml::node& node, const Field& field) const {
-        if (const auto* text = node.as_string()) return text->get();
+        if (const auto* text = node.as_string()) {
+            // A command-line argument cannot hold one.
+            if (text->get().find('\0') != std::string::npos)
+                fail(node.source(), field.name() + " holds a NUL character");
+            return text->get();
+        }
         if (const auto* integer = node.as_integer()) return std::to_string(integer->get());
         if (const auto* real = node.as_floating_point()) return formatDouble(real->get());
         if (const auto* flag = node.as_boolean()) return flag->get() ? "on" : "off";
@@ -330,7 +343,7 @@ private:
             entries.push_back(&node);
         }
         for (const toml::node* entry : entries) {
-            std::string name = readString(*entry, field);
+            std::string name = readName(*entry, field);
             if (isPrimitiveSpec(name)) {
                 std::string stem = name;
                 std::replace(stem.begin(), stem.end(), ':', '-');
@@ -503,7 +516,7 @@ private:
                 fail(options->source(), where + " must set at least one option");
         }
         if (label) {
-            result.label = readString(*label, {"label", "a value of " + field.name()});
+            result.label = readName(*label, {"label", "a value of " + field.name()});
             if (!value) result.text = result.label;
         } else {
             result.label = result.text;
@@ -690,6 +703,8 @@ public:
         if (path.is_absolute()) return "is absolute: outputs go under the batch folder";
         if (name == ".." || name.rfind("../", 0) == 0) return "leaves the batch folder";
         if (name.back() == '/') return "names a folder";
+        if (name == "report.jsonl") return "is the batch's own report";
+        if (name.find('\0') != std::string::npos) return "holds a NUL character";
         return "";
     }
 
@@ -698,12 +713,28 @@ public:
 
 }  // namespace
 
-// Parses the template again for each SweepJobs; it was checked at load.
+// The templates were checked at load; parsing them again cannot fail.
 std::vector<TemplatePart> SweepReader::parsedTemplate(const Sweep& sweep, const std::string& text) {
     SweepReader reader(sweep.path);
     toml::value<std::string> node(text);
     return reader.parseTemplate(node, "output", text, sweep);
 }
+
+struct SweepJobs::Templates {
+    std::vector<TemplatePart> output;
+    std::vector<std::pair<std::string, std::vector<TemplatePart>>> data;
+};
+
+SweepJobs::SweepJobs(Sweep sweep) : sweep_(std::move(sweep)) {
+    auto templates = std::make_shared<Templates>();
+    if (!sweep_.outputTemplate.empty())
+        templates->output = SweepReader::parsedTemplate(sweep_, sweep_.outputTemplate);
+    for (const auto& [key, text] : sweep_.dataTemplates)
+        templates->data.emplace_back(key, SweepReader::parsedTemplate(sweep_, text));
+    templates_ = std::move(templates);
+}
+
+SweepJobs::~SweepJobs() = default;
 
 Sweep loadSweep(const std::string& path) {
     std::error_code ec;
@@ -780,14 +811,11 @@ BatchJob SweepJobs::job(std::size_t i) const {
     } else if (!sweep_.baseArgs.empty() && sweep_.baseArgs[0].rfind("--scene=", 0) == 0) {
         job.groupKey = sweep_.baseArgs[0].substr(8);
     }
-    // The templates were checked at load; parsing one again is cheap beside a render.
     if (!sweep_.outputTemplate.empty())
-        job.output = SweepReader::expandTemplate(
-            SweepReader::parsedTemplate(sweep_, sweep_.outputTemplate), sweep_, i, nullptr);
-    for (const auto& [key, text] : sweep_.dataTemplates) {
+        job.output = SweepReader::expandTemplate(templates_->output, sweep_, i, nullptr);
+    for (const auto& [key, parts] : templates_->data) {
         job.dataOutputs.push_back("--" + key);
-        job.dataOutputs.push_back(SweepReader::expandTemplate(
-            SweepReader::parsedTemplate(sweep_, text), sweep_, i, nullptr));
+        job.dataOutputs.push_back(SweepReader::expandTemplate(parts, sweep_, i, nullptr));
     }
     return job;
 }

@@ -7,6 +7,7 @@
 #include <toml++/toml.h>
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -52,13 +53,16 @@ std::vector<std::size_t> sweepCoordinates(const Sweep& sweep, std::size_t index)
 
 class SweepJobs final : public JobSource {
 public:
-    explicit SweepJobs(Sweep sweep) : sweep_(std::move(sweep)) {}
+    explicit SweepJobs(Sweep sweep);
+    ~SweepJobs() override;
     std::size_t size() const override;
-    BatchJob job(std::size_t i) const override;
+    BatchJob job(std::size_t i) const override;  // safe to call from several threads at once
     const Sweep& sweep() const { return sweep_; }
 
 private:
+    struct Templates;  // the name templates, parsed once
     Sweep sweep_;
+    std::shared_ptr<const Templates> templates_;
 };
 
 }  // namespace shadelab
