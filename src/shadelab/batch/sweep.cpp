@@ -7,12 +7,12 @@
 #include <glob.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <string_view>
 #include <utility>
 
@@ -242,7 +242,7 @@ private:
 
     // One light: its text "position=1,2,3 type=spot", or a table of the same keys.
     std::string lightText(const toml::node& node, const Field& field) const {
-        if (const auto* text = node.as_string()) return text->get();
+        if (node.is_string()) return scalarText(node, field);
         const toml::table* table = node.as_table();
         if (!table)
             failType(node, field, "a light: \"position=X,Y,Z ...\" or { position = [x, y, z] }");
