@@ -184,6 +184,24 @@ output = "{mesh}.png"
               file() + ":1:8: 'mesh' pattern 'parts/*.ply' matches no file");
 }
 
+TEST_F(SweepTest, TwoStarsMatchAnyFoldersAndMeshPathKeepsThem) {
+    write("data/a/x/model.obj", "");
+    write("data/b/model.obj", "");
+    write("data/.hidden/model.obj", "");
+    write("data/c.obj", "");
+    write("data/b/notes.txt", "");
+    SweepJobs jobs = load("mesh = \"data/**/*.obj\"\noutput = \"{mesh_path}.png\"\n");
+    ASSERT_EQ(jobs.size(), 3u);
+    EXPECT_EQ(jobs.job(0).args, (Args{"--", (dir_ / "data/a/x/model.obj").string()}));
+    EXPECT_EQ(jobs.job(0).output, "data/a/x/model.png");
+    EXPECT_EQ(jobs.job(1).output, "data/b/model.png");
+    EXPECT_EQ(jobs.job(2).output, "data/c.png");
+    EXPECT_EQ(errorOf("mesh = \"data/**/*.obj\"\noutput = \"{mesh}.png\"\n"),
+              file() +
+                  ":2:10: 'output' gives job 0 (mesh model) and job 1 (mesh model) the same "
+                  "name 'model.png': put the fields that tell them apart in it");
+}
+
 TEST_F(SweepTest, TheSceneIsRelativeToTheSweepFileAndGroupsItsJobs) {
     SweepJobs jobs = load("scene = \"base.toml\"\noutput = \"{ks}.png\"\n[sweep]\nks = [0.2]\n");
     std::string scene = (dir_ / "base.toml").string();

@@ -4,7 +4,7 @@
 // only for its axes.
 #include "shadelab/batch/sweep.h"
 
-#include <glob.h>
+#include <fnmatch.h>
 
 #include <algorithm>
 #include <array>
@@ -85,6 +85,20 @@ void hashText(std::string_view text, std::uint64_t& hash) {
 std::string asNamePart(std::string text) {
     std::replace(text.begin(), text.end(), '/', '_');
     return text;
+}
+
+// {mesh_path}: the mesh's path relative to the sweep file's folder, without its extension, its
+// folders kept (meshes of one name in several folders, as data sets hold them); a primitive's
+// text as {mesh}.
+std::string meshPathText(const Sweep& sweep, const SweepValue& value) {
+    const std::string& mesh = value.options.front().second;
+    if (isPrimitiveSpec(mesh)) return value.text;
+    fs::path path(mesh);
+    path.replace_extension();
+    fs::path folder = fs::path(sweep.baseDir).lexically_normal();
+    if (!sweep.baseDir.empty() && path.is_absolute() == folder.is_absolute())
+        path = path.lexically_relative(folder);
+    return path.string();
 }
 
 class SweepReader : public detail::TomlValueReader {
@@ -367,32 +381,50 @@ private:
     }
 
     // The files a pattern matches, relative to this file's folder, sorted by name (bytes, not
-    // the locale's order); folders are left out.
+    // the locale's order). Each part of the pattern between '/' matches one name as the shell's
+    // does (a leading '.' only explicitly); "**" matches any number of folders. Folders are
+    // left out, and "**" does not follow symbolic links to folders (they may loop).
     std::vector<std::string> expandGlob(const std::string& pattern) const {
-        std::string full = pattern;
-        std::string folder = fs::path(path_).parent_path().string();
-        if (!fs::path(pattern).is_absolute() && !folder.empty()) {
-            // The folder is a name, not a pattern: its own special characters are escaped.
-            std::string escaped;
-            for (char c : folder) {
-                if (c == '*' || c == '?' || c == '[' || c == '\\') escaped += '\\';
-                escaped += c;
-            }
-            full = escaped + "/" + pattern;
-        }
-        glob_t matches{};
-        int status = glob(full.c_str(), 0, nullptr, &matches);
+        fs::path given(pattern);
+        fs::path start = given.is_absolute() ? given.root_path() : fs::path(path_).parent_path();
+        std::vector<std::string> parts;
+        for (const fs::path& part : given.relative_path())
+            if (!part.empty() && part != ".") parts.push_back(part.string());
         std::vector<std::string> files;
-        if (status == 0) {
-            for (std::size_t i = 0; i < matches.gl_pathc; ++i) {
-                std::error_code ec;
-                if (fs::is_directory(matches.gl_pathv[i], ec)) continue;
-                files.push_back(fs::path(matches.gl_pathv[i]).lexically_normal().string());
-            }
-        }
-        globfree(&matches);
+        matchParts(start, parts, 0, files);
         std::sort(files.begin(), files.end());
+        files.erase(std::unique(files.begin(), files.end()), files.end());
         return files;
+    }
+
+    static void matchParts(const fs::path& at, const std::vector<std::string>& parts, std::size_t i,
+                           std::vector<std::string>& files) {
+        std::error_code ec;
+        if (i == parts.size()) {
+            if (fs::exists(at, ec) && !fs::is_directory(at, ec))
+                files.push_back(at.lexically_normal().string());
+            return;
+        }
+        const fs::path folder = at.empty() ? fs::path(".") : at;
+        const std::string& part = parts[i];
+        if (part == "**") {
+            matchParts(at, parts, i + 1, files);  // no folder at all
+            for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec)) {
+                std::string name = entry.path().filename().string();
+                if (name[0] != '.' && entry.is_directory(ec) && !entry.is_symlink(ec))
+                    matchParts(at / name, parts, i, files);
+            }
+            return;
+        }
+        if (part.find_first_of("*?[\\") == std::string::npos) {
+            matchParts(at / part, parts, i + 1, files);
+            return;
+        }
+        for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec)) {
+            std::string name = entry.path().filename().string();
+            if (fnmatch(part.c_str(), name.c_str(), FNM_PERIOD) == 0)
+                matchParts(at / name, parts, i + 1, files);
+        }
     }
 
     void readAxes(const toml::table& table, std::string_view tableName,
@@ -451,7 +483,7 @@ private:
         });
         axis.name =
             free ? std::string(key.str()) : std::string(optionOf(key, tableName).flag.substr(2));
-        if (axis.name == "index" || axis.name == "mesh")
+        if (axis.name == "index" || axis.name == "mesh" || axis.name == "mesh_path")
             fail(key.source(), "'" + axis.name + "' in " + std::string(tableName) +
                                    " names a template field of its own: choose another name");
         for (const toml::node& element : *array)
@@ -613,6 +645,8 @@ private:
         std::vector<TemplatePart> parts;
         std::vector<std::string> fields{"index"};
         for (const SweepAxis& axis : sweep.axes) fields.push_back(axis.name);
+        bool hasMesh = !sweep.axes.empty() && sweep.axes.front().name == "mesh";
+        if (hasMesh) fields.push_back("mesh_path");
         std::string literal;
         for (std::size_t i = 0; i < text.size(); ++i) {
             char c = text[i];
@@ -666,7 +700,9 @@ private:
             if (!literal.empty()) parts.push_back({std::move(literal), "", 0, 0});
             literal.clear();
             part.field = field;
-            part.axis = static_cast<std::size_t>(found - fields.begin()) - 1;  // index: unused
+            // The axis of the field ({index}: none; {mesh_path}: the mesh, the first axis).
+            part.axis =
+                field == "mesh_path" ? 0 : static_cast<std::size_t>(found - fields.begin()) - 1;
             parts.push_back(std::move(part));
             i = close;
         }
@@ -687,6 +723,8 @@ public:
                 if (digits.size() < static_cast<std::size_t>(part.width))
                     digits.insert(0, static_cast<std::size_t>(part.width) - digits.size(), '0');
                 name += digits;
+            } else if (part.field == "mesh_path") {
+                name += meshPathText(sweep, sweep.axes[0].values[at[0]]);
             } else {
                 name += asNamePart(sweep.axes[part.axis].values[at[part.axis]].text);
             }
