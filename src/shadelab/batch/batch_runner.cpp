@@ -224,9 +224,28 @@ std::string BatchRunner::State::checkedRelative(const std::string& option,
         throw JobProblem{option + " '" + path + "' names a folder, not a file"};
     if (normal == kReportName)
         throw JobProblem{option + " '" + path + "' is the batch's own report"};
-    std::error_code ec;
-    fs::path resolved = fs::weakly_canonical(canonicalDir / normal, ec);
-    if (ec || !isUnder(resolved, canonicalDir)) throw leaves();
+    // Each existing component in turn, following links as the kernel would: a link inside DIR
+    // to a folder outside, even one that does not exist yet, would put the file outside.
+    fs::path at = canonicalDir;
+    for (const fs::path& component : normal) {
+        fs::path next = at / component;
+        std::error_code ec;
+        fs::file_status status = fs::symlink_status(next, ec);
+        if (ec || !fs::exists(status)) {
+            at = next;
+            continue;
+        }
+        if (fs::is_symlink(status)) {
+            for (int hops = 0; fs::is_symlink(fs::symlink_status(next, ec)); ++hops) {
+                fs::path target = fs::read_symlink(next, ec);
+                if (ec || hops > 40) throw leaves();
+                next = target.is_absolute() ? target : next.parent_path() / target;
+            }
+            next = fs::weakly_canonical(next, ec);
+            if (ec || !isUnder(next, canonicalDir)) throw leaves();
+        }
+        at = next;
+    }
     return normal.string();
 }
 

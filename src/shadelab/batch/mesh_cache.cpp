@@ -17,6 +17,7 @@ std::shared_ptr<const CachedMesh> MeshCache::get(const std::string& key,
                                                  const std::function<TriangleMesh()>& load,
                                                  bool& loaded) {
     loaded = false;
+    bool waits = false;
     std::promise<std::shared_ptr<const CachedMesh>> promise;
     Future future;
     {
@@ -25,6 +26,8 @@ std::shared_ptr<const CachedMesh> MeshCache::get(const std::string& key,
         if (found != entries_.end()) {
             recent_.splice(recent_.begin(), recent_, found->second.recent);
             future = found->second.future;
+            waits = !found->second.ready;
+            waiting_ += waits;
         } else {
             recent_.push_front(key);
             Entry entry;
@@ -35,7 +38,19 @@ std::shared_ptr<const CachedMesh> MeshCache::get(const std::string& key,
             loaded = true;
         }
     }
-    if (!loaded) return future.get();  // waits for the caller that loads it; rethrows its error
+    if (!loaded) {
+        // Waits for the caller that loads it; rethrows its error.
+        struct Done {
+            MeshCache& cache;
+            bool counted;
+            ~Done() {
+                if (!counted) return;
+                std::lock_guard lock(cache.mutex_);
+                --cache.waiting_;
+            }
+        } done{*this, waits};
+        return future.get();
+    }
     try {
         auto mesh = std::make_shared<CachedMesh>();
         mesh->meshes.push_back(load());
@@ -83,6 +98,11 @@ std::size_t MeshCache::meshesKept() const {
     std::size_t count = 0;
     for (const auto& [key, entry] : entries_) count += entry.ready;
     return count;
+}
+
+std::size_t MeshCache::waiting() const {
+    std::lock_guard lock(mutex_);
+    return waiting_;
 }
 
 std::size_t MeshCache::loads() const {

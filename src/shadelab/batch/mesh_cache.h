@@ -39,7 +39,8 @@ public:
 
     std::size_t bytesKept() const;
     std::size_t meshesKept() const;
-    std::size_t loads() const;  // meshes loaded (successfully) since the cache was made
+    std::size_t loads() const;    // meshes loaded (successfully) since the cache was made
+    std::size_t waiting() const;  // callers waiting now for another caller's load
 
 private:
     using Future = std::shared_future<std::shared_ptr<const CachedMesh>>;
@@ -53,7 +54,7 @@ private:
 
     mutable std::mutex mutex_;
     std::size_t bound_;
-    std::size_t bytes_ = 0, loads_ = 0;
+    std::size_t bytes_ = 0, loads_ = 0, waiting_ = 0;
     std::unordered_map<std::string, Entry> entries_;
     std::list<std::string> recent_;  // most recently used first
 };
