@@ -123,6 +123,18 @@ light = [{ type = "point", position = [1, 2, 3] }, "position=-1,2,3 diffuse=1,0,
                     "--light=position=-1,2,3 diffuse=1,0,0"}));
 }
 
+TEST_F(SweepTest, SweptArraysAreOneValueEach) {
+    SweepJobs jobs = load(R"(
+output = "{size}/{eye}.png"
+[sweep]
+size = [[64, 48], "32x32"]
+eye = [[0, 0, 5], [5, 0.5, 0]]
+)");
+    ASSERT_EQ(jobs.size(), 4u);
+    EXPECT_EQ(jobs.job(1).args, (Args{"--size=64x48", "--eye=5,0.5,0"}));
+    EXPECT_EQ(jobs.job(2).output, "32x32/0,0,5.png");
+}
+
 TEST_F(SweepTest, TemplatesPadTheIndexAndKeepBracesWhenDoubled) {
     SweepJobs jobs = load(R"(
 mesh = "sphere"
