@@ -131,8 +131,6 @@ class SlurmCluster:
             folder.mkdir(mode=0o755, parents=True)
         plugstack = self.root / "plugstack.conf"
         plugstack.write_text("# no SPANK plugins (the system's /etc/slurm/plugstack.conf is not read)\n")
-        cgroup = self.root / "cgroup.conf"
-        cgroup.write_text("# no cgroup plugin is configured; slurmd reads this file at start\n")
         settings = [
             ("ClusterName", "shadelabtest"),
             ("SlurmctldHost", f"{self.node_name}(127.0.0.1)"),
@@ -277,6 +275,9 @@ class SlurmCluster:
 
     def start(self):
         started = time.monotonic()
+        # sun_path holds 107 bytes; slurmd's own sockets in the spool folder are longer still.
+        if len(str(self.spool)) > 80:
+            raise SlurmError(f"folder {self.root} too deep for Unix sockets: use a shorter one")
         self.root.mkdir(parents=True, exist_ok=True)
         key = self._write_munge_key()
         self._write_slurm_conf()
