@@ -70,3 +70,20 @@ if(SHADELAB_PYTHON)
       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SHADELAB_CLI=$<TARGET_FILE:shadelab>;SHADELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endforeach()
 endif()
+
+# The Slurm test (tests/cluster/, label cluster): a sharded `shadelab batch` run as an array job
+# on a single-node Slurm the test starts and stops itself (Debian's slurm-wlm and munge), against
+# the same batch run locally. Only Debian's interpreter and python3-pytest are needed, not the
+# Python package. Without Slurm or MUNGE installed the test is skipped and says so.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME cluster.test_slurm_batch
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider
+      ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_slurm_batch.py)
+  set_tests_properties(cluster.test_slurm_batch PROPERTIES LABELS cluster TIMEOUT 120
+    SKIP_REGULAR_EXPRESSION "[0-9]+ skipped" ENVIRONMENT
+    "SHADELAB_CLI=$<TARGET_FILE:shadelab>;SHADELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

@@ -140,9 +140,15 @@ def test_array_job_renders_what_a_local_batch_renders(cluster, tmp_path):
     # sbatch --wait exits with the highest exit status of the array's tasks: the shards holding
     # the failed jobs exit 3, as the local batch did.
     assert submit.returncode == 3, f"{submit.stdout}{submit.stderr}\n{logs}"
-    assert sorted(p.name for p in (work / "logs").glob("*.log")) == [
-        f"{i}.log" for i in range(SHARDS)
-    ], logs
+    # Each task rendered its own shard: job I, I + 4, ... (SHARDS defaults to the array's size),
+    # and its log has the shard's summary line.
+    failing = {7, 20}
+    for shard in range(SHARDS):
+        indices = range(shard, job_count, SHARDS)
+        bad = len(failing.intersection(indices))
+        summary = f"{len(indices)} jobs: {len(indices) - bad} ok, {bad} failed, 0 skipped in "
+        log = (work / "logs" / f"{shard}.log").read_text()
+        assert summary in log, f"shard {shard} did not print '{summary}':\n{logs}"
 
     local_images, sharded_images = images(local), images(sharded)
     assert len(local_images) == job_count - 2
@@ -158,8 +164,9 @@ def test_array_job_renders_what_a_local_batch_renders(cluster, tmp_path):
     failed = {(r["job"], r["output"]) for r in sharded_report if r["status"] == "error"}
     assert failed == {(7, "missing.png"), (20, "bad/option.png")}
     errors = {r["job"]: r["error"] for r in sharded_report}
-    assert errors[7].startswith("jobs.jsonl:8: ") and "missing.obj" in errors[7], errors[7]
-    assert errors[20].startswith("jobs.jsonl:21: ") and "glossy" in errors[20], errors[20]
+    # Messages name the jobs file as given and the job's line.
+    assert errors[7].startswith(f"{jobs}:8: ") and "missing.obj" in errors[7], errors[7]
+    assert errors[20].startswith(f"{jobs}:21: ") and "glossy" in errors[20], errors[20]
 
     print(f"cluster up in {cluster.start_s:.2f} s; {SHARDS} shards of {job_count} jobs "
           f"through sbatch --wait in {waited:.2f} s")
