@@ -19,6 +19,7 @@ Slurm starts the tasks of an array job, and stops the cluster:
 
 import argparse
 import os
+import pwd
 import shutil
 import signal
 import socket
@@ -104,12 +105,11 @@ class SlurmCluster:
 
     def env(self, extra=None):
         """The environment for client commands and job scripts: SLURM_CONF is the cluster's."""
-        env = dict(os.environ)
+        # Slurm's variables of the caller (a user's SBATCH_PARTITION, or those of a job the
+        # tests run inside) would change or misdirect this cluster's jobs.
+        prefixes = ("SLURM_", "SBATCH_", "SALLOC_", "SRUN_", "SQUEUE_", "SINFO_", "SCONTROL_")
+        env = {k: v for k, v in os.environ.items() if not k.startswith(prefixes)}
         env["SLURM_CONF"] = str(self.conf)
-        # A user's own defaults (SBATCH_PARTITION, SLURM_ACCOUNT ...) would change the job.
-        for key in list(env):
-            if key.startswith(("SBATCH_", "SQUEUE_", "SINFO_")):
-                del env[key]
         env.update(extra or {})
         return env
 
@@ -130,7 +130,8 @@ class SlurmCluster:
         for folder in (self.spool, self.state, self.log_dir):
             folder.mkdir(mode=0o755, parents=True)
         plugstack = self.root / "plugstack.conf"
-        plugstack.write_text("# no SPANK plugins (the system's /etc/slurm/plugstack.conf is not read)\n")
+        # No SPANK plugins: the system's /etc/slurm/plugstack.conf is not read.
+        plugstack.write_text("")
         settings = [
             ("ClusterName", "shadelabtest"),
             ("SlurmctldHost", f"{self.node_name}(127.0.0.1)"),
@@ -179,9 +180,10 @@ class SlurmCluster:
             ("InactiveLimit", 0),
             ("KillWait", 2),
             ("Waittime", 0),
-            # Finished jobs are never purged, so `sbatch --wait` always finds its job's exit code
-            # (a purged job would read as success), and it polls every 2 s rather than backing
-            # off to 8 and 32 s (sbatch.c's _job_wait grows the interval only below MinJobAge/2).
+            # A finished job's record is kept 4 s, longer than `sbatch --wait` polls (2 s), so it
+            # always finds its job's exit status (a purged job would read as success); and with
+            # no more than 4, sbatch keeps polling every 2 s rather than backing off to 8 and 32 s
+            # (sbatch.c's _job_wait grows its interval only while it is below MinJobAge / 2).
             ("MinJobAge", 4),
         ]
         lines = ["# Written by tests/cluster/slurm_cluster.py for one test run."]
@@ -198,11 +200,11 @@ class SlurmCluster:
     # -- processes ---------------------------------------------------------------------------
 
     def _spawn(self, name, args):
-        log = open(self.log_dir / f"{name}.stderr", "wb")  # pylint: disable=consider-using-with
+        log = open(self.log_dir / f"{name}.stderr", "wb")
         try:
             # Its own session, so that a terminal's Ctrl-C reaches the test, which stops the
             # daemons in order, rather than reaching every daemon at once.
-            process = subprocess.Popen(  # pylint: disable=consider-using-with
+            process = subprocess.Popen(
                 [find_binary(name), *map(str, args)],
                 stdin=subprocess.DEVNULL,
                 stdout=log,
@@ -376,8 +378,6 @@ class SlurmCluster:
 
 
 def _user_name():
-    import pwd  # pylint: disable=import-outside-toplevel
-
     return pwd.getpwuid(os.getuid()).pw_name
 
 

@@ -17,6 +17,7 @@ import subprocess
 import tempfile
 import time
 from pathlib import Path
+from typing import NamedTuple
 
 import pytest
 
@@ -57,7 +58,7 @@ def cluster():
 
 
 def write_jobs(folder):
-    """A jobs file of 32 jobs over five meshes (one given relative to the file), three views and
+    """A jobs file of 30 jobs over five meshes (one given relative to the file), three views and
     two shading modes, plus two that fail: a missing mesh and a bad option value."""
     folder.mkdir(parents=True)
     shutil.copy(DATA_DIR / "good" / "cube_binary.stl", folder / "cube.stl")
@@ -106,67 +107,143 @@ def report_set(lines):
     return {(r["job"], r["output"], r["status"], r["error"]) for r in lines}
 
 
-def test_array_job_renders_what_a_local_batch_renders(cluster, tmp_path):
-    jobs, job_count = write_jobs(tmp_path / "jobs")
+class Submitted(NamedTuple):
+    returncode: int  # sbatch --wait's: the highest exit status of the tasks
+    logs: dict  # array task index -> its log's text
+    seconds: float
+    context: str  # sbatch's output and the tasks' logs, for failure messages
 
-    local = tmp_path / "local"
-    run = subprocess.run(
-        [CLI, "batch", jobs, "-o", local], capture_output=True, text=True, timeout=60, check=False
-    )
-    # 3: the batch went on past its failed jobs and says some failed.
-    assert run.returncode == 3, run.stderr
 
-    # Submitted from another folder than the jobs file's: paths in it stay relative to it.
-    work = tmp_path / "work"
-    (work / "logs").mkdir(parents=True)
-    sharded = tmp_path / "sharded"
+def submit(cluster, work, array, **settings):
+    """Submits the example job script as an array job from the folder work and waits for it;
+    settings are its variables (JOBS, OUT, SHARDS ...). Its tasks' logs go to work/logs/."""
+    logs = work / "logs"
+    logs.mkdir(parents=True, exist_ok=True)
+    for old in logs.glob("*.log"):
+        old.unlink()
     started = time.monotonic()
-    submit = cluster.run(
+    result = cluster.run(
         "sbatch",
         "--wait",
-        f"--array=0-{SHARDS - 1}",
+        f"--array={array}",
         # The example asks for 4 CPUs a task; this node has 2, one per task.
         "--cpus-per-task=1",
         f"--chdir={work}",
-        f"--output={work / 'logs' / '%a.log'}",
+        f"--output={logs / '%a.log'}",
         JOB_SCRIPT,
         check=False,
-        env=cluster.env({"JOBS": str(jobs), "OUT": str(sharded), "SHADELAB": CLI}),
+        env=cluster.env({"SHADELAB": CLI, **{k: str(v) for k, v in settings.items()}}),
     )
-    waited = time.monotonic() - started
-    logs = "\n".join(
-        f"--- {p.name}\n{p.read_text()}" for p in sorted((work / "logs").glob("*.log"))
+    seconds = time.monotonic() - started
+    texts = {int(p.stem): p.read_text() for p in logs.glob("*.log")}
+    context = f"{result.stdout}{result.stderr}" + "".join(
+        f"\n--- task {i}\n{text}" for i, text in sorted(texts.items())
     )
-    # sbatch --wait exits with the highest exit status of the array's tasks: the shards holding
-    # the failed jobs exit 3, as the local batch did.
-    assert submit.returncode == 3, f"{submit.stdout}{submit.stderr}\n{logs}"
-    # Each task rendered its own shard: job I, I + 4, ... (SHARDS defaults to the array's size),
-    # and its log has the shard's summary line.
-    failing = {7, 20}
-    for shard in range(SHARDS):
-        indices = range(shard, job_count, SHARDS)
-        bad = len(failing.intersection(indices))
-        summary = f"{len(indices)} jobs: {len(indices) - bad} ok, {bad} failed, 0 skipped in "
-        log = (work / "logs" / f"{shard}.log").read_text()
-        assert summary in log, f"shard {shard} did not print '{summary}':\n{logs}"
+    return Submitted(result.returncode, texts, seconds, context)
 
-    local_images, sharded_images = images(local), images(sharded)
-    assert len(local_images) == job_count - 2
+
+class FirstRun(NamedTuple):
+    jobs: Path
+    job_count: int
+    local: Path
+    sharded: Path
+    local_code: int
+    submitted: Submitted
+    context: str  # the local batch's and sbatch's output, the tasks' logs
+
+
+@pytest.fixture(scope="module")
+def first_run(cluster, tmp_path_factory):
+    """The jobs rendered twice: by one local, unsharded batch, and as an array of SHARDS tasks
+    submitted from another folder than the jobs file's (paths in it stay relative to it)."""
+    tmp = tmp_path_factory.mktemp("first_run")
+    jobs, job_count = write_jobs(tmp / "jobs")
+    local = tmp / "local"
+    run = subprocess.run(
+        [CLI, "batch", jobs, "-o", local], capture_output=True, text=True, timeout=60, check=False
+    )
+    sharded = tmp / "sharded"
+    submitted = submit(cluster, tmp / "work", f"0-{SHARDS - 1}", JOBS=jobs, OUT=sharded)
+    print(
+        f"cluster up in {cluster.start_s:.2f} s; {SHARDS} shards of {job_count} jobs "
+        f"through sbatch --wait in {submitted.seconds:.2f} s"
+    )
+    context = f"local batch:\n{run.stderr}\nsbatch:\n{submitted.context}"
+    return FirstRun(jobs, job_count, local, sharded, run.returncode, submitted, context)
+
+
+FAILING = {7: "missing.png", 20: "bad/option.png"}
+
+
+def test_array_job_renders_what_a_local_batch_renders(first_run):
+    run = first_run
+    # 3: the batch went on past its failed jobs and says some failed. sbatch --wait exits with
+    # the highest exit status of the array's tasks: the shards holding those jobs exit 3 too.
+    assert run.local_code == 3, run.context
+    assert run.submitted.returncode == 3, run.context
+    # Each task rendered its own shard: jobs I, I + 4, ... (SHARDS defaults to the array's
+    # size), and its log has the shard's summary line.
+    assert sorted(run.submitted.logs) == list(range(SHARDS)), run.context
+    for shard in range(SHARDS):
+        indices = range(shard, run.job_count, SHARDS)
+        bad = len(set(FAILING).intersection(indices))
+        summary = f"{len(indices)} jobs: {len(indices) - bad} ok, {bad} failed, 0 skipped in "
+        assert summary in run.submitted.logs[shard], f"shard {shard}: no '{summary}'\n{run.context}"
+
+    local_images, sharded_images = images(run.local), images(run.sharded)
+    assert len(local_images) == run.job_count - len(FAILING)
     assert sharded_images.keys() == local_images.keys()
     for name, data in local_images.items():
         assert sharded_images[name] == data, f"{name} differs between the shards and local"
 
     # The shards appended to one report.jsonl: each job once (the shards are disjoint and
     # together complete), with the same outcome and message as in the local report.
-    local_report, sharded_report = report_lines(local), report_lines(sharded)
-    assert sorted(r["job"] for r in sharded_report) == list(range(job_count))
+    local_report, sharded_report = report_lines(run.local), report_lines(run.sharded)
+    assert sorted(r["job"] for r in sharded_report) == list(range(run.job_count))
     assert report_set(sharded_report) == report_set(local_report)
-    failed = {(r["job"], r["output"]) for r in sharded_report if r["status"] == "error"}
-    assert failed == {(7, "missing.png"), (20, "bad/option.png")}
+    failed = {r["job"]: r["output"] for r in sharded_report if r["status"] == "error"}
+    assert failed == FAILING
     errors = {r["job"]: r["error"] for r in sharded_report}
     # Messages name the jobs file as given and the job's line.
-    assert errors[7].startswith(f"{jobs}:8: ") and "missing.obj" in errors[7], errors[7]
-    assert errors[20].startswith(f"{jobs}:21: ") and "glossy" in errors[20], errors[20]
+    assert errors[7].startswith(f"{run.jobs}:8: ") and "missing.obj" in errors[7], errors[7]
+    assert errors[20].startswith(f"{run.jobs}:21: ") and "glossy" in errors[20], errors[20]
 
-    print(f"cluster up in {cluster.start_s:.2f} s; {SHARDS} shards of {job_count} jobs "
-          f"through sbatch --wait in {waited:.2f} s")
+
+def test_resubmitted_shard_renders_only_its_missing_jobs(cluster, first_run, tmp_path):
+    # The README's recipe: the missing mesh supplied, only the task of its shard resubmitted,
+    # SHARDS keeping N (else a one-task array would be shard 3 of 1).
+    jobs_dir = tmp_path / "jobs"
+    shutil.copytree(first_run.jobs.parent, jobs_dir)
+    shutil.copy(DATA_DIR / "good" / "quad.obj", jobs_dir / "missing.obj")
+    out = tmp_path / "sharded"
+    shutil.copytree(first_run.sharded, out)
+    before = images(out)
+    lines_before = len(report_lines(out))
+
+    shard = 7 % SHARDS
+    submitted = submit(
+        cluster, tmp_path / "work", str(shard), JOBS=jobs_dir / "jobs.jsonl", OUT=out, SHARDS=SHARDS
+    )
+    assert submitted.returncode == 0, submitted.context
+    indices = range(shard, first_run.job_count, SHARDS)
+    summary = f"{len(indices)} jobs: 1 ok, 0 failed, {len(indices) - 1} skipped in "
+    assert summary in submitted.logs.get(shard, ""), submitted.context
+
+    after = images(out)
+    assert after.keys() == before.keys() | {"missing.png"}
+    assert all(after[name] == data for name, data in before.items())
+    expected = subprocess.run(
+        [CLI, "render", jobs_dir / "missing.obj", "--size", "64x48", "-o", tmp_path / "alone.png"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=False,
+    )
+    assert expected.returncode == 0, expected.stderr
+    assert after["missing.png"] == (tmp_path / "alone.png").read_bytes()
+
+    # The resubmitted shard appended its lines: the job now rendered, the rest skipped.
+    new_lines = report_lines(out)[lines_before:]
+    assert {(r["job"], r["status"]) for r in new_lines} == {
+        (i, "ok" if i == 7 else "skipped") for i in indices
+    }
