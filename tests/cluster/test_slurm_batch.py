@@ -32,6 +32,8 @@ BUNNY = Path("/usr/share/glmark2/models/bunny.obj")
 WUSON = Path("/usr/share/assimp/models/OFF/Wuson.off")
 
 SHARDS = 4
+# An array of a few tasks ends within seconds; a hung one fails the test with the job states.
+SBATCH_TIMEOUT_S = 40
 
 
 @pytest.fixture(scope="module")
@@ -122,18 +124,25 @@ def submit(cluster, work, array, **settings):
     for old in logs.glob("*.log"):
         old.unlink()
     started = time.monotonic()
-    result = cluster.run(
-        "sbatch",
-        "--wait",
-        f"--array={array}",
-        # The example asks for 4 CPUs a task; this node has 2, one per task.
-        "--cpus-per-task=1",
-        f"--chdir={work}",
-        f"--output={logs / '%a.log'}",
-        JOB_SCRIPT,
-        check=False,
-        env=cluster.env({"SHADELAB": CLI, **{k: str(v) for k, v in settings.items()}}),
-    )
+    try:
+        result = cluster.run(
+            "sbatch",
+            "--wait",
+            f"--array={array}",
+            # The example asks for 4 CPUs a task; this node has 2, one per task.
+            "--cpus-per-task=1",
+            f"--chdir={work}",
+            f"--output={logs / '%a.log'}",
+            JOB_SCRIPT,
+            check=False,
+            timeout=SBATCH_TIMEOUT_S,
+            env=cluster.env({"SHADELAB": CLI, **{k: str(v) for k, v in settings.items()}}),
+        )
+    except subprocess.TimeoutExpired:
+        # Why the tasks did not run or end: their states, and the node's (drained, down ...).
+        queue = cluster.run("squeue", "--all", "--format=%i %T %r", check=False).stdout
+        nodes = cluster.run("sinfo", "--Node", "--long", check=False).stdout
+        pytest.fail(f"sbatch --wait still waiting after {SBATCH_TIMEOUT_S} s\n{queue}\n{nodes}")
     seconds = time.monotonic() - started
     texts = {int(p.stem): p.read_text() for p in logs.glob("*.log")}
     context = f"{result.stdout}{result.stderr}" + "".join(
