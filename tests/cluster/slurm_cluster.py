@@ -99,6 +99,7 @@ class SlurmCluster:
         self.state = self.root / "slurmctld"
         self.log_dir = self.root / "log"
         self.processes = {}  # daemon name -> Popen, in start order
+        self.killed = []  # PIDs of job processes stop() found still running after the daemons
         self.start_s = None  # seconds from start() until the node was idle
 
     # -- configuration -----------------------------------------------------------------------
@@ -357,6 +358,7 @@ class SlurmCluster:
         for pid in self.processes_left():
             try:
                 os.kill(pid, signal.SIGKILL)
+                self.killed.append(pid)
             except ProcessLookupError:
                 pass
         self.processes.clear()

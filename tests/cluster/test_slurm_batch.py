@@ -2,7 +2,7 @@
 single-node cluster this test starts itself (slurm_cluster.py), against the same jobs rendered
 by one local, unsharded `shadelab batch`: the same images byte for byte, the same report (as
 the set of (job, output, status, error); order and milliseconds differ), and a failing job
-failing in both.
+failing in both; then one shard resubmitted, as examples/slurm/README.md says to rerun one.
 
 CTest sets SHADELAB_CLI and SHADELAB_SOURCE_DIR; run by hand, the test finds both from this
 file's place in the checkout. Without Slurm's or MUNGE's programs the test is skipped and says
@@ -52,7 +52,10 @@ def cluster():
     try:
         with SlurmCluster(root / "cluster") as running:
             yield running
-        assert running.processes_left() == [], "job processes outlived the cluster"
+        # Every job process ended with its job (or scancel), none had to be killed, and no
+        # daemon or job of the cluster is left.
+        assert running.killed == [], f"job processes outlived the daemons: {running.killed}"
+        assert running.processes_left() == []
         pgrep = subprocess.run(["pgrep", "-a", "-f", str(root)], capture_output=True, text=True)
         assert pgrep.returncode == 1, f"processes of the cluster still running:\n{pgrep.stdout}"
     finally:
