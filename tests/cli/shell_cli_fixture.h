@@ -1,9 +1,11 @@
 // A test fixture that runs the `shadelab` executable through the shell, with its standard
-// output and error captured, in a fresh folder of its own per test.
+// output and error captured, in a fresh folder of its own per test (named with the process id,
+// so that suites run at once from two checkouts do not share it).
 #pragma once
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -30,7 +32,8 @@ protected:
     void SetUp() override {
         const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
         dir_ = std::filesystem::path(::testing::TempDir()) /
-               ("shadelab_" + std::string(test->test_suite_name()) + "_" + test->name());
+               ("shadelab_" + std::string(test->test_suite_name()) + "_" + test->name() + "_" +
+                std::to_string(::getpid()));
         std::filesystem::remove_all(dir_);
         std::filesystem::create_directories(dir_);
     }
