@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <iostream>
 
+#include "shadelab/batch/gallery_figures.h"
 #include "shadelab/core/error.h"
 #include "shadelab/core/text_parse.h"
-#include "shadelab/gallery/gallery_writer.h"
 
 namespace shadelab {
 namespace {
@@ -16,9 +16,10 @@ namespace {
 constexpr const char* kGalleryHelp =
     "usage: shadelab gallery -o DIR [options]\n"
     "Writes each figure of the lecture on illumination and shading as DIR/NAME.png, with its\n"
-    "labels drawn in, and DIR/index.html with a caption for each.\n"
+    "labels drawn in, and DIR/index.html with a caption for each. The figures are the files\n"
+    "NAME.sheet.toml of the scenes folder: sweeps with a contact sheet (docs/batch.md).\n"
     "  -o, --output DIR        the folder to write (created if missing)\n"
-    "  --scenes DIR            the figures' scene files               [scenes/gallery of the\n"
+    "  --scenes DIR            the figures' files                     [scenes/gallery of the\n"
     "                          source tree, else ./scenes/gallery]\n"
     "  --only TEXT             only the figures whose name contains TEXT (e.g. 08)\n"
     "  --threads N             render threads, 0 = all cores          [0]\n"
@@ -36,6 +37,7 @@ std::string defaultScenesDir() {
 
 int runGalleryCommand(const std::vector<std::string>& args) {
     std::string outputDir, only, links;
+    bool list = false;
     GalleryOptions options;
     options.scenesDir = defaultScenesDir();
     for (std::size_t i = 0; i < args.size(); ++i) {
@@ -48,8 +50,7 @@ int runGalleryCommand(const std::vector<std::string>& args) {
             std::cout << kGalleryHelp;
             return 0;
         } else if (a == "--list") {
-            for (const FigureSpec& spec : galleryFigures()) std::cout << spec.name << "\n";
-            return 0;
+            list = true;
         } else if (a == "-o" || a == "--output") {
             outputDir = value();
         } else if (a == "--scenes") {
@@ -69,10 +70,16 @@ int runGalleryCommand(const std::vector<std::string>& args) {
             throw Error(ErrorKind::Usage, "gallery: unknown argument '" + a + "'");
         }
     }
-    if (outputDir.empty()) throw Error(ErrorKind::Usage, "gallery: -o DIR is required");
     if (!std::filesystem::is_directory(options.scenesDir))
         throw Error(ErrorKind::Input,
                     options.scenesDir + ": no such folder (give the scene files with --scenes)");
+    // The figures are the folder's NAME.sheet.toml files, so --list names those of --scenes.
+    if (list) {
+        for (const FigureSpec& spec : galleryFigures(options.scenesDir))
+            std::cout << spec.name << "\n";
+        return 0;
+    }
+    if (outputDir.empty()) throw Error(ErrorKind::Usage, "gallery: -o DIR is required");
     auto start = std::chrono::steady_clock::now();
     auto entries = writeGallery(outputDir, options, only, links, [&](const std::string& name) {
         double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

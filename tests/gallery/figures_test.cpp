@@ -25,7 +25,7 @@ const Image& panel(const Figure& f, int section, int index) {
 }
 
 TEST(GalleryFigures, EveryFigureSceneFileRendersWithShadelabRender) {
-    for (const FigureSpec& spec : galleryFigures()) {
+    for (const FigureSpec& spec : galleryFigures(galleryOptions().scenesDir)) {
         Figure f = spec.make(galleryOptions());
         std::string path = galleryOptions().scenesDir + "/" + f.sceneFile;
         ASSERT_TRUE(std::filesystem::exists(path)) << path;

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "shadelab/batch/gallery_figures.h"
 #include "shadelab/gallery/canvas.h"
 #include "shadelab/gallery/figure.h"
 #include "shadelab/gallery/figures.h"

@@ -43,7 +43,7 @@ TEST(GalleryIdentity, EveryFigureIsPixelIdenticalToTheGalleryBeforeTheDataFiles)
     }
     bool haveBunny = std::filesystem::exists("/usr/share/glmark2/models/bunny.obj");
     std::size_t checked = 0;
-    for (const FigureSpec& spec : galleryFigures()) {
+    for (const FigureSpec& spec : galleryFigures(testing::galleryOptions().scenesDir)) {
         if (spec.name == "05_terms" && !haveBunny) continue;
         ASSERT_TRUE(expected.count(spec.name)) << spec.name;
         Image image = composeFigure(spec.make(testing::galleryOptions()));

@@ -296,7 +296,8 @@ def test_many_options_at_once_on_every_mesh(cli_render, save_bytes):
         assert save_bytes(shadelab.render(mesh, **py, **placed)) == expected, mesh
 
 
-SCENES = sorted(GALLERY_DIR.glob("*.toml"))
+# The scene files, not the figures' sweeps (NAME.sheet.toml, docs/batch.md).
+SCENES = sorted(p for p in GALLERY_DIR.glob("*.toml") if not p.name.endswith(".sheet.toml"))
 
 
 @pytest.mark.parametrize("scene", SCENES, ids=[s.stem for s in SCENES])

@@ -1,6 +1,5 @@
-// What the gallery's figure functions share: labels of parameter values, the renderer of a
-// figure's panels (scene files read from the scenes folder, each mesh loaded once per figure),
-// and a figure's name, scene file and title. Internal to gallery/.
+// What the gallery's special panels share: labels of parameter values and a renderer of scenes
+// that loads each mesh once. Internal to gallery/.
 #pragma once
 
 #include <cstdio>
@@ -59,22 +58,5 @@ private:
     GalleryOptions options_;
     std::map<std::string, TriangleMesh> cache_;
 };
-
-inline Figure figureBase(const std::string& name, const std::string& sceneFile,
-                         const std::string& title) {
-    Figure f;
-    f.name = name;
-    f.sceneFile = sceneFile;
-    f.title = title;
-    return f;
-}
-
-// The figures of shading_figures.cpp: the three shading methods and their artefacts (7-12).
-Figure shadingFigure(const GalleryOptions& options);
-Figure highlightFigure(const GalleryOptions& options);
-Figure interpolationFigure(const GalleryOptions& options);
-Figure machFigure(const GalleryOptions& options);
-Figure tjunctionFigure(const GalleryOptions& options);
-Figure vertexNormalsFigure(const GalleryOptions& options);
 
 }  // namespace shadelab::detail

@@ -1,32 +1,25 @@
-// The lecture's figures, each made from a scene file in scenes/gallery/ (the base scene) and a
-// table of per-panel changes in figures.cpp (the parameter that the figure is about). Every
-// figure is reproducible from the repository: render its scene file with the flag that the
-// panel's label names.
+// The lecture's figures: each a data file in scenes/gallery/ (NAME.sheet.toml, a sweep over a
+// scene file with a [sheet] table) that batch/gallery_figures.h makes into a Figure, with the
+// special panels of gallery/special_panels.h where a figure needs them. Every panel that is a
+// render is reproducible from the repository: render the sweep's scene file with the flags that
+// the panel's row and column name.
 #pragma once
 
 #include <functional>
 #include <string>
-#include <vector>
 
 #include "shadelab/gallery/figure.h"
 
 namespace shadelab {
 
 struct GalleryOptions {
-    std::string scenesDir;  // the folder holding the figures' scene files (scenes/gallery)
+    std::string scenesDir;  // the folder holding the figures' files (scenes/gallery)
     int threads = 0;        // render threads, 0 = all cores; images do not depend on it
 };
 
 struct FigureSpec {
-    std::string name;  // "01_diffuse"
+    std::string name;  // "01_diffuse": the file NAME.sheet.toml
     std::function<Figure(const GalleryOptions&)> make;
 };
-
-// Every figure of the gallery in order. Each make() reads its scene file (and the meshes it
-// names) and renders the panels; it throws shadelab::Error(Input) when a file is missing.
-const std::vector<FigureSpec>& galleryFigures();
-
-// The figure with this name; throws Error(Usage) for an unknown name.
-Figure makeFigure(const std::string& name, const GalleryOptions& options);
 
 }  // namespace shadelab

@@ -1,12 +1,5 @@
-// The gallery's files: composed figure PNGs (atomic writes) and index.html.
+// The gallery's index.html.
 #include "shadelab/gallery/gallery_writer.h"
-
-#include <algorithm>
-#include <filesystem>
-
-#include "shadelab/core/error.h"
-#include "shadelab/core/output_file.h"
-#include "shadelab/image/png_io.h"
 
 namespace shadelab {
 namespace {
@@ -65,34 +58,6 @@ std::string galleryIndexHtml(const std::vector<GalleryEntry>& entries,
     }
     html += "</body>\n</html>\n";
     return html;
-}
-
-std::vector<GalleryEntry> writeGallery(const std::string& dir, const GalleryOptions& options,
-                                       const std::string& only, const std::string& sceneLinkPrefix,
-                                       const std::function<void(const std::string&)>& progress) {
-    auto matches = [&](const FigureSpec& spec) {
-        return only.empty() || spec.name.find(only) != std::string::npos;
-    };
-    // Checked before anything is written, so that a mistyped name leaves the folder untouched.
-    const std::vector<FigureSpec>& figures = galleryFigures();
-    if (std::none_of(figures.begin(), figures.end(), matches))
-        throw Error(ErrorKind::Usage,
-                    "gallery: no figure matches '" + only + "' (see 'shadelab gallery --list')");
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw Error(ErrorKind::Output, dir + ": cannot create the folder: " + ec.message());
-    std::vector<GalleryEntry> entries;
-    for (const FigureSpec& spec : figures) {
-        if (!matches(spec)) continue;
-        Figure figure = spec.make(options);
-        writePng(composeFigure(figure),
-                 (std::filesystem::path(dir) / (spec.name + ".png")).string());
-        entries.push_back({figure.name, figure.title, figure.caption, figure.sceneFile});
-        if (progress) progress(spec.name);
-    }
-    std::string html = galleryIndexHtml(entries, sceneLinkPrefix);
-    writeOutputFile((std::filesystem::path(dir) / "index.html").string(), html.data(), html.size());
-    return entries;
 }
 
 }  // namespace shadelab
