@@ -14,7 +14,9 @@
 
 #include "shadelab/batch/batch_job.h"
 #include "shadelab/batch/batch_runner.h"
+#include "shadelab/batch/contact_sheet.h"
 #include "shadelab/batch/jsonl_jobs.h"
+#include "shadelab/batch/sweep.h"
 #include "shadelab/core/error.h"
 #include "shadelab/core/text_parse.h"
 
@@ -211,14 +213,38 @@ int runBatchCommand(const std::vector<std::string>& args) {
         clearProgress();
         std::fprintf(stderr, "shadelab: error: %s\n", report.error.c_str());
     };
-    BatchRunner runner(options);
-    BatchSummary summary = runner.run(*jobs);
+    // A sweep with a [sheet] also makes its contact sheet (contact_sheet.h).
+    std::optional<ContactSheetRun> sheet;
+    if (const auto* sweep = dynamic_cast<const SweepJobs*>(jobs.get());
+        sweep && sweep->sweep().sheet)
+        sheet.emplace(sweep->sweep(), options);
+    BatchSummary summary;
+    if (sheet && sheet->skipsJobs()) {
+        summary.skipped = jobs->size();
+    } else {
+        BatchRunner runner(options);
+        summary = runner.run(*jobs);
+    }
     clearProgress();
     if (!parsed.quiet) {
         double seconds = std::chrono::duration<double>(Clock::now() - start).count();
         std::fprintf(stderr, "%zu jobs: %zu ok, %zu failed, %zu skipped in %.1f s\n",
                      summary.ok + summary.failed + summary.skipped, summary.ok, summary.failed,
                      summary.skipped, seconds);
+    }
+    if (sheet) {
+        ContactSheetRun::Result made = sheet->finish(summary);
+        if (made.outcome == ContactSheetRun::Outcome::NotMade && summary.failed == 0 &&
+            options.shardCount == 1) {
+            std::fprintf(stderr, "shadelab: error: %s\n", made.message.c_str());
+            return 3;
+        }
+        if (!parsed.quiet)
+            std::fprintf(stderr, "sheet %s: %s\n", sheet->path().c_str(),
+                         made.outcome == ContactSheetRun::Outcome::Written ? "written"
+                         : made.outcome == ContactSheetRun::Outcome::Kept
+                             ? "exists, kept (--force redoes it)"
+                             : made.message.c_str());
     }
     return summary.failed > 0 ? 3 : 0;
 }

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <string_view>
 
+#include "shadelab/batch/atomic_output.h"
 #include "shadelab/core/error.h"
 #include "shadelab/core/text_parse.h"
 #include "shadelab/image/image_file.h"
@@ -399,6 +400,87 @@ Figure sheetFigure(const Sweep& sweep, const SheetSpec& spec, std::vector<Image>
     figure.sectionsPerRow =
         spec.sectionsPerRow > 0 ? spec.sectionsPerRow : static_cast<int>(sectionCount);
     return figure;
+}
+
+ContactSheetRun::ContactSheetRun(const Sweep& sweep, BatchOptions& options)
+    : sweep_(sweep), spec_(readSheet(sweep)), dir_(options.outputDir) {
+    path_ = (std::filesystem::path(dir_) / spec_.output).string();
+    force_ = options.force;
+    sharded_ = options.shardCount > 1;
+    bool templated = !sweep_.outputTemplate.empty();
+    if (sharded_ && !templated)
+        throw Error(ErrorKind::Usage,
+                    sweep_.path +
+                        ": --shard: a contact sheet needs every panel, and without an "
+                        "output template its panels are not files; give output = "
+                        "\"...\" in the sweep, or run it whole");
+    SweepJobs jobs(sweep_);
+    if (templated)
+        for (std::size_t i = 0; i < jobs.size(); ++i)
+            if (std::filesystem::path(jobs.job(i).output).lexically_normal() ==
+                std::filesystem::path(spec_.output))
+                throw Error(ErrorKind::Input, sweep_.path + ": job " + std::to_string(i) +
+                                                  " writes " + spec_.output +
+                                                  ", the sheet's output ([sheet] output)");
+    exists_ = std::filesystem::exists(path_);
+    skipsJobs_ = !sharded_ && exists_ && !force_ && !templated;
+    images_ = std::make_shared<std::vector<Image>>(jobs.size());
+    auto images = images_;
+    auto mutex = std::make_shared<std::mutex>();
+    options.onImage = [images, mutex](std::size_t index, Image image) {
+        std::lock_guard lock(*mutex);
+        if (index < images->size()) (*images)[index] = std::move(image);
+    };
+}
+
+ContactSheetRun::Result ContactSheetRun::finish(const BatchSummary& summary) {
+    Result result;
+    if (sharded_) {
+        result.message = spec_.output +
+                         ": not made by a shard (run the sweep without --shard "
+                         "to assemble it from the panel files)";
+        return result;
+    }
+    if (exists_ && !force_) {
+        result.outcome = Outcome::Kept;
+        return result;
+    }
+    if (summary.failed > 0) {
+        result.message = spec_.output + ": not made: " + std::to_string(summary.failed) + " of " +
+                         std::to_string(images_->size()) + " panels failed";
+        return result;
+    }
+    // Panels that went to files (rendered or skipped) are read back from them.
+    SweepJobs jobs(sweep_);
+    std::vector<Image>& images = *images_;
+    for (std::size_t i = 0; i < images.size(); ++i) {
+        if (images[i].width > 0) continue;
+        BatchJob job = jobs.job(i);
+        std::string file = (std::filesystem::path(dir_) / job.output).string();
+        try {
+            if (job.output.empty() ||
+                imageFormatForPath(file, ImageFormat::Auto) != ImageFormat::Png)
+                throw Error(ErrorKind::Input, "not a PNG file");
+            images[i] = readPng(file);
+        } catch (const Error& e) {
+            result.message = spec_.output + ": not made: the panel of job " + std::to_string(i) +
+                             " (" + (job.output.empty() ? "no file" : job.output) +
+                             ") cannot be read back: " + e.what();
+            return result;
+        }
+    }
+    Image sheet = composeFigure(sheetFigure(sweep_, spec_, std::move(images)));
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(path_).parent_path(), ec);
+    PendingOutput pending(path_);
+    try {
+        writeImage(sheet, pending.writePath(), imageFormatForPath(path_, ImageFormat::Auto), 90, 1);
+    } catch (const Error& e) {
+        throw Error(ErrorKind::Output, pending.renamed(e.what()));
+    }
+    pending.commit();
+    result.outcome = Outcome::Written;
+    return result;
 }
 
 }  // namespace shadelab

@@ -12,9 +12,11 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "shadelab/batch/batch_runner.h"
 #include "shadelab/batch/sweep.h"
 #include "shadelab/gallery/figure.h"
 #include "shadelab/image/image.h"
@@ -60,5 +62,41 @@ std::string defaultValueLabel(const SweepAxis& axis, const SweepValue& value);
 // The sheet as a gallery Figure: images[i] is job i's image (every job of the sweep, in order).
 // Labels from the templates or the defaults.
 Figure sheetFigure(const Sweep& sweep, const SheetSpec& spec, std::vector<Image> images);
+
+// `shadelab batch SWEEP -o DIR` for a sweep with a [sheet]: made before the runner (it sets
+// options.onImage, so that the panels of jobs without an output file come to it), finished
+// after the run. With an output template the panels are files too, and the sheet reads them
+// back. Rerun rules as for jobs: an existing sheet is kept unless options.force; without a
+// template its panels exist only in it, so then nothing at all is rendered (skipsJobs()).
+// With --shard (shardCount > 1) a shard has only some panels: it writes its panel files and no
+// sheet, and an unsharded run afterwards assembles the sheet from the files.
+class ContactSheetRun {
+public:
+    // Throws Error(Input) for a bad [sheet] (readSheet) or a job output that is the sheet's,
+    // Error(Usage) for shards of a sweep without an output template.
+    ContactSheetRun(const Sweep& sweep, BatchOptions& options);
+
+    const SheetSpec& spec() const { return spec_; }
+    // DIR/output.
+    const std::string& path() const { return path_; }
+    // Nothing to render: the sheet exists, its panels are in no file, and no --force.
+    bool skipsJobs() const { return skipsJobs_; }
+
+    enum class Outcome { Written, Kept, NotMade };
+    struct Result {
+        Outcome outcome = Outcome::NotMade;
+        std::string message;  // why it was not made (a failed panel, a panel file unreadable)
+    };
+    // After the run: composes the panels and writes the sheet atomically (or keeps it, or says
+    // why not). Throws Error(Output) when the sheet cannot be written.
+    Result finish(const BatchSummary& summary);
+
+private:
+    Sweep sweep_;
+    SheetSpec spec_;
+    std::string dir_, path_;
+    bool force_ = false, sharded_ = false, exists_ = false, skipsJobs_ = false;
+    std::shared_ptr<std::vector<Image>> images_;
+};
 
 }  // namespace shadelab
