@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/shell_cli_fixture.h"
+#include "shadelab/batch/gallery_figures.h"
 #include "shadelab/batch/sweep.h"
 #include "shadelab/core/error.h"
 #include "shadelab/gallery/canvas.h"
@@ -151,6 +152,17 @@ size = [24, 20]
     EXPECT_EQ(shard.exitCode, 2) << shard.err;
     EXPECT_NE(shard.err.find("--shard: a contact sheet needs every panel"), std::string::npos)
         << shard.err;
+}
+
+TEST_F(ContactSheetTest, AGalleryFigureFileThroughShadelabBatchIsTheGallerysFigure) {
+    // Figures 1-8 are data only: the sheet of `shadelab batch` is the gallery's PNG.
+    std::string file = std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery/03_specular.sheet.toml";
+    RunResult batch = run("batch " + quoted(file) + " -o " + quoted(path("out")));
+    ASSERT_EQ(batch.exitCode, 0) << batch.err;
+    GalleryOptions options;
+    options.scenesDir = std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery";
+    writePng(composeFigure(makeFigure("03_specular", options)), path("gallery.png"));
+    EXPECT_EQ(testing::slurp(dir_ / "out/03_specular.png"), testing::slurp(dir_ / "gallery.png"));
 }
 
 TEST_F(ContactSheetTest, DefaultLabelsNameTheFlagAndValueOrTheFileLabel) {
