@@ -240,30 +240,34 @@ panels = 2
 }
 
 TEST_F(ContactSheetTest, BadSheetKeysAreRefusedNamingTheFileAndTheKey) {
-    std::string where = path("s.toml") + ": [sheet] ";
+    // The file: three lines of ContactSheetTest::sweepFile, then the text given.
+    auto where = [&](const char* position) {
+        return path("s.toml") + ":" + position + ": [sheet] ";
+    };
     EXPECT_EQ(sheetError("[sweep]\nks = [0.1, 0.2]\n[sheet]\ncolums = \"ks\"\n"),
-              where + "colums: unknown key (did you mean 'columns'?)");
-    EXPECT_EQ(sheetError("[sweep]\nks = [0.1, 0.2]\n[sheet]\nrows = \"kd\"\n"),
-              where + "rows: 'kd' is not a swept axis (did you mean 'ks'?) (the axes: mesh, ks)");
+              where("7:1") + "colums: unknown key (did you mean 'columns'?)");
+    EXPECT_EQ(
+        sheetError("[sweep]\nks = [0.1, 0.2]\n[sheet]\nrows = \"kd\"\n"),
+        where("7:1") + "rows: 'kd' is not a swept axis (did you mean 'ks'?) (the axes: mesh, ks)");
     EXPECT_EQ(sheetError("[sweep]\nks = [0.1, 0.2]\n[sheet]\nrows = \"ks\"\ncolumns = \"ks\"\n"),
-              where + "rows: axis 'ks' is placed twice");
+              where("7:1") + "rows: axis 'ks' is placed twice");
     EXPECT_EQ(sheetError("[sweep]\nks = [0.1, 0.2]\n[sheet]\nlabel = \"{shininess}\"\n"),
-              where + "label: unknown field {shininess} (the axes: mesh, ks)");
+              where("7:1") + "label: unknown field {shininess} (the axes: mesh, ks)");
     EXPECT_EQ(sheetError("[sweep]\nks = [0.1, 0.2]\n[sheet]\noutput = \"../up.png\"\n"),
-              where + "output: '../up.png' leaves the batch folder (give a relative path)");
+              where("7:1") + "output: '../up.png' leaves the batch folder (give a relative path)");
     EXPECT_EQ(sheetError("[sweep]\nks = [0.1, 0.2]\n[sheet]\nsections_per_row = 0\n"),
-              where + "sections_per_row: expected a whole number from 1 to 100000");
+              where("7:1") + "sections_per_row: expected a whole number from 1 to 100000");
     EXPECT_EQ(sheetError("[sweep]\nks = [0.1, 0.2]\n[sheet]\nrow_labels = [\"a\", \"b\"]\n"),
-              where + "row_labels: gives 2 labels for 1 row");
+              where("7:1") + "row_labels: gives 2 labels for 1 row");
     EXPECT_EQ(sheetError("[sweep]\nka = [0, 1]\nkd = [0, 1]\nks = [0, 1]\nshininess = [1, 2]\n"
                          "[sheet]\n"),
-              where +
+              where("9:1") +
                   "columns: axis 'ka' has no place in the sheet: name it in columns, rows or "
                   "sections (a list of axes is allowed), or give columns = N");
     EXPECT_EQ(sheetError("[sweep]\nks = [0.1, 0.2]\n[sheet]\n[[sheet.section]]\npanels = 3\n"),
-              where + "section: the sections hold 3 panels, the sweep has 2 jobs");
+              where("7:1") + "section: the sections hold 3 panels, the sweep has 2 jobs");
     EXPECT_EQ(sheetError("[sweep]\nks = [0.1, 0.2]\n[sheet]\n[[sheet.section]]\npanel = 2\n"),
-              where + "section.panel: unknown key (did you mean 'panels'?)");
+              where("8:1") + "section.panel: unknown key (did you mean 'panels'?)");
     // A list of axes is one place: the first varies slowest.
     EXPECT_EQ(sheetError("[sweep]\nka = [0, 1]\nkd = [0, 1]\nks = [0, 1]\nshininess = [1, 2]\n"
                          "[sheet]\nrows = [\"ka\", \"kd\"]\n"),

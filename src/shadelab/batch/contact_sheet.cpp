@@ -24,12 +24,50 @@ constexpr std::array<std::string_view, 12> kSheetKeys{
 constexpr std::array<std::string_view, 4> kSectionKeys{"heading", "panels", "columns",
                                                        "row_labels"};
 
-// "a.toml:12: [sheet] columns: ..." for a node of the table (its line when toml++ knows it).
-[[noreturn]] void sheetError(const Sweep& sweep, const toml::node* node, const std::string& key,
+// Where key is in the sweep file, "LINE:COLUMN", or "" when the file no longer reads. The
+// Sweep's copy of the table has no source positions (toml++ does not copy them), so the file
+// is read again, only for a message.
+std::string keyPosition(const Sweep& sweep, const std::string& key) {
+    toml::table root;
+    try {
+        root = toml::parse_file(sweep.path);
+    } catch (const toml::parse_error&) {
+        return "";
+    }
+    const toml::table* sheet = root.get_as<toml::table>("sheet");
+    if (!sheet) return "";
+    toml::source_position at = sheet->source().begin;
+    auto keyIn = [&](const toml::table& table, std::string_view name) {
+        for (auto&& [k, v] : table)
+            if (k.str() == name) {
+                at = k.source().begin;
+                return true;
+            }
+        return false;
+    };
+    std::string_view name = key;
+    if (name.rfind("section.", 0) == 0) {
+        name.remove_prefix(8);
+        if (const toml::array* sections = sheet->get_as<toml::array>("section"))
+            for (const toml::node& item : *sections)
+                if (const toml::table* t = item.as_table(); t && keyIn(*t, name)) break;
+    } else if (const toml::array* sections = sheet->get_as<toml::array>("section");
+               name == "section" && sections && !sections->empty()) {
+        at = sections->get(0)->source().begin;
+    } else {
+        keyIn(*sheet, name);
+    }
+    if (at.line == 0) return "";
+    return std::to_string(at.line) + ":" + std::to_string(at.column);
+}
+
+// "a.toml:12:1: [sheet] columns: ..." naming the key, at its line (or the [sheet] line when
+// the key is not in the file).
+[[noreturn]] void sheetError(const Sweep& sweep, const toml::node*, const std::string& key,
                              const std::string& message) {
     std::string where = sweep.path;
-    if (node && node->source().begin.line > 0)
-        where += ":" + std::to_string(node->source().begin.line);
+    std::string position = keyPosition(sweep, key);
+    if (!position.empty()) where += ":" + position;
     throw Error(ErrorKind::Input, where + ": [sheet] " + key + ": " + message);
 }
 
