@@ -268,6 +268,13 @@ TEST_F(ContactSheetTest, BadSheetKeysAreRefusedNamingTheFileAndTheKey) {
               where("7:1") + "section: the sections hold 3 panels, the sweep has 2 jobs");
     EXPECT_EQ(sheetError("[sweep]\nks = [0.1, 0.2]\n[sheet]\n[[sheet.section]]\npanel = 2\n"),
               where("8:1") + "section.panel: unknown key (did you mean 'panels'?)");
+    std::string many = "[sweep]\nka = [";
+    for (int i = 0; i < 65; ++i) many += std::to_string(i) + (i < 64 ? ", " : "]\nkd = [");
+    for (int i = 0; i < 64; ++i) many += std::to_string(i) + (i < 63 ? ", " : "]\n[sheet]\n");
+    EXPECT_EQ(sheetError(many), path("s.toml") +
+                                    ":7:1: [sheet]: 4160 panels; a sheet holds at "
+                                    "most 4096 (split the sweep, or drop the [sheet] "
+                                    "and give output = \"...\")");
     // A list of axes is one place: the first varies slowest.
     EXPECT_EQ(sheetError("[sweep]\nka = [0, 1]\nkd = [0, 1]\nks = [0, 1]\nshininess = [1, 2]\n"
                          "[sheet]\nrows = [\"ka\", \"kd\"]\n"),

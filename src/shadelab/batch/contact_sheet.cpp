@@ -68,7 +68,8 @@ std::string keyPosition(const Sweep& sweep, const std::string& key) {
     std::string where = sweep.path;
     std::string position = keyPosition(sweep, key);
     if (!position.empty()) where += ":" + position;
-    throw Error(ErrorKind::Input, where + ": [sheet] " + key + ": " + message);
+    throw Error(ErrorKind::Input,
+                where + ": [sheet]" + (key.empty() ? "" : " " + key) + ": " + message);
 }
 
 std::size_t findAxis(const Sweep& sweep, std::string_view name) {
@@ -239,6 +240,12 @@ SheetSpec readSheet(const Sweep& sweep) {
             sheetError(sweep, &node, std::string(name),
                        "unknown key" + suggestion(name, kSheetKeys));
     }
+    // Every panel is held in memory until the sheet is composed, and the sheet is one image.
+    if (jobCount(sweep) > kMaxSheetPanels)
+        sheetError(sweep, nullptr, "",
+                   std::to_string(jobCount(sweep)) + " panels; a sheet holds at most " +
+                       std::to_string(kMaxSheetPanels) +
+                       " (split the sweep, or drop the [sheet] and give output = \"...\")");
     SheetSpec spec;
     spec.title = std::filesystem::path(sweep.path).stem().string();
     spec.output = "sheet.png";

@@ -36,6 +36,9 @@ struct SheetSectionSpec {
     std::vector<std::string> rowLabels;  // as given
 };
 
+// The most panels a sheet takes: they are all in memory at once, and the sheet is one image.
+constexpr std::size_t kMaxSheetPanels = 4096;
+
 // The [sheet] table, read and checked.
 struct SheetSpec {
     std::string title;    // drawn at the top; default: the sweep file's stem
@@ -49,10 +52,11 @@ struct SheetSpec {
     std::vector<SheetSectionSpec> explicitSections;  // [[sheet.section]]
 };
 
-// Reads sweep.sheet (which must be there). Throws Error(Input) "FILE:LINE: [sheet] KEY: ..."
-// for an unknown key (with a did-you-mean), a value of the wrong type, an axis that is not
-// swept, an axis named twice, an axis with several values that has no place in the sheet, an
-// unknown template field, or an output that would leave the batch's folder.
+// Reads sweep.sheet (which must be there). Throws Error(Input) "FILE:LINE:COLUMN: [sheet] KEY:
+// ..." for more than kMaxSheetPanels jobs, an unknown key (with a did-you-mean), a value of the
+// wrong type, an axis that is not swept, an axis named twice, an axis with several values that has
+// no place in the sheet, an unknown template field, or an output that would leave the batch's
+// folder.
 SheetSpec readSheet(const Sweep& sweep);
 
 // The label a value shows by default: the file's label, else the flag and value
