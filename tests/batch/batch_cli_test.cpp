@@ -542,6 +542,20 @@ TEST_F(BatchCliTest, ListPrintsJobsThatReadBackAsTheSameBatch) {
     EXPECT_EQ(filesUnder(path("a")).size(), 2u);
 }
 
+// On a terminal (script(1) gives the command one), a progress line ends with every job done,
+// then the summary.
+TEST_F(BatchCliTest, ATerminalShowsTheProgressLine) {
+    std::string jobsPath = jobs({R"({"mesh": "cube", "size": [8, 8], "output": "a.png"})",
+                                 R"({"mesh": "cube", "size": [8, 8], "output": "b.png"})"});
+    std::string command =
+        std::string(SHADELAB_CLI_PATH) + " batch " + jobsPath + " -o " + path("out") + " 2>&1";
+    RunResult result = run("--version >/dev/null; script -qec " + quote(command) + " /dev/null");
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_NE(result.out.find("\r\033[K  2/2 jobs  "), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("\r\033[K2 jobs: 2 ok, 0 failed, 0 skipped in "), std::string::npos)
+        << result.out;
+}
+
 TEST_F(BatchCliTest, JobsComeFromStandardInput) {
     write("in.jsonl", R"({"mesh": "cube", "size": [12, 12], "output": "a.png"})"
                       "\n");
