@@ -80,6 +80,7 @@ TEST(MeshCache, AHeldMeshOutlivesItsEviction) {
     cache.get(
         "b", [] { return loadMesh("cube"); }, loaded);
     EXPECT_EQ(cache.meshesKept(), 0u);
+    EXPECT_FALSE(held->kept);
     EXPECT_EQ(held->meshes.front().triangles.size(), loadMesh("sphere:8:16").triangles.size());
 }
 

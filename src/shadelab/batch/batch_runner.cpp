@@ -101,13 +101,57 @@ bool isUnder(const fs::path& path, const fs::path& folder) {
     return end == folder.end() && rest != path.end();
 }
 
-struct Worker {
-    Renderer renderer;
-    Image image;  // reused: frames of one size touch no new pages
-    // Every mesh the Renderer may remember, held so that no other mesh is allocated at its
-    // address while the Renderer would take it for the one it knows.
-    std::vector<std::shared_ptr<const CachedMesh>> held;
+// A worker keeps a Renderer for each of the last few mesh sets it drew, so that jobs
+// alternating between meshes keep each one's normals and buffers.
+constexpr std::size_t kRenderersPerWorker = 4;
+
+struct RendererSlot {
+    // The meshes this Renderer may remember, held for as long as it lives: a Renderer knows a
+    // mesh by its address and size, so no other mesh may be given that address meanwhile.
+    std::vector<std::shared_ptr<const CachedMesh>> meshes;
     std::vector<TriangleMesh> combined;  // a scene of several objects: copies of its meshes
+    std::unique_ptr<Renderer> renderer = std::make_unique<Renderer>();
+    std::uint64_t lastUse = 0;
+
+    const std::vector<TriangleMesh>& sceneMeshes() const {
+        return meshes.size() == 1 ? meshes.front()->meshes : combined;
+    }
+    // A mesh the cache let go: its memory belongs to the cache's bound only while kept there.
+    bool holdsDropped() const {
+        return std::any_of(meshes.begin(), meshes.end(),
+                           [](const auto& mesh) { return !mesh->kept.load(); });
+    }
+};
+
+struct Worker {
+    Image image;  // reused: frames of one size touch no new pages
+    std::vector<RendererSlot> slots;
+    std::uint64_t uses = 0;
+
+    RendererSlot& slotFor(const std::vector<std::shared_ptr<const CachedMesh>>& meshes) {
+        ++uses;
+        // Slots whose meshes the cache dropped go first, so that a worker holds no more than
+        // the job's own meshes beyond the cache's bound.
+        std::erase_if(slots, [&](const RendererSlot& slot) {
+            return slot.meshes != meshes && slot.holdsDropped();
+        });
+        for (RendererSlot& slot : slots)
+            if (slot.meshes == meshes) {
+                slot.lastUse = uses;
+                return slot;
+            }
+        if (slots.size() >= kRenderersPerWorker)
+            slots.erase(std::min_element(slots.begin(), slots.end(),
+                                         [](const RendererSlot& a, const RendererSlot& b) {
+                                             return a.lastUse < b.lastUse;
+                                         }));
+        RendererSlot& slot = slots.emplace_back();
+        slot.meshes = meshes;
+        if (meshes.size() != 1)
+            for (const auto& mesh : meshes) slot.combined.push_back(mesh->meshes.front());
+        slot.lastUse = uses;
+        return slot;
+    }
 };
 
 }  // namespace
@@ -355,6 +399,7 @@ std::shared_ptr<const CachedMesh> meshOf(MeshCache& cache, const SceneObject& ob
             // Not cached: the reader gives the message, and a later job may find the file.
             auto mesh = std::make_shared<CachedMesh>();
             mesh->meshes.push_back(load());
+            mesh->kept = false;
             return mesh;
         }
         key = "file:" + fs::absolute(object.mesh).lexically_normal().string() + "\n" +
@@ -407,23 +452,13 @@ void BatchRunner::State::execute(Worker& worker, PlannedJob& planned) {
         for (const SceneObject& object : command.scene.objects)
             meshes.push_back(meshOf(cache, object));
         stats.loadMs = millisecondsSince(stage);
-        const std::vector<TriangleMesh>* sceneMeshes = nullptr;
-        if (meshes != worker.held) {
-            // The Renderer keeps each object's normals by the mesh's address: it starts afresh
-            // on other meshes, and the old ones are released only now, so that no new mesh
-            // could have been given a remembered address.
-            worker.renderer.forget();
-            worker.combined.clear();
-            if (meshes.size() != 1)
-                for (const auto& mesh : meshes) worker.combined.push_back(mesh->meshes.front());
-            worker.held = meshes;
-        }
-        sceneMeshes = meshes.size() == 1 ? &worker.held.front()->meshes : &worker.combined;
+        RendererSlot& slot = worker.slotFor(meshes);
+        meshes.clear();
 
         stage = Clock::now();
         DataImages data;
-        worker.renderer.render(command.scene, *sceneMeshes, worker.image, &stats.counters,
-                               outputs.data.any() ? &data : nullptr);
+        slot.renderer->render(command.scene, slot.sceneMeshes(), worker.image, &stats.counters,
+                              outputs.data.any() ? &data : nullptr);
         stats.renderMs = millisecondsSince(stage);
 
         stage = Clock::now();

@@ -82,6 +82,7 @@ void MeshCache::evictLocked() {
         --it;
         auto found = entries_.find(*it);
         if (!found->second.ready) continue;
+        found->second.future.get()->kept = false;
         bytes_ -= found->second.bytes;
         entries_.erase(found);
         it = recent_.erase(it);

@@ -3,6 +3,7 @@
 // jobs waiting for it, and not kept.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <future>
@@ -21,6 +22,8 @@ namespace shadelab {
 struct CachedMesh {
     std::vector<TriangleMesh> meshes;
     std::size_t bytes = 0;
+    // Whether the cache still keeps it: false once evicted, or for a mesh it never kept.
+    mutable std::atomic<bool> kept{true};
 };
 
 // The bytes a mesh's arrays hold, which the cache's bound counts.
