@@ -16,6 +16,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -509,28 +510,35 @@ std::vector<JobReport> BatchRunner::State::runList(
     const std::function<std::string(const BatchJob&)>& duplicate,
     const std::function<void(const JobReport&)>& sink) {
     const std::size_t workerCount = workers.size();
-    const std::size_t window = kWindowPerWorker * workerCount;
+    const std::size_t windowSize = kWindowPerWorker * workerCount;
 
+    // A window: jobs read and checked together, reported together once all are done. Two are
+    // in flight, so that the workers render one while this thread reads and checks the next.
+    struct Window {
+        std::vector<PlannedJob> jobs;
+        std::size_t toRun = 0, finished = 0;  // finished: under mutex
+    };
     std::mutex mutex;
     std::condition_variable workReady, jobDone;
-    std::vector<PlannedJob*> queue;
-    std::size_t next = 0, finished = 0;
+    std::deque<std::pair<PlannedJob*, Window*>> queue;
+    std::size_t finishedTotal = 0;
     bool stop = false;
     auto work = [&](Worker& worker) {
         std::unique_lock lock(mutex);
         for (;;) {
-            workReady.wait(lock, [&] { return stop || next < queue.size(); });
+            workReady.wait(lock, [&] { return stop || !queue.empty(); });
             if (stop) return;
-            PlannedJob* planned = queue[next++];
+            auto [planned, window] = queue.front();
+            queue.pop_front();
             lock.unlock();
             execute(worker, *planned);
             lock.lock();
-            ++finished;
+            ++window->finished;
+            ++finishedTotal;
             jobDone.notify_one();
         }
     };
     std::vector<std::thread> threads;
-    std::vector<JobReport> kept;
     auto stopWorkers = [&] {
         {
             std::lock_guard lock(mutex);
@@ -539,62 +547,81 @@ std::vector<JobReport> BatchRunner::State::runList(
         workReady.notify_all();
         for (std::thread& thread : threads) thread.join();
     };
+
+    std::size_t plannedDone = 0;  // jobs decided without a worker: errors, skips
+    std::size_t shown = 0;        // progress calls so far
+    auto showProgress = [&](std::size_t now) {
+        if (!options.progress) return;
+        while (shown < now) options.progress(++shown, count);
+    };
+    std::size_t nextBegin = 0;
+    auto planWindow = [&]() {
+        auto window = std::make_unique<Window>();
+        std::size_t end = std::min(count, nextBegin + windowSize);
+        window->jobs.resize(end - nextBegin);
+        std::vector<PlannedJob*> runnable;
+        for (std::size_t k = nextBegin; k < end; ++k) {
+            PlannedJob& p = window->jobs[k - nextBegin];
+            p.job = fetch(k);
+            plan(p, duplicate(p.job));
+            if (p.run)
+                runnable.push_back(&p);
+            else
+                ++plannedDone;
+        }
+        nextBegin = end;
+        // Jobs of one mesh or scene together, so that a worker keeps drawing one.
+        std::stable_sort(runnable.begin(), runnable.end(),
+                         [](const PlannedJob* a, const PlannedJob* b) {
+                             return a->job.groupKey < b->job.groupKey;
+                         });
+        window->toRun = runnable.size();
+        {
+            std::lock_guard lock(mutex);
+            for (PlannedJob* p : runnable) queue.emplace_back(p, window.get());
+        }
+        workReady.notify_all();
+        return window;
+    };
+
+    std::vector<JobReport> kept;
+    // Outlives the workers: a job still running when an error stops the batch writes to its
+    // window.
+    std::deque<std::unique_ptr<Window>> inFlight;
     try {
         for (std::size_t w = 0; w < workerCount; ++w)
             threads.emplace_back(work, std::ref(*workers[w]));
-        std::size_t done = 0;
-        for (std::size_t begin = 0; begin < count; begin += window) {
-            std::size_t end = std::min(count, begin + window);
-            std::vector<PlannedJob> planned(end - begin);
-            std::vector<PlannedJob*> runnable;
-            for (std::size_t k = begin; k < end; ++k) {
-                PlannedJob& p = planned[k - begin];
-                p.job = fetch(k);
-                plan(p, duplicate(p.job));
-                if (p.run) {
-                    runnable.push_back(&p);
-                } else if (options.progress) {
-                    options.progress(++done, count);
-                }
-            }
-            // Jobs of one mesh or scene together, so that a worker keeps its normals.
-            std::stable_sort(runnable.begin(), runnable.end(),
-                             [](const PlannedJob* a, const PlannedJob* b) {
-                                 return a->job.groupKey < b->job.groupKey;
-                             });
-            {
-                std::lock_guard lock(mutex);
-                queue = runnable;
-                next = 0;
-                finished = 0;
-            }
-            workReady.notify_all();
+        while (nextBegin < count || !inFlight.empty()) {
+            while (inFlight.size() < 2 && nextBegin < count) inFlight.push_back(planWindow());
+            Window& front = *inFlight.front();
             {
                 std::unique_lock lock(mutex);
-                std::size_t reported = 0;
-                while (reported < runnable.size()) {
-                    jobDone.wait(lock, [&] { return finished > reported; });
-                    std::size_t now = finished;
+                for (;;) {
+                    std::size_t now = plannedDone + finishedTotal;
+                    bool done = front.finished == front.toRun;
                     lock.unlock();
-                    for (; reported < now; ++reported)
-                        if (options.progress) options.progress(++done, count);
+                    showProgress(now);
                     lock.lock();
+                    if (done) break;
+                    jobDone.wait(lock, [&] {
+                        return plannedDone + finishedTotal > now || front.finished == front.toRun;
+                    });
                 }
-                queue.clear();
-                next = 0;
             }
-            for (PlannedJob& p : planned) {
+            for (PlannedJob& p : front.jobs) {
                 if (sink)
                     sink(p.report);
                 else
                     kept.push_back(std::move(p.report));
             }
+            inFlight.pop_front();
         }
     } catch (...) {
         stopWorkers();
         throw;
     }
     stopWorkers();
+    showProgress(count);
     return kept;
 }
 
