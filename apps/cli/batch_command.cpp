@@ -170,9 +170,26 @@ int listJobs(const JobSource& jobs, const BatchOptions& options) {
     return failed ? 3 : 0;
 }
 
+int runBatch(const std::vector<std::string>& args);
+
 }  // namespace
 
+// A usage error points to this command's help, not to render's (which main's handler names).
 int runBatchCommand(const std::vector<std::string>& args) {
+    try {
+        return runBatch(args);
+    } catch (const Error& e) {
+        if (e.kind() != ErrorKind::Usage) throw;
+        std::fflush(stderr);
+        std::cerr << "shadelab: error: " << e.what() << "\n"
+                  << "Run 'shadelab batch --help' for usage.\n";
+        return 2;
+    }
+}
+
+namespace {
+
+int runBatch(const std::vector<std::string>& args) {
     BatchArguments parsed = parseBatchArguments(args);
     if (parsed.help) {
         std::cout << kBatchHelp;
@@ -223,4 +240,5 @@ int runBatchCommand(const std::vector<std::string>& args) {
     return summary.failed > 0 ? 3 : 0;
 }
 
+}  // namespace
 }  // namespace shadelab

@@ -73,6 +73,14 @@ std::string messageOf(const RunResult& result) {
 
 class BatchCliTest : public testing::ShellCliTest {
 protected:
+    // A folder of this process's own: several checkouts may run the suite on one machine.
+    void SetUp() override {
+        const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+        dir_ = fs::path(::testing::TempDir()) /
+               ("shadelab_batch_" + std::string(test->name()) + "_" + std::to_string(::getpid()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
     // A file under the test's folder, its folders made first.
     void put(const std::string& name, const std::string& text) {
         fs::create_directories(fs::path(path(name)).parent_path());
@@ -574,9 +582,9 @@ TEST_F(BatchCliTest, CommandErrorsHaveTheirExitCodes) {
     EXPECT_NE(noDir.err.find("missing -o DIR"), std::string::npos);
     RunResult typo = run("batch " + quote(jobsPath) + " -o x --forse");
     EXPECT_EQ(typo.exitCode, 2);
-    EXPECT_NE(typo.err.find("unknown option '--forse' (did you mean '--force'?)"),
-              std::string::npos)
-        << typo.err;
+    EXPECT_EQ(typo.err,
+              "shadelab: error: batch: unknown option '--forse' (did you mean '--force'?)\n"
+              "Run 'shadelab batch --help' for usage.\n");
     RunResult missing = batch(path("none.jsonl"), path("out"));
     EXPECT_EQ(missing.exitCode, 3);
     EXPECT_NE(missing.err.find(path("none.jsonl") + ": cannot open"), std::string::npos);

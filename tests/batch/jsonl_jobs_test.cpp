@@ -4,6 +4,7 @@
 #include "shadelab/batch/jsonl_jobs.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -129,7 +130,8 @@ protected:
     void SetUp() override {
         dir_ = fs::path(::testing::TempDir()) /
                ("shadelab_jsonl_" +
-                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+                std::to_string(::getpid()));
         fs::remove_all(dir_);
         fs::create_directories(dir_);
     }
