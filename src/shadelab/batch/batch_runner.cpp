@@ -338,36 +338,39 @@ void BatchRunner::State::plan(PlannedJob& planned, const std::string& duplicateO
 }
 
 // The jobs of a list whose outputs an earlier job of the list already has: the message for each,
-// by position. Only a hash of each output is kept, and an earlier job is read again to tell a
-// real duplicate from a collision.
+// by position. Only a hash of each output is kept (a job is read again to tell a real duplicate
+// from a collision), so a list of any length costs 16 bytes an output here.
 std::map<std::size_t, std::string> findDuplicates(
     std::size_t count, const std::function<BatchJob(std::size_t)>& fetch,
     const std::function<std::vector<std::string>(const BatchJob&)>& outputsOf) {
-    std::unordered_multimap<std::size_t, std::size_t> seen;  // hash of an output -> position
-    std::map<std::size_t, std::string> duplicates;
     std::hash<std::string> hash;
+    std::vector<std::pair<std::size_t, std::size_t>> seen;  // (hash of an output, position)
     for (std::size_t i = 0; i < count; ++i) {
         BatchJob job = fetch(i);
         if (!job.error.empty()) continue;
-        std::vector<std::string> outputs = outputsOf(job);
-        bool duplicate = false;
-        for (const std::string& output : outputs) {
-            std::size_t h = hash(output);
-            auto [first, last] = seen.equal_range(h);
-            for (auto it = first; it != last && !duplicate; ++it) {
-                BatchJob earlier = fetch(it->second);
-                std::vector<std::string> earlierOutputs = outputsOf(earlier);
-                if (std::find(earlierOutputs.begin(), earlierOutputs.end(), output) !=
-                    earlierOutputs.end()) {
-                    duplicates[i] = "output '" + output + "' is also the output of " +
-                                    earlier.source + " (job " + std::to_string(earlier.index) + ")";
-                    duplicate = true;
-                }
+        for (const std::string& output : outputsOf(job)) seen.emplace_back(hash(output), i);
+    }
+    std::sort(seen.begin(), seen.end());
+    std::map<std::size_t, std::string> duplicates;
+    for (std::size_t begin = 0, end = 0; begin < seen.size(); begin = end) {
+        end = begin + 1;
+        while (end < seen.size() && seen[end].first == seen[begin].first) ++end;
+        if (seen[end - 1].second == seen[begin].second) continue;  // one job's only
+        // Positions ascending: the first job with each output keeps it.
+        std::map<std::string, BatchJob> first;
+        for (std::size_t k = begin; k < end; ++k) {
+            if (k > begin && seen[k].second == seen[k - 1].second) continue;
+            BatchJob job = fetch(seen[k].second);
+            for (const std::string& output : outputsOf(job)) {
+                if (hash(output) != seen[k].first) continue;
+                auto [earlier, inserted] = first.emplace(output, job);
+                if (inserted || earlier->second.index == job.index) continue;
+                duplicates.emplace(seen[k].second, "output '" + output +
+                                                       "' is also the output of " +
+                                                       earlier->second.source + " (job " +
+                                                       std::to_string(earlier->second.index) + ")");
             }
-            if (duplicate) break;
         }
-        if (duplicate) continue;
-        for (const std::string& output : outputs) seen.emplace(hash(output), i);
     }
     return duplicates;
 }
