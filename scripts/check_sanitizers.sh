@@ -59,12 +59,13 @@ for step in "${steps[@]}"; do
     tsan)
       timed "tsan: build" build tsan
       # The threaded code: the renderer (parallelFor, bands and tiles on every thread
-      # count), the viewer's render thread, the thread-count determinism tests, and the
-      # command line end to end (its child processes are built with TSan too). The rest of
-      # the suite runs on one thread, and under ASan above.
+      # count), the viewer's render thread, the thread-count determinism tests, the batch
+      # runner's workers and mesh cache (and the contact sheets they feed), and the command
+      # line end to end (its child processes are built with TSan too). The rest of the suite
+      # runs on one thread, and under ASan above.
       timed "tsan: threaded tests" \
         ctest --test-dir build/tsan -j "$jobs" --output-on-failure --timeout 900 \
-        -R 'Renderer|RenderWorker|Thread|Parallel|Tiled|Golden|Cli|ExitCodes|NastyGeometry' \
+        -R 'Renderer|RenderWorker|Thread|Parallel|Tiled|Golden|Cli|ExitCodes|NastyGeometry|Batch|MeshCache|ContactSheet' \
         -E "$not_mesa"
       ;;
     fuzz)

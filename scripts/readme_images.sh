@@ -51,6 +51,13 @@ shadelab.save_image(numpy.hstack([renderer.render("sphere:24:48", shininess=n, s
                                   for n in (4, 16, 64)]), "shininess.png")
 PY
 mv shininess.png python_shininess.png)
+# The README's batch example: a sweep's contact sheet (issue 22).
+if [ -f "$bunny" ]; then
+  work=$(mktemp -d)
+  $bin batch examples/batch/shininess_sheet.toml -o "$work" --quiet
+  mv "$work/sheet.png" "$out/batch_shininess_sheet.png"
+  rm -rf "$work"
+fi
 # The viewer's window (README, "Interactive viewer"), under a virtual X server: the script
 # places the two lights where their markers show and takes a screenshot of the whole window.
 if [ -f "$bunny" ] && command -v xvfb-run >/dev/null; then
