@@ -699,4 +699,6 @@ std::vector<JobReport> BatchRunner::runJobs(const std::vector<BatchJob>& jobs) {
         {});
 }
 
+std::size_t BatchRunner::meshLoads() const { return state_->cache.loads(); }
+
 }  // namespace shadelab

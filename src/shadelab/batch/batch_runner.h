@@ -78,6 +78,9 @@ public:
     // Runs the given jobs and returns their reports, writing no report file (a Dask worker's
     // chunk: the client writes the report).
     std::vector<JobReport> runJobs(const std::vector<BatchJob>& jobs);
+    // Meshes read from files or made from primitives since the runner was made (each load once,
+    // however many jobs used it): what the Python tests check a Dask worker's cache by.
+    std::size_t meshLoads() const;
 
 private:
     struct State;
