@@ -7,7 +7,8 @@
 render() takes every option of ``shadelab render`` as a keyword argument (see
 help(shadelab.render)) and returns the image as a NumPy array, or with output="x.png" writes
 it as the CLI does without making one (`import shadelab` imports NumPy only when it is needed);
-Renderer keeps its buffers between frames for loops and sweeps.
+Renderer keeps its buffers between frames for loops and sweeps; batch() renders many jobs
+(dicts, or a .jsonl or .toml file as `shadelab batch` takes) here or on a Dask cluster.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import os
 import warnings
 
 from . import _options
+from ._batch import batch
 from ._options import Light, Parameter
 from ._shadelab import (
     Error,
@@ -65,6 +67,7 @@ __all__ = [
     "Scene",
     "UsageError",
     "__version__",
+    "batch",
     "load_mesh",
     "parameters",
     "render",
@@ -183,7 +186,7 @@ def _options_doc() -> str:
     return "\n".join(lines)
 
 
-for _public in (Light, Parameter, save_image, MeshWarning):
+for _public in (Light, Parameter, save_image, MeshWarning, batch):
     _public.__module__ = "shadelab"
 del _public
 

@@ -2,7 +2,8 @@
 `python -m shadelab._stubgen`; do not edit by hand."""
 
 import os
-from typing import Any, List, Literal, Mapping, NamedTuple, Optional, Sequence, Tuple, Union, overload
+from typing import (Any, Dict, Iterable, List, Literal, Mapping, NamedTuple, Optional, Sequence,
+                    Tuple, Union, overload)
 
 import numpy as np
 import numpy.typing as npt
@@ -99,6 +100,19 @@ def save_image(
     format: Optional[str] = None,
     jpeg_quality: Optional[int] = None,
 ) -> None: ...
+
+def batch(
+    jobs: Union[_Path, Iterable[Mapping[str, Any]]],
+    out_dir: _Path,
+    /,
+    *,
+    client: Any = None,
+    force: bool = False,
+    shard: Union[None, Tuple[int, int], str] = None,
+    workers: Optional[int] = None,
+    mesh_cache_mb: Optional[float] = None,
+    stats: bool = False,
+) -> List[Dict[str, Any]]: ...
 
 _LightLike = Union[str, Mapping[str, Any], Light]
 _MeshLike = Union[None, _Path, Mesh, Scene]

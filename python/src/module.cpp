@@ -2,6 +2,7 @@
 // it. Each part binds itself (mesh_bindings.h, ...); this file only assembles them.
 #include <pybind11/pybind11.h>
 
+#include "batch_bindings.h"
 #include "errors.h"
 #include "image_bindings.h"
 #include "mesh_bindings.h"
@@ -19,4 +20,5 @@ PYBIND11_MODULE(_shadelab, module) {
     shadelab::python::bindScene(module);
     shadelab::python::bindImages(module);
     shadelab::python::bindRender(module);
+    shadelab::python::bindBatch(module);
 }
