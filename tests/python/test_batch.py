@@ -212,3 +212,32 @@ def test_a_bad_jobs_file_or_argument_raises(tmp_path):
     # Nothing was rendered by the refused calls.
     assert not (tmp_path / "out").exists() or sorted(os.listdir(tmp_path / "out")) in (
         [], ["report.jsonl"])
+
+
+SWEEP = """
+mesh = ["sphere:8:16", "{bunny}"]
+output = "{{mesh}}/{{azimuth}}_{{shininess}}.png"
+[options]
+size = [40, 30]
+ks = 0.6
+[views]
+azimuth = [0, 90]
+[sweep]
+shininess = [4, 64]
+"""
+
+
+def test_a_sweep_file_gives_the_cli_batch(tmp_path):
+    sweep = tmp_path / "sweep.toml"
+    sweep.write_text(SWEEP.format(bunny=BUNNY), encoding="utf-8")
+    reports = shadelab.batch(sweep, tmp_path / "py")
+    run = run_cli("batch", sweep, "-o", tmp_path / "cli", "--quiet")
+    assert run.code == 0, run.stderr
+    assert [r["output"] for r in reports] == [
+        f"{mesh}/{azimuth}_{n}.png" for mesh in ("sphere-8-16", "bunny") for azimuth in (0, 90)
+        for n in (4, 64)]
+    assert without_times(reports) == without_times(report_file(tmp_path / "cli"))
+    assert files_of(tmp_path / "py").keys() == files_of(tmp_path / "cli").keys()
+    py, cli = files_of(tmp_path / "py"), files_of(tmp_path / "cli")
+    del py["report.jsonl"], cli["report.jsonl"]
+    assert py == cli and len(py) == 8

@@ -123,3 +123,14 @@ def test_jobs_are_chunked_by_mesh_in_order_of_first_use():
     # One chunk per job at most, and never an empty chunk.
     assert len(_batch._chunks([Job(0, "a")], 8)) == 1
     assert _batch._chunks([], 8) == []
+
+
+def test_a_sweep_with_a_sheet_is_refused_on_a_cluster(client, tmp_path):
+    sweep = tmp_path / "sheet.toml"
+    sweep.write_text('mesh = "sphere:8:16"\n[options]\nsize = [16, 16]\n'
+                     "[sweep]\nshininess = [4, 64]\n[sheet]\ncolumns = \"shininess\"\n",
+                     encoding="utf-8")
+    with pytest.raises(shadelab.UsageError, match=r"a sweep with a \[sheet\] is composed in one "
+                                                  r"process.*without client="):
+        shadelab.batch(sweep, tmp_path / "out", client=client)
+    assert not (tmp_path / "out").exists()
