@@ -94,6 +94,16 @@ ambient = [0, 0.1]
     EXPECT_EQ(jobs.job(0).groupKey, "");  // neither mesh nor scene: the demo scene
 }
 
+TEST_F(SweepTest, ViewsMayBeAnInlineTableInFileOrder) {
+    SweepJobs jobs = load(R"(
+output = "{elevation}_{azimuth}.png"
+views = { elevation = [20, 40], azimuth = [0, 45] }
+)");
+    ASSERT_EQ(jobs.size(), 4u);
+    EXPECT_EQ(jobs.sweep().axes[0].name, "elevation");
+    EXPECT_EQ(jobs.job(1).output, "20_45.png");
+}
+
 TEST_F(SweepTest, ValuesBecomeTheCommandLinesText) {
     SweepJobs jobs = load(R"(
 output = "{index}.png"
@@ -231,6 +241,25 @@ ks = [0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
               (Args{"--azimuth=1", "--elevation=2", "--shininess=4", "--ks=0.4"}));
 }
 
+TEST_F(SweepTest, DataImagesAreNamedByTemplatesToo) {
+    SweepJobs jobs = load(R"(
+mesh = ["sphere", "cube"]
+output = "{mesh}.png"
+depth = "depth/{mesh}.npy"
+object_id = "id/{mesh}.png"
+)");
+    EXPECT_EQ(jobs.job(1).dataOutputs,
+              (Args{"--depth", "depth/cube.npy", "--object-id", "id/cube.png"}));
+    EXPECT_EQ(errorOf("output = \"{index}.png\"\nnormal = \"{index}.png\"\n"),
+              file() +
+                  ":2:10: 'normal' gives job 0 (the only job) the name '0.png', which "
+                  "'output' gives job 0");
+    EXPECT_EQ(errorOf("output = \"{index}.png\"\n[options]\ndepth = \"d.npy\"\n"),
+              file() +
+                  ":3:1: 'depth' in [options]: a data image is named by a template, as "
+                  "'output' is: give it at the top of the sweep file");
+}
+
 TEST_F(SweepTest, NamesThatLeaveTheBatchFolderAreRefused) {
     EXPECT_EQ(errorOf("output = \"../{index}.png\"\n"),
               file() +
@@ -248,6 +277,13 @@ l = [{ label = "b", options = { ks = 0 } }, { label = "..", options = { ks = 1 }
               file() +
                   ":1:10: 'output' gives job 1 (l ..) the name '../../x.png', which leaves "
                   "the batch folder");
+}
+
+TEST_F(SweepTest, TheReportsNameIsRefused) {
+    EXPECT_EQ(errorOf("output = \"report.jsonl\"\n"),
+              file() +
+                  ":1:10: 'output' gives job 0 (the only job) the name 'report.jsonl', "
+                  "which is the batch's own report");
 }
 
 TEST_F(SweepTest, TwoJobsWithOneOutputAreRefusedNamingBoth) {
@@ -289,6 +325,10 @@ TEST_F(SweepTest, UnknownFieldsKeysAndTablesNameTheFileAndLine) {
               file() +
                   ":3:20: unknown key 'lable' in a value of 'ks' in [sweep] (a value "
                   "table takes value, label and options) (did you mean 'label'?)");
+    EXPECT_EQ(errorOf("output = \"{mesh}.png\"\n"),
+              file() +
+                  ":1:10: 'output': unknown field '{mesh}' (this sweep has no 'mesh' list); "
+                  "this sweep's fields are {index}");
     EXPECT_EQ(errorOf("output = \"{index:4}.png\"\n"),
               file() +
                   ":1:10: 'output': '{index:4}': only {index} takes a width, as "
@@ -326,6 +366,8 @@ TEST_F(SweepTest, BadTypesAndValuesAreReportedAtTheirLine) {
                   "place");
     EXPECT_EQ(errorOf("output = \"x\"\nmesh = [\"a.obj\", 3]\n"),
               file() + ":2:18: 'mesh' must be a string, got an integer");
+    EXPECT_EQ(errorOf("output = \"x\"\nmesh = \"a\\u0000.obj\"\n"),
+              file() + ":2:8: 'mesh' holds a NUL character");
     EXPECT_EQ(errorOf("output = \"x\"\nmesh = [\n"),
               file() + ":2:10: Error while parsing array: encountered end-of-file");
 }

@@ -7,8 +7,10 @@
 #include <toml++/toml.h>
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "shadelab/batch/batch_job.h"
@@ -35,6 +37,9 @@ struct Sweep {
     std::vector<std::string> baseArgs;  // --scene and the fixed [options], as render arguments
     std::vector<SweepAxis> axes;        // in product order
     std::string outputTemplate;  // "{mesh}/{azimuth}_{shininess}.png"; may be empty with a sheet
+    // The data images' templates, as the image's: ("depth", "{mesh}_depth.pfm"), in the order
+    // depth, normal, object-id (the keys of a JSON Lines job).
+    std::vector<std::pair<std::string, std::string>> dataTemplates;
     std::optional<toml::table> sheet;  // the [sheet] table, read by contact_sheet.h
 };
 
@@ -48,13 +53,16 @@ std::vector<std::size_t> sweepCoordinates(const Sweep& sweep, std::size_t index)
 
 class SweepJobs final : public JobSource {
 public:
-    explicit SweepJobs(Sweep sweep) : sweep_(std::move(sweep)) {}
+    explicit SweepJobs(Sweep sweep);
+    ~SweepJobs() override;
     std::size_t size() const override;
-    BatchJob job(std::size_t i) const override;
+    BatchJob job(std::size_t i) const override;  // safe to call from several threads at once
     const Sweep& sweep() const { return sweep_; }
 
 private:
+    struct Templates;  // the name templates, parsed once
     Sweep sweep_;
+    std::shared_ptr<const Templates> templates_;
 };
 
 }  // namespace shadelab
