@@ -3,6 +3,8 @@
 
 import json
 import os
+import signal
+import threading
 
 import numpy as np
 import pytest
@@ -241,3 +243,37 @@ def test_a_sweep_file_gives_the_cli_batch(tmp_path):
     py, cli = files_of(tmp_path / "py"), files_of(tmp_path / "cli")
     del py["report.jsonl"], cli["report.jsonl"]
     assert py == cli and len(py) == 8
+
+
+def test_ctrl_c_stops_a_batch_between_jobs_and_a_rerun_finishes_it(tmp_path):
+    # The first job's mesh is a named pipe: its worker blocks reading it until the feeder,
+    # whose open() returns only once the worker has opened it, has sent Ctrl-C (SIGINT) and then
+    # the mesh. The batch stops when that job is done, as a Ctrl-C at any moment would.
+    fifo = tmp_path / "wait.obj"
+    os.mkfifo(fifo)
+    # The other worker is busy with a bunny meanwhile: stopping must wait for its job.
+    jobs = [{"mesh": str(fifo), "size": (16, 16), "output": "first.png"}] + [
+        {"mesh": str(BUNNY), "size": (64, 64), "azimuth": i, "output": f"{i}.png"}
+        for i in range(100)]
+
+    def feed():
+        with open(fifo, "w", encoding="ascii") as mesh:
+            os.kill(os.getpid(), signal.SIGINT)
+            mesh.write("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+
+    feeder = threading.Thread(target=feed)
+    feeder.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            shadelab.batch(jobs, tmp_path / "out", workers=2)
+    finally:
+        feeder.join()
+    names = os.listdir(tmp_path / "out")
+    assert "first.png" in names and len(names) < 50
+    assert not any(".tmp." in name for name in names)
+    # The rerun skips what the interrupted one finished and renders the rest.
+    reports = shadelab.batch(jobs, tmp_path / "out", workers=2)
+    assert reports[0]["status"] == "skipped"
+    assert {r["status"] for r in reports[1:]} <= {"ok", "skipped"}
+    assert sorted(os.listdir(tmp_path / "out")) == sorted(
+        ["first.png", "report.jsonl"] + [f"{i}.png" for i in range(100)])

@@ -477,6 +477,10 @@ std::vector<JobReport> BatchRunner::State::runList(
     };
     std::vector<std::thread> threads;
     std::vector<JobReport> kept;
+    // The window's jobs outlive the try block: when progress or sink throws (a report line
+    // that cannot be written, Python's Ctrl-C), workers still hold pointers to them until
+    // stopWorkers has joined them.
+    std::vector<PlannedJob> planned;
     auto stopWorkers = [&] {
         {
             std::lock_guard lock(mutex);
@@ -491,7 +495,7 @@ std::vector<JobReport> BatchRunner::State::runList(
         std::size_t done = 0;
         for (std::size_t begin = 0; begin < count; begin += window) {
             std::size_t end = std::min(count, begin + window);
-            std::vector<PlannedJob> planned(end - begin);
+            planned = std::vector<PlannedJob>(end - begin);
             std::vector<PlannedJob*> runnable;
             for (std::size_t k = begin; k < end; ++k) {
                 PlannedJob& p = planned[k - begin];
