@@ -123,6 +123,18 @@ light = [{ type = "point", position = [1, 2, 3] }, "position=-1,2,3 diffuse=1,0,
                     "--light=position=-1,2,3 diffuse=1,0,0"}));
 }
 
+TEST_F(SweepTest, SweptArraysAreOneValueEach) {
+    SweepJobs jobs = load(R"(
+output = "{size}/{eye}.png"
+[sweep]
+size = [[64, 48], "32x32"]
+eye = [[0, 0, 5], [5, 0.5, 0]]
+)");
+    ASSERT_EQ(jobs.size(), 4u);
+    EXPECT_EQ(jobs.job(1).args, (Args{"--size=64x48", "--eye=5,0.5,0"}));
+    EXPECT_EQ(jobs.job(2).output, "32x32/0,0,5.png");
+}
+
 TEST_F(SweepTest, TemplatesPadTheIndexAndKeepBracesWhenDoubled) {
     SweepJobs jobs = load(R"(
 mesh = "sphere"
@@ -182,6 +194,24 @@ output = "{mesh}.png"
 
     EXPECT_EQ(errorOf("mesh = \"parts/*.ply\"\noutput = \"{mesh}.png\"\n"),
               file() + ":1:8: 'mesh' pattern 'parts/*.ply' matches no file");
+}
+
+TEST_F(SweepTest, TwoStarsMatchAnyFoldersAndMeshPathKeepsThem) {
+    write("data/a/x/model.obj", "");
+    write("data/b/model.obj", "");
+    write("data/.hidden/model.obj", "");
+    write("data/c.obj", "");
+    write("data/b/notes.txt", "");
+    SweepJobs jobs = load("mesh = \"data/**/*.obj\"\noutput = \"{mesh_path}.png\"\n");
+    ASSERT_EQ(jobs.size(), 3u);
+    EXPECT_EQ(jobs.job(0).args, (Args{"--", (dir_ / "data/a/x/model.obj").string()}));
+    EXPECT_EQ(jobs.job(0).output, "data/a/x/model.png");
+    EXPECT_EQ(jobs.job(1).output, "data/b/model.png");
+    EXPECT_EQ(jobs.job(2).output, "data/c.png");
+    EXPECT_EQ(errorOf("mesh = \"data/**/*.obj\"\noutput = \"{mesh}.png\"\n"),
+              file() +
+                  ":2:10: 'output' gives job 0 (mesh model) and job 1 (mesh model) the same "
+                  "name 'model.png': put the fields that tell them apart in it");
 }
 
 TEST_F(SweepTest, TheSceneIsRelativeToTheSweepFileAndGroupsItsJobs) {
