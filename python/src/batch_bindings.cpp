@@ -9,12 +9,14 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "shadelab/batch/batch_job.h"
 #include "shadelab/batch/batch_runner.h"
+#include "shadelab/batch/contact_sheet.h"
 #include "shadelab/batch/jsonl_jobs.h"
 #include "shadelab/batch/sweep.h"
 #include "shadelab/core/error.h"
@@ -216,8 +218,27 @@ void bindBatch(py::module_& module) {
             };
             {
                 py::gil_scoped_release release;
-                BatchRunner runner(std::move(options));
-                runner.run(source);
+                // A sweep with a [sheet] also makes its contact sheet, as `shadelab batch` does
+                // (the sheet takes the panels through options.onImage, so it comes first).
+                std::optional<ContactSheetRun> sheet;
+                if (const auto* sweep = dynamic_cast<const SweepJobs*>(&source);
+                    sweep && sweep->sweep().sheet)
+                    sheet.emplace(sweep->sweep(), options);
+                BatchSummary summary;
+                if (sheet && sheet->skipsJobs()) {
+                    summary.skipped = source.size();
+                } else {
+                    BatchRunner runner(std::move(options));
+                    summary = runner.run(source);
+                }
+                if (sheet) {
+                    ContactSheetRun::Result made = sheet->finish(summary);
+                    // The CLI's exit 3 when every panel was rendered and still no sheet was
+                    // made (a panel file unreadable); with a failed job the report says why.
+                    if (made.outcome == ContactSheetRun::Outcome::NotMade && summary.failed == 0 &&
+                        shardCount == 1)
+                        throw Error(ErrorKind::Input, made.message);
+                }
             }
             return lines;
         },

@@ -277,3 +277,21 @@ def test_ctrl_c_stops_a_batch_between_jobs_and_a_rerun_finishes_it(tmp_path):
     assert {r["status"] for r in reports[1:]} <= {"ok", "skipped"}
     assert sorted(os.listdir(tmp_path / "out")) == sorted(
         ["first.png", "report.jsonl"] + [f"{i}.png" for i in range(100)])
+
+
+def test_a_sweep_with_a_sheet_writes_the_cli_contact_sheet(tmp_path):
+    sweep = tmp_path / "sheet.toml"
+    sweep.write_text('mesh = "sphere:12:24"\n[options]\nsize = [48, 40]\n'
+                     "[sweep]\nks = [0.2, 0.8]\nshininess = [4, 64]\n[sheet]\n"
+                     'title = "k_s against n"\n', encoding="utf-8")
+    reports = shadelab.batch(sweep, tmp_path / "py")
+    run = run_cli("batch", sweep, "-o", tmp_path / "cli", "--quiet")
+    assert run.code == 0, run.stderr
+    assert [r["status"] for r in reports] == ["ok"] * 4
+    assert without_times(reports) == without_times(report_file(tmp_path / "cli"))
+    py, cli = files_of(tmp_path / "py"), files_of(tmp_path / "cli")
+    assert sorted(py) == ["report.jsonl", "sheet.png"]
+    assert py["sheet.png"] == cli["sheet.png"]
+    # Its panels are in no file: a rerun keeps the sheet and renders nothing.
+    assert shadelab.batch(sweep, tmp_path / "py") == []
+    assert files_of(tmp_path / "py")["sheet.png"] == py["sheet.png"]
