@@ -268,13 +268,7 @@ def _write_report(out_dir: str, lines: dict[int, str], sharded: bool, ours: list
         finally:
             os.close(fd)
         return
-    temporary = f"{path}.tmp.{os.getpid()}"
-    with open(temporary, "w", encoding="utf-8") as report:
-        for i in sorted(lines):
-            report.write(lines[i] + "\n")
-        report.flush()
-        os.fsync(report.fileno())
-    os.replace(temporary, path)
+    _shadelab._write_report(path, "".join(lines[i] + "\n" for i in sorted(lines)))
 
 
 def _run_on(client, source, out_dir, force, shard, workers, cache_bytes, stats) -> list[dict]:
@@ -301,7 +295,12 @@ def _run_on(client, source, out_dir, force, shard, workers, cache_bytes, stats) 
             for line in chunk:
                 done[json.loads(line)["job"]] = line
         # A whole batch's report is every job's last line, as `shadelab batch` rewrites it.
-        lines = done if count > 1 else {**_read_report(out_dir), **done}
+        if count > 1:
+            lines = done
+        else:
+            earlier = _read_report(out_dir)
+            lines = {i: line for i, line in earlier.items() if i < len(source)}
+            lines.update(done)
         _write_report(out_dir, lines, count > 1, ours)
     finally:
         folder.close()

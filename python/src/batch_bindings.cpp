@@ -14,12 +14,14 @@
 #include <utility>
 #include <vector>
 
+#include "shadelab/batch/atomic_output.h"
 #include "shadelab/batch/batch_job.h"
 #include "shadelab/batch/batch_runner.h"
 #include "shadelab/batch/contact_sheet.h"
 #include "shadelab/batch/jsonl_jobs.h"
 #include "shadelab/batch/sweep.h"
 #include "shadelab/core/error.h"
+#include "shadelab/core/output_file.h"
 
 namespace py = pybind11;
 
@@ -179,6 +181,18 @@ void bindBatch(py::module_& module) {
         },
         py::arg("texts"), py::arg("base_dir"),
         "Jobs from JSON texts, one job each, named jobs[i] (paths relative to base_dir).");
+
+    module.def(
+        "_write_report",
+        [](const std::string& path, const std::string& text) {
+            py::gil_scoped_release release;
+            // As the runner rewrites its report: through an unnamed file linked over the old one,
+            // so that a kill leaves the old report or the new, and no temporary file.
+            PendingOutput pending(path);
+            writeOutputFile(pending.writePath(), text.data(), text.size());
+            pending.commit();
+        },
+        py::arg("path"), py::arg("text"), "Writes a batch's report.jsonl atomically.");
 
     py::class_<BatchRunner>(module, "_BatchRunner",
                             "The C++ runner behind shadelab.batch (kept per Dask worker).")

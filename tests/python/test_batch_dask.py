@@ -134,3 +134,16 @@ def test_a_sweep_with_a_sheet_is_refused_on_a_cluster(client, tmp_path):
                                                   r"process.*without client="):
         shadelab.batch(sweep, tmp_path / "out", client=client)
     assert not (tmp_path / "out").exists()
+
+
+def test_shards_on_the_cluster_append_to_one_report(client, tmp_path):
+    whole = shadelab.batch(jobs(), tmp_path / "whole")
+    parts = [shadelab.batch(jobs(), tmp_path / "shards", client=client, shard=(i, 2))
+             for i in (0, 1)]
+    assert [[r["job"] for r in part] for part in parts] == [list(range(0, 14, 2)),
+                                                            list(range(1, 14, 2))]
+    lines = report_file(tmp_path / "shards")
+    assert len(lines) == 14 and entries(lines) == entries(whole)
+    shards, local = files_of(tmp_path / "shards"), files_of(tmp_path / "whole")
+    del shards["report.jsonl"], local["report.jsonl"]
+    assert shards == local
