@@ -250,7 +250,9 @@ class _FolderLock:
             fcntl.flock(self._fd, (fcntl.LOCK_EX if exclusive else fcntl.LOCK_SH) | fcntl.LOCK_NB)
         except OSError:
             os.close(self._fd)
-            raise _usage(f"{out_dir}: another batch is running in this folder") from None
+            raise _usage(f"{out_dir}: another shadelab batch is running in this folder" + (
+                " (only sharded runs, shard=(I, N), can share a folder)" if exclusive
+                else " without shard=")) from None
 
     def close(self) -> None:
         os.close(self._fd)

@@ -147,3 +147,19 @@ def test_shards_on_the_cluster_append_to_one_report(client, tmp_path):
     shards, local = files_of(tmp_path / "shards"), files_of(tmp_path / "whole")
     del shards["report.jsonl"], local["report.jsonl"]
     assert shards == local
+
+
+def test_a_whole_batch_refuses_a_folder_another_batch_holds(client, tmp_path):
+    import fcntl
+
+    tmp_path.joinpath("out").mkdir()
+    held = os.open(tmp_path / "out", os.O_RDONLY | os.O_DIRECTORY)
+    try:
+        fcntl.flock(held, fcntl.LOCK_SH)  # as a shard of `shadelab batch` holds it
+        with pytest.raises(shadelab.UsageError, match="another shadelab batch is running"):
+            shadelab.batch(jobs(), tmp_path / "out", client=client)
+        # Shards share it.
+        reports = shadelab.batch(jobs()[:4], tmp_path / "out", client=client, shard=(0, 2))
+        assert [(r["job"], r["status"]) for r in reports] == [(0, "ok"), (2, "ok")]
+    finally:
+        os.close(held)
