@@ -337,6 +337,8 @@ def batch(jobs, out_dir, /, *, client=None, force=False, shard=None, workers=Non
     cache_bytes = _cache_bytes(mesh_cache_mb)
     source = _source(jobs)
     if client is not None:
+        if not all(hasattr(client, name) for name in ("map", "gather", "scheduler_info")):
+            raise _usage(f"client: expected a distributed.Client, got {client!r}")
         return _run_on(client, source, out, force, (index, count), threads, cache_bytes, stats)
     lines = _shadelab._run_batch(source, out, bool(force), threads, index, count, cache_bytes,
                                  bool(stats))

@@ -209,6 +209,8 @@ def test_a_bad_jobs_file_or_argument_raises(tmp_path):
         shadelab.batch([], tmp_path / "out", workers=0)
     with pytest.raises(shadelab.UsageError, match=r"jobs\[0\] mesh"):
         shadelab.batch([{"mesh": shadelab.load_mesh("cube"), "output": "a.png"}], tmp_path)
+    with pytest.raises(shadelab.UsageError, match="client: expected a distributed.Client"):
+        shadelab.batch([], tmp_path / "out", client="tcp://127.0.0.1:8786")
     with pytest.raises(TypeError):
         shadelab.batch([], tmp_path, force=True, stat=True)  # a misspelt keyword
     # Nothing was rendered by the refused calls.
