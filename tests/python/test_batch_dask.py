@@ -6,13 +6,14 @@ import os
 from collections import Counter
 from pathlib import Path
 
+# Debian's python3-distributed (scripts/setup.sh installs it): imported, not skipped, so that a
+# machine without it fails here rather than passing untested.
+import distributed
 import pytest
 
 import shadelab
 from conftest import ASSIMP_MODELS, BUNNY
 from shadelab import _batch
-
-distributed = pytest.importorskip("distributed")
 
 SPIDER = str(ASSIMP_MODELS / "OBJ" / "spider.obj")
 # Debian's tornado 6.2 under Python 3.11, as distributed 2022.12 starts its loop; not ours.
