@@ -1,0 +1,516 @@
+"""Runs the batch benchmark of issue 22 and prints its Markdown results on standard output
+(progress on standard error). Started by run.sh, which finds the binary, installs f3d when it is
+missing and starts the one Xvfb that f3d draws to (DISPLAY).
+
+Every comparison is made in the same run, its sides alternating round by round, so that a drift
+of the shared machine's speed falls on all of them alike; the figures are medians over rounds.
+Wall times are those of whole processes, from spawning to exit."""
+
+import argparse
+import json
+import os
+import re
+import resource
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import make_jobs  # noqa: E402
+
+
+def log(*a):
+    print(*a, file=sys.stderr, flush=True)
+
+
+def fmt(ms):
+    return f"{ms:.1f}" if abs(ms) >= 10 else f"{ms:.2f}" if abs(ms) >= 0.1 else f"{ms:.3f}"
+
+
+def med(values):
+    return statistics.median(values)
+
+
+def spread(values):
+    return f"{fmt(min(values))}-{fmt(max(values))}"
+
+
+def busy_ticks():
+    with open("/proc/stat") as f:
+        cpu = f.readline().split()
+    return sum(int(cpu[i]) for i in (1, 2, 3, 6, 7, 8))
+
+
+def process_ticks(pid):
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        return int(fields[11]) + int(fields[12])
+    except (OSError, ValueError, IndexError):
+        return 0
+
+
+def loadavg():
+    with open("/proc/loadavg") as f:
+        return " ".join(f.read().split()[:3])
+
+
+def row(*cells):
+    print("| " + " | ".join(str(c) for c in cells) + " |")
+
+
+def rule(columns):
+    print("|" + "---|" * columns)
+
+
+def met(ok):
+    return "yes" if ok else "**no**"
+
+
+class Run:
+    """One process: wall ms, peak RSS (KiB, from wait4) and its standard error."""
+
+    def __init__(self, cmd, env=None, cwd=None):
+        self.cmd = cmd
+        self.err = tempfile.TemporaryFile()
+        self.start = time.perf_counter()
+        self.p = subprocess.Popen(cmd, env=env, cwd=cwd, stdout=subprocess.DEVNULL,
+                                  stderr=self.err)
+
+    def wait(self, ok=(0,)):
+        _, status, usage = os.wait4(self.p.pid, 0)
+        self.ms = (time.perf_counter() - self.start) * 1e3
+        self.p.returncode = os.waitstatus_to_exitcode(status)
+        self.maxrss_kib = usage.ru_maxrss
+        self.err.seek(0)
+        self.stderr = self.err.read().decode(errors="replace")
+        if self.p.returncode not in ok:
+            raise RuntimeError(f"{' '.join(self.cmd)} exited {self.p.returncode}: "
+                               f"{self.stderr.strip()[-800:]}")
+        return self
+
+
+def run(cmd, env=None, ok=(0,)):
+    return Run(cmd, env).wait(ok)
+
+
+def read_report(folder):
+    with open(os.path.join(folder, "report.jsonl")) as f:
+        return [json.loads(line) for line in f if line.strip()]
+
+
+class Bench:
+    def __init__(self, a):
+        self.a = a
+        self.tmp = tempfile.mkdtemp(prefix="shadelab_batchbench_")
+        self.jobs_dir = os.path.join(self.tmp, "jobs")
+        self.s = a.shadelab
+        self.env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+        self.env_x = dict(os.environ)  # with run.sh's Xvfb, for f3d
+
+    def fresh(self, name):
+        d = os.path.join(self.tmp, name)
+        shutil.rmtree(d, ignore_errors=True)
+        return d
+
+    def jobs(self, name):
+        return os.path.join(self.jobs_dir, name)
+
+    def batch(self, jobs, out, *flags):
+        return [self.s, "batch", self.jobs(jobs), "-o", out, "--force", "--quiet", *flags]
+
+    def header(self):
+        a = self.a
+        checkout = os.path.dirname(os.path.abspath(a.shadelab))
+
+        def git(*args):
+            return subprocess.run(["git", "-C", checkout] + list(args), stdout=subprocess.PIPE,
+                                  stderr=subprocess.DEVNULL, text=True).stdout.strip()
+
+        self.commit = git("rev-parse", "HEAD") or "unknown"
+        dirty = git("status", "--porcelain", "--untracked-files=no", "--", "src", "apps",
+                    "bench", "CMakeLists.txt")
+        with open("/proc/cpuinfo") as f:
+            m = re.search(r"model name\s*:\s*(.*)", f.read())
+        cpu = m.group(1).strip() if m else "unknown"
+        uname = subprocess.run(["uname", "-a"], stdout=subprocess.PIPE, text=True).stdout.strip()
+        compiler = subprocess.run(["c++", "--version"], stdout=subprocess.PIPE,
+                                  text=True).stdout.splitlines()[0]
+        self.f3d_version = "not installed"
+        if shutil.which("f3d"):
+            v = subprocess.run(["f3d", "--version"], stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, text=True).stdout
+            m = re.search(r"Version: (\S+?)\.?$", v, re.M)
+            vtk = re.search(r"VTK version: (\S+)", v)
+            self.f3d_version = (f"f3d {m.group(1) if m else '?'}"
+                                f" (VTK {vtk.group(1) if vtk else '?'})")
+        built = time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime(os.path.getmtime(self.s)))
+        print("# Batch benchmark: `shadelab batch` against a shell loop of `shadelab render` and "
+              "f3d\n")
+        print(f"Measured {time.strftime('%Y-%m-%d', time.gmtime())}, commit {self.commit[:7]}\n")
+        print(f"- command: `bench/batch/run.sh {a.repeats}`")
+        print(f"- commit of the measured build's checkout: `{self.commit}`" +
+              (" (with uncommitted changes to src/ apps/ bench/)" if dirty else ""))
+        print(f"- binary: `{a.shadelab}`, built {built}")
+        print(f"- machine: `{uname}`")
+        print(f"- CPU: {cpu}, {os.cpu_count()} hardware threads")
+        print(f"- compiler: {compiler}; release preset")
+        print(f"- competitor: {self.f3d_version}, one process per image, drawing to one Xvfb "
+              "kept for the whole run (its start not counted)")
+        print(f"- load average at start: {loadavg()}")
+        print()
+
+    # --- 1-3: the 200 thumbnails ------------------------------------------------------------
+
+    def thumbnails(self):
+        a = self.a
+        log("thumbnails: warm-up")
+        # One untimed pass of each side: the page cache holds the meshes and the binary.
+        run(self.batch("thumbs.jsonl", self.fresh("warm")))
+        loop_env = dict(self.env, SHADELAB=self.s)
+        loop = ["bash", self.jobs("loop.sh")]
+
+        def loop_run(out, shards=1):
+            env = dict(loop_env, OUT=out)
+            runs = [Run(loop + [str(i), str(shards)], env) for i in range(shards)]
+            start = min(r.start for r in runs)
+            for r in runs:
+                r.wait()
+            return (time.perf_counter() - start) * 1e3
+
+        sides = {
+            "batch": lambda: run(self.batch("thumbs.jsonl", self.fresh("b"))).ms,
+            "batch1": lambda: run(self.batch("thumbs.jsonl", self.fresh("b1"),
+                                             "--workers", "1")).ms,
+            "loop": lambda: loop_run(self.fresh("loop")),
+            "loop2": lambda: loop_run(self.fresh("loop2"), 2),
+        }
+        times = {k: [] for k in sides}
+        start_load = loadavg()
+        order = list(sides)
+        for r in range(a.repeats):
+            log(f"thumbnails: round {r + 1}/{a.repeats}")
+            for k in order[r % len(order):] + order[:r % len(order)]:
+                times[k].append(sides[k]())
+        end_load = loadavg()
+        # The last round's images: the batch's must be the loop's, byte for byte.
+        same = differ = 0
+        for job in make_jobs.thumbnails():
+            with open(os.path.join(self.tmp, "b", job["output"]), "rb") as f1, \
+                    open(os.path.join(self.tmp, "loop", job["output"]), "rb") as f2:
+                if f1.read() == f2.read():
+                    same += 1
+                else:
+                    differ += 1
+        self.identical = (same, differ)
+        self.thumb_times = times
+        n = len(make_jobs.thumbnails())
+        b, l = med(times["batch"]), med(times["loop"])
+        print("## 1-2. 200 thumbnails: one batch against a shell loop of processes\n")
+        print(f"- {n} jobs, 256x256 PNG: {len(make_jobs.MESHES)} meshes (glmark2's bunny, "
+              "assimp's and openscad's test models; OBJ, PLY, STL, OFF; 12 to 69,666 "
+              f"triangles) x {len(make_jobs.AZIMUTHS)} azimuths x {len(make_jobs.ELEVATIONS)} "
+              "elevations (`make_jobs.py`); each job as in `thumbs.jsonl` / `loop.sh`")
+        print(f"- {a.repeats} rounds after one untimed pass of each side, the sides' order "
+              "rotating; median (min-max) of whole-process wall times")
+        print(f"- load average {start_load} at the start, {end_load} at the end")
+        print(f"- images: {same} of {n} of the batch byte-identical to the loop's `shadelab "
+              f"render`" + (f", **{differ} differ**" if differ else ""))
+        print()
+        row("side", "wall ms", "per image ms", "loop / this", "target", "met")
+        rule(6)
+        label = {
+            "batch": f"`shadelab batch thumbs.jsonl -o DIR --force` (workers: default, "
+                     f"{os.cpu_count()})",
+            "batch1": "the same, `--workers 1`",
+            "loop": "shell loop of 200 `shadelab render` processes, one after another",
+            "loop2": "two such loops at once, each half of the jobs",
+        }
+        for k in sides:
+            m = med(times[k])
+            target = ">= 5x" if k == "batch" else ""
+            row(label[k], f"{fmt(m)} ({spread(times[k])})", fmt(m / n), f"{l / m:.1f}",
+                target, met(l / b >= 5) if k == "batch" else "")
+        print()
+        self.batch_per_image = b / n
+        self.loop_per_image = l / n
+
+    def f3d(self):
+        a = self.a
+        print("## 3. f3d, one process per image\n")
+        if not shutil.which("f3d"):
+            print("f3d is not installed (`apt-get install f3d`): not measured.\n")
+            self.f3d_ms = None
+            return
+        with open(self.jobs("f3d.tsv")) as f:
+            views = [line.rstrip("\n").split("\t") for line in f if line.strip()][:a.f3d_images]
+        out = self.fresh("f3d")
+        os.makedirs(out)
+
+        def f3d_cmd(mesh, azimuth, elevation, name):
+            # The thumbnail as f3d makes it: its own default lights and material, the view turned
+            # from its default camera as Shadelab's is, black background as Shadelab's.
+            # --geometry-only: f3d 1.3.1 crashes on spider.obj's missing textures without it,
+            # and reading no material spares f3d work.
+            return ["f3d", f"--output={os.path.join(out, name)}", "--resolution=256,256",
+                    "--geometry-only",
+                    f"--camera-azimuth-angle={azimuth}", f"--camera-elevation-angle={elevation}",
+                    "--bg-color=0,0,0", mesh]
+
+        log("f3d: warm-up")
+        run(f3d_cmd(*views[0][:3], "warm.png"), self.env_x)
+        start_load = loadavg()
+        f3d_ms, batch_ms, failed = [], [], []
+        for i, view in enumerate(views):
+            log(f"f3d: image {i + 1}/{len(views)}")
+            r = run(f3d_cmd(*view), self.env_x, ok=range(-128, 256))
+            path = os.path.join(out, view[3])
+            if r.p.returncode != 0 or not os.path.isfile(path) or os.path.getsize(path) == 0:
+                failed.append(f"{view[0]} (exit {r.p.returncode})")
+            else:
+                f3d_ms.append(r.ms)
+            # A batch between the f3d images, so that both sides see the same machine.
+            if i % 5 == 0:
+                batch_ms.append(run(self.batch("thumbs.jsonl", self.fresh("b"))).ms / 200)
+        xvfb_run = []
+        if shutil.which("xvfb-run"):
+            for view in views[:a.xvfb_run_images]:
+                log(f"f3d under xvfb-run: {view[0]}")
+                xvfb_run.append(run(["xvfb-run", "-a"] + f3d_cmd(*view), self.env).ms)
+        # Where f3d's time goes: the same processes without a render (start-up and reading).
+        no_render = [run(["f3d", "--no-render", view[0]], self.env_x).ms
+                     for view in views[:a.xvfb_run_images]]
+        end_load = loadavg()
+        per_image_batch = med(batch_ms + [t / 200 for t in self.thumb_times["batch"]])
+        self.f3d_ms = med(f3d_ms) if f3d_ms else None
+        print(f"- {len(views)} of the 200 thumbnails, one of every mesh, their views varied "
+              "(`f3d.tsv`), after one untimed image; each image one `f3d --output=... "
+              "--resolution=256,256 --geometry-only --camera-azimuth-angle=A "
+              "--camera-elevation-angle=E --bg-color=0,0,0 MESH` process (`--geometry-only`: "
+              "without it f3d 1.3.1 crashes on spider.obj, whose textures are missing). f3d 1.3 has no batch mode: `--output` renders "
+              "the first file given, and it needs an X server (without DISPLAY it crashes)")
+        print(f"- load average {start_load} at the start, {end_load} at the end")
+        if failed:
+            print(f"- **f3d failed on**: {', '.join(failed)}")
+        print()
+        row("side", "per image ms", "f3d / this", "target", "met")
+        rule(5)
+        if f3d_ms:
+            row(f"f3d, {len(f3d_ms)} processes", f"{fmt(self.f3d_ms)} ({spread(f3d_ms)})", "",
+                "", "")
+        if xvfb_run:
+            row(f"f3d under `xvfb-run -a` (its own X server each time), {len(xvfb_run)} "
+                "processes", f"{fmt(med(xvfb_run))} ({spread(xvfb_run)})", "", "", "")
+        if no_render:
+            row(f"`f3d --no-render MESH` (start-up and reading, no window), {len(no_render)} "
+                "processes", f"{fmt(med(no_render))} ({spread(no_render)})", "", "", "")
+        if f3d_ms:
+            row("`shadelab batch`, 200 jobs / 200 (section 1's rounds and "
+                f"{len(batch_ms)} runs between f3d's)", fmt(per_image_batch),
+                f"{self.f3d_ms / per_image_batch:.0f}", ">= 50x",
+                met(self.f3d_ms / per_image_batch >= 50))
+            row("the shell loop of `shadelab render`, per image (section 1)",
+                fmt(self.loop_per_image), f"{self.f3d_ms / self.loop_per_image:.0f}", "", "")
+        print()
+
+    # --- 4: per-job overhead ----------------------------------------------------------------
+
+    def overhead(self):
+        a = self.a
+        log("overhead: --stats runs")
+        start_load = loadavg()
+        print("## 4. Per job, in process: its time against its load, frame and encode\n")
+        results = {}
+        for workers in (str(os.cpu_count()), "1"):
+            jobs, walls = [], []
+            for _ in range(a.stats_runs):
+                out = self.fresh("stats")
+                walls.append(run(self.batch("thumbs.jsonl", out, "--stats", "--workers",
+                                            workers)).ms)
+                jobs += [j for j in read_report(out) if j["status"] == "ok"]
+            results[workers] = (jobs, walls)
+        end_load = loadavg()
+        print(f"- `shadelab batch thumbs.jsonl -o DIR --force --stats`, {a.stats_runs} runs "
+              "each; over every job of the runs: its `ms` in report.jsonl less its stats' "
+              "`load_ms + render_ms + write_ms`")
+        print(f"- load average {start_load} at the start, {end_load} at the end")
+        print()
+        row("workers", "jobs", "overhead median ms", "p90 ms", "max ms", "target", "met",
+            "load ms (mean)", "render ms (median)", "write ms (median)", "job ms (median)")
+        rule(11)
+        self.overhead_ok = True
+        for workers, (jobs, walls) in results.items():
+            over = [j["ms"] - (j["stats"]["load_ms"] + j["stats"]["render_ms"] +
+                               j["stats"]["write_ms"]) for j in jobs]
+            over.sort()
+            p90 = over[int(0.9 * (len(over) - 1))]
+            ok = med(over) <= 1 and max(over) <= 1
+            self.overhead_ok &= ok
+            row(workers, len(jobs), fmt(med(over)), fmt(p90), fmt(max(over)), "<= 1 ms",
+                met(ok), fmt(statistics.mean(j["stats"]["load_ms"] for j in jobs)),
+                fmt(med([j["stats"]["render_ms"] for j in jobs])),
+                fmt(med([j["stats"]["write_ms"] for j in jobs])),
+                fmt(med([j["ms"] for j in jobs])))
+        print()
+        print("Where the whole batch's time goes (median run):\n")
+        row("workers", "wall ms", "sum of jobs' ms / workers", "load", "render", "write",
+            "in-job rest", "outside the jobs (start, reading jobs, report, exit)")
+        rule(8)
+        for workers, (jobs, walls) in results.items():
+            w = int(workers)
+            runs = a.stats_runs
+            total = sum(j["ms"] for j in jobs) / runs / w
+            parts = [sum(j["stats"][k] for j in jobs) / runs / w
+                     for k in ("load_ms", "render_ms", "write_ms")]
+            wall = med(walls)
+            row(workers, fmt(wall), fmt(total), *(fmt(p) for p in parts),
+                fmt(total - sum(parts)), fmt(wall - total))
+        print()
+        # The slowest jobs by overhead, to say where a miss comes from.
+        jobs = results[str(os.cpu_count())][0]
+        worst = sorted(jobs, key=lambda j: j["ms"] - sum(j["stats"][k] for k in
+                                                         ("load_ms", "render_ms", "write_ms")))
+        print("The five jobs with the largest overhead (default workers):\n")
+        row("job", "output", "ms", "load", "render", "write", "overhead")
+        rule(7)
+        for j in worst[-5:][::-1]:
+            s = j["stats"]
+            row(j["job"], f"`{j['output']}`", fmt(j["ms"]), fmt(s["load_ms"]),
+                fmt(s["render_ms"]), fmt(s["write_ms"]),
+                fmt(j["ms"] - s["load_ms"] - s["render_ms"] - s["write_ms"]))
+        print()
+
+    # --- 5: shards --------------------------------------------------------------------------
+
+    def shards(self):
+        a = self.a
+        log("shards: warm-up")
+        run(self.batch("heavy.jsonl", self.fresh("warm"), "--workers", "1", "--stats"))
+        job_ms = [j["ms"] for j in read_report(os.path.join(self.tmp, "warm"))]
+        one, two = [], []
+        start_load = loadavg()
+        for r in range(a.shard_rounds):
+            log(f"shards: round {r + 1}/{a.shard_rounds}")
+            for side in ((0, 1) if r % 2 == 0 else (1, 0)):
+                if side == 0:
+                    one.append(run(self.batch("heavy.jsonl", self.fresh("one"),
+                                              "--workers", "1")).ms)
+                else:
+                    out = self.fresh("two")
+                    runs = [Run(self.batch("heavy.jsonl", out, "--workers", "1", "--shard",
+                                           f"{i}/2")) for i in range(2)]
+                    start = min(x.start for x in runs)
+                    for x in runs:
+                        x.wait()
+                    two.append((time.perf_counter() - start) * 1e3)
+        end_load = loadavg()
+        n = sum(1 for _ in open(self.jobs("heavy.jsonl")))
+        speedup = med(one) / med(two)
+        print("## 5. Two shards against one process\n")
+        print(f"- {n} jobs: the bunny at 1920x1080 with `--ssaa 2`, turned (`heavy.jsonl`); "
+              f"a job took {fmt(med(job_ms))} ms ({spread(job_ms)}) in the untimed warm-up "
+              "run (report.jsonl `ms`)")
+        print(f"- {a.shard_rounds} rounds, the sides alternating; two shards = `--shard 0/2` "
+              "and `--shard 1/2` started together into the same folder, until both exit")
+        print(f"- load average {start_load} at the start, {end_load} at the end")
+        print()
+        row("side", "wall ms", "speed-up", "target", "met")
+        rule(5)
+        row("one process, `--workers 1`", f"{fmt(med(one))} ({spread(one)})", "", "", "")
+        row("two processes, `--shard 0/2` and `1/2`, each `--workers 1`",
+            f"{fmt(med(two))} ({spread(two)})", f"{speedup:.2f}", ">= 1.8x",
+            met(speedup >= 1.8 and med(job_ms) >= 50))
+        print()
+
+    # --- 6: memory --------------------------------------------------------------------------
+
+    def memory(self):
+        log("memory: 200 jobs")
+        start_load = loadavg()
+        small = run(self.batch("thumbs.jsonl", self.fresh("m200")))
+        uncached = run(self.batch("thumbs.jsonl", self.fresh("m200"), "--mesh-cache-mb", "0"))
+        log(f"memory: {self.a.big} jobs")
+        big = run(self.batch("big.jsonl", self.fresh("mbig")))
+        report = read_report(os.path.join(self.tmp, "mbig"))
+        ok_big = sum(1 for j in report if j["status"] == "ok")
+        shutil.rmtree(os.path.join(self.tmp, "mbig"), ignore_errors=True)
+        small2 = run(self.batch("thumbs.jsonl", self.fresh("m200")))
+        end_load = loadavg()
+        s = max(small.maxrss_kib, small2.maxrss_kib)
+        meshes = max(0, s - uncached.maxrss_kib)
+        print(f"## 6. Memory: {self.a.big:,} jobs against 200\n")
+        print(f"- peak resident size (`ru_maxrss` from wait4) of whole `shadelab batch` "
+              f"processes, default workers ({os.cpu_count()}) and mesh cache; "
+              f"the {self.a.big} jobs are the 200 cycled, each cycle into its own sub-folder "
+              f"(`big.jsonl`); the 200 were run before and after it")
+        print("- the meshes it holds: the 200's peak less the peak of the same 200 with "
+              "`--mesh-cache-mb 0` (each mesh read for its job and dropped)")
+        print(f"- load average {start_load} at the start, {end_load} at the end")
+        print()
+        row("batch", "peak RSS KiB", "wall s", "jobs ok")
+        rule(4)
+        row("200 jobs", f"{small.maxrss_kib} / {small2.maxrss_kib}",
+            f"{small.ms / 1e3:.2f} / {small2.ms / 1e3:.2f}", "200")
+        row("200 jobs, `--mesh-cache-mb 0`", uncached.maxrss_kib, f"{uncached.ms / 1e3:.2f}",
+            "200")
+        row(f"{self.a.big} jobs", big.maxrss_kib, f"{big.ms / 1e3:.2f}", ok_big)
+        print()
+        limit = s + meshes
+        print(f"{self.a.big:,} against 200: {big.maxrss_kib - s:+d} KiB; the meshes held: {meshes} KiB; "
+              f"target: at most {s} + {meshes} = {limit} KiB: "
+              f"{met(big.maxrss_kib <= limit)}.\n")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("--shadelab", required=True, help="the shadelab CLI")
+    p.add_argument("--repeats", type=int, default=5, help="rounds of the 200 thumbnails")
+    p.add_argument("--f3d-images", type=int, default=20)
+    p.add_argument("--xvfb-run-images", type=int, default=3)
+    p.add_argument("--stats-runs", type=int, default=3)
+    p.add_argument("--shard-rounds", type=int, default=3)
+    p.add_argument("--heavy", type=int, default=40, help="jobs of the shard comparison")
+    p.add_argument("--big", type=int, default=10000, help="jobs of the memory comparison")
+    p.add_argument("--sections", default="thumbnails,f3d,overhead,shards,memory")
+    p.add_argument("--xvfb-pid", type=int, default=0, help="counted as the benchmark's own CPU")
+    a = p.parse_args()
+    b = Bench(a)
+    subprocess.run([sys.executable, os.path.join(HERE, "make_jobs.py"), b.jobs_dir,
+                    "--heavy", str(a.heavy), "--big", str(a.big)], check=True)
+    t0, busy0, x0 = time.time(), busy_ticks(), process_ticks(a.xvfb_pid)
+    self0 = resource.getrusage(resource.RUSAGE_SELF)
+    children0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    b.header()
+    sections = a.sections.split(",")
+    try:
+        if "thumbnails" in sections or "f3d" in sections:
+            b.thumbnails()
+        if "f3d" in sections:
+            b.f3d()
+        if "overhead" in sections:
+            b.overhead()
+        if "shards" in sections:
+            b.shards()
+        if "memory" in sections:
+            b.memory()
+    finally:
+        shutil.rmtree(b.tmp, ignore_errors=True)
+    hz = os.sysconf("SC_CLK_TCK")
+    self1 = resource.getrusage(resource.RUSAGE_SELF)
+    children1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    own = sum(getattr(after, f) - getattr(before, f)
+              for before, after in ((self0, self1), (children0, children1))
+              for f in ("ru_utime", "ru_stime")) + (process_ticks(a.xvfb_pid) - x0) / hz
+    wall = time.time() - t0
+    other = max(0.0, (busy_ticks() - busy0) / hz - own)
+    print(f"Other processes' CPU time during the run: {other:.1f} CPU-seconds, "
+          f"{100 * other / (wall * os.cpu_count()):.0f}% of the machine during the {wall:.0f} s "
+          f"run (0% = a quiet machine). Load average at the end: {loadavg()}.")
+
+
+if __name__ == "__main__":
+    main()
