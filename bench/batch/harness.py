@@ -86,6 +86,8 @@ class Run:
         self.ms = (time.perf_counter() - self.start) * 1e3
         self.p.returncode = os.waitstatus_to_exitcode(status)
         self.maxrss_kib = usage.ru_maxrss
+        # User + system CPU of the process and the children it waited for.
+        self.cpu_ms = (usage.ru_utime + usage.ru_stime) * 1e3
         self.err.seek(0)
         self.stderr = self.err.read().decode(errors="replace")
         if self.p.returncode not in ok:
@@ -180,22 +182,28 @@ class Bench:
             start = min(r.start for r in runs)
             for r in runs:
                 r.wait()
-            return (time.perf_counter() - start) * 1e3
+            return (time.perf_counter() - start) * 1e3, sum(r.cpu_ms for r in runs)
+
+        def batch_run(out, *flags):
+            r = run(self.batch("thumbs.jsonl", out, *flags))
+            return r.ms, r.cpu_ms
 
         sides = {
-            "batch": lambda: run(self.batch("thumbs.jsonl", self.fresh("b"))).ms,
-            "batch1": lambda: run(self.batch("thumbs.jsonl", self.fresh("b1"),
-                                             "--workers", "1")).ms,
+            "batch": lambda: batch_run(self.fresh("b")),
+            "batch1": lambda: batch_run(self.fresh("b1"), "--workers", "1"),
             "loop": lambda: loop_run(self.fresh("loop")),
             "loop2": lambda: loop_run(self.fresh("loop2"), 2),
         }
         times = {k: [] for k in sides}
+        cpu = {k: [] for k in sides}
         start_load = loadavg()
         order = list(sides)
         for r in range(a.repeats):
             log(f"thumbnails: round {r + 1}/{a.repeats}")
             for k in order[r % len(order):] + order[:r % len(order)]:
-                times[k].append(sides[k]())
+                wall, cpu_ms = sides[k]()
+                times[k].append(wall)
+                cpu[k].append(cpu_ms)
         end_load = loadavg()
         # The last round's images: the batch's must be the loop's, byte for byte.
         same = differ = 0
@@ -220,9 +228,12 @@ class Bench:
         print(f"- load average {start_load} at the start, {end_load} at the end")
         print(f"- images: {same} of {n} of the batch byte-identical to the loop's `shadelab "
               f"render`" + (f", **{differ} differ**" if differ else ""))
+        print("- CPU ms: user + system time of the process and its children (wait4), which "
+              "other work on the machine changes less than the wall time")
         print()
-        row("side", "wall ms", "per image ms", "loop / this", "target", "met")
-        rule(6)
+        row("side", "wall ms", "per image ms", "loop / this", "target", "met", "CPU ms",
+            "loop / this, CPU")
+        rule(8)
         label = {
             "batch": f"`shadelab batch thumbs.jsonl -o DIR --force` (workers: default, "
                      f"{os.cpu_count()})",
@@ -234,7 +245,8 @@ class Bench:
             m = med(times[k])
             target = ">= 5x" if k == "batch" else ""
             row(label[k], f"{fmt(m)} ({spread(times[k])})", fmt(m / n), f"{l / m:.1f}",
-                target, met(l / b >= 5) if k == "batch" else "")
+                target, met(l / b >= 5) if k == "batch" else "", fmt(med(cpu[k])),
+                f"{med(cpu['loop']) / med(cpu[k]):.1f}")
         print()
         self.batch_per_image = b / n
         self.loop_per_image = l / n
@@ -251,15 +263,18 @@ class Bench:
         out = self.fresh("f3d")
         os.makedirs(out)
 
+        def geometry_only(mesh):
+            # OBJ files through f3d's plain geometry reader: its OBJ importer crashes on
+            # spider.obj's missing textures (f3d 1.3.1). Not for the others: OFF is read only by
+            # the importer that --geometry-only turns off.
+            return ["--geometry-only"] if mesh.lower().endswith(".obj") else []
+
         def f3d_cmd(mesh, azimuth, elevation, name):
             # The thumbnail as f3d makes it: its own default lights and material, the view turned
             # from its default camera as Shadelab's is, black background as Shadelab's.
-            # --geometry-only: f3d 1.3.1 crashes on spider.obj's missing textures without it,
-            # and reading no material spares f3d work.
             return ["f3d", f"--output={os.path.join(out, name)}", "--resolution=256,256",
-                    "--geometry-only",
-                    f"--camera-azimuth-angle={azimuth}", f"--camera-elevation-angle={elevation}",
-                    "--bg-color=0,0,0", mesh]
+                    *geometry_only(mesh), f"--camera-azimuth-angle={azimuth}",
+                    f"--camera-elevation-angle={elevation}", "--bg-color=0,0,0", mesh]
 
         log("f3d: warm-up")
         run(f3d_cmd(*views[0][:3], "warm.png"), self.env_x)
@@ -282,16 +297,17 @@ class Bench:
                 log(f"f3d under xvfb-run: {view[0]}")
                 xvfb_run.append(run(["xvfb-run", "-a"] + f3d_cmd(*view), self.env).ms)
         # Where f3d's time goes: the same processes without a render (start-up and reading).
-        no_render = [run(["f3d", "--no-render", view[0]], self.env_x).ms
+        no_render = [run(["f3d", "--no-render", *geometry_only(view[0]), view[0]], self.env_x).ms
                      for view in views[:a.xvfb_run_images]]
         end_load = loadavg()
         per_image_batch = med(batch_ms + [t / 200 for t in self.thumb_times["batch"]])
         self.f3d_ms = med(f3d_ms) if f3d_ms else None
         print(f"- {len(views)} of the 200 thumbnails, one of every mesh, their views varied "
               "(`f3d.tsv`), after one untimed image; each image one `f3d --output=... "
-              "--resolution=256,256 --geometry-only --camera-azimuth-angle=A "
-              "--camera-elevation-angle=E --bg-color=0,0,0 MESH` process (`--geometry-only`: "
-              "without it f3d 1.3.1 crashes on spider.obj, whose textures are missing). f3d 1.3 has no batch mode: `--output` renders "
+              "--resolution=256,256 --camera-azimuth-angle=A --camera-elevation-angle=E "
+              "--bg-color=0,0,0 MESH` process, with `--geometry-only` for the OBJ files (without "
+              "it f3d 1.3.1 crashes on spider.obj, whose textures are missing; OFF files need "
+              "the importer that it turns off). f3d 1.3 has no batch mode: `--output` renders "
               "the first file given, and it needs an X server (without DISPLAY it crashes)")
         print(f"- load average {start_load} at the start, {end_load} at the end")
         if failed:
@@ -339,19 +355,20 @@ class Bench:
               "`load_ms + render_ms + write_ms`")
         print(f"- load average {start_load} at the start, {end_load} at the end")
         print()
-        row("workers", "jobs", "overhead median ms", "p90 ms", "max ms", "target", "met",
-            "load ms (mean)", "render ms (median)", "write ms (median)", "job ms (median)")
-        rule(11)
+        row("workers", "jobs", "overhead median ms", "p99 ms", "max ms", "jobs over 1 ms",
+            "target", "met", "load ms (mean)", "render ms (median)", "write ms (median)",
+            "job ms (median)")
+        rule(12)
         self.overhead_ok = True
         for workers, (jobs, walls) in results.items():
             over = [j["ms"] - (j["stats"]["load_ms"] + j["stats"]["render_ms"] +
                                j["stats"]["write_ms"]) for j in jobs]
             over.sort()
-            p90 = over[int(0.9 * (len(over) - 1))]
-            ok = med(over) <= 1 and max(over) <= 1
+            p99 = over[int(0.99 * (len(over) - 1))]
+            ok = max(over) <= 1
             self.overhead_ok &= ok
-            row(workers, len(jobs), fmt(med(over)), fmt(p90), fmt(max(over)), "<= 1 ms",
-                met(ok), fmt(statistics.mean(j["stats"]["load_ms"] for j in jobs)),
+            row(workers, len(jobs), fmt(med(over)), fmt(p99), fmt(max(over)),
+                sum(1 for o in over if o > 1), "<= 1 ms, every job", met(ok), fmt(statistics.mean(j["stats"]["load_ms"] for j in jobs)),
                 fmt(med([j["stats"]["render_ms"] for j in jobs])),
                 fmt(med([j["stats"]["write_ms"] for j in jobs])),
                 fmt(med([j["ms"] for j in jobs])))
@@ -370,6 +387,14 @@ class Bench:
             row(workers, fmt(wall), fmt(total), *(fmt(p) for p in parts),
                 fmt(total - sum(parts)), fmt(wall - total))
         print()
+        # What the time outside the jobs is made of: a process's start and exit, and reading the
+        # 200 jobs (--list prints them and renders nothing).
+        spawn = med([run(["/bin/true"]).ms for _ in range(5)])
+        listing = med([run([self.s, "batch", "--list", self.jobs("thumbs.jsonl")]).ms
+                       for _ in range(5)])
+        print(f"For scale, in the same section: starting and ending `/bin/true` took "
+              f"{fmt(spawn)} ms, and `shadelab batch --list thumbs.jsonl` (start, read and "
+              f"print the 200 jobs, exit) {fmt(listing)} ms (medians of 5).\n")
         # The slowest jobs by overhead, to say where a miss comes from.
         jobs = results[str(os.cpu_count())][0]
         worst = sorted(jobs, key=lambda j: j["ms"] - sum(j["stats"][k] for k in
@@ -429,40 +454,76 @@ class Bench:
     # --- 6: memory --------------------------------------------------------------------------
 
     def memory(self):
-        log("memory: 200 jobs")
+        a = self.a
         start_load = loadavg()
-        small = run(self.batch("thumbs.jsonl", self.fresh("m200")))
-        uncached = run(self.batch("thumbs.jsonl", self.fresh("m200"), "--mesh-cache-mb", "0"))
-        log(f"memory: {self.a.big} jobs")
-        big = run(self.batch("big.jsonl", self.fresh("mbig")))
-        report = read_report(os.path.join(self.tmp, "mbig"))
-        ok_big = sum(1 for j in report if j["status"] == "ok")
-        shutil.rmtree(os.path.join(self.tmp, "mbig"), ignore_errors=True)
-        small2 = run(self.batch("thumbs.jsonl", self.fresh("m200")))
+        log("memory: meshes")
+        # What the meshes hold, as the cache counts them (positions and triangles, 12 bytes
+        # each; file normals and colours, which few of these files have, not counted).
+        mesh_bytes = 0
+        for path, _ in make_jobs.MESHES:
+            text = subprocess.run([self.s, "mesh", "check", path], stdout=subprocess.PIPE,
+                                  stderr=subprocess.STDOUT, text=True).stdout
+            v = re.search(r"^vertices: (\d+)", text, re.M)
+            t = re.search(r"^triangles: (\d+)", text, re.M)
+            mesh_bytes += 12 * (int(v.group(1)) + int(t.group(1))) if v and t else 0
+        meshes = mesh_bytes // 1024
+        # glibc's malloc with a fixed mmap threshold: large blocks are mapped and unmapped, so
+        # freed memory goes back at once (by default the threshold rises to the largest block
+        # freed so far, after which such blocks come from heaps that keep what was freed).
+        fixed = dict(self.env, MALLOC_MMAP_THRESHOLD_="131072")
+
+        def peak(jobs, env=None):
+            log(f"memory: {jobs}" + (" (fixed mmap threshold)" if env else ""))
+            out = self.fresh("mem")
+            r = Run(self.batch(jobs, out), env).wait()
+            ok = sum(1 for j in read_report(out) if j["status"] == "ok")
+            shutil.rmtree(out, ignore_errors=True)
+            return r, ok
+
+        small, small_ok = peak("thumbs.jsonl")
+        mid, mid_ok = peak("mid.jsonl")
+        big, big_ok = peak("big.jsonl")
+        small2, _ = peak("thumbs.jsonl")
+        small_fixed, _ = peak("thumbs.jsonl", fixed)
+        big_fixed, big_fixed_ok = peak("big.jsonl", fixed)
         end_load = loadavg()
         s = max(small.maxrss_kib, small2.maxrss_kib)
-        meshes = max(0, s - uncached.maxrss_kib)
-        print(f"## 6. Memory: {self.a.big:,} jobs against 200\n")
+        limit = s + meshes
+        self.memory_ok = big.maxrss_kib <= limit
+        print(f"## 6. Memory: {a.big:,} jobs against 200\n")
         print(f"- peak resident size (`ru_maxrss` from wait4) of whole `shadelab batch` "
-              f"processes, default workers ({os.cpu_count()}) and mesh cache; "
-              f"the {self.a.big} jobs are the 200 cycled, each cycle into its own sub-folder "
-              f"(`big.jsonl`); the 200 were run before and after it")
-        print("- the meshes it holds: the 200's peak less the peak of the same 200 with "
-              "`--mesh-cache-mb 0` (each mesh read for its job and dropped)")
+              f"processes, default workers ({os.cpu_count()}) and mesh cache; the "
+              f"{a.big:,} jobs are the 200 cycled, each cycle into its own sub-folder "
+              f"(`big.jsonl`; `mid.jsonl` is its first {a.mid:,}); the 200 were run before and "
+              "after them")
+        print(f"- the meshes held: the 20 meshes' positions and triangles, 12 bytes each "
+              f"(vertex and triangle counts from `shadelab mesh check`): {meshes} KiB")
+        print("- the last two rows are a diagnosis, not the target: the same runs with glibc's "
+              "`MALLOC_MMAP_THRESHOLD_=131072`, which fixes the size above which malloc maps "
+              "blocks of its own (and unmaps them when freed)")
         print(f"- load average {start_load} at the start, {end_load} at the end")
         print()
-        row("batch", "peak RSS KiB", "wall s", "jobs ok")
-        rule(4)
-        row("200 jobs", f"{small.maxrss_kib} / {small2.maxrss_kib}",
-            f"{small.ms / 1e3:.2f} / {small2.ms / 1e3:.2f}", "200")
-        row("200 jobs, `--mesh-cache-mb 0`", uncached.maxrss_kib, f"{uncached.ms / 1e3:.2f}",
-            "200")
-        row(f"{self.a.big} jobs", big.maxrss_kib, f"{big.ms / 1e3:.2f}", ok_big)
+        row("batch", "peak RSS KiB", "against the 200", "wall s", "jobs ok")
+        rule(5)
+        row("200 jobs (before / after)", f"{small.maxrss_kib} / {small2.maxrss_kib}", "",
+            f"{small.ms / 1e3:.2f} / {small2.ms / 1e3:.2f}", small_ok)
+        row(f"{a.mid:,} jobs", mid.maxrss_kib, f"{mid.maxrss_kib - s:+d}",
+            f"{mid.ms / 1e3:.2f}", mid_ok)
+        row(f"{a.big:,} jobs", big.maxrss_kib, f"{big.maxrss_kib - s:+d}",
+            f"{big.ms / 1e3:.2f}", big_ok)
+        row("200 jobs, `MALLOC_MMAP_THRESHOLD_=131072`", small_fixed.maxrss_kib, "",
+            f"{small_fixed.ms / 1e3:.2f}", "")
+        row(f"{a.big:,} jobs, `MALLOC_MMAP_THRESHOLD_=131072`", big_fixed.maxrss_kib,
+            f"{big_fixed.maxrss_kib - small_fixed.maxrss_kib:+d} (against the 200 of this "
+            "setting)", f"{big_fixed.ms / 1e3:.2f}", big_fixed_ok)
         print()
-        limit = s + meshes
-        print(f"{self.a.big:,} against 200: {big.maxrss_kib - s:+d} KiB; the meshes held: {meshes} KiB; "
-              f"target: at most {s} + {meshes} = {limit} KiB: "
-              f"{met(big.maxrss_kib <= limit)}.\n")
+        print(f"Target: the {a.big:,} jobs' peak at most the 200's plus the meshes held, "
+              f"{s} + {meshes} = {limit} KiB: {met(self.memory_ok)} ({big.maxrss_kib} KiB).")
+        fixed_ok = big_fixed.maxrss_kib <= small_fixed.maxrss_kib + meshes
+        print(f"With the mmap threshold fixed, {big_fixed.maxrss_kib} KiB against "
+              f"{small_fixed.maxrss_kib} + {meshes}: {'within' if fixed_ok else 'over'} the "
+              "same bound" + (": the growth is freed memory that malloc keeps, not live data."
+                              if fixed_ok and not self.memory_ok else ".") + "\n")
 
 
 def main():
@@ -475,12 +536,15 @@ def main():
     p.add_argument("--shard-rounds", type=int, default=3)
     p.add_argument("--heavy", type=int, default=40, help="jobs of the shard comparison")
     p.add_argument("--big", type=int, default=10000, help="jobs of the memory comparison")
+    p.add_argument("--mid", type=int, default=1000, help="jobs of the memory curve's middle")
     p.add_argument("--sections", default="thumbnails,f3d,overhead,shards,memory")
     p.add_argument("--xvfb-pid", type=int, default=0, help="counted as the benchmark's own CPU")
     a = p.parse_args()
     b = Bench(a)
     subprocess.run([sys.executable, os.path.join(HERE, "make_jobs.py"), b.jobs_dir,
                     "--heavy", str(a.heavy), "--big", str(a.big)], check=True)
+    with open(b.jobs("big.jsonl")) as f, open(b.jobs("mid.jsonl"), "w") as g:
+        g.writelines(line for _, line in zip(range(a.mid), f))
     t0, busy0, x0 = time.time(), busy_ticks(), process_ticks(a.xvfb_pid)
     self0 = resource.getrusage(resource.RUSAGE_SELF)
     children0 = resource.getrusage(resource.RUSAGE_CHILDREN)
