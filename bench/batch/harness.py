@@ -59,6 +59,33 @@ def loadavg():
         return " ".join(f.read().split()[:3])
 
 
+def own_cpu_seconds(xvfb_pid):
+    """CPU seconds of this process, its waited-for children and the Xvfb: the benchmark's own."""
+    total = sum(getattr(resource.getrusage(who), f)
+                for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)
+                for f in ("ru_utime", "ru_stime"))
+    return total + process_ticks(xvfb_pid) / os.sysconf("SC_CLK_TCK")
+
+
+class Meter:
+    """A section's load averages and the share of the machine that other processes took."""
+
+    def __init__(self, xvfb_pid):
+        self.xvfb_pid = xvfb_pid
+        self.load0, self.t0 = loadavg(), time.time()
+        self.busy0, self.own0 = busy_ticks(), own_cpu_seconds(xvfb_pid)
+
+    def stop(self):
+        self.load1, wall = loadavg(), time.time() - self.t0
+        own = own_cpu_seconds(self.xvfb_pid) - self.own0
+        other = max(0.0, (busy_ticks() - self.busy0) / os.sysconf("SC_CLK_TCK") - own)
+        self.other = 100 * other / (wall * os.cpu_count())
+
+    def text(self):
+        return (f"load average {self.load0} at the start, {self.load1} at the end; other "
+                f"processes took {self.other:.0f}% of the machine's CPU during the section")
+
+
 def row(*cells):
     print("| " + " | ".join(str(c) for c in cells) + " |")
 
@@ -196,7 +223,7 @@ class Bench:
         }
         times = {k: [] for k in sides}
         cpu = {k: [] for k in sides}
-        start_load = loadavg()
+        meter = Meter(a.xvfb_pid)
         order = list(sides)
         for r in range(a.repeats):
             log(f"thumbnails: round {r + 1}/{a.repeats}")
@@ -204,7 +231,7 @@ class Bench:
                 wall, cpu_ms = sides[k]()
                 times[k].append(wall)
                 cpu[k].append(cpu_ms)
-        end_load = loadavg()
+        meter.stop()
         # The last round's images: the batch's must be the loop's, byte for byte.
         same = differ = 0
         for job in make_jobs.thumbnails():
@@ -225,7 +252,7 @@ class Bench:
               "elevations (`make_jobs.py`); each job as in `thumbs.jsonl` / `loop.sh`")
         print(f"- {a.repeats} rounds after one untimed pass of each side, the sides' order "
               "rotating; median (min-max) of whole-process wall times")
-        print(f"- load average {start_load} at the start, {end_load} at the end")
+        print(f"- {meter.text()}")
         print(f"- images: {same} of {n} of the batch byte-identical to the loop's `shadelab "
               f"render`" + (f", **{differ} differ**" if differ else ""))
         print("- CPU ms: user + system time of the process and its children (wait4), which "
@@ -278,7 +305,7 @@ class Bench:
 
         log("f3d: warm-up")
         run(f3d_cmd(*views[0][:3], "warm.png"), self.env_x)
-        start_load = loadavg()
+        meter = Meter(a.xvfb_pid)
         f3d_ms, batch_ms, failed = [], [], []
         for i, view in enumerate(views):
             log(f"f3d: image {i + 1}/{len(views)}")
@@ -299,7 +326,7 @@ class Bench:
         # Where f3d's time goes: the same processes without a render (start-up and reading).
         no_render = [run(["f3d", "--no-render", *geometry_only(view[0]), view[0]], self.env_x).ms
                      for view in views[:a.xvfb_run_images]]
-        end_load = loadavg()
+        meter.stop()
         per_image_batch = med(batch_ms + [t / 200 for t in self.thumb_times["batch"]])
         self.f3d_ms = med(f3d_ms) if f3d_ms else None
         print(f"- {len(views)} of the 200 thumbnails, one of every mesh, their views varied "
@@ -309,7 +336,7 @@ class Bench:
               "it f3d 1.3.1 crashes on spider.obj, whose textures are missing; OFF files need "
               "the importer that it turns off). f3d 1.3 has no batch mode: `--output` renders "
               "the first file given, and it needs an X server (without DISPLAY it crashes)")
-        print(f"- load average {start_load} at the start, {end_load} at the end")
+        print(f"- {meter.text()}")
         if failed:
             print(f"- **f3d failed on**: {', '.join(failed)}")
         print()
@@ -338,7 +365,7 @@ class Bench:
     def overhead(self):
         a = self.a
         log("overhead: --stats runs")
-        start_load = loadavg()
+        meter = Meter(a.xvfb_pid)
         print("## 4. Per job, in process: its time against its load, frame and encode\n")
         results = {}
         for workers in (str(os.cpu_count()), "1"):
@@ -349,11 +376,11 @@ class Bench:
                                             workers)).ms)
                 jobs += [j for j in read_report(out) if j["status"] == "ok"]
             results[workers] = (jobs, walls)
-        end_load = loadavg()
+        meter.stop()
         print(f"- `shadelab batch thumbs.jsonl -o DIR --force --stats`, {a.stats_runs} runs "
               "each; over every job of the runs: its `ms` in report.jsonl less its stats' "
               "`load_ms + render_ms + write_ms`")
-        print(f"- load average {start_load} at the start, {end_load} at the end")
+        print(f"- {meter.text()}")
         print()
         row("workers", "jobs", "overhead median ms", "p99 ms", "max ms", "jobs over 1 ms",
             "target", "met", "load ms (mean)", "render ms (median)", "write ms (median)",
@@ -416,14 +443,15 @@ class Bench:
         log("shards: warm-up")
         run(self.batch("heavy.jsonl", self.fresh("warm"), "--workers", "1", "--stats"))
         job_ms = [j["ms"] for j in read_report(os.path.join(self.tmp, "warm"))]
-        one, two = [], []
-        start_load = loadavg()
+        one, two, one_cpu, two_cpu = [], [], [], []
+        meter = Meter(a.xvfb_pid)
         for r in range(a.shard_rounds):
             log(f"shards: round {r + 1}/{a.shard_rounds}")
             for side in ((0, 1) if r % 2 == 0 else (1, 0)):
                 if side == 0:
-                    one.append(run(self.batch("heavy.jsonl", self.fresh("one"),
-                                              "--workers", "1")).ms)
+                    x = run(self.batch("heavy.jsonl", self.fresh("one"), "--workers", "1"))
+                    one.append(x.ms)
+                    one_cpu.append(x.cpu_ms)
                 else:
                     out = self.fresh("two")
                     runs = [Run(self.batch("heavy.jsonl", out, "--workers", "1", "--shard",
@@ -432,7 +460,8 @@ class Bench:
                     for x in runs:
                         x.wait()
                     two.append((time.perf_counter() - start) * 1e3)
-        end_load = loadavg()
+                    two_cpu.append(sum(x.cpu_ms for x in runs))
+        meter.stop()
         n = sum(1 for _ in open(self.jobs("heavy.jsonl")))
         speedup = med(one) / med(two)
         print("## 5. Two shards against one process\n")
@@ -441,21 +470,28 @@ class Bench:
               "run (report.jsonl `ms`)")
         print(f"- {a.shard_rounds} rounds, the sides alternating; two shards = `--shard 0/2` "
               "and `--shard 1/2` started together into the same folder, until both exit")
-        print(f"- load average {start_load} at the start, {end_load} at the end")
+        print(f"- {meter.text()}")
         print()
-        row("side", "wall ms", "speed-up", "target", "met")
-        rule(5)
-        row("one process, `--workers 1`", f"{fmt(med(one))} ({spread(one)})", "", "", "")
+        row("side", "wall ms", "speed-up", "target", "met", "CPU ms (both shards)")
+        rule(6)
+        row("one process, `--workers 1`", f"{fmt(med(one))} ({spread(one)})", "", "", "",
+            fmt(med(one_cpu)))
         row("two processes, `--shard 0/2` and `1/2`, each `--workers 1`",
             f"{fmt(med(two))} ({spread(two)})", f"{speedup:.2f}", ">= 1.8x",
-            met(speedup >= 1.8 and med(job_ms) >= 50))
+            met(speedup >= 1.8 and med(job_ms) >= 50), fmt(med(two_cpu)))
         print()
+        if speedup < 1.8:
+            print(f"Two shards used {med(two_cpu) / med(one_cpu):.2f} times the CPU of one "
+                  f"process for the same jobs; other processes took {meter.other:.0f}% of the "
+                  "machine's CPU during the section" +
+                  (", so the two shards did not have two cores to themselves." if
+                   meter.other > 10 else ".") + "\n")
 
     # --- 6: memory --------------------------------------------------------------------------
 
     def memory(self):
         a = self.a
-        start_load = loadavg()
+        meter = Meter(a.xvfb_pid)
         log("memory: meshes")
         # What the meshes hold, as the cache counts them (positions and triangles, 12 bytes
         # each; file normals and colours, which few of these files have, not counted).
@@ -486,7 +522,7 @@ class Bench:
         small2, _ = peak("thumbs.jsonl")
         small_fixed, _ = peak("thumbs.jsonl", fixed)
         big_fixed, big_fixed_ok = peak("big.jsonl", fixed)
-        end_load = loadavg()
+        meter.stop()
         s = max(small.maxrss_kib, small2.maxrss_kib)
         limit = s + meshes
         self.memory_ok = big.maxrss_kib <= limit
@@ -501,7 +537,7 @@ class Bench:
         print("- the last two rows are a diagnosis, not the target: the same runs with glibc's "
               "`MALLOC_MMAP_THRESHOLD_=131072`, which fixes the size above which malloc maps "
               "blocks of its own (and unmaps them when freed)")
-        print(f"- load average {start_load} at the start, {end_load} at the end")
+        print(f"- {meter.text()}")
         print()
         row("batch", "peak RSS KiB", "against the 200", "wall s", "jobs ok")
         rule(5)
