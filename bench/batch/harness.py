@@ -368,18 +368,29 @@ class Bench:
         meter = Meter(a.xvfb_pid)
         print("## 4. Per job, in process: its time against its load, frame and encode\n")
         results = {}
-        for workers in (str(os.cpu_count()), "1"):
+        # The same runs under SCHED_FIFO (chrt, root only), where no other process can take the
+        # CPU from the batch mid-job: what is left over 1 ms there is the batch's own work.
+        fifo = ["chrt", "-f", "10"]
+        fifo_ok = (shutil.which("chrt") is not None and
+                   subprocess.run(fifo + ["/bin/true"], stderr=subprocess.DEVNULL).returncode == 0)
+        kinds = [(str(os.cpu_count()), []), ("1", [])]
+        if fifo_ok:
+            kinds += [(str(os.cpu_count()), fifo), ("1", fifo)]
+        for workers, prefix in kinds:
             jobs, walls = [], []
             for _ in range(a.stats_runs):
                 out = self.fresh("stats")
-                walls.append(run(self.batch("thumbs.jsonl", out, "--stats", "--workers",
-                                            workers)).ms)
+                walls.append(run(prefix + self.batch("thumbs.jsonl", out, "--stats",
+                                                     "--workers", workers)).ms)
                 jobs += [j for j in read_report(out) if j["status"] == "ok"]
-            results[workers] = (jobs, walls)
+            results[(workers, bool(prefix))] = (jobs, walls)
         meter.stop()
         print(f"- `shadelab batch thumbs.jsonl -o DIR --force --stats`, {a.stats_runs} runs "
               "each; over every job of the runs: its `ms` in report.jsonl less its stats' "
               "`load_ms + render_ms + write_ms`")
+        if fifo_ok:
+            print("- the `SCHED_FIFO` rows: the same runs under `chrt -f 10`, so that no other "
+                  "process of the shared machine preempts a job: a diagnosis of the other rows")
         print(f"- {meter.text()}")
         print()
         row("workers", "jobs", "overhead median ms", "p99 ms", "max ms", "jobs over 1 ms",
@@ -387,31 +398,44 @@ class Bench:
             "job ms (median)")
         rule(12)
         self.overhead_ok = True
-        for workers, (jobs, walls) in results.items():
-            over = [j["ms"] - (j["stats"]["load_ms"] + j["stats"]["render_ms"] +
-                               j["stats"]["write_ms"]) for j in jobs]
-            over.sort()
+
+        def overhead_of(j):
+            return j["ms"] - (j["stats"]["load_ms"] + j["stats"]["render_ms"] +
+                              j["stats"]["write_ms"])
+
+        for (workers, rt), (jobs, walls) in results.items():
+            over = sorted(overhead_of(j) for j in jobs)
             p99 = over[int(0.99 * (len(over) - 1))]
             ok = max(over) <= 1
-            self.overhead_ok &= ok
-            row(workers, len(jobs), fmt(med(over)), fmt(p99), fmt(max(over)),
-                sum(1 for o in over if o > 1), "<= 1 ms, every job", met(ok), fmt(statistics.mean(j["stats"]["load_ms"] for j in jobs)),
+            if not rt:
+                self.overhead_ok &= ok
+            row(workers + (", `SCHED_FIFO`" if rt else ""), len(jobs), fmt(med(over)),
+                fmt(p99), fmt(max(over)), sum(1 for o in over if o > 1),
+                "" if rt else "<= 1 ms, every job", "" if rt else met(ok),
+                fmt(statistics.mean(j["stats"]["load_ms"] for j in jobs)),
                 fmt(med([j["stats"]["render_ms"] for j in jobs])),
                 fmt(med([j["stats"]["write_ms"] for j in jobs])),
                 fmt(med([j["ms"] for j in jobs])))
         print()
+        for (workers, rt), (jobs, _) in results.items():
+            if rt:
+                over = sorted({j["job"] for j in jobs if overhead_of(j) > 1})
+                print(f"Jobs over 1 ms under `SCHED_FIFO`, {workers} worker(s): "
+                      f"{', '.join(map(str, over)) if over else 'none'}.")
+        if fifo_ok:
+            print()
         print("Where the whole batch's time goes (median run):\n")
         row("workers", "wall ms", "sum of jobs' ms / workers", "load", "render", "write",
             "in-job rest", "outside the jobs (start, reading jobs, report, exit)")
         rule(8)
-        for workers, (jobs, walls) in results.items():
+        for (workers, rt), (jobs, walls) in results.items():
             w = int(workers)
             runs = a.stats_runs
             total = sum(j["ms"] for j in jobs) / runs / w
             parts = [sum(j["stats"][k] for j in jobs) / runs / w
                      for k in ("load_ms", "render_ms", "write_ms")]
             wall = med(walls)
-            row(workers, fmt(wall), fmt(total), *(fmt(p) for p in parts),
+            row(workers + (", `SCHED_FIFO`" if rt else ""), fmt(wall), fmt(total), *(fmt(p) for p in parts),
                 fmt(total - sum(parts)), fmt(wall - total))
         print()
         # What the time outside the jobs is made of: a process's start and exit, and reading the
@@ -423,7 +447,7 @@ class Bench:
               f"{fmt(spawn)} ms, and `shadelab batch --list thumbs.jsonl` (start, read and "
               f"print the 200 jobs, exit) {fmt(listing)} ms (medians of 5).\n")
         # The slowest jobs by overhead, to say where a miss comes from.
-        jobs = results[str(os.cpu_count())][0]
+        jobs = results[(str(os.cpu_count()), False)][0]
         worst = sorted(jobs, key=lambda j: j["ms"] - sum(j["stats"][k] for k in
                                                          ("load_ms", "render_ms", "write_ms")))
         print("The five jobs with the largest overhead (default workers):\n")
@@ -539,19 +563,21 @@ class Bench:
               "blocks of its own (and unmaps them when freed)")
         print(f"- {meter.text()}")
         print()
-        row("batch", "peak RSS KiB", "against the 200", "wall s", "jobs ok")
-        rule(5)
+        row("batch", "peak RSS KiB", "against the 200", "wall s", "CPU s", "jobs ok")
+        rule(6)
         row("200 jobs (before / after)", f"{small.maxrss_kib} / {small2.maxrss_kib}", "",
-            f"{small.ms / 1e3:.2f} / {small2.ms / 1e3:.2f}", small_ok)
+            f"{small.ms / 1e3:.2f} / {small2.ms / 1e3:.2f}",
+            f"{small.cpu_ms / 1e3:.2f} / {small2.cpu_ms / 1e3:.2f}", small_ok)
         row(f"{a.mid:,} jobs", mid.maxrss_kib, f"{mid.maxrss_kib - s:+d}",
-            f"{mid.ms / 1e3:.2f}", mid_ok)
+            f"{mid.ms / 1e3:.2f}", f"{mid.cpu_ms / 1e3:.2f}", mid_ok)
         row(f"{a.big:,} jobs", big.maxrss_kib, f"{big.maxrss_kib - s:+d}",
-            f"{big.ms / 1e3:.2f}", big_ok)
+            f"{big.ms / 1e3:.2f}", f"{big.cpu_ms / 1e3:.2f}", big_ok)
         row("200 jobs, `MALLOC_MMAP_THRESHOLD_=131072`", small_fixed.maxrss_kib, "",
-            f"{small_fixed.ms / 1e3:.2f}", "")
+            f"{small_fixed.ms / 1e3:.2f}", f"{small_fixed.cpu_ms / 1e3:.2f}", "")
         row(f"{a.big:,} jobs, `MALLOC_MMAP_THRESHOLD_=131072`", big_fixed.maxrss_kib,
             f"{big_fixed.maxrss_kib - small_fixed.maxrss_kib:+d} (against the 200 of this "
-            "setting)", f"{big_fixed.ms / 1e3:.2f}", big_fixed_ok)
+            "setting)", f"{big_fixed.ms / 1e3:.2f}", f"{big_fixed.cpu_ms / 1e3:.2f}",
+            big_fixed_ok)
         print()
         print(f"Target: the {a.big:,} jobs' peak at most the 200's plus the meshes held, "
               f"{s} + {meshes} = {limit} KiB: {met(self.memory_ok)} ({big.maxrss_kib} KiB).")
