@@ -467,25 +467,37 @@ class Bench:
         log("shards: warm-up")
         run(self.batch("heavy.jsonl", self.fresh("warm"), "--workers", "1", "--stats"))
         job_ms = [j["ms"] for j in read_report(os.path.join(self.tmp, "warm"))]
-        one, two, one_cpu, two_cpu = [], [], [], []
+        fifo = ["chrt", "-f", "10"]
+        fifo_ok = (shutil.which("chrt") is not None and
+                   subprocess.run(fifo + ["/bin/true"], stderr=subprocess.DEVNULL).returncode == 0)
+
+        def rounds(count, prefix):
+            one, two, one_cpu, two_cpu = [], [], [], []
+            for r in range(count):
+                log(f"shards: round {r + 1}/{count}" + (" (SCHED_FIFO)" if prefix else ""))
+                for side in ((0, 1) if r % 2 == 0 else (1, 0)):
+                    if side == 0:
+                        x = run(prefix + self.batch("heavy.jsonl", self.fresh("one"),
+                                                    "--workers", "1"))
+                        one.append(x.ms)
+                        one_cpu.append(x.cpu_ms)
+                    else:
+                        out = self.fresh("two")
+                        runs = [Run(prefix + self.batch("heavy.jsonl", out, "--workers", "1",
+                                                        "--shard", f"{i}/2")) for i in range(2)]
+                        start = min(x.start for x in runs)
+                        for x in runs:
+                            x.wait()
+                        two.append((time.perf_counter() - start) * 1e3)
+                        two_cpu.append(sum(x.cpu_ms for x in runs))
+            return one, two, one_cpu, two_cpu
+
         meter = Meter(a.xvfb_pid)
-        for r in range(a.shard_rounds):
-            log(f"shards: round {r + 1}/{a.shard_rounds}")
-            for side in ((0, 1) if r % 2 == 0 else (1, 0)):
-                if side == 0:
-                    x = run(self.batch("heavy.jsonl", self.fresh("one"), "--workers", "1"))
-                    one.append(x.ms)
-                    one_cpu.append(x.cpu_ms)
-                else:
-                    out = self.fresh("two")
-                    runs = [Run(self.batch("heavy.jsonl", out, "--workers", "1", "--shard",
-                                           f"{i}/2")) for i in range(2)]
-                    start = min(x.start for x in runs)
-                    for x in runs:
-                        x.wait()
-                    two.append((time.perf_counter() - start) * 1e3)
-                    two_cpu.append(sum(x.cpu_ms for x in runs))
+        one, two, one_cpu, two_cpu = rounds(a.shard_rounds, [])
         meter.stop()
+        # A diagnosis when the machine is shared: the same under SCHED_FIFO, where the two
+        # shards have both cores whatever else runs.
+        fifo_rounds = rounds(min(2, a.shard_rounds), fifo) if fifo_ok else None
         n = sum(1 for _ in open(self.jobs("heavy.jsonl")))
         speedup = med(one) / med(two)
         print("## 5. Two shards against one process\n")
@@ -494,6 +506,10 @@ class Bench:
               "run (report.jsonl `ms`)")
         print(f"- {a.shard_rounds} rounds, the sides alternating; two shards = `--shard 0/2` "
               "and `--shard 1/2` started together into the same folder, until both exit")
+        if fifo_ok:
+            print(f"- the `SCHED_FIFO` rows: {min(2, a.shard_rounds)} more rounds under `chrt "
+                  "-f 10`, so that the machine's other processes cannot take the cores from "
+                  "the shards: a diagnosis, not the target")
         print(f"- {meter.text()}")
         print()
         row("side", "wall ms", "speed-up", "target", "met", "CPU ms (both shards)")
@@ -503,6 +519,12 @@ class Bench:
         row("two processes, `--shard 0/2` and `1/2`, each `--workers 1`",
             f"{fmt(med(two))} ({spread(two)})", f"{speedup:.2f}", ">= 1.8x",
             met(speedup >= 1.8 and med(job_ms) >= 50), fmt(med(two_cpu)))
+        if fifo_rounds:
+            f1, f2, f1c, f2c = fifo_rounds
+            row("one process, `SCHED_FIFO`", f"{fmt(med(f1))} ({spread(f1)})", "", "", "",
+                fmt(med(f1c)))
+            row("two shards, `SCHED_FIFO`", f"{fmt(med(f2))} ({spread(f2)})",
+                f"{med(f1) / med(f2):.2f}", "", "", fmt(med(f2c)))
         print()
         if speedup < 1.8:
             print(f"Two shards used {med(two_cpu) / med(one_cpu):.2f} times the CPU of one "
