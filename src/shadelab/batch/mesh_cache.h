@@ -3,6 +3,7 @@
 // jobs waiting for it, and not kept.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <future>
@@ -21,6 +22,8 @@ namespace shadelab {
 struct CachedMesh {
     std::vector<TriangleMesh> meshes;
     std::size_t bytes = 0;
+    // Whether the cache still keeps it: false once evicted, or for a mesh it never kept.
+    mutable std::atomic<bool> kept{true};
 };
 
 // The bytes a mesh's arrays hold, which the cache's bound counts.
@@ -39,7 +42,8 @@ public:
 
     std::size_t bytesKept() const;
     std::size_t meshesKept() const;
-    std::size_t loads() const;  // meshes loaded (successfully) since the cache was made
+    std::size_t loads() const;    // meshes loaded (successfully) since the cache was made
+    std::size_t waiting() const;  // callers waiting now for another caller's load
 
 private:
     using Future = std::shared_future<std::shared_ptr<const CachedMesh>>;
@@ -53,7 +57,7 @@ private:
 
     mutable std::mutex mutex_;
     std::size_t bound_;
-    std::size_t bytes_ = 0, loads_ = 0;
+    std::size_t bytes_ = 0, loads_ = 0, waiting_ = 0;
     std::unordered_map<std::string, Entry> entries_;
     std::list<std::string> recent_;  // most recently used first
 };
