@@ -552,7 +552,7 @@ class Bench:
         # glibc's malloc with a fixed mmap threshold: large blocks are mapped and unmapped, so
         # freed memory goes back at once (by default the threshold rises to the largest block
         # freed so far, after which such blocks come from heaps that keep what was freed).
-        fixed = dict(self.env, MALLOC_MMAP_THRESHOLD_="131072")
+        fixed = dict(self.env, MALLOC_MMAP_THRESHOLD_="1048576")
 
         def peak(jobs, env=None):
             log(f"memory: {jobs}" + (" (fixed mmap threshold)" if env else ""))
@@ -581,7 +581,7 @@ class Bench:
         print(f"- the meshes held: the 20 meshes' positions and triangles, 12 bytes each "
               f"(vertex and triangle counts from `shadelab mesh check`): {meshes} KiB")
         print("- the last two rows are a diagnosis, not the target: the same runs with glibc's "
-              "`MALLOC_MMAP_THRESHOLD_=131072`, which fixes the size above which malloc maps "
+              "`MALLOC_MMAP_THRESHOLD_=1048576`, which fixes the size above which malloc maps "
               "blocks of its own (and unmaps them when freed)")
         print(f"- {meter.text()}")
         print()
@@ -594,9 +594,9 @@ class Bench:
             f"{mid.ms / 1e3:.2f}", f"{mid.cpu_ms / 1e3:.2f}", mid_ok)
         row(f"{a.big:,} jobs", big.maxrss_kib, f"{big.maxrss_kib - s:+d}",
             f"{big.ms / 1e3:.2f}", f"{big.cpu_ms / 1e3:.2f}", big_ok)
-        row("200 jobs, `MALLOC_MMAP_THRESHOLD_=131072`", small_fixed.maxrss_kib, "",
+        row("200 jobs, `MALLOC_MMAP_THRESHOLD_=1048576`", small_fixed.maxrss_kib, "",
             f"{small_fixed.ms / 1e3:.2f}", f"{small_fixed.cpu_ms / 1e3:.2f}", "")
-        row(f"{a.big:,} jobs, `MALLOC_MMAP_THRESHOLD_=131072`", big_fixed.maxrss_kib,
+        row(f"{a.big:,} jobs, `MALLOC_MMAP_THRESHOLD_=1048576`", big_fixed.maxrss_kib,
             f"{big_fixed.maxrss_kib - small_fixed.maxrss_kib:+d} (against the 200 of this "
             "setting)", f"{big_fixed.ms / 1e3:.2f}", f"{big_fixed.cpu_ms / 1e3:.2f}",
             big_fixed_ok)
