@@ -4,6 +4,9 @@
 #include "shadelab/batch/batch_runner.h"
 
 #include <fcntl.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -192,6 +195,14 @@ struct BatchRunner::State {
     std::set<std::string> staleTemporaries;  // *.tmp.XXXXXX files found under DIR at the start
 
     explicit State(BatchOptions o) : options(std::move(o)), cache(options.meshCacheBytes) {
+#ifdef __GLIBC__
+        // glibc raises its mmap threshold to the largest block freed so far (up to 32 MiB), so
+        // after the first mesh is freed every later mesh-sized block comes from the heaps, which
+        // keep what is freed: the peak of a long batch grew with its number of jobs. A fixed
+        // threshold (which also fixes the trim threshold) gives blocks of 1 MiB and more back to
+        // the system when freed, and a long batch peaks where a short one does.
+        mallopt(M_MMAP_THRESHOLD, 1 << 20);
+#endif
         int count = options.workers > 0 ? options.workers
                                         : static_cast<int>(std::thread::hardware_concurrency());
         count = std::max(count, 1);
@@ -455,9 +466,11 @@ void BatchRunner::State::execute(Worker& worker, PlannedJob& planned) {
         std::vector<std::shared_ptr<const CachedMesh>> meshes;
         for (const SceneObject& object : command.scene.objects)
             meshes.push_back(meshOf(cache, object));
-        stats.loadMs = millisecondsSince(stage);
+        // Making room for them counts as loading: slotFor may free an evicted renderer and the
+        // meshes only it held.
         RendererSlot& slot = worker.slotFor(meshes);
         meshes.clear();
+        stats.loadMs = millisecondsSince(stage);
 
         stage = Clock::now();
         DataImages data;

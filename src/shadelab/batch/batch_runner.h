@@ -38,7 +38,7 @@ struct BatchOptions {
 
 // Where a job's time went, in milliseconds (--stats).
 struct JobStats {
-    double loadMs = 0;    // reading its meshes (0 when they were in the cache)
+    double loadMs = 0;    // reading its meshes (0 when cached) and freeing what they evict
     double renderMs = 0;  // the frame
     double writeMs = 0;   // encoding and writing its files
     RenderStats counters;
