@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
-#include <charconv>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -33,6 +32,7 @@
 #include "shadelab/batch/mesh_cache.h"
 #include "shadelab/core/error.h"
 #include "shadelab/core/output_file.h"
+#include "shadelab/core/text_parse.h"
 #include "shadelab/image/image_file.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/render/data_outputs.h"
@@ -54,15 +54,8 @@ double millisecondsSince(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-std::string numberText(double value) {
-    char buffer[64];
-    auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
-    (void)error;
-    return std::string(buffer, end);
-}
-
 // Milliseconds to the hundredth, as the report shows them.
-std::string msText(double ms) { return numberText(std::round(ms * 100.0) / 100.0); }
+std::string msText(double ms) { return formatDouble(std::round(ms * 100.0) / 100.0); }
 
 std::string jsonString(const std::string& text) {
     return nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);

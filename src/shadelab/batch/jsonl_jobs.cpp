@@ -3,7 +3,6 @@
 // (python/shadelab/_options.py), so that one value means one thing in every front end.
 #include "shadelab/batch/jsonl_jobs.h"
 
-#include <charconv>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +13,7 @@
 #include <sstream>
 
 #include "shadelab/core/error.h"
+#include "shadelab/core/text_parse.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/scene/parameter_table.h"
 
@@ -53,11 +53,7 @@ std::string shortJson(const Json& value) {
 std::string numberText(const Json& value) {
     if (value.is_number_integer()) return std::to_string(value.get<long long>());
     if (value.is_number_unsigned()) return std::to_string(value.get<unsigned long long>());
-    double number = value.get<double>();
-    char buffer[64];
-    auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, number);
-    (void)error;  // 64 characters hold any double's shortest text
-    return std::string(buffer, end);
+    return formatDouble(value.get<double>());
 }
 
 // The CLI's text for a value of an option of type type (null: a key that is no row, whose value

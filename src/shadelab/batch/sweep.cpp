@@ -33,7 +33,6 @@ namespace {
 namespace fs = std::filesystem;
 
 using detail::Field;
-using detail::formatDouble;
 using detail::isEarlier;
 using detail::shown;
 

@@ -84,6 +84,13 @@ std::optional<Vec3> parseVec3OrGrey(std::string_view text) {
     return parseVec3(text);
 }
 
+std::string formatDouble(double v) {
+    char buffer[64];  // holds any double's shortest form, so to_chars cannot fail
+    auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+    (void)ec;
+    return std::string(buffer, end);
+}
+
 std::string formatFloat(float v) {
     if (v == 0.0f && std::signbit(v)) return "-0.0";  // "-0" would read back as the integer 0
     char buffer[64];

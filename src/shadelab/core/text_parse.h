@@ -34,6 +34,10 @@ std::vector<std::string_view> splitList(std::string_view text, char separator);
 // where going through a double would round differently. Negative zero prints as "-0.0".
 std::string formatFloat(float v);
 
+// The shortest decimal that reads back as exactly v (std::to_chars' shortest form): "0.1",
+// "255", "1e+300", "nan", "inf".
+std::string formatDouble(double v);
+
 // "X,Y,Z" with formatFloat.
 std::string formatVec3(Vec3 v);
 

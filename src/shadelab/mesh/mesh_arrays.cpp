@@ -3,12 +3,12 @@
 #include "shadelab/mesh/mesh_arrays.h"
 
 #include <bit>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <type_traits>
 
 #include "shadelab/core/error.h"
+#include "shadelab/core/text_parse.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/ply_format.h"
 #include "shadelab/mesh/reader_support.h"
@@ -100,13 +100,6 @@ std::string shapeText(const std::vector<std::int64_t>& shape) {
     }
     if (shape.size() == 1) out += ",";
     return out + ")";
-}
-
-// The shortest text that reads back as the value: "nan", "inf", "1e+300", "255".
-std::string numberText(double value) {
-    char buffer[32];
-    auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-    return ec == std::errc() ? std::string(buffer, end) : std::string("?");
 }
 
 // The array is 2-D with 3 columns (and `rows` rows when given), its type one of those allowed.
@@ -208,10 +201,10 @@ HugeVector<Vec3> readVectors(const ArrayView& array, const char* name, const cha
                     std::string where = std::string(name) + "[" + std::to_string(i) + "]: " + part +
                                         " " + std::to_string(k);
                     if (std::isfinite(wide)) {
-                        throwInputError(where + " (" + numberText(wide) +
+                        throwInputError(where + " (" + formatDouble(wide) +
                                         ") is beyond the float32 range");
                     }
-                    throwInputError(where + " is not finite (" + numberText(wide) + ")");
+                    throwInputError(where + " is not finite (" + formatDouble(wide) + ")");
                 }
             }
             out[static_cast<std::size_t>(i)][k] = converted;
@@ -232,10 +225,10 @@ HugeVector<Vec3> readColours(const ArrayView& array) {
             if constexpr (std::is_floating_point_v<T>) {
                 const auto wide = static_cast<double>(value);
                 if (!std::isfinite(wide)) {
-                    throwInputError(where() + "is not finite (" + numberText(wide) + ")");
+                    throwInputError(where() + "is not finite (" + formatDouble(wide) + ")");
                 }
                 if (!(wide >= 0.0 && wide <= 1.0)) {
-                    throwInputError(where() + "is " + numberText(wide) +
+                    throwInputError(where() + "is " + formatDouble(wide) +
                                     ", outside 0..1 (float colours are linear 0..1; integer "
                                     "ones 0..255)");
                 }

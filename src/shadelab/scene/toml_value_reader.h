@@ -6,7 +6,6 @@
 
 #include <toml++/toml.h>
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -47,13 +46,6 @@ inline std::string_view typeName(toml::node_type type) {
             break;
     }
     return "nothing";
-}
-
-inline std::string formatDouble(double v) {
-    char buffer[64];
-    auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-    (void)ec;
-    return std::string(buffer, end);
 }
 
 // A key or string from the file (or a toml++ message, which quotes the character it stopped at
