@@ -5,6 +5,7 @@ CTest sets SHADELAB_CLI (the `shadelab` executable of the same build) and SHADEL
 (the checkout); run by hand, the tests find both from this file's place in the checkout.
 """
 
+import json
 import os
 import struct
 import subprocess
@@ -50,6 +51,23 @@ def run_cli(*args, cwd=None, timeout=120):
         [CLI, *map(str, args)], cwd=cwd, capture_output=True, timeout=timeout, check=False
     )
     return CliRun(proc.returncode, proc.stdout, proc.stderr.decode("utf-8", "replace"))
+
+
+def files_of(folder):
+    """{relative path: bytes} of every file under folder."""
+    found = {}
+    for root, _, names in os.walk(folder):
+        for name in names:
+            path = os.path.join(root, name)
+            with open(path, "rb") as f:
+                found[os.path.relpath(path, folder)] = f.read()
+    return found
+
+
+def report_file(folder):
+    """The lines of folder/report.jsonl (a batch's report), as dicts."""
+    with open(os.path.join(folder, "report.jsonl"), encoding="utf-8") as f:
+        return [json.loads(line) for line in f]
 
 
 def cli_error_message(stderr):

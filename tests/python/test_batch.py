@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import shadelab
-from conftest import ASSIMP_MODELS, BUNNY, cli_error_message, run_cli
+from conftest import ASSIMP_MODELS, BUNNY, cli_error_message, files_of, report_file, run_cli
 
 SPIDER = str(ASSIMP_MODELS / "OBJ" / "spider.obj")
 
@@ -58,24 +58,8 @@ CLI_ARGS = [
 OUTPUTS = ["bunny/a30.png", "bunny/a120.png", "sphere.png", "spider.jpg"]
 
 
-def files_of(folder):
-    """{relative path: bytes} of every file under folder."""
-    found = {}
-    for root, _, names in os.walk(folder):
-        for name in names:
-            path = os.path.join(root, name)
-            with open(path, "rb") as f:
-                found[os.path.relpath(path, folder)] = f.read()
-    return found
-
-
 def without_times(reports):
     return [{k: v for k, v in r.items() if k not in ("ms", "stats")} for r in reports]
-
-
-def report_file(folder):
-    with open(os.path.join(folder, "report.jsonl"), encoding="utf-8") as f:
-        return [json.loads(line) for line in f]
 
 
 def write_jsonl(path, jobs):

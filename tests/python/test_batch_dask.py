@@ -1,9 +1,7 @@
 """shadelab.batch(client=...): a Dask LocalCluster of two worker processes on 127.0.0.1 gives the
 images and report of the local batch, each worker loading a mesh once for all its jobs."""
 
-import json
 import os
-from collections import Counter
 from pathlib import Path
 
 # Debian's python3-distributed (scripts/setup.sh installs it): imported, not skipped, so that a
@@ -12,7 +10,7 @@ import distributed
 import pytest
 
 import shadelab
-from conftest import ASSIMP_MODELS, BUNNY
+from conftest import ASSIMP_MODELS, BUNNY, files_of, report_file
 from shadelab import _batch
 
 SPIDER = str(ASSIMP_MODELS / "OBJ" / "spider.obj")
@@ -54,23 +52,8 @@ def jobs_of(dicts):
     return _batch._source(dicts).jobs()
 
 
-def files_of(folder):
-    found = {}
-    for root, _, names in os.walk(folder):
-        for name in names:
-            path = os.path.join(root, name)
-            with open(path, "rb") as f:
-                found[os.path.relpath(path, folder)] = f.read()
-    return found
-
-
 def entries(reports):
     return {(r["job"], r["output"], r["status"], r["error"]) for r in reports}
-
-
-def report_file(folder):
-    with open(os.path.join(folder, "report.jsonl"), encoding="utf-8") as f:
-        return [json.loads(line) for line in f]
 
 
 def test_two_workers_give_the_local_batch_images_and_report(client, tmp_path):
