@@ -20,11 +20,9 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.dirname(HERE))
 import make_jobs  # noqa: E402
-
-
-def log(*a):
-    print(*a, file=sys.stderr, flush=True)
+from bench_common import busy_ticks, loadavg, log, process_ticks, row, rule  # noqa: E402
 
 
 def fmt(ms):
@@ -37,26 +35,6 @@ def med(values):
 
 def spread(values):
     return f"{fmt(min(values))}-{fmt(max(values))}"
-
-
-def busy_ticks():
-    with open("/proc/stat") as f:
-        cpu = f.readline().split()
-    return sum(int(cpu[i]) for i in (1, 2, 3, 6, 7, 8))
-
-
-def process_ticks(pid):
-    try:
-        with open(f"/proc/{pid}/stat") as f:
-            fields = f.read().rsplit(")", 1)[1].split()
-        return int(fields[11]) + int(fields[12])
-    except (OSError, ValueError, IndexError):
-        return 0
-
-
-def loadavg():
-    with open("/proc/loadavg") as f:
-        return " ".join(f.read().split()[:3])
 
 
 def own_cpu_seconds(xvfb_pid):
@@ -84,14 +62,6 @@ class Meter:
     def text(self):
         return (f"load average {self.load0} at the start, {self.load1} at the end; other "
                 f"processes took {self.other:.0f}% of the machine's CPU during the section")
-
-
-def row(*cells):
-    print("| " + " | ".join(str(c) for c in cells) + " |")
-
-
-def rule(columns):
-    print("|" + "---|" * columns)
 
 
 def met(ok):

@@ -40,19 +40,14 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 tmp="$(mktemp -d)"
-xvfb_pid=""
+# shellcheck source=bench/xvfb.sh
+. bench/xvfb.sh
 cleanup() {
-  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null && wait "$xvfb_pid" 2>/dev/null
+  stop_xvfb
   rm -rf "$tmp"
 }
 trap cleanup EXIT
-# One X server for the whole run, on a free display number that Xvfb picks and writes to fd 3.
-Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3>"$tmp/display" 2>"$tmp/xvfb.log" &
-xvfb_pid=$!
-for _ in $(seq 200); do [ -s "$tmp/display" ] && break; sleep 0.05; done
-[ -s "$tmp/display" ] || { echo "run.sh: Xvfb did not start: $(cat "$tmp/xvfb.log")" >&2; exit 1; }
-DISPLAY=":$(head -1 "$tmp/display")"
-export DISPLAY
+start_xvfb 1280x1024x24
 
 short="$(git -C "$(dirname "$shadelab")" rev-parse --short HEAD 2>/dev/null || echo unknown)"
 result="${SHADELAB_BENCH_RESULT:-bench/results/$(date -u +%Y-%m-%d)-${short}-batch.md}"

@@ -19,7 +19,9 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.dirname(HERE))
 import scene  # noqa: E402
+from bench_common import busy_ticks, loadavg, log, process_ticks, row, rule  # noqa: E402
 
 VERSIONS = """
 import json, sys, numpy, moderngl
@@ -58,44 +60,12 @@ print(json.dumps(r))
 """
 
 
-def log(*a):
-    print(*a, file=sys.stderr, flush=True)
-
-
 def fmt(ms):
     return f"{ms:.1f}" if ms >= 10 else f"{ms:.2f}"
 
 
 def spread(values):
     return f"{fmt(min(values))}-{fmt(max(values))}"
-
-
-def busy_ticks():
-    with open("/proc/stat") as f:
-        cpu = f.readline().split()
-    return sum(int(cpu[i]) for i in (1, 2, 3, 6, 7, 8))
-
-
-def process_ticks(pid):
-    try:
-        with open(f"/proc/{pid}/stat") as f:
-            fields = f.read().rsplit(")", 1)[1].split()
-        return int(fields[11]) + int(fields[12])
-    except (OSError, ValueError, IndexError):
-        return 0
-
-
-def loadavg():
-    with open("/proc/loadavg") as f:
-        return " ".join(f.read().split()[:3])
-
-
-def row(*cells):
-    print("| " + " | ".join(str(c) for c in cells) + " |")
-
-
-def rule(columns):
-    print("|" + "---|" * columns)
 
 
 class Bench:
