@@ -8,22 +8,18 @@
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <string_view>
 #include <utility>
 
 #include "shadelab/core/error.h"
-#include "shadelab/core/text_encoding.h"
 #include "shadelab/core/text_parse.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/scene/light_settings.h"
 #include "shadelab/scene/parameter_table.h"
 #include "shadelab/scene/scene_file.h"
-#include "shadelab/scene/scene_prescan.h"
 #include "shadelab/scene/toml_value_reader.h"
 
 namespace shadelab {
@@ -774,38 +770,9 @@ SweepJobs::SweepJobs(Sweep sweep) : sweep_(std::move(sweep)) {
 SweepJobs::~SweepJobs() = default;
 
 Sweep loadSweep(const std::string& path) {
-    std::error_code ec;
-    std::uintmax_t size = fs::file_size(path, ec);
-    if (!ec && size > kMaxSceneFileBytes)
-        throw Error(ErrorKind::Limit, path + ": the sweep file is " + std::to_string(size) +
-                                          " bytes, over the limit of " +
-                                          std::to_string(kMaxSceneFileBytes));
-    if (fs::is_directory(path, ec))
-        throw Error(ErrorKind::Input, path + ": cannot read the sweep file: it is a folder");
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw Error(ErrorKind::Input,
-                    path + ": cannot read the sweep file: " + std::strerror(errno));
-    std::string text;
-    char chunk[1 << 16];
-    while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-        text.append(chunk, static_cast<std::size_t>(in.gcount()));
-        if (text.size() > kMaxSceneFileBytes)
-            throw Error(ErrorKind::Limit, path + ": the sweep file is over the limit of " +
-                                              std::to_string(kMaxSceneFileBytes) + " bytes");
-    }
-    if (in.bad()) throw Error(ErrorKind::Input, path + ": cannot read the sweep file");
-    rejectUtf16(text, path);
-    std::string_view body = withoutUtf8ByteOrderMark(text);
-    detail::preScanToml(body, path);
+    std::string text = detail::readTomlFile(path, "sweep");
     SweepReader reader(path);
-    toml::table root;
-    try {
-        root = toml::parse(body, path);
-    } catch (const toml::parse_error& e) {
-        reader.fail(e.source(), shown(e.description(), 200));
-    }
-    return reader.read(root);
+    return reader.read(detail::parseTomlText(text, reader, path));
 }
 
 std::vector<std::size_t> sweepCoordinates(const Sweep& sweep, std::size_t index) {

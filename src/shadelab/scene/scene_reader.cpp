@@ -351,34 +351,29 @@ private:
 
 Scene parseSceneToml(std::string_view text, const std::string& pathForMessages) {
     SceneReader reader(pathForMessages);
-    rejectUtf16(text, pathForMessages);
-    // The pre-scan would refuse a byte-order mark as a non-ASCII character outside a string.
-    text = withoutUtf8ByteOrderMark(text);
-    detail::preScanToml(text, pathForMessages);
-    toml::table root;
-    try {
-        root = toml::parse(text, pathForMessages);
-    } catch (const toml::parse_error& e) {
-        // toml++ quotes the character it stopped at as it is, a line break included.
-        reader.fail(e.source(), shown(e.description(), 200));
-    }
-    return reader.read(root);
+    return reader.read(detail::parseTomlText(text, reader, pathForMessages));
 }
 
 Scene loadSceneFile(const std::string& path) {
+    return parseSceneToml(detail::readTomlFile(path, "scene"), path);
+}
+
+namespace detail {
+
+std::string readTomlFile(const std::string& path, std::string_view kind) {
+    const std::string what = "the " + std::string(kind) + " file";
     std::error_code ec;
     // Checked before reading so that a huge file given by mistake is refused, not read whole.
     std::uintmax_t size = fs::file_size(path, ec);
     if (!ec && size > kMaxSceneFileBytes)
-        throw Error(ErrorKind::Limit, path + ": the scene file is " + std::to_string(size) +
+        throw Error(ErrorKind::Limit, path + ": " + what + " is " + std::to_string(size) +
                                           " bytes, over the limit of " +
                                           std::to_string(kMaxSceneFileBytes));
     if (fs::is_directory(path, ec))
-        throw Error(ErrorKind::Input, path + ": cannot read the scene file: it is a folder");
+        throw Error(ErrorKind::Input, path + ": cannot read " + what + ": it is a folder");
     std::ifstream in(path, std::ios::binary);
     if (!in)
-        throw Error(ErrorKind::Input,
-                    path + ": cannot read the scene file: " + std::strerror(errno));
+        throw Error(ErrorKind::Input, path + ": cannot read " + what + ": " + std::strerror(errno));
     // Read with the limit in force, as the size above is unknown for a pipe or a device
     // (`--scene /dev/zero` would otherwise read until memory runs out).
     std::string text;
@@ -386,11 +381,27 @@ Scene loadSceneFile(const std::string& path) {
     while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
         text.append(chunk, static_cast<std::size_t>(in.gcount()));
         if (text.size() > kMaxSceneFileBytes)
-            throw Error(ErrorKind::Limit, path + ": the scene file is over the limit of " +
+            throw Error(ErrorKind::Limit, path + ": " + what + " is over the limit of " +
                                               std::to_string(kMaxSceneFileBytes) + " bytes");
     }
-    if (in.bad()) throw Error(ErrorKind::Input, path + ": cannot read the scene file");
-    return parseSceneToml(text, path);
+    if (in.bad()) throw Error(ErrorKind::Input, path + ": cannot read " + what);
+    return text;
 }
+
+toml::table parseTomlText(std::string_view text, const TomlValueReader& reader,
+                          const std::string& pathForMessages) {
+    rejectUtf16(text, pathForMessages);
+    // The pre-scan would refuse a byte-order mark as a non-ASCII character outside a string.
+    text = withoutUtf8ByteOrderMark(text);
+    preScanToml(text, pathForMessages);
+    try {
+        return toml::parse(text, pathForMessages);
+    } catch (const toml::parse_error& e) {
+        // toml++ quotes the character it stopped at as it is, a line break included.
+        reader.fail(e.source(), shown(e.description(), 200));
+    }
+}
+
+}  // namespace detail
 
 }  // namespace shadelab

@@ -326,4 +326,14 @@ protected:
     }
 };
 
+// The text of a TOML file (kind names it in messages: "scene", "sweep"), read with
+// kMaxSceneFileBytes in force: a file over it is Error(Limit) before it is read, and a pipe or
+// device is read no further than the limit. Error(Input) for a folder or an unreadable file.
+std::string readTomlFile(const std::string& path, std::string_view kind);
+
+// The table of a TOML text: UTF-16 refused, a UTF-8 byte-order mark skipped, pre-scanned
+// (scene_prescan.h), and a syntax error reported through reader's fail, at its place.
+toml::table parseTomlText(std::string_view text, const TomlValueReader& reader,
+                          const std::string& pathForMessages);
+
 }  // namespace shadelab::detail
