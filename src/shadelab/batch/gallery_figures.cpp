@@ -5,16 +5,14 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <map>
 
 #include "shadelab/batch/contact_sheet.h"
 #include "shadelab/batch/sweep.h"
 #include "shadelab/core/error.h"
 #include "shadelab/core/output_file.h"
+#include "shadelab/gallery/figure_panels.h"
 #include "shadelab/gallery/special_panels.h"
 #include "shadelab/image/png_io.h"
-#include "shadelab/mesh/mesh_loader.h"
-#include "shadelab/render/renderer.h"
 #include "shadelab/scene/render_arguments.h"
 
 namespace shadelab {
@@ -64,17 +62,9 @@ Figure figureFromFile(const std::string& name, const GalleryOptions& options) {
     Figure caption;  // the caption before the panels, for withoutBunny
     caption.caption = spec.caption;
     if (name == "05_terms") withoutBunny(scenes, caption);
-    std::map<std::string, TriangleMesh> meshes;
+    detail::PanelRenderer panels(options);
     std::vector<Image> images;
-    for (const Scene& scene : scenes) {
-        std::vector<TriangleMesh> objectMeshes;
-        for (const SceneObject& object : scene.objects) {
-            auto it = meshes.find(object.mesh);
-            if (it == meshes.end()) it = meshes.emplace(object.mesh, loadMesh(object.mesh)).first;
-            objectMeshes.push_back(it->second);
-        }
-        images.push_back(render(scene, objectMeshes));
-    }
+    for (const Scene& scene : scenes) images.push_back(panels.render(scene));
     Figure figure = sheetFigure(sweep, spec, std::move(images));
     figure.name = name;
     figure.caption = caption.caption;

@@ -1,5 +1,6 @@
 // What the gallery's special panels share: labels of parameter values and a renderer of scenes
-// that loads each mesh once. Internal to gallery/.
+// that loads each mesh once. Internal to gallery/ and the figures made from their files
+// (batch/gallery_figures.cpp).
 #pragma once
 
 #include <cstdio>
