@@ -71,7 +71,8 @@ pkg_check_modules(JPEG REQUIRED IMPORTED_TARGET libjpeg)
 # pipeline and a change to one layer touches one list. The core library is the pipeline from
 # mesh to image; it has no window or figure code.
 set(SHADELAB_SOURCES "")
-foreach(layer core mesh scene shading raster render image)
+# explain: every pixel explained (shadelab explain), on top of render.
+foreach(layer core mesh scene shading raster render image explain)
   include(src/shadelab/${layer}/sources.cmake)
 endforeach()
 
