@@ -144,7 +144,8 @@ endif()
 
 # The executables. A source file added under apps/ is listed in its program's add_executable.
 add_executable(shadelab apps/cli/main.cpp apps/cli/render_options.cpp apps/cli/error_exit.cpp
-  apps/cli/gallery_command.cpp apps/cli/mesh_command.cpp apps/cli/batch_command.cpp)
+  apps/cli/gallery_command.cpp apps/cli/mesh_command.cpp apps/cli/batch_command.cpp
+  apps/cli/explain_command.cpp)
 target_compile_options(shadelab PRIVATE ${SHADELAB_WARNINGS})
 target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}"
   SHADELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes/gallery"

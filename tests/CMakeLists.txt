@@ -7,6 +7,7 @@ include(GoogleTest)
 set(SHADELAB_TEST_SOURCES "")
 set(SHADELAB_TEST_LAYERS core mesh scene shading raster render image gallery viewer cli reference
   robustness batch)
+list(APPEND SHADELAB_TEST_LAYERS explain)  # issue 23: every pixel explained
 foreach(layer ${SHADELAB_TEST_LAYERS})
   include(${layer}/sources.cmake)
 endforeach()

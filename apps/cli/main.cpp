@@ -18,6 +18,7 @@
 
 #include "cli/batch_command.h"
 #include "cli/error_exit.h"
+#include "cli/explain_command.h"
 #include "cli/gallery_command.h"
 #include "cli/mesh_command.h"
 #include "cli/render_options.h"
@@ -41,6 +42,7 @@ constexpr const char* kUsage =
     "       shadelab gallery -o DIR [--only NAME]\n"
     "       shadelab batch JOBS -o DIR [--force] [--shard I/N] [--workers N] [--stats]\n"
     "       shadelab mesh check MESH | mesh repair MESH -o OUT.obj\n"
+    "       shadelab explain [MESH] [--scene FILE.toml] [options] --pixel X,Y [--json]\n"
     "       shadelab --help | --version\n"
     "Run 'shadelab render --help' for every option.\n";
 
@@ -190,9 +192,11 @@ int run(int argc, char** argv) {
     if (sub == "view") return execViewer(argv[0], args);
     if (sub == "gallery") return runGalleryCommand(args);
     if (sub == "mesh") return runMeshCommand(args);
-    if (sub == "batch") return runBatchCommand(args);  // issue 22: cli/batch_command.cpp
-    throw Error(ErrorKind::Usage, "unknown command '" + sub +
-                                      "' (expected render, bench, view, gallery, mesh or batch)");
+    if (sub == "batch") return runBatchCommand(args);      // issue 22: cli/batch_command.cpp
+    if (sub == "explain") return runExplainCommand(args);  // issue 23: cli/explain_command.cpp
+    throw Error(ErrorKind::Usage,
+                "unknown command '" + sub +
+                    "' (expected render, bench, view, gallery, mesh, batch or explain)");
 }
 
 }  // namespace

@@ -25,8 +25,11 @@ namespace shadelab {
 struct LightTerm {
     int index = 0;  // in Scene::lights
     LightKind type = LightKind::Point;
-    Vec3 position;        // point and spot, world space
-    Vec3 direction;       // directional and spot: the way the light travels, world space
+    Vec3 position;   // point and spot, world space
+    Vec3 direction;  // directional and spot: the way the light travels, world space
+    Vec3 intensityDiffuse, intensitySpecular;  // I_d, I_s
+    Vec3 attenuation{1, 0, 0};                 // (a, b, c)
+    float spotCutoffDeg = 0, spotExponent = 0;
     float distance = 0;   // from the point to the light (0 for a directional light)
     float fatt = 1;       // f_att = min(1, 1/(a + b d + c d^2)), 1 for a directional light
     float spot = 1;       // the spot factor: 0 outside the cone, (cos angle)^exponent inside
