@@ -8,7 +8,7 @@ find_package(pybind11 CONFIG REQUIRED)
 set(SHADELAB_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/shadelab)
 pybind11_add_module(shadelab_python src/module.cpp src/mesh_bindings.cpp src/errors.cpp
   src/image_bindings.cpp src/render_bindings.cpp src/scene_bindings.cpp
-  src/batch_bindings.cpp)
+  src/batch_bindings.cpp src/explain_bindings.cpp)
 set_target_properties(shadelab_python PROPERTIES OUTPUT_NAME _shadelab
   LIBRARY_OUTPUT_DIRECTORY ${SHADELAB_PYTHON_PACKAGE_DIR})
 target_compile_options(shadelab_python PRIVATE ${SHADELAB_WARNINGS})

@@ -68,6 +68,7 @@ __all__ = [
     "UsageError",
     "__version__",
     "batch",
+    "explain",
     "load_mesh",
     "parameters",
     "render",
@@ -133,6 +134,30 @@ def render(mesh: MeshLike = None, /, *, output: _Path | None = None, **options: 
     return _render(_shadelab._Renderer(), mesh, options, output)
 
 
+def explain(mesh: MeshLike = None, /, *, pixel, **options: Any) -> dict:
+    """Explains pixel (x, y) of the image render(mesh, **options) makes, as ``shadelab explain
+    --json`` does: the surface point seen there, the model's terms per light and channel adding
+    up to "total" (the linear value before clamping, sRGB and rounding), and "pixel", the 8-bit
+    RGBA value written. Returns the JSON object as a dict (docs/explain.md lists its keys)."""
+    import json
+
+    if (
+        not _options._is_sequence(pixel)
+        or len(pixel) != 2
+        or not all(isinstance(v, int) and not isinstance(v, bool) for v in pixel)
+    ):
+        raise UsageError(f"pixel: expected (x, y), two integers, got {pixel!r}")
+    for name in _options.DATA_IMAGES:
+        if options.get(name) is not None:
+            raise UsageError(f"{name}: explain writes no data images (render() does)")
+    mesh_args, base = _options.mesh_args(mesh)
+    args, _ = _options.to_args(options)
+    text, notes = _shadelab._explain(args + mesh_args, base, int(pixel[0]), int(pixel[1]))
+    for note in notes:
+        warnings.warn(note, MeshWarning, stacklevel=2)
+    return json.loads(text)
+
+
 class Renderer:
     """A renderer that keeps its buffers, shading meshes and the meshes it read between frames.
 
@@ -192,3 +217,4 @@ del _public
 
 render.__doc__ = (render.__doc__ or "") + "\n" + _options_doc()
 Renderer.render.__doc__ = (Renderer.render.__doc__ or "") + "\n" + _options_doc()
+explain.__doc__ = (explain.__doc__ or "") + "\n" + _options_doc()

@@ -176,6 +176,11 @@ def generate() -> str:
                   "    *,", f"    {output},"]
         lines += _options_signature("    ")
         lines += [f") -> {result}: ...", ""]
+    # explain(): the same options, the pixel's explanation as a dict (docs/explain.md).
+    lines += ["def explain(", "    mesh: _MeshLike = None,", "    /,", "    *,",
+              "    pixel: Tuple[int, int],"]
+    lines += _options_signature("    ")
+    lines += [") -> Dict[str, Any]: ...", ""]
     lines += ["class Renderer:", "    def __init__(self) -> None: ..."]
     for output, result in (("output: None = None", "Union[Image, Frame]"), ("output: _Path", "None")):
         lines += ["    @overload", "    def render(", "        self,", "        mesh: _MeshLike = None,",

@@ -4,6 +4,7 @@
 
 #include "batch_bindings.h"
 #include "errors.h"
+#include "explain_bindings.h"
 #include "image_bindings.h"
 #include "mesh_bindings.h"
 #include "render_bindings.h"
@@ -21,4 +22,5 @@ PYBIND11_MODULE(_shadelab, module) {
     shadelab::python::bindImages(module);
     shadelab::python::bindRender(module);
     shadelab::python::bindBatch(module);
+    shadelab::python::bindExplain(module);
 }
