@@ -77,10 +77,12 @@ and refuse the same ones. The scene file is applied first and every flag overrid
 shadelab render [MESH] [--scene FILE.toml] [options] -o OUT.png
 shadelab bench  [MESH] [--scene FILE.toml] [options] [--frames N]
 shadelab view   [MESH] [--scene FILE.toml] [options] [--script FILE]
+shadelab explain [MESH] [--scene FILE.toml] [options] --pixel X,Y [--json]
 ```
 
 Options of the command itself (not scene parameters): `--scene FILE.toml`, `-o`/`--output
 FILE.png`, `--stats`, `--show-tjunctions`, `--frames N` (bench), `--script FILE` (view),
+`--pixel X,Y` and `--json` (explain: one pixel's illumination terms, see docs/explain.md),
 `--help`.
 )";
     out += parameterMarkdown();
