@@ -56,6 +56,9 @@ void checkSample(const PixelExplanation& e, const ExplainedSample& s, const std:
         const float w[3] = {s.points[0].weight, s.points[1].weight, s.points[2].weight};
         for (int k = 0; k < 3; ++k) {
             const ExplainedPoint& p = s.points[k];
+            // A clipped piece's corners carry interpolated colours only.
+            EXPECT_EQ(p.where.rfind("clipped vertex", 0) == 0, s.clipped) << where;
+            if (s.clipped) continue;
             EXPECT_TRUE(same(sumOfTerms(p), p.sum)) << where << " vertex " << k;
             EXPECT_TRUE(same(clamp01(p.sum), p.colour)) << where << " vertex " << k;
         }
@@ -91,7 +94,7 @@ void checkSample(const PixelExplanation& e, const ExplainedSample& s, const std:
 }
 
 struct Coverage {
-    int hits = 0, misses = 0, backFaces = 0, unreached = 0, clamped = 0;
+    int hits = 0, misses = 0, backFaces = 0, unreached = 0, clamped = 0, clipped = 0;
 };
 
 // Explains pixels of the image args render, in a fixed pseudo-random order, until `wanted`
@@ -136,6 +139,7 @@ Coverage checkPixels(const std::vector<std::string>& args, const MeshEdit& edit 
         if (e.hit) {
             ++coverage.hits;
             coverage.backFaces += main.backFace ? 1 : 0;
+            coverage.clipped += main.clipped ? 1 : 0;
             for (const LightTerm& t : main.lights) coverage.unreached += t.reached ? 0 : 1;
             // Clamped: the pixel, or (Gouraud) a vertex's sum.
             bool clamped = !same(e.clamped, e.total);
@@ -229,6 +233,17 @@ TEST(PixelExplain, ScreenInterpolationCulledCubeAndBrightLights) {
     }
 }
 
+TEST(PixelExplain, TrianglesCutByTheNearPlane) {
+    // Looking along the plane from just above it, the near plane cuts the triangles under the
+    // eye: their pieces are drawn (and explained) from the clipper's vertices.
+    for (const char* shading : kShadings) {
+        Coverage c =
+            checkPixels(with(base("plane:8", shading, "phong"),
+                             {"--eye", "0,-0.9,0.25", "--target", "0,1,0", "--near", "0.45"}));
+        EXPECT_GT(c.clipped, 0) << shading;
+    }
+}
+
 TEST(PixelExplain, TermsShownAndEmission) {
     for (const char* shading : kShadings)
         for (const char* terms : {"ambient,specular", "diffuse", "emission,ambient"})
@@ -310,6 +325,15 @@ TEST(PixelExplain, MaterialGroupsNameTheObjectsTriangle) {
         EXPECT_NEAR(s.points[0].position.x, centroid.x, 1e-4f);
         EXPECT_NEAR(s.points[0].position.y, centroid.y, 1e-4f);
     }
+}
+
+TEST(PixelExplain, DemoSceneAndGalleryScenes) {
+    // Several objects, scene lights and materials, as the lecture's figures set them.
+    checkPixels({"--size", "160x120"}, {}, 100);
+    for (const char* scene : {"06_coloured_lights", "09_mach_bands", "10_interpolation", "12_cap"})
+        checkPixels(
+            {"--scene", std::string(SHADELAB_SOURCE_DIR) + "/scenes/gallery/" + scene + ".toml"},
+            {}, 60);
 }
 
 TEST(PixelExplain, NoSurfaceIsTheBackground) {

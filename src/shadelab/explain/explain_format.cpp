@@ -223,6 +223,8 @@ std::string explanationJson(const PixelExplanation& e) {
     j.integer(s.triangle);
     j.key("back_face");
     j.boolean(s.backFace);
+    j.key("clipped");
+    j.boolean(s.clipped);
     j.key("shading");
     j.string(nameOf(kShadingNames, e.shading));
     j.key("interpolation");

@@ -238,6 +238,7 @@ void explainSample(const ShadingMesh& mesh, const detail::VertexStageOutput& vs,
     s.triangle = d.groupTriangles ? static_cast<long>((*d.groupTriangles)[t.face])
                                   : static_cast<long>(t.face);
     s.backFace = t.backFace;
+    s.clipped = won.fan;
     s.material = d.material;
     s.points.clear();
     s.lights.clear();

@@ -65,6 +65,7 @@ struct ExplainedSample {
     int object = -1;     // index in Scene::objects
     long triangle = -1;  // index in the object's mesh
     bool backFace = false;
+    bool clipped = false;         // a piece of a triangle the clipper cut (near plane, guard band)
     Material material;            // the draw's (an object's, or its file material's for a group)
     Vec3 position, normal, view;  // world space, at the sample (normal as shaded, V unit)
     std::vector<ExplainedPoint> points;  // where the model was evaluated, and their weights
