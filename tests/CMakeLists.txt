@@ -41,8 +41,13 @@ if(SHADELAB_VIEWER)
   target_compile_definitions(shadelab_tests PRIVATE SHADELAB_XVFB_RUN="${SHADELAB_XVFB_RUN}")
 endif()
 
+# Each build folder's tests get their own temporary folder (GoogleTest's TempDir() reads
+# TEST_TMPDIR), so two checkouts running the suite at once never share a test's files.
+set(SHADELAB_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+file(MAKE_DIRECTORY ${SHADELAB_TEST_TMPDIR})
 gtest_discover_tests(shadelab_tests DISCOVERY_TIMEOUT 60
-  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  PROPERTIES ENVIRONMENT "TEST_TMPDIR=${SHADELAB_TEST_TMPDIR}")
 
 # The installed C++ package: `cmake --install` into a temporary prefix, examples/cpp built and
 # run against it (label package).
