@@ -87,3 +87,12 @@ if(Python3_Interpreter_FOUND)
     SKIP_REGULAR_EXPRESSION "[0-9]+ skipped" ENVIRONMENT
     "SHADELAB_CLI=$<TARGET_FILE:shadelab>;SHADELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
+
+# The web page's state (apps/web/page/state.js, tests/web/page_state.test.mjs): URL fragment,
+# render arguments and the panel's edits, under Debian's node. Needs no web build.
+find_program(SHADELAB_NODE node)
+if(SHADELAB_NODE)
+  add_test(NAME web.page_state COMMAND ${SHADELAB_NODE} --test
+    ${CMAKE_CURRENT_SOURCE_DIR}/web/page_state.test.mjs)
+  set_tests_properties(web.page_state PROPERTIES LABELS web TIMEOUT 60)
+endif()
