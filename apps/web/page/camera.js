@@ -51,7 +51,7 @@ export class CameraControl {
     }
 
     down(e) {
-        this.canvas.focus({preventScroll: true});
+        this.canvas.focus({preventScroll: true, focusVisible: false});
         this.canvas.setPointerCapture(e.pointerId);
         this.pointers.set(e.pointerId, {x: e.clientX, y: e.clientY, startX: e.clientX,
                                         startY: e.clientY, button: e.button, shift: e.shiftKey});

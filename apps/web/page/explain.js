@@ -33,128 +33,145 @@ function arrowColour(name) {
     return kArrowColours[name[0]] || '#ffffff';
 }
 
-// The terms as rows of [label, formula, [r,g,b]].
+function specularFactor(ex) {
+    return ex.specular_model === 'blinn' ? '(N\u00b7H)^n' : '(R\u00b7V)^n';
+}
+
+// The terms as rows of [label, formula, [r,g,b]], in the order the renderer adds them.
 function termRows(ex) {
     const rows = [];
-    if (ex.ambient) rows.push(['ambient', 'I_a k_a O', ex.ambient]);
     if (ex.emission) rows.push(['emission', 'E', ex.emission]);
+    if (ex.ambient) rows.push(['ambient', 'I_a k_a O_d', ex.ambient]);
     for (const light of ex.lights || []) {
-        const i = light.index ?? rows.length;
-        const spec = ex.specular_model === 'blinn' || light.RdotV === undefined ? '(N\u00b7H)^n' : '(R\u00b7V)^n';
-        if (light.diffuse) rows.push([`light ${i} diffuse`, 'f_att I_d k_d O (N\u00b7L)', light.diffuse]);
-        if (light.specular) rows.push([`light ${i} specular`, `f_att I_s k_s O_s ${spec}`, light.specular]);
+        if (light.diffuse) rows.push([`light ${light.index} diffuse`, 'f_att spot I_d k_d O_d (N\u00b7L)', light.diffuse]);
+        if (light.specular) rows.push([`light ${light.index} specular`, `f_att spot I_s k_s O_s ${specularFactor(ex)}`, light.specular]);
     }
     return rows;
 }
 
+function channelRow(label, formula, rgb, className) {
+    const cells = (rgb || []).slice(0, 3).map((v) => element('td', {class: 'n', text: typeof v === 'number' && Number.isInteger(v) && v > 1 ? String(v) : num(v)}));
+    return element('tr', {class: className}, element('td', {text: label}), element('td', {class: 'formula', text: formula}), ...cells);
+}
+
+const kWhere = {pixel: 'the pixel', centroid: 'the triangle\u2019s centroid (flat)', vertices: 'the vertices (Gouraud), colours interpolated'};
+
 // The explanation as HTML in container (replacing what was there).
 export function showExplanation(container, ex) {
     container.textContent = '';
-    const title = element('h2', {text: `Pixel ${ex.x}, ${ex.y}`});
-    container.append(title);
+    container.append(element('h2', {text: `Pixel ${ex.x}, ${ex.y}`}));
+    const options = [ex.shading, ex.interpolation && `interpolation ${ex.interpolation}`,
+                     ex.specular_model && `specular ${ex.specular_model} ${specularFactor(ex)}`,
+                     ex.two_sided ? 'two-sided' : null, ex.srgb ? 'sRGB output' : null,
+                     ex.ssaa > 1 ? `SSAA ${ex.ssaa}\u00d7${ex.ssaa}` : null].filter(Boolean);
+    container.append(element('p', {class: 'note', text: options.join(', ')}));
+    if (ex.default_light)
+        container.append(element('p', {class: 'note', text: 'The scene has no lights: this is the renderer\u2019s default light.'}));
+    if (Array.isArray(ex.samples) && ex.samples.length > 1)
+        container.append(element('p', {class: 'note', text: `The pixel is the mean of its ${ex.samples.length} samples ` +
+                                                            '(their clamped colours); the terms are the centre sample\u2019s.'}));
     if (!ex.hit) {
         container.append(element('p', {text: 'No surface here: the pixel is the background.'}));
-        if (ex.pixel) container.append(element('p', {text: `pixel ${vec(ex.pixel)}`}));
+        const table = element('table', {class: 'terms-table'});
+        table.append(channelRow('total', 'the background', ex.total, 'total'), channelRow('pixel', '8-bit', ex.pixel, 'pixel'));
+        container.append(table);
         return;
     }
     const facts = element('dl', {class: 'facts'});
     const fact = (name, value) => facts.append(element('dt', {text: name}), element('dd', {text: value}));
-    fact('object, triangle', `${ex.object}, ${ex.triangle}`);
-    fact('shading', `${ex.shading}, evaluated at the ${ex.evaluated_at}`);
-    fact('position', vec(ex.position));
+    fact('object, triangle', `${ex.object}, ${ex.triangle}${ex.back_face ? ' (back face, normal flipped)' : ''}${ex.clipped ? ' (cut by the near plane)' : ''}`);
+    fact('evaluated at', kWhere[ex.evaluated_at] || String(ex.evaluated_at));
+    fact('position P', vec(ex.position));
     fact('normal N', vec(ex.normal));
-    fact('view V', vec(ex.view));
+    fact('viewer V', vec(ex.view));
+    const m = ex.material;
+    if (m) fact('material', `k_a ${num(m.ka)}  k_d ${num(m.kd)}  k_s ${num(m.ks)}  n ${num(m.shininess)}  O_d ${vec(m.color)}  O_s ${vec(m.specular_color)}  E ${vec(m.emission)}`);
     container.append(facts);
-    if (Array.isArray(ex.samples) && ex.samples.length > 1)
-        container.append(element('p', {class: 'note', text: `SSAA: the pixel is the mean of ${ex.samples.length} samples; ` +
-                                                            'the terms below are the centre sample\u2019s.'}));
-    if (ex.default_light || ex.defaultLight)
-        container.append(element('p', {class: 'note', text: 'The scene has no lights: this is the renderer\u2019s default light.'}));
 
-    // Per channel: each term's value, their sum, and the total the renderer computed.
-    const rows = termRows(ex);
+    // Per channel: each term, the total the renderer computed, and what became of it.
     const table = element('table', {class: 'terms-table'});
-    table.append(element('caption', {text: 'I = I_a k_a O + \u03a3 f_att (I_d k_d O (N\u00b7L) + I_s k_s O_s (R\u00b7V)^n)'}));
+    table.append(element('caption', {text: `I = E + I_a k_a O_d + \u03a3 f_att spot (I_d k_d O_d (N\u00b7L) + I_s k_s O_s ${specularFactor(ex)})`}));
     table.append(element('tr', {}, element('th', {text: 'term'}), element('th', {text: ''}),
                          ...['R', 'G', 'B'].map((c) => element('th', {text: c}))));
-    const sum = [0, 0, 0];
-    for (const [label, formula, rgb] of rows) {
-        rgb.slice(0, 3).forEach((v, c) => { sum[c] += v; });
-        table.append(element('tr', {}, element('td', {text: label}), element('td', {class: 'formula', text: formula}),
-                             ...rgb.slice(0, 3).map((v) => element('td', {class: 'n', text: num(v)}))));
-    }
-    if (ex.total) {
-        const adds = ex.total.slice(0, 3).every((t, c) => Math.abs(t - sum[c]) <= 1e-4 * Math.max(1, Math.abs(t)));
-        table.append(element('tr', {class: 'total'}, element('td', {text: 'total I'}),
-                             element('td', {class: 'formula', text: adds ? '= the sum, before clamping' : 'linear, before clamping'}),
-                             ...ex.total.slice(0, 3).map((v) => element('td', {class: 'n', text: num(v)}))));
-    }
-    if (ex.pixel)
-        table.append(element('tr', {class: 'pixel'}, element('td', {text: 'pixel'}),
-                             element('td', {class: 'formula', text: 'clamped, encoded, 8-bit'}),
-                             ...ex.pixel.slice(0, 3).map((v) => element('td', {class: 'n', text: String(v)}))));
+    for (const [label, formula, rgb] of termRows(ex)) table.append(channelRow(label, formula, rgb));
+    table.append(channelRow('total I', 'linear, before clamping', ex.total, 'total'));
+    if (ex.clamped) table.append(channelRow('clamped', 'to [0, 1]', ex.clamped));
+    if (ex.srgb && ex.encoded) table.append(channelRow('sRGB encoded', '', ex.encoded));
+    if (ex.pixel) table.append(channelRow('pixel', '\u00d7 255, rounded', ex.pixel, 'pixel'));
     container.append(table);
 
     // Flat and Gouraud: where the model was evaluated and how it reached this pixel.
     if (ex.points && ex.points.length && ex.evaluated_at !== 'pixel') {
         const points = element('table', {class: 'points-table'});
         points.append(element('caption', {text: ex.evaluated_at === 'centroid'
-            ? 'Flat: the model evaluated once, at the triangle\u2019s centroid'
-            : 'Gouraud: the model evaluated at the vertices, the colours interpolated'}));
-        points.append(element('tr', {}, ...['where', 'position', 'normal', 'weight', 'colour'].map((h) => element('th', {text: h}))));
+            ? 'Flat: the model evaluated once, at the centroid, with the face normal'
+            : 'Gouraud: the model evaluated at each vertex, clamped, and the colours interpolated with these weights'}));
+        points.append(element('tr', {}, ...['where', 'position', 'normal', 'weight', 'sum', 'colour'].map((h) => element('th', {text: h}))));
         for (const p of ex.points)
             points.append(element('tr', {}, element('td', {text: p.where}), element('td', {text: vec(p.position)}),
                                   element('td', {text: vec(p.normal)}), element('td', {class: 'n', text: num(p.weight)}),
-                                  element('td', {text: vec(p.colour)})));
+                                  element('td', {text: p.sum ? vec(p.sum) : ''}), element('td', {text: vec(p.colour)})));
         container.append(points);
     }
 
     for (const light of ex.lights || []) {
+        const where = light.position ? ` at ${vec(light.position)}` : light.direction ? ` toward ${vec(light.direction)}` : '';
         const box = element('details', {class: 'light-detail', open: ''});
-        box.append(element('summary', {text: `light ${light.index} (${light.type})`}));
+        box.append(element('summary', {text: `light ${light.index} (${light.type}${where})${light.reached === false ? ': does not reach the point' : ''}`}));
         const dl = element('dl', {class: 'facts'});
         const add = (name, value) => {
-            if (value !== undefined) dl.append(element('dt', {text: name}), element('dd', {text: typeof value === 'string' ? value : vec(value)}));
+            if (value !== undefined && value !== null)
+                dl.append(element('dt', {text: name}), element('dd', {text: typeof value === 'string' ? value : vec(value)}));
         };
-        add('position', light.position);
-        add('direction', light.direction);
-        add('distance d', light.distance);
-        add('f_att', light.f_att);
-        add('spot', light.spot);
+        add('I_d, I_s', `${vec(light.I_d)}, ${vec(light.I_s)}`);
+        if (light.type !== 'directional') add('distance d, f_att', `${num(light.distance)}, ${num(light.f_att)}`);
+        if (light.type === 'spot') add('spot', `${num(light.spot)} (cutoff ${num(light.spot_cutoff)}\u00b0, exponent ${num(light.spot_exponent)})`);
         for (const v of ['L', 'R', 'H', 'V', 'N']) add(v, light[v]);
-        add('N\u00b7L', light.NdotL);
-        add('R\u00b7V', light.RdotV);
-        add('N\u00b7H', light.NdotH);
+        add('N\u00b7L, R\u00b7V, N\u00b7H', `${num(light.NdotL)}, ${num(light.RdotV)}, ${num(light.NdotH)}`);
+        if (m) {
+            const dot = ex.specular_model === 'blinn' ? light.NdotH : light.RdotV;
+            add('diffuse', `${num(light.f_att)} \u00d7 ${num(light.spot)} \u00d7 ${vec(light.I_d)} \u00d7 ${num(m.kd)} \u00d7 O_d \u00d7 ${num(Math.max(0, light.NdotL))}`);
+            add('specular', `${num(light.f_att)} \u00d7 ${num(light.spot)} \u00d7 ${vec(light.I_s)} \u00d7 ${num(m.ks)} \u00d7 ${vec(m.specular_color)} \u00d7 ${num(Math.max(0, dot))}^${num(m.shininess)}`);
+        }
         box.append(dl);
         container.append(box);
     }
-    const legend = element('p', {class: 'legend'});
+    const legend = element('p', {class: 'legend'}, 'arrows: ');
+    const names = {N: 'normal', L: 'to the light', R: 'reflected L', H: 'half vector', V: 'to the viewer'};
     for (const [name, colour] of Object.entries(kArrowColours)) {
-        const swatch = element('span', {class: 'swatch', text: name});
+        const swatch = element('span', {class: 'swatch', text: name, title: names[name]});
         swatch.style.color = colour;
         legend.append(swatch, ' ');
     }
     container.append(legend);
 }
 
-// The explanation's arrows (image pixels) on the overlay canvas, which has the image's size.
-export function drawArrows(overlay, ex) {
+// The explanation's arrows (image pixels) on the overlay canvas, which covers the image as shown
+// at the screen's resolution (imageWidth image pixels across), so that arrows stay thin and
+// sharp over a scaled image.
+export function drawArrows(overlay, ex, imageWidth = overlay.width) {
     const g = overlay.getContext('2d');
+    g.setTransform(1, 0, 0, 1, 0, 0);
     g.clearRect(0, 0, overlay.width, overlay.height);
     if (!ex) return;
+    // Image pixel -> overlay pixel; lines and text are in CSS pixels times the device ratio.
+    const k = overlay.width / imageWidth;
+    const dpr = window.devicePixelRatio || 1;
+    g.scale(dpr, dpr);
+    const at = (p) => [p[0] * k / dpr, p[1] * k / dpr];
     const marker = (x, y) => {
         g.strokeStyle = 'rgba(0,0,0,0.8)';
         g.lineWidth = 3;
         g.beginPath();
-        g.arc(x + 0.5, y + 0.5, 4, 0, 2 * Math.PI);
+        g.arc(x, y, 4, 0, 2 * Math.PI);
         g.stroke();
         g.strokeStyle = '#fff';
         g.lineWidth = 1.5;
         g.stroke();
     };
-    marker(ex.x, ex.y);
+    marker(...at([ex.x + 0.5, ex.y + 0.5]));
     for (const arrow of ex.arrows || []) {
-        const [x0, y0] = arrow.from, [x1, y1] = arrow.to;
+        const [x0, y0] = at(arrow.from), [x1, y1] = at(arrow.to);
         const length = Math.hypot(x1 - x0, y1 - y0);
         if (!(length > 0.5)) continue;
         const ux = (x1 - x0) / length, uy = (y1 - y0) / length;

@@ -165,8 +165,8 @@ function showFrame(frame, fragment, roundTripMs) {
     const {width, height} = frame;
     const pixels = new Uint8ClampedArray(frame.pixels);
     if (canvas.width !== width || canvas.height !== height) {
-        canvas.width = overlay.width = width;
-        canvas.height = overlay.height = height;
+        canvas.width = width;
+        canvas.height = height;
         fitImage();
     }
     context.putImageData(new ImageData(pixels, width, height), 0, 0);
@@ -178,26 +178,35 @@ function showFrame(frame, fragment, roundTripMs) {
     const rate = frameTimes.length > 2 ? ` \u00b7 ${frameTimes.length} fps` : '';
     setStatus(`${width}\u00d7${height} \u00b7 render ${frame.ms.toFixed(1)} ms \u00b7 frame ${roundTripMs.toFixed(1)} ms${rate}` +
               ` \u00b7 ${threadsText}`);
-    if (explained) drawArrows(overlay, null);  // stale until explained again
+    if (explained) showArrows(null);  // stale until explained again
 }
 
 let threadsText = '';
 
-// The image is shown pixel for pixel, and scaled down (pixelated) only when the stage is
-// narrower than it.
+// The image is shown pixel for pixel: scaled down when the stage is narrower than it, and a
+// small image (a lecture figure) up by a whole factor of at most kMaxZoom, always without
+// smoothing (image-rendering: pixelated), so every image pixel stays one colour.
+const kMaxZoom = 4;
 function fitImage() {
-    const wrap = $('viewport');
-    const room = wrap.clientWidth;
-    const scale = Math.min(1, room / canvas.width);
+    const room = $('viewport').clientWidth;
+    const roomHeight = Math.max(200, window.innerHeight * 0.8);
+    const scale = canvas.width > room ? room / canvas.width
+        : Math.max(1, Math.min(kMaxZoom, Math.floor(room / canvas.width), Math.floor(roomHeight / canvas.height)));
     const width = `${canvas.width * scale}px`, height = `${canvas.height * scale}px`;
     for (const c of [canvas, overlay]) {
         c.style.width = width;
         c.style.height = height;
     }
+    // The overlay at the screen's resolution (explain.js drawArrows).
+    const dpr = window.devicePixelRatio || 1;
+    overlay.width = Math.round(canvas.width * scale * dpr);
+    overlay.height = Math.round(canvas.height * scale * dpr);
+    showArrows(shownExplanation);
     $('image-wrap').style.width = width;
     $('image-wrap').style.height = height;
 }
 new ResizeObserver(() => fitImage()).observe($('viewport'));
+window.addEventListener('resize', () => fitImage());
 
 function showError(source, message) {
     setStatus('error: the image is the last one that rendered', true);
@@ -276,6 +285,12 @@ async function requestEye() {
 
 // ---------------------------------------------------------------- explain
 
+let shownExplanation = null;
+function showArrows(explanation) {
+    shownExplanation = explanation;
+    drawArrows(overlay, explanation, canvas.width);
+}
+
 async function explainPixel(x, y, reveal = true) {
     if (!ready || x < 0 || y < 0 || x >= canvas.width || y >= canvas.height) return null;
     explained = [x, y];
@@ -285,14 +300,14 @@ async function explainPixel(x, y, reveal = true) {
         if (state.toFragment() !== fragment || !explained) return reply.explanation;
         $('explanation').hidden = false;
         showExplanation($('explanation-body'), reply.explanation);
-        drawArrows(overlay, reply.explanation);
+        showArrows(reply.explanation);
         if (reveal && window.matchMedia('(max-width: 800px)').matches)
             $('explanation').scrollIntoView({behavior: 'smooth', block: 'nearest'});
         return reply.explanation;
     } catch (error) {
         $('explanation').hidden = false;
         $('explanation-body').textContent = error.message;
-        drawArrows(overlay, null);
+        showArrows(null);
         return null;
     }
 }
@@ -300,7 +315,7 @@ async function explainPixel(x, y, reveal = true) {
 $('explain-close').addEventListener('click', () => {
     explained = null;
     $('explanation').hidden = true;
-    drawArrows(overlay, null);
+    showArrows(null);
     canvas.focus();
 });
 
