@@ -120,6 +120,7 @@ let inFlight = false;
 let renderedGeneration = -1;
 let framesRendered = 0;
 let lastFrame = null;
+let lastGoodArgs = [];       // the args of the image shown
 const frameWaiters = [];     // {generation, resolve, reject}
 const frameTimes = [];       // when recent frames arrived, for the rate
 
@@ -134,9 +135,11 @@ async function pump() {
         const fragment = state.toFragment();
         const source = lastSource;
         const sent = performance.now();
+        const args = state.toArgs();
         try {
-            const frame = await worker.request({type: 'render', args: state.toArgs()});
+            const frame = await worker.request({type: 'render', args});
             showFrame(frame, fragment, performance.now() - sent);
+            lastGoodArgs = args;
             if (panel) panel.clearErrors();
             $('mesh-error').hidden = true;
             settleWaiters(forGeneration, null);
@@ -273,10 +276,11 @@ async function flushMove() {
     if (pendingMove.op) flushMove();
 }
 
-// The camera the state resolves to (an orbit by nothing), for placing a new light.
+// The camera of the image shown (an orbit by nothing), for placing a new light: the last state
+// that rendered, as the current one may be in error.
 async function requestEye() {
     try {
-        const reply = await worker.request({type: 'moveCamera', args: state.toArgs(), op: 'orbit', dx: 0, dy: 0, height: canvas.height});
+        const reply = await worker.request({type: 'moveCamera', args: lastGoodArgs, op: 'orbit', dx: 0, dy: 0, height: canvas.height});
         return reply.options;
     } catch {
         return {};
