@@ -223,7 +223,8 @@ async function handle(message) {
             const tableJson = module.parameterTable ? module.parameterTable() : module.Session.parameterTable();
             const table = JSON.parse(tableJson);
             for (const row of table) if (row.bareFlag && row.flag) bareFlags.add(row.flag);
-            const threads = threaded ? (self.navigator.hardwareConcurrency || 1) : 1;
+            // The threaded build says how many threads its renderer runs on.
+            const threads = threaded ? (module.threads ? module.threads() : self.navigator.hardwareConcurrency || 1) : 1;
             post({type: 'ready', id, table, threaded, threads});
             return;
         }
