@@ -174,12 +174,13 @@ function showFrame(frame, fragment, roundTripMs) {
     }
     context.putImageData(new ImageData(pixels, width, height), 0, 0);
     ++framesRendered;
-    lastFrame = {width, height, pixels, ms: frame.ms, roundTripMs, fragment};
+    const ms = Number(frame.ms) || 0;
+    lastFrame = {width, height, pixels, ms, roundTripMs, fragment};
     const now = performance.now();
     frameTimes.push(now);
     while (frameTimes.length && now - frameTimes[0] > 1000) frameTimes.shift();
     const rate = frameTimes.length > 2 ? ` \u00b7 ${frameTimes.length} fps` : '';
-    setStatus(`${width}\u00d7${height} \u00b7 render ${frame.ms.toFixed(1)} ms \u00b7 frame ${roundTripMs.toFixed(1)} ms${rate}` +
+    setStatus(`${width}\u00d7${height} \u00b7 render ${ms.toFixed(1)} ms \u00b7 frame ${roundTripMs.toFixed(1)} ms${rate}` +
               ` \u00b7 ${threadsText}`);
     if (explained) showArrows(null);  // stale until explained again
 }
