@@ -227,20 +227,30 @@ function showError(source, message) {
 
 // When nothing is left to render: explain the pinned pixel again, and read the scene's values
 // for the panel.
-let resolvedFragment = null;
 let explained = null;        // [x, y] of the pixel explained, while its box is open
-async function afterSettled() {
+// The scene's values wait until the state has rested kResolveDelayMs, so that a moving slider's
+// frames never queue behind them.
+const kResolveDelayMs = 250;
+let resolveTimer = null;
+function afterSettled() {
     if (explained) explainPixel(...explained, false);
+    clearTimeout(resolveTimer);
+    resolveTimer = setTimeout(resolvePanel, kResolveDelayMs);
+}
+
+// Resolves once the panel holds the scene's values of the current state (one request per state).
+let resolving = null;        // {fragment, promise}
+function resolvePanel(force = false) {
+    if ((inFlight && !force) || !panel) return Promise.resolve();  // a render's settling asks again
     const fragment = state.toFragment();
-    if (panel && fragment !== resolvedFragment) {
-        resolvedFragment = fragment;
-        try {
-            const reply = await worker.request({type: 'sceneText', args: state.toArgs()});
-            if (state.toFragment() === fragment) panel.setResolved(reply.text);
-        } catch {
-            // The render's error is already shown.
-        }
-    }
+    if (resolving && resolving.fragment === fragment) return resolving.promise;
+    const promise = worker.request({type: 'sceneText', args: state.toArgs()}).then((reply) => {
+        if (state.toFragment() === fragment) panel.setResolved(reply.text);
+    }, () => {
+        // The render's error is already shown.
+    });
+    resolving = {fragment, promise};
+    return promise;
 }
 
 // ---------------------------------------------------------------- camera
@@ -591,7 +601,9 @@ const wantThreads = new URLSearchParams(location.search).get('threads') !== 'off
 const readyPromise = worker.request({type: 'init', threaded: wantThreads}).then((reply) => {
     page.table = reply.table;
     threadsText = reply.threaded ? `${reply.threads} threads` : 'single-threaded';
-    panel = new Panel($('panel'), {get state() { return state; }, change, requestEye}, reply.table,
+    // resolveNow: the scene's values for the current state, before an edit that needs them.
+    const resolveNow = () => resolvePanel(true);
+    panel = new Panel($('panel'), {get state() { return state; }, change, requestEye, resolveNow}, reply.table,
                       {threaded: reply.threaded});
     addSizeFit();
     ready = true;

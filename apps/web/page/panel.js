@@ -388,7 +388,10 @@ export class Panel {
         return {items: scene.map((light) => Object.entries(light)), fromScene: true};
     }
 
-    editLights(edit, source) {
+    // The first edit of the scene's lights writes them all into the state, so they must be the
+    // current state's (the panel reads them a moment after each change).
+    async editLights(edit, source) {
+        if (!this.app.state.lights().length && this.app.resolveNow) await this.app.resolveNow();
         const {items} = this.lightItems();
         const copy = items.map((light) => light.map(([k, v]) => [k, v]));
         edit(copy);
