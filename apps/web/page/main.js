@@ -642,6 +642,18 @@ function addSizeFit() {
 
 syncFileRow();
 
+// Until the first frame, the image says what it waits for.
+function placeholder(text) {
+    context.fillStyle = '#111';
+    context.fillRect(0, 0, canvas.width, canvas.height);
+    context.fillStyle = '#9aa3ad';
+    context.font = '16px system-ui, sans-serif';
+    context.textAlign = 'center';
+    context.fillText(text, canvas.width / 2, canvas.height / 2);
+}
+placeholder('loading the renderer\u2026');
+readyPromise.catch((error) => placeholder(`the renderer could not start: ${error.message}`));
+
 // For the browser test and the benchmark (spec.md): the state as its fragment, a state set from
 // one (resolves with the frame once it is shown, rejects with the module's message), the last
 // frame's pixels and times, and how many frames have been shown.
