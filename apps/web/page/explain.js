@@ -54,6 +54,12 @@ function channelRow(label, formula, rgb, className) {
     return element('tr', {class: className}, element('td', {text: label}), element('td', {class: 'formula', text: formula}), ...cells);
 }
 
+// The 8-bit row's note, with the opacity written when the image has one.
+function pixelNote(ex) {
+    const alpha = ex.pixel && ex.pixel[3] !== undefined && ex.pixel[3] !== 255 ? `, opacity ${ex.pixel[3]}` : '';
+    return `\u00d7 255, rounded${alpha}`;
+}
+
 const kWhere = {pixel: 'the pixel', centroid: 'the triangle\u2019s centroid (flat)', vertices: 'the vertices (Gouraud), colours interpolated'};
 
 // The explanation as HTML in container (replacing what was there).
@@ -73,7 +79,7 @@ export function showExplanation(container, ex) {
     if (!ex.hit) {
         container.append(element('p', {text: 'No surface here: the pixel is the background.'}));
         const table = element('table', {class: 'terms-table'});
-        table.append(channelRow('total', 'the background', ex.total, 'total'), channelRow('pixel', '8-bit', ex.pixel, 'pixel'));
+        table.append(channelRow('total', 'the background', ex.total, 'total'), channelRow('pixel', pixelNote(ex), ex.pixel, 'pixel'));
         container.append(table);
         return;
     }
@@ -97,7 +103,7 @@ export function showExplanation(container, ex) {
     table.append(channelRow('total I', 'linear, before clamping', ex.total, 'total'));
     if (ex.clamped) table.append(channelRow('clamped', 'to [0, 1]', ex.clamped));
     if (ex.srgb && ex.encoded) table.append(channelRow('sRGB encoded', '', ex.encoded));
-    if (ex.pixel) table.append(channelRow('pixel', '\u00d7 255, rounded', ex.pixel, 'pixel'));
+    if (ex.pixel) table.append(channelRow('pixel', pixelNote(ex), ex.pixel, 'pixel'));
     container.append(table);
 
     // Flat and Gouraud: where the model was evaluated and how it reached this pixel.
