@@ -316,8 +316,10 @@ async function explainPixel(x, y, reveal = true) {
         $('explanation').hidden = false;
         showExplanation($('explanation-body'), reply.explanation);
         showArrows(reply.explanation);
-        if (reveal && window.matchMedia('(max-width: 800px)').matches)
-            $('explanation').scrollIntoView({behavior: 'smooth', block: 'nearest'});
+        if (reveal && window.matchMedia('(max-width: 800px)').matches) {
+            const still = window.matchMedia('(prefers-reduced-motion: reduce)').matches;
+            $('explanation').scrollIntoView({behavior: still ? 'auto' : 'smooth', block: 'nearest'});
+        }
         return reply.explanation;
     } catch (error) {
         $('explanation').hidden = false;
@@ -394,13 +396,25 @@ const extension = (name) => name.slice(name.lastIndexOf('.')).toLowerCase();
 // Writes the files into the module's /files/ and opens the scene among them, else the first
 // mesh (a .mtl goes along with its OBJ).
 async function openFiles(fileList) {
-    const files = [...fileList];
+    // Scene files last: what they name is then there already, not fetched from the site.
+    const files = [...fileList].sort((a, b) => (extension(a.name) === '.toml') - (extension(b.name) === '.toml'));
     if (!files.length || !ready) return;
     setStatus(`reading ${files.map((f) => f.name).join(', ')}\u2026`);
     try {
+        // A scene names its meshes by paths relative to itself ("meshes/cap.obj"); a dropped file
+        // of that base name is written under each such path too.
+        const named = new Map();
         for (const file of files) {
-            const bytes = await file.arrayBuffer();
-            await worker.request({type: 'writeFile', path: file.name, bytes}, [bytes]);
+            if (extension(file.name) !== '.toml') continue;
+            for (const match of (await file.text()).matchAll(/^[ \t]*mesh[ \t]*=[ \t]*"([^"]+)"/gm))
+                if (match[1].includes('/') && !match[1].startsWith('/') && !match[1].includes('..'))
+                    named.set(match[1].slice(match[1].lastIndexOf('/') + 1), match[1]);
+        }
+        for (const file of files) {
+            for (const path of [file.name, named.get(file.name)].filter(Boolean)) {
+                const bytes = await file.arrayBuffer();
+                await worker.request({type: 'writeFile', path, bytes}, [bytes]);
+            }
         }
     } catch (error) {
         showError('mesh', error.message);
