@@ -628,7 +628,10 @@ const readyPromise = worker.request({type: 'init', threaded: wantThreads}).then(
     mountView('exercises', './exercises.js');
     return reply;
 }, (error) => {
-    setStatus(`the renderer could not start: ${error.message}`, true);
+    // Opened from the source folder or as a file:// URL, there is no module to load.
+    const hint = location.protocol === 'file:' ? ' (serve the site over http: scripts/serve_web.py)'
+                                               : ' (the site is built by ./scripts/build_web.sh)';
+    setStatus(`the renderer could not start: ${error.message}${hint}`, true);
     throw error;
 });
 page.ready = readyPromise;
