@@ -282,7 +282,11 @@ export class Panel {
             && (row.viewer || table === 'camera'));
     }
 
+    // On a phone the panel is under the image: only Shading starts open, so the image and the
+    // section names fit on the screen.
     section(title, open = true) {
+        if (typeof window !== 'undefined' && window.matchMedia && window.matchMedia('(max-width: 800px)').matches)
+            open = open && title === 'Shading';
         const body = element('div', {class: 'section-body'});
         const details = element('details', {class: 'section', open}, element('summary', {text: title}), body);
         this.root.append(details);
