@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "shadelab/batch/gallery_figures.h"
+#include "shadelab/batch/gallery_json.h"
 #include "shadelab/core/error.h"
 #include "shadelab/core/text_parse.h"
 
@@ -24,7 +25,11 @@ constexpr const char* kGalleryHelp =
     "  --only TEXT             only the figures whose name contains TEXT (e.g. 08)\n"
     "  --threads N             render threads, 0 = all cores          [0]\n"
     "  --scene-links PREFIX    link each caption's scene file as PREFIX + file\n"
-    "  --list                  print the figure names and exit\n";
+    "  --list                  print the figure names and exit\n"
+    "  --list-json             print the figures as JSON for the web page (figures.json)\n"
+    "                          and exit\n"
+    "  --path-prefix PREFIX    with --list-json: put PREFIX before the paths of the scenes\n"
+    "                          folder's files, which are written relative to it\n";
 
 std::string defaultScenesDir() {
 #ifdef SHADELAB_SCENES_DIR
@@ -38,6 +43,8 @@ std::string defaultScenesDir() {
 int runGalleryCommand(const std::vector<std::string>& args) {
     std::string outputDir, only, links;
     bool list = false;
+    bool listJson = false;  // the web page's figures.json (gallery_json.h)
+    std::string pathPrefix;
     GalleryOptions options;
     options.scenesDir = defaultScenesDir();
     for (std::size_t i = 0; i < args.size(); ++i) {
@@ -51,6 +58,10 @@ int runGalleryCommand(const std::vector<std::string>& args) {
             return 0;
         } else if (a == "--list") {
             list = true;
+        } else if (a == "--list-json") {
+            listJson = true;
+        } else if (a == "--path-prefix") {
+            pathPrefix = value();
         } else if (a == "-o" || a == "--output") {
             outputDir = value();
         } else if (a == "--scenes") {
@@ -74,6 +85,10 @@ int runGalleryCommand(const std::vector<std::string>& args) {
         throw Error(ErrorKind::Input,
                     options.scenesDir + ": no such folder (give the scene files with --scenes)");
     // The figures are the folder's NAME.sheet.toml files, so --list names those of --scenes.
+    if (listJson) {
+        std::cout << galleryFiguresJson(options.scenesDir, pathPrefix);
+        return 0;
+    }
     if (list) {
         for (const FigureSpec& spec : galleryFigures(options.scenesDir))
             std::cout << spec.name << "\n";

@@ -76,7 +76,8 @@ def test_a_transparent_background_is_rgba_as_the_cli_writes_it(tmp_path):
 def test_a_scene_file_as_mesh_is_the_cli_scene(tmp_path):
     scenes = os.path.join(SOURCE, "scenes")
     toml = next(os.path.join(d, f) for d, _, fs in sorted(os.walk(scenes)) for f in sorted(fs)
-                if f.endswith(".toml") and not f.endswith(".sheet.toml"))
+                # sweeps and exercises (scenes/exercises) are TOML files but not scene files
+                if f.endswith(".toml") and not f.endswith((".sheet.toml", ".exercise.toml")))
     image = shadelab.render(toml, size=(120, 90))
     assert python_png(tmp_path, image) == cli_png(tmp_path, "--scene", toml, "--size", "120x90")
 

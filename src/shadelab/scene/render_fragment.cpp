@@ -8,9 +8,11 @@ namespace shadelab {
 
 namespace {
 
+// What encodeURIComponent leaves, plus the characters a fragment allows that render options are
+// made of (the page's state.js encodes alike, so both write the same link).
 bool keptAsIs(unsigned char c) {
-    if (c <= 0x20 || c >= 0x7f) return false;
-    return c != '%' && c != '&' && c != '=' && c != '#' && c != '+';
+    if ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9')) return true;
+    return std::string_view("-_.!~*'(),:/@").find(static_cast<char>(c)) != std::string_view::npos;
 }
 
 int hexDigit(char c) {
@@ -105,9 +107,14 @@ std::string fragmentFromRenderArgs(const std::vector<std::string>& args) {
         fragment += encodeFragmentValue(name);
         if (value) fragment += "=" + encodeFragmentValue(*value);
     };
+    bool positional = false;  // after "--", every argument is a MESH
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
-        if (arg.empty() || arg.front() != '-') {
+        if (arg == "--" && !positional) {
+            positional = true;
+            continue;
+        }
+        if (positional || arg.empty() || arg.front() != '-') {
             add("mesh", &arg);
             continue;
         }

@@ -2,10 +2,11 @@
 // "#shading=flat&mesh=sphere:8:16&ks=0.8". Each `name=value` is the `shadelab render` flag
 // `--name=value`, except `mesh`, the MESH argument (a path or a primitive), and `scene`, which is
 // `--scene=FILE`; a name without `=` is a bare flag (`srgb` is `--srgb`). Names may repeat
-// (`light`) and keep their order. Values are the CLI's text, percent-encoded: `%`, `&`, `=`,
-// `#`, `+`, space, control characters and non-ASCII bytes are written %XX (uppercase hex), every
-// other character as it is, so "0.2,0.4,1", "sphere:8:16" and "files/bunny.obj" stay readable.
-// Decoding takes %XX in either case and leaves `+` a plus (a fragment is not a form).
+// (`light`) and keep their order. Values are the CLI's text, percent-encoded as JavaScript's
+// encodeURIComponent does (%XX, uppercase hex) except that `,` `:` `/` `@` stay as they are, so
+// "0.2,0.4,1", "sphere:8:16" and "files/bunny.obj" stay readable; `&`, `=`, `#`, `%`, `+` and
+// spaces are always encoded. Decoding takes %XX in either case and leaves `+` a plus (a
+// fragment is not a form).
 //
 // The page's state.js follows the same rules; the viewer, the module and the exercises use these.
 #pragma once
@@ -28,7 +29,9 @@ std::vector<std::string> renderArgsFromFragment(std::string_view fragment);
 // and also "--name value" (the flag and its value as two arguments, for a flag of the parameter
 // table that is not a bare flag, or --scene): renderArgsFromFragment(fragmentFromRenderArgs(a))
 // is `a` with every flag joined to its value by '=', and fragmentFromRenderArgs of a
-// renderArgsFromFragment(f) is f re-encoded (the same text for a fragment this wrote). Throws
+// renderArgsFromFragment(f) is f re-encoded (the same text for a fragment this wrote). After
+// "--" (the end of the options, as the batch's jobs write before a mesh path) every argument is
+// a MESH, written `mesh=`; renderArgsFromFragment gives it without the "--". Throws
 // Error(Usage) for a short option ("-o") or a "--name value" whose value is missing.
 std::string fragmentFromRenderArgs(const std::vector<std::string>& args);
 
