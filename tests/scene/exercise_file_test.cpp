@@ -66,15 +66,15 @@ TEST(ExerciseFile, ReadsEveryKeyAndGivesTheSolution) {
 TEST(ExerciseFile, TheSolutionPutsTheHiddenValuesWhereTheStartHasThem) {
     Exercise exercise = parseExerciseToml(R"(title = "T"
 task = "x"
-start = "mesh=cube&light=position%3D1,2,3&light=position%3D0,0,5&kd=0.5"
-target = "mesh=cube&light=position%3D3,2,1&kd=0.5&ks=0.25"
+start = "mesh=cube&light=position=1,2,3&light=position=0,0,5&kd=0.5"
+target = "mesh=cube&light=position=3,2,1&kd=0.5&ks=0.25"
 vary = ["ks", "light"]
 reveal = "r"
 )",
                                           "b.exercise.toml");
     EXPECT_EQ(solutionArgs(exercise),
               (Args{"cube", "--light=position=3,2,1", "--kd=0.5", "--ks=0.25"}));
-    EXPECT_EQ(hiddenFragment(exercise), "ks=0.25&light=position%3D3,2,1");
+    EXPECT_EQ(hiddenFragment(exercise), "ks=0.25&light=position=3,2,1");
 }
 
 TEST(ExerciseFile, ProblemsNameTheFileLineAndColumn) {

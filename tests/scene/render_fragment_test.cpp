@@ -43,7 +43,7 @@ TEST(RenderFragment, ALightsTextIsEncodedAndRepeatedNamesKeepTheirOrder) {
               "--scene=files/a b.toml"};
     std::string fragment = fragmentFromRenderArgs(args);
     EXPECT_EQ(fragment,
-              "mesh=cube&light=position%3D1,2,3%20attenuation%3D0,0,0.25&light=type%3Ddirectional"
+              "mesh=cube&light=position=1,2,3%20attenuation=0,0,0.25&light=type=directional"
               "&srgb&background=0.1,0.2,0.3,0.5&scene=files/a%20b.toml");
     EXPECT_EQ(renderArgsFromFragment(fragment), args);
     EXPECT_EQ(fragmentFromRenderArgs(renderArgsFromFragment("#" + fragment)), fragment);
@@ -51,7 +51,7 @@ TEST(RenderFragment, ALightsTextIsEncodedAndRepeatedNamesKeepTheirOrder) {
 
 TEST(RenderFragment, EverySpecialCharacterRoundTrips) {
     std::string awkward = "a&b=c#d%e+f g\tu\xC3\xA9";
-    EXPECT_EQ(encodeFragmentValue(awkward), "a%26b%3Dc%23d%25e%2Bf%20g%09u%C3%A9");
+    EXPECT_EQ(encodeFragmentValue(awkward), "a%26b=c%23d%25e%2Bf%20g%09u%C3%A9");
     EXPECT_EQ(decodeFragmentValue(encodeFragmentValue(awkward)), awkward);
     // Lower-case hex is read too, and '+' is a plus, not a space.
     EXPECT_EQ(decodeFragmentValue("%3d+"), "=+");
@@ -70,7 +70,7 @@ TEST(RenderFragment, ASeparateValueIsJoinedToItsFlag) {
 
 TEST(RenderFragment, TheArgumentsParseAsTheCommandLineWould) {
     RenderCommand command = parseRenderArgs(
-        renderArgsFromFragment("#mesh=sphere:8:16&shading=flat&ks=0.8&light=position%3D1,2,3"),
+        renderArgsFromFragment("#mesh=sphere:8:16&shading=flat&ks=0.8&light=position=1,2,3"),
         RenderCommandKind::Library);
     EXPECT_EQ(command.scene.options.shading, ShadingMode::Flat);
     ASSERT_EQ(command.scene.objects.size(), 1u);

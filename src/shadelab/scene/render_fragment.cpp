@@ -9,10 +9,11 @@ namespace shadelab {
 namespace {
 
 // What encodeURIComponent leaves, plus the characters a fragment allows that render options are
-// made of (the page's state.js encodes alike, so both write the same link).
+// made of (the page's state.js encodes alike, so both write the same link). '=' is one: a part
+// is split at its first '=', and a name never holds one.
 bool keptAsIs(unsigned char c) {
     if ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9')) return true;
-    return std::string_view("-_.!~*'(),:/@").find(static_cast<char>(c)) != std::string_view::npos;
+    return std::string_view("-_.!~*'(),:/@=").find(static_cast<char>(c)) != std::string_view::npos;
 }
 
 int hexDigit(char c) {

@@ -3,10 +3,10 @@
 // `--name=value`, except `mesh`, the MESH argument (a path or a primitive), and `scene`, which is
 // `--scene=FILE`; a name without `=` is a bare flag (`srgb` is `--srgb`). Names may repeat
 // (`light`) and keep their order. Values are the CLI's text, percent-encoded as JavaScript's
-// encodeURIComponent does (%XX, uppercase hex) except that `,` `:` `/` `@` stay as they are, so
-// "0.2,0.4,1", "sphere:8:16" and "files/bunny.obj" stay readable; `&`, `=`, `#`, `%`, `+` and
-// spaces are always encoded. Decoding takes %XX in either case and leaves `+` a plus (a
-// fragment is not a form).
+// encodeURIComponent does (%XX, uppercase hex) except that `,` `:` `/` `@` `=` stay as they are,
+// so "0.2,0.4,1", "sphere:8:16", "files/bunny.obj" and a light's "position=1,2,3" stay readable
+// (a part is split at its first '='); `&`, `#`, `%`, `+` and spaces are always encoded. Decoding
+// takes %XX in either case and leaves `+` a plus (a fragment is not a form).
 //
 // The page's state.js follows the same rules; the viewer, the module and the exercises use these.
 #pragma once
