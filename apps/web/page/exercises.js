@@ -21,6 +21,21 @@ function element(tag, attributes = {}, ...children) {
     return node;
 }
 
+// The view's own few rules (the page's style.css is the page's), added once.
+function addStyle() {
+    if (document.getElementById('exercises-style')) return;
+    const style = element('style', {id: 'exercises-style'});
+    style.textContent = `
+.exercise-images { display: flex; gap: 12px; flex-wrap: wrap; align-items: flex-start; }
+.exercise-images figure { margin: 0; }
+.exercise-images canvas { max-width: 100%; border: 1px solid rgba(128, 128, 128, 0.4); }
+.exercise-score.is-solved { color: #1a7f37; font-weight: bold; }
+.exercise-control { display: flex; flex-wrap: wrap; gap: 6px; align-items: center; }
+.light-items { display: grid; grid-template-columns: auto 1fr; gap: 4px 8px; width: 100%; }
+.exercise-list, .exercise-hidden { padding-left: 1.5em; }`;
+    document.head.append(style);
+}
+
 // Requests to lecture_worker.js, each answered by its id.
 class LectureWorker {
     constructor() {
@@ -266,6 +281,7 @@ export async function mount(container, page) {
         const reply = await lecture.request({type: 'exercise', text, path: `exercises/${name}`});
         exercises.push(reply.exercise);
     }
+    addStyle();
     const view = new ExerciseView(container, page, lecture);
     container.append(element('h2', {text: 'Exercises'}),
                      element('p', {className: 'hint',

@@ -37,6 +37,19 @@ function freeScale(continuous) {
     return {toValue, toPosition};
 }
 
+// The view's own few rules (the page's style.css is the page's), added once.
+function addStyle() {
+    if (document.getElementById('gallery-style')) return;
+    const style = element('style', {id: 'gallery-style'});
+    style.textContent = `
+.figure-axes .figure-axis { display: flex; gap: 8px; align-items: center; }
+.figure-axes .figure-axis input { flex: 1; }
+.figure-list { padding-left: 1.5em; }
+.figure-open { text-align: left; }
+.figure-open[aria-pressed=true] { font-weight: bold; }`;
+    document.head.append(style);
+}
+
 class LiveFigure {
     constructor(figure, page, box) {
         this.figure = figure;
@@ -139,6 +152,7 @@ export async function mount(container, page) {
     if (!response.ok) throw new Error(`figures.json: ${response.status}`);
     const {figures} = await response.json();
     const box = document.getElementById('figure-box');
+    addStyle();
     container.append(element('h2', {text: 'Lecture figures'}),
                      element('p', {className: 'hint',
                                    text: 'Each figure of the lecture with its scene: move a slider to step through ' +
