@@ -6,7 +6,7 @@ include(GoogleTest)
 # robustness/ checks instead that `shadelab view` says the build has none.
 set(SHADELAB_TEST_SOURCES "")
 set(SHADELAB_TEST_LAYERS core mesh scene shading raster render image gallery viewer cli reference
-  robustness batch)
+  robustness batch web)
 foreach(layer ${SHADELAB_TEST_LAYERS})
   include(${layer}/sources.cmake)
 endforeach()
@@ -22,6 +22,8 @@ target_link_libraries(shadelab_tests PRIVATE shadelab_batch shadelab_viewer shad
   shadelab_lib shadelab_gl_reference GTest::gtest GTest::gtest_main)
 # libjpeg decodes the JPEG output (image/image_file_test.cpp).
 target_link_libraries(shadelab_tests PRIVATE PkgConfig::JPEG)
+# The web session's test reads the parameter table's JSON back (web/web_session_test.cpp).
+target_link_libraries(shadelab_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(shadelab_tests PRIVATE
   SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
