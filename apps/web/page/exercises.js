@@ -32,7 +32,9 @@ function addStyle() {
 .exercise-score.is-solved { color: #1a7f37; font-weight: bold; }
 .exercise-control { display: flex; flex-wrap: wrap; gap: 6px; align-items: center; }
 .light-items { display: grid; grid-template-columns: auto 1fr; gap: 4px 8px; width: 100%; }
-.exercise-list, .exercise-hidden { padding-left: 1.5em; }`;
+.exercise-list { list-style: none; padding-left: 0; }
+.exercise-list li { margin: 4px 0; }
+.exercise-hidden { padding-left: 1.5em; }`;
     document.head.append(style);
 }
 
@@ -264,7 +266,8 @@ class ExerciseView {
         drawPixels(this.differenceCanvas, width, height, difference);
         const text = `Score ${score.matching.toFixed(1)} %: the share of pixels within 2 levels of the target in every channel. ` +
                      `Mean difference ${score.mean_absolute.toFixed(2)} levels of 255, largest ${score.max}.`;
-        this.scoreLine.textContent = score.matching >= 100 ? `Matched! ${text}` : text;
+        const verdict = score.exact ? 'Exact match! ' : score.matching >= 100 ? 'Matched, within 2 levels everywhere. ' : '';
+        this.scoreLine.textContent = verdict + text;
         this.scoreLine.classList.toggle('is-solved', score.matching >= 100);
     }
 }
@@ -287,7 +290,7 @@ export async function mount(container, page) {
                      element('p', {className: 'hint',
                                    text: 'Match the target: it was rendered with some parameters hidden. Change them ' +
                                          'here (or anything in Explore) until the difference image is black.'}));
-    const list = element('ol', {className: 'exercise-list'});
+    const list = element('ul', {className: 'exercise-list'});
     for (const exercise of exercises) {
         const button = element('button', {type: 'button', 'data-exercise': exercise.name, text: exercise.title});
         button.addEventListener('click', () => view.open(exercise));

@@ -44,7 +44,8 @@ function addStyle() {
     style.textContent = `
 .figure-axes .figure-axis { display: flex; gap: 8px; align-items: center; }
 .figure-axes .figure-axis input { flex: 1; }
-.figure-list { padding-left: 1.5em; }
+.figure-list { list-style: none; padding-left: 0; }
+.figure-list li { margin: 4px 0; }
 .figure-open { text-align: left; }
 .figure-open[aria-pressed=true] { font-weight: bold; }`;
     document.head.append(style);
@@ -157,7 +158,7 @@ export async function mount(container, page) {
                      element('p', {className: 'hint',
                                    text: 'Each figure of the lecture with its scene: move a slider to step through ' +
                                          'the figure\'s panels, or between them where the parameter is a number.'}));
-    const list = element('ol', {className: 'figure-list'});
+    const list = element('ul', {className: 'figure-list'});
     let current = null;
     for (const figure of figures) {
         const button = element('button', {type: 'button', className: 'figure-open',
