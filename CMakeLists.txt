@@ -71,7 +71,8 @@ pkg_check_modules(JPEG REQUIRED IMPORTED_TARGET libjpeg)
 # pipeline and a change to one layer touches one list. The core library is the pipeline from
 # mesh to image; it has no window or figure code.
 set(SHADELAB_SOURCES "")
-foreach(layer core mesh scene shading raster render image)
+# explain: every pixel explained (shadelab explain), on top of render.
+foreach(layer core mesh scene shading raster render image explain)
   include(src/shadelab/${layer}/sources.cmake)
 endforeach()
 
@@ -143,7 +144,8 @@ endif()
 
 # The executables. A source file added under apps/ is listed in its program's add_executable.
 add_executable(shadelab apps/cli/main.cpp apps/cli/render_options.cpp apps/cli/error_exit.cpp
-  apps/cli/gallery_command.cpp apps/cli/mesh_command.cpp apps/cli/batch_command.cpp)
+  apps/cli/gallery_command.cpp apps/cli/mesh_command.cpp apps/cli/batch_command.cpp
+  apps/cli/explain_command.cpp)
 target_compile_options(shadelab PRIVATE ${SHADELAB_WARNINGS})
 target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}"
   SHADELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes/gallery"
