@@ -27,7 +27,11 @@ endif()
 
 # The viewer's orbit camera has no window code; the session moves the page's camera with it.
 add_executable(shadelab_web module/web_session.cpp module/bindings.cpp
-  ${PROJECT_SOURCE_DIR}/src/shadelab/viewer/orbit_camera.cpp)
+  ${PROJECT_SOURCE_DIR}/src/shadelab/viewer/orbit_camera.cpp
+  # The lecture's exercises, their score and the link conversion (docs/web/lecture.md). The
+  # score has no PNG code; named here, it is in the module whichever image/ files the web
+  # library takes (an object file wins over the same one in a static library).
+  module/lecture_bindings.cpp ${PROJECT_SOURCE_DIR}/src/shadelab/image/image_score.cpp)
 # In the build folder's top (build/wasm/shadelab.js), where scripts/build_web.sh takes it from.
 set_target_properties(shadelab_web PROPERTIES OUTPUT_NAME ${SHADELAB_WEB_NAME} SUFFIX ".js"
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
