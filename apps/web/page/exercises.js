@@ -165,8 +165,12 @@ class ExerciseView {
         this.buildSide();
         this.buildExtra();
         this.scoreLine.textContent = 'rendering the target…';
+        this.target = null;
+        window.shadelabExercises.lastScore = null;
         const args = page.State.fromFragment(exercise.target).toArgs();
-        this.target = await page.renderArgs(args);
+        const target = await page.renderArgs(args);
+        if (this.exercise !== exercise) return;  // another one opened meanwhile
+        this.target = target;
         drawPixels(this.targetCanvas, this.target.width, this.target.height, this.target.pixels);
         this.update();
     }
@@ -244,10 +248,17 @@ class ExerciseView {
         try {
             do {
                 this.again = false;
+                const target = this.target;
+                if (!target) break;  // a target being rendered: open() calls update() with it
                 const frame = await this.page.renderArgs(this.page.state().toArgs());
-                const reply = await this.lecture.request({type: 'score', target: this.target.pixels.slice(0),
+                const reply = await this.lecture.request({type: 'score', target: target.pixels.slice(0),
                     attempt: frame.pixels, width: frame.width, height: frame.height}, [frame.pixels]);
                 if (!this.exercise) return;
+                // Another exercise opened meanwhile: this score is of the old one.
+                if (target !== this.target) {
+                    this.again = true;
+                    continue;
+                }
                 this.show(reply.score, reply.difference, frame.width, frame.height);
             } while (this.again);
         } catch (error) {
