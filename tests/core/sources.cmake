@@ -1,4 +1,5 @@
 list(APPEND SHADELAB_TEST_SOURCES
   core/parallel_test.cpp
+  core/portable_chars_test.cpp
   core/text_parse_test.cpp
 )

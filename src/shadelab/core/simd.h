@@ -5,6 +5,10 @@
 // on float, so a kernel written over a lane type gives the scalar path's bits.
 #pragma once
 
+#if defined(__wasm_simd128__)
+#include <wasm_simd128.h>
+#endif
+
 #include <cstdint>
 #include <type_traits>
 #include <utility>
@@ -72,13 +76,46 @@ using MaskOf = typename Traits<F>::Mask;
 
 // v in every lane, exactly as the scalar path has it: a broadcast (F{} + v would be an addition
 // the compiler must keep, and it turns -0 into +0).
+#if defined(__clang__)
+template <class F, int... I>
+inline F splatLanes(float v, std::integer_sequence<int, I...>) {
+    return __builtin_shufflevector(F{v}, F{v}, (I & 0)...);
+}
+#endif
 template <class F>
 inline F splat(float v) {
     if constexpr (std::is_same_v<F, float>) {
         return v;
     } else {
+#if defined(__clang__)
+        // (clang has no __builtin_shuffle; its constant shuffle is the same broadcast.)
+        return splatLanes<F>(v, std::make_integer_sequence<int, sizeof(F) / sizeof(float)>{});
+#else
         return __builtin_shuffle(F{v}, IntOf<F>{});
+#endif
     }
+}
+
+// The lanes of v in the order index gives, result[i] = v[index[i]] (every index a lane of v):
+// a variable shuffle. GCC's __builtin_shuffle; with clang, WebAssembly's byte swizzle of each
+// lane's four bytes for four lanes, else lane by lane.
+template <class V, class I>
+inline V permuteLanes(V v, I index) {
+#if !defined(__clang__)
+    return __builtin_shuffle(v, index);
+#else
+#if defined(__wasm_simd128__)
+    if constexpr (sizeof(V) == 16) {
+        // Lane k's bytes are 4k .. 4k + 3; an index below 4 keeps each byte's sum below 16.
+        const I bytes = index * 0x04040404 + 0x03020100;
+        return reinterpret_cast<V>(
+            wasm_i8x16_swizzle(reinterpret_cast<v128_t>(v), reinterpret_cast<v128_t>(bytes)));
+    }
+#endif
+    V result;
+    for (int i = 0; i < static_cast<int>(sizeof(V) / sizeof(v[0])); ++i) result[i] = v[index[i]];
+    return result;
+#endif
 }
 
 // {0, 1, ..., N - 1} as a vector V: a constant.

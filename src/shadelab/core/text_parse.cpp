@@ -2,10 +2,15 @@
 #include "shadelab/core/text_parse.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <system_error>
+#include <type_traits>
 
 namespace shadelab {
 
@@ -29,12 +34,245 @@ std::string_view stripPlus(std::string_view text) {
 
 }  // namespace
 
+// libc++ has floating-point to_chars from version 14 and from_chars from version 20.
+#if defined(_LIBCPP_VERSION) && _LIBCPP_VERSION < 14000
+#define SHADELAB_PORTABLE_TO_CHARS 1
+#endif
+#if defined(_LIBCPP_VERSION) && _LIBCPP_VERSION < 200000
+#define SHADELAB_PORTABLE_FROM_CHARS 1
+#endif
+
+namespace detail {
+namespace {
+
+template <class T>
+T readBack(const char* text) {
+    if constexpr (std::is_same_v<T, float>) {
+        return std::strtof(text, nullptr);
+    } else {
+        return std::strtod(text, nullptr);
+    }
+}
+
+// A decimal of count significant digits, d.ddd times 10^exponent.
+struct Decimal {
+    char digits[24];
+    int count;
+    int exponent;
+};
+
+// magnitude rounded correctly to count significant digits.
+Decimal roundedDecimal(double magnitude, int count) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*e", count - 1, magnitude);
+    Decimal d{};
+    d.count = count;
+    const char* p = text;
+    int n = 0;
+    for (; *p != 'e'; ++p)
+        if (*p != '.') d.digits[n++] = *p;
+    d.exponent = std::atoi(p + 1);
+    return d;
+}
+
+// The next decimal of the same count of digits above (step 1) or below (step -1).
+Decimal neighbour(Decimal d, int step) {
+    int i = d.count - 1;
+    if (step > 0) {
+        while (i >= 0 && d.digits[i] == '9') d.digits[i--] = '0';
+        if (i < 0) {
+            d.digits[0] = '1';
+            ++d.exponent;
+        } else {
+            ++d.digits[i];
+        }
+    } else {
+        while (i >= 0 && d.digits[i] == '0') d.digits[i--] = '9';
+        --d.digits[i];  // the first digit is never 0
+        if (d.digits[0] == '0') {
+            std::memset(d.digits, '9', static_cast<std::size_t>(d.count));
+            --d.exponent;
+        }
+    }
+    return d;
+}
+
+template <class T>
+bool readsBackAs(const Decimal& d, T magnitude) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%c.%.*se%d", d.digits[0], d.count - 1, d.digits + 1,
+                  d.exponent);
+    return readBack<T>(text) == magnitude;
+}
+
+// The fewest digits that read back as magnitude (finite, > 0); of several, the nearest.
+template <class T>
+Decimal shortestDecimal(T magnitude) {
+    constexpr int kMaxDigits = std::is_same_v<T, float> ? 9 : 17;
+    for (int count = 1;; ++count) {
+        const Decimal nearest = roundedDecimal(static_cast<double>(magnitude), count);
+        if (count == kMaxDigits || readsBackAs(nearest, magnitude)) return nearest;
+        // Only the neighbour on the other side of the value can still read back as it (one
+        // side of the rounding interval is shorter at a power of two).
+        for (int step : {1, -1}) {
+            const Decimal other = neighbour(nearest, step);
+            if (readsBackAs(other, magnitude)) return other;
+        }
+    }
+}
+
+template <class T>
+std::to_chars_result portableToCharsOf(char* first, char* last, T v) {
+    char text[400];  // the exact digits of the largest double's integer part fit
+    int length = 0;
+    const char* sign = std::signbit(v) ? "-" : "";
+    const T magnitude = std::fabs(v);
+    if (std::isnan(v)) {
+        length = std::snprintf(text, sizeof text, "%snan", sign);
+    } else if (std::isinf(v)) {
+        length = std::snprintf(text, sizeof text, "%sinf", sign);
+    } else if (magnitude == 0) {
+        length = std::snprintf(text, sizeof text, "%s0", sign);
+    } else {
+        const Decimal d = shortestDecimal(magnitude);
+        const int p = d.count, e = d.exponent;
+        const int scientificLength = p + (p > 1 ? 1 : 0) + 2 + (e >= 100 || e <= -100 ? 3 : 2);
+        const int fixedLength = e >= p - 1 ? e + 1 : (e >= 0 ? p + 1 : p + 1 - e);
+        if (fixedLength > scientificLength) {
+            length = std::snprintf(text, sizeof text, "%s%c%s%.*se%c%02d", sign, d.digits[0],
+                                   p > 1 ? "." : "", p - 1, d.digits + 1, e < 0 ? '-' : '+',
+                                   e < 0 ? -e : e);
+        } else if (e >= p - 1) {
+            // An integer: to_chars prints its exact digits, as printf does.
+            length =
+                std::snprintf(text, sizeof text, "%s%.0f", sign, static_cast<double>(magnitude));
+        } else if (e >= 0) {
+            length = std::snprintf(text, sizeof text, "%s%.*s.%.*s", sign, e + 1, d.digits,
+                                   p - e - 1, d.digits + e + 1);
+        } else {
+            const std::string zeros(static_cast<std::size_t>(-e - 1), '0');
+            length =
+                std::snprintf(text, sizeof text, "%s0.%s%.*s", sign, zeros.c_str(), p, d.digits);
+        }
+    }
+    if (last - first < length) return {last, std::errc::value_too_large};
+    std::memcpy(first, text, static_cast<std::size_t>(length));
+    return {first + length, std::errc()};
+}
+
+bool startsWithIgnoringCase(const char* first, const char* last, const char* word) {
+    for (; *word; ++word, ++first)
+        if (first == last || lowerAscii(*first) != *word) return false;
+    return true;
+}
+
+// The end of the longest prefix that from_chars' general format takes as a number, or first.
+const char* scanNumber(const char* first, const char* last, bool& nonZeroDigit, bool& special) {
+    const char* p = first;
+    if (p != last && *p == '-') ++p;
+    nonZeroDigit = false;
+    special = false;
+    if (startsWithIgnoringCase(p, last, "inf")) {
+        special = true;
+        return startsWithIgnoringCase(p, last, "infinity") ? p + 8 : p + 3;
+    }
+    if (startsWithIgnoringCase(p, last, "nan")) {
+        special = true;
+        p += 3;
+        // "nan(chars)" with letters, digits and underscores.
+        const char* q = p;
+        if (q != last && *q == '(') {
+            ++q;
+            while (q != last && (std::isalnum(static_cast<unsigned char>(*q)) || *q == '_')) ++q;
+            if (q != last && *q == ')') return q + 1;
+        }
+        return p;
+    }
+    int digits = 0;
+    for (; p != last && *p >= '0' && *p <= '9'; ++p, ++digits) nonZeroDigit |= *p != '0';
+    if (p != last && *p == '.') {
+        ++p;
+        for (; p != last && *p >= '0' && *p <= '9'; ++p, ++digits) nonZeroDigit |= *p != '0';
+    }
+    if (digits == 0) return first;
+    if (p != last && (*p == 'e' || *p == 'E')) {
+        const char* q = p + 1;
+        if (q != last && (*q == '+' || *q == '-')) ++q;
+        if (q != last && *q >= '0' && *q <= '9') {
+            while (q != last && *q >= '0' && *q <= '9') ++q;
+            p = q;
+        }
+    }
+    return p;
+}
+
+template <class T>
+std::from_chars_result portableFromCharsOf(const char* first, const char* last, T& value) {
+    bool nonZeroDigit = false, special = false;
+    const char* end = scanNumber(first, last, nonZeroDigit, special);
+    if (end == first) return {first, std::errc::invalid_argument};
+    // strtod reads a NUL-terminated copy, in the "C" locale the library runs in.
+    std::string copy(first, end);
+    const T parsed = readBack<T>(copy.c_str());
+    // Too large becomes infinity and too small zero; from_chars leaves value as it was then.
+    if (!special && (std::isinf(parsed) || (parsed == 0 && nonZeroDigit)))
+        return {end, std::errc::result_out_of_range};
+    value = parsed;
+    return {end, std::errc()};
+}
+
+}  // namespace
+
+std::to_chars_result portableToChars(char* first, char* last, float v) {
+    return portableToCharsOf(first, last, v);
+}
+std::to_chars_result portableToChars(char* first, char* last, double v) {
+    return portableToCharsOf(first, last, v);
+}
+std::from_chars_result portableFromChars(const char* first, const char* last, float& value) {
+    return portableFromCharsOf(first, last, value);
+}
+std::from_chars_result portableFromChars(const char* first, const char* last, double& value) {
+    return portableFromCharsOf(first, last, value);
+}
+
+}  // namespace detail
+
+std::to_chars_result floatToChars(char* first, char* last, float v) {
+#if defined(SHADELAB_PORTABLE_TO_CHARS)
+    return detail::portableToChars(first, last, v);
+#else
+    return std::to_chars(first, last, v);
+#endif
+}
+std::to_chars_result floatToChars(char* first, char* last, double v) {
+#if defined(SHADELAB_PORTABLE_TO_CHARS)
+    return detail::portableToChars(first, last, v);
+#else
+    return std::to_chars(first, last, v);
+#endif
+}
+std::from_chars_result floatFromChars(const char* first, const char* last, float& value) {
+#if defined(SHADELAB_PORTABLE_FROM_CHARS)
+    return detail::portableFromChars(first, last, value);
+#else
+    return std::from_chars(first, last, value);
+#endif
+}
+std::from_chars_result floatFromChars(const char* first, const char* last, double& value) {
+#if defined(SHADELAB_PORTABLE_FROM_CHARS)
+    return detail::portableFromChars(first, last, value);
+#else
+    return std::from_chars(first, last, value);
+#endif
+}
+
 std::optional<float> parseFloat(std::string_view text) {
     text = stripPlus(text);
     if (text.empty()) return std::nullopt;
     float value = 0.0f;
     const char* end = text.data() + text.size();
-    auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    auto [ptr, ec] = floatFromChars(text.data(), end, value);
     if (ec != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
     return value;
 }
@@ -86,7 +324,7 @@ std::optional<Vec3> parseVec3OrGrey(std::string_view text) {
 
 std::string formatDouble(double v) {
     char buffer[64];  // holds any double's shortest form, so to_chars cannot fail
-    auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+    auto [end, ec] = floatToChars(buffer, buffer + sizeof buffer, v);
     (void)ec;
     return std::string(buffer, end);
 }
@@ -94,7 +332,7 @@ std::string formatDouble(double v) {
 std::string formatFloat(float v) {
     if (v == 0.0f && std::signbit(v)) return "-0.0";  // "-0" would read back as the integer 0
     char buffer[64];
-    auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+    auto [end, ec] = floatToChars(buffer, buffer + sizeof buffer, v);
     std::string text(buffer, end);
     if (ec != std::errc() || !std::isfinite(v)) return text;
     // The shortest float form is guaranteed to read back as v through a float parser. TOML
@@ -102,9 +340,9 @@ std::string formatFloat(float v) {
     // principle land on the other float when the decimal lies extremely close to a midpoint
     // between two floats, so check and fall back to the exact double spelling of v.
     double reread = 0.0;
-    std::from_chars(text.data(), text.data() + text.size(), reread);
+    floatFromChars(text.data(), text.data() + text.size(), reread);
     if (static_cast<float>(reread) == v) return text;
-    auto [wideEnd, wideEc] = std::to_chars(buffer, buffer + sizeof buffer, static_cast<double>(v));
+    auto [wideEnd, wideEc] = floatToChars(buffer, buffer + sizeof buffer, static_cast<double>(v));
     (void)wideEc;
     return std::string(buffer, wideEnd);
 }

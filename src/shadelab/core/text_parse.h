@@ -3,6 +3,7 @@
 // mistyped name, so that both front ends accept the same spellings and word their errors alike.
 #pragma once
 
+#include <charconv>
 #include <optional>
 #include <span>
 #include <string>
@@ -37,6 +38,26 @@ std::string formatFloat(float v);
 // The shortest decimal that reads back as exactly v (std::to_chars' shortest form): "0.1",
 // "255", "1e+300", "nan", "inf".
 std::string formatDouble(double v);
+
+// std::to_chars(first, last, v) (the shortest form) and std::from_chars(first, last, v) (the
+// general format) of a float or double: the one way the library prints and reads them, so that
+// standard libraries without them (Emscripten's libc++ 13) get the same text and values from
+// the portable versions below.
+std::to_chars_result floatToChars(char* first, char* last, float v);
+std::to_chars_result floatToChars(char* first, char* last, double v);
+std::from_chars_result floatFromChars(const char* first, const char* last, float& value);
+std::from_chars_result floatFromChars(const char* first, const char* last, double& value);
+
+namespace detail {
+// The portable versions, built everywhere so that the tests compare them with std's: the
+// shortest digits that read back by strtod/strtof (the correctly rounded ones, else their
+// neighbour), in fixed or scientific form as to_chars chooses; from_chars' grammar scanned here
+// and the number converted by strtod/strtof.
+std::to_chars_result portableToChars(char* first, char* last, float v);
+std::to_chars_result portableToChars(char* first, char* last, double v);
+std::from_chars_result portableFromChars(const char* first, const char* last, float& value);
+std::from_chars_result portableFromChars(const char* first, const char* last, double& value);
+}  // namespace detail
 
 // "X,Y,Z" with formatFloat.
 std::string formatVec3(Vec3 v);

@@ -2,11 +2,11 @@
 // each value read through its strides, checked as it is converted.
 #include "shadelab/mesh/mesh_arrays.h"
 
-#include <bit>
 #include <cmath>
 #include <cstring>
 #include <type_traits>
 
+#include "shadelab/core/bit_cast.h"
 #include "shadelab/core/error.h"
 #include "shadelab/core/text_parse.h"
 #include "shadelab/mesh/mesh_loader.h"
@@ -142,7 +142,7 @@ T loadElement(const unsigned char* p, bool swap) {
         using Bits =
             std::conditional_t<sizeof(T) == 2, std::uint16_t,
                                std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>>;
-        return std::bit_cast<T>(detail::ply::loadBits<Bits>(p, swap));
+        return bitCast<T>(detail::ply::loadBits<Bits>(p, swap));
     }
 }
 

@@ -8,13 +8,14 @@
 
 #include "shadelab/core/error.h"
 #include "shadelab/core/output_file.h"
+#include "shadelab/core/text_parse.h"
 
 namespace shadelab {
 namespace {
 
 void appendFloat(std::string& out, float v) {
     char buffer[32];
-    auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    auto result = floatToChars(buffer, buffer + sizeof buffer, v);
     out.append(buffer, result.ptr);
 }
 

@@ -2,11 +2,11 @@
 #include "shadelab/mesh/normals.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <string>
 
+#include "shadelab/core/bit_cast.h"
 #include "shadelab/core/error.h"
 #include "shadelab/core/parallel.h"
 
@@ -202,7 +202,7 @@ private:
     static std::size_t hash(std::uint32_t position, Vec3 n) {
         std::uint64_t h = position * 0x9e3779b97f4a7c15ull;
         for (int axis = 0; axis < 3; ++axis) {
-            auto bits = std::bit_cast<std::uint32_t>(n[axis] == 0.0f ? 0.0f : n[axis]);
+            auto bits = bitCast<std::uint32_t>(n[axis] == 0.0f ? 0.0f : n[axis]);
             h = (h ^ (h >> 29) ^ bits) * 0xbf58476d1ce4e5b9ull;
         }
         return static_cast<std::size_t>(h ^ (h >> 32));

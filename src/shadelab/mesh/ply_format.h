@@ -4,7 +4,6 @@
 // reader.
 #pragma once
 
-#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -12,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "shadelab/core/bit_cast.h"
 #include "shadelab/mesh/triangle_mesh.h"
 
 namespace shadelab::detail::ply {
@@ -139,8 +139,8 @@ inline std::int64_t decodeInteger(PlyType type, const unsigned char* p, bool swa
 
 inline double decodeReal(PlyType type, const unsigned char* p, bool swap) {
     if (type == PlyType::Float32)
-        return static_cast<double>(std::bit_cast<float>(loadBits<std::uint32_t>(p, swap)));
-    if (type == PlyType::Float64) return std::bit_cast<double>(loadBits<std::uint64_t>(p, swap));
+        return static_cast<double>(bitCast<float>(loadBits<std::uint32_t>(p, swap)));
+    if (type == PlyType::Float64) return bitCast<double>(loadBits<std::uint64_t>(p, swap));
     return static_cast<double>(decodeInteger(type, p, swap));
 }
 
@@ -148,7 +148,7 @@ inline double decodeReal(PlyType type, const unsigned char* p, bool swap) {
 // a double: the conversion would turn a signalling NaN into a quiet one, or not, as the compiler
 // happened to fold it.
 inline float decodeFloat(PlyType type, const unsigned char* p, bool swap) {
-    if (type == PlyType::Float32) return std::bit_cast<float>(loadBits<std::uint32_t>(p, swap));
+    if (type == PlyType::Float32) return bitCast<float>(loadBits<std::uint32_t>(p, swap));
     return static_cast<float>(decodeReal(type, p, swap));
 }
 

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <vector>
 
+#include "shadelab/core/bit_cast.h"
 #include "shadelab/core/text_encoding.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/ply_format.h"
@@ -331,7 +332,7 @@ std::uint64_t PlyParser::readFixedVertexRecords(const Element& element, const un
             float& slot = field.slot < 3   ? positions[record][field.slot]
                           : field.slot < 6 ? normals[record][field.slot - 3]
                                            : colours[record][field.slot - 6];
-            slot = allFloat ? std::bit_cast<float>(loadBits<std::uint32_t>(p + field.offset, swap))
+            slot = allFloat ? bitCast<float>(loadBits<std::uint32_t>(p + field.offset, swap))
                             : decodeFloat(field.type, p + field.offset, swap);
         }
     }

@@ -10,6 +10,7 @@
 
 #include "shadelab/core/error.h"
 #include "shadelab/core/text_encoding.h"
+#include "shadelab/core/text_parse.h"
 
 namespace shadelab::detail {
 
@@ -77,7 +78,7 @@ const char* skipPlus(const char* first, const char* last) {
 const char* scanFloatGeneral(const char* first, const char* last, float& value) {
     first = skipPlus(first, last);
     if (const char* end = scanFloatFast(first, last, value)) return end;
-    auto [ptr, ec] = std::from_chars(first, last, value);
+    auto [ptr, ec] = floatFromChars(first, last, value);
     if (ptr == first) return nullptr;
     if (ec == std::errc()) return ptr;
     if (ec != std::errc::result_out_of_range) return nullptr;

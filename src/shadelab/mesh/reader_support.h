@@ -2,12 +2,13 @@
 // line-aware scanner over text held in memory. Internal to the mesh layer.
 #pragma once
 
-#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "shadelab/core/bit_cast.h"
 
 namespace shadelab::detail {
 
@@ -107,7 +108,7 @@ inline const char* scanFloatFast(const char* p, const char* last, float& value) 
     exact = exponent < 0 ? exact / kPowersOfTen[-exponent] : exact * kPowersOfTen[exponent];
     // The result lies within [1e-22, 1e38], where floats are normal: a float keeps 24 of the
     // double's 53 significant bits, and a halfway double has exactly the top dropped bit set.
-    std::uint64_t bits = std::bit_cast<std::uint64_t>(exact);
+    std::uint64_t bits = bitCast<std::uint64_t>(exact);
     constexpr std::uint64_t kDroppedMask = (std::uint64_t(1) << 29) - 1;
     if ((bits & kDroppedMask) == (std::uint64_t(1) << 28)) return nullptr;
     float rounded = static_cast<float>(exact);

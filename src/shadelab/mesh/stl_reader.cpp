@@ -7,6 +7,7 @@
 #include <cstring>
 #include <vector>
 
+#include "shadelab/core/bit_cast.h"
 #include "shadelab/core/text_encoding.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/reader_support.h"
@@ -63,7 +64,7 @@ private:
     static std::size_t hash(Vec3 p) {
         std::uint32_t bits[3];
         for (int axis = 0; axis < 3; ++axis) {
-            bits[axis] = std::bit_cast<std::uint32_t>(p[axis] == 0.0f ? 0.0f : p[axis]);
+            bits[axis] = bitCast<std::uint32_t>(p[axis] == 0.0f ? 0.0f : p[axis]);
         }
         std::uint64_t h = bits[0] * 0x9e3779b97f4a7c15ull;
         h ^= (h >> 29) ^ (bits[1] * 0xbf58476d1ce4e5b9ull);
@@ -109,7 +110,7 @@ float loadFloatLittleEndian(const unsigned char* p) {
     std::uint32_t bits;
     std::memcpy(&bits, p, 4);
     if constexpr (std::endian::native == std::endian::big) bits = __builtin_bswap32(bits);
-    return std::bit_cast<float>(bits);
+    return bitCast<float>(bits);
 }
 
 std::uint32_t loadUint32LittleEndian(const unsigned char* p) {

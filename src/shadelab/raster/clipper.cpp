@@ -1,6 +1,8 @@
 // Sutherland-Hodgman clipping in homogeneous coordinates (see clipper.h).
 #include "shadelab/raster/clipper.h"
 
+#include <utility>
+
 namespace shadelab {
 namespace {
 

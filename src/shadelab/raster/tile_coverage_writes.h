@@ -165,13 +165,15 @@ struct VaryingsWrite {
         if constexpr (N <= 8) __builtin_memcpy(&pack, kPacking.lanes[passBits], sizeof pack);
         auto packed = [&](auto v) {
             if constexpr (N <= 8) {
-                return __builtin_shuffle(v, pack);
+                return simd::permuteLanes(v, pack);
+#if defined(__AVX512F__)
             } else if constexpr (std::is_same_v<decltype(v), FloatN>) {
                 return reinterpret_cast<FloatN>(
                     _mm512_maskz_compress_ps(static_cast<__mmask16>(passBits), v));
             } else {
                 return reinterpret_cast<IntN>(_mm512_maskz_compress_epi32(
                     static_cast<__mmask16>(passBits), reinterpret_cast<__m512i>(v)));
+#endif
             }
         };
         for (int k = 0; k < K; ++k) {

@@ -19,7 +19,14 @@ namespace shadelab::detail {
 // NaN), min(v, 1), then v * 255 + 0.5 truncated.
 inline __m128i quantizeLanes(__m128 v) {
     v = _mm_min_ps(_mm_max_ps(v, _mm_setzero_ps()), _mm_set1_ps(1.0f));
-    return _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(v, _mm_set1_ps(255.0f)), _mm_set1_ps(0.5f)));
+    v = _mm_add_ps(_mm_mul_ps(v, _mm_set1_ps(255.0f)), _mm_set1_ps(0.5f));
+#if defined(__wasm_simd128__)
+    // Emscripten's _mm_cvttps_epi32 goes lane by lane, for the x86 result out of range; v is in
+    // [0.5, 255.5] here, where the saturating conversion gives the same.
+    return wasm_i32x4_trunc_sat_f32x4(v);
+#else
+    return _mm_cvttps_epi32(v);
+#endif
 }
 #if defined(__AVX2__)
 inline __m256i quantizeLanes(__m256 v) {

@@ -14,11 +14,26 @@ namespace {
 // variants at start-up was tried and dropped: on a shared machine the choice flipped from one
 // process to the next.
 Kernels chooseKernels() {
+#if !defined(__x86_64__) && !defined(__i386__)
+    // One kernel set elsewhere: the portable sources (the *_sse2 files), which WebAssembly builds
+    // with SIMD128 through Emscripten's SSE2 headers; the AVX2 and AVX-512 ones are not built.
+    Kernels k;
+    k.tileColour = detail::rasterizeColourInTileSse2;
+    k.tileVaryingsPositionNormal = detail::rasterizeVaryingsInTileSse2<6, 3>;
+    k.tileVaryingsPositionColourNormal = detail::rasterizeVaryingsInTileSse2<9, 6>;
+    k.coverageIsa = "sse2";
+    k.tileEncode = detail::encodeTileLinear8Sse2;
+    k.illuminateBatch = detail::illuminateBatchSse2;
+    k.illuminateStream = detail::illuminateStreamSse2;
+    k.illuminateColouredStream = detail::illuminateColouredStreamSse2;
+    k.illuminationIsa = "sse2";
+    k.vertexLanes = detail::vertexLanesSse2;
+    k.gouraudLanes = detail::gouraudLanesSse2;
+    return k;
+#else
     // The table is filled before other constructors run, possibly before the one that reads the
     // CPU's features for __builtin_cpu_supports.
-#if defined(__x86_64__) || defined(__i386__)
     __builtin_cpu_init();
-#endif
     Kernels k;
     const bool avx2 = useAvx2Kernels();
     if (useAvx512CoverageKernels()) {
@@ -52,6 +67,7 @@ Kernels chooseKernels() {
         k.gouraudLanes = avx2 ? detail::gouraudLanesAvx2 : detail::gouraudLanesSse2;
     }
     return k;
+#endif
 }
 
 }  // namespace

@@ -17,7 +17,8 @@ struct DataShader {
     static constexpr int kVaryingCount = 6;
     static constexpr VertexStage kVertexStage = VertexStage::PositionAndNormal;
     static constexpr FaceStage kFaceStage = FaceStage::None;
-    static constexpr PixelStage kPixelStage = PixelStage::LitInStream;
+    // (The shaders' interface; this one's pixels go through no back end that reads it.)
+    [[maybe_unused]] static constexpr PixelStage kPixelStage = PixelStage::LitInStream;
     void vertex(Vec3 positionView, Vec3 normalView, float* v) const {
         v[0] = positionView.x, v[1] = positionView.y, v[2] = positionView.z;
         v[3] = normalView.x, v[4] = normalView.y, v[5] = normalView.z;

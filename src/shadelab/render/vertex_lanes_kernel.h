@@ -83,6 +83,7 @@ inline void storeSixPerVertex(const F (&c)[6], int h, float* out) {
     }
 }
 
+#if defined(__AVX512F__)
 // AVX-512 only, below: sixteen vertices' values read and stored vertex by vertex with two-source
 // permutes (element inserts and four-lane transposes need several times as many instructions
 // with sixteen lanes). A permute's indices number the second source's lanes from 16.
@@ -147,6 +148,7 @@ inline void storeSixPerVertex16(const simd::Float16 (&c)[6], float* out) {
         for (int k = 0; k < 3; ++k) _mm512_storeu_ps(out + 48 * h + 16 * k, vertices[k]);
     }
 }
+#endif  // __AVX512F__
 
 // Component c of N consecutive vectors, as one vector (built from its elements, which the compiler
 // turns into loads and inserts).
@@ -174,6 +176,7 @@ struct ThreeWaySplit {
 // instructions.
 template <int N, class F>
 inline void componentsOf(const Vec3* v, F (&out)[3]) {
+#if defined(__AVX512F__)
     if constexpr (N == 16) {
         static constexpr ThreeWaySplit kIndex{};
         const float* f = &v[0].x;
@@ -184,7 +187,9 @@ inline void componentsOf(const Vec3* v, F (&out)[3]) {
             out[k] = reinterpret_cast<F>(
                 _mm512_permutex2var_ps(ab, _mm512_load_si512(kIndex.second[k]), c));
         }
-    } else {
+    } else
+#endif
+    {
         for (int c = 0; c < 3; ++c) out[c] = componentOf<F>(v, c, std::make_index_sequence<N>{});
     }
 }
@@ -247,6 +252,7 @@ inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std
             const Vec3Lanes<F> u = normalizeOrZeroLanes(Vec3Lanes<F>{n[0], n[1], n[2]});
             unit[0] = u.x, unit[1] = u.y, unit[2] = u.z;
         }
+#if defined(__AVX512F__)
         if constexpr (N == 16) {
             auto ps = [](auto v) { return reinterpret_cast<__m512>(v); };
             simd::Int16 fx, fy;
@@ -283,6 +289,7 @@ inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std
                              _mm512_maskz_cvtepi32_epi8(0xffff, reinterpret_cast<__m512i>(codes)));
             continue;
         }
+#endif
         // Lanes to vertices by 4x4 transposes, stored whole, four vertices at a time: extracting
         // each lane's values one by one takes more shuffles than the arithmetic above.
         for (int h = 0; h < N / 4; ++h) {
@@ -359,9 +366,12 @@ inline void gouraudLanes(const GouraudLanesJob& job, std::size_t first, std::siz
             const F channels[6] = {front[g].x, front[g].y, front[g].z, b.x, b.y, b.z};
             if (count == static_cast<int>(kStep)) {
                 float* out = job.varyings + (i + static_cast<std::size_t>(g * N)) * 6;
+#if defined(__AVX512F__)
                 if constexpr (N == 16) {
                     storeSixPerVertex16(channels, out);
-                } else {
+                } else
+#endif
+                {
                     for (int h = 0; h < N / 4; ++h) storeSixPerVertex(channels, h, out + 24 * h);
                 }
                 continue;

@@ -6,11 +6,11 @@
 // rounded (or exact) in scalar and vector form alike.
 #pragma once
 
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 
+#include "shadelab/core/bit_cast.h"
 #include "shadelab/core/simd.h"
 
 namespace shadelab::lanes {
@@ -66,7 +66,13 @@ inline Whole squareRootByHalves(Whole a, HalfRoot halfRoot) {
     return r;
 }
 
-inline Float4 squareRoot(Float4 a) { return __builtin_ia32_sqrtps(a); }
+inline Float4 squareRoot(Float4 a) {
+#if defined(__wasm_simd128__)
+    return reinterpret_cast<Float4>(wasm_f32x4_sqrt(reinterpret_cast<v128_t>(a)));
+#else
+    return __builtin_ia32_sqrtps(a);
+#endif
+}
 inline Float8 squareRoot(Float8 a) {
 #if defined(__AVX__)
     return __builtin_ia32_sqrtps256(a);
@@ -78,14 +84,14 @@ inline Float16 squareRoot(Float16 a) {
     return squareRootByHalves<Float8>(a, [](Float8 h) { return squareRoot(h); });
 }
 
-inline std::int32_t bitsOf(float a) { return std::bit_cast<std::int32_t>(a); }
-inline Int4 bitsOf(Float4 a) { return std::bit_cast<Int4>(a); }
-inline Int8 bitsOf(Float8 a) { return std::bit_cast<Int8>(a); }
-inline Int16 bitsOf(Float16 a) { return std::bit_cast<Int16>(a); }
-inline float floatFromBits(std::int32_t a) { return std::bit_cast<float>(a); }
-inline Float4 floatFromBits(Int4 a) { return std::bit_cast<Float4>(a); }
-inline Float8 floatFromBits(Int8 a) { return std::bit_cast<Float8>(a); }
-inline Float16 floatFromBits(Int16 a) { return std::bit_cast<Float16>(a); }
+inline std::int32_t bitsOf(float a) { return bitCast<std::int32_t>(a); }
+inline Int4 bitsOf(Float4 a) { return bitCast<Int4>(a); }
+inline Int8 bitsOf(Float8 a) { return bitCast<Int8>(a); }
+inline Int16 bitsOf(Float16 a) { return bitCast<Int16>(a); }
+inline float floatFromBits(std::int32_t a) { return bitCast<float>(a); }
+inline Float4 floatFromBits(Int4 a) { return bitCast<Float4>(a); }
+inline Float8 floatFromBits(Int8 a) { return bitCast<Float8>(a); }
+inline Float16 floatFromBits(Int16 a) { return bitCast<Float16>(a); }
 inline std::int32_t truncateToInt(float a) { return static_cast<std::int32_t>(a); }
 inline Int4 truncateToInt(Float4 a) { return __builtin_convertvector(a, Int4); }
 inline Int8 truncateToInt(Float8 a) { return __builtin_convertvector(a, Int8); }

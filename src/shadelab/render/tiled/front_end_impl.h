@@ -7,6 +7,7 @@
 #include <atomic>
 #include <type_traits>
 
+#include "shadelab/core/atomic_ref.h"
 #include "shadelab/core/parallel.h"
 #include "shadelab/render/tiled/face_batch.h"
 #include "shadelab/render/tiled/front_end.h"
@@ -22,6 +23,9 @@ template <class... F>
 struct Overloaded : F... {
     using F::operator()...;
 };
+// (C++20 deduces an aggregate's arguments without it; clang 14 does not.)
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
 
 inline int roundUpToMultiple(int n, int m) { return (n + m - 1) / m * m; }
 
@@ -120,7 +124,7 @@ void prepareMeshTiled(const ShadingMesh& mesh, const DrawParams& draw, const Sha
                     // Ranges share vertices. Read first, so that a block's flag is written once:
                     // a store for each vertex of each triangle would have the cores take the
                     // same cache lines from each other all through the set-up.
-                    std::atomic_ref<std::uint8_t> block(
+                    AtomicRef<std::uint8_t> block(
                         workspace.usedBlocks[s.vertexIds[k] / kGouraudBlock]);
                     if (!block.load(std::memory_order_relaxed))
                         block.store(1, std::memory_order_relaxed);
