@@ -47,8 +47,8 @@ void printMeasurement(const Measurement& m, const ViewerState& state, const Fram
 bool ScriptPlayer::runUntilFrame() {
     while (nextStep_ < script_.steps.size()) {
         const ScriptStep& step = script_.steps[nextStep_++];
-        WindowRequest request =
-            applyScriptStep(state_, renderer_, step, script_.path, InputDelivery::ToWindow);
+        WindowRequest request = applyScriptStep(state_, renderer_, step, script_.path,
+                                                InputDelivery::ToWindow, exercise_);
         switch (request.kind) {
             case WindowRequest::Kind::None:
                 continue;

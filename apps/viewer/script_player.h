@@ -31,8 +31,14 @@ void printMeasurement(const Measurement& m, const ViewerState& state, const Fram
 
 class ScriptPlayer {
 public:
-    ScriptPlayer(const Script& script, ViewerState& state, Renderer& renderer, SDL_Window* window)
-        : script_(script), state_(state), renderer_(renderer), window_(window) {}
+    // exercise: the viewer's --exercise, or null.
+    ScriptPlayer(const Script& script, ViewerState& state, Renderer& renderer, SDL_Window* window,
+                 ViewerExercise* exercise)
+        : script_(script),
+          state_(state),
+          renderer_(renderer),
+          window_(window),
+          exercise_(exercise) {}
 
     // The last step still needs the window: frames to wait for or measure, or a screenshot.
     bool waiting() const {
@@ -68,6 +74,7 @@ private:
     ViewerState& state_;
     Renderer& renderer_;
     SDL_Window* window_;
+    ViewerExercise* exercise_;
     std::size_t nextStep_ = 0;
     int waitFrames_ = 0;
     std::string pendingScreenshot_;

@@ -8,12 +8,14 @@
 #include "shadelab/mesh/mesh_contents.h"
 #include "shadelab/render/renderer.h"
 #include "shadelab/scene/render_arguments.h"
+#include "shadelab/viewer/viewer_exercise.h"
 #include "viewer/viewer_window.h"
 
 namespace shadelab {
 
 std::string viewHelpText() {
     return R"(Usage: shadelab view [MESH] [--scene FILE.toml] [render options] [--script FILE]
+       shadelab view --exercise FILE.exercise.toml [render options] [--script FILE]
 
 Opens a window with the rendered image and a panel that changes every parameter live.
 Takes the options of 'shadelab render' (see 'shadelab render --help') except -o, --stats,
@@ -26,6 +28,9 @@ Mouse (on the image)
   right or middle drag,  pan
   shift + left drag
   wheel                  zoom
+  click (no drag)        explain that pixel: the model's terms with their numbers, and
+                         the vectors N, L, R, H, V drawn at the point (click the background
+                         or close its window to hide it)
 Keys
   r reframe   w wireframe   f face normals   n vertex normals   l light markers
   1 flat   2 Gouraud   3 Phong   Esc quit
@@ -36,7 +41,14 @@ While the mouse drags or a slider moves the image renders at half resolution.
                      add light, remove light, drag light N by DX,DY, orbit/pan by DX,DY,
                      zoom by N, key K, toggle OVERLAY, open FILE, save scene FILE.toml,
                      screenshot image|window FILE.png, wait frames N, measure frames N,
+                     explain X Y|off, save explanation FILE, exercise show
+                     mine|target|difference, exercise hint|reveal, save score FILE.json,
                      quit. See README.md, "Interactive viewer".
+
+  --exercise FILE    "match this image": start from the exercise's start, show its target
+                     (rendered with hidden parameters, from your camera), the difference
+                     and the score; "Reveal" shows the hidden values. Render options given
+                     as well apply over the exercise's start (--size, for one).
 
 Exit codes
   0 success   2 usage error   3 unreadable input or a failed script step (FILE:LINE)
@@ -44,7 +56,51 @@ Exit codes
 )";
 }
 
-int runViewCommand(const std::vector<std::string>& args) {
+namespace {
+
+// Takes `--exercise FILE` (or `--exercise=FILE`) out of args: the one option of the viewer's
+// own, which replaces MESH and --scene by the exercise's start. Throws Error(Usage).
+std::optional<std::string> takeExerciseOption(std::vector<std::string>& args) {
+    std::optional<std::string> path;
+    for (std::size_t i = 0; i < args.size();) {
+        std::string value;
+        if (args[i] == "--exercise") {
+            if (i + 1 >= args.size())
+                throw Error(ErrorKind::Usage, "--exercise: expected a FILE.exercise.toml");
+            value = args[i + 1];
+            args.erase(args.begin() + static_cast<long>(i),
+                       args.begin() + static_cast<long>(i) + 2);
+        } else if (args[i].rfind("--exercise=", 0) == 0) {
+            value = args[i].substr(11);
+            args.erase(args.begin() + static_cast<long>(i));
+        } else {
+            ++i;
+            continue;
+        }
+        if (path) throw Error(ErrorKind::Usage, "--exercise: given twice; one exercise at a time");
+        if (value.empty()) throw Error(ErrorKind::Usage, "--exercise: expected a file name");
+        path = value;
+    }
+    return path;
+}
+
+}  // namespace
+
+int runViewCommand(const std::vector<std::string>& arguments) {
+    std::vector<std::string> args = arguments;
+    std::optional<std::string> exercisePath = takeExerciseOption(args);
+    std::optional<ViewerExercise> exercise;
+    if (exercisePath) {
+        // A MESH comes first (a flag's value never does).
+        bool mesh = !args.empty() && !args.front().empty() && args.front()[0] != '-';
+        for (const std::string& arg : args)
+            if (mesh || arg == "--scene" || arg.rfind("--scene=", 0) == 0)
+                throw Error(ErrorKind::Usage,
+                            "--exercise: the exercise gives the mesh and scene; no MESH or "
+                            "--scene with it");
+        exercise.emplace(loadExerciseFile(*exercisePath));
+        args = exercise->startArguments(args);
+    }
     RenderCommand command = parseRenderArgs(args, RenderCommandKind::View);
     if (command.help) {
         std::cout << viewHelpText();
@@ -60,7 +116,7 @@ int runViewCommand(const std::vector<std::string>& args) {
     for (const std::string& warning : meshWarnings(meshes))
         std::cerr << "warning: " << warning << "\n";
     ViewerState state(command.scene, std::move(meshes));
-    return runViewerWindow(state, script ? &*script : nullptr);
+    return runViewerWindow(state, script ? &*script : nullptr, exercise ? &*exercise : nullptr);
 }
 
 }  // namespace shadelab

@@ -2,6 +2,7 @@
 #include "viewer/viewer_panel.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -123,6 +124,7 @@ void ViewerPanel::draw(int windowWidth, int windowHeight) {
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
     ImGui::PushItemWidth(200);
     drawStatsSection();
+    drawExerciseSection();
     drawFileSection();
     drawShadingSection();
     drawMaterialSection();
@@ -130,9 +132,92 @@ void ViewerPanel::draw(int windowWidth, int windowHeight) {
     drawViewSection();
     ImGui::PopItemWidth();
     ImGui::End();
+    drawExplainWindow();
     // The widgets edit the state's fields directly: one count for all of this frame's edits.
     if (changed_) state_.touch();
     changed_ = false;
+}
+
+void ViewerPanel::drawExerciseSection() {
+    if (!exercise_) return;
+    if (!ImGui::CollapsingHeader("Exercise", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const Exercise& e = exercise_->exercise();
+    ImGui::TextWrapped("%s", e.title.c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.8f, 0.8f, 0.8f, 1.0f));
+    ImGui::TextWrapped("%s", e.task.c_str());
+    ImGui::PopStyleColor();
+    const ImageScore& score = exercise_->score();
+    // The page's figure: matching pixels as a percentage, floored (100.0 only when all match).
+    double percent = std::floor(score.matching * 1000.0) / 10.0;
+    ImVec4 colour = score.exact ? ImVec4(0.4f, 1.0f, 0.4f, 1.0f) : ImVec4(1.0f, 0.85f, 0.3f, 1.0f);
+    ImGui::TextColored(colour, "score %.1f%% matching   mean %.2f   max %d%s", percent,
+                       score.meanAbsolute, score.maxDifference, score.exact ? "   exact!" : "");
+    int show = static_cast<int>(exercise_->show);
+    ImGui::Text("image:");
+    for (const auto& [name, value] : kExerciseShowNames) {
+        ImGui::SameLine();
+        ImGui::RadioButton(std::string(name).c_str(), &show, static_cast<int>(value));
+    }
+    exercise_->show = static_cast<ExerciseShow>(show);
+    // The target and the difference side by side, as thumbnails of the image's aspect.
+    const Image& target = exercise_->target();
+    if (targetTexture_ && target.width > 0) {
+        float w = 0.5f * (static_cast<float>(kPanelWidth) - 28.0f);
+        float h = w * static_cast<float>(target.height) / static_cast<float>(target.width);
+        ImGui::Image(targetTexture_, ImVec2(w, h));
+        if (differenceTexture_) {
+            ImGui::SameLine();
+            ImGui::Image(differenceTexture_, ImVec2(w, h));
+        }
+        ImGui::TextDisabled("target%*sdifference (x%d)", static_cast<int>(w / 7.0f) - 5, "",
+                            kDifferenceGain);
+    }
+    if (!e.hint.empty()) {
+        if (ImGui::SmallButton("Hint")) exercise_->hintShown = true;
+        ImGui::SameLine();
+    }
+    if (ImGui::SmallButton("Reveal")) exercise_->revealed = true;
+    if (exercise_->hintShown && !e.hint.empty()) ImGui::TextWrapped("Hint: %s", e.hint.c_str());
+    if (exercise_->revealed) {
+        ImGui::TextColored(ImVec4(0.6f, 0.9f, 1.0f, 1.0f), "hidden: %s", hiddenFragment(e).c_str());
+        ImGui::TextWrapped("%s", e.reveal.c_str());
+    }
+}
+
+void ViewerPanel::drawExplainWindow() {
+    const PixelExplanation* e = state_.explanation();
+    if (!e) {
+        placedForPixel_ = -1;
+        return;
+    }
+    long long key = static_cast<long long>(e->y) * (1LL << 31) + e->x;
+    if (key != placedForPixel_) {
+        // A new pixel: the window goes to the half of the image away from it.
+        float margin = 8, w = static_cast<float>(state_.imageWidth());
+        float h = static_cast<float>(state_.imageHeight());
+        float height = std::max(120.0f, 0.42f * h);
+        float top = static_cast<float>(e->y) < 0.5f * h ? h - height - margin : margin;
+        ImGui::SetNextWindowPos(ImVec2(margin, std::max(0.0f, top)), ImGuiCond_Always);
+        ImGui::SetNextWindowSize(ImVec2(std::max(200.0f, w - 2 * margin), height),
+                                 ImGuiCond_Always);
+        placedForPixel_ = key;
+    }
+    std::string title = "Pixel " + std::to_string(e->x) + ", " + std::to_string(e->y) +
+                        "  (click another pixel; drag to orbit)###explain";
+    bool open = true;
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    if (ImGui::Begin(title.c_str(), &open,
+                     ImGuiWindowFlags_HorizontalScrollbar | ImGuiWindowFlags_NoCollapse)) {
+        if (ImGui::SmallButton("Copy as JSON"))
+            ImGui::SetClipboardText(state_.explanationJson().c_str());
+        ImGui::SameLine();
+        ImGui::TextDisabled("arrows: N normal, L to light, R reflected, H half, V to viewer");
+        ImGui::Separator();
+        std::string text = state_.explanationText();
+        ImGui::TextUnformatted(text.c_str(), text.c_str() + text.size());
+    }
+    ImGui::End();
+    if (!open) state_.clearExplanation();
 }
 
 void ViewerPanel::drawStatsSection() {
@@ -274,7 +359,8 @@ void ViewerPanel::drawViewSection() {
     ImGui::TextWrapped(
         "Left drag: orbit, or move the light under the mouse. Right / middle / shift-drag: "
         "pan. Wheel: zoom. Keys: r reframe, w wireframe, f n normals, l markers, 1 2 3 "
-        "shading. Drop a mesh or a .toml scene on the window.");
+        "shading. Click a pixel (no drag): its illumination, term by term, and the vectors "
+        "N, L, R, H, V drawn at the point. Drop a mesh or a .toml scene on the window.");
 }
 
 }  // namespace shadelab

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "shadelab/render/renderer.h"
+#include "shadelab/viewer/viewer_exercise.h"
 #include "shadelab/viewer/viewer_state.h"
 
 namespace shadelab {
@@ -49,14 +50,25 @@ public:
     // The path shown in the panel's open field (a file dropped on the window).
     void setOpenPath(const std::string& path) { openPath_ = path; }
     const std::string& openPath() const { return openPath_; }
+    // The exercise shown at the top of the panel (null: none), and the window's textures of its
+    // target and difference images (SDL_Texture pointers, as ImGui's SDL renderer takes them).
+    void setExercise(ViewerExercise* exercise) { exercise_ = exercise; }
+    void setExerciseTextures(void* target, void* difference) {
+        targetTexture_ = target;
+        differenceTexture_ = difference;
+    }
 
 private:
     void drawStatsSection();
+    void drawExerciseSection();
     void drawFileSection();
     void drawShadingSection();
     void drawMaterialSection();
     void drawLightsSection();
     void drawViewSection();
+    // The explained pixel's window over the image (ViewerState::explainAt), placed on the half
+    // of the image away from the pixel so that its arrows stay in sight.
+    void drawExplainWindow();
 
     ViewerState& state_;
     Renderer& renderer_;  // the window thread's, for "Save PNG"
@@ -64,6 +76,10 @@ private:
     std::function<bool(const std::string&)> openFile_;
     bool changed_ = false;  // a widget of this frame edited the state
     int leftDragsLight_ = -1;
+    long long placedForPixel_ = -1;
+    ViewerExercise* exercise_ = nullptr;
+    void* targetTexture_ = nullptr;
+    void* differenceTexture_ = nullptr;  // the explained pixel the window was last placed for
     std::string openPath_, scenePath_ = "view.toml", screenshotPath_ = "screenshot.png";
 };
 

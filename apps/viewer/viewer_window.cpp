@@ -92,8 +92,10 @@ void writeWindowScreenshot(SDL_Renderer* renderer, const std::string& path) {
 
 class ViewerWindow {
 public:
-    ViewerWindow(ViewerState& state, const Script* script, WindowResources& resources)
+    ViewerWindow(ViewerState& state, const Script* script, ViewerExercise* exercise,
+                 WindowResources& resources)
         : state_(state),
+          exercise_(exercise),
           sdl_(resources),
           // A finished image wakes the event loop (SDL_PushEvent may be called from any thread).
           worker_([] {
@@ -103,7 +105,8 @@ public:
           }),
           panel_(state_, renderer_, times_,
                  [this](const std::string& path) { return openFile(path); }) {
-        if (script) player_.emplace(*script, state_, renderer_, sdl_.window);
+        if (script) player_.emplace(*script, state_, renderer_, sdl_.window, exercise_);
+        panel_.setExercise(exercise_);
     }
 
     void run() {
@@ -119,6 +122,9 @@ public:
             }
             bool interacting = isInteracting();
             updateImage(interacting);
+            // The exercise's target and score follow once the mouse rests (they take renders
+            // of their own, on this thread).
+            if (exercise_ && (!interacting || player_)) updateExercise();
             auto drawStart = Clock::now();
             drawFrame();
             if (player_ && !player_->pendingScreenshot().empty()) {
@@ -185,9 +191,12 @@ private:
                     break;
                 case SDL_MOUSEMOTION:
                     if (state_.dragMode() != DragMode::None) {
+                        // A press that has not left the click's slop moves nothing: no
+                        // half-size image for it.
+                        std::uint64_t before = state_.revision();
                         state_.pointerMove(static_cast<float>(event.motion.x) + 0.5f,
                                            static_cast<float>(event.motion.y) + 0.5f);
-                        lastInput_ = Clock::now();
+                        if (state_.revision() != before) lastInput_ = Clock::now();
                     } else if (ImGui::IsAnyItemActive()) {
                         lastInput_ = Clock::now();  // a slider being dragged
                     }
@@ -323,6 +332,15 @@ private:
         textureStale_ = false;
     }
 
+    void updateExercise() {
+        exercise_->update(state_, renderer_);
+        if (exercise_->generation() == exerciseGeneration_) return;
+        targetTexture_.upload(sdl_.renderer, exercise_->target());
+        differenceTexture_.upload(sdl_.renderer, exercise_->difference());
+        panel_.setExerciseTextures(targetTexture_.texture, differenceTexture_.texture);
+        exerciseGeneration_ = exercise_->generation();
+    }
+
     // Opens a file once the worker no longer reads the meshes that opening replaces.
     bool openFile(const std::string& path) {
         worker_.wait();
@@ -341,9 +359,15 @@ private:
         ImGui::Render();
         SDL_SetRenderDrawColor(sdl_.renderer, 30, 30, 30, 255);
         SDL_RenderClear(sdl_.renderer);
-        if (texture_.texture) {
+        // The image area: the render, or in an exercise the target or the difference.
+        SDL_Texture* shown = texture_.texture;
+        if (exercise_ && exercise_->show == ExerciseShow::Target && targetTexture_.texture)
+            shown = targetTexture_.texture;
+        if (exercise_ && exercise_->show == ExerciseShow::Difference && differenceTexture_.texture)
+            shown = differenceTexture_.texture;
+        if (shown) {
             SDL_Rect target{0, 0, state_.imageWidth(), state_.imageHeight()};
-            SDL_RenderCopy(sdl_.renderer, texture_.texture, nullptr, &target);
+            SDL_RenderCopy(sdl_.renderer, shown, nullptr, &target);
         }
         ImGui_ImplSDLRenderer_RenderDrawData(ImGui::GetDrawData());
     }
@@ -352,6 +376,9 @@ private:
     bool measuring() const { return player_ && player_->measurement().framesLeft > 0; }
 
     ViewerState& state_;
+    ViewerExercise* exercise_;  // --exercise, or null
+    ImageTexture targetTexture_, differenceTexture_;
+    std::uint64_t exerciseGeneration_ = ~std::uint64_t(0);
     WindowResources& sdl_;
     Renderer renderer_;  // this thread's, for `screenshot image` and "Save PNG"
     RenderWorker worker_;
@@ -380,7 +407,7 @@ bool environmentSet(const char* name) {
 
 }  // namespace
 
-int runViewerWindow(ViewerState& state, const Script* script) {
+int runViewerWindow(ViewerState& state, const Script* script, ViewerExercise* exercise) {
     WindowResources resources;
     // Without any display SDL would fall back to its offscreen driver (a window nobody sees,
     // which never closes) after libwayland has printed its own complaint: say it at once. An
@@ -432,7 +459,7 @@ int runViewerWindow(ViewerState& state, const Script* script) {
     resources.imguiSdl = ImGui_ImplSDL2_InitForSDLRenderer(resources.window);
     resources.imguiRenderer = ImGui_ImplSDLRenderer_Init(resources.renderer);
 
-    ViewerWindow window(state, script, resources);
+    ViewerWindow window(state, script, exercise, resources);
     // The window may have come out smaller than asked (a small screen): fit the image to it.
     int width = 0, height = 0;
     SDL_GetWindowSize(resources.window, &width, &height);

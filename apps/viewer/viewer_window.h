@@ -4,6 +4,7 @@
 // one is given.
 #pragma once
 
+#include "shadelab/viewer/viewer_exercise.h"
 #include "shadelab/viewer/viewer_script.h"
 #include "shadelab/viewer/viewer_state.h"
 
@@ -14,7 +15,8 @@ constexpr int kExitNoDisplay = 7;
 
 // Opens the window on state and runs until it is closed, or until script (if not null) ends.
 // Returns 0, or kExitNoDisplay after printing one line to stderr when SDL cannot open a window.
-// A script step that fails throws its Error(Input) after the window is closed.
-int runViewerWindow(ViewerState& state, const Script* script);
+// A script step that fails throws its Error(Input) after the window is closed. exercise (if not
+// null) is shown beside the student's render: its target, difference and score in the panel.
+int runViewerWindow(ViewerState& state, const Script* script, ViewerExercise* exercise = nullptr);
 
 }  // namespace shadelab

@@ -3,10 +3,12 @@ list(APPEND SHADELAB_TEST_SOURCES
   viewer/orbit_camera_test.cpp
   viewer/overlay_drawing_test.cpp
   viewer/render_worker_test.cpp
+  viewer/viewer_exercise_test.cpp
   viewer/viewer_script_test.cpp
   viewer/viewer_state_test.cpp
 )
 # The real window under Xvfb, only where the viewer's window is built.
 if(SHADELAB_VIEWER)
-  list(APPEND SHADELAB_TEST_SOURCES viewer/viewer_window_test.cpp)
+  list(APPEND SHADELAB_TEST_SOURCES viewer/viewer_window_test.cpp
+    viewer/viewer_window_exercise_test.cpp)
 endif()

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
+#include "shadelab/gallery/bitmap_font.h"
 #include "shadelab/gallery/canvas.h"
 #include "shadelab/gallery/projection.h"
 #include "shadelab/viewer/light_drag.h"
@@ -274,6 +276,77 @@ void drawOverlays(Image& image, const OverlaySnapshot& snapshot,
                  snapshot.geometry ? *snapshot.geometry : kNoGeometry, camera, flags,
                  snapshot.normalLength, snapshot.lightCenter, snapshot.lightReach,
                  snapshot.highlightLight, OverlayColours{}, depth, edges);
+    if (snapshot.explain) drawExplainOverlay(image, *snapshot.explain);
+}
+
+Vec3 arrowColour(const OverlayColours& colours, const std::string& name) {
+    switch (name.empty() ? 'N' : name[0]) {
+        case 'L':
+            return colours.arrowL;
+        case 'R':
+            return colours.arrowR;
+        case 'H':
+            return colours.arrowH;
+        case 'V':
+            return colours.arrowV;
+        default:
+            return colours.arrowN;
+    }
+}
+
+ExplainOverlay explainOverlay(const PixelExplanation& e, const Camera& camera, int width,
+                              int height) {
+    ExplainOverlay overlay;
+    const float sx = e.width > 0 ? static_cast<float>(width) / static_cast<float>(e.width) : 1;
+    const float sy = e.height > 0 ? static_cast<float>(height) / static_cast<float>(e.height) : 1;
+    auto scaled = [&](Vec2 p) { return Vec2{p.x * sx, p.y * sy}; };
+    overlay.pixel = scaled(Vec2{static_cast<float>(e.x) + 0.5f, static_cast<float>(e.y) + 0.5f});
+    for (const ExplainArrow& arrow : e.arrows)
+        overlay.arrows.push_back({arrow.name, scaled(arrow.from), scaled(arrow.to)});
+    if (e.mainSample >= 0 && static_cast<std::size_t>(e.mainSample) < e.samples.size())
+        for (const ExplainedPoint& point :
+             e.samples[static_cast<std::size_t>(e.mainSample)].points) {
+            if (point.where == "pixel") continue;  // Phong: the pixel itself
+            PixelPoint p = projectToPixel(camera, width, height, point.position);
+            if (!(p.depth > 0 && p.depth < 1)) continue;
+            overlay.points.push_back({Vec2{p.x, p.y}, point.weight});
+        }
+    return overlay;
+}
+
+void drawExplainOverlay(Image& image, const ExplainOverlay& overlay,
+                        const OverlayColours& colours) {
+    auto pixel = [](float v) { return static_cast<int>(std::floor(v)); };
+    const int px = pixel(overlay.pixel.x), py = pixel(overlay.pixel.y);
+    // Where the value was computed, joined to the pixel it was interpolated to.
+    for (const ExplainOverlay::Point& point : overlay.points) {
+        int x = pixel(point.at.x), y = pixel(point.at.y);
+        drawLine(image, x, y, px, py, colours.evaluatedPoint);
+        drawMarker(image, x, y, 4, colours.evaluatedPoint);
+        char weight[16];
+        std::snprintf(weight, sizeof weight, "%.2f", static_cast<double>(point.weight));
+        drawText(image, x + 6, y + 4, weight, colours.evaluatedPoint, 1);
+    }
+    for (const ExplainArrow& arrow : overlay.arrows) {
+        Vec3 colour = arrowColour(colours, arrow.name);
+        Vec2 d{arrow.to.x - arrow.from.x, arrow.to.y - arrow.from.y};
+        float len = std::hypot(d.x, d.y);
+        int x1 = pixel(arrow.to.x), y1 = pixel(arrow.to.y);
+        drawLine(image, pixel(arrow.from.x), pixel(arrow.from.y), x1, y1, colour, 2);
+        if (!(len > 0)) continue;
+        // The head: two strokes back from the tip, 25 degrees either side of the shaft.
+        Vec2 u{d.x / len, d.y / len};
+        float head = std::min(8.0f, 0.4f * len), c = std::cos(0.436f), s = std::sin(0.436f);
+        for (float side : {-1.0f, 1.0f}) {
+            Vec2 back{-(u.x * c - side * u.y * s), -(side * u.x * s + u.y * c)};
+            drawLine(image, x1, y1, pixel(arrow.to.x + back.x * head),
+                     pixel(arrow.to.y + back.y * head), colour, 2);
+        }
+        // The name just past the tip, centred on the shaft's line.
+        int w = textWidth(arrow.name, 1), h = textHeight(arrow.name, 1);
+        drawText(image, pixel(arrow.to.x + u.x * 8.0f) - w / 2,
+                 pixel(arrow.to.y + u.y * 8.0f) - h / 2, arrow.name, colour, 1);
+    }
 }
 
 }  // namespace shadelab

@@ -7,9 +7,11 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "shadelab/explain/pixel_explain.h"
 #include "shadelab/image/image.h"
 #include "shadelab/mesh/normals.h"
 #include "shadelab/mesh/triangle_mesh.h"
@@ -36,7 +38,41 @@ struct OverlayColours {
     Vec3 vertexNormal{0.2f, 0.6f, 1.0f};
     Vec3 light{1.0f, 0.2f, 0.8f};
     Vec3 selectedLight{1.0f, 1.0f, 1.0f};
+    // The explained pixel's arrows (by the first letter of their name) and the points where
+    // flat and Gouraud shading evaluated the model.
+    Vec3 arrowN{1.0f, 1.0f, 0.0f};
+    Vec3 arrowL{1.0f, 0.5f, 0.0f};
+    Vec3 arrowR{1.0f, 0.0f, 0.0f};
+    Vec3 arrowH{0.75f, 0.25f, 1.0f};
+    Vec3 arrowV{0.0f, 1.0f, 1.0f};
+    Vec3 evaluatedPoint{1.0f, 1.0f, 1.0f};
 };
+
+// The colour an arrow of PixelExplanation::arrows is drawn in, by its name ("N", "L0", ...).
+Vec3 arrowColour(const OverlayColours& colours, const std::string& name);
+
+// What the viewer draws for an explained pixel (ViewerState::explainAt), in the pixels of the
+// image it is drawn over: the explanation's arrows N, V and each light's L, R (or H), and the
+// points where the model was evaluated when that is not the pixel itself (flat: the centroid;
+// Gouraud: the triangle's vertices, labelled with their interpolation weights).
+struct ExplainOverlay {
+    struct Point {
+        Vec2 at;  // image pixels
+        float weight = 1;
+    };
+    std::vector<ExplainArrow> arrows;
+    std::vector<Point> points;
+    Vec2 pixel{0, 0};  // the explained pixel's centre
+};
+
+// The overlay of explanation e for an image of width x height seen by camera (e's image scaled
+// to that size: the viewer draws it over its half-size images while dragging too).
+ExplainOverlay explainOverlay(const PixelExplanation& e, const Camera& camera, int width,
+                              int height);
+// Draws overlay over image: each arrow a line with a head and its name at the tip, each
+// evaluated point a marker (joined to the pixel) with its weight.
+void drawExplainOverlay(Image& image, const ExplainOverlay& overlay,
+                        const OverlayColours& colours = {});
 
 // Scene-space view depth of every pixel of a width x height image of the objects seen by
 // camera (positive, world units along the view direction; +infinity where nothing is), with
@@ -91,6 +127,7 @@ struct OverlaySnapshot {
     float lightReach = 1;
     int highlightLight = -1;
     std::uint64_t meshGeneration = 0;
+    std::optional<ExplainOverlay> explain;  // an explained pixel's arrows, drawn last
 };
 
 // drawOverlays for a snapshot; meshes are the snapshot scene's. cache may be null.

@@ -11,6 +11,7 @@
 #include "shadelab/image/png_io.h"
 #include "shadelab/scene/parameter_table.h"
 #include "shadelab/scene/scene_schema.h"
+#include "shadelab/viewer/viewer_exercise.h"
 
 namespace shadelab {
 namespace {
@@ -114,6 +115,11 @@ Light& lightAt(ViewerState& state, Words& words, int index) {
 constexpr const char* kViewerKeys = "rwfnl123";
 constexpr NumberRule kLightIndexRule{0, 1e6};
 constexpr NumberRule kFramesRule{1, 100000};
+constexpr NumberRule kPixelRule{0, 1e6};
+
+[[noreturn]] void failPixel(Words& words) {
+    words.fail(words.command() + ": expected a pixel X Y (whole numbers from 0) or off");
+}
 
 // The rows that `set WHAT` offers for table: "material" and "light" are under `set material`
 // and `set light N`, every other viewer row directly.
@@ -164,7 +170,7 @@ void setOption(ViewerState* state, Words& words) {
 
 // Runs (state non-null) or checks (state null) one step.
 WindowRequest interpret(ViewerState* state, Renderer* renderer, const ScriptStep& step,
-                        const std::string& path, InputDelivery input) {
+                        const std::string& path, InputDelivery input, ViewerExercise* exercise) {
     Words words(step, path);
     WindowRequest request;
     std::string verb = words.word("a step");
@@ -223,6 +229,33 @@ WindowRequest interpret(ViewerState* state, Renderer* renderer, const ScriptStep
                 request.gesture = gesture;
             }
         }
+    } else if (verb == "explain") {
+        // A click (press and release, no drag) on pixel X Y, or `explain off`.
+        std::string first = words.word("X Y or off");
+        if (first == "off") {
+            if (state) state->clearExplanation();
+        } else {
+            std::optional<long long> x = parseInteger(first);
+            if (!x || *x < 0) failPixel(words);
+            int y = words.integer("Y", kPixelRule);
+            if (state) {
+                if (*x >= state->imageWidth() || y >= state->imageHeight())
+                    words.fail(words.command() + ": pixel outside the " +
+                               std::to_string(state->imageWidth()) + "x" +
+                               std::to_string(state->imageHeight()) + " image");
+                PointerGesture gesture;
+                gesture.x = static_cast<float>(*x) + 0.5f;
+                gesture.y = static_cast<float>(y) + 0.5f;
+                if (state->overlays.lightMarkers && state->pickLight(gesture.x, gesture.y) >= 0)
+                    words.fail(words.command() + ": a light marker is under the pointer");
+                if (input == InputDelivery::ToState) {
+                    performGesture(*state, gesture);
+                } else {
+                    request.kind = WindowRequest::Kind::Pointer;
+                    request.gesture = gesture;
+                }
+            }
+        }
     } else if (verb == "zoom") {
         words.expect("by");
         float steps = words.number("the wheel steps");
@@ -260,15 +293,46 @@ WindowRequest interpret(ViewerState* state, Renderer* renderer, const ScriptStep
             request.kind = WindowRequest::Kind::Drop;
             request.path = file;
         }
+    } else if (verb == "exercise") {
+        std::string what = words.word("show, hint or reveal");
+        ExerciseShow show = ExerciseShow::Mine;
+        if (what == "show")
+            show = words.name("what to show", kExerciseShowNames);
+        else if (what != "hint" && what != "reveal")
+            words.fail(words.command() + ": expected show, hint or reveal");
+        if (state && !exercise)
+            words.fail(words.command() + ": no exercise (shadelab view --exercise FILE)");
+        if (exercise) {
+            if (what == "show") exercise->show = show;
+            if (what == "hint") exercise->hintShown = true;
+            if (what == "reveal") exercise->revealed = true;
+        }
     } else if (verb == "save") {
-        words.expect("scene");
+        std::string what = words.word("scene, explanation or score");
+        if (what != "scene" && what != "explanation" && what != "score")
+            words.fail(words.command() + ": expected scene, explanation or score");
         std::string file = words.word("the file");
-        if (state) {
+        if (state && what == "score") {
+            if (!exercise)
+                words.fail(words.command() + ": no exercise (shadelab view --exercise FILE)");
+            exercise->update(*state, *renderer);
+            std::ofstream out(file, std::ios::binary);
+            out << exercise->statusJson() << "\n";
+            if (!out.flush()) words.fail(words.command() + ": cannot write " + file);
+        } else if (state && what == "scene") {
             try {
                 state->saveScene(file);
             } catch (const Error& e) {
                 words.fail(e.what());
             }
+        } else if (state) {
+            // What the explanation window shows (FILE.json: the same as `explain --json`).
+            if (!state->explanation())
+                words.fail(words.command() + ": no pixel is explained (explain X Y first)");
+            bool json = file.size() >= 5 && file.compare(file.size() - 5, 5, ".json") == 0;
+            std::ofstream out(file, std::ios::binary);
+            out << (json ? state->explanationJson() + "\n" : state->explanationText());
+            if (!out.flush()) words.fail(words.command() + ": cannot write " + file);
         }
     } else if (verb == "screenshot") {
         std::string what = words.word("image or window");
@@ -297,9 +361,10 @@ WindowRequest interpret(ViewerState* state, Renderer* renderer, const ScriptStep
     } else if (verb == "quit") {
         request.kind = WindowRequest::Kind::Quit;
     } else {
-        static constexpr std::array<std::string_view, 16> kVerbs{
-            "set",    "add",  "remove", "drag",       "orbit", "pan",     "zoom", "key",
-            "toggle", "open", "save",   "screenshot", "wait",  "measure", "quit", "#"};
+        static constexpr std::array<std::string_view, 18> kVerbs{
+            "set",  "add",     "remove", "drag",    "orbit",    "pan",
+            "zoom", "key",     "toggle", "open",    "save",     "screenshot",
+            "wait", "measure", "quit",   "explain", "exercise", "#"};
         words.fail("unknown step '" + verb + "'" + suggestion(verb, kVerbs));
     }
     words.end();
@@ -335,7 +400,7 @@ Script parseScript(std::string_view text, const std::string& path) {
             i = j;
         }
         if (step.words.empty()) continue;
-        interpret(nullptr, nullptr, step, path, InputDelivery::ToState);
+        interpret(nullptr, nullptr, step, path, InputDelivery::ToState, nullptr);
         script.steps.push_back(std::move(step));
         if (end == text.size()) break;
     }
@@ -365,8 +430,9 @@ void performGesture(ViewerState& state, const PointerGesture& gesture) {
 }
 
 WindowRequest applyScriptStep(ViewerState& state, Renderer& renderer, const ScriptStep& step,
-                              const std::string& scriptPath, InputDelivery input) {
-    WindowRequest request = interpret(&state, &renderer, step, scriptPath, input);
+                              const std::string& scriptPath, InputDelivery input,
+                              ViewerExercise* exercise) {
+    WindowRequest request = interpret(&state, &renderer, step, scriptPath, input, exercise);
     state.touch();  // a step may have edited the scene or the overlays directly
     return request;
 }

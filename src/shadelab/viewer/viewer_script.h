@@ -17,6 +17,14 @@
 //   open FILE                             a mesh or a scene (in the window: dropped on it); a
 //                                         failure is reported, not fatal
 //   save scene FILE.toml
+//   explain X Y                           a click (no drag) on pixel X Y: its explanation shown
+//   explain off                           and its arrows drawn; `explain off` closes it
+//   save explanation FILE                 what the explanation window shows (FILE.json: as
+//                                         `shadelab explain --json`)
+//   exercise show mine|target|difference  with --exercise: what the image area shows
+//   exercise hint      exercise reveal    show the hint; reveal the hidden values
+//   save score FILE.json                  the score of your render against the target, as
+//                                         JSON (ViewerExercise::statusJson)
 //   screenshot image FILE.png             the full-resolution render alone, no overlays
 //   screenshot window FILE.png            the whole window, panel included
 //   wait frames N                         let the window draw N frames
@@ -36,6 +44,8 @@
 #include "shadelab/viewer/viewer_state.h"
 
 namespace shadelab {
+
+class ViewerExercise;
 
 struct ScriptStep {
     int line = 0;                    // 1-based line in the script file
@@ -99,10 +109,12 @@ struct WindowRequest {
 
 // Carries out step on state (rendering with renderer for `screenshot image`) and says what the
 // window still has to do. Throws Error(Input) "PATH:LINE: message" for a step that cannot be
-// done (light 3 of two, a file that cannot be written); a failed `open` sets state.status
-// and is not an error, as in the window.
+// done (light 3 of two, a file that cannot be written, an `exercise` step without an
+// exercise); a failed `open` sets state.status and is not an error, as in the window.
+// exercise is the viewer's --exercise, or null.
 WindowRequest applyScriptStep(ViewerState& state, Renderer& renderer, const ScriptStep& step,
                               const std::string& scriptPath,
-                              InputDelivery input = InputDelivery::ToState);
+                              InputDelivery input = InputDelivery::ToState,
+                              ViewerExercise* exercise = nullptr);
 
 }  // namespace shadelab

@@ -119,6 +119,9 @@ OverlaySnapshot ViewerState::overlaySnapshot(int divisor) const {
     snapshot.lightReach = radius_ * 1.5f;
     snapshot.highlightLight = drag_ == DragMode::Light ? dragLightIndex_ : -1;
     snapshot.meshGeneration = meshGeneration;
+    if (const PixelExplanation* e = explanation())
+        snapshot.explain = explainOverlay(*e, *snapshot.scene.camera, snapshot.scene.options.width,
+                                          snapshot.scene.options.height);
     return snapshot;
 }
 
@@ -165,6 +168,7 @@ bool ViewerState::open(const std::string& path) {
             scene.objects = {object};
             meshes.clear();
             meshes.push_back(std::move(mesh));
+            clearExplanation();  // another object: the pinned pixel's surface is gone
             selectedObject = 0;
             ++meshGeneration;
             measureScene();
@@ -240,6 +244,9 @@ void ViewerState::pointerDown(PointerButton button, float x, float y, bool shift
     lastX_ = x;
     lastY_ = y;
     dragLightIndex_ = -1;
+    pressX_ = x;
+    pressY_ = y;
+    orbitStarted_ = false;
     if (button == PointerButton::Left && !shift) {
         int light = overlays.lightMarkers ? pickLight(x, y) : -1;
         if (light >= 0) {
@@ -264,6 +271,13 @@ void ViewerState::pointerDownOnLight(std::size_t index, float x, float y) {
 }
 
 void ViewerState::pointerMove(float x, float y) {
+    // A left press stays a click (and the camera still) until the pointer leaves the slop
+    // around the press; lastX_ and lastY_ stay at the press, so the orbit then makes up for
+    // the whole way.
+    if (drag_ == DragMode::Orbit && !orbitStarted_) {
+        if (std::hypot(x - pressX_, y - pressY_) <= kClickSlop) return;
+        orbitStarted_ = true;
+    }
     float dx = x - lastX_, dy = y - lastY_;
     lastX_ = x;
     lastY_ = y;
@@ -287,9 +301,69 @@ void ViewerState::pointerMove(float x, float y) {
 }
 
 void ViewerState::pointerUp() {
+    bool click = drag_ == DragMode::Orbit && !orbitStarted_;
     if (drag_ != DragMode::None) touch();
     drag_ = DragMode::None;
     dragLightIndex_ = -1;
+    if (click)
+        explainAt(static_cast<int>(std::floor(pressX_)), static_cast<int>(std::floor(pressY_)));
+}
+
+bool ViewerState::explainAt(int x, int y) {
+    touch();  // the overlay's arrows change
+    explanation_.reset();
+    explainedPixel_.reset();
+    if (x < 0 || y < 0 || x >= imageWidth() || y >= imageHeight()) return false;
+    explainedPixel_ = std::array<int, 2>{x, y};
+    const PixelExplanation* e = explanation();
+    if (!e && !explainError_.empty()) {
+        // An impossible camera, say: the message goes to the panel, as a failed render's.
+        status = explainError_;
+        statusIsError = true;
+    }
+    if (!e || !e->hit) {
+        explanation_.reset();
+        explainedPixel_.reset();
+        return false;
+    }
+    return true;
+}
+
+void ViewerState::clearExplanation() {
+    if (!explainedPixel_) return;
+    explainedPixel_.reset();
+    explanation_.reset();
+    touch();
+}
+
+const PixelExplanation* ViewerState::explanation() const {
+    if (!explainedPixel_) return nullptr;
+    // Outside the image after a resize: nothing to explain until another click.
+    auto [x, y] = *explainedPixel_;
+    if (x >= imageWidth() || y >= imageHeight()) return nullptr;
+    if (explainedRevision_ != revision_) {
+        explainedRevision_ = revision_;
+        explainError_.clear();
+        try {
+            explanation_ =
+                std::make_shared<const PixelExplanation>(explainPixel(toScene(), meshes, x, y));
+        } catch (const Error& error) {
+            // What the scene cannot render, it cannot explain (the render reports it too).
+            explanation_.reset();
+            explainError_ = error.what();
+        }
+    }
+    return explanation_.get();
+}
+
+std::string ViewerState::explanationText() const {
+    const PixelExplanation* e = explanation();
+    return e ? shadelab::explanationText(*e) : std::string();
+}
+
+std::string ViewerState::explanationJson() const {
+    const PixelExplanation* e = explanation();
+    return e ? shadelab::explanationJson(*e) : std::string();
 }
 
 void ViewerState::wheel(float steps) {

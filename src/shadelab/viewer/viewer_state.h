@@ -5,10 +5,14 @@
 // the tests drive it directly. toScene() is the one Scene the viewer renders and saves.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "shadelab/explain/pixel_explain.h"
 #include "shadelab/image/image.h"
 #include "shadelab/mesh/triangle_mesh.h"
 #include "shadelab/render/renderer.h"
@@ -90,7 +94,10 @@ public:
     bool removeLight(std::size_t index);
 
     // The pointer, in full-resolution image pixels (x right, y down). Left on a light's marker
-    // drags that light, left elsewhere orbits, right, middle or shift + left pans.
+    // drags that light, left elsewhere orbits, right, middle or shift + left pans. The orbit
+    // starts once the pointer is more than kClickSlop pixels from where it was pressed (then by
+    // the whole way from there); a left press released before that is a click, which explains
+    // the pixel under it (explainAt).
     void pointerDown(PointerButton button, float x, float y, bool shift = false);
     // Starts dragging light index from (x, y) whether or not its marker is there (a light
     // behind the eye, such as the default one, has no marker on screen): the panel's "left
@@ -106,6 +113,19 @@ public:
     // 1 2 3 flat / Gouraud / Phong. Returns false for a key that does nothing.
     bool key(char key);
 
+    // Every pixel explained. explainAt(x, y) pins pixel (x, y) of the full-resolution image:
+    // explanation() is explainPixel(toScene(), meshes, x, y), computed again whenever the state
+    // changes (a slider moved, the camera turned), so the numbers follow the edits, until
+    // clearExplanation(), open() or another click. A pixel that shows no surface (the
+    // background) or lies outside the image clears it instead; returns whether one is pinned.
+    bool explainAt(int x, int y);
+    void clearExplanation();
+    // The pinned pixel's explanation for the current state; null when none is pinned.
+    const PixelExplanation* explanation() const;
+    // explanationText / explanationJson of explanation(); "" when none is pinned.
+    std::string explanationText() const;
+    std::string explanationJson() const;
+
     // The light whose marker is within kPickRadius pixels of (x, y), nearest first; -1 if none.
     int pickLight(float x, float y) const;
     // Where light i's marker is in the full-resolution image; visible false when off screen.
@@ -116,6 +136,7 @@ public:
     float sceneRadius() const { return radius_; }
 
     static constexpr float kPickRadius = 12.0f;
+    static constexpr float kClickSlop = 3.0f;
 
 private:
     void measureScene();
@@ -129,6 +150,13 @@ private:
     DragMode drag_ = DragMode::None;
     int dragLightIndex_ = -1;
     float lastX_ = 0, lastY_ = 0;
+    float pressX_ = 0, pressY_ = 0;
+    bool orbitStarted_ = false;  // the left press moved past kClickSlop: it is not a click
+    // The pinned pixel, and its explanation for the state of revision explainedRevision_.
+    std::optional<std::array<int, 2>> explainedPixel_;
+    mutable std::shared_ptr<const PixelExplanation> explanation_;
+    mutable std::uint64_t explainedRevision_ = ~std::uint64_t(0);
+    mutable std::string explainError_;  // why the last explainPixel failed, if it did
     // Vertex normals for the overlay, rebuilt when the meshes or the normal settings change.
     mutable OverlayGeometry overlayGeometry_;
     mutable std::uint64_t geometryGeneration_ = ~std::uint64_t(0);
