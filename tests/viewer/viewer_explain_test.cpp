@@ -74,6 +74,19 @@ int pixelsOfColourAlong(const Image& image, const ExplainArrow& arrow, Vec3 colo
     return n;
 }
 
+// The pixels of exactly colour within 6 pixels of at.
+int pixelsOfColourAround(const Image& image, Vec2 at, Vec3 colour) {
+    int n = 0;
+    int cx = static_cast<int>(std::floor(at.x)), cy = static_cast<int>(std::floor(at.y));
+    for (int y = std::max(0, cy - 6); y <= std::min(image.height - 1, cy + 6); ++y)
+        for (int x = std::max(0, cx - 6); x <= std::min(image.width - 1, cx + 6); ++x) {
+            const std::uint8_t* p = image.at(x, y);
+            n += p[0] == std::lround(colour.x * 255) && p[1] == std::lround(colour.y * 255) &&
+                 p[2] == std::lround(colour.z * 255);
+        }
+    return n;
+}
+
 TEST(ViewerExplain, AClickWithoutDragExplainsThePixelAsExplainPixelDoes) {
     ViewerState state = sphereState();
     Camera before = state.camera();
@@ -155,8 +168,16 @@ TEST(ViewerExplain, TheArrowsAreDrawnOverTheImageInTheirColours) {
         Image drawn = state.withOverlays(plain);
         OverlayColours colours;
         for (const ExplainArrow& arrow : e->arrows) {
+            Vec3 colour = arrowColour(colours, arrow.name);
+            if (std::hypot(arrow.to.x - arrow.from.x, arrow.to.y - arrow.from.y) < 4) {
+                // Seen end on (V: along the pixel's ray): a ring around the point.
+                EXPECT_EQ(arrow.name, "V");
+                EXPECT_GE(pixelsOfColourAround(drawn, arrow.from, colour), 12) << arrow.name;
+                EXPECT_EQ(pixelsOfColourAround(plain, arrow.from, colour), 0) << arrow.name;
+                continue;
+            }
             int walked = 0;
-            int n = pixelsOfColourAlong(drawn, arrow, arrowColour(colours, arrow.name), walked);
+            int n = pixelsOfColourAlong(drawn, arrow, colour, walked);
             EXPECT_GE(n, walked * 2 / 3) << arrow.name << " " << walked;
             EXPECT_GT(walked, 3) << arrow.name;
         }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string_view>
 
 #include "shadelab/gallery/bitmap_font.h"
 #include "shadelab/gallery/canvas.h"
@@ -314,6 +315,16 @@ ExplainOverlay explainOverlay(const PixelExplanation& e, const Camera& camera, i
     return overlay;
 }
 
+// A label in colour over a black shadow, readable on a lit surface.
+void drawLabel(Image& image, int x, int y, std::string_view text, Vec3 colour) {
+    drawText(image, x + 1, y + 1, text, Vec3{0, 0, 0}, 1);
+    drawText(image, x, y, text, colour, 1);
+}
+
+// Arrows shorter than kShortArrow pixels point (nearly) at the eye: drawn as a ring of radius
+// kRing.
+constexpr float kShortArrow = 4.0f, kRing = 5.0f;
+
 void drawExplainOverlay(Image& image, const ExplainOverlay& overlay,
                         const OverlayColours& colours) {
     auto pixel = [](float v) { return static_cast<int>(std::floor(v)); };
@@ -325,15 +336,31 @@ void drawExplainOverlay(Image& image, const ExplainOverlay& overlay,
         drawMarker(image, x, y, 4, colours.evaluatedPoint);
         char weight[16];
         std::snprintf(weight, sizeof weight, "%.2f", static_cast<double>(point.weight));
-        drawText(image, x + 6, y + 4, weight, colours.evaluatedPoint, 1);
+        drawLabel(image, x + 6, y + 4, weight, colours.evaluatedPoint);
     }
     for (const ExplainArrow& arrow : overlay.arrows) {
         Vec3 colour = arrowColour(colours, arrow.name);
         Vec2 d{arrow.to.x - arrow.from.x, arrow.to.y - arrow.from.y};
         float len = std::hypot(d.x, d.y);
+        int x0 = pixel(arrow.from.x), y0 = pixel(arrow.from.y);
+        if (!(len >= kShortArrow)) {
+            // Along the line of sight (V always is: the pixel's ray runs from the eye to the
+            // point): a ring around the point, the arrow seen end on, and its name.
+            for (int i = 0; i < 24; ++i) {
+                float a0 = 2 * kPi * static_cast<float>(i) / 24.0f;
+                float a1 = 2 * kPi * static_cast<float>(i + 1) / 24.0f;
+                drawLine(image, x0 + static_cast<int>(std::lround(kRing * std::cos(a0))),
+                         y0 + static_cast<int>(std::lround(kRing * std::sin(a0))),
+                         x0 + static_cast<int>(std::lround(kRing * std::cos(a1))),
+                         y0 + static_cast<int>(std::lround(kRing * std::sin(a1))), colour);
+            }
+            drawLabel(image, x0 - static_cast<int>(kRing) - textWidth(arrow.name, 1),
+                      y0 - static_cast<int>(kRing) - textHeight(arrow.name, 1) + 2, arrow.name,
+                      colour);
+            continue;
+        }
         int x1 = pixel(arrow.to.x), y1 = pixel(arrow.to.y);
-        drawLine(image, pixel(arrow.from.x), pixel(arrow.from.y), x1, y1, colour, 2);
-        if (!(len > 0)) continue;
+        drawLine(image, x0, y0, x1, y1, colour, 2);
         // The head: two strokes back from the tip, 25 degrees either side of the shaft.
         Vec2 u{d.x / len, d.y / len};
         float head = std::min(8.0f, 0.4f * len), c = std::cos(0.436f), s = std::sin(0.436f);
@@ -344,8 +371,8 @@ void drawExplainOverlay(Image& image, const ExplainOverlay& overlay,
         }
         // The name just past the tip, centred on the shaft's line.
         int w = textWidth(arrow.name, 1), h = textHeight(arrow.name, 1);
-        drawText(image, pixel(arrow.to.x + u.x * 8.0f) - w / 2,
-                 pixel(arrow.to.y + u.y * 8.0f) - h / 2, arrow.name, colour, 1);
+        drawLabel(image, pixel(arrow.to.x + u.x * 8.0f) - w / 2,
+                  pixel(arrow.to.y + u.y * 8.0f) - h / 2, arrow.name, colour);
     }
 }
 

@@ -69,8 +69,9 @@ struct ExplainOverlay {
 // to that size: the viewer draws it over its half-size images while dragging too).
 ExplainOverlay explainOverlay(const PixelExplanation& e, const Camera& camera, int width,
                               int height);
-// Draws overlay over image: each arrow a line with a head and its name at the tip, each
-// evaluated point a marker (joined to the pixel) with its weight.
+// Draws overlay over image: each arrow a line with a head and its name at the tip (one along
+// the line of sight, as V always is, a ring around the point), each evaluated point a marker
+// (joined to the pixel) with its weight.
 void drawExplainOverlay(Image& image, const ExplainOverlay& overlay,
                         const OverlayColours& colours = {});
 
