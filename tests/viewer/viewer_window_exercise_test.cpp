@@ -100,5 +100,22 @@ TEST(ViewerWindowExercise, AnExerciseShowsTheTargetTheDifferenceAndTheScore) {
     EXPECT_NE(revealed.find("\"hidden\":\"shininess=60\""), std::string::npos) << revealed;
 }
 
+TEST(ViewerWindowExercise, ABadExerciseOrMeshWithItStopsBeforeAnyWindow) {
+    ScratchDir dir("viewer_exercise_errors");
+    std::string bad = dir.write("bad.exercise.toml", "title = \"x\"\ntask = \"y\"\n");
+    // Without a display: reaching the window would exit with 7 instead.
+    CliRun missingKeys =
+        testing::runProgram({"/usr/bin/env", "-u", "DISPLAY", "-u", "WAYLAND_DISPLAY", "-u",
+                             "SDL_VIDEODRIVER", SHADELAB_CLI_PATH, "view", "--exercise", bad},
+                            dir.path());
+    EXPECT_EQ(missingKeys.exitCode, 3) << missingKeys.err;
+    EXPECT_NE(missingKeys.err.find("bad.exercise.toml"), std::string::npos) << missingKeys.err;
+    CliRun withMesh = testing::runCli({"view", "cube", "--exercise", bad}, dir.path());
+    EXPECT_EQ(withMesh.exitCode, 2) << withMesh.err;
+    EXPECT_NE(withMesh.err.find("--exercise"), std::string::npos) << withMesh.err;
+    CliRun noFile = testing::runCli({"view", "--exercise"}, dir.path());
+    EXPECT_EQ(noFile.exitCode, 2) << noFile.err;
+}
+
 }  // namespace
 }  // namespace shadelab
