@@ -6,7 +6,7 @@ include(GoogleTest)
 # robustness/ checks instead that `shadelab view` says the build has none.
 set(SHADELAB_TEST_SOURCES "")
 set(SHADELAB_TEST_LAYERS core mesh scene shading raster render image gallery viewer cli reference
-  robustness batch)
+  robustness batch web)
 list(APPEND SHADELAB_TEST_LAYERS explain)  # issue 23: every pixel explained
 foreach(layer ${SHADELAB_TEST_LAYERS})
   include(${layer}/sources.cmake)
@@ -23,6 +23,8 @@ target_link_libraries(shadelab_tests PRIVATE shadelab_batch shadelab_viewer shad
   shadelab_lib shadelab_gl_reference GTest::gtest GTest::gtest_main)
 # libjpeg decodes the JPEG output (image/image_file_test.cpp).
 target_link_libraries(shadelab_tests PRIVATE PkgConfig::JPEG)
+# The web session's test reads the parameter table's JSON back (web/web_session_test.cpp).
+target_link_libraries(shadelab_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(shadelab_tests PRIVATE
   SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -87,4 +89,13 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(cluster.test_slurm_batch PROPERTIES LABELS cluster TIMEOUT 120
     SKIP_REGULAR_EXPRESSION "[0-9]+ skipped" ENVIRONMENT
     "SHADELAB_CLI=$<TARGET_FILE:shadelab>;SHADELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
+
+# The web page's state (apps/web/page/state.js, tests/web/page_state.test.mjs): URL fragment,
+# render arguments and the panel's edits, under Debian's node. Needs no web build.
+find_program(SHADELAB_NODE node)
+if(SHADELAB_NODE)
+  add_test(NAME web.page_state COMMAND ${SHADELAB_NODE} --test
+    ${CMAKE_CURRENT_SOURCE_DIR}/web/page_state.test.mjs)
+  set_tests_properties(web.page_state PROPERTIES LABELS web TIMEOUT 60)
 endif()
