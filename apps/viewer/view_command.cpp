@@ -58,6 +58,8 @@ Exit codes
 
 namespace {
 
+constexpr int kExerciseMinHeight = 512;
+
 // Takes `--exercise FILE` (or `--exercise=FILE`) out of args: the one option of the viewer's
 // own, which replaces MESH and --scene by the exercise's start. Throws Error(Usage).
 std::optional<std::string> takeExerciseOption(std::vector<std::string>& args) {
@@ -90,6 +92,9 @@ int runViewCommand(const std::vector<std::string>& arguments) {
     std::vector<std::string> args = arguments;
     std::optional<std::string> exercisePath = takeExerciseOption(args);
     std::optional<ViewerExercise> exercise;
+    bool sizeGiven = false;
+    for (const std::string& arg : args)
+        sizeGiven |= arg == "--size" || arg.rfind("--size=", 0) == 0;
     if (exercisePath) {
         // A MESH comes first (a flag's value never does).
         bool mesh = !args.empty() && !args.front().empty() && args.front()[0] != '-';
@@ -116,6 +121,13 @@ int runViewCommand(const std::vector<std::string>& arguments) {
     for (const std::string& warning : meshWarnings(meshes))
         std::cerr << "warning: " << warning << "\n";
     ViewerState state(command.scene, std::move(meshes));
+    // The lecture's exercises are small images (the page shows two side by side): the window
+    // shows them at a whole multiple, at least kExerciseMinHeight tall, unless --size says.
+    // The target is rendered at the size shown, so the score is unchanged by it.
+    if (exercise && !sizeGiven && state.imageHeight() < kExerciseMinHeight) {
+        int factor = (kExerciseMinHeight + state.imageHeight() - 1) / state.imageHeight();
+        state.setImageSize(state.imageWidth() * factor, state.imageHeight() * factor);
+    }
     return runViewerWindow(state, script ? &*script : nullptr, exercise ? &*exercise : nullptr);
 }
 

@@ -145,5 +145,27 @@ TEST_F(ViewerExerciseTest, AnExerciseThatVariesTheCameraKeepsTheTargetsView) {
     EXPECT_EQ(exercise.target().pixels, renderArgs(target).pixels);
 }
 
+// Every exercise the site ships can be done in the viewer: the start is not the target, and the
+// solution (the start with the hidden values) scores exact against the viewer's target.
+TEST_F(ViewerExerciseTest, EveryShippedExerciseIsSolvableInTheViewer) {
+    std::vector<std::string> files =
+        exerciseFiles(std::string(SHADELAB_SOURCE_DIR) + "/scenes/exercises");
+    ASSERT_GE(files.size(), 1u);
+    Renderer renderer;
+    for (const std::string& path : files) {
+        ViewerExercise exercise(loadExerciseFile(path));
+        ViewerState start = stateOf(exercise.startArguments({"--size", "96x96"}));
+        exercise.update(start, renderer);
+        EXPECT_FALSE(exercise.score().exact) << path;
+        std::vector<std::string> solution = solutionArgs(exercise.exercise());
+        solution.insert(solution.end(), {"--size", "96x96"});
+        ViewerState solved = stateOf(solution);
+        // A new student (update follows one student's revisions).
+        ViewerExercise again(loadExerciseFile(path));
+        again.update(solved, renderer);
+        EXPECT_TRUE(again.score().exact) << path << " " << imageScoreJson(again.score());
+    }
+}
+
 }  // namespace
 }  // namespace shadelab

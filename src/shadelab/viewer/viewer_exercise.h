@@ -38,7 +38,8 @@ public:
     std::vector<std::string> startArguments(const std::vector<std::string>& extra) const;
 
     // Brings the target, the student's render and the score up to date with student (rendered
-    // with renderer when student or the target's view changed; nothing when neither did).
+    // with renderer when student's revision or the target's view changed; nothing when neither
+    // did). One exercise follows one student's state.
     void update(const ViewerState& student, Renderer& renderer);
     // As of the last update: the target, the student's render, their score and the difference
     // image (RGB, kDifferenceGain times |target - mine|; black where they agree).
