@@ -33,7 +33,7 @@ Mouse (on the image)
                          or close its window to hide it)
 Keys
   r reframe   w wireframe   f face normals   n vertex normals   l light markers
-  1 flat   2 Gouraud   3 Phong   Esc quit
+  1 flat   2 Gouraud   3 Phong   t (exercise) mine, target, difference   Esc quit
 Drop a mesh (.obj .ply .stl .off) or a scene (.toml) on the window to open it.
 While the mouse drags or a slider moves the image renders at half resolution.
 

@@ -159,6 +159,8 @@ void ViewerPanel::drawExerciseSection() {
         ImGui::RadioButton(std::string(name).c_str(), &show, static_cast<int>(value));
     }
     exercise_->show = static_cast<ExerciseShow>(show);
+    ImGui::SameLine();
+    ImGui::TextDisabled("(key t)");
     // The target and the difference side by side, as thumbnails of the image's aspect.
     const Image& target = exercise_->target();
     if (targetTexture_ && target.width > 0) {

@@ -219,6 +219,8 @@ private:
                     if (io.WantCaptureKeyboard) break;
                     if (event.key.keysym.sym == SDLK_ESCAPE) {
                         quit = true;
+                    } else if (exercise_ && event.key.keysym.sym == SDLK_t) {
+                        exercise_->showNext();
                     } else if (event.key.keysym.sym < 128) {
                         state_.key(static_cast<char>(event.key.keysym.sym));
                     }

@@ -110,7 +110,7 @@ TEST_F(ViewerExerciseTest, ScriptShowsRevealsAndSavesTheScore) {
     Renderer renderer;
     std::string before = file("before.json"), after = file("after.json");
     Script script = parseScript("save score " + before +
-                                    "\nexercise show difference\nset material shininess 60\n"
+                                    "\nkey t\nkey t\nset material shininess 60\n"
                                     "exercise reveal\nsave score " +
                                     after + "\n",
                                 "s.txt");

@@ -254,12 +254,14 @@ TEST(ViewerExplain, ScriptChecksExplainAndExerciseStepsWhenRead) {
     // Run without an exercise: the step says how to get one.
     ViewerState state = sphereState();
     Renderer renderer;
-    Script script = parseScript("exercise reveal\n", "s.txt");
-    try {
-        applyScriptStep(state, renderer, script.steps[0], "s.txt");
-        ADD_FAILURE() << "no error";
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("--exercise"), std::string::npos) << e.what();
+    Script script = parseScript("exercise reveal\nkey t\n", "s.txt");
+    for (const ScriptStep& step : script.steps) {
+        try {
+            applyScriptStep(state, renderer, step, "s.txt");
+            ADD_FAILURE() << "no error";
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find("--exercise"), std::string::npos) << e.what();
+        }
     }
 }
 

@@ -60,7 +60,7 @@ TEST(ViewerWindowExercise, AnExerciseShowsTheTargetTheDifferenceAndTheScore) {
                   "vary = [\"shininess\"]\nreveal = \"n = 60: a smaller, sharper highlight.\"\n");
     std::string script =
         dir.write("exercise.txt",
-                  "save score " + f("before.json") + "\nexercise show target\nscreenshot window " +
+                  "save score " + f("before.json") + "\nkey t\nscreenshot window " +
                       f("target.png") + "\nexercise show difference\nscreenshot window " +
                       f("difference.png") + "\nexercise show mine\nscreenshot image " +
                       f("mine.png") + "\nset material shininess 60\nsave score " + f("after.json") +

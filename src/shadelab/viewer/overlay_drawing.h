@@ -38,13 +38,14 @@ struct OverlayColours {
     Vec3 vertexNormal{0.2f, 0.6f, 1.0f};
     Vec3 light{1.0f, 0.2f, 0.8f};
     Vec3 selectedLight{1.0f, 1.0f, 1.0f};
-    // The explained pixel's arrows (by the first letter of their name) and the points where
-    // flat and Gouraud shading evaluated the model.
-    Vec3 arrowN{1.0f, 1.0f, 0.0f};
-    Vec3 arrowL{1.0f, 0.5f, 0.0f};
-    Vec3 arrowR{1.0f, 0.0f, 0.0f};
-    Vec3 arrowH{0.75f, 0.25f, 1.0f};
-    Vec3 arrowV{0.0f, 1.0f, 1.0f};
+    // The explained pixel's arrows (by the first letter of their name), in the page's colours
+    // (apps/web/page/explain.js), and the points where flat and Gouraud shading evaluated the
+    // model.
+    Vec3 arrowN{255 / 255.0f, 213 / 255.0f, 74 / 255.0f};
+    Vec3 arrowL{255 / 255.0f, 138 / 255.0f, 61 / 255.0f};
+    Vec3 arrowR{79 / 255.0f, 195 / 255.0f, 247 / 255.0f};
+    Vec3 arrowH{229 / 255.0f, 124 / 255.0f, 240 / 255.0f};
+    Vec3 arrowV{126 / 255.0f, 224 / 255.0f, 126 / 255.0f};
     Vec3 evaluatedPoint{1.0f, 1.0f, 1.0f};
 };
 

@@ -56,6 +56,9 @@ public:
     std::string statusJson() const;
 
     ExerciseShow show = ExerciseShow::Mine;
+    // The key t: mine, target, difference, mine again (flicking between two is how a difference
+    // is seen best).
+    void showNext() { show = static_cast<ExerciseShow>((static_cast<int>(show) + 1) % 3); }
     bool revealed = false;
     bool hintShown = false;
 

@@ -112,7 +112,7 @@ Light& lightAt(ViewerState& state, Words& words, int index) {
 }
 
 // The keys ViewerState::key knows.
-constexpr const char* kViewerKeys = "rwfnl123";
+constexpr const char* kViewerKeys = "rwfnl123t";  // t: with --exercise, the image shown
 constexpr NumberRule kLightIndexRule{0, 1e6};
 constexpr NumberRule kFramesRule{1, 100000};
 constexpr NumberRule kPixelRule{0, 1e6};
@@ -266,8 +266,15 @@ WindowRequest interpret(ViewerState* state, Renderer* renderer, const ScriptStep
     } else if (verb == "key") {
         std::string key = words.word("the key");
         if (key.size() != 1 || std::string_view(kViewerKeys).find(key[0]) == std::string_view::npos)
-            words.fail(words.command() + ": not a viewer key (r, w, f, n, l, 1, 2, 3)");
-        if (state && input == InputDelivery::ToState) state->key(key[0]);
+            words.fail(words.command() + ": not a viewer key (r, w, f, n, l, 1, 2, 3, t)");
+        if (key[0] == 't' && state && !exercise)
+            words.fail(words.command() + ": no exercise (shadelab view --exercise FILE)");
+        if (state && input == InputDelivery::ToState) {
+            if (key[0] == 't')
+                exercise->showNext();
+            else
+                state->key(key[0]);
+        }
         request.kind =
             input == InputDelivery::ToWindow ? WindowRequest::Kind::Key : WindowRequest::Kind::None;
         request.key = key[0];

@@ -12,7 +12,8 @@
 //   drag light N by DX,DY                 mouse drags in pixels: in the window they become SDL
 //   orbit by DX,DY      pan by DX,DY      mouse events (the real input path), else they go to
 //   zoom by STEPS                         ViewerState's pointer functions; zoom is the wheel
-//   key K                                 r reframe, w f n l overlays, 1 2 3 shading
+//   key K                                 r reframe, w f n l overlays, 1 2 3 shading,
+//                                         t (with --exercise) the image shown
 //   toggle wireframe|face-normals|vertex-normals|light-markers
 //   open FILE                             a mesh or a scene (in the window: dropped on it); a
 //                                         failure is reported, not fatal
