@@ -72,5 +72,18 @@ STEPS
   xvfb-run -a -s "-screen 0 1920x1080x24" $bin view "$bunny" --size 900x680 \
     --color 0.85,0.8,0.7 --light "$light" --light "$fill" --ks 0.4 --shininess 24 \
     --script "$script"
+  # Issue 23: a pixel explained in the viewer (docs/viewer.md), Gouraud so that the vertices
+  # where the model was evaluated are marked.
+  cat >"$script" <<STEPS
+set light 0 position 0.9 0.9 1.3
+set light 1 position -1.1 0.1 0.9
+set shading gouraud
+explain 480 330
+wait frames 3
+screenshot window $out/viewer_explain.png
+STEPS
+  xvfb-run -a -s "-screen 0 1920x1080x24" $bin view "$bunny" --size 900x680 \
+    --color 0.85,0.8,0.7 --light "$light" --light "$fill" --ks 0.4 --shininess 24 \
+    --script "$script"
 fi
 echo "wrote $out"
