@@ -6,9 +6,7 @@ include(GoogleTest)
 # robustness/ checks instead that `shadelab view` says the build has none.
 set(SHADELAB_TEST_SOURCES "")
 set(SHADELAB_TEST_LAYERS core mesh scene shading raster render image gallery viewer cli reference
-  robustness batch)
-list(APPEND SHADELAB_TEST_LAYERS explain)  # issue 23: every pixel explained
-list(APPEND SHADELAB_TEST_LAYERS web)  # issue 23: the web module's session (apps/web/module/)
+  robustness batch explain web)
 foreach(layer ${SHADELAB_TEST_LAYERS})
   include(${layer}/sources.cmake)
 endforeach()
