@@ -25,9 +25,13 @@ else()
   set(SHADELAB_WEB_NAME shadelab)
 endif()
 
+# Other parts of the interface beside bindings.cpp, each its own NAME_bindings.cpp (the
+# lecture's exercises: lecture_bindings.cpp).
+file(GLOB SHADELAB_WEB_MORE_BINDINGS CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/module/*_bindings.cpp)
 # The viewer's orbit camera has no window code; the session moves the page's camera with it.
 add_executable(shadelab_web module/web_session.cpp module/bindings.cpp
-  ${PROJECT_SOURCE_DIR}/src/shadelab/viewer/orbit_camera.cpp)
+  ${SHADELAB_WEB_MORE_BINDINGS} ${PROJECT_SOURCE_DIR}/src/shadelab/viewer/orbit_camera.cpp)
 # In the build folder's top (build/wasm/shadelab.js), where scripts/build_web.sh takes it from.
 set_target_properties(shadelab_web PROPERTIES OUTPUT_NAME ${SHADELAB_WEB_NAME} SUFFIX ".js"
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

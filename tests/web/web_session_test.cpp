@@ -182,6 +182,37 @@ TEST_F(WebSessionTest, ErrorsAreTheClisMessages) {
     EXPECT_EQ(session.render({"sphere", "--size", "8x8"}).width, 8);
 }
 
+TEST_F(WebSessionTest, TheExplanationIsTheClisAndNamesTheRenderedPixel) {
+    WebSession session;
+    for (const char* shading : {"flat", "gouraud", "phong"}) {
+        Args args = {"sphere:10:20", "--size",
+                     "40x30",        "--shading",
+                     shading,        "--srgb",
+                     "--light",      "type=spot position=0,2,2 direction=0,-1,-1 cutoff=40"};
+        const int x = 21, y = 14;
+        std::string json = session.explainJson(args, x, y);
+        nlohmann::json e = nlohmann::json::parse(json);
+        EXPECT_EQ(e["hit"], true) << json;
+        const WebFrame& frame = session.render(args);
+        const std::size_t at = (static_cast<std::size_t>(y) * frame.width + x) * 4;
+        for (int c = 0; c < 4; ++c) EXPECT_EQ(e["pixel"][c], frame.rgba[at + c]) << shading;
+        std::string command = quote(SHADELAB_CLI_PATH) + " explain";
+        for (const std::string& arg : args) command += " " + quote(arg);
+        command += " --pixel 21,14 --json > " + quote(path("cli.json"));
+        ASSERT_EQ(std::system(command.c_str()), 0) << command;
+        std::ifstream in(path("cli.json"));
+        std::stringstream cli;
+        cli << in.rdbuf();
+        EXPECT_EQ(nlohmann::json::parse(cli.str()), e) << shading;
+    }
+    try {
+        session.explainJson({"sphere", "--size", "8x8"}, 8, 0);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("outside"), std::string::npos) << e.what();
+    }
+}
+
 TEST_F(WebSessionTest, SceneTextReadsBackToTheSameImage) {
     WebSession session;
     Args args = {

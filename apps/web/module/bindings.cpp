@@ -64,6 +64,11 @@ public:
         });
     }
 
+    // The explanation of pixel (x, y) as JSON text (the page parses it).
+    std::string explain(const val& args, int x, int y) {
+        return translated([&] { return session_.explainJson(argsOf(args), x, y); });
+    }
+
     std::string sceneText(const val& args) {
         return translated([&] { return session_.sceneText(argsOf(args)); });
     }
@@ -86,6 +91,7 @@ EMSCRIPTEN_BINDINGS(shadelab) {
     emscripten::class_<JsSession>("Session")
         .constructor<>()
         .function("render", &JsSession::render)
+        .function("explain", &JsSession::explain)
         .function("sceneText", &JsSession::sceneText)
         .function("moveCamera", &JsSession::moveCamera);
     emscripten::function("parameterTable", &shadelab::WebSession::parameterTableJson);

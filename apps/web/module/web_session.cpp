@@ -8,6 +8,7 @@
 
 #include "shadelab/core/error.h"
 #include "shadelab/core/text_parse.h"
+#include "shadelab/explain/pixel_explain.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/scene/framing.h"
 #include "shadelab/scene/parameter_table.h"
@@ -213,6 +214,12 @@ const WebFrame& WebSession::render(const std::vector<std::string>& args) {
     frame_.ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return frame_;
+}
+
+std::string WebSession::explainJson(const std::vector<std::string>& args, int x, int y) {
+    RenderCommand command = parse(args);
+    MeshList meshes = meshesOf(command.scene);
+    return explanationJson(explainPixel(command.scene, *meshes, x, y));
 }
 
 std::string WebSession::sceneText(const std::vector<std::string>& args) {

@@ -39,6 +39,10 @@ public:
     // that write files (-o, the data images --depth, --normal, --object-id) are refused.
     const WebFrame& render(const std::vector<std::string>& args);
 
+    // The explanation of pixel (x, y) of the image render(args) makes (explain/pixel_explain.h)
+    // as the JSON of `shadelab explain args --pixel X,Y --json`.
+    std::string explainJson(const std::vector<std::string>& args, int x, int y);
+
     // The scene file (scene_file.h) that `shadelab render --scene` reads back to the scene of
     // args. Paths are written as given (relative to the working directory, the module's /files).
     std::string sceneText(const std::vector<std::string>& args);
