@@ -279,7 +279,14 @@ function compare(name, Module, expected) {
     }
   });
   explained.forEach(([args, x, y], i) => {
-    const got = session.explain(args, x, y);
+    let got;
+    try {
+      got = session.explain(args, x, y);
+    } catch (e) {
+      console.error(`${name}: FAIL: explain [${args.join(' ')}] ${x},${y}: ${e.message}`);
+      ++mismatches;
+      return;
+    }
     if (JSON.stringify(JSON.parse(got)) !== JSON.stringify(JSON.parse(expectedExplanations[i]))) {
       console.error(`${name}: FAIL: explain [${args.join(' ')}] ${x},${y}:\n${got}\nnative:\n${expectedExplanations[i]}`);
       ++mismatches;
