@@ -58,6 +58,16 @@ if(SHADELAB_SANITIZE)
   add_link_options(-fsanitize=${SHADELAB_SANITIZE})
 endif()
 
+# The core library's layers, the pipeline from mesh to image (each lists its sources in
+# src/shadelab/<layer>/sources.cmake); the native build adds image/ below.
+set(SHADELAB_LIBRARY_LAYERS core mesh scene shading raster render)
+
+# The WebAssembly build (Emscripten) is the core library alone, for the web page: cmake/web.cmake.
+if(EMSCRIPTEN)
+  include(cmake/web.cmake)
+  return()
+endif()
+
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -71,7 +81,7 @@ pkg_check_modules(JPEG REQUIRED IMPORTED_TARGET libjpeg)
 # pipeline and a change to one layer touches one list. The core library is the pipeline from
 # mesh to image; it has no window or figure code.
 set(SHADELAB_SOURCES "")
-foreach(layer core mesh scene shading raster render image)
+foreach(layer ${SHADELAB_LIBRARY_LAYERS} image)
   include(src/shadelab/${layer}/sources.cmake)
 endforeach()
 
