@@ -100,3 +100,16 @@ if(SHADELAB_NODE)
     ${CMAKE_CURRENT_SOURCE_DIR}/web/page_state.test.mjs)
   set_tests_properties(web.page_state PROPERTIES LABELS web TIMEOUT 60)
 endif()
+
+# issue 23: the WebAssembly modules of the site in build/web (./scripts/build_web.sh) against
+# this build's `shadelab render`, byte for byte, in node (tests/web/node_identity.test.mjs).
+# Without the site, or without node, the test fails and says so rather than passing.
+find_program(SHADELAB_NODE node)
+if(NOT SHADELAB_NODE)
+  message(WARNING "node not found (Debian package nodejs): web.node_identity will fail")
+  set(SHADELAB_NODE node)
+endif()
+add_test(NAME web.node_identity
+  COMMAND ${SHADELAB_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/node_identity.test.mjs)
+set_tests_properties(web.node_identity PROPERTIES LABELS web TIMEOUT 120 ENVIRONMENT
+  "SHADELAB_CLI=$<TARGET_FILE:shadelab>;SHADELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};SHADELAB_WEB_DIR=${PROJECT_SOURCE_DIR}/build/web")
