@@ -57,6 +57,10 @@ endif()
 add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
 set_tests_properties(format PROPERTIES ENVIRONMENT "CLANG_FORMAT=${SHADELAB_CLANG_FORMAT}")
 
+# clang++ compiles the compiler- and instruction-set-specific sources (kernels, core wrappers) of
+# the layers the fuzz build (clang too) leaves out; no objects, so CI pays seconds, not a build.
+add_test(NAME clang_syntax COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_clang.sh)
+
 # The Python package's tests (tests/python/, pytest from Debian's python3-pytest), one CTest test
 # per file so that ctest -j runs them side by side. They import the package from the build tree
 # and run the CLI built beside it, to compare the two front ends byte for byte.
