@@ -6,6 +6,11 @@ option(SHADELAB_WEB_THREADS "WebAssembly build with threads (-pthread; the page 
 
 # The vector kernels are the SSE2 sources: Emscripten's SSE2 headers turn them into SIMD128.
 add_compile_options(-msimd128 -msse2)
+# The library reports errors as exceptions (shadelab::Error), which the page shows. Emscripten's
+# default leaves them uncaught (the program aborts) and its JavaScript-based catching slows
+# every call that may throw; WebAssembly's own exception handling costs nothing until a throw.
+add_compile_options(-fwasm-exceptions)
+add_link_options(-fwasm-exceptions)
 if(SHADELAB_WEB_THREADS)
   add_compile_options(-pthread)
   add_link_options(-pthread)
