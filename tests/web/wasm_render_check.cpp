@@ -6,7 +6,9 @@
 //   wasm_render_check [--frames N] [--ppm PREFIX] -- OPTIONS... [-- OPTIONS...]
 //
 // --ppm PREFIX also writes job i's image as PREFIXi.ppm (binary PPM, as `shadelab render`).
-// One line of JSON per job: {"job":i,"width":W,"height":H,"fnv1a":"...","median_ms":T}.
+// One line of JSON per job: {"job":i,"width":W,"height":H,"fnv1a":"...","median_ms":T,
+// "stages_ms":[vertex, set-up, raster, resolve]} (the medians of the renderer's stage times). The
+// file builds natively too (bench/web/node_bench.py speed --stages), to compare stage by stage.
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -23,6 +25,13 @@
 #include "shadelab/scene/render_arguments.h"
 
 namespace {
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
 
 std::uint64_t fnv1a(const std::uint8_t* bytes, std::size_t count) {
     std::uint64_t hash = 14695981039346656037ull;
@@ -71,25 +80,24 @@ int main(int argc, char** argv) {
                 shadelab::loadSceneMeshes(command.scene);
             shadelab::Image image;
             renderer.render(command.scene, meshes, image);
-            std::vector<double> ms;
+            std::vector<double> ms, stage[4];
             for (int f = 0; f < frames; ++f) {
+                shadelab::RenderStats stats;
                 const auto start = Clock::now();
-                renderer.render(command.scene, meshes, image);
+                renderer.render(command.scene, meshes, image, &stats);
                 ms.push_back(
                     std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+                const double stages[4] = {stats.vertexMs, stats.setupMs, stats.rasterMs,
+                                          stats.resolveMs};
+                for (int k = 0; k < 4; ++k) stage[k].push_back(stages[k]);
             }
-            std::sort(ms.begin(), ms.end());
-            const double median = ms.empty() ? 0.0
-                                  : ms.size() % 2
-                                      ? ms[ms.size() / 2]
-                                      : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
             if (!ppmPrefix.empty()) writePpm(ppmPrefix + std::to_string(j) + ".ppm", image);
             std::printf(
                 "{\"job\":%zu,\"width\":%d,\"height\":%d,\"fnv1a\":\"%016llx\","
-                "\"median_ms\":%.3f}\n",
+                "\"median_ms\":%.3f,\"stages_ms\":[%.3f,%.3f,%.3f,%.3f]}\n",
                 j, image.width, image.height,
                 static_cast<unsigned long long>(fnv1a(image.pixels.data(), image.pixels.size())),
-                median);
+                median(ms), median(stage[0]), median(stage[1]), median(stage[2]), median(stage[3]));
         }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
