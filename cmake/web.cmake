@@ -6,6 +6,12 @@ option(SHADELAB_WEB_THREADS "WebAssembly build with threads (-pthread; the page 
 
 # The vector kernels are the SSE2 sources: Emscripten's SSE2 headers turn them into SIMD128.
 add_compile_options(-msimd128 -msse2)
+# The library reports errors as exceptions (shadelab::Error), which the page shows; Emscripten's
+# default leaves them uncaught (the program aborts). apps/web/CMakeLists.txt compiles the
+# library and everything linking it with the exception handling each module can use:
+# WebAssembly's own single-threaded, which costs nothing until a throw, and Emscripten's
+# JavaScript-based one with -pthread, where Emscripten 3.1.6's WebAssembly exceptions are never
+# caught.
 if(SHADELAB_WEB_THREADS)
   add_compile_options(-pthread)
   add_link_options(-pthread)
