@@ -86,4 +86,6 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(cluster.test_slurm_batch PROPERTIES LABELS cluster TIMEOUT 120
     SKIP_REGULAR_EXPRESSION "[0-9]+ skipped" ENVIRONMENT
     "SHADELAB_CLI=$<TARGET_FILE:shadelab>;SHADELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # The web site's server and the page in a browser (web/site_tests.cmake).
+  include(web/site_tests.cmake)
 endif()
