@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # One command from a fresh Debian 12 machine to a rendered demo image:
-# installs the Debian packages Shadelab needs, builds it (release preset) and renders demo.png.
+# installs the Debian packages Shadelab needs, builds it (release preset), renders demo.png and
+# builds the web site (build/web/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -29,12 +30,18 @@ packages=(
   # tests run batches on a real Dask cluster (python3-distributed) and a single-node Slurm
   # (slurm-wlm, with munge for its authentication), both started by the tests themselves.
   nlohmann-json3-dev python3-distributed slurm-wlm munge
+  # The web build (scripts/build_web.sh): Emscripten compiles the library to WebAssembly and runs
+  # on Node.js; the browser test drives Debian's Chromium with puppeteer-core (from npm, below).
+  emscripten chromium nodejs
 )
 
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# npm: Debian's package, unless the nodejs installed already brings its own npm (a Node.js
+# packaged upstream, which conflicts with Debian's npm).
+command -v npm >/dev/null || missing+=(npm)
 if [ ${#missing[@]} -gt 0 ]; then
   echo "Installing: ${missing[*]}"
   sudo=""
@@ -61,4 +68,16 @@ echo "Installed the Python package shadelab into $(pwd)/.venv (run .venv/bin/pyt
 if [ "${1:-}" != "--no-demo" ]; then
   ./build/release/shadelab render -o demo.png
   echo "Rendered the demo scene to $(pwd)/demo.png"
+fi
+
+# The web build's JavaScript tools, pinned by apps/web/package-lock.json: puppeteer-core drives
+# the Chromium installed above, so no install script runs and no browser is downloaded.
+if [ ! -f apps/web/node_modules/.package-lock.json ] ||
+   [ apps/web/package-lock.json -nt apps/web/node_modules/.package-lock.json ] ||
+   [ apps/web/package.json -nt apps/web/node_modules/.package-lock.json ]; then
+  (cd apps/web && npm ci --ignore-scripts --no-audit --no-fund --loglevel=error)
+fi
+# The web site into build/web/ (its tests, web.*, read it there).
+if [ -x scripts/build_web.sh ]; then
+  ./scripts/build_web.sh
 fi
