@@ -37,6 +37,9 @@ export TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}"
 # inside Mesa (a memcpy in swrast_dri.so under renderWithOpenGL), now and then. Our code on that
 # path is the renderer, which the other tests cover under TSan. Under ASan they run, apart.
 not_mesa='MesaReference'
+# The web site's tests (label web) check JavaScript and WebAssembly in Node and Chromium against
+# the CLI, none of which the sanitizers instrument; the release suite runs them.
+not_web='^web$'
 
 build() {
   cmake --preset "$1" -DSHADELAB_BUILD_BENCH=OFF >/dev/null
@@ -47,9 +50,9 @@ for step in "${steps[@]}"; do
   case $step in
     asan)
       timed "asan: build" build asan
-      timed "asan: whole test suite but the Mesa reference" \
+      timed "asan: whole test suite but the Mesa reference and the web site" \
         ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900 \
-        -E "$not_mesa"
+        -E "$not_mesa" -LE "$not_web"
       # LeakSanitizer's tracer now and then crashes stopping llvmpipe's threads, which are
       # still running at exit ("Tracer caught signal 11"): the Mesa tests run without it.
       ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" timed "asan: the Mesa reference tests" \
