@@ -84,11 +84,11 @@ target_link_libraries(shadelab_lib PUBLIC PNG::PNG Threads::Threads PkgConfig::T
 target_link_libraries(shadelab_lib PRIVATE PkgConfig::ISAL PkgConfig::JPEG)
 # The Python extension is a shared object that links the library in. Without semantic
 # interposition the compiler may still inline and specialise the library's own functions across
-# calls, as in the non-PIC build, so the CLI built from the same objects loses nothing.
-if(SHADELAB_PYTHON)
-  set_target_properties(shadelab_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_compile_options(shadelab_lib PRIVATE -fno-semantic-interposition)
-endif()
+# calls, as in the non-PIC build, so the CLI built from the same objects loses nothing. The
+# library is compiled so in every build, with or without the Python module, so that its objects
+# are the same (CI's noviewer build takes them from the compiler cache the release build filled).
+set_target_properties(shadelab_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(shadelab_lib PRIVATE -fno-semantic-interposition)
 
 # Applications of the library, each a library of its own on top of shadelab_lib: the lecture's
 # figures (`shadelab gallery`, and the overlays `shadelab render` draws), and the viewer's state,
@@ -106,9 +106,7 @@ add_library(shadelab_batch STATIC ${SHADELAB_BATCH_SOURCES})
 target_compile_options(shadelab_batch PRIVATE ${SHADELAB_WARNINGS})
 target_link_libraries(shadelab_batch PUBLIC shadelab_gallery shadelab_lib)
 target_link_libraries(shadelab_batch PRIVATE nlohmann_json::nlohmann_json)
-if(SHADELAB_PYTHON)
-  set_target_properties(shadelab_gallery shadelab_batch PROPERTIES POSITION_INDEPENDENT_CODE ON)
-endif()
+set_target_properties(shadelab_gallery shadelab_batch PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The viewer's state, script and render thread need no window library, so they are built (and
 # tested) without the viewer's window too.

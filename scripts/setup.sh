@@ -33,6 +33,9 @@ packages=(
   # The web build (scripts/build_web.sh): Emscripten compiles the library to WebAssembly and runs
   # on Node.js; the browser test drives Debian's Chromium with puppeteer-core (from npm, below).
   emscripten chromium nodejs
+  # A compiler cache: CI's build without the viewer reuses the objects of the release build
+  # (.ci/run), and scripts/build_web.sh's WebAssembly builds use it when it is there.
+  ccache
 )
 
 missing=()

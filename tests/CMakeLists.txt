@@ -11,7 +11,7 @@ foreach(layer ${SHADELAB_TEST_LAYERS})
   include(${layer}/sources.cmake)
 endforeach()
 
-add_executable(shadelab_tests ${SHADELAB_TEST_SOURCES})
+add_executable(shadelab_tests ${SHADELAB_TEST_SOURCES} support/cli_path.cpp)
 target_compile_options(shadelab_tests PRIVATE ${SHADELAB_WARNINGS})
 # apps/ too: the CLI's help text (apps/cli/render_options.cpp) is compiled into the tests.
 target_include_directories(shadelab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
@@ -24,8 +24,14 @@ target_link_libraries(shadelab_tests PRIVATE shadelab_batch shadelab_viewer shad
 target_link_libraries(shadelab_tests PRIVATE PkgConfig::JPEG)
 target_compile_definitions(shadelab_tests PRIVATE
   SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  SHADELAB_CLI_PATH="$<TARGET_FILE:shadelab>")
+  SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# What depends on the build folder is compiled into one object each (the CLI's path here, the
+# viewer test's xvfb-run below), so that the other test objects are the same in every build
+# folder: CI's noviewer build then takes them from the compiler cache the release build filled.
+target_compile_options(shadelab_tests PRIVATE
+  -include ${CMAKE_CURRENT_SOURCE_DIR}/support/cli_path.h)
+set_source_files_properties(support/cli_path.cpp PROPERTIES COMPILE_DEFINITIONS
+  SHADELAB_CLI_EXECUTABLE="$<TARGET_FILE:shadelab>")
 add_dependencies(shadelab_tests shadelab)
 
 # The viewer's end-to-end test starts the real window on a virtual X server (Debian's xvfb, which
@@ -37,7 +43,8 @@ if(SHADELAB_VIEWER)
       "xvfb-run not found (Debian package xvfb): the viewer's end-to-end test will fail")
     set(SHADELAB_XVFB_RUN "")
   endif()
-  target_compile_definitions(shadelab_tests PRIVATE SHADELAB_XVFB_RUN="${SHADELAB_XVFB_RUN}")
+  set_source_files_properties(viewer/viewer_window_test.cpp PROPERTIES COMPILE_DEFINITIONS
+    SHADELAB_XVFB_RUN="${SHADELAB_XVFB_RUN}")
 endif()
 
 gtest_discover_tests(shadelab_tests DISCOVERY_TIMEOUT 60
