@@ -73,4 +73,10 @@ STEPS
     --color 0.85,0.8,0.7 --light "$light" --light "$fill" --ks 0.4 --shininess 24 \
     --script "$script"
 fi
+# The web page (README, "In the browser"): the browser test's screenshot of the page with a
+# pixel explained, taken in headless Chromium from build/web (scripts/build_web.sh).
+if [ -f build/web/index.html ]; then
+  SHADELAB_CLI=$bin node --test-name-pattern=screenshot tests/web/browser.test.mjs
+  cp build/web-test/page.png "$out/web_page.png"
+fi
 echo "wrote $out"
