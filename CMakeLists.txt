@@ -18,6 +18,15 @@ option(SHADELAB_PYTHON "Build the Python package (python/; needs pybind11-dev an
 # bench/floor.sh's measuring build only: the tile kernels return at once, so a frame does all
 # its work but the pixels' (coverage, depth test, shading) and its images are background only.
 option(SHADELAB_FLOOR_NO_PIXEL_WORK "Measuring build: skip the tiled pipeline's pixel work" OFF)
+# ccache (setup.sh installs it) makes a rebuild, and a second build folder of one checkout (the
+# build without the viewer), take unchanged objects from the cache. CCACHE_BASEDIR makes its keys
+# the same whichever build folder compiles. A launcher given by the caller wins.
+option(SHADELAB_CCACHE "Compile through ccache when it is installed" ON)
+find_program(SHADELAB_CCACHE_PROGRAM ccache)
+if(SHADELAB_CCACHE AND SHADELAB_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+    ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${SHADELAB_CCACHE_PROGRAM})
+endif()
 
 set(SHADELAB_WARNINGS -Wall -Wextra -Wshadow -Wdouble-promotion)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

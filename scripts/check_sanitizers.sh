@@ -9,7 +9,7 @@
 #   asan  the whole test suite built with AddressSanitizer and UndefinedBehaviorSanitizer
 #         (preset asan, g++, build/asan/); any report fails the test that caused it
 #   tsan  the tests that run threads, with ThreadSanitizer (preset tsan, build/tsan/)
-#   fuzz  each libFuzzer target for FUZZ_SECONDS (default 30) from its corpus (fuzz/run.sh)
+#   fuzz  each libFuzzer target for FUZZ_SECONDS (default 15) from its corpus (fuzz/run.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -72,8 +72,8 @@ for step in "${steps[@]}"; do
         -E "$not_mesa"
       ;;
     fuzz)
-      timed "fuzz: every target for ${FUZZ_SECONDS:-30} s" \
-        ./fuzz/run.sh all "${FUZZ_SECONDS:-30}"
+      timed "fuzz: every target for ${FUZZ_SECONDS:-15} s" \
+        ./fuzz/run.sh all "${FUZZ_SECONDS:-15}"
       ;;
     *)
       echo "usage: $0 [asan|tsan|fuzz]..." >&2

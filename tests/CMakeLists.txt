@@ -45,7 +45,9 @@ if(SHADELAB_VIEWER)
       "xvfb-run not found (Debian package xvfb): the viewer's end-to-end test will fail")
     set(SHADELAB_XVFB_RUN "")
   endif()
-  set_source_files_properties(viewer/viewer_window_test.cpp PROPERTIES COMPILE_DEFINITIONS
+  # Only the window tests see the path, so the other test objects stay the same in every build.
+  set_source_files_properties(viewer/viewer_window_test.cpp viewer/viewer_window_explain_test.cpp
+    viewer/viewer_window_exercise_test.cpp PROPERTIES COMPILE_DEFINITIONS
     SHADELAB_XVFB_RUN="${SHADELAB_XVFB_RUN}")
 endif()
 
