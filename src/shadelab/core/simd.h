@@ -17,6 +17,15 @@
 // note that their ABI depends on -mavx does not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
+// The x86 intrinsics of every instruction set are declared on x86 (by GCC's and clang's headers,
+// whatever the -m flags), so the kernel bodies' AVX-512 branches compile in every kernel file
+// there; Emscripten's headers have none of AVX-512, and its build leaves those branches out.
+#if defined(__x86_64__) || defined(__i386__)
+#define SHADELAB_X86_INTRINSICS 1
+#else
+#define SHADELAB_X86_INTRINSICS 0
+#endif
+
 namespace shadelab::simd {
 
 typedef float Float4 __attribute__((vector_size(16)));

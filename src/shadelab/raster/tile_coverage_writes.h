@@ -166,7 +166,7 @@ struct VaryingsWrite {
         auto packed = [&](auto v) {
             if constexpr (N <= 8) {
                 return simd::permuteLanes(v, pack);
-#if defined(__AVX512F__)
+#if SHADELAB_X86_INTRINSICS
             } else if constexpr (std::is_same_v<decltype(v), FloatN>) {
                 return reinterpret_cast<FloatN>(
                     _mm512_maskz_compress_ps(static_cast<__mmask16>(passBits), v));

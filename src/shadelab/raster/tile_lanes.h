@@ -72,7 +72,7 @@ struct RowAccess {
     void store(float* p, FloatN v) const { __builtin_memcpy(p, &v, sizeof v); }
     // Stores the lanes whose bit is set in passBits, with sixteen lanes only (a masked store).
     void storePassed(float* p, FloatN v, int passBits) const {
-#if defined(__AVX512F__)
+#if SHADELAB_X86_INTRINSICS
         if constexpr (N == 16)
             _mm512_mask_storeu_ps(p, static_cast<__mmask16>(passBits), reinterpret_cast<__m512>(v));
 #else
@@ -117,7 +117,7 @@ struct StampAccess {
     // with a masked store, where store() and a blend with load() take four loads, a blend, and
     // shuffles both ways.
     void storePassed(float* p, FloatN v, int passBits) const {
-#if defined(__AVX512F__)
+#if SHADELAB_X86_INTRINSICS
         if constexpr (N == 16) {
             [&]<int... R>(std::integer_sequence<int, R...>) {
                 (_mm_mask_storeu_ps(p + R * stride,
@@ -176,7 +176,7 @@ inline EdgeSetup32 edgeSetup32(const TriangleSetup& t, int x, int y) {
 // register).
 template <int N, int K>
 inline typename simd::Lanes<N>::Int laneOf(simd::Int4 v) {
-#if defined(__AVX512F__)
+#if SHADELAB_X86_INTRINSICS
     if constexpr (N == 16)
         // (GCC builds the sixteen-lane shuffle through the stack: a store and a load that stall.)
         return reinterpret_cast<typename simd::Lanes<N>::Int>(_mm512_maskz_broadcastd_epi32(
@@ -205,7 +205,7 @@ inline int laneBits(typename simd::Lanes<N>::Int mask) {
     return wasm_i32x4_bitmask(reinterpret_cast<v128_t>(mask));
 #else
     using FloatN = typename simd::Lanes<N>::Float;
-#if defined(__AVX512F__)
+#if SHADELAB_X86_INTRINSICS
     if constexpr (N == 16)
         return static_cast<int>(_mm512_movepi32_mask(reinterpret_cast<__m512i>(mask)));
     else

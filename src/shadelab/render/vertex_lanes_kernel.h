@@ -83,7 +83,7 @@ inline void storeSixPerVertex(const F (&c)[6], int h, float* out) {
     }
 }
 
-#if defined(__AVX512F__)
+#if SHADELAB_X86_INTRINSICS
 // AVX-512 only, below: sixteen vertices' values read and stored vertex by vertex with two-source
 // permutes (element inserts and four-lane transposes need several times as many instructions
 // with sixteen lanes). A permute's indices number the second source's lanes from 16.
@@ -148,7 +148,7 @@ inline void storeSixPerVertex16(const simd::Float16 (&c)[6], float* out) {
         for (int k = 0; k < 3; ++k) _mm512_storeu_ps(out + 48 * h + 16 * k, vertices[k]);
     }
 }
-#endif  // __AVX512F__
+#endif  // SHADELAB_X86_INTRINSICS
 
 // Component c of N consecutive vectors, as one vector (built from its elements, which the compiler
 // turns into loads and inserts).
@@ -176,7 +176,7 @@ struct ThreeWaySplit {
 // instructions.
 template <int N, class F>
 inline void componentsOf(const Vec3* v, F (&out)[3]) {
-#if defined(__AVX512F__)
+#if SHADELAB_X86_INTRINSICS
     if constexpr (N == 16) {
         static constexpr ThreeWaySplit kIndex{};
         const float* f = &v[0].x;
@@ -252,7 +252,7 @@ inline std::size_t vertexLanes(const VertexLanesJob& job, std::size_t first, std
             const Vec3Lanes<F> u = normalizeOrZeroLanes(Vec3Lanes<F>{n[0], n[1], n[2]});
             unit[0] = u.x, unit[1] = u.y, unit[2] = u.z;
         }
-#if defined(__AVX512F__)
+#if SHADELAB_X86_INTRINSICS
         if constexpr (N == 16) {
             auto ps = [](auto v) { return reinterpret_cast<__m512>(v); };
             simd::Int16 fx, fy;
@@ -366,7 +366,7 @@ inline void gouraudLanes(const GouraudLanesJob& job, std::size_t first, std::siz
             const F channels[6] = {front[g].x, front[g].y, front[g].z, b.x, b.y, b.z};
             if (count == static_cast<int>(kStep)) {
                 float* out = job.varyings + (i + static_cast<std::size_t>(g * N)) * 6;
-#if defined(__AVX512F__)
+#if SHADELAB_X86_INTRINSICS
                 if constexpr (N == 16) {
                     storeSixPerVertex16(channels, out);
                 } else
