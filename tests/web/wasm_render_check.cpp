@@ -8,7 +8,7 @@
 // --ppm PREFIX also writes job i's image as PREFIXi.ppm (binary PPM, as `shadelab render`).
 // One line of JSON per job: {"job":i,"width":W,"height":H,"fnv1a":"...","median_ms":T,
 // "stages_ms":[vertex, set-up, raster, resolve]} (the medians of the renderer's stage times). The
-// file builds natively too (bench/web/node_bench.py speed --stages), to compare stage by stage.
+// file builds natively too (docs/web/port.md), to compare them stage by stage.
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
