@@ -101,7 +101,8 @@ Image errorScale(int height) {
         float value = kErrorScaleDeg * static_cast<float>(i) / 4.0f;
         int y = bottom - (bottom - top) * i / 4;
         drawLine(image, barX + barWidth, y, barX + barWidth + 3, y, {0.08f, 0.08f, 0.1f});
-        drawText(image, barX + barWidth + 6, y - kGlyphHeight, num(value), {0.08f, 0.08f, 0.1f}, 2);
+        drawText(image, barX + barWidth + 6, y - kGlyphHeight, num(static_cast<double>(value)),
+                 {0.08f, 0.08f, 0.1f}, 2);
     }
     return image;
 }

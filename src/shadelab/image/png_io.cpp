@@ -234,12 +234,14 @@ EncodedPng encodePng(const PngRaster& image, const std::string& path, int thread
         std::memcpy(p + 8, rest, sizeof rest);
     });
     // tEXt (PNG specification, 11.3.4.3): a Latin-1 keyword, a zero byte, the text.
+    // (The bindings captured by name: clang 14 does not capture structured bindings.)
     for (const auto& [keyword, text] : image.text)
-        appendChunk(png.head, "tEXt", keyword.size() + 1 + text.size(), [&](unsigned char* p) {
-            std::memcpy(p, keyword.data(), keyword.size());
-            p[keyword.size()] = 0;
-            std::memcpy(p + keyword.size() + 1, text.data(), text.size());
-        });
+        appendChunk(png.head, "tEXt", keyword.size() + 1 + text.size(),
+                    [&keyword = keyword, &text = text](unsigned char* p) {
+                        std::memcpy(p, keyword.data(), keyword.size());
+                        p[keyword.size()] = 0;
+                        std::memcpy(p + keyword.size() + 1, text.data(), text.size());
+                    });
     // IDAT: its length and type, then the zlib header: deflate with a 32 KiB window, "fastest
     // compression", no dictionary (the pair a multiple of 31).
     const unsigned char idatStart[] = {0, 0, 0, 0, 'I', 'D', 'A', 'T', 0x78, 0x01};
