@@ -17,3 +17,10 @@ add_test(NAME web.browser
   COMMAND ${SHADELAB_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/browser.test.mjs)
 set_tests_properties(web.browser PROPERTIES LABELS web TIMEOUT 180 ENVIRONMENT
   "SHADELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};SHADELAB_CLI=$<TARGET_FILE:shadelab>")
+
+# The lecture's views in the page: every figure's sliders and caption, every exercise's score and
+# its revealed solution (tests/web/lecture_page.test.mjs).
+add_test(NAME web.lecture_page
+  COMMAND ${SHADELAB_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/lecture_page.test.mjs)
+set_tests_properties(web.lecture_page PROPERTIES LABELS web TIMEOUT 180 ENVIRONMENT
+  "SHADELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};SHADELAB_CLI=$<TARGET_FILE:shadelab>")
