@@ -169,38 +169,6 @@ private:
     MeshList lastMeshes_;
 };
 
-const char* typeName(ParamType type) {
-    switch (type) {
-        case ParamType::Number:
-            return "number";
-        case ParamType::WholeNumber:
-            return "whole_number";
-        case ParamType::Choice:
-            return "choice";
-        case ParamType::OnOff:
-            return "on_off";
-        case ParamType::Colour:
-            return "colour";
-        case ParamType::ColourAlpha:
-            return "colour_alpha";
-        case ParamType::Path:
-            return "path";
-        case ParamType::Vector:
-            return "vector";
-        case ParamType::Direction:
-            return "direction";
-        case ParamType::Attenuation:
-            return "attenuation";
-        case ParamType::Size:
-            return "size";
-        case ParamType::Terms:
-            return "terms";
-        case ParamType::Light:
-            return "light";
-    }
-    return "";
-}
-
 py::object bound(double value) {
     if (std::isinf(value)) return py::none();
     return py::float_(value);
@@ -214,7 +182,7 @@ py::list parameterRows() {
         row["table"] = std::string(p.table);
         row["key"] = std::string(p.key);
         row["flag"] = std::string(p.flag);
-        row["type"] = typeName(p.type);
+        row["type"] = paramTypeName(p.type);
         row["hint"] = std::string(p.hint);
         row["help"] = std::string(p.help);
         std::string defaultText(p.defaultNote);

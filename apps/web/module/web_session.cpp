@@ -41,72 +41,10 @@ std::string meshKey(const Scene& scene) {
 
 // --- JSON, written by hand (the core library has no JSON dependency) ----------------------
 
-std::string jsonString(std::string_view text) {
-    std::string out = "\"";
-    for (char c : text) {
-        switch (c) {
-            case '"':
-                out += "\\\"";
-                break;
-            case '\\':
-                out += "\\\\";
-                break;
-            case '\n':
-                out += "\\n";
-                break;
-            case '\t':
-                out += "\\t";
-                break;
-            default:
-                if (static_cast<unsigned char>(c) < 0x20) {
-                    static constexpr char kHex[] = "0123456789abcdef";
-                    out += "\\u00";
-                    out += kHex[(c >> 4) & 0xf];
-                    out += kHex[c & 0xf];
-                } else {
-                    out += c;
-                }
-        }
-    }
-    return out + "\"";
-}
-
 // A finite number as its shortest text; JSON has no infinity, so an open end is null.
 std::string jsonNumber(double value) { return std::isfinite(value) ? formatDouble(value) : "null"; }
 
 const char* jsonBool(bool value) { return value ? "true" : "false"; }
-
-const char* typeName(ParamType type) {
-    switch (type) {
-        case ParamType::Number:
-            return "number";
-        case ParamType::WholeNumber:
-            return "whole_number";
-        case ParamType::Choice:
-            return "choice";
-        case ParamType::OnOff:
-            return "on_off";
-        case ParamType::Colour:
-            return "colour";
-        case ParamType::ColourAlpha:
-            return "colour_alpha";
-        case ParamType::Path:
-            return "path";
-        case ParamType::Vector:
-            return "vector";
-        case ParamType::Direction:
-            return "direction";
-        case ParamType::Attenuation:
-            return "attenuation";
-        case ParamType::Size:
-            return "size";
-        case ParamType::Terms:
-            return "terms";
-        case ParamType::Light:
-            return "light";
-    }
-    return "";
-}
 
 const char* ownerName(ParamOwner owner) {
     switch (owner) {
@@ -133,7 +71,7 @@ std::string parameterJson(const Parameter& p) {
     out += "\"table\":" + jsonString(p.table);
     out += ",\"key\":" + jsonString(p.key);
     out += ",\"flag\":" + jsonString(p.flag);
-    out += ",\"type\":" + jsonString(typeName(p.type));
+    out += ",\"type\":" + jsonString(paramTypeName(p.type));
     out += ",\"hint\":" + jsonString(p.hint);
     out += ",\"help\":" + jsonString(p.help);
     out += ",\"rule\":{\"min\":" + jsonNumber(p.rule.min) + ",\"max\":" + jsonNumber(p.rule.max) +

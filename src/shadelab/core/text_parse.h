@@ -39,6 +39,10 @@ std::string formatFloat(float v);
 // "255", "1e+300", "nan", "inf".
 std::string formatDouble(double v);
 
+// text as a quoted JSON string: '"', '\\' and the control characters escaped, other bytes as
+// they are (the JSON the library writes by hand: explanations, the web module's tables).
+std::string jsonString(std::string_view text);
+
 // std::to_chars(first, last, v) (the shortest form) and std::from_chars(first, last, v) (the
 // general format) of a float or double: the one way the library prints and reads them, so that
 // standard libraries without them (Emscripten's libc++ 13) get the same text and values from

@@ -49,12 +49,7 @@ public:
     }
     void string(std::string_view v) {
         separate();
-        text += '"';
-        for (char c : v) {
-            if (c == '"' || c == '\\') text += '\\';
-            text += c;
-        }
-        text += '"';
+        text += jsonString(v);
     }
     void vec(Vec3 v) {
         open('[');

@@ -25,19 +25,6 @@ namespace {
 
 using detail::DrawParams;
 
-// The renderer's light for a scene without lights (renderer.cpp's defaultLight, which is not
-// exported): above and to the right of the eye. The tests compare every explained pixel with
-// render()'s, a scene without lights among them, so the two cannot drift apart unnoticed.
-Light defaultLight(const Camera& camera) {
-    Vec3 forward = normalizeOrZero(camera.target - camera.eye);
-    Vec3 right = normalizeOrZero(cross(forward, camera.up));
-    Vec3 up = cross(right, forward);
-    float distance = length(camera.target - camera.eye);
-    Light light;
-    light.position = camera.eye + (right + up) * (0.3f * distance);
-    return light;
-}
-
 bool usesFileColours(const SceneObject& object, const TriangleMesh& mesh,
                      const RenderOptions& options) {
     return options.fileColors && !(object.material.given & Material::kGivenColor) &&

@@ -218,18 +218,6 @@ void drawColouredObjects(ShadingMode mode, const Scene& scene,
     drawObjects<ColouredPhongShader>(scene, meshes, frame, target, objects);
 }
 
-Light defaultLight(const Camera& camera) {
-    // "One white light near the camera": above and to the right of the eye, so that
-    // highlights sit off-centre and the shape reads.
-    Vec3 forward = normalizeOrZero(camera.target - camera.eye);
-    Vec3 right = normalizeOrZero(cross(forward, camera.up));
-    Vec3 up = cross(right, forward);
-    float distance = length(camera.target - camera.eye);
-    Light light;
-    light.position = camera.eye + (right + up) * (0.3f * distance);
-    return light;
-}
-
 void checkLimits(const RenderOptions& o) {
     if (o.width < 1 || o.height < 1 || o.width > kMaxImageSide || o.height > kMaxImageSide)
         throw Error(ErrorKind::Limit, "image size " + std::to_string(o.width) + "x" +
@@ -245,6 +233,18 @@ void checkLimits(const RenderOptions& o) {
 }
 
 }  // namespace
+
+Light defaultLight(const Camera& camera) {
+    // "One white light near the camera": above and to the right of the eye, so that
+    // highlights sit off-centre and the shape reads.
+    Vec3 forward = normalizeOrZero(camera.target - camera.eye);
+    Vec3 right = normalizeOrZero(cross(forward, camera.up));
+    Vec3 up = cross(right, forward);
+    float distance = length(camera.target - camera.eye);
+    Light light;
+    light.position = camera.eye + (right + up) * (0.3f * distance);
+    return light;
+}
 
 namespace {
 

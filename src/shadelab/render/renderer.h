@@ -41,6 +41,10 @@ std::vector<TriangleMesh> loadSceneMeshes(const Scene& scene);
 // the clip planes it leaves at 0 fitted to the objects (framing.h).
 Camera resolveCamera(const Scene& scene, const std::vector<TriangleMesh>& meshes);
 
+// The light of a scene that has none, "one white light near the camera": a point light above
+// and to the right of the eye. The renderer and the pixel explanation both use it.
+Light defaultLight(const Camera& camera);
+
 // Renders scene; meshes[i] is the mesh of scene.objects[i]. Throws Error(Limit) for an image
 // beyond kMaxImageSide / kMaxImageSamples and Error(Usage) for an invalid camera. With data, also
 // fills the frame's data images (data_images.h); without, the frame costs nothing more.

@@ -498,4 +498,36 @@ std::string_view scriptName(const Parameter& parameter) {
     return parameter.flag.empty() ? parameter.key : parameter.flag.substr(2);
 }
 
+std::string_view paramTypeName(ParamType type) {
+    switch (type) {
+        case ParamType::Number:
+            return "number";
+        case ParamType::WholeNumber:
+            return "whole_number";
+        case ParamType::Choice:
+            return "choice";
+        case ParamType::OnOff:
+            return "on_off";
+        case ParamType::Colour:
+            return "colour";
+        case ParamType::ColourAlpha:
+            return "colour_alpha";
+        case ParamType::Path:
+            return "path";
+        case ParamType::Vector:
+            return "vector";
+        case ParamType::Direction:
+            return "direction";
+        case ParamType::Attenuation:
+            return "attenuation";
+        case ParamType::Size:
+            return "size";
+        case ParamType::Terms:
+            return "terms";
+        case ParamType::Light:
+            return "light";
+    }
+    return "";
+}
+
 }  // namespace shadelab

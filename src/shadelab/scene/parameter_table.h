@@ -109,6 +109,8 @@ const Parameter* findParameterByFlag(std::string_view flag);
 std::vector<const Parameter*> parametersOfTable(std::string_view table);
 // The name the viewer script's `set` uses: the flag without its dashes, else the key.
 std::string_view scriptName(const Parameter& parameter);
+// The type's name as the front ends that describe the table give it ("number", "on_off").
+std::string_view paramTypeName(ParamType type);
 
 // The outcome of reading a value from text: the value, or what is wrong with the text as the end
 // of a message ("expected a number, got 'x'"), and the kind of error that is (a Size over
