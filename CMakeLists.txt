@@ -19,13 +19,13 @@ option(SHADELAB_PYTHON "Build the Python package (python/; needs pybind11-dev an
 # its work but the pixels' (coverage, depth test, shading) and its images are background only.
 option(SHADELAB_FLOOR_NO_PIXEL_WORK "Measuring build: skip the tiled pipeline's pixel work" OFF)
 # ccache (setup.sh installs it) makes a rebuild, and a second build folder of one checkout (the
-# build without the viewer), take unchanged objects from the cache. CCACHE_BASEDIR makes its keys
-# the same whichever build folder compiles. A launcher given by the caller wins.
+# build without the viewer), take unchanged objects from the cache: the compile commands name
+# the sources by absolute path and, but for the few files given the executable's path, never the
+# build folder, so both folders' commands hash alike. A launcher given by the caller wins.
 option(SHADELAB_CCACHE "Compile through ccache when it is installed" ON)
 find_program(SHADELAB_CCACHE_PROGRAM ccache)
 if(SHADELAB_CCACHE AND SHADELAB_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER
-    ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${SHADELAB_CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SHADELAB_CCACHE_PROGRAM})
 endif()
 
 set(SHADELAB_WARNINGS -Wall -Wextra -Wshadow -Wdouble-promotion)
