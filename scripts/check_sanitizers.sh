@@ -37,6 +37,9 @@ export TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}"
 # inside Mesa (a memcpy in swrast_dri.so under renderWithOpenGL), now and then. Our code on that
 # path is the renderer, which the other tests cover under TSan. Under ASan they run, apart.
 not_mesa='MesaReference'
+# The viewer's window tests (ViewerWindow*: one of them is named "...AClick...") draw through
+# SDL on the same uninstrumented llvmpipe, so TSan reports Mesa's own threads there as well.
+window='ViewerWindow'
 # The web site's tests (label web) check JavaScript and WebAssembly in Node and Chromium against
 # the CLI, none of which the sanitizers instrument; the release suite runs them.
 not_web='^web$'
@@ -69,7 +72,7 @@ for step in "${steps[@]}"; do
       timed "tsan: threaded tests" \
         ctest --test-dir build/tsan -j "$jobs" --output-on-failure --timeout 900 \
         -R 'Renderer|RenderWorker|Thread|Parallel|Tiled|Golden|Cli|ExitCodes|NastyGeometry|Batch|MeshCache|ContactSheet' \
-        -E "$not_mesa"
+        -E "$not_mesa|$window"
       ;;
     fuzz)
       timed "fuzz: every target for ${FUZZ_SECONDS:-15} s" \
