@@ -35,23 +35,6 @@ namespace {
 
 using MeshList = std::shared_ptr<std::vector<TriangleMesh>>;
 
-// What identifies the meshes of a scene's objects on disk: each object's mesh name and, for a
-// file, its size and modification time, so that a file changed in place is read again.
-std::string meshKey(const Scene& scene) {
-    std::string key;
-    for (const SceneObject& object : scene.objects) {
-        key += object.mesh;
-        key += '\0';
-        key += object.meshSource;
-        struct stat info {};
-        if (!isPrimitiveSpec(object.mesh) && ::stat(object.mesh.c_str(), &info) == 0)
-            key += std::to_string(info.st_size) + ":" + std::to_string(info.st_mtim.tv_sec) + "." +
-                   std::to_string(info.st_mtim.tv_nsec);
-        key += '\n';
-    }
-    return key;
-}
-
 // shadelab.Renderer's C++ half: a shadelab::Renderer with its image pool and the meshes it read.
 class PyRenderer {
 public:
@@ -150,7 +133,7 @@ private:
     // The meshes of the scene's objects, from the cache when the files are unchanged. Warnings
     // are returned for a mesh read now (a cached one warned when it was read).
     MeshList meshesOf(const Scene& scene, std::vector<std::string>& warnings) {
-        std::string key = meshKey(scene);
+        std::string key = sceneMeshKey(scene);
         if (auto found = cache_.find(key); found != cache_.end()) return found->second;
         auto meshes = std::make_shared<std::vector<TriangleMesh>>(loadSceneMeshes(scene));
         warnings = meshWarnings(*meshes);

@@ -22,23 +22,6 @@ namespace {
 // long session has seen.
 constexpr std::size_t kCachedScenes = 8;
 
-// What identifies the meshes of a scene's objects: each object's mesh and where it came from and,
-// for a file, its size and modification time.
-std::string meshKey(const Scene& scene) {
-    std::string key;
-    for (const SceneObject& object : scene.objects) {
-        key += object.mesh;
-        key += '\0';
-        key += object.meshSource;
-        struct stat info {};
-        if (!isPrimitiveSpec(object.mesh) && ::stat(object.mesh.c_str(), &info) == 0)
-            key += std::to_string(info.st_size) + ":" + std::to_string(info.st_mtim.tv_sec) + "." +
-                   std::to_string(info.st_mtim.tv_nsec);
-        key += '\n';
-    }
-    return key;
-}
-
 // --- JSON, written by hand (the core library has no JSON dependency) ----------------------
 
 // A finite number as its shortest text; JSON has no infinity, so an open end is null.
@@ -119,7 +102,7 @@ RenderCommand WebSession::parse(const std::vector<std::string>& args) const {
 }
 
 WebSession::MeshList WebSession::meshesOf(const Scene& scene) {
-    std::string key = meshKey(scene);
+    std::string key = sceneMeshKey(scene);
     if (auto found = cache_.find(key); found != cache_.end()) return found->second;
     auto meshes = std::make_shared<const std::vector<TriangleMesh>>(loadSceneMeshes(scene));
     ++meshLoads_;

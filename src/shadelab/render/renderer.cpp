@@ -3,6 +3,8 @@
 // depends on the thread count.
 #include "shadelab/render/renderer.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -14,6 +16,7 @@
 #include "shadelab/core/parallel.h"
 #include "shadelab/mesh/mesh_loader.h"
 #include "shadelab/mesh/normals.h"
+#include "shadelab/mesh/primitives.h"
 #include "shadelab/render/alpha_resolve.h"
 #include "shadelab/render/material_groups.h"
 #include "shadelab/render/reference_pipeline.h"
@@ -260,6 +263,21 @@ TriangleMesh loadObjectMesh(const SceneObject& object) {
 }
 
 }  // namespace
+
+std::string sceneMeshKey(const Scene& scene) {
+    std::string key;
+    for (const SceneObject& object : scene.objects) {
+        key += object.mesh;
+        key += '\0';
+        key += object.meshSource;
+        struct stat info {};
+        if (!isPrimitiveSpec(object.mesh) && ::stat(object.mesh.c_str(), &info) == 0)
+            key += std::to_string(info.st_size) + ":" + std::to_string(info.st_mtim.tv_sec) + "." +
+                   std::to_string(info.st_mtim.tv_nsec);
+        key += '\n';
+    }
+    return key;
+}
 
 std::vector<TriangleMesh> loadSceneMeshes(const Scene& scene) {
     std::vector<TriangleMesh> meshes;

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "shadelab/image/image.h"
@@ -36,6 +37,11 @@ struct RenderStats {
 
 // Loads the mesh of every object (a mesh named twice is read once). Throws Error(Input).
 std::vector<TriangleMesh> loadSceneMeshes(const Scene& scene);
+
+// What identifies the meshes loadSceneMeshes reads: each object's mesh and where it came from
+// and, for a file, its size and modification time, so that a file changed in place gives another
+// key. The Python package and the web module keep loaded meshes under it.
+std::string sceneMeshKey(const Scene& scene);
 
 // The camera actually used: the scene's, or one framed on the objects when it has none, with
 // the clip planes it leaves at 0 fitted to the objects (framing.h).
